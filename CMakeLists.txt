@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(swz VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Safe working zones of 3-RRS parallel manipulators")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWZ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SWZ_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
+option(SWZ_WERROR "Treat compiler warnings as errors" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+set(SWZ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SWZ_WERROR)
+  list(APPEND SWZ_WARNINGS -Werror)
+endif()
+
+add_subdirectory(src)
+
+if(SWZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SWZ_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Package config so that other projects can find_package(swz) and link swz::swz.
+install(EXPORT swzTargets NAMESPACE swz:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swz)
+configure_package_config_file(cmake/swzConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/swzConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swz)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/swzConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swzConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/swzConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swz)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/robots)

@@ -1,0 +1,104 @@
+// The immutable model of a 3-RRS parallel manipulator: dimensions, leg layout, joint conventions and
+// collision geometry. Built once (from URDF, see urdf_loader.h, or from dimensions, see robot_builder.h)
+// and never changed during a run; per-pose scratch data lives in kinematics.h.
+//
+// Frames: B is the base link frame (Z up, the manipulator's central axis is the Z axis through Bo).
+// P is the platform link frame. Leg i lies in the vertical half-plane of azimuth psi_i.
+// Notation follows Patel et al. (2017), Sec. 2.1: b, a, l, r; theta (active), phi (passive).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace swz {
+
+/// One collision element, posed in the frame of the body it is attached to.
+struct CollisionShape {
+  enum class Type { kBox, kCylinder, kSphere, kMesh };
+  Type type = Type::kBox;
+  std::string link_name;           ///< URDF link that declared it (may be fixed to the body).
+  int index_in_link = 0;           ///< Position among that link's <collision> elements.
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  ///< Full edge lengths (kBox), m.
+  double radius_m = 0;             ///< kCylinder, kSphere, m.
+  double length_m = 0;             ///< kCylinder (along its local Z), m.
+  std::string mesh_path;           ///< kMesh: resolved absolute path.
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  Eigen::Isometry3d X_BodyShape = Eigen::Isometry3d::Identity();  ///< Shape frame in body frame.
+};
+
+/// The eight rigid bodies of a 3-RRS. Links joined by fixed joints are folded into one body.
+enum class BodyId : int {
+  kBase = 0,
+  kActive1 = 1, kActive2 = 2, kActive3 = 3,
+  kPassive1 = 4, kPassive2 = 5, kPassive3 = 6,
+  kPlatform = 7,
+};
+inline constexpr int kNumBodies = 8;
+inline BodyId ActiveBody(int leg) { return static_cast<BodyId>(1 + leg); }
+inline BodyId PassiveBody(int leg) { return static_cast<BodyId>(4 + leg); }
+
+struct BodyModel {
+  std::string name;                     ///< The URDF link that defines the body frame.
+  std::vector<std::string> link_names;  ///< That link and every link fixed to it.
+  std::vector<CollisionShape> shapes;
+};
+
+/// A revolute joint as written in URDF.
+struct RevoluteJointModel {
+  std::string name;
+  Eigen::Isometry3d X_ParentJoint = Eigen::Isometry3d::Identity();  ///< <origin>, in the parent link frame.
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< Unit axis, in the joint (= child) frame.
+  bool has_limits = false;  ///< false for URDF "continuous".
+  double lower_rad = 0, upper_rad = 0;
+};
+
+/// One RRS leg. Maps the paper's planar angles to URDF joint values:
+///   theta = theta_at_zero_rad + theta_sign * q_active,
+///   phi - theta = phi_rel_at_zero_rad + phi_rel_sign * q_passive,
+/// theta and phi measured in the leg plane from the outward radial direction towards +Z (eqs. 1, 2).
+struct LegModel {
+  /// Sets psi_i and the leg plane's unit vectors u_i, n_i.
+  void SetAzimuth(double azimuth_rad);
+  /// psi_i, in [0, 2 pi) when loaded from URDF: direction of u_i from B's +X, about +Z.
+  double azimuth_rad() const { return azimuth_rad_; }
+  Eigen::Vector3d p_BoBi_B = Eigen::Vector3d::Zero();  ///< Active joint centre b_i, m.
+  RevoluteJointModel active, passive;
+  Eigen::Isometry3d X_PassiveBall = Eigen::Isometry3d::Identity();   ///< Ball centre frame in passive body.
+  Eigen::Isometry3d X_PlatformSocket = Eigen::Isometry3d::Identity();  ///< Socket frame in platform body.
+  std::string ball_link, socket_link;  ///< URDF links naming the two ends of the loop closure.
+  double theta_at_zero_rad = 0, theta_sign = 1;
+  double phi_rel_at_zero_rad = 0, phi_rel_sign = 1;
+
+  /// u_i, the leg plane's outward radial unit vector, in B.
+  const Eigen::Vector3d& radial_B() const { return radial_B_; }
+  /// n_i = e_z x u_i, the leg plane's normal (parallel to both revolute axes), in B.
+  const Eigen::Vector3d& normal_B() const { return normal_B_; }
+
+ private:
+  double azimuth_rad_ = 0;
+  Eigen::Vector3d radial_B_ = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d normal_B_ = Eigen::Vector3d::UnitY();
+};
+
+struct RobotModel {
+  std::string name;         ///< <robot name=...>.
+  std::string source_path;  ///< URDF it was read from; empty when built in code.
+  double base_radius_m = 0;      ///< b: circumradius of the active joint centres.
+  double platform_radius_m = 0;  ///< a: circumradius of the ball centres in P.
+  double active_length_m = 0;    ///< l.
+  double passive_length_m = 0;   ///< r.
+  double base_joint_height_m = 0;     ///< Z of the active joint centres in B (paper: 0).
+  double platform_ball_height_m = 0;  ///< Z of the ball centres in P (paper: 0).
+  std::array<LegModel, 3> legs;
+  std::array<BodyModel, kNumBodies> bodies;
+  std::string platform_joint;  ///< The URDF floating joint that frees the platform.
+
+  const BodyModel& body(BodyId id) const { return bodies[static_cast<int>(id)]; }
+  /// The body a URDF link belongs to, or -1 when the link is unknown.
+  int BodyOfLink(const std::string& link_name) const;
+};
+
+}  // namespace swz

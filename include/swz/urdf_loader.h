@@ -1,0 +1,22 @@
+// Reads a 3-RRS from URDF with urdfdom and derives a, b, l, r and the leg layout from the joint origins
+// and axes. The representation (each leg an open chain, the platform freed by a floating joint, the
+// ball joints as pairs of named frames) is documented in robots/README.md.
+#pragma once
+
+#include <string>
+
+#include "swz/robot_model.h"
+
+namespace swz {
+
+/// Loads and validates the robot in `urdf_path`.
+/// @throws InputError (one line naming the file and the element) when the file is missing or malformed,
+///         or is not a 3-RRS of the documented shape.
+RobotModel LoadRobotModel(const std::string& urdf_path);
+
+/// As LoadRobotModel, from URDF text; `source_name` names it in error messages and is kept as
+/// source_path; mesh paths resolve against `base_dir`.
+RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::string& source_name,
+                                    const std::string& base_dir = ".");
+
+}  // namespace swz

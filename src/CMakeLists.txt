@@ -1,0 +1,39 @@
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h @ONLY)
+
+add_library(swz
+  robot_model.cpp
+  robot_builder.cpp
+  urdf_loader.cpp
+  kinematics.cpp
+  singularity.cpp
+  link_poses.cpp
+  slice_search.cpp
+  swz_run.cpp
+  units.cpp
+)
+add_library(swz::swz ALIAS swz)
+target_include_directories(swz
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model)
+target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
+set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(swz_cli
+  cli/main.cpp
+  cli/cmd_run.cpp
+  cli/cmd_pose.cpp
+  cli/output_files.cpp
+  cli/pose_json.cpp
+)
+set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
+target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_cli PRIVATE swz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})
+
+install(TARGETS swz EXPORT swzTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS swz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/swz ${CMAKE_CURRENT_BINARY_DIR}/generated/swz
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

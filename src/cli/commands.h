@@ -1,0 +1,21 @@
+// The swz subcommands. Each registers its options on the CLI11 app and returns the callback that runs it.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace swz::cli {
+
+/// Default robot, relative to the working directory (the repository root in the README's commands).
+inline constexpr const char* kDefaultRobot = "robots/3rrs_iztech.urdf";
+
+/// Registers `swz run`; the returned function runs it and returns the exit code.
+std::function<int()> AddRunCommand(CLI::App& app);
+/// Registers `swz pose`.
+std::function<int()> AddPoseCommand(CLI::App& app);
+
+}  // namespace swz::cli

@@ -1,0 +1,42 @@
+// swz: safe working zones of 3-RRS parallel manipulators. See README.md.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "swz/error.h"
+#include "swz/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"swz " SWZ_VERSION_STRING
+               ": safe working zone (free of loss- and gain-type singularities) of a 3-RRS parallel "
+               "manipulator described in URDF.\nLengths in metres and angles in degrees unless a unit "
+               "suffix is given (0.5mm, 1.2m, 0.125deg, 0.002rad)."};
+  app.set_version_flag("--version", SWZ_VERSION_STRING);
+  app.require_subcommand(1);
+  const auto run = swz::cli::AddRunCommand(app);
+  const auto pose = swz::cli::AddPoseCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "swz: error: " << e.what() << " (see swz --help)\n";
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("run")) return run();
+    if (app.got_subcommand("pose")) return pose();
+  } catch (const swz::InputError& e) {
+    std::cerr << "swz: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "swz: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,22 @@
+// What a run leaves on disk: the slice table (CSV) and the summary (JSON), written atomically.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "swz/swz_run.h"
+
+namespace swz::cli {
+
+/// Writes `content` to a temporary file beside `path`, then renames it over `path`, so a reader never sees
+/// a half-written file. Creates missing parent folders. @throws InputError naming the path on failure.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+/// The slice table: one row per slice, every column name carries its unit (_m, _deg).
+std::string SliceTableCsv(const RunResult& run);
+
+/// Leg number for people (1-based) or "" when none.
+std::string LegLabel(int leg);
+
+}  // namespace swz::cli

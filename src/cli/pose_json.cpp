@@ -1,0 +1,99 @@
+#include "cli/pose_json.h"
+
+#include "swz/angles.h"
+#include "swz/link_poses.h"
+#include "swz/singularity.h"
+
+namespace swz::cli {
+namespace {
+
+nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json Mat(const Eigen::Matrix3d& m) {
+  return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
+}
+
+const char* ReachName(LegReach reach) {
+  switch (reach) {
+    case LegReach::kOk: return "ok";
+    case LegReach::kTooFar: return "too_far";
+    case LegReach::kTooNear: return "too_near";
+  }
+  return "unknown";
+}
+
+const char* ShapeTypeName(CollisionShape::Type type) {
+  switch (type) {
+    case CollisionShape::Type::kBox: return "box";
+    case CollisionShape::Type::kCylinder: return "cylinder";
+    case CollisionShape::Type::kSphere: return "sphere";
+    case CollisionShape::Type::kMesh: return "mesh";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s) {
+  nlohmann::json j;
+  j["pose"] = {{"alpha_deg", RadToDeg(s.pose.alpha_rad)},
+               {"beta_deg", RadToDeg(s.pose.beta_rad)},
+               {"z_m", s.pose.z_m}};
+  j["branch"] = WorkingModeName(s.mode);
+  j["reachable"] = s.reachable;
+  if (!s.parasitic_ok) {
+    j["reason"] = "cos(alpha) + cos(beta) <= 0: parasitic yaw undefined";
+    return j;
+  }
+  j["parasitic"] = {{"p_x_m", s.p_BoPo_B.x()}, {"p_y_m", s.p_BoPo_B.y()}, {"gamma_deg", RadToDeg(s.gamma_rad)}};
+  j["R_BP"] = Mat(s.R_BP);
+  nlohmann::json legs = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    const LegSolution& leg = s.legs[i];
+    nlohmann::json lj = {{"leg", i + 1},
+                         {"reach", ReachName(leg.reach)},
+                         {"distance_m", leg.distance_m},
+                         {"ball_centre_m", Vec(leg.p_BoPi_B)}};
+    if (leg.reach == LegReach::kOk) {
+      lj["theta_deg"] = RadToDeg(leg.theta_rad);
+      lj["phi_deg"] = RadToDeg(leg.phi_rad);
+      lj["joints"] = {{{"name", model.legs[i].active.name}, {"value_deg", RadToDeg(leg.q_active_rad)}},
+                      {{"name", model.legs[i].passive.name}, {"value_deg", RadToDeg(leg.q_passive_rad)}}};
+      lj["knee_m"] = Vec(leg.p_BoAi_B);
+    }
+    legs.push_back(lj);
+  }
+  j["legs"] = legs;
+  if (!s.reachable) return j;
+  j["S1_m6"] = LossSingularity(model, s);
+  j["S2_m6"] = GainSingularity(model, s);
+  const auto X_B_Body = BodyPoses(model, s);
+  nlohmann::json shapes = nlohmann::json::array();
+  for (int b = 0; b < kNumBodies; ++b) {
+    for (const CollisionShape& shape : model.bodies[b].shapes) {
+      const Eigen::Isometry3d X_B_Shape = X_B_Body[b] * shape.X_BodyShape;
+      nlohmann::json sj = {{"link", shape.link_name},
+                           {"index", shape.index_in_link},
+                           {"type", ShapeTypeName(shape.type)},
+                           {"centre_m", Vec(X_B_Shape.translation())},
+                           {"rotation", Mat(X_B_Shape.linear())}};
+      switch (shape.type) {
+        case CollisionShape::Type::kBox: sj["half_extents_m"] = Vec(0.5 * shape.box_size_m); break;
+        case CollisionShape::Type::kCylinder:
+          sj["radius_m"] = shape.radius_m;
+          sj["length_m"] = shape.length_m;
+          break;
+        case CollisionShape::Type::kSphere: sj["radius_m"] = shape.radius_m; break;
+        case CollisionShape::Type::kMesh:
+          sj["mesh"] = shape.mesh_path;
+          sj["scale"] = Vec(shape.mesh_scale);
+          break;
+      }
+      shapes.push_back(sj);
+    }
+  }
+  j["collision_shapes"] = shapes;
+  return j;
+}
+
+}  // namespace swz::cli

@@ -1,0 +1,22 @@
+#include "swz/robot_model.h"
+
+#include <cmath>
+
+namespace swz {
+
+void LegModel::SetAzimuth(double psi_rad) {
+  azimuth_rad_ = psi_rad;
+  radial_B_ = Eigen::Vector3d(std::cos(psi_rad), std::sin(psi_rad), 0.0);
+  normal_B_ = Eigen::Vector3d(-std::sin(psi_rad), std::cos(psi_rad), 0.0);  // e_z x u_i
+}
+
+int RobotModel::BodyOfLink(const std::string& link_name) const {
+  for (int i = 0; i < kNumBodies; ++i) {
+    for (const std::string& link : bodies[i].link_names) {
+      if (link == link_name) return i;
+    }
+  }
+  return -1;
+}
+
+}  // namespace swz

@@ -1,0 +1,76 @@
+#include "swz/swz_run.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+
+namespace swz {
+
+std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m) {
+  if (!std::isfinite(z_min_m) || !std::isfinite(z_max_m)) throw InputError("--z-min/--z-max must be finite");
+  if (!std::isfinite(z_step_m) || z_step_m <= 0) {
+    std::ostringstream msg;
+    msg << "--z-step: must be a positive length, got " << z_step_m << " m";
+    throw InputError(msg.str());
+  }
+  if (z_min_m > z_max_m) {
+    std::ostringstream msg;
+    msg << "--z-min (" << z_min_m << " m) is above --z-max (" << z_max_m << " m)";
+    throw InputError(msg.str());
+  }
+  const double count = std::floor((z_max_m - z_min_m) / z_step_m + 1e-9) + 1;
+  if (count > 1e7) throw InputError("--z-step: more than 10^7 slices requested");
+  std::vector<double> grid(static_cast<size_t>(count));
+  for (size_t k = 0; k < grid.size(); ++k) grid[k] = z_min_m + static_cast<double>(k) * z_step_m;
+  return grid;
+}
+
+void ValidateSliceOptions(const SliceSearchOptions& options) {
+  if (!std::isfinite(options.angle_step_rad) || options.angle_step_rad <= 0) {
+    throw InputError("--angle-step: must be a positive angle");
+  }
+  if (options.angle_step_rad > DegToRad(10)) throw InputError("--angle-step: must be at most 10 deg");
+  if (!(options.max_radius_rad > 0 && options.max_radius_rad <= DegToRad(180))) {
+    throw InputError("--max-radius: must be in (0, 180] deg");
+  }
+}
+
+RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options) {
+  ValidateSliceOptions(options.slice);
+  const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
+  RunResult result;
+  result.slices.resize(grid.size());
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(grid.size())));
+  result.threads_used = threads;
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  auto worker = [&]() {
+    for (size_t k = next++; k < grid.size(); k = next++) {
+      result.slices[k] = SearchSlice(model, grid[k], options.slice);
+      const int finished = ++done;
+      if (options.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        options.progress(finished, static_cast<int>(grid.size()));
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& s : result.slices) result.pose_evaluations += s.pose_evaluations;
+  return result;
+}
+
+}  // namespace swz

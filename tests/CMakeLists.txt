@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(swz_tests
+  kinematics_test.cpp
+  singularity_test.cpp
+  slice_search_test.cpp
+  units_test.cpp
+  urdf_loader_test.cpp
+)
+target_link_libraries(swz_tests PRIVATE swz GTest::gtest GTest::gmock GTest::gtest_main)
+target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
+gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# Every shipped robot passes urdfdom's own checker.
+find_program(CHECK_URDF check_urdf REQUIRED)
+foreach(robot 3rrs_iztech)
+  add_test(NAME check_urdf.${robot} COMMAND ${CHECK_URDF} ${PROJECT_SOURCE_DIR}/robots/${robot}.urdf)
+  set_tests_properties(check_urdf.${robot} PROPERTIES TIMEOUT 20)
+endforeach()
+add_test(NAME check_urdf.relabelled COMMAND ${CHECK_URDF} ${CMAKE_CURRENT_SOURCE_DIR}/data/3rrs_iztech_relabelled.urdf)
+set_tests_properties(check_urdf.relabelled PROPERTIES TIMEOUT 20)
+
+# The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES TIMEOUT 300)
+
+# Another project finds the installed package and calls the engine.
+add_test(NAME cmake_export
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
+set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)

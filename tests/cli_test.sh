@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# End-to-end tests of the swz command line: outputs, units, exit codes, nothing half-written on bad input.
+# Usage: cli_test.sh PATH/TO/swz   (run from the repository root)
+set -u
+swz="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+passes=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { passes=$((passes + 1)); }
+
+# --- help ---------------------------------------------------------------------------------------------
+"$swz" --help > "$tmp/help.txt" 2>&1 && grep -q "run" "$tmp/help.txt" && grep -q "pose" "$tmp/help.txt" \
+  && pass || fail "swz --help"
+"$swz" run --help > "$tmp/run_help.txt" 2>&1 || fail "swz run --help exit code"
+for opt in --z-min --z-max --z-step --angle-step --branch --out --csv --threads --max-radius; do
+  grep -q -- "$opt" "$tmp/run_help.txt" && pass || fail "run --help lacks $opt"
+done
+grep -q "0.5mm" "$tmp/run_help.txt" && grep -q "0.125deg" "$tmp/run_help.txt" && pass || fail "run --help defaults"
+
+# --- a small run --------------------------------------------------------------------------------------
+small=(--z-min 0.3 --z-max 1.2 --z-step 0.3 --angle-step 0.5)
+"$swz" run "${small[@]}" --out "$tmp/out" > "$tmp/stdout.txt" 2> "$tmp/stderr.txt" || fail "small run exit code"
+[ -f "$tmp/out/slices.csv" ] && [ -f "$tmp/out/summary.json" ] && pass || fail "small run outputs"
+[ "$(wc -l < "$tmp/out/slices.csv")" -eq 5 ] && pass || fail "0.3..1.2 by 0.3 must give 4 slices"
+head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_deg," && pass || fail "CSV header"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert abs(d['robot']['dimensions_m']['l']-0.7)<1e-12; \
+assert d['slices']==4; assert d['branch']=='out'; assert d['software']['version']" "$tmp/out/summary.json" \
+  && pass || fail "summary.json content"
+ls -A "$tmp/out" | grep -q '\.tmp' && fail "temporary files left in the output folder" || pass
+[ ! -s "$tmp/stderr.txt" ] && pass || fail "quiet on stderr when not a terminal: $(cat "$tmp/stderr.txt")"
+
+# Units: 300mm is 0.3 m, 30cm is 0.3 m, 0.5deg is 0.5.
+"$swz" run --z-min 300mm --z-max 1.2m --z-step 30cm --angle-step 0.5deg --csv - --out "$tmp/out2" \
+  > "$tmp/units.csv" 2> /dev/null || fail "run with unit suffixes"
+cmp -s "$tmp/units.csv" "$tmp/out/slices.csv" && pass || fail "unit suffixes change the table"
+
+# Threads do not change the table.
+"$swz" run "${small[@]}" --threads 1 --csv - --out "$tmp/out4" 2>/dev/null | cmp -s - "$tmp/out/slices.csv" \
+  && pass || fail "--threads 1 changes the table"
+
+# Per-leg branches.
+"$swz" run --z-min 0.9 --z-max 0.9 --angle-step 1 --branch out,in,out --csv - --out "$tmp/out5" > "$tmp/mixed.csv" \
+  2>/dev/null && [ "$(wc -l < "$tmp/mixed.csv")" -eq 2 ] && pass || fail "--branch out,in,out"
+
+# --- bad input: exit 2, one line on stderr, nothing written --------------------------------------------
+printf '<robot name="x"><link name="a"/>' > "$tmp/malformed.urdf"
+bad() {
+  local what="$1"; shift
+  local dir="$tmp/bad_$passes$failures"
+  "$swz" "$@" --out "$dir" > "$tmp/bad_out.txt" 2> "$tmp/bad_err.txt"
+  local code=$?
+  [ "$code" -eq 2 ] || { fail "$what: exit code $code, expected 2"; return; }
+  [ "$(wc -l < "$tmp/bad_err.txt")" -eq 1 ] || { fail "$what: expected one line, got: $(cat "$tmp/bad_err.txt")"; return; }
+  [ ! -e "$dir" ] || { fail "$what: output folder was created"; return; }
+  pass
+}
+bad "missing URDF" run "$tmp/nope.urdf" "${small[@]}"
+bad "malformed URDF" run "$tmp/malformed.urdf" "${small[@]}"
+bad "unknown branch" run "${small[@]}" --branch up
+bad "two branches" run "${small[@]}" --branch out,in
+bad "zero z-step" run --z-step 0
+bad "negative z-step" run --z-step -1mm
+bad "z-min above z-max" run --z-min 1 --z-max 0.5
+bad "angle as length" run --z-step 1deg
+bad "length as angle" run --angle-step 1m
+bad "unknown unit" run --z-step 1parsec
+bad "NaN" run --z-max nan
+bad "zero angle step" run --angle-step 0
+bad "negative threads" run "${small[@]}" --threads -1
+bad "unknown option" run --frobnicate 3
+grep -q "frobnicate" "$tmp/bad_err.txt" && pass || fail "unknown option not named"
+"$swz" run "$tmp/nope.urdf" > /dev/null 2> "$tmp/err.txt"
+grep -q "nope.urdf" "$tmp/err.txt" && pass || fail "missing file not named"
+"$swz" run --z-step 1parsec > /dev/null 2> "$tmp/err.txt"
+grep -q -- "--z-step" "$tmp/err.txt" && pass || fail "bad option not named"
+
+# --- pose ---------------------------------------------------------------------------------------------
+"$swz" pose --alpha 5 --beta -3deg --z 0.9 > "$tmp/pose.json" || fail "pose exit code"
+python3 - "$tmp/pose.json" <<'PY' && pass || fail "pose JSON content"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["reachable"] is True
+assert abs(d["pose"]["alpha_deg"] - 5) < 1e-12 and abs(d["pose"]["beta_deg"] + 3) < 1e-12
+assert len(d["legs"]) == 3 and all("theta_deg" in l and "phi_deg" in l for l in d["legs"])
+assert "S1_m6" in d and "S2_m6" in d and "gamma_deg" in d["parasitic"]
+boxes = [s for s in d["collision_shapes"] if s["type"] == "box"]
+assert len(boxes) >= 8
+for b in boxes:
+    assert len(b["centre_m"]) == 3 and len(b["rotation"]) == 3 and len(b["half_extents_m"]) == 3
+PY
+"$swz" pose --z 2 > "$tmp/far.json" && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['reachable'] is False" \
+  "$tmp/far.json" && pass || fail "unreachable pose"
+"$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]

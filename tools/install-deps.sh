@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian packages swz needs to build, test and plot. Run as root (or with sudo).
+# Every package is one of Debian 12's; see README.md ("Dependencies") for why each is there.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config       # compiler and build
+  libeigen3-dev                          # linear algebra (kinematics, Jacobians)
+  liburdfdom-dev liburdfdom-tools        # URDF parser; check_urdf for the tests
+  libfcl-dev libccd-dev                  # collision checking (interference, S3)
+  libassimp-dev                          # mesh loading (STL, OBJ, DAE)
+  libcli11-dev                           # command line
+  nlohmann-json3-dev                     # JSON summary and pose output
+  libgtest-dev libgmock-dev              # test suite
+  libbenchmark-dev                       # bench/ (optional)
+  libcgal-dev                            # exact test oracle for the triangle test
+  python3-matplotlib                     # tools/plot_*.py
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
