@@ -3,8 +3,12 @@
      (Patel et al. 2017, Sec. 2.1 and 4): a = b = 0.550 m, l = 0.700 m, r = 0.775 m.
      Each leg is an open chain; the ball joints are pairs of frames (leg{i}_ball on the passive link,
      platform_socket{i} on the platform) paired by azimuth; the platform is freed by a floating joint
-     whose origin is for display only. Conventions: theta_i = q(leg{i}_active_joint),
-     phi_i - theta_i = q(leg{i}_passive_joint). See robots/README.md. -->
+     whose origin is for display only (the home pose, z = 0.9 m). Conventions: theta_i = q(leg{i}_active_joint),
+     phi_i - theta_i = q(leg{i}_passive_joint). Limits: active -40 .. 110 deg, passive -30 .. 150 deg.
+     Ball frames: +Z along the passive link (knee to ball); socket frames: +Z along the passive link at
+     the home pose (alpha = beta = 0, z = 0.9 m, branch out), so the ball tilt is 0 there; the tilt
+     cone (40 deg) is in 3rrs_iztech.srdf. Collision boxes (each <visual> repeats its <collision>) are
+     bounding cuboids of the parts; sizes and placement: robots/README.md. -->
 <robot name="3rrs_iztech">
   <material name="base_grey"><color rgba="0.45 0.47 0.50 1"/></material>
   <material name="motor_black"><color rgba="0.12 0.12 0.14 1"/></material>
@@ -13,86 +17,140 @@
   <material name="platform_green"><color rgba="0.20 0.60 0.35 1"/></material>
 
   <link name="base_link">
-    <visual name="leg1_beam">
-      <origin xyz="0.325 0.05 -0.22" rpy="0 0 0"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
+    <visual name="leg1_plate">
+      <origin xyz="0.34 0.15 -0.195" rpy="0 0 0"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
       <material name="base_grey"/>
     </visual>
-    <collision name="leg1_beam">
-      <origin xyz="0.325 0.05 -0.22" rpy="0 0 0"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
-    </collision>
-    <visual name="leg1_motor">
-      <origin xyz="0.55 0.16 0" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
-      <material name="motor_black"/>
-    </visual>
-    <collision name="leg1_motor">
-      <origin xyz="0.55 0.16 0" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
+    <collision name="leg1_plate">
+      <origin xyz="0.34 0.15 -0.195" rpy="0 0 0"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
     </collision>
     <visual name="leg1_pedestal">
-      <origin xyz="0.55 0.16 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="0.55 0.235 -0.13" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
       <material name="base_grey"/>
     </visual>
     <collision name="leg1_pedestal">
-      <origin xyz="0.55 0.16 -0.15" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="0.55 0.235 -0.13" rpy="0 0 0"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
     </collision>
-    <visual name="leg2_beam">
-      <origin xyz="-0.2058012701892219 0.2564582562299426 -0.22" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
-      <material name="base_grey"/>
-    </visual>
-    <collision name="leg2_beam">
-      <origin xyz="-0.2058012701892219 0.2564582562299426 -0.22" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
-    </collision>
-    <visual name="leg2_motor">
-      <origin xyz="-0.4135640646055101 0.39631397208144137 0" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
+    <visual name="leg1_gearbox">
+      <origin xyz="0.55 0.125 0" rpy="0 0 0"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
       <material name="motor_black"/>
     </visual>
-    <collision name="leg2_motor">
-      <origin xyz="-0.4135640646055101 0.39631397208144137 0" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
+    <collision name="leg1_gearbox">
+      <origin xyz="0.55 0.125 0" rpy="0 0 0"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
+    </collision>
+    <visual name="leg1_motor">
+      <origin xyz="0.55 0.31 0" rpy="0 0 0"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="leg1_motor">
+      <origin xyz="0.55 0.31 0" rpy="0 0 0"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+    </collision>
+    <visual name="leg1_bearing">
+      <origin xyz="0.55 -0.08 -0.06" rpy="0 0 0"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
+      <material name="base_grey"/>
+    </visual>
+    <collision name="leg1_bearing">
+      <origin xyz="0.55 -0.08 -0.06" rpy="0 0 0"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
+    </collision>
+    <visual name="leg2_plate">
+      <origin xyz="-0.299903810567666 0.219448637286709 -0.195" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
+      <material name="base_grey"/>
+    </visual>
+    <collision name="leg2_plate">
+      <origin xyz="-0.299903810567666 0.219448637286709 -0.195" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
     </collision>
     <visual name="leg2_pedestal">
-      <origin xyz="-0.4135640646055101 0.39631397208144137 -0.15" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="-0.478515969889343 0.358813972081441 -0.13" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
       <material name="base_grey"/>
     </visual>
     <collision name="leg2_pedestal">
-      <origin xyz="-0.4135640646055101 0.39631397208144137 -0.15" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="-0.478515969889343 0.358813972081441 -0.13" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
     </collision>
-    <visual name="leg3_beam">
-      <origin xyz="-0.11919872981077823 -0.30645825622994255 -0.22" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
-      <material name="base_grey"/>
-    </visual>
-    <collision name="leg3_beam">
-      <origin xyz="-0.11919872981077823 -0.30645825622994255 -0.22" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.65 0.4 0.04"/></geometry>
-    </collision>
-    <visual name="leg3_motor">
-      <origin xyz="-0.1364359353944901 -0.5563139720814412 0" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
+    <visual name="leg2_gearbox">
+      <origin xyz="-0.383253175473055 0.413813972081441 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
       <material name="motor_black"/>
     </visual>
-    <collision name="leg3_motor">
-      <origin xyz="-0.1364359353944901 -0.5563139720814412 0" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.2 0.2 0.2"/></geometry>
+    <collision name="leg2_gearbox">
+      <origin xyz="-0.383253175473055 0.413813972081441 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
+    </collision>
+    <visual name="leg2_motor">
+      <origin xyz="-0.543467875173176 0.321313972081441 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="leg2_motor">
+      <origin xyz="-0.543467875173176 0.321313972081441 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+    </collision>
+    <visual name="leg2_bearing">
+      <origin xyz="-0.205717967697245 0.516313972081441 -0.06" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
+      <material name="base_grey"/>
+    </visual>
+    <collision name="leg2_bearing">
+      <origin xyz="-0.205717967697245 0.516313972081441 -0.06" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
+    </collision>
+    <visual name="leg3_plate">
+      <origin xyz="-0.040096189432334 -0.369448637286709 -0.195" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
+      <material name="base_grey"/>
+    </visual>
+    <collision name="leg3_plate">
+      <origin xyz="-0.040096189432334 -0.369448637286709 -0.195" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.68 0.6 0.03"/></geometry>
     </collision>
     <visual name="leg3_pedestal">
-      <origin xyz="-0.1364359353944901 -0.5563139720814412 -0.15" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="-0.071484030110657 -0.593813972081441 -0.13" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
       <material name="base_grey"/>
     </visual>
     <collision name="leg3_pedestal">
-      <origin xyz="-0.1364359353944901 -0.5563139720814412 -0.15" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.2 0.2 0.1"/></geometry>
+      <origin xyz="-0.071484030110657 -0.593813972081441 -0.13" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.18 0.37 0.1"/></geometry>
+    </collision>
+    <visual name="leg3_gearbox">
+      <origin xyz="-0.166746824526945 -0.538813972081441 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="leg3_gearbox">
+      <origin xyz="-0.166746824526945 -0.538813972081441 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.16 0.15 0.16"/></geometry>
+    </collision>
+    <visual name="leg3_motor">
+      <origin xyz="-0.006532124826824 -0.631313972081441 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="leg3_motor">
+      <origin xyz="-0.006532124826824 -0.631313972081441 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.14 0.22 0.14"/></geometry>
+    </collision>
+    <visual name="leg3_bearing">
+      <origin xyz="-0.344282032302755 -0.436313972081441 -0.06" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
+      <material name="base_grey"/>
+    </visual>
+    <collision name="leg3_bearing">
+      <origin xyz="-0.344282032302755 -0.436313972081441 -0.06" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.12 0.06 0.24"/></geometry>
     </collision>
   </link>
 
@@ -101,17 +159,26 @@
     <child link="leg1_active_link"/>
     <origin xyz="0.55 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5236" upper="2.618" effort="400" velocity="1.5"/>
+    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg1_active_link">
     <visual name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
       <material name="active_blue"/>
     </visual>
     <collision name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
+    </collision>
+    <visual name="leg1_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
+      <material name="active_blue"/>
+    </visual>
+    <collision name="leg1_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
     </collision>
   </link>
   <joint name="leg1_passive_joint" type="revolute">
@@ -119,42 +186,51 @@
     <child link="leg1_passive_link"/>
     <origin xyz="0.7 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-2.618" upper="2.618" effort="0" velocity="6"/>
+    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg1_passive_link">
     <visual name="leg1_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
       <material name="passive_orange"/>
     </visual>
     <collision name="leg1_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
     </collision>
   </link>
   <joint name="leg1_ball_joint" type="fixed">
     <parent link="leg1_passive_link"/>
     <child link="leg1_ball"/>
-    <origin xyz="0.775 0 0" rpy="0 0 0"/>
+    <origin xyz="0.775 0 0" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="leg1_ball"/>
 
   <joint name="leg2_active_joint" type="revolute">
     <parent link="base_link"/>
     <child link="leg2_active_link"/>
-    <origin xyz="-0.275 0.47631397208144133 0" rpy="0 0 2.0943951023931953"/>
+    <origin xyz="-0.275 0.476313972081441 0" rpy="0 0 2.0943951023931953"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5236" upper="2.618" effort="400" velocity="1.5"/>
+    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg2_active_link">
     <visual name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
       <material name="active_blue"/>
     </visual>
     <collision name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
+    </collision>
+    <visual name="leg2_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
+      <material name="active_blue"/>
+    </visual>
+    <collision name="leg2_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
     </collision>
   </link>
   <joint name="leg2_passive_joint" type="revolute">
@@ -162,42 +238,51 @@
     <child link="leg2_passive_link"/>
     <origin xyz="0.7 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-2.618" upper="2.618" effort="0" velocity="6"/>
+    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg2_passive_link">
     <visual name="leg2_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
       <material name="passive_orange"/>
     </visual>
     <collision name="leg2_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
     </collision>
   </link>
   <joint name="leg2_ball_joint" type="fixed">
     <parent link="leg2_passive_link"/>
     <child link="leg2_ball"/>
-    <origin xyz="0.775 0 0" rpy="0 0 0"/>
+    <origin xyz="0.775 0 0" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="leg2_ball"/>
 
   <joint name="leg3_active_joint" type="revolute">
     <parent link="base_link"/>
     <child link="leg3_active_link"/>
-    <origin xyz="-0.275 -0.47631397208144116 0" rpy="0 0 4.1887902047863905"/>
+    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 0 4.1887902047863905"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5236" upper="2.618" effort="400" velocity="1.5"/>
+    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg3_active_link">
     <visual name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
       <material name="active_blue"/>
     </visual>
     <collision name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.76 0.06 0.06"/></geometry>
+      <geometry><box size="0.82 0.08 0.08"/></geometry>
+    </collision>
+    <visual name="leg3_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
+      <material name="active_blue"/>
+    </visual>
+    <collision name="leg3_active_hub">
+      <origin xyz="0 -0.03 0" rpy="0 0 0"/>
+      <geometry><box size="0.07 0.24 0.07"/></geometry>
     </collision>
   </link>
   <joint name="leg3_passive_joint" type="revolute">
@@ -205,85 +290,115 @@
     <child link="leg3_passive_link"/>
     <origin xyz="0.7 0 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-2.618" upper="2.618" effort="0" velocity="6"/>
+    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg3_passive_link">
     <visual name="leg3_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
       <material name="passive_orange"/>
     </visual>
     <collision name="leg3_passive_beam">
-      <origin xyz="0.3875 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.775 0.05 0.08"/></geometry>
+      <origin xyz="0.3775 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.855 0.06 0.1"/></geometry>
     </collision>
   </link>
   <joint name="leg3_ball_joint" type="fixed">
     <parent link="leg3_passive_link"/>
     <child link="leg3_ball"/>
-    <origin xyz="0.775 0 0" rpy="0 0 0"/>
+    <origin xyz="0.775 0 0" rpy="0 1.5707963267948966 0"/>
   </joint>
   <link name="leg3_ball"/>
 
   <joint name="platform_joint" type="floating">
     <parent link="base_link"/>
     <child link="platform_link"/>
-    <origin xyz="0 0 1" rpy="0 0 0"/>
+    <origin xyz="0 0 0.9" rpy="0 0 0"/>
   </joint>
   <link name="platform_link">
     <visual name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.3 0.3 0.03"/></geometry>
+      <geometry><box size="0.34 0.34 0.04"/></geometry>
       <material name="platform_green"/>
     </visual>
     <collision name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.3 0.3 0.03"/></geometry>
+      <geometry><box size="0.34 0.34 0.04"/></geometry>
     </collision>
     <visual name="platform_arm1">
-      <origin xyz="0.22 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="0.275 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
       <material name="platform_green"/>
     </visual>
     <collision name="platform_arm1">
-      <origin xyz="0.22 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="0.275 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
     </collision>
     <visual name="platform_arm2">
-      <origin xyz="-0.11 0.1905255888325765 0" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="-0.1375 0.238156986040721 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
       <material name="platform_green"/>
     </visual>
     <collision name="platform_arm2">
-      <origin xyz="-0.11 0.1905255888325765 0" rpy="0 0 2.0943951023931953"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="-0.1375 0.238156986040721 0" rpy="0 0 2.0943951023931953"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
     </collision>
     <visual name="platform_arm3">
-      <origin xyz="-0.11 -0.19052558883257645 0" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="-0.1375 -0.238156986040721 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
       <material name="platform_green"/>
     </visual>
     <collision name="platform_arm3">
-      <origin xyz="-0.11 -0.19052558883257645 0" rpy="0 0 4.1887902047863905"/>
-      <geometry><box size="0.44 0.1 0.03"/></geometry>
+      <origin xyz="-0.1375 -0.238156986040721 0" rpy="0 0 4.1887902047863905"/>
+      <geometry><box size="0.55 0.12 0.04"/></geometry>
     </collision>
   </link>
   <joint name="platform_socket1_joint" type="fixed">
     <parent link="platform_link"/>
     <child link="platform_socket1"/>
-    <origin xyz="0.55 0 0" rpy="0 0 0"/>
+    <origin xyz="0.55 0 0" rpy="0 -0.8500491275017508 0"/>
   </joint>
-  <link name="platform_socket1"/>
+  <link name="platform_socket1">
+    <visual name="platform_socket1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="platform_socket1_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+    </collision>
+  </link>
   <joint name="platform_socket2_joint" type="fixed">
     <parent link="platform_link"/>
     <child link="platform_socket2"/>
-    <origin xyz="-0.275 0.47631397208144133 0" rpy="0 0 2.0943951023931953"/>
+    <origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.8500491275017508 2.0943951023931953"/>
   </joint>
-  <link name="platform_socket2"/>
+  <link name="platform_socket2">
+    <visual name="platform_socket2_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="platform_socket2_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+    </collision>
+  </link>
   <joint name="platform_socket3_joint" type="fixed">
     <parent link="platform_link"/>
     <child link="platform_socket3"/>
-    <origin xyz="-0.275 -0.47631397208144116 0" rpy="0 0 4.1887902047863905"/>
+    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.8500491275017508 4.1887902047863905"/>
   </joint>
-  <link name="platform_socket3"/>
+  <link name="platform_socket3">
+    <visual name="platform_socket3_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+      <material name="motor_black"/>
+    </visual>
+    <collision name="platform_socket3_housing">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.1 0.1"/></geometry>
+    </collision>
+  </link>
 </robot>

@@ -4,19 +4,27 @@ add_library(swz
   robot_model.cpp
   robot_builder.cpp
   urdf_loader.cpp
+  srdf_loader.cpp
   kinematics.cpp
   singularity.cpp
   link_poses.cpp
   slice_search.cpp
   swz_run.cpp
   units.cpp
+  collision_pairs.cpp
+  pose_sampling.cpp
+  joint_limits.cpp
+  motion_bounds.cpp
+  collision/interference_checker.cpp
+  collision/tri_tri_intersect.cpp
 )
 add_library(swz::swz ALIAS swz)
 target_include_directories(swz
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl)
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -26,6 +34,8 @@ add_executable(swz_cli
   cli/cmd_pose.cpp
   cli/output_files.cpp
   cli/pose_json.cpp
+  cli/cmd_collision_list.cpp
+  cli/cmd_compare.cpp
 )
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

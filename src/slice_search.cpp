@@ -3,95 +3,75 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "swz/angles.h"
+#include "swz/collision_pairs.h"
+#include "swz/joint_limits.h"
+#include "swz/link_poses.h"
+#include "swz/motion_bounds.h"
 #include "swz/singularity.h"
 
 namespace swz {
 namespace {
 
 constexpr int kCoarseRays = 64;
-constexpr double kYawTableStepRad = DegToRad(1.0);
-constexpr int kYawTableSize = 181;  // 0 .. 180 deg
+/// A safe step is sought up to this many angular steps at once.
+constexpr double kMaxStepInAngleSteps = 32;
 
-std::array<double, kYawTableSize> BuildYawRateTable() {
-  // max |grad gamma| over the disk of radius k deg, by central differences on a polar grid.
-  std::array<double, kYawTableSize> table{};
-  const int rays = 720;
-  const double h = 1e-6;
-  double running_max = 0;
-  for (int k = 1; k < kYawTableSize; ++k) {
-    const int radial_samples = 8;
-    for (int j = 1; j <= radial_samples; ++j) {
-      const double t = (k - 1 + static_cast<double>(j) / radial_samples) * kYawTableStepRad;
-      for (int w = 0; w < rays; ++w) {
-        const double omega = 2 * kPi * w / rays;
-        const double a = t * std::cos(omega), b = t * std::sin(omega);
-        if (std::cos(a + h) + std::cos(b + h) <= 0 || std::cos(a + h) + std::cos(b - h) <= 0 ||
-            std::cos(a - h) + std::cos(b + h) <= 0 || std::cos(a - h) + std::cos(b - h) <= 0) {
-          running_max = HUGE_VAL;
-          continue;
-        }
-        const double ga = (ParasiticYaw(a + h, b) - ParasiticYaw(a - h, b)) / (2 * h);
-        const double gb = (ParasiticYaw(a, b + h) - ParasiticYaw(a, b - h)) / (2 * h);
-        running_max = std::max(running_max, std::hypot(ga, gb));
-      }
-    }
-    table[k] = 1.1 * running_max;
-  }
-  return table;
-}
+/// Which boundary function a march follows: each level includes the ones before it.
+enum class Level { kS1, kS2, kS3 };
 
-/// The state of one point on a ray, with the safe steps its margins allow.
+/// The state of one point on a ray, with the step its margins provably survive.
 struct RayPoint {
+  bool ok = false;             ///< Valid at the level evaluated.
   bool reachable = false;
-  bool s2_ok = false;           ///< reachable and S2 has the centre's sign.
-  double leg_margin_m = 0;      ///< min over legs of the distance of |p_i - b_i| to |l-r| and l+r.
-  double s1_safe_step_rad = 0;  ///< No leg leaves its range within this ray distance.
-  double s2_safe_step_rad = 0;  ///< deta/dphi stays regular (so S2 keeps its sign) within this distance.
-  LimitKind s1_limit = LimitKind::kNone;
-  int s1_leg = -1;
+  double safe_step_rad = 0;    ///< No failure of the level within this ray distance.
+  LimitKind limit = LimitKind::kNone;  ///< Why !ok.
+  int leg = -1;
+  std::string element;         ///< Pair or joint for kInterference / kJointLimit.
 };
 
-/// Evaluates poses along the rays of one slice and bounds how far each margin is guaranteed to hold.
+/// Evaluates poses along the rays of one slice. Per-slice scratch: a pose solution, body poses and (for
+/// S3) an interference checker.
 ///
-/// Bounds (unit speed in (alpha, beta), angles in rad): the platform's angular velocity is at most
-/// 1 + G (G = ParasiticYawRateBound), so a ball centre moves at most V = 3 |s| (1 + G) m/rad (|s| its
-/// distance from the platform origin; the parasitic translation contributes 2 |s| (1 + G)). Hence a leg
-/// distance margin m holds for m / V. For S2: sigma_min(deta/dphi) >= 2 |det| / |J|_F^2, and sigma_min is
-/// 1-Lipschitz in the spectral norm, with |dJ/dt|_F <= 2 sqrt(6) (2 V r + sqrt(3) a V / s_knee), where
-/// s_knee >= |sin(phi_i - theta_i)| lower-bounds the knee sines over the step (from the leg distances).
+/// Safe steps (unit speed in (alpha, beta)): a leg distance margin m holds for m / V (motion_bounds.h).
+/// S2: sigma_min(deta/dphi) >= 2 |det| / |J|_F^2, and sigma_min is 1-Lipschitz in the spectral norm, with
+/// |dJ/dt|_F <= 2 sqrt(6) (2 V r + sqrt(3) a V / s_knee). S3: a pair's clearance c holds for
+/// c / (speed_a + speed_b), a joint margin m for m / (its rate bound).
 class RayEvaluator {
  public:
-  RayEvaluator(const RobotModel& model, const SliceSearchOptions& options, double z_m, double s2_centre_sign)
-      : model_(model), options_(options), z_m_(z_m), s2_sign_(s2_centre_sign) {
-    socket_radius_m_ = std::hypot(model.platform_radius_m, model.platform_ball_height_m);
+  RayEvaluator(const RobotModel& model, const SliceSearchOptions& options, double z_m, double s2_centre_sign,
+               CrossCheckStats* cross_check)
+      : model_(model), options_(options), z_m_(z_m), s2_sign_(s2_centre_sign), cross_check_(cross_check) {
+    if (options.include_s3) {
+      checker_ = std::make_unique<InterferenceChecker>(model, options.collision);
+      for (int b = 0; b < kNumBodies; ++b) reach_m_[b] = checker_->BodyReach(b);
+    }
   }
 
-  /// Sets the furthest ray parameter the bounds must hold to.
-  void SetReach(double t_max_rad) {
-    speed_bound_m_ = 3 * socket_radius_m_ *
-                     (1 + ParasiticYawRateBound(std::min(t_max_rad + options_.angle_step_rad, kPi)));
-  }
-
-  /// Sets the ray direction omega for the following evaluations.
-  void SetDirection(double omega) {
+  /// Sets the ray direction and the furthest ray parameter the bounds must hold to.
+  void SetRay(double omega, double t_max_rad) {
     cos_omega_ = std::cos(omega);
     sin_omega_ = std::sin(omega);
+    if (checker_) pair_free_.assign(checker_->pairs().size(), FreeInterval{});
+    radius_bound_rad_ = std::min(t_max_rad + options_.angle_step_rad, kPi);
+    ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_).ball_speed_m;
   }
 
-  /// The pose at ray parameter t (rad) on the current ray.
-  RayPoint Evaluate(double t, bool need_s2) {
+  RayPoint Evaluate(double t, Level level) {
     ++evaluations_;
     RayPoint point;
-    SolvePose(model_, PlatformPose{t * cos_omega_, t * sin_omega_, z_m_}, options_.mode, &scratch_,
-              SolveDetail::kPositions);
+    const PlatformPose pose{t * cos_omega_, t * sin_omega_, z_m_};
+    pose_t_ = t;
+    SolvePose(model_, pose, options_.mode, &scratch_,
+              level == Level::kS3 ? SolveDetail::kJointAngles : SolveDetail::kPositions);
     if (!scratch_.parasitic_ok) {
-      point.leg_margin_m = -1;
-      point.s1_limit = LimitKind::kParasitic;
+      point.limit = LimitKind::kParasitic;
       return point;
     }
+    // S1: the legs' distance margins.
     const double l = model_.active_length_m, r = model_.passive_length_m;
     double margin = HUGE_VAL;
     for (int i = 0; i < 3; ++i) {
@@ -99,101 +79,173 @@ class RayEvaluator {
       const double to_stretched = (l + r) - d, to_folded = d - std::abs(l - r);
       if (to_stretched < margin) {
         margin = to_stretched;
-        point.s1_limit = LimitKind::kLegStretched;
-        point.s1_leg = i;
+        point.limit = LimitKind::kLegStretched;
+        point.leg = i;
       }
       if (to_folded < margin) {
         margin = to_folded;
-        point.s1_limit = LimitKind::kLegFolded;
-        point.s1_leg = i;
+        point.limit = LimitKind::kLegFolded;
+        point.leg = i;
       }
     }
-    point.leg_margin_m = margin;
     point.reachable = scratch_.reachable;
     if (!point.reachable) return point;
-    point.s1_safe_step_rad = margin / speed_bound_m_;
-    if (need_s2) {
-      const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
-      const double det = J.determinant();
-      point.s2_ok = det * s2_sign_ > 0;
-      if (point.s2_ok) point.s2_safe_step_rad = GainSafeStep(J, det, point.s1_safe_step_rad);
+    point.limit = LimitKind::kNone;
+    point.leg = -1;
+    const double s1_step = margin / ball_speed_m_;
+    point.safe_step_rad = s1_step;
+    point.ok = true;
+    if (level == Level::kS1) return point;
+
+    // Over the candidate step the leg distances stay within +-V tau, so every knee sine is at least the
+    // smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
+    // with the distance).
+    const double tau = std::min(kMaxStepInAngleSteps * options_.angle_step_rad, 0.5 * s1_step);
+    double knee_sine = HUGE_VAL;
+    for (int i = 0; i < 3; ++i) {
+      const double d = scratch_.legs[i].distance_m;
+      knee_sine = std::min({knee_sine, KneeSine(model_, d - ball_speed_m_ * tau),
+                            KneeSine(model_, d + ball_speed_m_ * tau)});
     }
+    const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, knee_sine, reach_m_);
+
+    // S2: the sign of det(deta/dphi) and the regularity margin.
+    const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
+    const double det = J.determinant();
+    if (!(det * s2_sign_ > 0)) {
+      point.ok = false;
+      point.limit = LimitKind::kGainSign;
+      return point;
+    }
+    const double sigma_min = 2 * std::abs(det) / J.squaredNorm();
+    const double a = model_.platform_radius_m, V = rates.ball_speed_m;
+    const double jacobian_rate =
+        knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
+    point.safe_step_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
+    if (level == Level::kS2) return point;
+    EvaluateS3(pose, tau, rates, &point);
     return point;
   }
 
   long long evaluations() const { return evaluations_; }
 
  private:
-  /// |sin| of the knee angle of a leg at distance d (law of cosines), 0 outside [|l-r|, l+r].
-  double KneeSine(double d) const {
-    const double l = model_.active_length_m, r = model_.passive_length_m;
-    const double c = (l * l + r * r - d * d) / (2 * l * r);
-    return c >= 1 || c <= -1 ? 0.0 : std::sqrt(1 - c * c);
+  void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, RayPoint* point) {
+    const auto X_B_Body = BodyPoses(model_, scratch_);
+    // Joint limits.
+    const auto joints = JointLimitStates(model_, scratch_, X_B_Body);
+    for (const JointLimitState& j : joints) {
+      if (j.margin_rad < 0) {
+        point->ok = false;
+        point->limit = LimitKind::kJointLimit;
+        point->leg = j.leg;
+        point->element = *j.name;
+        return;
+      }
+      const double rate = j.kind == JointKind::kActive    ? rates.theta_rate
+                          : j.kind == JointKind::kPassive ? rates.theta_rate + rates.phi_rate
+                                                          : rates.phi_rate + rates.angular_speed;
+      point->safe_step_rad = std::min(point->safe_step_rad, j.margin_rad / rate);
+    }
+    // Interference over the collision list.
+    checker_->SetBodyPoses(X_B_Body);
+    if (cross_check_) ++cross_check_->poses;
+    const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
+    const auto& pairs = checker_->pairs();
+    for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+      // A pair proven free on an interval of this ray that contains t needs no query.
+      FreeInterval& known = pair_free_[k];
+      const double t = pose_t_;
+      if (t >= known.from_rad && t < known.until_rad) {
+        point->safe_step_rad = std::min(point->safe_step_rad, known.until_rad - t);
+        continue;
+      }
+      const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
+      const double clearance = checker_->ClearanceLowerBound(k, speed * tau);
+      const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
+      if (clearance <= 0 || spheres_overlap) {
+        const PairVerdict v = checker_->Check(k);
+        if (cross_check_ && v.fcl_checked && v.triangle_checked) {
+          ++cross_check_->pair_checks;
+          if (v.disagree()) {
+            cross_check_->disagreements.push_back({pose, ShapePairName(model_, pairs[k]),
+                                                   checker_->SignedDistance(k), v.fcl_interferes,
+                                                   v.triangle_interferes, v.contained});
+          } else {
+            ++cross_check_->agreements;
+          }
+        }
+        if (v.interferes) {
+          point->ok = false;
+          point->limit = LimitKind::kInterference;
+          point->element = ShapePairName(model_, pairs[k]);
+          return;
+        }
+      }
+      if (clearance <= 0) {
+        point->safe_step_rad = 0;
+      } else {
+        // The rates hold over [t, t + tau]; within that the clearance survives clearance / speed.
+        const double free_for = speed > 0 ? std::min(clearance / speed, tau) : tau;
+        point->safe_step_rad = std::min(point->safe_step_rad, free_for);
+        if (!spheres_overlap) known = FreeInterval{t, t + free_for};
+      }
+    }
   }
 
-  double GainSafeStep(const Eigen::Matrix3d& J, double det, double s1_step) const {
-    const double sigma_min = 2 * std::abs(det) / J.squaredNorm();
-    // Candidate step: within half the S1 step, so every leg distance stays in range and the knee sine
-    // (concave in the knee angle, which grows with d) is smallest at an end of the distance interval.
-    const double tau = std::min(32 * options_.angle_step_rad, 0.5 * s1_step);
-    const double spread = speed_bound_m_ * tau;
-    double knee_sine = HUGE_VAL;
-    for (int i = 0; i < 3; ++i) {
-      const double d = scratch_.legs[i].distance_m;
-      knee_sine = std::min({knee_sine, KneeSine(d - spread), KneeSine(d + spread)});
-    }
-    if (!(knee_sine > 0)) return 0;
-    const double a = model_.platform_radius_m, r = model_.passive_length_m, V = speed_bound_m_;
-    const double jacobian_rate = 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine);
-    return std::min(tau, sigma_min / jacobian_rate);
-  }
+  /// A ray interval [from, until) on which a pair is proven free.
+  struct FreeInterval {
+    double from_rad = HUGE_VAL, until_rad = -HUGE_VAL;
+  };
+  std::vector<FreeInterval> pair_free_;
+  double pose_t_ = 0;
 
   const RobotModel& model_;
   const SliceSearchOptions& options_;
   double z_m_;
   double s2_sign_;
-  double socket_radius_m_ = 0;
-  double speed_bound_m_ = HUGE_VAL;
+  CrossCheckStats* cross_check_;
+  std::unique_ptr<InterferenceChecker> checker_;
+  std::array<double, kNumBodies> reach_m_{};
+  double radius_bound_rad_ = 0;
+  double ball_speed_m_ = HUGE_VAL;
   double cos_omega_ = 1, sin_omega_ = 0;
   PoseSolution scratch_;
   long long evaluations_ = 0;
 };
 
-/// Result of one ray: first-failure radii (infinity when none before the limit).
+/// Result of one ray: the first failure (infinite when none before the limit).
 struct RayOutcome {
   double safe_rad = HUGE_VAL, fail_rad = HUGE_VAL;
-  LimitKind limit = LimitKind::kNone;
-  int leg = -1;
+  RayPoint failure;
 };
 
 class SliceSearcher {
  public:
-  SliceSearcher(const RobotModel& model, const SliceSearchOptions& options, double z_m, double s2_sign)
-      : options_(options), evaluator_(model, options, z_m, s2_sign) {}
+  explicit SliceSearcher(const SliceSearchOptions& options, RayEvaluator* evaluator)
+      : options_(options), evaluator_(evaluator) {}
 
-  /// Marches along ray `omega` up to `limit_rad`: for S1 (reachability) when `s2` is false, else for S2
-  /// (reachable and the centre's sign of S2). Steps are the guaranteed-safe steps of the margins, but never
-  /// less than the angular step (the stated resolution); the first failing bracket is bisected.
-  RayOutcome March(double omega, double limit_rad, bool s2) {
+  /// Marches along ray `omega` up to `limit_rad` at `level`. Steps are the guaranteed-safe steps of the
+  /// margins, but never less than the angular step (the stated resolution); the first failing bracket is
+  /// bisected.
+  RayOutcome March(double omega, double limit_rad, Level level) {
     RayOutcome out;
     if (!(limit_rad > 0)) return out;
-    evaluator_.SetReach(limit_rad);
-    evaluator_.SetDirection(omega);
+    evaluator_->SetRay(omega, limit_rad);
     double t = 0;
-    RayPoint here = evaluator_.Evaluate(0, s2);
+    RayPoint here = evaluator_->Evaluate(0, level);
     while (t < limit_rad) {
-      const double safe = s2 ? std::min(here.s1_safe_step_rad, here.s2_safe_step_rad) : here.s1_safe_step_rad;
-      const double t_next = std::min(t + std::max(safe, options_.angle_step_rad), limit_rad);
-      const RayPoint next = evaluator_.Evaluate(t_next, s2);
-      if (!(s2 ? next.s2_ok : next.reachable)) {
-        Refine(t, t_next, s2, &out.safe_rad, &out.fail_rad);
-        const RayPoint at_fail = evaluator_.Evaluate(out.fail_rad, s2);
-        if (s2 && at_fail.reachable) {
-          out.limit = LimitKind::kGainSign;
-        } else {
-          out.limit = at_fail.s1_limit;
-          out.leg = at_fail.s1_leg;
+      const double t_next = std::min(t + std::max(here.safe_step_rad, options_.angle_step_rad), limit_rad);
+      const RayPoint next = evaluator_->Evaluate(t_next, level);
+      if (!next.ok) {
+        double t_ok = t, t_fail = t_next;
+        while (t_fail - t_ok > options_.bisection_tolerance_rad) {
+          const double mid = 0.5 * (t_ok + t_fail);
+          (evaluator_->Evaluate(mid, level).ok ? t_ok : t_fail) = mid;
         }
+        out.safe_rad = t_ok;
+        out.fail_rad = t_fail;
+        out.failure = evaluator_->Evaluate(t_fail, level);
         return out;
       }
       t = t_next;
@@ -202,22 +254,9 @@ class SliceSearcher {
     return out;
   }
 
-  long long evaluations() const { return evaluator_.evaluations(); }
-
  private:
-  /// Bisection on [t_ok, t_fail] for the predicate (S1: reachable; S2: s2_ok).
-  void Refine(double t_ok, double t_fail, bool s2, double* safe, double* fail) {
-    while (t_fail - t_ok > options_.bisection_tolerance_rad) {
-      const double mid = 0.5 * (t_ok + t_fail);
-      const RayPoint p = evaluator_.Evaluate(mid, s2);
-      (s2 ? p.s2_ok : p.reachable) ? t_ok = mid : t_fail = mid;
-    }
-    *safe = t_ok;
-    *fail = t_fail;
-  }
-
   const SliceSearchOptions& options_;
-  RayEvaluator evaluator_;
+  RayEvaluator* evaluator_;
 };
 
 void Record(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {
@@ -225,15 +264,16 @@ void Record(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {
     r->radius_rad = o.safe_rad;
     r->direction_rad = omega;
     r->limiting_pose = PlatformPose{o.fail_rad * std::cos(omega), o.fail_rad * std::sin(omega), z_m};
-    r->limit = o.limit;
-    r->limiting_leg = o.leg;
+    r->limit = o.failure.limit;
+    r->limiting_leg = o.failure.leg;
+    r->limiting_element = o.failure.element;
   }
 }
 
 /// Rays for one radius: a coarse pass of kCoarseRays, then refined to N = kCoarseRays * m rays with
 /// 2 pi r / N <= the angular step at the radius r found. Returns N.
-int SearchRadius(SliceSearcher& searcher, bool s2, double step_rad, double z_m, SliceRadius* radius) {
-  auto run_ray = [&](double omega) { Record(omega, searcher.March(omega, radius->radius_rad, s2), z_m, radius); };
+int SearchRadius(SliceSearcher& searcher, Level level, double step_rad, double z_m, SliceRadius* radius) {
+  auto run_ray = [&](double omega) { Record(omega, searcher.March(omega, radius->radius_rad, level), z_m, radius); };
   for (int j = 0; j < kCoarseRays; ++j) run_ray(2 * kPi * j / kCoarseRays);
   const int per_coarse =
       std::max(1, static_cast<int>(std::ceil(2 * kPi * radius->radius_rad / (kCoarseRays * step_rad))));
@@ -242,6 +282,17 @@ int SearchRadius(SliceSearcher& searcher, bool s2, double step_rad, double z_m, 
     if (j % per_coarse != 0) run_ray(2 * kPi * j / rays);
   }
   return rays;
+}
+
+/// A radius of 0 because the centre itself fails.
+SliceRadius CentreFailure(const RayPoint& centre, const PlatformPose& pose) {
+  SliceRadius r;
+  r.radius_rad = 0;
+  r.limit = centre.limit;
+  r.limiting_leg = centre.leg;
+  r.limiting_element = centre.element;
+  r.limiting_pose = pose;
+  return r;
 }
 
 }  // namespace
@@ -255,25 +306,21 @@ const char* LimitKindName(LimitKind kind) {
     case LimitKind::kParasitic: return "parametrisation_limit";
     case LimitKind::kGainSign: return "s2_sign_change";
     case LimitKind::kCentreSingular: return "centre_singular";
+    case LimitKind::kInterference: return "interference";
+    case LimitKind::kJointLimit: return "joint_limit";
   }
   return "unknown";
-}
-
-double ParasiticYawRateBound(double radius_rad) {
-  static const std::array<double, kYawTableSize> table = BuildYawRateTable();
-  const double k = std::ceil(std::max(radius_rad, 0.0) / kYawTableStepRad);
-  if (!(k < kYawTableSize)) return HUGE_VAL;
-  return table[static_cast<int>(k)];
 }
 
 SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options) {
   SliceResult result;
   result.z_m = z_m;
-  const PoseSolution centre = SolvePose(model, PlatformPose{0, 0, z_m}, options.mode);
+  const PlatformPose centre_pose{0, 0, z_m};
+  const PoseSolution centre = SolvePose(model, centre_pose, options.mode);
   result.pose_evaluations = 1;
   result.centre_reachable = centre.reachable;
   if (!centre.reachable) {
-    for (SliceRadius* r : {&result.s1, &result.s2}) {
+    for (SliceRadius* r : {&result.s1, &result.s2, &result.s3}) {
       *r = SliceRadius{};
       r->limit = LimitKind::kCentreUnreachable;
       for (int i = 0; i < 3; ++i) {
@@ -282,27 +329,41 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
           break;
         }
       }
-      r->limiting_pose = centre.pose;
+      r->limiting_pose = centre_pose;
     }
     return result;
   }
   result.s2_at_centre = GainSingularity(model, centre);
   const double s2_sign = result.s2_at_centre > 0 ? 1.0 : (result.s2_at_centre < 0 ? -1.0 : 0.0);
+  const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
+  RayEvaluator evaluator(model, options, z_m, s2_sign, cross_check ? &result.cross_check : nullptr);
+  SliceSearcher searcher(options, &evaluator);
 
-  SliceSearcher searcher(model, options, z_m, s2_sign);
   result.s1.radius_rad = options.max_radius_rad;
-  result.s1_rays = SearchRadius(searcher, false, options.angle_step_rad, z_m, &result.s1);
+  result.s1_rays = SearchRadius(searcher, Level::kS1, options.angle_step_rad, z_m, &result.s1);
   if (s2_sign == 0) {
-    result.s2.radius_rad = 0;
+    result.s2 = SliceRadius{};
     result.s2.limit = LimitKind::kCentreSingular;
-    result.s2.limiting_pose = centre.pose;
+    result.s2.limiting_pose = centre_pose;
+    result.s3 = result.s2;
   } else {
-    // S2 holds only where the pose is reachable, so r_S2 <= r_S1: search no further.
+    // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further.
     result.s2.radius_rad = result.s1.radius_rad;
-    result.s2_rays = SearchRadius(searcher, true, options.angle_step_rad, z_m, &result.s2);
-    if (result.s2.limit == LimitKind::kNone && result.s1.limit != LimitKind::kNone) result.s2 = result.s1;
+    result.s2_rays = SearchRadius(searcher, Level::kS2, options.angle_step_rad, z_m, &result.s2);
+    if (result.s2.limit == LimitKind::kNone) result.s2 = result.s1;
+    if (options.include_s3) {
+      evaluator.SetRay(0, 0);
+      const RayPoint at_centre = evaluator.Evaluate(0, Level::kS3);
+      if (!at_centre.ok) {
+        result.s3 = CentreFailure(at_centre, centre_pose);
+      } else {
+        result.s3.radius_rad = result.s2.radius_rad;
+        result.s3_rays = SearchRadius(searcher, Level::kS3, options.angle_step_rad, z_m, &result.s3);
+        if (result.s3.limit == LimitKind::kNone) result.s3 = result.s2;
+      }
+    }
   }
-  result.pose_evaluations += searcher.evaluations();
+  result.pose_evaluations += evaluator.evaluations();
   return result;
 }
 

@@ -7,11 +7,23 @@ add_executable(swz_tests
   slice_search_test.cpp
   units_test.cpp
   urdf_loader_test.cpp
+  srdf_loader_test.cpp
+  motion_bounds_test.cpp
+  interference_test.cpp
+  s3_search_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+# The paper's triangle test against CGAL's exact predicates (a test-only dependency).
+find_package(CGAL REQUIRED)
+add_executable(swz_triangle_tests tri_tri_intersect_test.cpp)
+target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
+gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
 # Every shipped robot passes urdfdom's own checker.
 find_program(CHECK_URDF check_urdf REQUIRED)

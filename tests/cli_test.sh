@@ -14,7 +14,7 @@ pass() { passes=$((passes + 1)); }
 "$swz" --help > "$tmp/help.txt" 2>&1 && grep -q "run" "$tmp/help.txt" && grep -q "pose" "$tmp/help.txt" \
   && pass || fail "swz --help"
 "$swz" run --help > "$tmp/run_help.txt" 2>&1 || fail "swz run --help exit code"
-for opt in --z-min --z-max --z-step --angle-step --branch --out --csv --threads --max-radius; do
+for opt in --z-min --z-max --z-step --angle-step --branch --out --csv --threads --max-radius --collision --srdf --skip-s3; do
   grep -q -- "$opt" "$tmp/run_help.txt" && pass || fail "run --help lacks $opt"
 done
 grep -q "0.5mm" "$tmp/run_help.txt" && grep -q "0.125deg" "$tmp/run_help.txt" && pass || fail "run --help defaults"
@@ -24,7 +24,8 @@ small=(--z-min 0.3 --z-max 1.2 --z-step 0.3 --angle-step 0.5)
 "$swz" run "${small[@]}" --out "$tmp/out" > "$tmp/stdout.txt" 2> "$tmp/stderr.txt" || fail "small run exit code"
 [ -f "$tmp/out/slices.csv" ] && [ -f "$tmp/out/summary.json" ] && pass || fail "small run outputs"
 [ "$(wc -l < "$tmp/out/slices.csv")" -eq 5 ] && pass || fail "0.3..1.2 by 0.3 must give 4 slices"
-head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_deg," && pass || fail "CSV header"
+head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_deg,.*,r_s3_deg,.*s3_element" \
+  && pass || fail "CSV header"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert abs(d['robot']['dimensions_m']['l']-0.7)<1e-12; \
 assert d['slices']==4; assert d['branch']=='out'; assert d['software']['version']" "$tmp/out/summary.json" \
   && pass || fail "summary.json content"
@@ -43,6 +44,31 @@ cmp -s "$tmp/units.csv" "$tmp/out/slices.csv" && pass || fail "unit suffixes cha
 # Per-leg branches.
 "$swz" run --z-min 0.9 --z-max 0.9 --angle-step 1 --branch out,in,out --csv - --out "$tmp/out5" > "$tmp/mixed.csv" \
   2>/dev/null && [ "$(wc -l < "$tmp/mixed.csv")" -eq 2 ] && pass || fail "--branch out,in,out"
+
+# S3 and the cross-check.
+"$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" 2>/dev/null | head -1 | grep -q "r_s3" \
+  && fail "--skip-s3 still has r_s3" || pass
+"$swz" run "${small[@]}" --collision both --out "$tmp/both" > /dev/null 2>&1 || fail "--collision both exit code"
+python3 - "$tmp/both/summary.json" "$tmp/out/slices.csv" "$tmp/both/slices.csv" <<'PY' && pass || fail "--collision both summary"
+import json, sys
+d = json.load(open(sys.argv[1]))
+c = d["collision"]["cross_check"]
+assert c["pair_checks"] > 0 and c["disagreements"] == 0 and c["agreements"] == c["pair_checks"], c
+assert d["collision"]["srdf"].endswith("3rrs_iztech.srdf")
+col = open(sys.argv[2]).readline().strip().split(",").index("r_s3_deg")
+fcl = [l.split(",")[col] for l in open(sys.argv[2])][1:]
+both = [l.split(",")[col] for l in open(sys.argv[3])][1:]
+assert fcl == both, (fcl, both)
+PY
+[ -f "$tmp/both/cross_check_disagreements.csv" ] && pass || fail "disagreements table missing"
+"$swz" compare --samples 300 > "$tmp/compare.json" || fail "compare exit code"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['poses']==300 and d['pair_checks']>0 and d['disagreements']==0, d" \
+  "$tmp/compare.json" && pass || fail "compare report"
+"$swz" collision-list > "$tmp/list.txt" || fail "collision-list exit code"
+grep -q "^base_link leg1_passive_link" "$tmp/list.txt" && ! grep -q "^base_link leg1_active_link" "$tmp/list.txt" \
+  && pass || fail "collision-list content"
+"$swz" collision-list --samples 50 > "$tmp/list2.txt" && grep -q "always" "$tmp/list2.txt" && pass \
+  || fail "collision-list --samples"
 
 # --- bad input: exit 2, one line on stderr, nothing written --------------------------------------------
 printf '<robot name="x"><link name="a"/>' > "$tmp/malformed.urdf"
@@ -71,6 +97,9 @@ bad "zero angle step" run --angle-step 0
 bad "negative threads" run "${small[@]}" --threads -1
 bad "unknown option" run --frobnicate 3
 grep -q "frobnicate" "$tmp/bad_err.txt" && pass || fail "unknown option not named"
+bad "unknown collision method" run "${small[@]}" --collision gjk
+bad "missing SRDF" run "${small[@]}" --srdf "$tmp/nope.srdf"
+grep -q "nope.srdf" "$tmp/bad_err.txt" && pass || fail "missing SRDF not named"
 "$swz" run "$tmp/nope.urdf" > /dev/null 2> "$tmp/err.txt"
 grep -q "nope.urdf" "$tmp/err.txt" && pass || fail "missing file not named"
 "$swz" run --z-step 1parsec > /dev/null 2> "$tmp/err.txt"
@@ -85,6 +114,9 @@ assert d["reachable"] is True
 assert abs(d["pose"]["alpha_deg"] - 5) < 1e-12 and abs(d["pose"]["beta_deg"] + 3) < 1e-12
 assert len(d["legs"]) == 3 and all("theta_deg" in l and "phi_deg" in l for l in d["legs"])
 assert "S1_m6" in d and "S2_m6" in d and "gamma_deg" in d["parasitic"]
+assert d["S3"] == 0 and d["interference_free"] and d["joints_within_limits"]
+assert len(d["joint_limits"]) == 9 and all(j["within_limits"] for j in d["joint_limits"])
+assert len(d["collision_pairs"]) > 10 and all(p["collide"] is False for p in d["collision_pairs"])
 boxes = [s for s in d["collision_shapes"] if s["type"] == "box"]
 assert len(boxes) >= 8
 for b in boxes:

@@ -189,8 +189,8 @@ TEST(UrdfLoaderShipped, LegsAndConventions) {
     EXPECT_NEAR(leg.theta_at_zero_rad, 0, 1e-12);
     EXPECT_NEAR(leg.phi_rel_at_zero_rad, 0, 1e-12);
     EXPECT_TRUE(leg.active.has_limits);
-    EXPECT_NEAR(leg.active.lower_rad, -0.5236, 1e-12);
-    EXPECT_NEAR(leg.active.upper_rad, 2.618, 1e-12);
+    EXPECT_NEAR(leg.active.lower_rad, -40 * kDeg, 1e-12);
+    EXPECT_NEAR(leg.active.upper_rad, 110 * kDeg, 1e-12);
     EXPECT_TRUE(leg.active.axis_J.isApprox(-Eigen::Vector3d::UnitY(), 1e-15));
     EXPECT_TRUE(leg.X_PassiveBall.translation().isApprox(Eigen::Vector3d(0.775, 0, 0), 1e-12));
     EXPECT_NEAR((leg.X_PlatformSocket.translation() - 0.55 * leg.radial_B()).norm(), 0, 1e-12);
@@ -215,7 +215,7 @@ TEST(UrdfLoaderShipped, Bodies) {
       {"leg3_passive_link", "leg3_ball"},
       {"platform_link", "platform_socket1", "platform_socket2", "platform_socket3"},
   }};
-  const std::array<size_t, kNumBodies> shape_counts = {9, 1, 1, 1, 1, 1, 1, 4};
+  const std::array<size_t, kNumBodies> shape_counts = {15, 2, 2, 2, 1, 1, 1, 7};
   for (int k = 0; k < kNumBodies; ++k) {
     SCOPED_TRACE("body " + std::to_string(k));
     EXPECT_EQ(m.bodies[k].name, links[k].front());
@@ -230,10 +230,10 @@ TEST(UrdfLoaderShipped, Bodies) {
   EXPECT_EQ(m.BodyOfLink("leg2_ball"), static_cast<int>(PassiveBody(1)));
   EXPECT_EQ(m.BodyOfLink("platform_socket3"), static_cast<int>(BodyId::kPlatform));
   EXPECT_EQ(m.BodyOfLink("no_such_link"), -1);
-  // Active bar: 0.76 x 0.06 x 0.06, centred 0.35 along the link.
+  // Active bar: 0.82 x 0.08 x 0.08, centred 0.35 along the link.
   const CollisionShape& bar = m.body(ActiveBody(0)).shapes.at(0);
   EXPECT_TRUE(bar.X_BodyShape.translation().isApprox(Eigen::Vector3d(0.35, 0, 0), 1e-12));
-  EXPECT_TRUE(bar.box_size_m.isApprox(Eigen::Vector3d(0.76, 0.06, 0.06), 1e-12));
+  EXPECT_TRUE(bar.box_size_m.isApprox(Eigen::Vector3d(0.82, 0.08, 0.08), 1e-12));
   // Base shapes are indexed within base_link in order.
   for (size_t k = 0; k < m.body(BodyId::kBase).shapes.size(); ++k) {
     EXPECT_EQ(m.body(BodyId::kBase).shapes[k].index_in_link, static_cast<int>(k));

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config       # compiler and build
   libeigen3-dev                          # linear algebra (kinematics, Jacobians)
   liburdfdom-dev liburdfdom-tools        # URDF parser; check_urdf for the tests
+  libtinyxml2-dev                        # SRDF parser (collision list, ball cones)
   libfcl-dev libccd-dev                  # collision checking (interference, S3)
   libassimp-dev                          # mesh loading (STL, OBJ, DAE)
   libcli11-dev                           # command line

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,10 @@ struct LegModel {
   std::string ball_link, socket_link;  ///< URDF links naming the two ends of the loop closure.
   double theta_at_zero_rad = 0, theta_sign = 1;
   double phi_rel_at_zero_rad = 0, phi_rel_sign = 1;
+  /// Largest tilt of the ball joint: the angle between the ball frame's +Z (fixed in the passive body,
+  /// X_PassiveBall) and the socket frame's +Z (fixed in the platform, X_PlatformSocket). From the SRDF
+  /// (see srdf_loader.h); +infinity when not stated.
+  double ball_max_tilt_rad = HUGE_VAL;
 
   /// u_i, the leg plane's outward radial unit vector, in B.
   const Eigen::Vector3d& radial_B() const { return radial_B_; }
@@ -81,6 +86,12 @@ struct LegModel {
   double azimuth_rad_ = 0;
   Eigen::Vector3d radial_B_ = Eigen::Vector3d::UnitX();
   Eigen::Vector3d normal_B_ = Eigen::Vector3d::UnitY();
+};
+
+/// A pair of URDF links excluded from interference checks (SRDF <disable_collisions>).
+struct DisabledCollision {
+  std::string link1, link2;
+  std::string reason;  ///< SRDF reason, e.g. "Adjacent".
 };
 
 struct RobotModel {
@@ -95,6 +106,8 @@ struct RobotModel {
   std::array<LegModel, 3> legs;
   std::array<BodyModel, kNumBodies> bodies;
   std::string platform_joint;  ///< The URDF floating joint that frees the platform.
+  std::string srdf_path;       ///< SRDF applied (collision list, ball cones); empty when none.
+  std::vector<DisabledCollision> disabled_collisions;
 
   const BodyModel& body(BodyId id) const { return bodies[static_cast<int>(id)]; }
   /// The body a URDF link belongs to, or -1 when the link is unknown.

@@ -13,7 +13,10 @@
 #include "cli/commands.h"
 #include "cli/output_files.h"
 #include "swz/angles.h"
+#include "swz/collision_pairs.h"
 #include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/srdf_loader.h"
 #include "swz/swz_run.h"
 #include "swz/units.h"
 #include "swz/urdf_loader.h"
@@ -32,6 +35,9 @@ struct RunArguments {
   std::string branch = "out";
   std::string out_dir = "results";
   std::string csv;
+  std::string srdf;
+  std::string collision = "fcl";
+  bool skip_s3 = false;
   int threads = 0;
 };
 
@@ -67,29 +73,65 @@ nlohmann::json RadiusJson(const SliceRadius& r) {
                              {"beta_deg", RadToDeg(r.limiting_pose.beta_rad)},
                              {"z_m", r.limiting_pose.z_m}}},
           {"limit", LimitKindName(r.limit)},
-          {"leg", LegLabel(r.limiting_leg)}};
+          {"leg", LegLabel(r.limiting_leg)},
+          {"element", r.limiting_element}};
+}
+
+nlohmann::json CrossCheckJson(const RunResult& run, const std::string& disagreements_path) {
+  long long poses = 0, pair_checks = 0, agreements = 0, disagreements = 0, contained = 0;
+  for (const SliceResult& s : run.slices) {
+    poses += s.cross_check.poses;
+    pair_checks += s.cross_check.pair_checks;
+    agreements += s.cross_check.agreements;
+    disagreements += static_cast<long long>(s.cross_check.disagreements.size());
+    for (const auto& d : s.cross_check.disagreements) contained += d.contained;
+  }
+  return {{"poses", poses},
+          {"pair_checks", pair_checks},
+          {"agreements", agreements},
+          {"disagreements", disagreements},
+          {"disagreements_with_containment", contained},
+          {"disagreements_table", disagreements_path}};
 }
 
 nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                           const std::string& table_path) {
+                           const std::string& table_path, const std::string& disagreements_path) {
   nlohmann::json legs = nlohmann::json::array();
   for (const LegModel& leg : model.legs) {
     legs.push_back({{"azimuth_deg", RadToDeg(leg.azimuth_rad())},
                     {"active_joint", leg.active.name},
                     {"passive_joint", leg.passive.name}});
   }
-  const SliceResult* best_s1 = nullptr;
-  const SliceResult* best_s2 = nullptr;
+  const bool with_s3 = options.slice.include_s3;
   int reachable = 0;
-  for (const SliceResult& s : run.slices) {
-    if (!s.centre_reachable) continue;
-    ++reachable;
-    if (!best_s1 || s.s1.radius_rad > best_s1->s1.radius_rad) best_s1 = &s;
-    if (!best_s2 || s.s2.radius_rad > best_s2->s2.radius_rad) best_s2 = &s;
-  }
+  for (const SliceResult& s : run.slices) reachable += s.centre_reachable;
   nlohmann::json best = nlohmann::json::object();
-  if (best_s1) best["s1"] = {{"z_m", best_s1->z_m}, {"radius", RadiusJson(best_s1->s1)}};
-  if (best_s2) best["s2"] = {{"z_m", best_s2->z_m}, {"radius", RadiusJson(best_s2->s2)}};
+  for (int level = 0; level < (with_s3 ? 3 : 2); ++level) {
+    const SliceResult* best_slice = nullptr;
+    auto radius = [level](const SliceResult& s) -> const SliceRadius& {
+      return level == 0 ? s.s1 : (level == 1 ? s.s2 : s.s3);
+    };
+    for (const SliceResult& s : run.slices) {
+      if (s.centre_reachable && (!best_slice || radius(s).radius_rad > radius(*best_slice).radius_rad)) {
+        best_slice = &s;
+      }
+    }
+    if (best_slice) {
+      best[level == 0 ? "s1" : (level == 1 ? "s2" : "s3")] = {{"z_m", best_slice->z_m},
+                                                              {"radius", RadiusJson(radius(*best_slice))}};
+    }
+  }
+  nlohmann::json collision = nullptr;
+  if (with_s3) {
+    collision = {{"method", CollisionBackendName(options.slice.collision)},
+                 {"srdf", model.srdf_path},
+                 {"shape_pairs_checked", CollisionShapePairs(model).size()},
+                 {"touching_counts_as_interference", true},
+                 {"clearance_slack_m", kClearanceSlack_m}};
+    if (options.slice.collision == CollisionBackend::kBoth) {
+      collision["cross_check"] = CrossCheckJson(run, disagreements_path);
+    }
+  }
   return {
       {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
       {"robot",
@@ -111,7 +153,10 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"angle_step_deg", RadToDeg(options.slice.angle_step_rad)},
         {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
-      {"method", "rays: S1 sphere-traced with a speed bound, S2 sampled at the angular step, bisection"},
+      {"method", "rays; margins sphere-traced with proven speed bounds, never coarser than the angular step; "
+                 "bisection of the first failing bracket"},
+      {"levels", with_s3 ? "s1,s2,s3" : "s1,s2"},
+      {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
       {"largest", best},
@@ -136,14 +181,22 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
                 run.slices.size(), options.z_min_m, options.z_max_m, options.z_step_m * 1e3,
                 RadToDeg(options.slice.angle_step_rad), run.wall_time_s, run.threads_used);
   out << line;
-  out << "      z_m   r_s1_deg   r_s2_deg  s2_limit\n";
+  const bool with_s3 = options.slice.include_s3;
+  out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
+                  : "      z_m   r_s1_deg   r_s2_deg  s2_limit\n");
   const size_t n = run.slices.size();
   const size_t rows = std::min<size_t>(n, 11);
   for (size_t k = 0; k < rows; ++k) {
     const size_t index = rows == 1 ? 0 : k * (n - 1) / (rows - 1);
     const SliceResult& s = run.slices[index];
-    std::snprintf(line, sizeof line, "  %7.4f %10.4f %10.4f  %s\n", s.z_m, RadToDeg(s.s1.radius_rad),
-                  RadToDeg(s.s2.radius_rad), LimitKindName(s.s2.limit));
+    if (with_s3) {
+      std::snprintf(line, sizeof line, "  %7.4f %10.4f %10.4f %10.4f  %s %s\n", s.z_m, RadToDeg(s.s1.radius_rad),
+                    RadToDeg(s.s2.radius_rad), RadToDeg(s.s3.radius_rad), LimitKindName(s.s3.limit),
+                    s.s3.limiting_element.c_str());
+    } else {
+      std::snprintf(line, sizeof line, "  %7.4f %10.4f %10.4f  %s\n", s.z_m, RadToDeg(s.s1.radius_rad),
+                    RadToDeg(s.s2.radius_rad), LimitKindName(s.s2.limit));
+    }
     out << line;
   }
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
@@ -151,8 +204,11 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
 
 int Run(const RunArguments& args) {
   // Validate everything before anything is written.
-  const RobotModel model = LoadRobotModel(args.robot);
+  const RobotModel model = LoadRobot(args.robot, args.srdf);
   RunOptions options;
+  options.slice.include_s3 = !args.skip_s3;
+  options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
+  if (options.slice.include_s3) InterferenceChecker check_geometry(model, options.slice.collision);
   options.z_min_m = ParseLength(args.z_min, "--z-min");
   options.z_max_m = args.z_max.empty() ? model.active_length_m + model.passive_length_m
                                        : ParseLength(args.z_max, "--z-max");
@@ -175,13 +231,17 @@ int Run(const RunArguments& args) {
   const bool csv_to_stdout = args.csv == "-";
   const std::string table_path = args.csv.empty() ? (out_dir / "slices.csv").string() : args.csv;
   const std::string summary_path = (out_dir / "summary.json").string();
-  const std::string table = SliceTableCsv(run);
+  const std::string table = SliceTableCsv(run, options.slice.include_s3);
+  const bool cross_check = options.slice.include_s3 && options.slice.collision == CollisionBackend::kBoth;
+  const std::string disagreements_path = cross_check ? (out_dir / "cross_check_disagreements.csv").string() : "";
   if (csv_to_stdout) {
     std::cout << table << std::flush;
   } else {
     WriteFileAtomically(table_path, table);
   }
-  WriteFileAtomically(summary_path, SummaryJson(model, options, run, table_path).dump(2) + "\n");
+  if (cross_check) WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
+  WriteFileAtomically(summary_path,
+                      SummaryJson(model, options, run, table_path, disagreements_path).dump(2) + "\n");
   PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, table_path, summary_path);
   return 0;
 }
@@ -191,7 +251,8 @@ int Run(const RunArguments& args) {
 std::function<int()> AddRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Compute the safe working zone slice by slice: r_s1 (workspace, S1) and r_s2 (S2 sign kept).");
+      "run", "Compute the safe working zone slice by slice: r_s1 (workspace, S1), r_s2 (S2 sign kept), "
+      "r_s3 (no interference, joints within limits).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_option("--z-min", args->z_min, "Lowest heave slice (length; bare number = m)")->capture_default_str();
   cmd->add_option("--z-max", args->z_max,
@@ -208,6 +269,12 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--out", args->out_dir, "Output folder for slices.csv and summary.json")->capture_default_str();
   cmd->add_option("--csv", args->csv, "Write the slice table to this file instead ('-': standard output)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--srdf", args->srdf,
+                  "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
+  cmd->add_option("--collision", args->collision,
+                  "Interference test: fcl, triangle (Devillers-Guigue on box faces) or both (cross-check)")
+      ->capture_default_str();
+  cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
   return [args]() { return Run(*args); };
 }
 

@@ -17,5 +17,9 @@ inline constexpr const char* kDefaultRobot = "robots/3rrs_iztech.urdf";
 std::function<int()> AddRunCommand(CLI::App& app);
 /// Registers `swz pose`.
 std::function<int()> AddPoseCommand(CLI::App& app);
+/// Registers `swz collision-list`.
+std::function<int()> AddCollisionListCommand(CLI::App& app);
+/// Registers `swz compare`.
+std::function<int()> AddCompareCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const auto run = swz::cli::AddRunCommand(app);
   const auto pose = swz::cli::AddPoseCommand(app);
+  const auto collision_list = swz::cli::AddCollisionListCommand(app);
+  const auto compare = swz::cli::AddCompareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("pose")) return pose();
+    if (app.got_subcommand("collision-list")) return collision_list();
+    if (app.got_subcommand("compare")) return compare();
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";
     return 2;

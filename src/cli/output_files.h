@@ -14,7 +14,10 @@ namespace swz::cli {
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 /// The slice table: one row per slice, every column name carries its unit (_m, _deg).
-std::string SliceTableCsv(const RunResult& run);
+std::string SliceTableCsv(const RunResult& run, bool with_s3);
+
+/// Every FCL / triangle-test disagreement of a run (CollisionBackend::kBoth), one row each.
+std::string DisagreementsCsv(const RunResult& run);
 
 /// Leg number for people (1-based) or "" when none.
 std::string LegLabel(int leg);

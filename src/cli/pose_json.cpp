@@ -1,6 +1,11 @@
 #include "cli/pose_json.h"
 
+#include <cmath>
+
 #include "swz/angles.h"
+#include "swz/collision_pairs.h"
+#include "swz/interference.h"
+#include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/singularity.h"
 
@@ -93,6 +98,44 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s) {
     }
   }
   j["collision_shapes"] = shapes;
+
+  // Joint limits (folded into S3) and every listed pair.
+  nlohmann::json joints = nlohmann::json::array();
+  auto degrees_or_null = [](double rad) { return std::isfinite(rad) ? nlohmann::json(RadToDeg(rad)) : nlohmann::json(); };
+  bool limits_ok = true;
+  for (const JointLimitState& state : JointLimitStates(model, s, X_B_Body)) {
+    const char* kind = state.kind == JointKind::kActive ? "active" : (state.kind == JointKind::kPassive ? "passive" : "ball_tilt");
+    joints.push_back({{"name", *state.name},
+                      {"kind", kind},
+                      {"leg", state.leg + 1},
+                      {"value_deg", RadToDeg(state.value_rad)},
+                      {"lower_deg", degrees_or_null(state.lower_rad)},
+                      {"upper_deg", degrees_or_null(state.upper_rad)},
+                      {"within_limits", state.margin_rad >= 0}});
+    limits_ok = limits_ok && state.margin_rad >= 0;
+  }
+  j["joint_limits"] = joints;
+  InterferenceChecker checker(model, CollisionBackend::kBoth);
+  checker.SetBodyPoses(X_B_Body);
+  nlohmann::json pairs = nlohmann::json::array();
+  bool free = true;
+  for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
+    const PairVerdict v = checker.Check(k);
+    nlohmann::json pj = {{"pair", ShapePairName(model, checker.pairs()[k])},
+                         {"collide", v.fcl_interferes},
+                         {"signed_distance_m", checker.SignedDistance(k)}};
+    if (v.triangle_checked) {
+      pj["triangle_test_collide"] = v.triangle_interferes;
+      pj["contained"] = v.contained;
+    }
+    pairs.push_back(pj);
+    free = free && !v.interferes;
+  }
+  j["collision_pairs"] = pairs;
+  j["srdf"] = model.srdf_path;
+  j["interference_free"] = free;
+  j["joints_within_limits"] = limits_ok;
+  j["S3"] = (free && limits_ok) ? 0 : 1;
   return j;
 }
 

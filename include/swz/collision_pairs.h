@@ -1,0 +1,28 @@
+// The collision list: which pairs of collision shapes are checked for interference.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swz/robot_model.h"
+
+namespace swz {
+
+/// One checked pair of collision shapes: body index (BodyId) and index into BodyModel::shapes.
+struct ShapePair {
+  int body_a = 0, shape_a = 0;
+  int body_b = 0, shape_b = 0;
+};
+
+/// Every pair of shapes on different bodies whose URDF links are not a disabled pair
+/// (RobotModel::disabled_collisions, from the SRDF). Shapes on one body never move relative to each
+/// other and are never paired. Deterministic order: by body, then shape.
+std::vector<ShapePair> CollisionShapePairs(const RobotModel& model);
+
+/// The distinct URDF link pairs behind CollisionShapePairs, as "link_a link_b" in the same order.
+std::vector<std::pair<std::string, std::string>> CollisionLinkPairs(const RobotModel& model);
+
+/// "link_a/link_b" with shape indices when a link has several shapes, e.g. "base_link#3/leg1_passive_link".
+std::string ShapePairName(const RobotModel& model, const ShapePair& pair);
+
+}  // namespace swz
