@@ -8,6 +8,7 @@
 
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
+#include "swz/error.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/motion_bounds.h"
@@ -43,28 +44,44 @@ struct RayPoint {
 class RayEvaluator {
  public:
   RayEvaluator(const RobotModel& model, const SliceSearchOptions& options, double z_m, double s2_centre_sign,
-               CrossCheckStats* cross_check)
-      : model_(model), options_(options), z_m_(z_m), s2_sign_(s2_centre_sign), cross_check_(cross_check) {
+               CrossCheckStats* cross_check, const PlatformSpeedTable* speeds)
+      : model_(model),
+        options_(options),
+        z_m_(z_m),
+        s2_sign_(s2_centre_sign),
+        cross_check_(cross_check),
+        speeds_(speeds) {
     if (options.include_s3) {
       checker_ = std::make_unique<InterferenceChecker>(model, options.collision);
       for (int b = 0; b < kNumBodies; ++b) reach_m_[b] = checker_->BodyReach(b);
     }
   }
 
-  /// Sets the ray direction and the furthest ray parameter the bounds must hold to.
-  void SetRay(double omega, double t_max_rad) {
-    cos_omega_ = std::cos(omega);
-    sin_omega_ = std::sin(omega);
-    if (checker_) pair_free_.assign(checker_->pairs().size(), FreeInterval{});
-    radius_bound_rad_ = std::min(t_max_rad + options_.angle_step_rad, kPi);
-    ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_).ball_speed_m;
+  /// Sets the radius of the disk (about alpha = beta = 0) that the following poses lie in; the speed
+  /// bounds must hold there. Proofs made under a smaller bound are forgotten.
+  void SetRadiusBound(double radius_rad) {
+    const double bound = std::min(radius_rad + options_.angle_step_rad, kPi);
+    if (bound == radius_bound_rad_) return;
+    if (bound > radius_bound_rad_ && checker_) pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+    radius_bound_rad_ = bound;
+    ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_).ball_speed_m;
   }
 
-  RayPoint Evaluate(double t, Level level) {
+  /// Sets the ray direction for Evaluate(t, level).
+  void SetDirection(double omega) {
+    cos_omega_ = std::cos(omega);
+    sin_omega_ = std::sin(omega);
+  }
+
+  /// The pose at parameter t of the current ray.
+  RayPoint Evaluate(double t, Level level) { return EvaluateAt(t * cos_omega_, t * sin_omega_, level); }
+
+  /// The pose (alpha, beta, z); safe_step_rad is then the radius of a disk about (alpha, beta) on which
+  /// the level provably holds (the bounds are the same in every direction).
+  RayPoint EvaluateAt(double alpha_rad, double beta_rad, Level level) {
     ++evaluations_;
     RayPoint point;
-    const PlatformPose pose{t * cos_omega_, t * sin_omega_, z_m_};
-    pose_t_ = t;
+    const PlatformPose pose{alpha_rad, beta_rad, z_m_};
     SolvePose(model_, pose, options_.mode, &scratch_,
               level == Level::kS3 ? SolveDetail::kJointAngles : SolveDetail::kPositions);
     if (!scratch_.parasitic_ok) {
@@ -107,7 +124,7 @@ class RayEvaluator {
       knee_sine = std::min({knee_sine, KneeSine(model_, d - ball_speed_m_ * tau),
                             KneeSine(model_, d + ball_speed_m_ * tau)});
     }
-    const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, knee_sine, reach_m_);
+    const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, knee_sine, reach_m_, speeds_);
 
     // S2: the sign of det(deta/dphi) and the regularity margin.
     const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
@@ -121,8 +138,13 @@ class RayEvaluator {
     const double a = model_.platform_radius_m, V = rates.ball_speed_m;
     const double jacobian_rate =
         knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
-    point.safe_step_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
-    if (level == Level::kS2) return point;
+    if (level == Level::kS2) {
+      point.safe_step_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
+      return point;
+    }
+    // S3 is searched inside the disk already proven to keep S2's sign (r_S3 <= r_S2): the sign is still
+    // tested at every pose, but S2's margin does not shorten S3's steps.
+    point.safe_step_rad = std::min(s1_step, tau);
     EvaluateS3(pose, tau, rates, &point);
     return point;
   }
@@ -153,11 +175,11 @@ class RayEvaluator {
     const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
     const auto& pairs = checker_->pairs();
     for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
-      // A pair proven free on an interval of this ray that contains t needs no query.
-      FreeInterval& known = pair_free_[k];
-      const double t = pose_t_;
-      if (t >= known.from_rad && t < known.until_rad) {
-        point->safe_step_rad = std::min(point->safe_step_rad, known.until_rad - t);
+      // A pair proven free on a disk of poses that contains this one needs no query.
+      FreeDisk& known = pair_free_[k];
+      const double left = known.radius_rad - std::hypot(pose.alpha_rad - known.alpha_rad, pose.beta_rad - known.beta_rad);
+      if (left > 0) {
+        point->safe_step_rad = std::min(point->safe_step_rad, left);
         continue;
       }
       const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
@@ -185,29 +207,29 @@ class RayEvaluator {
       if (clearance <= 0) {
         point->safe_step_rad = 0;
       } else {
-        // The rates hold over [t, t + tau]; within that the clearance survives clearance / speed.
+        // The rates hold within tau of this pose; there the clearance survives clearance / speed.
         const double free_for = speed > 0 ? std::min(clearance / speed, tau) : tau;
         point->safe_step_rad = std::min(point->safe_step_rad, free_for);
-        if (!spheres_overlap) known = FreeInterval{t, t + free_for};
+        if (!spheres_overlap) known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for};
       }
     }
   }
 
-  /// A ray interval [from, until) on which a pair is proven free.
-  struct FreeInterval {
-    double from_rad = HUGE_VAL, until_rad = -HUGE_VAL;
+  /// A disk of poses (in alpha, beta) on which a pair is proven free.
+  struct FreeDisk {
+    double alpha_rad = 0, beta_rad = 0, radius_rad = -1;
   };
-  std::vector<FreeInterval> pair_free_;
-  double pose_t_ = 0;
+  std::vector<FreeDisk> pair_free_;
 
   const RobotModel& model_;
   const SliceSearchOptions& options_;
   double z_m_;
   double s2_sign_;
   CrossCheckStats* cross_check_;
+  const PlatformSpeedTable* speeds_;
   std::unique_ptr<InterferenceChecker> checker_;
   std::array<double, kNumBodies> reach_m_{};
-  double radius_bound_rad_ = 0;
+  double radius_bound_rad_ = -1;
   double ball_speed_m_ = HUGE_VAL;
   double cos_omega_ = 1, sin_omega_ = 0;
   PoseSolution scratch_;
@@ -231,7 +253,8 @@ class SliceSearcher {
   RayOutcome March(double omega, double limit_rad, Level level) {
     RayOutcome out;
     if (!(limit_rad > 0)) return out;
-    evaluator_->SetRay(omega, limit_rad);
+    evaluator_->SetRadiusBound(limit_rad);
+    evaluator_->SetDirection(omega);
     double t = 0;
     RayPoint here = evaluator_->Evaluate(0, level);
     while (t < limit_rad) {
@@ -271,8 +294,8 @@ void Record(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {
 }
 
 /// Rays for one radius: a coarse pass of kCoarseRays, then refined to N = kCoarseRays * m rays with
-/// 2 pi r / N <= the angular step at the radius r found. Returns N.
-int SearchRadius(SliceSearcher& searcher, Level level, double step_rad, double z_m, SliceRadius* radius) {
+/// 2 pi r / N <= the angular step at the radius r found. Returns the number of rays marched.
+int SearchRadiusByRays(SliceSearcher& searcher, Level level, double step_rad, double z_m, SliceRadius* radius) {
   auto run_ray = [&](double omega) { Record(omega, searcher.March(omega, radius->radius_rad, level), z_m, radius); };
   for (int j = 0; j < kCoarseRays; ++j) run_ray(2 * kPi * j / kCoarseRays);
   const int per_coarse =
@@ -282,6 +305,99 @@ int SearchRadius(SliceSearcher& searcher, Level level, double step_rad, double z
     if (j % per_coarse != 0) run_ray(2 * kPi * j / rays);
   }
   return rays;
+}
+
+/// The coarse rays, then a covering of the disk by polar cells (see SearchMethod::kCover). Returns the
+/// number of rays marched.
+int SearchRadiusByCover(SliceSearcher& searcher, RayEvaluator& evaluator, Level level, double step_rad,
+                        double z_m, SliceRadius* radius) {
+  int rays = 0;
+  for (int j = 0; j < kCoarseRays; ++j, ++rays) {
+    const double omega = 2 * kPi * j / kCoarseRays;
+    Record(omega, searcher.March(omega, radius->radius_rad, level), z_m, radius);
+  }
+  struct Cell {
+    double t0, t1, w0, w1;  // radii and directions, rad
+  };
+  std::vector<Cell> stack;
+  for (int j = kCoarseRays - 1; j >= 0; --j) {
+    stack.push_back({0, radius->radius_rad, 2 * kPi * j / kCoarseRays, 2 * kPi * (j + 1) / kCoarseRays});
+  }
+  while (!stack.empty()) {
+    const Cell cell = stack.back();
+    stack.pop_back();
+    const double r_max = radius->radius_rad;
+    if (cell.t0 >= r_max) continue;
+    const double t1 = std::min(cell.t1, r_max);
+    const double tc = 0.5 * (cell.t0 + t1), wc = 0.5 * (cell.w0 + cell.w1);
+    const double ac = tc * std::cos(wc), bc = tc * std::sin(wc);
+    evaluator.SetRadiusBound(r_max);
+    const RayPoint centre = evaluator.EvaluateAt(ac, bc, level);
+    if (!centre.ok) {
+      // A failure inside the disk: the first one on its ray sets the new radius; look at the cell again.
+      const double before = radius->radius_rad;
+      Record(wc, searcher.March(wc, tc, level), z_m, radius);
+      ++rays;
+      if (radius->radius_rad < before) stack.push_back(cell);
+      continue;
+    }
+    double circumradius = 0;
+    for (double t : {cell.t0, t1}) {
+      for (double w : {cell.w0, cell.w1}) {
+        circumradius = std::max(circumradius, std::hypot(t * std::cos(w) - ac, t * std::sin(w) - bc));
+      }
+    }
+    if (centre.safe_step_rad >= circumradius) continue;  // proven safe
+    const double radial = t1 - cell.t0, arc = t1 * (cell.w1 - cell.w0);
+    if (radial <= step_rad && arc <= step_rad) continue;  // resolution reached: the centre was verified
+    if (radial >= arc) {
+      const double tm = 0.5 * (cell.t0 + t1);
+      stack.push_back({tm, t1, cell.w0, cell.w1});
+      stack.push_back({cell.t0, tm, cell.w0, cell.w1});
+    } else {
+      const double wm = 0.5 * (cell.w0 + cell.w1);
+      stack.push_back({cell.t0, t1, wm, cell.w1});
+      stack.push_back({cell.t0, t1, cell.w0, wm});
+    }
+  }
+  return rays;
+}
+
+/// The paper's scan: rings t_k = k step (k = 1, 2, ...) of ceil(2 pi k) points each; the first ring with a
+/// failing point ends the disk at t_{k-1}. Returns the number of rings scanned.
+int SearchRadiusByScan(RayEvaluator& evaluator, Level level, double step_rad, double z_m, SliceRadius* radius) {
+  const double cap = radius->radius_rad;
+  evaluator.SetRadiusBound(cap);
+  int k = 1;
+  for (; k * step_rad <= cap * (1 + 1e-12); ++k) {
+    const double t = k * step_rad;
+    const int n = std::max(1, static_cast<int>(std::ceil(2 * kPi * k)));
+    for (int j = 0; j < n; ++j) {
+      const double w = 2 * kPi * j / n;
+      const RayPoint p = evaluator.EvaluateAt(t * std::cos(w), t * std::sin(w), level);
+      if (!p.ok) {
+        radius->radius_rad = (k - 1) * step_rad;
+        radius->direction_rad = w;
+        radius->limiting_pose = PlatformPose{t * std::cos(w), t * std::sin(w), z_m};
+        radius->limit = p.limit;
+        radius->limiting_leg = p.leg;
+        radius->limiting_element = p.element;
+        return k;
+      }
+    }
+  }
+  return k - 1;
+}
+
+int SearchRadius(SliceSearcher& searcher, RayEvaluator& evaluator, Level level, const SliceSearchOptions& options,
+                 double z_m, SliceRadius* radius) {
+  switch (options.method) {
+    case SearchMethod::kCover:
+      return SearchRadiusByCover(searcher, evaluator, level, options.angle_step_rad, z_m, radius);
+    case SearchMethod::kRays: return SearchRadiusByRays(searcher, level, options.angle_step_rad, z_m, radius);
+    case SearchMethod::kScan: return SearchRadiusByScan(evaluator, level, options.angle_step_rad, z_m, radius);
+  }
+  return 0;
 }
 
 /// A radius of 0 because the centre itself fails.
@@ -296,6 +412,22 @@ SliceRadius CentreFailure(const RayPoint& centre, const PlatformPose& pose) {
 }
 
 }  // namespace
+
+const char* SearchMethodName(SearchMethod method) {
+  switch (method) {
+    case SearchMethod::kCover: return "cover";
+    case SearchMethod::kRays: return "rays";
+    case SearchMethod::kScan: return "scan";
+  }
+  return "unknown";
+}
+
+SearchMethod ParseSearchMethod(const std::string& text, const std::string& option) {
+  if (text == "cover") return SearchMethod::kCover;
+  if (text == "rays") return SearchMethod::kRays;
+  if (text == "scan") return SearchMethod::kScan;
+  throw InputError(option + ": unknown method '" + text + "' (expected cover, rays or scan)");
+}
 
 const char* LimitKindName(LimitKind kind) {
   switch (kind) {
@@ -312,7 +444,8 @@ const char* LimitKindName(LimitKind kind) {
   return "unknown";
 }
 
-SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options) {
+SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options,
+                        const PlatformSpeedTable* speeds) {
   SliceResult result;
   result.z_m = z_m;
   const PlatformPose centre_pose{0, 0, z_m};
@@ -336,11 +469,11 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
   result.s2_at_centre = GainSingularity(model, centre);
   const double s2_sign = result.s2_at_centre > 0 ? 1.0 : (result.s2_at_centre < 0 ? -1.0 : 0.0);
   const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
-  RayEvaluator evaluator(model, options, z_m, s2_sign, cross_check ? &result.cross_check : nullptr);
+  RayEvaluator evaluator(model, options, z_m, s2_sign, cross_check ? &result.cross_check : nullptr, speeds);
   SliceSearcher searcher(options, &evaluator);
 
   result.s1.radius_rad = options.max_radius_rad;
-  result.s1_rays = SearchRadius(searcher, Level::kS1, options.angle_step_rad, z_m, &result.s1);
+  result.s1_rays = SearchRadius(searcher, evaluator, Level::kS1, options, z_m, &result.s1);
   if (s2_sign == 0) {
     result.s2 = SliceRadius{};
     result.s2.limit = LimitKind::kCentreSingular;
@@ -349,16 +482,16 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
   } else {
     // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further.
     result.s2.radius_rad = result.s1.radius_rad;
-    result.s2_rays = SearchRadius(searcher, Level::kS2, options.angle_step_rad, z_m, &result.s2);
+    result.s2_rays = SearchRadius(searcher, evaluator, Level::kS2, options, z_m, &result.s2);
     if (result.s2.limit == LimitKind::kNone) result.s2 = result.s1;
     if (options.include_s3) {
-      evaluator.SetRay(0, 0);
-      const RayPoint at_centre = evaluator.Evaluate(0, Level::kS3);
+      evaluator.SetRadiusBound(0);
+      const RayPoint at_centre = evaluator.EvaluateAt(0, 0, Level::kS3);
       if (!at_centre.ok) {
         result.s3 = CentreFailure(at_centre, centre_pose);
       } else {
         result.s3.radius_rad = result.s2.radius_rad;
-        result.s3_rays = SearchRadius(searcher, Level::kS3, options.angle_step_rad, z_m, &result.s3);
+        result.s3_rays = SearchRadius(searcher, evaluator, Level::kS3, options, z_m, &result.s3);
         if (result.s3.limit == LimitKind::kNone) result.s3 = result.s2;
       }
     }

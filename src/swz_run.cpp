@@ -51,12 +51,13 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   threads = std::clamp(threads, 1, std::max(1, static_cast<int>(grid.size())));
   result.threads_used = threads;
   const auto start = std::chrono::steady_clock::now();
+  const PlatformSpeedTable speeds(model);
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   auto worker = [&]() {
     for (size_t k = next++; k < grid.size(); k = next++) {
-      result.slices[k] = SearchSlice(model, grid[k], options.slice);
+      result.slices[k] = SearchSlice(model, grid[k], options.slice, &speeds);
       const int finished = ++done;
       if (options.progress) {
         std::lock_guard<std::mutex> lock(progress_mutex);

@@ -47,7 +47,6 @@ TEST(S3Search, ReportedDiskIsSafeAndItsLimitFails) {
     const SliceResult slice = SearchSlice(model, z, options);
     ASSERT_TRUE(slice.centre_reachable);
     EXPECT_LE(slice.s3.radius_rad, slice.s2.radius_rad);
-    EXPECT_LE(2 * kPi * slice.s3.radius_rad / std::max(slice.s3_rays, 1), options.angle_step_rad * (1 + 1e-12));
     const double sign = slice.s2_at_centre > 0 ? 1 : -1;
     limited_by_s3 += slice.s3.radius_rad < slice.s2.radius_rad;
     std::mt19937 rng(static_cast<unsigned>(z * 100));

@@ -9,14 +9,16 @@
 
 #include "swz/error.h"
 #include "swz/singularity.h"
+#include "swz/srdf_loader.h"
 #include "swz/swz_run.h"
 #include "test_robots.h"
 
 namespace swz {
 namespace {
 
-SliceSearchOptions Options(Branch branch, double step_deg) {
+SliceSearchOptions Options(Branch branch, double step_deg, SearchMethod method = SearchMethod::kCover) {
   SliceSearchOptions o;
+  o.method = method;
   o.mode = {branch, branch, branch};
   o.angle_step_rad = DegToRad(step_deg);
   return o;
@@ -38,15 +40,17 @@ TEST(SliceSearch, CentreOutsideTheWorkspaceGivesRadiusZero) {
 
 /// Every point of the reported disks (shrunk by one angular step, the stated resolution) is valid, the
 /// limiting pose fails, and the ray count keeps neighbouring rays one step apart at r_S1.
-void ExpectDisksAreSafe(const RobotModel& model, double z, Branch branch, double step_deg) {
-  const SliceSearchOptions options = Options(branch, step_deg);
+void ExpectDisksAreSafe(const RobotModel& model, double z, Branch branch, double step_deg, SearchMethod method) {
+  const SliceSearchOptions options = Options(branch, step_deg, method);
   const SliceResult slice = SearchSlice(model, z, options);
   ASSERT_TRUE(slice.centre_reachable);
   const double step = options.angle_step_rad;
   ASSERT_GT(slice.s2.radius_rad, step);
   EXPECT_LE(slice.s2.radius_rad, slice.s1.radius_rad);
-  EXPECT_LE(2 * kPi * slice.s1.radius_rad / slice.s1_rays, step * (1 + 1e-12));
-  EXPECT_LE(2 * kPi * slice.s2.radius_rad / slice.s2_rays, step * (1 + 1e-12));
+  if (method == SearchMethod::kRays) {
+    EXPECT_LE(2 * kPi * slice.s1.radius_rad / slice.s1_rays, step * (1 + 1e-12));
+    EXPECT_LE(2 * kPi * slice.s2.radius_rad / slice.s2_rays, step * (1 + 1e-12));
+  }
   const double sign = slice.s2_at_centre > 0 ? 1 : -1;
   std::mt19937 rng(static_cast<unsigned>(z * 1000));
   std::uniform_real_distribution<double> unit(0, 1);
@@ -71,12 +75,32 @@ void ExpectDisksAreSafe(const RobotModel& model, double z, Branch branch, double
 
 TEST(SliceSearch, ReportedDisksAreSafeBranchOut) {
   const RobotModel model = test::IzmirInCode();
-  for (double z : {0.3, 0.6, 0.9, 1.2}) ExpectDisksAreSafe(model, z, Branch::kOut, 0.25);
+  for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
+    for (double z : {0.3, 0.6, 0.9, 1.2}) ExpectDisksAreSafe(model, z, Branch::kOut, 0.25, method);
+  }
 }
 
 TEST(SliceSearch, ReportedDisksAreSafeBranchIn) {
   const RobotModel model = test::IzmirInCode();
-  for (double z : {0.3, 0.6, 0.9, 1.2}) ExpectDisksAreSafe(model, z, Branch::kIn, 0.25);
+  for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
+    for (double z : {0.3, 0.6, 0.9, 1.2}) ExpectDisksAreSafe(model, z, Branch::kIn, 0.25, method);
+  }
+}
+
+TEST(SliceSearch, TighterSpeedTableGivesTheSameRadii) {
+  const RobotModel model = test::IzmirFromUrdf();
+  const PlatformSpeedTable speeds(model);
+  // The table never exceeds the closed-form bounds, and the radii agree within the resolution.
+  for (double t : {0.0, 0.1, 0.5, 1.0, 1.5}) {
+    EXPECT_LE(speeds.BallSpeed(t), BoundMotionRates(model, t, 1, {}).ball_speed_m) << t;
+  }
+  for (double z : {0.5, 1.0}) {
+    const SliceSearchOptions o = Options(Branch::kOut, 0.5);
+    const SliceResult a = SearchSlice(model, z, o), b = SearchSlice(model, z, o, &speeds);
+    EXPECT_NEAR(a.s1.radius_rad, b.s1.radius_rad, DegToRad(0.5));
+    EXPECT_NEAR(a.s2.radius_rad, b.s2.radius_rad, DegToRad(0.5));
+    EXPECT_LT(b.pose_evaluations, a.pose_evaluations);
+  }
 }
 
 TEST(SliceSearch, RelabellingTheLegsLeavesTheRadiiUnchanged) {
@@ -124,6 +148,27 @@ TEST(SliceSearch, FinerStepsAgreeWithinTheCoarserStep) {
   }
 }
 
+TEST(SearchMethods, FastMethodsAgreeWithThePapersScanWithinOneStep) {
+  // On a reduced z range and a coarser step, for S1, S2 and S3: cover and rays against scan.
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  const PlatformSpeedTable speeds(model);
+  const double step = DegToRad(0.5);
+  for (double z : {0.45, 0.7, 1.0, 1.3}) {
+    SliceSearchOptions o = Options(Branch::kOut, 0.5, SearchMethod::kScan);
+    const SliceResult scan = SearchSlice(model, z, o, &speeds);
+    for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
+      o.method = method;
+      const SliceResult fast = SearchSlice(model, z, o, &speeds);
+      const char* name = SearchMethodName(method);
+      // The scan's radius is the last full ring that passed: at most one step below the true radius.
+      EXPECT_NEAR(fast.s1.radius_rad, scan.s1.radius_rad, step) << name << " z " << z;
+      EXPECT_NEAR(fast.s2.radius_rad, scan.s2.radius_rad, step) << name << " z " << z;
+      EXPECT_NEAR(fast.s3.radius_rad, scan.s3.radius_rad, step) << name << " z " << z;
+      EXPECT_GE(fast.s3.radius_rad, scan.s3.radius_rad - 1e-9) << name << " z " << z;
+    }
+  }
+}
+
 TEST(HeaveGrid, IncludesTheUpperEndUpToRounding) {
   EXPECT_EQ(HeaveGrid(0.3, 1.2, 0.3).size(), 4u);
   EXPECT_EQ(HeaveGrid(0, 1.475, 0.0005).size(), 2951u);
@@ -135,7 +180,7 @@ TEST(HeaveGrid, IncludesTheUpperEndUpToRounding) {
 }
 
 TEST(RunSafeWorkingZone, TableDoesNotDependOnTheThreadCount) {
-  const RobotModel model = test::IzmirInCode();
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   RunOptions options;
   options.z_min_m = 0.2;
   options.z_max_m = 1.4;
@@ -146,11 +191,15 @@ TEST(RunSafeWorkingZone, TableDoesNotDependOnTheThreadCount) {
   options.threads = 3;
   const RunResult three = RunSafeWorkingZone(model, options);
   ASSERT_EQ(one.slices.size(), 13u);
+  options.threads = 2;
+  const RunResult two = RunSafeWorkingZone(model, options);
   ASSERT_EQ(one.slices.size(), three.slices.size());
   for (size_t k = 0; k < one.slices.size(); ++k) {
     EXPECT_EQ(one.slices[k].s1.radius_rad, three.slices[k].s1.radius_rad);
     EXPECT_EQ(one.slices[k].s2.radius_rad, three.slices[k].s2.radius_rad);
     EXPECT_EQ(one.slices[k].s2.direction_rad, three.slices[k].s2.direction_rad);
+    EXPECT_EQ(one.slices[k].s3.radius_rad, two.slices[k].s3.radius_rad);
+    EXPECT_EQ(one.slices[k].s3.radius_rad, three.slices[k].s3.radius_rad);
   }
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "swz/robot_model.h"
 
@@ -28,6 +29,21 @@ double ParasiticYawRateBound(double radius_rad);
 /// cosines); 0 outside [|l - r|, l + r].
 double KneeSine(const RobotModel& model, double d_m);
 
+/// Per-robot speeds of the platform, per degree of disk radius, tabulated once: the largest speed of a
+/// ball centre and of the platform origin for unit-speed motion in (alpha, beta), from the exact
+/// Jacobians (central differences) on a dense polar grid, plus 10%. Tighter than the closed-form bounds
+/// 3 |s| (1 + G) and 2 |s| (1 + G), which it never exceeds.
+class PlatformSpeedTable {
+ public:
+  explicit PlatformSpeedTable(const RobotModel& model);
+  /// Bounds inside the disk of radius `radius_rad` (m/rad); +infinity beyond 180 deg.
+  double BallSpeed(double radius_rad) const;
+  double OriginSpeed(double radius_rad) const;
+
+ private:
+  std::vector<double> ball_speed_m_, origin_speed_m_;  // index: radius in whole degrees, rounded up
+};
+
 /// Rates valid over a step, given the disk radius reached and the smallest knee sine over the step.
 struct MotionRates {
   double angular_speed = 0;   ///< Bound on |Omega|, rad/rad.
@@ -38,7 +54,9 @@ struct MotionRates {
 };
 
 /// `reach_m[b]`: largest distance of body b's collision shapes from its frame origin (0 when none).
+/// `speeds`: optional tighter platform speeds (nullptr: the closed-form bounds).
 MotionRates BoundMotionRates(const RobotModel& model, double radius_rad, double knee_sine,
-                             const std::array<double, kNumBodies>& reach_m);
+                             const std::array<double, kNumBodies>& reach_m,
+                             const PlatformSpeedTable* speeds = nullptr);
 
 }  // namespace swz

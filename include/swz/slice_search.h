@@ -18,10 +18,26 @@
 
 #include "swz/interference.h"
 #include "swz/kinematics.h"
+#include "swz/motion_bounds.h"
 
 namespace swz {
 
+/// How a slice's disks are found.
+///  - kCover (default): 64 rays give a first radius, then the disk is covered by polar cells: a cell is
+///    proven safe when the safe disk of its centre pose contains it, else split, down to cells of one
+///    angular step (then its verified centre stands for it, as a grid point of the paper's scan does).
+///    A failing cell centre sends a ray from the centre of the slice to find the first failure exactly.
+///  - kRays: rays with arc spacing <= the angular step at the radius found, each sphere-traced.
+///  - kScan: the paper's method, as a baseline: grow the disk in rings one angular step apart, testing
+///    every point of each ring at that spacing, until a point fails (no bisection: the radius is the
+///    last ring that passed).
+enum class SearchMethod { kCover, kRays, kScan };
+const char* SearchMethodName(SearchMethod method);
+/// "cover", "rays" or "scan". @throws InputError naming `option`.
+SearchMethod ParseSearchMethod(const std::string& text, const std::string& option = "--method");
+
 struct SliceSearchOptions {
+  SearchMethod method = SearchMethod::kCover;
   WorkingMode mode{Branch::kOut, Branch::kOut, Branch::kOut};
   double angle_step_rad = 0.125 * 3.14159265358979323846 / 180;  ///< Resolution; > 0.
   double max_radius_rad = 3.14159265358979323846;  ///< Search cap; (0, 180 deg].
@@ -83,7 +99,10 @@ struct SliceResult {
   CrossCheckStats cross_check;  ///< Filled with CollisionBackend::kBoth.
 };
 
-/// Computes the radii of slice `z_m`. Thread-safe (no shared state).
-SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options);
+/// Computes the radii of slice `z_m`. Thread-safe (no shared state). `speeds` (optional, built once per
+/// robot) tightens the speed bounds and so lengthens the safe steps; the answer is the same within the
+/// resolution.
+SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options,
+                        const PlatformSpeedTable* speeds = nullptr);
 
 }  // namespace swz

@@ -37,6 +37,7 @@ struct RunArguments {
   std::string csv;
   std::string srdf;
   std::string collision = "fcl";
+  std::string method = "cover";
   bool skip_s3 = false;
   int threads = 0;
 };
@@ -153,8 +154,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"angle_step_deg", RadToDeg(options.slice.angle_step_rad)},
         {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
-      {"method", "rays; margins sphere-traced with proven speed bounds, never coarser than the angular step; "
-                 "bisection of the first failing bracket"},
+      {"method", SearchMethodName(options.slice.method)},
       {"levels", with_s3 ? "s1,s2,s3" : "s1,s2"},
       {"collision", collision},
       {"slices", run.slices.size()},
@@ -208,6 +208,7 @@ int Run(const RunArguments& args) {
   RunOptions options;
   options.slice.include_s3 = !args.skip_s3;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
+  options.slice.method = ParseSearchMethod(args.method, "--method");
   if (options.slice.include_s3) InterferenceChecker check_geometry(model, options.slice.collision);
   options.z_min_m = ParseLength(args.z_min, "--z-min");
   options.z_max_m = args.z_max.empty() ? model.active_length_m + model.passive_length_m
@@ -273,6 +274,9 @@ std::function<int()> AddRunCommand(CLI::App& app) {
                   "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
   cmd->add_option("--collision", args->collision,
                   "Interference test: fcl, triangle (Devillers-Guigue on box faces) or both (cross-check)")
+      ->capture_default_str();
+  cmd->add_option("--method", args->method,
+                  "Search: cover (proven-safe cells, default), rays (dense rays), scan (the paper's rings, slow)")
       ->capture_default_str();
   cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
   return [args]() { return Run(*args); };
