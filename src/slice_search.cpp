@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -134,7 +136,11 @@ class RayEvaluator {
       point.limit = LimitKind::kGainSign;
       return point;
     }
-    const double sigma_min = 2 * std::abs(det) / J.squaredNorm();
+    // sigma_min(J) from the eigenvalues of J^T J (closed form for 3 x 3), floored by 2 |det| / |J|_F^2.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
+    const double sigma_min = std::max(2 * std::abs(det) / J.squaredNorm(),
+                                      0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
     const double a = model_.platform_radius_m, V = rates.ball_speed_m;
     const double jacobian_rate =
         knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
@@ -177,9 +183,10 @@ class RayEvaluator {
     for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
       // A pair proven free on a disk of poses that contains this one needs no query.
       FreeDisk& known = pair_free_[k];
-      const double left = known.radius_rad - std::hypot(pose.alpha_rad - known.alpha_rad, pose.beta_rad - known.beta_rad);
-      if (left > 0) {
-        point->safe_step_rad = std::min(point->safe_step_rad, left);
+      const double da = pose.alpha_rad - known.alpha_rad, db = pose.beta_rad - known.beta_rad;
+      const double d_sq = da * da + db * db;
+      if (known.radius_rad > 0 && d_sq < known.radius_rad * known.radius_rad) {
+        point->safe_step_rad = std::min(point->safe_step_rad, known.radius_rad - std::sqrt(d_sq));
         continue;
       }
       const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
@@ -344,7 +351,8 @@ int SearchRadiusByCover(SliceSearcher& searcher, RayEvaluator& evaluator, Level 
     double circumradius = 0;
     for (double t : {cell.t0, t1}) {
       for (double w : {cell.w0, cell.w1}) {
-        circumradius = std::max(circumradius, std::hypot(t * std::cos(w) - ac, t * std::sin(w) - bc));
+        const double da = t * std::cos(w) - ac, db = t * std::sin(w) - bc;
+        circumradius = std::max(circumradius, std::sqrt(da * da + db * db));
       }
     }
     if (centre.safe_step_rad >= circumradius) continue;  // proven safe

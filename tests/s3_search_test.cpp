@@ -108,3 +108,50 @@ TEST(S3Search, FclAndTriangleTestAgreeOnEveryPairAtRandomPoses) {
 
 }  // namespace
 }  // namespace swz
+
+namespace swz {
+namespace {
+
+/// The shipped robot with a tool hanging under the platform: a box that the passive links hit when the
+/// platform tilts, so that interference, not a joint limit, bounds r_S3.
+RobotModel RobotWithTool() {
+  RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  CollisionShape tool;
+  tool.link_name = "platform_link";
+  tool.index_in_link = 99;
+  tool.box_size_m = Eigen::Vector3d(0.75, 0.75, 0.9);
+  tool.X_BodyShape.translation() = Eigen::Vector3d(0, 0, -0.47);
+  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes.push_back(tool);
+  return model;
+}
+
+TEST(S3Search, InterferenceBoundsTheDiskAndEveryPoseInsideIsFree) {
+  const RobotModel model = RobotWithTool();
+  InterferenceChecker checker(model, CollisionBackend::kFcl);
+  const PlatformSpeedTable speeds(model);
+  int by_interference = 0;
+  for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
+    SliceSearchOptions options;
+    options.method = method;
+    options.angle_step_rad = DegToRad(0.25);
+    for (double z : {0.9, 1.0, 1.1}) {
+      const SliceResult slice = SearchSlice(model, z, options, &speeds);
+      ASSERT_TRUE(slice.centre_reachable);
+      by_interference += slice.s3.limit == LimitKind::kInterference;
+      const double sign = slice.s2_at_centre > 0 ? 1 : -1;
+      std::mt19937 rng(static_cast<unsigned>(z * 1000));
+      std::uniform_real_distribution<double> unit(0, 1);
+      const double inner = slice.s3.radius_rad - options.angle_step_rad;
+      for (int k = 0; k < 400 && inner > 0; ++k) {
+        const double w = 2 * kPi * unit(rng), t = inner * std::sqrt(unit(rng));
+        EXPECT_TRUE(SafeByBruteForce(model, {t * std::cos(w), t * std::sin(w), z}, options.mode, sign, &checker))
+            << SearchMethodName(method) << " z " << z << " w " << w << " t " << t;
+      }
+      EXPECT_FALSE(SafeByBruteForce(model, slice.s3.limiting_pose, options.mode, sign, &checker));
+    }
+  }
+  EXPECT_GE(by_interference, 4) << "the tool should bound r_S3 by interference";
+}
+
+}  // namespace
+}  // namespace swz

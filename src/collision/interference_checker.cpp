@@ -54,7 +54,8 @@ struct ShapeSlot {
   double bounding_radius_m = 0;
   std::unique_ptr<fcl::CollisionObjectd> object;
   Eigen::Isometry3d X_B_Shape = Eigen::Isometry3d::Identity();
-  bool fcl_stale = true;  ///< FCL transform and AABB not yet updated for the current poses.
+  bool pose_stale = true;  ///< X_B_Shape not yet computed for the current body poses.
+  bool fcl_stale = true;   ///< FCL transform and AABB not yet updated for the current poses.
 };
 
 }  // namespace
@@ -62,9 +63,17 @@ struct ShapeSlot {
 struct InterferenceChecker::Impl {
   std::vector<ShapeSlot> slots;
   std::array<int, kNumBodies> first_slot{};  ///< Slot index of each body's first shape.
+  std::array<Eigen::Isometry3d, kNumBodies> X_B_Body;
 
-  ShapeSlot& Slot(int body, int shape) { return slots[first_slot[body] + shape]; }
-  const ShapeSlot& Slot(int body, int shape) const { return slots[first_slot[body] + shape]; }
+  /// The slot with its world pose up to date (computed on first use after SetBodyPoses).
+  ShapeSlot& Slot(int body, int shape) {
+    ShapeSlot& slot = slots[first_slot[body] + shape];
+    if (slot.pose_stale) {
+      slot.X_B_Shape = X_B_Body[slot.body] * slot.shape->X_BodyShape;
+      slot.pose_stale = false;
+    }
+    return slot;
+  }
 
   fcl::CollisionObjectd& Fcl(ShapeSlot& slot) {
     if (slot.fcl_stale) {
@@ -98,10 +107,8 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
 InterferenceChecker::~InterferenceChecker() = default;
 
 void InterferenceChecker::SetBodyPoses(const std::array<Eigen::Isometry3d, kNumBodies>& X_B_Body) {
-  for (ShapeSlot& slot : impl_->slots) {
-    slot.X_B_Shape = X_B_Body[slot.body] * slot.shape->X_BodyShape;
-    slot.fcl_stale = true;
-  }
+  impl_->X_B_Body = X_B_Body;
+  for (ShapeSlot& slot : impl_->slots) slot.pose_stale = slot.fcl_stale = true;
 }
 
 double InterferenceChecker::SphereClearance(int k) const {

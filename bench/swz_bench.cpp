@@ -1,0 +1,256 @@
+// Per-piece costs of a safe-working-zone run on the shipped robot (robots/3rrs_iztech.urdf + .srdf):
+// one pose of kinematics and singularities, the joint angles and joint limits, the collision list by FCL
+// and by the triangle test, and one whole slice by each search method.
+//
+// The per-pose benchmarks cycle through a fixed set of kNumPoses random reachable poses (seed 1, heave
+// uniform in [|l - r|, l + r], roll/pitch uniform in a 30 deg disk), so branch prediction and caches see
+// a realistic mix rather than one pose. Run:
+//   build-bench/bench/swz_bench --benchmark_min_time=0.2
+// Default runs take well under a minute; BM_Slice/scan runs a single iteration (it is the slow baseline).
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "collision/tri_tri_intersect.h"
+#include "swz/angles.h"
+#include "swz/collision_pairs.h"
+#include "swz/interference.h"
+#include "swz/joint_limits.h"
+#include "swz/kinematics.h"
+#include "swz/link_poses.h"
+#include "swz/motion_bounds.h"
+#include "swz/pose_sampling.h"
+#include "swz/singularity.h"
+#include "swz/slice_search.h"
+#include "swz/srdf_loader.h"
+
+namespace swz {
+namespace {
+
+constexpr int kNumPoses = 64;
+constexpr unsigned kSeed = 1;
+constexpr double kMaxTiltDeg = 30;
+constexpr double kSliceZ_m = 0.9;
+constexpr double kAngleStepDeg = 0.125;
+const WorkingMode kMode{Branch::kOut, Branch::kOut, Branch::kOut};
+
+/// Everything the benchmarks share, built once on first use (outside any timed region).
+struct Context {
+  RobotModel model;
+  std::vector<PoseSolution> poses;  ///< Reachable, solved with joint angles.
+  std::vector<std::array<Eigen::Isometry3d, kNumBodies>> body_poses;  ///< BodyPoses of each pose.
+  std::vector<ShapePair> pairs;
+  PlatformSpeedTable speeds;
+
+  Context()
+      : model(LoadRobot(std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.urdf")),
+        poses(SampleReachablePoses(model, kMode, kNumPoses, kSeed, DegToRad(kMaxTiltDeg))),
+        pairs(CollisionShapePairs(model)),
+        speeds(model) {
+    if (poses.empty()) {
+      std::fprintf(stderr, "swz_bench: no reachable pose sampled\n");
+      std::abort();
+    }
+    for (const PoseSolution& s : poses) body_poses.push_back(BodyPoses(model, s));
+  }
+};
+
+const Context& Shared() {
+  static const Context* const context = [] {
+    try {
+      return new Context();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swz_bench: %s\n", e.what());
+      std::abort();
+    }
+  }();
+  return *context;
+}
+
+/// Time per element (pose, pair...) as a counter: n elements per iteration, shown as seconds per element.
+benchmark::Counter PerElement(double n) {
+  return benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// ---- Kinematics ---------------------------------------------------------------------------------------
+
+/// One pose of kinematics + S1 + S2: what the search evaluates at every S1/S2 sample.
+void BM_PoseKinematics(benchmark::State& state) {
+  const Context& c = Shared();
+  PoseSolution s;
+  size_t i = 0;
+  for (auto _ : state) {
+    SolvePose(c.model, c.poses[i].pose, kMode, &s, SolveDetail::kPositions);
+    double s1 = 0, s2 = 0;
+    if (s.reachable) {
+      s1 = LossSingularity(c.model, s);
+      s2 = GainSingularity(c.model, s);
+    }
+    benchmark::DoNotOptimize(s1);
+    benchmark::DoNotOptimize(s2);
+    if (++i == c.poses.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PoseKinematics);
+
+/// One pose with joint angles, every body's pose and the 9 joint-limit margins (the S3 joint part).
+void BM_PoseKinematicsWithJointAngles(benchmark::State& state) {
+  const Context& c = Shared();
+  PoseSolution s;
+  size_t i = 0;
+  for (auto _ : state) {
+    SolvePose(c.model, c.poses[i].pose, kMode, &s, SolveDetail::kJointAngles);
+    if (s.reachable) {
+      const auto X_B_Body = BodyPoses(c.model, s);
+      const auto limits = JointLimitStates(c.model, s, X_B_Body);
+      benchmark::DoNotOptimize(X_B_Body.data());
+      benchmark::DoNotOptimize(limits.data());
+    }
+    benchmark::ClobberMemory();
+    if (++i == c.poses.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PoseKinematicsWithJointAngles);
+
+// ---- Collision list ----------------------------------------------------------------------------------
+
+/// SetBodyPoses then `query(checker, k)` for every pair k of the collision list, one pose per iteration.
+template <typename Query>
+void RunCollisionList(benchmark::State& state, CollisionBackend backend, Query query) {
+  const Context& c = Shared();
+  InterferenceChecker checker(c.model, backend);
+  const int num_pairs = static_cast<int>(checker.pairs().size());
+  size_t i = 0;
+  long long interfering = 0;
+  for (auto _ : state) {
+    checker.SetBodyPoses(c.body_poses[i]);
+    for (int k = 0; k < num_pairs; ++k) interfering += query(checker, k);
+    benchmark::ClobberMemory();
+    if (++i == c.body_poses.size()) i = 0;
+  }
+  benchmark::DoNotOptimize(interfering);
+  state.SetItemsProcessed(state.iterations());
+  state.counters["pairs"] = num_pairs;
+  state.counters["per_pair"] = PerElement(num_pairs);
+  state.counters["interfering_per_pose"] =
+      benchmark::Counter(static_cast<double>(interfering), benchmark::Counter::kAvgIterations);
+}
+
+/// One FCL boolean check of the whole collision list.
+void BM_FclCollisionList(benchmark::State& state) {
+  RunCollisionList(state, CollisionBackend::kFcl,
+                   [](InterferenceChecker& checker, int k) { return checker.Check(k).interferes ? 1 : 0; });
+}
+BENCHMARK(BM_FclCollisionList);
+
+/// The signed FCL distance (GJK, or EPA penetration) of every pair.
+void BM_FclDistanceList(benchmark::State& state) {
+  RunCollisionList(state, CollisionBackend::kFcl, [](InterferenceChecker& checker, int k) {
+    const double d = checker.SignedDistance(k);
+    benchmark::DoNotOptimize(d);
+    return d <= 0 ? 1 : 0;
+  });
+}
+BENCHMARK(BM_FclDistanceList);
+
+/// The same list by the paper's triangle test (12 x 12 Devillers-Guigue tests per box pair at most).
+void BM_TriangleCollisionList(benchmark::State& state) {
+  RunCollisionList(state, CollisionBackend::kTriangle,
+                   [](InterferenceChecker& checker, int k) { return checker.Check(k).interferes ? 1 : 0; });
+}
+BENCHMARK(BM_TriangleCollisionList);
+
+/// The bounding-sphere clearance bound of every pair (the cheap first test of the S3 search).
+void BM_SphereClearanceList(benchmark::State& state) {
+  RunCollisionList(state, CollisionBackend::kFcl, [](InterferenceChecker& checker, int k) {
+    const double d = checker.SphereClearance(k);
+    benchmark::DoNotOptimize(d);
+    return d <= 0 ? 1 : 0;
+  });
+}
+BENCHMARK(BM_SphereClearanceList);
+
+/// The private box-box triangle test alone, on the box pairs of the list (no checker bookkeeping).
+void BM_BoxesInterfereByTriangles(benchmark::State& state) {
+  const Context& c = Shared();
+  struct PosedBox {
+    Eigen::Isometry3d X_B_Shape;
+    Eigen::Vector3d half_m;
+  };
+  // Per pose, the box pairs of the collision list, posed in B.
+  std::vector<std::vector<std::array<PosedBox, 2>>> boxes(c.body_poses.size());
+  for (size_t p = 0; p < c.body_poses.size(); ++p) {
+    for (const ShapePair& pair : c.pairs) {
+      const CollisionShape& a = c.model.bodies[pair.body_a].shapes[pair.shape_a];
+      const CollisionShape& b = c.model.bodies[pair.body_b].shapes[pair.shape_b];
+      if (a.type != CollisionShape::Type::kBox || b.type != CollisionShape::Type::kBox) continue;
+      boxes[p].push_back({PosedBox{c.body_poses[p][pair.body_a] * a.X_BodyShape, 0.5 * a.box_size_m},
+                          PosedBox{c.body_poses[p][pair.body_b] * b.X_BodyShape, 0.5 * b.box_size_m}});
+    }
+  }
+  size_t i = 0;
+  long long interfering = 0;
+  for (auto _ : state) {
+    for (const auto& ab : boxes[i]) {
+      interfering += collision::BoxesInterfereByTriangles(ab[0].X_B_Shape, ab[0].half_m, ab[1].X_B_Shape,
+                                                          ab[1].half_m)
+                         .interferes();
+    }
+    if (++i == boxes.size()) i = 0;
+  }
+  benchmark::DoNotOptimize(interfering);
+  const double num_box_pairs = static_cast<double>(boxes[0].size());
+  state.counters["box_pairs"] = num_box_pairs;
+  state.counters["per_pair"] = PerElement(num_box_pairs);
+}
+BENCHMARK(BM_BoxesInterfereByTriangles);
+
+// ---- One slice ---------------------------------------------------------------------------------------
+
+/// SearchSlice at z = 0.9 m, 0.125 deg, S1 + S2 + S3 (FCL), with the speed table built once.
+void BM_Slice(benchmark::State& state, SearchMethod method) {
+  const Context& c = Shared();
+  SliceSearchOptions options;
+  options.method = method;
+  options.mode = kMode;
+  options.angle_step_rad = DegToRad(kAngleStepDeg);
+  options.include_s3 = true;
+  options.collision = CollisionBackend::kFcl;
+  long long evaluations = 0;
+  SliceResult result;
+  for (auto _ : state) {
+    result = SearchSlice(c.model, kSliceZ_m, options, &c.speeds);
+    evaluations += result.pose_evaluations;
+    benchmark::DoNotOptimize(result.s3.radius_rad);
+  }
+  state.counters["pose_evaluations"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
+  state.counters["per_evaluation"] = PerElement(static_cast<double>(result.pose_evaluations));
+  state.counters["r_s1_deg"] = RadToDeg(result.s1.radius_rad);
+  state.counters["r_s2_deg"] = RadToDeg(result.s2.radius_rad);
+  state.counters["r_s3_deg"] = RadToDeg(result.s3.radius_rad);
+}
+BENCHMARK_CAPTURE(BM_Slice, cover, SearchMethod::kCover)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Slice, rays, SearchMethod::kRays)->Unit(benchmark::kMillisecond);
+// The paper's scan: seconds per slice, so a single iteration whatever --benchmark_min_time says.
+BENCHMARK_CAPTURE(BM_Slice, scan, SearchMethod::kScan)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// Building the per-robot speed table (once per run).
+void BM_PlatformSpeedTable(benchmark::State& state) {
+  const Context& c = Shared();
+  for (auto _ : state) {
+    PlatformSpeedTable table(c.model);
+    benchmark::DoNotOptimize(table.BallSpeed(0.1));
+  }
+}
+BENCHMARK(BM_PlatformSpeedTable)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace swz
