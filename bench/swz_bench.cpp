@@ -7,6 +7,9 @@
 // a realistic mix rather than one pose. Run:
 //   build-bench/bench/swz_bench --benchmark_min_time=0.2
 // Default runs take well under a minute; BM_Slice/scan runs a single iteration (it is the slow baseline).
+//
+// DoNotOptimize is only given const values: with GCC 12 and benchmark 1.7.1, the non-const overload
+// (asm "+m,r") on a double left 0 in SliceResult::s3.radius_rad (cf. google/benchmark#903).
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -86,11 +89,8 @@ void BM_PoseKinematics(benchmark::State& state) {
   size_t i = 0;
   for (auto _ : state) {
     SolvePose(c.model, c.poses[i].pose, kMode, &s, SolveDetail::kPositions);
-    double s1 = 0, s2 = 0;
-    if (s.reachable) {
-      s1 = LossSingularity(c.model, s);
-      s2 = GainSingularity(c.model, s);
-    }
+    const double s1 = s.reachable ? LossSingularity(c.model, s) : 0;
+    const double s2 = s.reachable ? GainSingularity(c.model, s) : 0;
     benchmark::DoNotOptimize(s1);
     benchmark::DoNotOptimize(s2);
     if (++i == c.poses.size()) i = 0;
@@ -122,8 +122,10 @@ BENCHMARK(BM_PoseKinematicsWithJointAngles);
 // ---- Collision list ----------------------------------------------------------------------------------
 
 /// SetBodyPoses then `query(checker, k)` for every pair k of the collision list, one pose per iteration.
+/// `query` returns 1 for a pair that counts as a hit (interferes, or may: a bound <= 0); counter
+/// `hits_name` reports the hits per pose.
 template <typename Query>
-void RunCollisionList(benchmark::State& state, CollisionBackend backend, Query query) {
+void RunCollisionList(benchmark::State& state, CollisionBackend backend, const char* hits_name, Query query) {
   const Context& c = Shared();
   InterferenceChecker checker(c.model, backend);
   const int num_pairs = static_cast<int>(checker.pairs().size());
@@ -135,45 +137,47 @@ void RunCollisionList(benchmark::State& state, CollisionBackend backend, Query q
     benchmark::ClobberMemory();
     if (++i == c.body_poses.size()) i = 0;
   }
-  benchmark::DoNotOptimize(interfering);
+  benchmark::DoNotOptimize(static_cast<const long long&>(interfering));
   state.SetItemsProcessed(state.iterations());
   state.counters["pairs"] = num_pairs;
   state.counters["per_pair"] = PerElement(num_pairs);
-  state.counters["interfering_per_pose"] =
+  state.counters[hits_name] =
       benchmark::Counter(static_cast<double>(interfering), benchmark::Counter::kAvgIterations);
 }
 
 /// One FCL boolean check of the whole collision list.
 void BM_FclCollisionList(benchmark::State& state) {
-  RunCollisionList(state, CollisionBackend::kFcl,
+  RunCollisionList(state, CollisionBackend::kFcl, "interfering_per_pose",
                    [](InterferenceChecker& checker, int k) { return checker.Check(k).interferes ? 1 : 0; });
 }
 BENCHMARK(BM_FclCollisionList);
 
 /// The signed FCL distance (GJK, or EPA penetration) of every pair.
 void BM_FclDistanceList(benchmark::State& state) {
-  RunCollisionList(state, CollisionBackend::kFcl, [](InterferenceChecker& checker, int k) {
-    const double d = checker.SignedDistance(k);
-    benchmark::DoNotOptimize(d);
-    return d <= 0 ? 1 : 0;
-  });
+  RunCollisionList(state, CollisionBackend::kFcl, "interfering_per_pose",
+                   [](InterferenceChecker& checker, int k) {
+                     const double d = checker.SignedDistance(k);
+                     benchmark::DoNotOptimize(d);
+                     return d <= 0 ? 1 : 0;
+                   });
 }
 BENCHMARK(BM_FclDistanceList);
 
 /// The same list by the paper's triangle test (12 x 12 Devillers-Guigue tests per box pair at most).
 void BM_TriangleCollisionList(benchmark::State& state) {
-  RunCollisionList(state, CollisionBackend::kTriangle,
+  RunCollisionList(state, CollisionBackend::kTriangle, "interfering_per_pose",
                    [](InterferenceChecker& checker, int k) { return checker.Check(k).interferes ? 1 : 0; });
 }
 BENCHMARK(BM_TriangleCollisionList);
 
 /// The bounding-sphere clearance bound of every pair (the cheap first test of the S3 search).
 void BM_SphereClearanceList(benchmark::State& state) {
-  RunCollisionList(state, CollisionBackend::kFcl, [](InterferenceChecker& checker, int k) {
-    const double d = checker.SphereClearance(k);
-    benchmark::DoNotOptimize(d);
-    return d <= 0 ? 1 : 0;
-  });
+  RunCollisionList(state, CollisionBackend::kFcl, "spheres_overlapping_per_pose",
+                   [](InterferenceChecker& checker, int k) {
+                     const double d = checker.SphereClearance(k);
+                     benchmark::DoNotOptimize(d);
+                     return d <= 0 ? 1 : 0;
+                   });
 }
 BENCHMARK(BM_SphereClearanceList);
 
@@ -199,13 +203,13 @@ void BM_BoxesInterfereByTriangles(benchmark::State& state) {
   long long interfering = 0;
   for (auto _ : state) {
     for (const auto& ab : boxes[i]) {
-      interfering += collision::BoxesInterfereByTriangles(ab[0].X_B_Shape, ab[0].half_m, ab[1].X_B_Shape,
-                                                          ab[1].half_m)
-                         .interferes();
+      interfering +=
+          collision::BoxesInterfereByTriangles(ab[0].X_B_Shape, ab[0].half_m, ab[1].X_B_Shape, ab[1].half_m)
+              .interferes();
     }
     if (++i == boxes.size()) i = 0;
   }
-  benchmark::DoNotOptimize(interfering);
+  benchmark::DoNotOptimize(static_cast<const long long&>(interfering));
   const double num_box_pairs = static_cast<double>(boxes[0].size());
   state.counters["box_pairs"] = num_box_pairs;
   state.counters["per_pair"] = PerElement(num_box_pairs);
@@ -228,7 +232,7 @@ void BM_Slice(benchmark::State& state, SearchMethod method) {
   for (auto _ : state) {
     result = SearchSlice(c.model, kSliceZ_m, options, &c.speeds);
     evaluations += result.pose_evaluations;
-    benchmark::DoNotOptimize(result.s3.radius_rad);
+    benchmark::DoNotOptimize(static_cast<const SliceResult&>(result).s3.radius_rad);
   }
   state.counters["pose_evaluations"] =
       benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
@@ -236,6 +240,7 @@ void BM_Slice(benchmark::State& state, SearchMethod method) {
   state.counters["r_s1_deg"] = RadToDeg(result.s1.radius_rad);
   state.counters["r_s2_deg"] = RadToDeg(result.s2.radius_rad);
   state.counters["r_s3_deg"] = RadToDeg(result.s3.radius_rad);
+  state.SetLabel(std::string("s3: ") + LimitKindName(result.s3.limit) + " " + result.s3.limiting_element);
 }
 BENCHMARK_CAPTURE(BM_Slice, cover, SearchMethod::kCover)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Slice, rays, SearchMethod::kRays)->Unit(benchmark::kMillisecond);

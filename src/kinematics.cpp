@@ -12,9 +12,10 @@ namespace {
 
 /// Wraps an angle to (-pi, pi].
 double WrapAngle(double angle_rad) {
-  double wrapped = std::remainder(angle_rad, 2 * kPi);
-  if (wrapped <= -kPi) wrapped += 2 * kPi;
-  return wrapped;
+  if (!(std::abs(angle_rad) < 64 * kPi)) angle_rad = std::remainder(angle_rad, 2 * kPi);
+  while (angle_rad > kPi) angle_rad -= 2 * kPi;
+  while (angle_rad <= -kPi) angle_rad += 2 * kPi;
+  return angle_rad;
 }
 
 /// Ball centre offset s_i = R_BP (a R_Z(psi_i) e_x + h_p e_z) from the platform origin, in B; the socket

@@ -113,6 +113,7 @@ TEST(Interference, ClearanceIsALowerBoundThatSurvivesPerturbation) {
     checker.SetBodyPoses(PlatformAt(X));
     const double clearance = checker.ClearanceLowerBound(0, HUGE_VAL);
     EXPECT_LE(checker.SphereClearance(0), clearance + 1e-12);
+    EXPECT_LE(checker.BoundingClearance(0), checker.SignedDistance(0) + 1e-12);
     const PairVerdict v = checker.Check(0);
     EXPECT_FALSE(v.disagree()) << "pose " << k;
     if (clearance <= 0) continue;

@@ -50,7 +50,10 @@ class InterferenceChecker {
 
   /// A cheap lower bound on pair k's clearance (m) from bounding spheres; may be negative.
   double SphereClearance(int k) const;
-  /// Lower bound on pair k's clearance (m): the bounding-sphere bound when it is at least `wanted_m`,
+  /// A cheap lower bound on pair k's clearance (m): the larger of the bounding spheres' and the bounding
+  /// capsules' (a box's capsule runs along its longest edge); may be negative.
+  double BoundingClearance(int k) const;
+  /// Lower bound on pair k's clearance (m): BoundingClearance when it is at least `wanted_m`,
   /// otherwise the FCL distance minus kClearanceSlack_m (<= 0 when the pair may touch).
   double ClearanceLowerBound(int k, double wanted_m);
   /// Signed FCL distance of pair k (m): separation, or minus the penetration depth.

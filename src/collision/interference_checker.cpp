@@ -1,5 +1,6 @@
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "collision/tri_tri_intersect.h"
@@ -37,6 +38,61 @@ double BoundingRadius(const CollisionShape& s) {
   throw InputError("link '" + s.link_name + "': mesh collision geometry is not supported yet");
 }
 
+/// A capsule containing the shape: the segment +-half_length along `axis` (shape frame) and a radius.
+struct Capsule {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  double half_length_m = 0;
+  double radius_m = 0;
+};
+
+Capsule BoundingCapsule(const CollisionShape& s) {
+  Capsule c;
+  switch (s.type) {
+    case CollisionShape::Type::kBox: {
+      // Along the longest edge; every point of the box is within the other two half-edges' diagonal.
+      Eigen::Index longest = 0;
+      const Eigen::Vector3d half = 0.5 * s.box_size_m;
+      half.maxCoeff(&longest);
+      c.axis = Eigen::Vector3d::Unit(longest);
+      c.half_length_m = half[longest];
+      c.radius_m = std::sqrt(half.squaredNorm() - half[longest] * half[longest]);
+      return c;
+    }
+    case CollisionShape::Type::kCylinder:
+      c.axis = Eigen::Vector3d::UnitZ();
+      c.half_length_m = 0.5 * s.length_m;
+      c.radius_m = s.radius_m;
+      return c;
+    case CollisionShape::Type::kSphere: c.radius_m = s.radius_m; return c;
+    case CollisionShape::Type::kMesh: break;
+  }
+  throw InputError("link '" + s.link_name + "': mesh collision geometry is not supported yet");
+}
+
+/// Distance between the segments p0 + s d0 and p1 + t d1, s, t in [-1, 1] (closest points, clamped).
+double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& d1) {
+  const Eigen::Vector3d w = p0 - p1;
+  const double a = d0.squaredNorm(), b = d0.dot(d1), c = d1.squaredNorm(), d = d0.dot(w), e = d1.dot(w);
+  auto clamp = [](double x) { return std::clamp(x, -1.0, 1.0); };
+  double s = 0, t = 0;
+  const double denominator = a * c - b * b;
+  if (a <= 1e-300 && c <= 1e-300) return w.norm();
+  if (a <= 1e-300) {
+    t = clamp(e / c);
+  } else if (c <= 1e-300) {
+    s = clamp(-d / a);
+  } else {
+    s = denominator > 1e-12 * a * c ? clamp((b * e - c * d) / denominator) : 0.0;
+    t = (b * s + e) / c;
+    if (t < -1 || t > 1) {
+      t = clamp(t);
+      s = clamp((b * t - d) / a);
+    }
+  }
+  return (w + s * d0 - t * d1).norm();
+}
+
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
   switch (s.type) {
     case CollisionShape::Type::kBox:
@@ -52,6 +108,7 @@ struct ShapeSlot {
   int body = 0;
   const CollisionShape* shape = nullptr;
   double bounding_radius_m = 0;
+  Capsule capsule;
   std::unique_ptr<fcl::CollisionObjectd> object;
   Eigen::Isometry3d X_B_Shape = Eigen::Isometry3d::Identity();
   bool pose_stale = true;  ///< X_B_Shape not yet computed for the current body poses.
@@ -96,6 +153,7 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
       slot.body = b;
       slot.shape = &shape;
       slot.bounding_radius_m = BoundingRadius(shape);
+      slot.capsule = BoundingCapsule(shape);
       slot.object = std::make_unique<fcl::CollisionObjectd>(MakeGeometry(shape));
       reach = std::max(reach, shape.X_BodyShape.translation().norm() + slot.bounding_radius_m);
       impl_->slots.push_back(std::move(slot));
@@ -119,6 +177,19 @@ double InterferenceChecker::SphereClearance(int k) const {
          b.bounding_radius_m;
 }
 
+double InterferenceChecker::BoundingClearance(int k) const {
+  const ShapePair& p = pairs_[k];
+  const ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
+  const ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
+  const Eigen::Vector3d d = a.X_B_Shape.translation() - b.X_B_Shape.translation();
+  const double sphere = d.norm() - a.bounding_radius_m - b.bounding_radius_m;
+  const double capsule =
+      SegmentDistance(a.X_B_Shape.translation(), a.X_B_Shape.linear() * (a.capsule.half_length_m * a.capsule.axis),
+                      b.X_B_Shape.translation(), b.X_B_Shape.linear() * (b.capsule.half_length_m * b.capsule.axis)) -
+      a.capsule.radius_m - b.capsule.radius_m;
+  return std::max(sphere, capsule);
+}
+
 double InterferenceChecker::SignedDistance(int k) {
   const ShapePair& p = pairs_[k];
   fcl::DistanceRequestd request;
@@ -130,9 +201,9 @@ double InterferenceChecker::SignedDistance(int k) {
 }
 
 double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
-  const double sphere = SphereClearance(k);
-  if (sphere >= wanted_m) return sphere;
-  return std::max(sphere, SignedDistance(k) - kClearanceSlack_m);
+  const double bound = BoundingClearance(k);
+  if (bound >= wanted_m) return bound;
+  return std::max(bound, SignedDistance(k) - kClearanceSlack_m);
 }
 
 PairVerdict InterferenceChecker::Check(int k) {
