@@ -15,7 +15,7 @@ constexpr int kYawTableSize = 181;  // 0 .. 180 deg
 std::array<double, kYawTableSize> BuildYawRateTable() {
   // max |grad gamma| over the disk of radius k deg, by central differences on a polar grid.
   std::array<double, kYawTableSize> table{};
-  const int rays = 720, radial_samples = 8;
+  const int rays = 360, radial_samples = 4;
   const double h = 1e-6;
   double running_max = 0;
   for (int k = 1; k < kYawTableSize; ++k) {
