@@ -9,7 +9,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"swz " SWZ_VERSION_STRING
-               ": safe working zone (free of loss- and gain-type singularities) of a 3-RRS parallel "
+               ": safe working zone (free of loss- and gain-type singularities, link interference and joint "
+               "limits) of a 3-RRS parallel "
                "manipulator described in URDF.\nLengths in metres and angles in degrees unless a unit "
                "suffix is given (0.5mm, 1.2m, 0.125deg, 0.002rad)."};
   app.set_version_flag("--version", SWZ_VERSION_STRING);
