@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "input_error_matchers.h"
 #include "swz/error.h"
 #include "swz/kinematics.h"
 #include "swz/link_poses.h"
@@ -60,22 +61,7 @@ std::set<LinkPair> ExpectedShippedPairs() {
   return out;
 }
 
-/// Passes when `load` throws an InputError whose one-line message contains a match of `pattern`.
-::testing::AssertionResult ThrowsInputError(const std::function<void()>& load, const std::string& pattern) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (what.find('\n') != std::string::npos) {
-      return ::testing::AssertionFailure() << "message is not one line: \"" << what << "\"";
-    }
-    if (std::regex_search(what, std::regex(pattern))) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "message \"" << what << "\" does not match /" << pattern << "/";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
-}
+using test::ThrowsInputError;
 
 /// The shipped URDF alone (its joint names are known to the SRDF reader through source_path).
 const RobotModel& ShippedUrdfOnly() {

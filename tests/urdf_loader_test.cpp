@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "input_error_matchers.h"
 #include "swz/error.h"
 
 #ifndef SWZ_SOURCE_DIR
@@ -31,22 +32,7 @@ constexpr double kDeg = kPi / 180;
 const std::string kShipped = std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.urdf";
 const std::string kRelabelled = std::string(SWZ_SOURCE_DIR) + "/tests/data/3rrs_iztech_relabelled.urdf";
 
-/// Passes when `load` throws an InputError whose one-line message contains a match of `pattern`.
-::testing::AssertionResult ThrowsInputError(const std::function<void()>& load, const std::string& pattern) {
-  try {
-    load();
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    if (what.find('\n') != std::string::npos) {
-      return ::testing::AssertionFailure() << "message is not one line: \"" << what << "\"";
-    }
-    if (std::regex_search(what, std::regex(pattern))) return ::testing::AssertionSuccess();
-    return ::testing::AssertionFailure() << "message \"" << what << "\" does not match /" << pattern << "/";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw a non-InputError: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
-}
+using test::ThrowsInputError;
 
 std::string Num(double x) {
   char buf[40];

@@ -38,7 +38,7 @@ int RunCompare(const CompareArguments& args) {
   InterferenceChecker checker(model, CollisionBackend::kBoth);
   const auto poses = SampleReachablePoses(model, mode, args.samples, args.seed, max_tilt);
   long long checks = 0, agreements = 0, both_collide = 0, fcl_only = 0, triangle_only = 0, contained = 0;
-  std::string rows = "z_m,alpha_deg,beta_deg,pair,fcl_signed_distance_m,fcl_interferes,triangle_interferes,contained\n";
+  std::string rows = DisagreementCsvHeader();
   for (const PoseSolution& pose : poses) {
     checker.SetBodyPoses(BodyPoses(model, pose));
     for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
@@ -52,12 +52,8 @@ int RunCompare(const CompareArguments& args) {
         continue;
       }
       (v.fcl_interferes ? fcl_only : triangle_only) += 1;
-      char line[256];
-      std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%s,%.12g,%d,%d,%d\n", pose.pose.z_m,
-                    RadToDeg(pose.pose.alpha_rad), RadToDeg(pose.pose.beta_rad),
-                    ShapePairName(model, checker.pairs()[k]).c_str(), checker.SignedDistance(k), v.fcl_interferes,
-                    v.triangle_interferes, v.contained);
-      rows += line;
+      rows += DisagreementCsvRow({pose.pose, ShapePairName(model, checker.pairs()[k]), checker.SignedDistance(k),
+                                  v.fcl_interferes, v.triangle_interferes, v.contained});
     }
   }
   if (!args.csv.empty()) WriteFileAtomically(args.csv, rows);

@@ -80,19 +80,24 @@ std::string SliceTableCsv(const RunResult& run, bool with_s3) {
   return out.str();
 }
 
-std::string DisagreementsCsv(const RunResult& run) {
-  std::ostringstream out;
-  out << "z_m,alpha_deg,beta_deg,pair,fcl_signed_distance_m,fcl_interferes,triangle_interferes,contained\n";
+const char* DisagreementCsvHeader() {
+  return "z_m,alpha_deg,beta_deg,pair,fcl_signed_distance_m,fcl_interferes,triangle_interferes,contained\n";
+}
+
+std::string DisagreementCsvRow(const CrossCheckDisagreement& d) {
   char line[256];
+  std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%s,%.12g,%d,%d,%d\n", d.pose.z_m, RadToDeg(d.pose.alpha_rad),
+                RadToDeg(d.pose.beta_rad), d.pair.c_str(), d.fcl_signed_distance_m, d.fcl_interferes,
+                d.triangle_interferes, d.contained);
+  return line;
+}
+
+std::string DisagreementsCsv(const RunResult& run) {
+  std::string out = DisagreementCsvHeader();
   for (const SliceResult& slice : run.slices) {
-    for (const CrossCheckDisagreement& d : slice.cross_check.disagreements) {
-      std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%s,%.12g,%d,%d,%d\n", d.pose.z_m,
-                    RadToDeg(d.pose.alpha_rad), RadToDeg(d.pose.beta_rad), d.pair.c_str(),
-                    d.fcl_signed_distance_m, d.fcl_interferes, d.triangle_interferes, d.contained);
-      out << line;
-    }
+    for (const CrossCheckDisagreement& d : slice.cross_check.disagreements) out += DisagreementCsvRow(d);
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace swz::cli

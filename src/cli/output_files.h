@@ -18,6 +18,9 @@ std::string SliceTableCsv(const RunResult& run, bool with_s3);
 
 /// Every FCL / triangle-test disagreement of a run (CollisionBackend::kBoth), one row each.
 std::string DisagreementsCsv(const RunResult& run);
+/// The header line and one row of that table.
+const char* DisagreementCsvHeader();
+std::string DisagreementCsvRow(const CrossCheckDisagreement& disagreement);
 
 /// Leg number for people (1-based) or "" when none.
 std::string LegLabel(int leg);
