@@ -22,8 +22,10 @@ namespace {
 constexpr int kCoarseRays = 64;
 /// Rays that give the cover method its first radius (the cells find the rest).
 constexpr int kCoverFirstRays = 16;
-/// A safe step is sought up to this many angular steps at once.
+/// A safe step is sought up to this many angular steps at once, and at most kMaxStepRad: the rate bounds
+/// are taken over that reach, so a longer reach loosens them.
 constexpr double kMaxStepInAngleSteps = 64;
+constexpr double kMaxStepRad = DegToRad(8.0);
 
 /// Which boundary function a march follows: each level includes the ones before it.
 enum class Level { kS1, kS2, kS3 };
@@ -121,7 +123,7 @@ class RayEvaluator {
     // Over the candidate step the leg distances stay within +-V tau, so every knee sine is at least the
     // smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
     // with the distance).
-    const double tau = std::min(kMaxStepInAngleSteps * options_.angle_step_rad, 0.5 * s1_step);
+    const double tau = std::min({kMaxStepInAngleSteps * options_.angle_step_rad, kMaxStepRad, 0.5 * s1_step});
     double knee_sine = HUGE_VAL;
     for (int i = 0; i < 3; ++i) {
       const double d = scratch_.legs[i].distance_m;
