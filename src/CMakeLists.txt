@@ -11,6 +11,7 @@ add_library(swz
   slice_search.cpp
   swz_run.cpp
   units.cpp
+  cylinders.cpp
   collision_pairs.cpp
   pose_sampling.cpp
   joint_limits.cpp

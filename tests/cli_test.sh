@@ -45,6 +45,22 @@ cmp -s "$tmp/units.csv" "$tmp/out/slices.csv" && pass || fail "unit suffixes cha
 "$swz" run --z-min 0.9 --z-max 0.9 --angle-step 1 --branch out,in,out --csv - --out "$tmp/out5" > "$tmp/mixed.csv" \
   2>/dev/null && [ "$(wc -l < "$tmp/mixed.csv")" -eq 2 ] && pass || fail "--branch out,in,out"
 
+# Cylinders under r_s3: the largest volume always, the two asked-for ones on request.
+"$swz" run --z-min 0.3 --z-max 1.2 --z-step 0.1 --angle-step 0.5 --cylinder-height 0.3 --cylinder-radius 10deg --out "$tmp/cyl" > "$tmp/cyl.txt" \
+  2>/dev/null || fail "cylinder run exit code"
+grep -q "largest volume: radius" "$tmp/cyl.txt" && pass || fail "cylinder line on the terminal"
+python3 - "$tmp/cyl/summary.json" "$tmp/cyl/slices.csv" <<'PY' && pass || fail "cylinders in summary.json"
+import csv, json, sys
+c = json.load(open(sys.argv[1]))["cylinders"]
+rows = list(csv.DictReader(open(sys.argv[2])))
+for key in ("largest_volume", "for_height", "for_radius"):
+    cyl = c[key]
+    assert cyl is not None, key
+    inside = [float(r["r_s3_deg"]) for r in rows if cyl["z_min_m"] - 1e-9 <= float(r["z_m"]) <= cyl["z_max_m"] + 1e-9]
+    assert inside and min(inside) >= cyl["radius_deg"] - 1e-6, (key, cyl)  # the table has 6 decimals
+assert c["for_height"]["height_m"] >= 0.3 - 1e-9 and abs(c["for_radius"]["radius_deg"] - 10) < 1e-9
+PY
+
 # S3 and the cross-check.
 "$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" 2>/dev/null | head -1 | grep -q "r_s3" \
   && fail "--skip-s3 still has r_s3" || pass
@@ -98,6 +114,9 @@ bad "negative threads" run "${small[@]}" --threads -1
 bad "unknown option" run --frobnicate 3
 grep -q "frobnicate" "$tmp/bad_err.txt" && pass || fail "unknown option not named"
 bad "unknown collision method" run "${small[@]}" --collision gjk
+bad "negative cylinder height" run "${small[@]}" --cylinder-height -1
+bad "cylinder radius as a length" run "${small[@]}" --cylinder-radius 3mm
+bad "unknown search method" run "${small[@]}" --method grid
 bad "missing SRDF" run "${small[@]}" --srdf "$tmp/nope.srdf"
 grep -q "nope.srdf" "$tmp/bad_err.txt" && pass || fail "missing SRDF not named"
 "$swz" run "$tmp/nope.urdf" > /dev/null 2> "$tmp/err.txt"

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "cli/output_files.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
+#include "swz/cylinders.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/srdf_loader.h"
@@ -40,7 +43,73 @@ struct RunArguments {
   std::string method = "cover";
   bool skip_s3 = false;
   int threads = 0;
+  std::string cylinder_height;  // empty: not asked
+  std::string cylinder_radius;
 };
+
+/// The cylinders of a run, under r_s3 (r_s2 with --skip-s3).
+struct RunCylinders {
+  std::optional<SwzCylinder> largest_volume, for_height, for_radius;
+  double height_m = 0, radius_rad = 0;
+  bool height_asked = false, radius_asked = false;
+};
+
+RunCylinders FitCylinders(const RunResult& run, bool with_s3, const RunArguments& args) {
+  std::vector<double> z, r;
+  for (const SliceResult& s : run.slices) {
+    z.push_back(s.z_m);
+    r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
+  }
+  RunCylinders c;
+  c.largest_volume = LargestVolumeCylinder(z, r);
+  if (!args.cylinder_height.empty()) {
+    c.height_asked = true;
+    c.height_m = ParseLength(args.cylinder_height, "--cylinder-height");
+    c.for_height = LargestRadiusForHeight(z, r, c.height_m);
+  }
+  if (!args.cylinder_radius.empty()) {
+    c.radius_asked = true;
+    c.radius_rad = ParseAngle(args.cylinder_radius, "--cylinder-radius");
+    c.for_radius = TallestForRadius(z, r, c.radius_rad);
+  }
+  return c;
+}
+
+nlohmann::json CylinderJson(const std::optional<SwzCylinder>& c) {
+  if (!c) return nullptr;
+  return {{"radius_deg", RadToDeg(c->radius_rad)},
+          {"z_min_m", c->z_min_m},
+          {"z_max_m", c->z_max_m},
+          {"height_m", c->height_m()},
+          {"volume_rad2_m", c->volume_rad2_m()}};
+}
+
+nlohmann::json CylindersJson(const RunCylinders& c, bool with_s3) {
+  nlohmann::json j = {{"under", with_s3 ? "r_s3_deg" : "r_s2_deg"},
+                      {"largest_volume", CylinderJson(c.largest_volume)},
+                      {"for_height", nullptr},
+                      {"for_radius", nullptr}};
+  if (c.height_asked) {
+    j["for_height"] = CylinderJson(c.for_height);
+    if (c.for_height) j["for_height"]["height_asked_m"] = c.height_m;
+  }
+  if (c.radius_asked) {
+    j["for_radius"] = CylinderJson(c.for_radius);
+    if (c.for_radius) j["for_radius"]["radius_asked_deg"] = RadToDeg(c.radius_rad);
+  }
+  return j;
+}
+
+std::string CylinderLine(const char* what, const std::optional<SwzCylinder>& c) {
+  char line[200];
+  if (!c) {
+    std::snprintf(line, sizeof line, "  %s: none\n", what);
+  } else {
+    std::snprintf(line, sizeof line, "  %s: radius %.4f deg, z %.4f..%.4f m (height %.4f m)\n", what,
+                  RadToDeg(c->radius_rad), c->z_min_m, c->z_max_m, c->height_m());
+  }
+  return line;
+}
 
 /// A live progress line on a terminal, after the first second; silent when stderr is not a terminal.
 class ProgressLine {
@@ -96,7 +165,8 @@ nlohmann::json CrossCheckJson(const RunResult& run, const std::string& disagreem
 }
 
 nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                           const std::string& table_path, const std::string& disagreements_path) {
+                           const std::string& table_path, const std::string& disagreements_path,
+                           const RunCylinders& cylinders) {
   nlohmann::json legs = nlohmann::json::array();
   for (const LegModel& leg : model.legs) {
     legs.push_back({{"azimuth_deg", RadToDeg(leg.azimuth_rad())},
@@ -160,6 +230,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
       {"largest", best},
+      {"cylinders", CylindersJson(cylinders, options.slice.include_s3)},
       {"table", table_path},
       {"timings",
        {{"wall_s", run.wall_time_s},
@@ -170,7 +241,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
 }
 
 void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& options, const RunResult& run,
-                  const std::string& table_path, const std::string& summary_path) {
+                  const RunCylinders& cylinders, const std::string& table_path, const std::string& summary_path) {
   char line[256];
   out << "swz " SWZ_VERSION_STRING ": " << model.name << " (" << model.source_path << ")\n";
   std::snprintf(line, sizeof line, "  a = %.4f m, b = %.4f m, l = %.4f m, r = %.4f m, branch %s\n",
@@ -199,6 +270,10 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
     }
     out << line;
   }
+  out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2") << ":\n";
+  out << CylinderLine("largest volume", cylinders.largest_volume);
+  if (cylinders.height_asked) out << CylinderLine("largest radius for the height asked", cylinders.for_height);
+  if (cylinders.radius_asked) out << CylinderLine("tallest for the radius asked", cylinders.for_radius);
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
@@ -222,6 +297,12 @@ int Run(const RunArguments& args) {
   ValidateSliceOptions(options.slice);
   HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);  // throws on a bad range
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  if (!args.cylinder_height.empty() && !(ParseLength(args.cylinder_height, "--cylinder-height") > 0)) {
+    throw InputError("--cylinder-height: must be a positive length");
+  }
+  if (!args.cylinder_radius.empty() && !(ParseAngle(args.cylinder_radius, "--cylinder-radius") > 0)) {
+    throw InputError("--cylinder-radius: must be a positive angle");
+  }
 
   ProgressLine progress;
   options.progress = [&progress](int done, int total) { progress.Update(done, total); };
@@ -232,6 +313,7 @@ int Run(const RunArguments& args) {
   const bool csv_to_stdout = args.csv == "-";
   const std::string table_path = args.csv.empty() ? (out_dir / "slices.csv").string() : args.csv;
   const std::string summary_path = (out_dir / "summary.json").string();
+  const RunCylinders cylinders = FitCylinders(run, options.slice.include_s3, args);
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
   const bool cross_check = options.slice.include_s3 && options.slice.collision == CollisionBackend::kBoth;
   const std::string disagreements_path = cross_check ? (out_dir / "cross_check_disagreements.csv").string() : "";
@@ -242,8 +324,8 @@ int Run(const RunArguments& args) {
   }
   if (cross_check) WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
   WriteFileAtomically(summary_path,
-                      SummaryJson(model, options, run, table_path, disagreements_path).dump(2) + "\n");
-  PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, table_path, summary_path);
+                      SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");
+  PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path, summary_path);
   return 0;
 }
 
@@ -278,6 +360,10 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--method", args->method,
                   "Search: cover (proven-safe cells, default), rays (dense rays), scan (the paper's rings, slow)")
       ->capture_default_str();
+  cmd->add_option("--cylinder-height", args->cylinder_height,
+                  "Also report the largest-radius cylinder at least this tall (length)");
+  cmd->add_option("--cylinder-radius", args->cylinder_radius,
+                  "Also report the tallest cylinder of at least this radius (angle)");
   cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
   return [args]() { return Run(*args); };
 }
