@@ -45,3 +45,8 @@ add_test(NAME cmake_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
 set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
+
+# The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).
+add_test(NAME plot_swz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_swz PROPERTIES TIMEOUT 120)

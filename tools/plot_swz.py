@@ -22,11 +22,14 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "plot_swz"  # the same SVG for the same input
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 PROG = "plot_swz.py"
@@ -74,7 +77,7 @@ def parse_number(text):
 def read_slices(path):
     """Returns (columns present among the levels, {column: [values]}), rows sorted by z."""
     try:
-        with open(path, newline="", encoding="utf-8") as f:
+        with open(path, newline="", encoding="utf-8-sig") as f:
             rows = list(csv.reader(f))
     except FileNotFoundError:
         raise InputProblem(path, "no such file")
@@ -156,35 +159,93 @@ def read_summary(path, need_title):
     return title, cylinders
 
 
-def place_cylinder_labels(fig, ax, texts):
-    """Moves the cylinder labels up (in display space) until none overlaps another or leaves the axes."""
-    renderer = fig.canvas.get_renderer()
-    placed = []
-    for text in texts:
-        for _ in range(200):
-            box = text.get_window_extent(renderer).expanded(1.0, 1.15)
-            if not any(box.overlaps(other) for other in placed):
-                break
-            x, y = text.get_position()
-            x_disp, y_disp = ax.transData.transform((x, y))
-            text.set_position(ax.transData.inverted().transform((x_disp, y_disp + 3)))
-        placed.append(text.get_window_extent(renderer).expanded(1.0, 1.15))
+class FreeSpace:
+    """A raster of the axes in display pixels marking what is drawn, to put labels where nothing is."""
+
+    PAD = 5  # pixels kept clear around a label
+
+    def __init__(self, fig, ax):
+        self.fig, self.ax = fig, ax
+        self.renderer = fig.canvas.get_renderer()
+        box = ax.bbox
+        self.x0, self.y0 = box.x0, box.y0
+        self.width, self.height = int(box.width), int(box.height)
+        self.occupied = np.zeros((self.height, self.width), dtype=bool)
+
+    def to_pixels(self, xs, ys):
+        points = self.ax.transData.transform(np.column_stack([xs, ys]))
+        return points[:, 0] - self.x0, points[:, 1] - self.y0
+
+    def mark_polyline(self, xs, ys):
+        """Marks a polyline given in data coordinates, densified to one point per pixel."""
+        px, py = self.to_pixels(np.asarray(xs, float), np.asarray(ys, float))
+        if len(px) > 1:
+            steps = np.maximum(1, np.ceil(np.hypot(np.diff(px), np.diff(py)))).astype(int)
+            t = np.concatenate([np.arange(n) / n + i for i, n in enumerate(steps)] + [[len(px) - 1]])
+            px = np.interp(t, np.arange(len(px)), px)
+            py = np.interp(t, np.arange(len(py)), py)
+        cols, rows = np.round(px).astype(int), np.round(py).astype(int)
+        keep = (cols >= 0) & (cols < self.width) & (rows >= 0) & (rows < self.height)
+        self.occupied[rows[keep], cols[keep]] = True
+
+    def mark_box(self, bbox):
+        c0, c1 = int(np.floor(bbox.x0 - self.x0)), int(np.ceil(bbox.x1 - self.x0))
+        r0, r1 = int(np.floor(bbox.y0 - self.y0)), int(np.ceil(bbox.y1 - self.y0))
+        self.occupied[max(r0, 0):max(r1, 0), max(c0, 0):max(c1, 0)] = True
+
+    def text_size(self, text):
+        extent = text.get_window_extent(self.renderer)
+        return int(np.ceil(extent.width)), int(np.ceil(extent.height))
+
+    def free_lower_lefts(self, w, h):
+        """Boolean array [row, col]: a w x h box with its lower left corner at (col, row), plus PAD all round,
+        lies inside the axes and covers nothing marked."""
+        wp, hp = w + 2 * self.PAD, h + 2 * self.PAD
+        if wp > self.width or hp > self.height:
+            return np.zeros((0, 0), dtype=bool)
+        s = np.zeros((self.height + 1, self.width + 1), dtype=np.int64)
+        s[1:, 1:] = self.occupied.cumsum(0).cumsum(1)
+        count = s[hp:, wp:] - s[:-hp, wp:] - s[hp:, :-wp] + s[:-hp, :-wp]
+        return count == 0  # index [row, col] of the padded box; the text starts PAD further in
+
+    def place(self, text, score, allowed=None):
+        """Moves `text` (ha=left, va=bottom) to the free position of least score(x0, y0, x1, y1) (arrays, in
+        axes pixels), and marks it. Returns its box in axes pixels, or None when nothing is free."""
+        w, h = self.text_size(text)
+        free = self.free_lower_lefts(w, h)
+        if allowed is not None and free.size:
+            free &= allowed(w, h, free.shape)
+        rows, cols = np.nonzero(free)
+        if len(rows) == 0:
+            return None
+        x0, y0 = cols + self.PAD, rows + self.PAD
+        best = int(np.argmin(score(x0, y0, x0 + w, y0 + h)))
+        bx, by = x0[best], y0[best]
+        xy = self.ax.transData.inverted().transform((bx + self.x0, by + self.y0))
+        text.set_position(xy)
+        self.occupied[max(by - 2, 0):by + h + 2, max(bx - 2, 0):bx + w + 2] = True
+        return bx, by, bx + w, by + h
 
 
 def draw(levels, data, title, cylinders):
     z = data["z_m"]
     fig, ax = plt.subplots(figsize=(9, 5.4), dpi=150)
     swz_column = "r_s3_deg" if "r_s3_deg" in levels else "r_s2_deg"
-    ax.fill_between(z, 0, data[swz_column], color=SWZ_COLOUR, alpha=0.55, linewidth=0, zorder=1)
+    swz = data[swz_column]
+    ax.fill_between(z, 0, swz, color=SWZ_COLOUR, alpha=0.55, linewidth=0, zorder=1)
     handles = []
     for column, label, colour in LEVELS:
         if column in levels:
-            (line,) = ax.plot(z, data[column], color=colour, linewidth=1.6, label=label, zorder=3)
+            (line,) = ax.plot(z, data[column], color=colour, linewidth=1.6, label=label, zorder=3, clip_on=False,
+                              marker="o" if len(z) == 1 else None)
             handles.append(line)
-    swz_label = "SWZ (area under S3)" if swz_column == "r_s3_deg" else "SWZ (area under S2; no S3 computed)"
+    swz_label = "SWZ (area under S3)" if swz_column == "r_s3_deg" else "SWZ (area under S2; S3 not computed)"
+    if max(swz) == 0:
+        swz_label += ": empty"
     handles.append(Patch(facecolor=SWZ_COLOUR, alpha=0.55, label=swz_label))
 
-    z_lo, z_hi = min(z), max(z)
+    z_lo = min([min(z)] + [c["z_min_m"] for _, _, _, c in cylinders])
+    z_hi = max([max(z)] + [c["z_max_m"] for _, _, _, c in cylinders])
     if z_hi == z_lo:
         z_lo, z_hi = z_lo - 0.05, z_hi + 0.05
     r_top = max(max(data[c]) for c in levels)
@@ -192,33 +253,90 @@ def draw(levels, data, title, cylinders):
     ax.set_xlim(z_lo, z_hi)
     ax.set_ylim(0, r_top * 1.08 if r_top > 0 else 1.0)
 
-    # "SWZ" inside the shaded area: at the slice where the area is tallest, at a third of its height.
-    swz = data[swz_column]
-    peak = max(range(len(z)), key=lambda i: swz[i])
-    if swz[peak] > 0:
-        ax.text(z[peak], swz[peak] * 0.3, "SWZ", ha="center", va="center", fontsize=13, fontweight="bold",
-                color="#1b5e20", zorder=2)
-
-    texts = []
-    for _, colour, label, c in cylinders:
+    edges = []
+    for _, colour, _, c in cylinders:
         ax.add_patch(Rectangle((c["z_min_m"], 0), c["z_max_m"] - c["z_min_m"], c["radius_deg"], fill=False,
                                edgecolor=colour, linestyle=":", linewidth=1.8, zorder=4))
-        texts.append(ax.text(c["z_min_m"], c["radius_deg"], " " + label, ha="left", va="bottom", fontsize=8,
-                             color=colour, zorder=5,
-                             bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none",
-                                       alpha=0.8)))
-        handles.append(Rectangle((0, 0), 1, 1, fill=False, edgecolor=colour, linestyle=":", linewidth=1.8,
-                                 label="cylinder: " + label))
+        edges.append(([c["z_min_m"], c["z_min_m"], c["z_max_m"], c["z_max_m"]],
+                      [0, c["radius_deg"], c["radius_deg"], 0]))
 
     ax.set_xlabel("z (m)")
     ax.set_ylabel("radius of the SWZ disk (deg)")
-    ax.set_title(title)
+    ax.set_title("\n".join(textwrap.wrap(title, 90)) if len(title) > 90 else title)
     ax.grid(True, color="0.88", linewidth=0.6, zorder=0)
     ax.set_axisbelow(True)
-    ax.legend(handles=handles, loc="upper right", fontsize=8.5, framealpha=0.95)
+    legend = ax.legend(handles=handles, loc="best", fontsize=8.5, framealpha=0.95)
     fig.tight_layout()
-    if texts:
-        place_cylinder_labels(fig, ax, texts)
+    fig.canvas.draw()  # fixes the layout and the legend's place
+
+    space = FreeSpace(fig, ax)
+    for column in levels:
+        space.mark_polyline(z, data[column])
+    for xs, ys in edges:
+        space.mark_polyline(xs, ys)
+    space.mark_box(legend.get_window_extent(space.renderer))
+
+    # "SWZ" inside the shaded area, as near its centroid as it fits; else outside, pointing at the centroid.
+    area = sum((z[i + 1] - z[i]) * (swz[i] + swz[i + 1]) / 2 for i in range(len(z) - 1))
+    if area > 0:
+        z_bar = sum((z[i + 1] - z[i]) * (z[i] * swz[i] + z[i + 1] * swz[i + 1]) / 2
+                    for i in range(len(z) - 1)) / area
+        r_bar = sum((z[i + 1] - z[i]) * (swz[i] ** 2 + swz[i + 1] ** 2) / 4 for i in range(len(z) - 1)) / area
+        cx, cy = space.to_pixels([z_bar], [r_bar])
+        cx, cy = cx[0], cy[0]
+        text = ax.text(0, 0, "SWZ", ha="left", va="bottom", fontsize=13, fontweight="bold", color="#1b5e20",
+                       zorder=2)
+        # The height of the shaded area at each pixel column, in pixels.
+        columns = np.arange(space.width) + 0.5
+        col_z = ax.transData.inverted().transform(np.column_stack([columns + space.x0,
+                                                                   np.full(space.width, space.y0)]))[:, 0]
+        _, top = space.to_pixels(col_z, np.interp(col_z, z, swz, left=0, right=0))
+
+        def inside(w, h, shape):
+            rows, cols = shape
+            lowest_top = np.lib.stride_tricks.sliding_window_view(top, w + 2 * space.PAD).min(axis=1)[:cols]
+            # padded box [row, row + h + 2 PAD) must end below the curve
+            return (np.arange(rows)[:, None] + h + 2 * space.PAD) <= lowest_top[None, :]
+
+        def near_centroid(x0, y0, x1, y1):
+            return np.hypot((x0 + x1) / 2 - cx, (y0 + y1) / 2 - cy)
+
+        if space.place(text, near_centroid, inside) is None:
+            box = space.place(text, near_centroid)  # somewhere free, with an arrow to the centroid
+            text.remove()
+            if box is not None:
+                ax.annotate("SWZ", xy=(z_bar, r_bar), xytext=text.get_position(), ha="left", va="bottom",
+                            fontsize=13, fontweight="bold", color="#1b5e20", zorder=6,
+                            arrowprops=dict(arrowstyle="->", color="#1b5e20", linewidth=1))
+
+    # The cylinders' labels: as near the top edge of their rectangle as they fit, with a leader line when
+    # not right at it.
+    style = dict(ha="left", va="bottom", fontsize=8, zorder=6)
+    for _, colour, label, c in cylinders:
+        (xa, xb), (yt, _) = space.to_pixels([c["z_min_m"], c["z_max_m"]], [c["radius_deg"], 0])
+        frame = dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=colour, linewidth=0.6, alpha=0.9)
+        text = ax.text(0, 0, label, color=colour, bbox=frame, **style)
+
+        def distance(x0, y0, x1, y1, xa=xa, xb=xb, yt=yt):
+            dx = np.maximum(0, np.maximum(x0 - xb, xa - x1))
+            dy = np.maximum(0, np.maximum(y0 - yt, yt - y1))
+            return np.hypot(dx, dy) + np.where(y1 < yt, 25, 0)  # rather above the edge than below it
+
+        box = space.place(text, distance)
+        if box is None:  # nowhere free: just above the top left corner
+            text.set_position((c["z_min_m"], c["radius_deg"]))
+            continue
+        x0, y0, x1, y1 = box
+        if distance(*(np.array([v]) for v in box))[0] <= 8:
+            continue
+        text.remove()
+        target_x = min(max((x0 + x1) / 2, xa), xb)
+        target = ax.transData.inverted().transform((target_x + space.x0, yt + space.y0))
+        ax.annotate(label, xy=target, xytext=text.get_position(), color=colour, bbox=frame,
+                    arrowprops=dict(arrowstyle="-", color=colour, linewidth=0.8, shrinkA=0, shrinkB=0),
+                    **style)
+        start = ax.transData.inverted().transform(((x0 + x1) / 2 + space.x0, (y0 + y1) / 2 + space.y0))
+        space.mark_polyline([start[0], target[0]], [start[1], target[1]])
     return fig
 
 
@@ -269,6 +387,9 @@ def main():
         folder = os.path.dirname(prefix) or "."
         if not os.path.isdir(folder):
             raise InputProblem(folder, "no such folder for the output")
+        for target in (prefix + ".png", prefix + ".svg"):
+            if os.path.isdir(target):
+                raise InputProblem(target, "is a folder")
         fig = draw(levels, data, args.title if args.title is not None else title, cylinders)
         save(fig, prefix)
     except InputProblem as e:
