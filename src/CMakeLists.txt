@@ -12,6 +12,7 @@ add_library(swz
   swz_run.cpp
   units.cpp
   cylinders.cpp
+  path_check.cpp
   collision_pairs.cpp
   pose_sampling.cpp
   joint_limits.cpp
@@ -37,6 +38,7 @@ add_executable(swz_cli
   cli/pose_json.cpp
   cli/cmd_collision_list.cpp
   cli/cmd_compare.cpp
+  cli/cmd_path.cpp
 )
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

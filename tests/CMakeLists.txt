@@ -12,6 +12,7 @@ add_executable(swz_tests
   interference_test.cpp
   s3_search_test.cpp
   cylinders_test.cpp
+  path_check_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -61,6 +61,17 @@ for key in ("largest_volume", "for_height", "for_radius"):
 assert c["for_height"]["height_m"] >= 0.3 - 1e-9 and abs(c["for_radius"]["radius_deg"] - 10) < 1e-9
 PY
 
+# swz path against the cylinder run's table.
+"$swz" path --results "$tmp/cyl" --from 0,0,0.7 --to 5deg,-3,0.9m > "$tmp/path.json" || fail "path exit code"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['inside_swz_table'] and d['verified_safe'], d" \
+  "$tmp/path.json" && pass || fail "path inside the SWZ"
+printf 'alpha_deg,beta_deg,z_m\n0,0,0.7\n5,0,0.8\n60,0,0.8\n' > "$tmp/poses.csv"
+"$swz" path --results "$tmp/cyl" --poses "$tmp/poses.csv" > "$tmp/path2.json" || fail "path --poses exit code"
+python3 -c "
+import json,sys; d=json.load(open(sys.argv[1])); s=d['segments']
+assert len(s)==2 and s[0]['verified_safe'] and s[0]['inside_swz_table'] and not s[1]['verified_safe'] and not s[1]['inside_swz_table']
+assert 'first_failure' in s[1], d" "$tmp/path2.json" && pass || fail "path --poses verdicts"
+
 # S3 and the cross-check.
 "$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" 2>/dev/null | head -1 | grep -q "r_s3" \
   && fail "--skip-s3 still has r_s3" || pass
@@ -117,6 +128,11 @@ bad "unknown collision method" run "${small[@]}" --collision gjk
 bad "negative cylinder height" run "${small[@]}" --cylinder-height -1
 bad "cylinder radius as a length" run "${small[@]}" --cylinder-radius 3mm
 bad "unknown search method" run "${small[@]}" --method grid
+bad "path without --to" path --from 0,0,0.9 --results "$tmp/cyl"
+bad "path pose with two values" path --from 0,0 --to 1,1,0.9 --results "$tmp/cyl"
+bad "path without results" path --from 0,0,0.9 --to 1,1,0.9 --results "$tmp/nowhere"
+printf 'a,b\n1,2\n' > "$tmp/badposes.csv"
+bad "path bad poses CSV" path --poses "$tmp/badposes.csv" --results "$tmp/cyl"
 bad "missing SRDF" run "${small[@]}" --srdf "$tmp/nope.srdf"
 grep -q "nope.srdf" "$tmp/bad_err.txt" && pass || fail "missing SRDF not named"
 "$swz" run "$tmp/nope.urdf" > /dev/null 2> "$tmp/err.txt"

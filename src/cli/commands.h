@@ -21,5 +21,7 @@ std::function<int()> AddPoseCommand(CLI::App& app);
 std::function<int()> AddCollisionListCommand(CLI::App& app);
 /// Registers `swz compare`.
 std::function<int()> AddCompareCommand(CLI::App& app);
+/// Registers `swz path`.
+std::function<int()> AddPathCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const auto pose = swz::cli::AddPoseCommand(app);
   const auto collision_list = swz::cli::AddCollisionListCommand(app);
   const auto compare = swz::cli::AddCompareCommand(app);
+  const auto path = swz::cli::AddPathCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("pose")) return pose();
     if (app.got_subcommand("collision-list")) return collision_list();
     if (app.got_subcommand("compare")) return compare();
+    if (app.got_subcommand("path")) return path();
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";
     return 2;

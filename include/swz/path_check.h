@@ -1,0 +1,42 @@
+// Is a straight path in (alpha, beta, z) safe? Two independent answers: from a run's SWZ table, and by
+// evaluating S1, S2 and S3 densely along the path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swz/interference.h"
+#include "swz/kinematics.h"
+#include "swz/slice_search.h"
+
+namespace swz {
+
+/// A run's SWZ radii per slice (increasing z_m, uniform step).
+struct SwzTable {
+  std::vector<double> z_m;
+  std::vector<double> radius_rad;
+};
+
+/// The segment against the table. Between two slices the smaller radius counts; outside the table's z
+/// range nothing is inside. The disk radius along a straight segment is convex in its parameter, so
+/// checking the ends of the pieces between slices is exact for this model.
+struct TableVerdict {
+  bool inside = false;
+  PlatformPose first_outside;  ///< The first piece end found outside (when !inside).
+};
+TableVerdict SegmentInsideTable(const SwzTable& table, const PlatformPose& from, const PlatformPose& to);
+
+/// The segment checked pose by pose, at most a quarter angular step and a quarter heave step apart:
+/// reachable, S2 of the sign it has at (0, 0, z), joints within limits, no listed pair interfering.
+struct DenseVerdict {
+  bool safe = false;
+  int samples = 0;
+  PlatformPose first_failure;  ///< When !safe.
+  LimitKind limit = LimitKind::kNone;
+  std::string element;  ///< Pair or joint, when the limit is interference or a joint limit.
+};
+DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mode, CollisionBackend collision,
+                                 const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
+                                 double z_step_m);
+
+}  // namespace swz
