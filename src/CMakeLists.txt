@@ -13,6 +13,7 @@ add_library(swz
   units.cpp
   cylinders.cpp
   path_check.cpp
+  scene_export.cpp
   collision_pairs.cpp
   pose_sampling.cpp
   joint_limits.cpp
@@ -26,7 +27,7 @@ target_include_directories(swz
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl)
+target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp)
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

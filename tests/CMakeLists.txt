@@ -13,8 +13,9 @@ add_executable(swz_tests
   s3_search_test.cpp
   cylinders_test.cpp
   path_check_test.cpp
+  scene_export_test.cpp
 )
-target_link_libraries(swz_tests PRIVATE swz GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

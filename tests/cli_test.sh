@@ -157,6 +157,9 @@ assert len(boxes) >= 8
 for b in boxes:
     assert len(b["centre_m"]) == 3 and len(b["rotation"]) == 3 and len(b["half_extents_m"]) == 3
 PY
+"$swz" pose --alpha 5 --z 0.9 --scene "$tmp/pose.glb" > /dev/null && [ -s "$tmp/pose.glb" ] && pass || fail "pose --scene"
+"$swz" pose --z 0.9 --scene "$tmp/pose.xyz" > /dev/null 2>&1; [ $? -eq 2 ] && [ ! -e "$tmp/pose.xyz" ] && pass \
+  || fail "pose --scene with an unknown format"
 "$swz" pose --z 2 > "$tmp/far.json" && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['reachable'] is False" \
   "$tmp/far.json" && pass || fail "unreachable pose"
 "$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"

@@ -1,11 +1,16 @@
 // swz pose: everything about one pose, as JSON on standard output.
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "cli/pose_json.h"
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/link_poses.h"
+#include "swz/scene_export.h"
 #include "swz/srdf_loader.h"
 #include "swz/units.h"
 
@@ -17,6 +22,7 @@ struct PoseArguments {
   std::string alpha = "0", beta = "0", z;
   std::string branch = "out";
   std::string srdf;
+  std::string scene;
 };
 
 int RunPose(const PoseArguments& args) {
@@ -24,7 +30,23 @@ int RunPose(const PoseArguments& args) {
   const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
                           ParseLength(args.z, "--z")};
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
-  std::cout << PoseJson(model, SolvePose(model, pose, mode)).dump(2) << "\n";
+  const PoseSolution solution = SolvePose(model, pose, mode);
+  const nlohmann::json report = PoseJson(model, solution);
+  if (!args.scene.empty()) {
+    if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
+    // Shapes of every interfering pair in red.
+    std::vector<std::vector<bool>> red(kNumBodies);
+    for (int b = 0; b < kNumBodies; ++b) red[b].assign(model.bodies[b].shapes.size(), false);
+    InterferenceChecker checker(model, CollisionBackend::kFcl);
+    checker.SetBodyPoses(BodyPoses(model, solution));
+    for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
+      if (!checker.Check(k).interferes) continue;
+      const ShapePair& p = checker.pairs()[k];
+      red[p.body_a][p.shape_a] = red[p.body_b][p.shape_b] = true;
+    }
+    ExportScene(model, solution, red, args.scene);
+  }
+  std::cout << report.dump(2) << "\n";
   return 0;
 }
 
@@ -41,6 +63,8 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--z", args->z, "Heave z (length; bare number = m)")->required();
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
   cmd->add_option("--srdf", args->srdf, "Collision list and ball cones [default: the URDF's path with .srdf]");
+  cmd->add_option("--scene", args->scene,
+                  "Also export the collision shapes at this pose (.gltf, .glb, .obj, .stl, .ply; interfering red)");
   return [args]() { return RunPose(*args); };
 }
 

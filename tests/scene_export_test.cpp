@@ -1,0 +1,66 @@
+// Scene export: what assimp reads back is the collision geometry at the pose.
+#include "swz/scene_export.h"
+
+#include <gtest/gtest.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <filesystem>
+
+#include "swz/error.h"
+#include "swz/link_poses.h"
+#include "swz/srdf_loader.h"
+#include "test_robots.h"
+
+namespace swz {
+namespace {
+
+TEST(SceneExport, ReimportedMeshesAreTheBoxesAtThePose) {
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  const PoseSolution s = SolvePose(model, {DegToRad(10), DegToRad(-5), 0.9}, {Branch::kOut, Branch::kOut, Branch::kOut});
+  ASSERT_TRUE(s.reachable);
+  const auto X = BodyPoses(model, s);
+  size_t shapes = 0;
+  Eigen::AlignedBox3d bounds;
+  for (int b = 0; b < kNumBodies; ++b) {
+    for (const CollisionShape& shape : model.bodies[b].shapes) {
+      ++shapes;
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5);
+        bounds.extend(X[b] * shape.X_BodyShape * corner.cwiseProduct(shape.box_size_m));
+      }
+    }
+  }
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "swz_scene_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"robot.obj", "robot.gltf", "robot.glb", "robot.stl", "robot.ply"}) {
+    const std::string path = (dir / name).string();
+    ExportScene(model, s, {}, path);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+    ASSERT_NE(scene, nullptr) << name << ": " << importer.GetErrorString();
+    size_t triangles = 0;
+    Eigen::AlignedBox3d read;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      triangles += scene->mMeshes[m]->mNumFaces;
+      for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
+        const aiVector3D& p = scene->mMeshes[m]->mVertices[v];
+        read.extend(Eigen::Vector3d(p.x, p.y, p.z));
+      }
+    }
+    EXPECT_EQ(triangles, 12 * shapes) << name;  // every box, 12 triangles each
+    EXPECT_LT((read.min() - bounds.min()).norm() + (read.max() - bounds.max()).norm(), 1e-5) << name;
+  }
+  // Nothing but the scene files (and their companions) is left in the folder.
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().filename().string().rfind(".swz_scene_", 0), 0u) << entry.path();
+  }
+  EXPECT_THROW(ExportScene(model, s, {}, (dir / "robot.xyz").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swz
