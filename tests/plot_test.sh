@@ -8,7 +8,7 @@ trap 'rm -rf "$tmp"' EXIT
 tools/plot_swz.py "$tmp/r" > /dev/null || { echo "FAIL: plot exit code"; exit 1; }
 head -c 8 "$tmp/r/swz_fig5.png" | od -An -c | grep -q "P   N   G" || { echo "FAIL: not a PNG"; exit 1; }
 grep -q "<svg" "$tmp/r/swz_fig5.svg" || { echo "FAIL: not an SVG"; exit 1; }
-tools/plot_limiting_poses.py "$tmp/r" --swz "$swz" > "$tmp/limits.txt" || { echo "FAIL: limiting poses exit code"; exit 1; }
+tools/plot_swz.py "$tmp/r" --limiting-poses --swz "$swz" > "$tmp/limits.txt" || { echo "FAIL: limiting poses exit code"; exit 1; }
 for level in s1 s2 s3; do
   head -c 8 "$tmp/r/limiting_$level.png" | od -An -c | grep -q "P   N   G" || { echo "FAIL: no limiting_$level.png"; exit 1; }
   /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['reachable'], d" \

@@ -371,6 +371,9 @@ def main():
                         "(default: RESULTS_DIR/swz_fig5)")
     parser.add_argument("--title", metavar="TEXT", help="figure title "
                         "(default: '<robot.name> (<branch> branch): safe working zone')")
+    parser.add_argument("--limiting-poses", action="store_true",
+                        help="also draw the run's S1, S2, S3 limiting poses (tools/plot_limiting_poses.py)")
+    parser.add_argument("--swz", default="build/src/swz", help="the swz program, for --limiting-poses")
     args = parser.parse_args()
 
     try:
@@ -395,6 +398,10 @@ def main():
     except InputProblem as e:
         fail(str(e))
     print(f"{prefix}.png\n{prefix}.svg")
+    if args.limiting_poses:
+        import subprocess
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_limiting_poses.py")
+        sys.exit(subprocess.run([sys.executable, script, args.results_dir, "--swz", args.swz]).returncode)
 
 
 if __name__ == "__main__":
