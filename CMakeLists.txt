@@ -12,6 +12,7 @@ endif()
 option(SWZ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SWZ_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
 option(SWZ_WERROR "Treat compiler warnings as errors" ON)
+option(SWZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -28,6 +29,13 @@ find_package(nlohmann_json 3 REQUIRED)
 set(SWZ_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SWZ_WERROR)
   list(APPEND SWZ_WARNINGS -Werror)
+endif()
+
+if(SWZ_SANITIZE)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ under the sanitizers.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_subdirectory(src)

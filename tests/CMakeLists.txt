@@ -42,11 +42,14 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
 
-# Another project finds the installed package and calls the engine.
+# Another project finds the installed package and calls the engine (not in a sanitizer build, whose
+# library needs the sanitizer runtime in the consumer too).
+if(NOT SWZ_SANITIZE)
 add_test(NAME cmake_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
 set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
+endif()
 
 # The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).
 add_test(NAME plot_swz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:swz_cli>

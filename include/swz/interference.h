@@ -33,8 +33,8 @@ struct PairVerdict {
   bool disagree() const { return fcl_checked && triangle_checked && fcl_interferes != triangle_interferes; }
 };
 
-/// Per-thread scratch: one FCL object per collision shape, placed by SetBodyPoses. Built from a model
-/// that must outlive it. Not thread-safe; make one per thread.
+/// Per-thread scratch: one FCL object per collision shape (copied from the model), placed by
+/// SetBodyPoses. Not thread-safe; make one per thread.
 class InterferenceChecker {
  public:
   InterferenceChecker(const RobotModel& model, CollisionBackend backend);

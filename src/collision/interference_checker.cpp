@@ -106,7 +106,7 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
 
 struct ShapeSlot {
   int body = 0;
-  const CollisionShape* shape = nullptr;
+  CollisionShape shape;  ///< A copy: the checker does not depend on the model outliving it.
   double bounding_radius_m = 0;
   Capsule capsule;
   std::unique_ptr<fcl::CollisionObjectd> object;
@@ -126,7 +126,7 @@ struct InterferenceChecker::Impl {
   ShapeSlot& Slot(int body, int shape) {
     ShapeSlot& slot = slots[first_slot[body] + shape];
     if (slot.pose_stale) {
-      slot.X_B_Shape = X_B_Body[slot.body] * slot.shape->X_BodyShape;
+      slot.X_B_Shape = X_B_Body[slot.body] * slot.shape.X_BodyShape;
       slot.pose_stale = false;
     }
     return slot;
@@ -151,7 +151,7 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
     for (const CollisionShape& shape : model.bodies[b].shapes) {
       ShapeSlot slot;
       slot.body = b;
-      slot.shape = &shape;
+      slot.shape = shape;
       slot.bounding_radius_m = BoundingRadius(shape);
       slot.capsule = BoundingCapsule(shape);
       slot.object = std::make_unique<fcl::CollisionObjectd>(MakeGeometry(shape));
@@ -211,7 +211,7 @@ PairVerdict InterferenceChecker::Check(int k) {
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
   PairVerdict v;
-  const bool boxes = a.shape->type == CollisionShape::Type::kBox && b.shape->type == CollisionShape::Type::kBox;
+  const bool boxes = a.shape.type == CollisionShape::Type::kBox && b.shape.type == CollisionShape::Type::kBox;
   const bool use_triangles = boxes && backend_ != CollisionBackend::kFcl;
   if (backend_ != CollisionBackend::kTriangle || !use_triangles) {
     fcl::CollisionRequestd request;
@@ -222,7 +222,7 @@ PairVerdict InterferenceChecker::Check(int k) {
   }
   if (use_triangles) {
     const collision::BoxPairVerdict t = collision::BoxesInterfereByTriangles(
-        a.X_B_Shape, 0.5 * a.shape->box_size_m, b.X_B_Shape, 0.5 * b.shape->box_size_m);
+        a.X_B_Shape, 0.5 * a.shape.box_size_m, b.X_B_Shape, 0.5 * b.shape.box_size_m);
     v.triangle_checked = true;
     v.triangle_interferes = t.interferes();
     v.contained = t.a_inside_b || t.b_inside_a;
