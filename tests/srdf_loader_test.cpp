@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "input_error_matchers.h"
+#include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/kinematics.h"
 #include "swz/link_poses.h"
@@ -30,8 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+constexpr double kDeg = DegToRad(1.0);
 
 const std::string kShippedUrdf = std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.urdf";
 const std::string kShippedSrdf = std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.srdf";

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "input_error_matchers.h"
+#include "swz/angles.h"
 #include "swz/error.h"
 
 #ifndef SWZ_SOURCE_DIR
@@ -26,8 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180;
+constexpr double kDeg = DegToRad(1.0);
 
 const std::string kShipped = std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.urdf";
 const std::string kRelabelled = std::string(SWZ_SOURCE_DIR) + "/tests/data/3rrs_iztech_relabelled.urdf";
