@@ -14,6 +14,7 @@ add_library(swz
   cylinders.cpp
   path_check.cpp
   scene_export.cpp
+  triangle_mesh.cpp
   collision_pairs.cpp
   pose_sampling.cpp
   joint_limits.cpp

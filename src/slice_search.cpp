@@ -165,19 +165,21 @@ class RayEvaluator {
   void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, RayPoint* point) {
     const auto X_B_Body = BodyPoses(model_, scratch_);
     // Joint limits.
-    const auto joints = JointLimitStates(model_, scratch_, X_B_Body);
-    for (const JointLimitState& j : joints) {
-      if (j.margin_rad < 0) {
-        point->ok = false;
-        point->limit = LimitKind::kJointLimit;
-        point->leg = j.leg;
-        point->element = *j.name;
-        return;
+    if (options_.joint_limits) {
+      const auto joints = JointLimitStates(model_, scratch_, X_B_Body);
+      for (const JointLimitState& j : joints) {
+        if (j.margin_rad < 0) {
+          point->ok = false;
+          point->limit = LimitKind::kJointLimit;
+          point->leg = j.leg;
+          point->element = *j.name;
+          return;
+        }
+        const double rate = j.kind == JointKind::kActive    ? rates.theta_rate
+                            : j.kind == JointKind::kPassive ? rates.theta_rate + rates.phi_rate
+                                                            : rates.phi_rate + rates.angular_speed;
+        point->safe_step_rad = std::min(point->safe_step_rad, j.margin_rad / rate);
       }
-      const double rate = j.kind == JointKind::kActive    ? rates.theta_rate
-                          : j.kind == JointKind::kPassive ? rates.theta_rate + rates.phi_rate
-                                                          : rates.phi_rate + rates.angular_speed;
-      point->safe_step_rad = std::min(point->safe_step_rad, j.margin_rad / rate);
     }
     // Interference over the collision list.
     checker_->SetBodyPoses(X_B_Body);

@@ -3,6 +3,7 @@
 #include "swz/urdf_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "swz/error.h"
+#include "swz/triangle_mesh.h"
 
 namespace swz {
 namespace {
@@ -187,6 +189,10 @@ class Loader {
   void FoldFixed(const LinkPtr& link, const Eigen::Isometry3d& X_BodyLink, BodyModel* body,
                  LinkPoses* poses) const;
   void AddShapes(const urdf::Link& link, const Eigen::Isometry3d& X_BodyLink, BodyModel* body) const;
+  /// One <collision> or <visual> geometry, posed in the body frame; meshes are read (assimp).
+  mutable std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const TriangleMesh>> mesh_cache_;
+  CollisionShape ReadShape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link_name,
+                           int index, const Eigen::Isometry3d& X_BodyLink, const std::string& element) const;
   std::string ResolveMesh(const std::string& filename, const std::string& element) const;
 
   /// The moving (non-fixed) child joints of a body's defining link.
@@ -301,57 +307,75 @@ void Loader::AddShapes(const urdf::Link& link, const Eigen::Isometry3d& X_BodyLi
     const urdf::CollisionSharedPtr& c = link.collision_array[k];
     const std::string element = "link " + Q(link.name) + " collision " + std::to_string(k);
     if (!c || !c->geometry) Fail(element + ": no geometry");
-    CollisionShape s;
-    s.link_name = link.name;
-    s.index_in_link = static_cast<int>(k);
-    s.X_BodyShape = X_BodyLink * ToIsometry(c->origin, element);
-    CheckFinite(s.X_BodyShape.translation(), element + ": composed origin");
-    const urdf::Geometry& g = *c->geometry;
-    switch (g.type) {
-      case urdf::Geometry::BOX: {
-        const auto& box = static_cast<const urdf::Box&>(g);
-        s.type = CollisionShape::Type::kBox;
-        s.box_size_m = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-        if (!s.box_size_m.allFinite() || (s.box_size_m.array() <= 0).any()) {
-          Fail(element + ": box size must be positive, got " + Vec(s.box_size_m));
-        }
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cyl = static_cast<const urdf::Cylinder&>(g);
-        s.type = CollisionShape::Type::kCylinder;
-        s.radius_m = cyl.radius;
-        s.length_m = cyl.length;
-        if (!(s.radius_m > 0) || !(s.length_m > 0) || !std::isfinite(s.radius_m) ||
-            !std::isfinite(s.length_m)) {
-          Fail(element + ": cylinder radius and length must be positive, got " + Num(s.radius_m) + ", " +
-               Num(s.length_m));
-        }
-        break;
-      }
-      case urdf::Geometry::SPHERE: {
-        const auto& sph = static_cast<const urdf::Sphere&>(g);
-        s.type = CollisionShape::Type::kSphere;
-        s.radius_m = sph.radius;
-        if (!(s.radius_m > 0) || !std::isfinite(s.radius_m)) {
-          Fail(element + ": sphere radius must be positive, got " + Num(s.radius_m));
-        }
-        break;
-      }
-      case urdf::Geometry::MESH: {
-        const auto& mesh = static_cast<const urdf::Mesh&>(g);
-        s.type = CollisionShape::Type::kMesh;
-        s.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
-        if (!s.mesh_scale.allFinite() || (s.mesh_scale.array() == 0).any()) {
-          Fail(element + ": mesh scale must be finite and non-zero, got " + Vec(s.mesh_scale));
-        }
-        s.mesh_path = ResolveMesh(mesh.filename, element);
-        break;
-      }
-      default: Fail(element + ": unknown geometry type");
-    }
-    body->shapes.push_back(std::move(s));
+    body->shapes.push_back(ReadShape(*c->geometry, c->origin, link.name, static_cast<int>(k), X_BodyLink, element));
   }
+  for (size_t k = 0; k < link.visual_array.size(); ++k) {
+    const urdf::VisualSharedPtr& v = link.visual_array[k];
+    const std::string element = "link " + Q(link.name) + " visual " + std::to_string(k);
+    if (!v || !v->geometry) Fail(element + ": no geometry");
+    body->visuals.push_back(ReadShape(*v->geometry, v->origin, link.name, static_cast<int>(k), X_BodyLink, element));
+  }
+}
+
+CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link_name,
+                                 int index, const Eigen::Isometry3d& X_BodyLink, const std::string& element) const {
+  CollisionShape s;
+  s.link_name = link_name;
+  s.index_in_link = index;
+  s.X_BodyShape = X_BodyLink * ToIsometry(origin, element);
+  CheckFinite(s.X_BodyShape.translation(), element + ": composed origin");
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(g);
+      s.type = CollisionShape::Type::kBox;
+      s.box_size_m = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+      if (!s.box_size_m.allFinite() || (s.box_size_m.array() <= 0).any()) {
+        Fail(element + ": box size must be positive, got " + Vec(s.box_size_m));
+      }
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(g);
+      s.type = CollisionShape::Type::kCylinder;
+      s.radius_m = cyl.radius;
+      s.length_m = cyl.length;
+      if (!(s.radius_m > 0) || !(s.length_m > 0) || !std::isfinite(s.radius_m) ||
+          !std::isfinite(s.length_m)) {
+        Fail(element + ": cylinder radius and length must be positive, got " + Num(s.radius_m) + ", " +
+             Num(s.length_m));
+      }
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sph = static_cast<const urdf::Sphere&>(g);
+      s.type = CollisionShape::Type::kSphere;
+      s.radius_m = sph.radius;
+      if (!(s.radius_m > 0) || !std::isfinite(s.radius_m)) {
+        Fail(element + ": sphere radius must be positive, got " + Num(s.radius_m));
+      }
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(g);
+      s.type = CollisionShape::Type::kMesh;
+      s.mesh_scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      if (!s.mesh_scale.allFinite() || (s.mesh_scale.array() == 0).any()) {
+        Fail(element + ": mesh scale must be finite and non-zero, got " + Vec(s.mesh_scale));
+      }
+      s.mesh_path = ResolveMesh(mesh.filename, element);
+      // A file used by several elements (say <visual> and <collision>) at one scale is read once.
+      auto& cached = mesh_cache_[{s.mesh_path, {s.mesh_scale.x(), s.mesh_scale.y(), s.mesh_scale.z()}}];
+      try {
+        if (!cached) cached = LoadTriangleMesh(s.mesh_path, s.mesh_scale);
+      } catch (const InputError& e) {
+        Fail(element + ": " + e.what());
+      }
+      s.mesh = cached;
+      break;
+    }
+    default: Fail(element + ": unknown geometry type");
+  }
+  return s;
 }
 
 std::string Loader::ResolveMesh(const std::string& filename, const std::string& element) const {

@@ -26,12 +26,7 @@ RobotModel TwoBoxes(const Eigen::Vector3d& base_box_m, const Eigen::Vector3d& pl
   return model;
 }
 
-std::array<Eigen::Isometry3d, kNumBodies> PlatformAt(const Eigen::Isometry3d& X_B_Platform) {
-  std::array<Eigen::Isometry3d, kNumBodies> X;
-  X.fill(Eigen::Isometry3d::Identity());
-  X[static_cast<int>(BodyId::kPlatform)] = X_B_Platform;
-  return X;
-}
+using test::PlatformAt;
 
 Eigen::Isometry3d Shifted(double x, double y = 0, double z = 0, double yaw_rad = 0) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -1,6 +1,7 @@
 // Robots and pose samplers shared by the tests.
 #pragma once
 
+#include <array>
 #include <random>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ inline RobotModel IzmirInCode(double first_leg_azimuth_rad = 0) {
 }
 
 inline RobotModel IzmirFromUrdf() { return LoadRobotModel(SourcePath("robots/3rrs_iztech.urdf")); }
+
+/// Body poses with every body at B's origin except the platform, at X_B_Platform (for checker tests).
+inline std::array<Eigen::Isometry3d, kNumBodies> PlatformAt(const Eigen::Isometry3d& X_B_Platform) {
+  std::array<Eigen::Isometry3d, kNumBodies> X;
+  X.fill(Eigen::Isometry3d::Identity());
+  X[static_cast<int>(BodyId::kPlatform)] = X_B_Platform;
+  return X;
+}
 
 /// All 8 working modes.
 inline std::vector<WorkingMode> AllWorkingModes() {

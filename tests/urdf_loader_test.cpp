@@ -1,12 +1,14 @@
 // Tests of the URDF loader: the shipped İzmir robot, the same robot relabelled with other joint
 // conventions, and one inline URDF (Drake style) per refusal, the message matched by regex.
 #include "swz/urdf_loader.h"
+#include "swz/triangle_mesh.h"
 
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <functional>
 #include <regex>
 #include <string>
@@ -326,7 +328,20 @@ class MeshTest : public ::testing::Test {
     root_ = fs::path(::testing::TempDir()) / ("swz_mesh_" + std::to_string(::getpid()));
     fs::create_directories(root_ / "my_robot" / "urdf");
     fs::create_directories(root_ / "my_robot" / "meshes");
-    std::ofstream(root_ / "my_robot" / "meshes" / "bar.stl") << "solid bar\nendsolid bar\n";
+    // A closed tetrahedron, corners 0, e_x, e_y, e_z (mm-sized numbers, scaled by the URDF).
+    std::ofstream(root_ / "my_robot" / "meshes" / "bar.stl")
+        << "solid bar\n"
+        << Facet({0, 0, 0}, {0, 1, 0}, {1, 0, 0}) << Facet({0, 0, 0}, {1, 0, 0}, {0, 0, 1})
+        << Facet({0, 0, 0}, {0, 0, 1}, {0, 1, 0}) << Facet({1, 0, 0}, {0, 1, 0}, {0, 0, 1}) << "endsolid bar\n";
+    std::ofstream(root_ / "my_robot" / "meshes" / "empty.stl") << "solid empty\nendsolid empty\n";
+    std::ofstream(root_ / "my_robot" / "meshes" / "garbage.obj") << "this is not\x01 a mesh\n";
+  }
+  static std::string Facet(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    std::ostringstream out;
+    out << "facet normal 0 0 0\n outer loop\n";
+    for (const Eigen::Vector3d& v : {a, b, c}) out << "  vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    out << " endloop\nendfacet\n";
+    return out.str();
   }
   void TearDown() override { fs::remove_all(root_); }
 
@@ -356,7 +371,34 @@ TEST_F(MeshTest, PathsResolve) {
     EXPECT_EQ(s.mesh_path, Expected());
     EXPECT_TRUE(s.mesh_scale.isApprox(Eigen::Vector3d(1, 2, 3)));
     EXPECT_EQ(s.link_name, "leg1_active_link");
+    // The mesh is read, merged (4 corners, not 12) and scaled.
+    ASSERT_NE(s.mesh, nullptr);
+    EXPECT_EQ(s.mesh->vertices_S.size(), 4u);
+    EXPECT_EQ(s.mesh->triangles.size(), 4u);
+    EXPECT_TRUE(s.mesh->closed()) << s.mesh->closed_defect;
+    EXPECT_NEAR(MeshVolume_m3(*s.mesh), 1.0 * 2 * 3 / 6, 1e-12);
   }
+}
+
+TEST_F(MeshTest, VisualMeshesAreReadToo) {
+  TestRobot t = WithMesh("../meshes/bar.stl");
+  t.active_link_body[0] += "<visual><geometry><mesh filename=\"../meshes/bar.stl\" scale=\"1 2 3\"/></geometry></visual>";
+  const RobotModel m = Load(t, UrdfDir());
+  ASSERT_EQ(m.body(ActiveBody(0)).visuals.size(), 1u);
+  // One file at one scale is read once and shared.
+  EXPECT_EQ(m.body(ActiveBody(0)).visuals[0].mesh, m.body(ActiveBody(0)).shapes[0].mesh);
+  t.active_link_body[0] = "<visual><geometry><mesh filename=\"../meshes/nope.dae\"/></geometry></visual>";
+  EXPECT_TRUE(ThrowsInputError([&] { Load(t, UrdfDir()); },
+                               "^inline\\.urdf: link 'leg1_active_link' visual 0: mesh file '.*nope\\.dae'"));
+}
+
+TEST_F(MeshTest, EmptyAndUnreadableMeshesNameTheFile) {
+  EXPECT_TRUE(ThrowsInputError([&] { Load(WithMesh("../meshes/empty.stl"), UrdfDir()); },
+                               "^inline\\.urdf: link 'leg1_active_link' collision 0: .*/meshes/empty\\.stl: "
+                               "(mesh has no triangles|cannot read mesh \\(assimp: .*\\))$"));
+  EXPECT_TRUE(ThrowsInputError([&] { Load(WithMesh("../meshes/garbage.obj"), UrdfDir()); },
+                               "^inline\\.urdf: link 'leg1_active_link' collision 0: .*/meshes/garbage\\.obj: "
+                               "(mesh has no triangles|cannot read mesh \\(assimp: .*\\))$"));
 }
 
 TEST_F(MeshTest, MissingMeshNamesFileAndLink) {

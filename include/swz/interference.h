@@ -1,9 +1,18 @@
 // Link interference (Patel et al. 2017, Sec. 3.3) over the collision list, by FCL or by the paper's
 // triangle test (Devillers & Guigue), or both as a cross-check. FCL stays out of this header.
 //
-// Contract: shapes are closed solids; two shapes that touch (distance 0) interfere. A pair's clearance
-// is the FCL distance (libccd GJK, accurate to ~1e-9 m for boxes) minus kClearanceSlack_m, so it is a
-// lower bound; when the pair interferes the signed value is minus the penetration depth (EPA).
+// Contract: shapes are closed solids (a mesh must be closed and consistently oriented, see
+// triangle_mesh.h; the checker refuses one that is not); two shapes that touch (distance 0) interfere.
+// A pair's clearance is the FCL distance (libccd GJK for primitives, accurate to ~1e-9 m for boxes;
+// triangle distances for meshes) minus kClearanceSlack_m, so it is a lower bound. When the pair
+// interferes the signed value is minus the penetration depth (EPA) for primitives; for a pair with a
+// mesh it is 0 when the surfaces meet and minus the surfaces' distance when one solid is wholly inside
+// the other.
+//
+// Meshes: FCL (a BVH of OBBRSS) and the triangle test (the mesh's own triangles, after the bounding
+// sphere and capsule pre-check) both see surfaces only. The blind spot, a solid wholly inside another,
+// is closed the same way for both: when the surfaces do not meet, one point of each connected shell of
+// one shape is tested inside the other (a box's corner; for a mesh its generalised winding number).
 #pragma once
 
 #include <array>

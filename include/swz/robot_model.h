@@ -9,10 +9,13 @@
 
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
+
+#include "swz/triangle_mesh.h"
 
 namespace swz {
 
@@ -26,7 +29,9 @@ struct CollisionShape {
   double radius_m = 0;             ///< kCylinder, kSphere, m.
   double length_m = 0;             ///< kCylinder (along its local Z), m.
   std::string mesh_path;           ///< kMesh: resolved absolute path.
-  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< kMesh: URDF scale (already in `mesh`).
+  /// kMesh: the triangles in the shape frame, m (scaled), read once by the loader and shared.
+  std::shared_ptr<const TriangleMesh> mesh;
   Eigen::Isometry3d X_BodyShape = Eigen::Isometry3d::Identity();  ///< Shape frame in body frame.
 };
 
@@ -44,7 +49,8 @@ inline BodyId PassiveBody(int leg) { return static_cast<BodyId>(4 + leg); }
 struct BodyModel {
   std::string name;                     ///< The URDF link that defines the body frame.
   std::vector<std::string> link_names;  ///< That link and every link fixed to it.
-  std::vector<CollisionShape> shapes;
+  std::vector<CollisionShape> shapes;   ///< Every <collision> of those links, in the body frame.
+  std::vector<CollisionShape> visuals;  ///< Every <visual> of those links (for pictures; never checked).
 };
 
 /// A revolute joint as written in URDF.

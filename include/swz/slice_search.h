@@ -43,6 +43,9 @@ struct SliceSearchOptions {
   double max_radius_rad = 3.14159265358979323846;  ///< Search cap; (0, 180 deg].
   double bisection_tolerance_rad = 1e-9;
   bool include_s3 = true;  ///< Compute r_S3 (interference and joint limits).
+  /// With include_s3: also bound r_S3 by the joint limits and ball cones (false: interference only, to
+  /// see what the collision geometry alone allows, e.g. boxes against meshes).
+  bool joint_limits = true;
   CollisionBackend collision = CollisionBackend::kFcl;
 };
 

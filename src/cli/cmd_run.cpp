@@ -42,6 +42,7 @@ struct RunArguments {
   std::string collision = "fcl";
   std::string method = "cover";
   bool skip_s3 = false;
+  bool ignore_joint_limits = false;
   int threads = 0;
   std::string cylinder_height;  // empty: not asked
   std::string cylinder_radius;
@@ -226,6 +227,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
       {"method", SearchMethodName(options.slice.method)},
       {"levels", with_s3 ? "s1,s2,s3" : "s1,s2"},
+      {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
+                         : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
+                                                      : nlohmann::json("interference")},
       {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
@@ -282,6 +286,7 @@ int Run(const RunArguments& args) {
   const RobotModel model = LoadRobot(args.robot, args.srdf);
   RunOptions options;
   options.slice.include_s3 = !args.skip_s3;
+  options.slice.joint_limits = !args.ignore_joint_limits;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
   options.slice.method = ParseSearchMethod(args.method, "--method");
   if (options.slice.include_s3) InterferenceChecker check_geometry(model, options.slice.collision);
@@ -355,7 +360,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
   cmd->add_option("--collision", args->collision,
-                  "Interference test: fcl, triangle (Devillers-Guigue on box faces) or both (cross-check)")
+                  "Interference test: fcl, triangle (Devillers-Guigue on box and mesh faces) or both (cross-check)")
       ->capture_default_str();
   cmd->add_option("--method", args->method,
                   "Search: cover (proven-safe cells, default), rays (dense rays), scan (the paper's rings, slow)")
@@ -365,6 +370,8 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--cylinder-radius", args->cylinder_radius,
                   "Also report the tallest cylinder of at least this radius (angle)");
   cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
+  cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits,
+                "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
   return [args]() { return Run(*args); };
 }
 
