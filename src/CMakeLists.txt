@@ -15,6 +15,7 @@ add_library(swz
   path_check.cpp
   scene_export.cpp
   triangle_mesh.cpp
+  packing.cpp
   collision_pairs.cpp
   pose_sampling.cpp
   joint_limits.cpp
@@ -41,6 +42,7 @@ add_executable(swz_cli
   cli/cmd_collision_list.cpp
   cli/cmd_compare.cpp
   cli/cmd_path.cpp
+  cli/cmd_pack.cpp
 )
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

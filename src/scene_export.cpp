@@ -113,7 +113,13 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
         case CollisionShape::Type::kBox: triangles = BoxTriangles(0.5 * shape.box_size_m); break;
         case CollisionShape::Type::kCylinder: triangles = CylinderTriangles(shape.radius_m, shape.length_m); break;
         case CollisionShape::Type::kSphere: triangles = SphereTriangles(shape.radius_m); break;
-        case CollisionShape::Type::kMesh: continue;  // meshes: a later issue
+        case CollisionShape::Type::kMesh:
+          if (!shape.mesh) continue;
+          for (int t = 0; t < static_cast<int>(shape.mesh->triangles.size()); ++t) {
+            const auto c = shape.mesh->Corners(t);
+            triangles.push_back({c[0], c[1], c[2]});
+          }
+          break;
       }
       const Eigen::Isometry3d X_B_Shape = X_B_Body[b] * shape.X_BodyShape;
       auto* mesh = new aiMesh();

@@ -16,6 +16,7 @@ add_executable(swz_tests
   scene_export_test.cpp
   triangle_mesh_test.cpp
   mesh_interference_test.cpp
+  packing_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,17 +33,27 @@ gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
 # Every shipped robot passes urdfdom's own checker.
 find_program(CHECK_URDF check_urdf REQUIRED)
-foreach(robot 3rrs_iztech)
+foreach(robot 3rrs_iztech 3rrs_iztech_mesh)
   add_test(NAME check_urdf.${robot} COMMAND ${CHECK_URDF} ${PROJECT_SOURCE_DIR}/robots/${robot}.urdf)
   set_tests_properties(check_urdf.${robot} PROPERTIES TIMEOUT 20)
 endforeach()
 add_test(NAME check_urdf.relabelled COMMAND ${CHECK_URDF} ${CMAKE_CURRENT_SOURCE_DIR}/data/3rrs_iztech_relabelled.urdf)
 set_tests_properties(check_urdf.relabelled PROPERTIES TIMEOUT 20)
 
+# The mesh robot and meshes/ are what tools/make_meshes.py makes from the box robot.
+find_program(SWZ_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME meshes_up_to_date COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_meshes.py --check)
+set_tests_properties(meshes_up_to_date PROPERTIES TIMEOUT 60)
+
 # The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:swz_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
+
+# Meshes on the command line: every collision method agrees, swz pack, bad meshes refused.
+add_test(NAME mesh_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cli_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(mesh_cli PROPERTIES TIMEOUT 600)
 
 # Another project finds the installed package and calls the engine (not in a sanitizer build, whose
 # library needs the sanitizer runtime in the consumer too).

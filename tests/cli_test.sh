@@ -1,14 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end tests of the swz command line: outputs, units, exit codes, nothing half-written on bad input.
 # Usage: cli_test.sh PATH/TO/swz   (run from the repository root)
-set -u
-swz="$1"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { passes=$((passes + 1)); }
+source "$(dirname "$0")/cli_common.sh"
 
 # --- help ---------------------------------------------------------------------------------------------
 "$swz" --help > "$tmp/help.txt" 2>&1 && grep -q "run" "$tmp/help.txt" && grep -q "pose" "$tmp/help.txt" \
@@ -164,5 +157,4 @@ PY
   "$tmp/far.json" && pass || fail "unreachable pose"
 "$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"
 
-echo "cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+report cli

@@ -84,18 +84,24 @@ def active_joint_origins(urdf_path):
 
 
 def draw(ax, pose, legs, elev, azim, label):
-    """Boxes, legs and platform triangle on one 3-D axes; returns link -> colour of the boxes drawn."""
+    """Boxes, meshes, legs and platform triangle on one 3-D axes; returns link -> colour of the shapes drawn."""
     points = []
     others = {}
     legend = {}
     for shape in pose.get("collision_shapes", []):
-        if shape.get("type") != "box":
-            continue  # cylinders, spheres and meshes are not drawn
-        corners = box_corners(shape)
-        points.append(corners)
         colour = link_colour(shape["link"], others)
-        faces = [[corners[k] for k in face] for face in BOX_FACES]
-        ax.add_collection3d(Poly3DCollection(faces, facecolor=colour, edgecolor=colour, linewidths=0.4,
+        if shape.get("type") == "box":
+            corners = box_corners(shape)
+            faces = [[corners[k] for k in face] for face in BOX_FACES]
+            edges = 0.4
+        elif shape.get("type") == "mesh" and shape.get("vertices_m"):
+            corners = np.asarray(shape["vertices_m"], dtype=float)
+            faces = [[corners[k] for k in tri] for tri in shape["triangles"]]
+            edges = 0.0
+        else:
+            continue  # cylinders and spheres are not drawn
+        points.append(corners)
+        ax.add_collection3d(Poly3DCollection(faces, facecolor=colour, edgecolor=colour, linewidths=edges,
                                              alpha=0.22))
         legend.setdefault(shape["link"], colour)
     balls = []

@@ -23,5 +23,7 @@ std::function<int()> AddCollisionListCommand(CLI::App& app);
 std::function<int()> AddCompareCommand(CLI::App& app);
 /// Registers `swz path`.
 std::function<int()> AddPathCommand(CLI::App& app);
+/// Registers `swz pack`.
+std::function<int()> AddPackCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -89,10 +89,19 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s) {
           sj["length_m"] = shape.length_m;
           break;
         case CollisionShape::Type::kSphere: sj["radius_m"] = shape.radius_m; break;
-        case CollisionShape::Type::kMesh:
+        case CollisionShape::Type::kMesh: {
           sj["mesh"] = shape.mesh_path;
           sj["scale"] = Vec(shape.mesh_scale);
+          // The surface at the pose (in B, m), for pictures (tools/plot_pose.py).
+          nlohmann::json vertices = nlohmann::json::array(), triangles = nlohmann::json::array();
+          if (shape.mesh) {
+            for (const Eigen::Vector3d& v : shape.mesh->vertices_S) vertices.push_back(Vec(X_B_Shape * v));
+            for (const auto& f : shape.mesh->triangles) triangles.push_back({f[0], f[1], f[2]});
+          }
+          sj["vertices_m"] = vertices;
+          sj["triangles"] = triangles;
           break;
+        }
       }
       shapes.push_back(sj);
     }

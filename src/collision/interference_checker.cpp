@@ -403,8 +403,9 @@ double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
   const ShapePair& p = pairs_[k];
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
-  if (IsSurfaceMesh(a) || IsSurfaceMesh(b)) {
-    // Mesh distances walk two BVHs; the hull boxes' distance (GJK) bounds them from below, cheaply.
+  if (a.hull_box || b.hull_box) {
+    // A mesh distance walks a BVH, or runs GJK over every vertex; the hull boxes' distance (GJK on
+    // boxes) bounds it from below, cheaply.
     fcl::DistanceRequestd request = DistanceRequest();
     fcl::DistanceResultd result;
     const double hull_m = fcl::distance(&impl_->Hull(a), &impl_->Hull(b), request, result);
