@@ -2,11 +2,13 @@
 # What the boxes cost: runs swz on the box robot and on the mesh robot (same kinematics, same limits,
 # meshes inside the boxes) over the full heave range, with the joint limits (the SWZ) and with
 # interference alone (what the collision geometry allows), and prints the r_s3 table side by side with
-# the run times. Usage: tools/compare_box_mesh.sh [SWZ] [Z_STEP] [OUT_DIR]
+# the run times; and the cross-check of FCL and the triangle test on the mesh robot (every pose,
+# interference alone, at BOTH_Z_STEP). Usage: tools/compare_box_mesh.sh [SWZ] [Z_STEP] [BOTH_Z_STEP] [OUT_DIR]
 set -euo pipefail
 swz="${1:-build/src/swz}"
 z_step="${2:-5mm}"
-out="${3:-/tmp/swz_box_vs_mesh}"
+both_z_step="${3:-50mm}"
+out="${4:-/tmp/swz_box_vs_mesh}"
 mkdir -p "$out"
 for robot in 3rrs_iztech 3rrs_iztech_mesh; do
   for mode in limits interference; do
@@ -15,7 +17,7 @@ for robot in 3rrs_iztech 3rrs_iztech_mesh; do
     "$swz" run "robots/$robot.urdf" --z-step "$z_step" "${extra[@]}" --out "$out/${robot}_$mode" > /dev/null
   done
 done
-"$swz" run robots/3rrs_iztech_mesh.urdf --z-step "$z_step" --ignore-joint-limits --collision both \
+"$swz" run robots/3rrs_iztech_mesh.urdf --z-step "$both_z_step" --ignore-joint-limits --collision both \
   --out "$out/3rrs_iztech_mesh_interference_both" > /dev/null
 /usr/bin/python3 - "$out" <<'PY'
 import csv, json, os, sys
@@ -36,7 +38,8 @@ for k, (rows, s) in runs.items():
     c = s["cylinders"]["largest_volume"]
     cross = s["collision"].get("cross_check") if s["collision"] else None
     extra = "" if not cross else " (cross-check: %d pair checks, %d disagreements)" % (cross["pair_checks"], cross["disagreements"])
-    print("| %s%s | %.2f | %d | %.2f x %.4f |" % (k, extra, s["timings"]["wall_s"], s["timings"]["pose_evaluations"],
+    step = " (z step %g m)" % s["resolution"]["z_step_m"] if s["resolution"]["z_step_m"] != first["resolution"]["z_step_m"] else ""
+    print("| %s%s%s | %.2f | %d | %.2f x %.4f |" % (k, step, extra, s["timings"]["wall_s"], s["timings"]["pose_evaluations"],
                                               c["radius_deg"], c["height_m"]))
 print()
 print("| z_m | r_s3 box, limits | r_s3 mesh, limits | r_s3 box, interference only | r_s3 mesh, interference only | limit (box / mesh, interference only) |")

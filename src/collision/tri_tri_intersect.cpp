@@ -521,24 +521,32 @@ BoxPairVerdict BoxesInterfereByTriangles(const Eigen::Isometry3d& X_WA, const Ve
 
 bool TriangleSetsIntersect(const std::vector<Triangle>& a, const Eigen::Isometry3d& X_WA,
                            const std::vector<Triangle>& b, const Eigen::Isometry3d& X_WB) {
-  auto to_world = [](const std::vector<Triangle>& mesh, const Eigen::Isometry3d& X) {
-    std::vector<std::pair<Triangle, Aabb>> out;
+  using Placed = std::vector<std::pair<Triangle, Aabb>>;
+  auto to_world = [](const std::vector<Triangle>& mesh, const Eigen::Isometry3d& X, Aabb* all) {
+    Placed out;
     out.reserve(mesh.size());
     for (const Triangle& t : mesh) {
       const Triangle t_W = {X * t[0], X * t[1], X * t[2]};
       out.emplace_back(t_W, BoundsOf(t_W));
+      all->Add(out.back().second.lo);
+      all->Add(out.back().second.hi);
     }
     return out;
   };
-  const auto world_a = to_world(a, X_WA), world_b = to_world(b, X_WB);
-  Aabb all_b;
-  for (const auto& [t, box] : world_b) {
-    all_b.Add(box.lo);
-    all_b.Add(box.hi);
-  }
-  for (const auto& [s, box_s] : world_a) {
-    if (!box_s.Overlaps(all_b)) continue;
-    for (const auto& [t, box_t] : world_b) {
+  Aabb all_a, all_b;
+  const Placed world_a = to_world(a, X_WA, &all_a), world_b = to_world(b, X_WB, &all_b);
+  // Only triangles that reach into the other set's box can meet one of its triangles (conservative:
+  // the boxes are of the same world coordinates that TrianglesIntersect sees).
+  auto near = [](const Placed& set, const Aabb& other) {
+    Placed out;
+    for (const auto& placed : set) {
+      if (placed.second.Overlaps(other)) out.push_back(placed);
+    }
+    return out;
+  };
+  const Placed near_a = near(world_a, all_b), near_b = near(world_b, all_a);
+  for (const auto& [s, box_s] : near_a) {
+    for (const auto& [t, box_t] : near_b) {
       if (box_s.Overlaps(box_t) && TrianglesIntersect(s, t)) return true;
     }
   }
