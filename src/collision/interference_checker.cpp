@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "collision/tri_tri_intersect.h"
 #include "swz/error.h"
@@ -374,20 +373,19 @@ double InterferenceChecker::SignedDistance(int k) {
   fcl::DistanceRequestd request = DistanceRequest();
   fcl::DistanceResultd result;
   if (!IsSurfaceMesh(a) && !IsSurfaceMesh(b)) {  // solids to GJK: primitives and convex meshes
-    request.enable_signed_distance = true;
-    try {
-      return fcl::distance(&impl_->Fcl(a), &impl_->Fcl(b), request, result);
-    } catch (const std::logic_error&) {
-      // FCL 0.7's libccd EPA can throw on nearly touching boxes ("The origin is outside of the
-      // polytope"). Then: touching or penetrating by collide() gives 0 (depth unknown), else the
-      // unsigned distance.
-      fcl::CollisionRequestd collision_request;
-      fcl::CollisionResultd collision_result;
-      if (fcl::collide(&impl_->Fcl(a), &impl_->Fcl(b), collision_request, collision_result) > 0) return 0;
-      request.enable_signed_distance = false;
-      fcl::DistanceResultd unsigned_result;
-      return std::max(0.0, fcl::distance(&impl_->Fcl(a), &impl_->Fcl(b), request, unsigned_result));
+    // Separation by GJK; when they meet, the depth from collide()'s contact (libccd MPR). Not FCL's
+    // signed distance: its EPA can throw on nearly touching boxes ("The origin is outside of the
+    // polytope") and then leaks its polytope.
+    const double separation_m = fcl::distance(&impl_->Fcl(a), &impl_->Fcl(b), request, result);
+    if (separation_m > 0) return separation_m;
+    fcl::CollisionRequestd contact_request(1, true);
+    fcl::CollisionResultd contact_result;
+    if (fcl::collide(&impl_->Fcl(a), &impl_->Fcl(b), contact_request, contact_result) == 0) return 0;
+    double depth_m = 0;
+    for (size_t c = 0; c < contact_result.numContacts(); ++c) {
+      depth_m = std::max(depth_m, contact_result.getContact(c).penetration_depth);
     }
+    return -depth_m;
   }
   // A mesh is a surface to FCL: its distance is between surfaces, 0 when they meet, and positive also
   // when one solid holds the other. That case is caught here and given the negative sign (its magnitude,
