@@ -3,6 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h 
 add_library(swz
   robot_model.cpp
   robot_builder.cpp
+  design_variation.cpp
   urdf_loader.cpp
   srdf_loader.cpp
   kinematics.cpp
