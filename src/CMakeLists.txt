@@ -4,6 +4,7 @@ add_library(swz
   robot_model.cpp
   robot_builder.cpp
   design_variation.cpp
+  design_evaluation.cpp
   urdf_loader.cpp
   srdf_loader.cpp
   kinematics.cpp
@@ -41,7 +42,19 @@ add_executable(swz_cli
   cli/cmd_collision_list.cpp
   cli/cmd_compare.cpp
   cli/cmd_path.cpp
+  cli/cmd_sweep.cpp
+  cli/sweep_spec.cpp
+  cli/sweep_records.cpp
+  cli/sweep_journal.cpp
+  cli/sweep_runner.cpp
 )
+# MPI only in the command line, only in one file: sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
+if(SWZ_WITH_MPI)
+  target_sources(swz_cli PRIVATE cli/sweep_mpi.cpp)
+  target_link_libraries(swz_cli PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(swz_cli PRIVATE cli/sweep_mpi_none.cpp)
+endif()
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_cli PRIVATE swz CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -23,5 +23,7 @@ std::function<int()> AddCollisionListCommand(CLI::App& app);
 std::function<int()> AddCompareCommand(CLI::App& app);
 /// Registers `swz path`.
 std::function<int()> AddPathCommand(CLI::App& app);
+/// Registers `swz sweep`.
+std::function<int()> AddSweepCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   const auto collision_list = swz::cli::AddCollisionListCommand(app);
   const auto compare = swz::cli::AddCompareCommand(app);
   const auto path = swz::cli::AddPathCommand(app);
+  const auto sweep = swz::cli::AddSweepCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("collision-list")) return collision_list();
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("path")) return path();
+    if (app.got_subcommand("sweep")) return sweep();
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";
     return 2;

@@ -1,0 +1,60 @@
+// One design of a sweep, evaluated: the varied model's slice table reduced to its curves and summary
+// figures (SWZ volume, the largest-volume cylinder, the largest radius for a height). Deterministic: the
+// same design and options give the same result on any machine, thread or rank.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swz/cylinders.h"
+#include "swz/design_variation.h"
+#include "swz/swz_run.h"
+
+namespace swz {
+
+struct DesignRunOptions {
+  RunOptions run;                 ///< z range, step, slice options; `threads` per design (1 in sweeps).
+  bool z_max_is_reach = false;    ///< Take z_max = l + r of each design instead of run.z_max_m.
+  std::optional<double> cylinder_height_m;  ///< Also the largest radius for this height (m, > 0).
+  ConeAxis cone_axis = ConeAxis::kReaimAtHome;
+};
+
+/// One slice of a design's curves (radians, metres).
+struct DesignCurvePoint {
+  double z_m = 0;
+  bool centre_reachable = false;
+  double r_s1_rad = 0, r_s2_rad = 0, r_s3_rad = 0;
+  LimitKind s3_limit = LimitKind::kNone;
+};
+
+struct DesignEvaluation {
+  bool valid = false;
+  std::string reason;  ///< Why !valid: a bad parameter, a shape, or no assembled slice.
+  std::vector<DesignCurvePoint> curve;
+  int slices_assembled = 0;  ///< Slices whose centre pose is assembled.
+  /// Integral over z of the SWZ disk area pi r_s3(z)^2 in (alpha, beta), trapezoid rule over the
+  /// slices: rad^2 m (the measure of the region in (alpha, beta, z) coordinates).
+  double swz_volume_rad2_m = 0;
+  double max_r_s3_rad = 0;
+  std::optional<SwzCylinder> largest_volume;  ///< Under r_s3.
+  std::optional<SwzCylinder> for_height;      ///< Under r_s3, at least cylinder_height_m tall.
+  double wall_time_s = 0;
+  long long pose_evaluations = 0;
+};
+
+/// Varies `base` by `params` and computes its SWZ. Never throws for a bad design (the reason is
+/// returned); throws InputError only for bad options (as RunSafeWorkingZone).
+DesignEvaluation EvaluateDesign(const RobotModel& base, const DesignParameters& params,
+                                const DesignRunOptions& options);
+
+/// The trapezoid-rule integral of pi r^2 over z: rad^2 m for r in rad. Precondition: equal sizes.
+double SwzVolume(const std::vector<double>& z_m, const std::vector<double>& radius_rad);
+
+/// Marks the non-dominated points of (radius, height), both to maximise: point k is on the front when no
+/// other point is at least as large in both and larger in one. Points with `eligible[k]` false are
+/// neither on the front nor dominate. Precondition: equal sizes.
+std::vector<bool> ParetoFront(const std::vector<double>& radius, const std::vector<double>& height,
+                              const std::vector<bool>& eligible);
+
+}  // namespace swz

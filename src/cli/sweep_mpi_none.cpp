@@ -1,0 +1,14 @@
+// The MPI session of `swz sweep` in a build without MPI: always a single rank.
+#include "cli/sweep_runner.h"
+
+namespace swz::cli {
+
+struct MpiSession::Remote {};
+
+MpiSession::MpiSession() = default;
+MpiSession::~MpiSession() = default;
+RemoteWorkers* MpiSession::remote() { return nullptr; }
+void MpiSession::Work(const EvaluateFn&) {}
+bool MpiSession::Built() { return false; }
+
+}  // namespace swz::cli
