@@ -56,3 +56,13 @@ endif()
 add_test(NAME plot_swz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:swz_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_swz PROPERTIES TIMEOUT 120)
+
+# swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
+if(SWZ_WITH_MPI)
+  set(SWZ_SWEEP_TEST_MPI 1)
+else()
+  set(SWZ_SWEEP_TEST_MPI 0)
+endif()
+add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:swz_cli> ${SWZ_SWEEP_TEST_MPI}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep PROPERTIES TIMEOUT 300)

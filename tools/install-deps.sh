@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev              # test suite
   libbenchmark-dev                       # bench/ (optional)
   libcgal-dev                            # exact test oracle for the triangle test
+  libopenmpi-dev openmpi-bin             # swz sweep over MPI ranks (mpirun)
   python3-matplotlib                     # tools/plot_*.py
 )
 missing=()

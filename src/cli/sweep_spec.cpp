@@ -28,7 +28,7 @@ std::string ReadFile(const std::string& path) {
   std::error_code ec;
   std::ifstream in;
   if (fs::is_regular_file(path, ec)) in.open(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read file");
+  if (!in.is_open() || !in) throw InputError(path + ": cannot read file");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -222,9 +222,13 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   }
   // The fingerprint covers what the results depend on: the spec as parsed and the robot files.
   std::uint64_t h = Fnv1a(root.dump());
+  std::error_code ec;
+  if (!fs::is_regular_file(spec.robot_path, ec)) top.Fail("robot", spec.robot_path + ": cannot read file");
+  if (!spec.srdf_path.empty() && !fs::is_regular_file(spec.srdf_path, ec)) {
+    top.Fail("srdf", spec.srdf_path + ": cannot read file");
+  }
   h = Fnv1a(ReadFile(spec.robot_path), h);
   const std::string srdf = spec.srdf_path.empty() ? DefaultSrdfPath(spec.robot_path) : spec.srdf_path;
-  std::error_code ec;
   if (fs::is_regular_file(srdf, ec)) h = Fnv1a(ReadFile(srdf), h);
   spec.fingerprint = Hex64(h);
   return spec;
