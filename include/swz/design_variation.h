@@ -32,7 +32,9 @@
 //    ball tilt at the design's home pose is what it was at the base's home: the home pose is
 //    alpha = beta = 0 at the height that lies at the same fraction of the assembly interval (the heights
 //    z >= 0 at which alpha = beta = 0 can be assembled) as the base's home, the height of least ball tilt
-//    of the base at alpha = beta = 0 on the given working mode. kFixed keeps the sockets' orientations.
+//    of the base at alpha = beta = 0 on the given working mode. Each socket frame turns by the rotation
+//    that takes its leg's ball-frame +Z at the base's home to the one at the design's home (in P), and
+//    the shapes fixed to the socket turn with it about the ball centre. kFixed keeps the orientations.
 // Parameters left unset keep the base's value; a design equal to the base gives the base model exactly.
 #pragma once
 
