@@ -125,8 +125,9 @@ exec 2>&3 3>&-
 echo "sweep_test: killed with $(records "$tmp/kill") of 8 designs journaled"
 "$swz" sweep "$spec" --out "$tmp/kill" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/kill" && unique_ids "$tmp/kill" 8 \
   && pass || fail "resume after kill -9"
-# SIGINT: the designs in flight are journaled, exit 130, then resume.
-"$swz" sweep "$spec" --out "$tmp/int" --threads 1 > "$tmp/int.txt" 2>&1 &
+# SIGINT: the designs in flight are journaled, exit 130, then resume. (A background job of a script starts
+# with SIGINT ignored, which swz keeps; env gives it the default disposition, as in a terminal.)
+env --default-signal=INT "$swz" sweep "$spec" --out "$tmp/int" --threads 1 > "$tmp/int.txt" 2>&1 &
 pid=$!
 for _ in $(seq 1 400); do
   [ -f "$tmp/int/journal.jsonl" ] && [ "$(wc -l < "$tmp/int/journal.jsonl")" -ge 2 ] && break
@@ -135,6 +136,7 @@ done
 kill -INT "$pid" 2> /dev/null
 wait "$pid"
 code=$?
+echo "sweep_test: SIGINT gave exit $code with $(records "$tmp/int") of 8 designs journaled"
 { [ $code -eq 130 ] && grep -q "run the same command again" "$tmp/int.txt"; } || [ $code -eq 0 ] && pass \
   || fail "SIGINT: exit $code: $(cat "$tmp/int.txt")"
 "$swz" sweep "$spec" --out "$tmp/int" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/int" && unique_ids "$tmp/int" 8 \

@@ -187,7 +187,9 @@ int Sweep(const SweepArguments& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  std::signal(SIGINT, OnInterrupt);
+  // Ctrl-C: finish the designs in flight, then stop (a SIGINT ignored by the caller, as nohup does, stays so).
+  const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
+  if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
   DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   int computed = 0;
@@ -203,7 +205,7 @@ int Sweep(const SweepArguments& args) {
     }
   };
   RunDesigns(dispenser, evaluate, record, threads, mpi.remote());
-  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
