@@ -222,12 +222,18 @@ std::optional<double> HomeHeight(const RobotModel& model, const WorkingMode& mod
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = HomeTilt(model, mode, c), fd = HomeTilt(model, mode, d);
   while (b - a > 1e-12) {
-    if (fc <= fd) {
-      b = d, d = c, fd = fc;
-      c = b - g * (b - a), fc = HomeTilt(model, mode, c);
-    } else {
-      a = c, c = d, fc = fd;
-      d = a + g * (b - a), fd = HomeTilt(model, mode, d);
+    if (fc <= fd) {  // the minimum is in [a, d]
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = HomeTilt(model, mode, c);
+    } else {  // in [c, b]
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = HomeTilt(model, mode, d);
     }
   }
   const double z = 0.5 * (a + b);

@@ -15,6 +15,7 @@ add_executable(swz_tests
   path_check_test.cpp
   scene_export_test.cpp
   design_variation_test.cpp
+  design_evaluation_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -80,7 +80,7 @@ std::string RecordJson(const DesignRecord& r) {
                   {"wall_time_s", e.wall_time_s},
                   {"pose_evaluations", e.pose_evaluations},
                   {"curve", curve}};
-  return j.dump();
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);  // a reason may quote non-UTF-8 paths
 }
 
 DesignRecord ParseRecord(const std::string& line) {
