@@ -14,6 +14,8 @@ add_executable(swz_tests
   cylinders_test.cpp
   path_check_test.cpp
   scene_export_test.cpp
+  triangle_mesh_test.cpp
+  mesh_interference_test.cpp
   design_variation_test.cpp
   design_evaluation_test.cpp
 )
