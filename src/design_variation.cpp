@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
 #include "swz/angles.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
+#include "swz/triangle_mesh.h"
 
 namespace swz {
 namespace {
@@ -27,7 +30,17 @@ std::string ShapeName(const CollisionShape& s) {
   return "link '" + s.link_name + "' collision " + std::to_string(s.index_in_link);
 }
 
-/// Largest value of u . x over the shape's points x (body frame); for a mesh, its origin's.
+/// The mesh with every vertex v (shape frame) replaced by f(v). Precondition: s.mesh.
+template <typename Map>
+std::shared_ptr<const TriangleMesh> MapVertices(const CollisionShape& s, const Map& f) {
+  std::vector<Eigen::Vector3d> vertices;
+  vertices.reserve(s.mesh->vertices_S.size());
+  for (const Eigen::Vector3d& v : s.mesh->vertices_S) vertices.push_back(f(v));
+  return MakeTriangleMesh(std::move(vertices), s.mesh->triangles, s.mesh->source_path);
+}
+
+/// Largest value of u . x over the shape's points x (body frame); for a mesh without triangles, its
+/// origin's.
 double Support(const CollisionShape& s, const Eigen::Vector3d& u) {
   const Eigen::Matrix3d& R = s.X_BodyShape.linear();
   const double centre = u.dot(s.X_BodyShape.translation());
@@ -42,7 +55,13 @@ double Support(const CollisionShape& s, const Eigen::Vector3d& u) {
       return centre + 0.5 * s.length_m * c + s.radius_m * std::sqrt(std::max(0.0, 1 - c * c));
     }
     case CollisionShape::Type::kSphere: return centre + s.radius_m;
-    case CollisionShape::Type::kMesh: return centre;
+    case CollisionShape::Type::kMesh: {
+      if (!s.mesh || s.mesh->vertices_S.empty()) return centre;
+      const Eigen::Vector3d u_S = R.transpose() * u;
+      double best = -HUGE_VAL;
+      for (const Eigen::Vector3d& v : s.mesh->vertices_S) best = std::max(best, u_S.dot(v));
+      return centre + best;
+    }
   }
   return centre;
 }
@@ -80,6 +99,20 @@ bool ShiftRadially(const RobotModel& model, double delta_m, BodyModel* body, Des
     } else if (reaches_axis && s.type == CollisionShape::Type::kCylinder &&
                std::abs(std::abs(R.col(2).dot(u)) - 1) < kAlignedTol) {
       stretched = &s.length_m;
+    } else if (reaches_axis && s.type == CollisionShape::Type::kMesh && s.mesh) {
+      // Stretched along u about its inner end: rho -> rho_in + (rho - rho_in) (length + delta) / length.
+      const double inner = -Support(s, -u), length = Support(s, u) - inner;
+      if (!(length + delta_m > 0)) {
+        error->reason = ShapeName(s) + " of body '" + body->name + "' would have a non-positive length (" +
+                        Num(length + delta_m) + " m) along the leg's radial direction";
+        return false;
+      }
+      const Eigen::Isometry3d X = s.X_BodyShape, X_inv = X.inverse();
+      s.mesh = MapVertices(s, [&](const Eigen::Vector3d& v) {
+        const Eigen::Vector3d p = X * v;
+        return Eigen::Vector3d(X_inv * (p + (u.dot(p) - inner) * (delta_m / length) * u));
+      });
+      continue;
     }
     if (stretched) {
       *stretched += delta_m;
@@ -116,12 +149,12 @@ bool MapShape(const Eigen::Matrix3d& M, CollisionShape* s, DesignError* error) {
     }
     case CollisionShape::Type::kSphere: s->radius_m *= M.jacobiSvd().singularValues()(0); break;
     case CollisionShape::Type::kMesh: {
-      const Eigen::Matrix3d off = A - Eigen::Matrix3d(A.diagonal().asDiagonal());
-      if (off.cwiseAbs().maxCoeff() > kAlignedTol * A.cwiseAbs().maxCoeff()) {
-        error->reason = ShapeName(*s) + ": a mesh not aligned with its link's axis cannot be stretched";
+      // The image of a mesh is a mesh: its vertices (shape frame) map by A, exactly, whatever its pose.
+      if (!s->mesh) {
+        error->reason = ShapeName(*s) + ": mesh '" + s->mesh_path + "' has no loaded triangles to stretch";
         return false;
       }
-      s->mesh_scale = s->mesh_scale.cwiseProduct(A.diagonal());
+      s->mesh = MapVertices(*s, [&A](const Eigen::Vector3d& v) { return Eigen::Vector3d(A * v); });
       break;
     }
   }

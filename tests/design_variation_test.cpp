@@ -11,6 +11,8 @@
 #include "swz/link_poses.h"
 #include "swz/slice_search.h"
 #include "swz/srdf_loader.h"
+#include "swz/design_evaluation.h"
+#include "swz/triangle_mesh.h"
 #include "test_robots.h"
 
 namespace swz {
@@ -260,20 +262,95 @@ TEST(DesignVariation, StretchedShapesEncloseTheStretchedOriginals) {
   EXPECT_NEAR(v.model->legs[0].passive.X_ParentJoint.translation().x(), 0.9, 1e-15);
 }
 
-TEST(DesignVariation, MeshesScaleWhenAlignedAndAreRefusedOtherwise) {
-  CollisionShape mesh = Shape(CollisionShape::Type::kMesh, Eigen::Translation3d(0.35, 0, 0) * Eigen::Isometry3d::Identity());
-  mesh.mesh_path = "/nonexistent/part.stl";
+/// A unit cube mesh (12 triangles) centred on its shape frame.
+std::shared_ptr<const TriangleMesh> CubeMesh() {
+  std::vector<Eigen::Vector3d> v;
+  for (int c = 0; c < 8; ++c) v.emplace_back(c & 1 ? 0.05 : -0.05, c & 2 ? 0.02 : -0.02, c & 4 ? 0.03 : -0.03);
+  const std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return MakeTriangleMesh(v, t, "cube");
+}
+
+TEST(DesignVariation, MeshVerticesMapExactlyInAnyPose) {
+  CollisionShape mesh = Shape(CollisionShape::Type::kMesh,
+                              Eigen::Translation3d(0.35, 0.01, -0.02) * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()));
+  mesh.mesh = CubeMesh();
+  ASSERT_TRUE(mesh.mesh->closed()) << mesh.mesh->closed_defect;
   DesignParameters p;
   p.active_length_m = 1.05;
-  const VariedDesign ok = VaryDesign(WithActiveShapes({mesh}), p);
-  ASSERT_TRUE(ok.model) << ok.error.reason;
-  const CollisionShape& scaled = ok.model->bodies[static_cast<int>(ActiveBody(0))].shapes[0];
-  EXPECT_LT((scaled.mesh_scale - Eigen::Vector3d(1.5, 1, 1)).norm(), 1e-12);
-  EXPECT_NEAR(scaled.X_BodyShape.translation().x(), 0.525, 1e-12);
-  mesh.X_BodyShape.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  p.link_section_scale = 0.8;
+  p.cone_axis = ConeAxis::kFixed;
+  const VariedDesign v = VaryDesign(WithActiveShapes({mesh}), p);
+  ASSERT_TRUE(v.model) << v.error.reason;
+  const CollisionShape& after = v.model->bodies[static_cast<int>(ActiveBody(0))].shapes[0];
+  const Eigen::Matrix3d M = Eigen::Vector3d(1.5, 0.8, 0.8).asDiagonal();
+  ASSERT_EQ(after.mesh->vertices_S.size(), 8u);
+  for (size_t k = 0; k < 8; ++k) {
+    const Eigen::Vector3d before_B = mesh.X_BodyShape * mesh.mesh->vertices_S[k];
+    EXPECT_LT((after.X_BodyShape * after.mesh->vertices_S[k] - M * before_B).norm(), 1e-12) << k;
+  }
+  EXPECT_TRUE(after.mesh->closed());
+  EXPECT_EQ(mesh.mesh->vertices_S[1], CubeMesh()->vertices_S[1]);  // the base's mesh is shared, not changed
+  // A mesh shape whose triangles were never loaded cannot be stretched.
+  mesh.mesh.reset();
+  mesh.mesh_path = "/nowhere/part.stl";
   const VariedDesign refused = VaryDesign(WithActiveShapes({mesh}), p);
   EXPECT_FALSE(refused.model);
   EXPECT_NE(refused.error.reason.find("link 'leg1_active_link' collision 0"), std::string::npos) << refused.error.reason;
+}
+
+TEST(DesignVariation, TheMeshRobotsPlatesKeepTheirInnerEnd) {
+  const RobotModel base = LoadRobot(SourcePath("robots/3rrs_iztech_mesh.urdf"));
+  DesignParameters p;
+  p.base_radius_m = base.base_radius_m - 0.05;
+  p.active_length_m = 0.75;
+  const VariedDesign v = VaryDesign(base, p);
+  ASSERT_TRUE(v.model) << v.error.reason;
+  int plates = 0;
+  const auto& before = base.body(BodyId::kBase).shapes;
+  const auto& after = v.model->body(BodyId::kBase).shapes;
+  for (size_t k = 0; k < before.size(); ++k) {
+    if (before[k].link_name != "base_link" || before[k].type != CollisionShape::Type::kMesh) continue;
+    const Eigen::Vector3d c = before[k].X_BodyShape.translation();
+    // Radial extent of the vertices along the leg whose azimuth is nearest.
+    double best_gap = HUGE_VAL;
+    Eigen::Vector3d u = base.legs[0].radial_B();
+    for (const LegModel& l : base.legs) {
+      const double gap = std::abs(std::remainder(std::atan2(c.y(), c.x()) - l.azimuth_rad(), 2 * kPi));
+      if (gap < best_gap) {
+        best_gap = gap;
+        u = l.radial_B();
+      }
+    }
+    auto extent = [&u](const CollisionShape& s) {
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& vtx : s.mesh->vertices_S) {
+        const double x = u.dot(s.X_BodyShape * vtx);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      return std::pair{lo, hi};
+    };
+    const auto [lo0, hi0] = extent(before[k]);
+    const auto [lo1, hi1] = extent(after[k]);
+    if (lo0 <= 1e-3) {  // a plate from the central axis: stretched
+      ++plates;
+      EXPECT_NEAR(lo1, lo0, 1e-12);
+      EXPECT_NEAR(hi1, hi0 - 0.05, 1e-12);
+    } else {  // the drive: moved
+      EXPECT_NEAR(lo1, lo0 - 0.05, 1e-12);
+      EXPECT_NEAR(hi1, hi0 - 0.05, 1e-12);
+    }
+  }
+  EXPECT_EQ(plates, 3);
+  DesignRunOptions options;
+  options.run.z_min_m = 0.9;
+  options.run.z_max_m = 0.9;
+  options.run.threads = 1;
+  options.run.slice.angle_step_rad = DegToRad(2);
+  const DesignEvaluation e = EvaluateDesign(base, p, options);
+  EXPECT_TRUE(e.valid) << e.reason;
+  EXPECT_GT(e.max_r_s3_rad, 0);
 }
 
 TEST(DesignVariation, InvalidDesignsGiveAReason) {

@@ -7,8 +7,9 @@
 //  - b (base radius): each active joint moves radially, p_BoBi_B and the active joint's origin by
 //    (b' - b) u_i (height kept). Leg i's base shapes move with it by (b' - b) u_i, except a shape that
 //    reaches the central axis (its extent along u_i starts within 1 mm of the axis, e.g. a base plate):
-//    a box or cylinder with an edge/axis along u_i is stretched instead, its inner end kept and its outer
-//    end moved by b' - b. Shapes on the central axis stay.
+//    a box or cylinder with an edge/axis along u_i, or a mesh, is stretched along u_i instead, its inner
+//    end kept and its outer end moved by b' - b (a mesh's vertices scale along u_i about the inner end).
+//    Shapes on the central axis stay.
 //  - a (platform radius): the same rule on the platform body, with a' - a: the sockets (and the ball
 //    circle) move radially, the shapes fixed to a socket move with it, an arm that reaches from the
 //    central axis is stretched to the new socket radius, a central hub stays.
@@ -19,8 +20,8 @@
 //    type that encloses M's image, which is M's image exactly when the shape is aligned with the axis
 //    (box edges and cylinder axes parallel or perpendicular to x): box half-extents
 //    h'_j = sum_i |A_ji| h_i, A = R^T M R in the shape frame; cylinder half-length |A_zz| h + rho |A_z,xy|
-//    and radius ||A_xy,xy|| rho + h |A_xy,z|; sphere radius max(k, s) rho; a mesh is rescaled
-//    (mesh_scale *= diag A) when A is diagonal, otherwise refused.
+//    and radius ||A_xy,xy|| rho + h |A_xy,z|; sphere radius max(k, s) rho; a mesh's vertices map by A
+//    (exact; mesh_scale keeps the URDF's value). A mesh shape without loaded triangles is refused.
 //  - r (passive length): the ball centre (X_PassiveBall) moves along the passive link's axis (knee to
 //    ball) to distance r', and the passive body's shapes (including those on the ball link) are mapped
 //    by the same rule with k = r'/r, about the knee.
