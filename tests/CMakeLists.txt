@@ -17,6 +17,8 @@ add_executable(swz_tests
   triangle_mesh_test.cpp
   mesh_interference_test.cpp
   packing_test.cpp
+  design_variation_test.cpp
+  design_evaluation_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -68,3 +70,13 @@ endif()
 add_test(NAME plot_swz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:swz_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_swz PROPERTIES TIMEOUT 120)
+
+# swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
+if(SWZ_WITH_MPI)
+  set(SWZ_SWEEP_TEST_MPI 1)
+else()
+  set(SWZ_SWEEP_TEST_MPI 0)
+endif()
+add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:swz_cli> ${SWZ_SWEEP_TEST_MPI}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep PROPERTIES TIMEOUT 300)

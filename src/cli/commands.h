@@ -25,5 +25,7 @@ std::function<int()> AddCompareCommand(CLI::App& app);
 std::function<int()> AddPathCommand(CLI::App& app);
 /// Registers `swz pack`.
 std::function<int()> AddPackCommand(CLI::App& app);
+/// Registers `swz sweep`.
+std::function<int()> AddSweepCommand(CLI::App& app);
 
 }  // namespace swz::cli
