@@ -10,6 +10,11 @@
 namespace swz {
 namespace {
 
+/// How far the law-of-cosines argument (l^2 + d^2 - r^2) / (2 l d) may stray outside [-1, 1] by rounding
+/// and still be clamped to it (see SolvePose in kinematics.h). The leg reach test before it is exact in d,
+/// so inside it the argument is within a few ulps of [-1, 1]; anything further is not rounding.
+constexpr double kCosineClampTolerance = 1e-12;
+
 /// Wraps an angle to (-pi, pi].
 double WrapAngle(double angle_rad) {
   if (!(std::abs(angle_rad) < 64 * kPi)) angle_rad = std::remainder(angle_rad, 2 * kPi);
@@ -67,7 +72,9 @@ Eigen::Matrix3d PlatformRotation(double alpha_rad, double beta_rad, double gamma
 }
 
 double ParasiticYaw(double alpha_rad, double beta_rad) {
-  return std::atan(-std::sin(alpha_rad) * std::sin(beta_rad) / (std::cos(alpha_rad) + std::cos(beta_rad)));
+  const double denominator = std::cos(alpha_rad) + std::cos(beta_rad);
+  if (!(denominator > 0)) return std::nan("");  // beyond the branch cut, or a non-finite angle
+  return std::atan(-std::sin(alpha_rad) * std::sin(beta_rad) / denominator);
 }
 
 void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingMode& mode,
@@ -77,8 +84,10 @@ void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingM
   s->reachable = false;
   const double ca = std::cos(pose.alpha_rad), sa = std::sin(pose.alpha_rad);
   const double cb = std::cos(pose.beta_rad), sb = std::sin(pose.beta_rad);
-  // Rule: gamma is the root in (-pi/2, pi/2); it exists while cos(alpha) + cos(beta) > 0. Beyond that
-  // (|alpha|, |beta| near 90 deg, far outside any 3-RRS workspace) the pose is reported unreachable.
+  // Rule (branch cut): gamma is the root in (-pi/2, pi/2); it exists while cos(alpha) + cos(beta) > 0.
+  // At and beyond the cut, and for a non-finite alpha, beta or z, the pose is reported unreachable
+  // (parasitic_ok = false). Just inside the cut tan(gamma) is huge but finite (|sin a sin b| <= 1 over
+  // a positive double), and cos/sin(gamma) come from hypot, which does not overflow.
   const double denominator = ca + cb;
   s->parasitic_ok = denominator > 0 && std::isfinite(denominator) && std::isfinite(pose.z_m);
   if (!s->parasitic_ok) {
@@ -86,7 +95,7 @@ void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingM
     return;
   }
   const double tan_gamma = -sa * sb / denominator;
-  const double cg = 1.0 / std::sqrt(1.0 + tan_gamma * tan_gamma), sg = tan_gamma * cg;
+  const double cg = 1.0 / std::hypot(1.0, tan_gamma), sg = tan_gamma * cg;
   s->gamma_rad = std::atan(tan_gamma);
   // R_Z(gamma) R_X(beta) R_Y(alpha), expanded.
   Eigen::Matrix3d M;  // R_X(beta) R_Y(alpha)
@@ -119,10 +128,15 @@ void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingM
     const double dz = leg.p_BoPi_B.z() - model.base_joint_height_m;
     const double d = std::sqrt(dr * dr + dz * dz);
     leg.distance_m = d;
+    // Rule (reach): exact comparisons of d; d = l + r and d = |l - r| exactly are reachable (S1 = 0).
+    const double cos_delta_raw = (l * l + d * d - r * r) / (2 * l * d);
     if (d > l + r) {
       leg.reach = LegReach::kTooFar;
     } else if (d < std::abs(l - r) || d == 0) {
       leg.reach = LegReach::kTooNear;
+    } else if (!(std::abs(cos_delta_raw) <= 1 + kCosineClampTolerance)) {
+      // Rule (law of cosines): clamped only within the tolerance; beyond it there is no IK.
+      leg.reach = d >= l ? LegReach::kTooFar : LegReach::kTooNear;
     } else {
       leg.reach = LegReach::kOk;
     }
@@ -132,7 +146,7 @@ void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingM
     }
     // Knee by the law of cosines, without trigonometry: rotate the unit vector b_i -> p_i (in the leg
     // plane) by -delta (out) or +delta (in), delta the angle at b_i.
-    const double cos_delta = std::clamp((l * l + d * d - r * r) / (2 * l * d), -1.0, 1.0);
+    const double cos_delta = std::clamp(cos_delta_raw, -1.0, 1.0);
     const double sin_delta = std::sqrt(1 - cos_delta * cos_delta) * (mode[i] == Branch::kOut ? -1 : 1);
     const double ux = dr / d, uz = dz / d;
     const double knee_r = l * (cos_delta * ux - sin_delta * uz), knee_z = l * (sin_delta * ux + cos_delta * uz);

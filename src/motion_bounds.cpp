@@ -50,7 +50,9 @@ double ParasiticYawRateBound(double radius_rad) {
 double KneeSine(const RobotModel& model, double d_m) {
   const double l = model.active_length_m, r = model.passive_length_m;
   const double c = (l * l + r * r - d_m * d_m) / (2 * l * r);
-  return c >= 1 || c <= -1 ? 0.0 : std::sqrt(1 - c * c);
+  // Rule: |c| >= 1 (a stretched or folded knee) and a NaN c (a non-finite d) give 0, the value that makes
+  // every rate bound built on it unbounded (conservative), never NaN.
+  return c > -1 && c < 1 ? std::sqrt(1 - c * c) : 0.0;
 }
 
 namespace {

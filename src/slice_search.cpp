@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -26,6 +28,23 @@ constexpr int kCoverFirstRays = 16;
 /// are taken over that reach, so a longer reach loosens them.
 constexpr double kMaxStepInAngleSteps = 64;
 constexpr double kMaxStepRad = DegToRad(8.0);
+
+/// The step (rad) that a margin m survives at a rate bound (margin units per rad). Rule: an unbounded
+/// margin (a joint without limits) allows any step, even at an unbounded rate (inf / inf would be NaN);
+/// an unbounded rate with a finite margin allows none.
+double StepWithin(double margin, double rate) {
+  if (margin == HUGE_VAL) return HUGE_VAL;
+  return rate < HUGE_VAL ? margin / rate : 0.0;
+}
+
+/// Always-on check: a radius, direction or limiting pose that is not finite is a bug, not bad input.
+void CheckFinite(const SliceRadius& r, const char* level, double z_m) {
+  if (!(std::isfinite(r.radius_rad) && std::isfinite(r.direction_rad) && std::isfinite(r.limiting_pose.alpha_rad) &&
+        std::isfinite(r.limiting_pose.beta_rad) && std::isfinite(r.limiting_pose.z_m))) {
+    throw std::logic_error(std::string("slice search: non-finite ") + level + " result at z = " +
+                           std::to_string(z_m) + " m");
+  }
+}
 
 /// Which boundary function a march follows: each level includes the ones before it.
 enum class Level { kS1, kS2, kS3 };
@@ -143,7 +162,9 @@ class RayEvaluator {
     // sigma_min(J) from the eigenvalues of J^T J (closed form for 3 x 3), floored by 2 |det| / |J|_F^2.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
     eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
-    const double sigma_min = std::max(2 * std::abs(det) / J.squaredNorm(),
+    // Rule: a zero Jacobian (only where det = 0, refused above) would make the floor 0/0; it counts as 0.
+    const double j_norm_sq = J.squaredNorm();
+    const double sigma_min = std::max(j_norm_sq > 0 ? 2 * std::abs(det) / j_norm_sq : 0.0,
                                       0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
     const double a = model_.platform_radius_m, V = rates.ball_speed_m;
     const double jacobian_rate =
@@ -177,7 +198,7 @@ class RayEvaluator {
       const double rate = j.kind == JointKind::kActive    ? rates.theta_rate
                           : j.kind == JointKind::kPassive ? rates.theta_rate + rates.phi_rate
                                                           : rates.phi_rate + rates.angular_speed;
-      point->safe_step_rad = std::min(point->safe_step_rad, j.margin_rad / rate);
+      point->safe_step_rad = std::min(point->safe_step_rad, StepWithin(j.margin_rad, rate));
     }
     // Interference over the collision list.
     checker_->SetBodyPoses(X_B_Body);
@@ -513,6 +534,9 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
     }
   }
   result.pose_evaluations += evaluator.evaluations();
+  CheckFinite(result.s1, "r_s1", z_m);
+  CheckFinite(result.s2, "r_s2", z_m);
+  CheckFinite(result.s3, "r_s3", z_m);
   return result;
 }
 

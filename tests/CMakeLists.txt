@@ -14,6 +14,7 @@ add_executable(swz_tests
   cylinders_test.cpp
   path_check_test.cpp
   scene_export_test.cpp
+  numerics_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

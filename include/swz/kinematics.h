@@ -63,8 +63,10 @@ Eigen::Matrix3d PlatformRotation(double alpha_rad, double beta_rad, double gamma
 
 /// Parasitic yaw of a 3-RRS whose legs are 120 deg apart: the root near 0 of
 /// sin(gamma)(m11 + m22) + cos(gamma)(m21 - m12) = 0 with M = R_X(beta) R_Y(alpha), i.e.
-/// gamma = atan(-sin(alpha) sin(beta) / (cos(alpha) + cos(beta))). Independent of the robot's dimensions.
-/// Precondition: cos(alpha) + cos(beta) > 0 (else the pose is reported unreachable by SolvePose).
+/// gamma = atan(-sin(alpha) sin(beta) / (cos(alpha) + cos(beta))), in (-pi/2, pi/2). Independent of the
+/// robot's dimensions. Branch cut: cos(alpha) + cos(beta) <= 0 (|alpha| + |beta| >= 180 deg on the axes
+/// of the disk, e.g. alpha = beta = 90 deg up to rounding); there, and for non-finite angles, it returns
+/// NaN, and SolvePose reports the pose unreachable (parasitic_ok = false) instead of calling it.
 double ParasiticYaw(double alpha_rad, double beta_rad);
 
 /// How much SolvePose computes: positions only (knees, ball centres: enough for S1, S2 and the search),
@@ -72,6 +74,17 @@ double ParasiticYaw(double alpha_rad, double beta_rad);
 enum class SolveDetail { kPositions, kJointAngles };
 
 /// Solves the parasitic motions, then each leg's inverse kinematics on the branch `mode` selects.
+///
+/// Numerics rules (tests/numerics_test.cpp checks each):
+///  - Non-finite alpha, beta or z, and poses at or beyond the branch cut of gamma (ParasiticYaw), give
+///    parasitic_ok = false and reachable = false; every other field of the solution is then left at its
+///    default (finite) value. No NaN or infinity ever reaches a reachable solution.
+///  - Leg reach: d_i = |p_i - b_i| in the leg plane is compared exactly: d > l + r is kTooFar,
+///    d < |l - r| or d = 0 kTooNear; the boundaries themselves are reachable (S1 = 0 there).
+///  - The knee angle's cosine (l^2 + d^2 - r^2) / (2 l d) is clamped to [-1, 1] only when it is within
+///    1e-12 of it (rounding); further out the leg is unreachable. sin = sqrt(1 - cos^2) of the clamped
+///    value, so never NaN. Angles come from atan2 (defined everywhere, atan2(0, 0) = 0), never acos/asin.
+///  - A zero-length vector cannot be normalised here: d = 0 is kTooNear before any division by d.
 void SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingMode& mode,
                PoseSolution* solution, SolveDetail detail = SolveDetail::kJointAngles);
 inline PoseSolution SolvePose(const RobotModel& model, const PlatformPose& pose, const WorkingMode& mode) {

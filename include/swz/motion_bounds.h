@@ -26,7 +26,7 @@ namespace swz {
 double ParasiticYawRateBound(double radius_rad);
 
 /// |sin| of the knee angle of a leg whose ball centre is at distance d_m from its active joint (law of
-/// cosines); 0 outside [|l - r|, l + r].
+/// cosines); 0 outside (|l - r|, l + r) and for a non-finite d (never NaN).
 double KneeSine(const RobotModel& model, double d_m);
 
 /// Per-robot speeds of the platform, per degree of disk radius, tabulated once: the largest speed of a
