@@ -10,6 +10,7 @@ add_library(swz
   link_poses.cpp
   slice_search.cpp
   swz_run.cpp
+  run_estimate.cpp
   units.cpp
   cylinders.cpp
   path_check.cpp
@@ -31,6 +32,15 @@ target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom:
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The command line's file readers, in a library of their own so that the fuzzers (tests/fuzz/) link them.
+add_library(swz_cli_io STATIC
+  cli/csv_readers.cpp
+  cli/run_state.cpp
+)
+target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_cli_io PUBLIC swz PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
+
 add_executable(swz_cli
   cli/main.cpp
   cli/cmd_run.cpp
@@ -40,10 +50,13 @@ add_executable(swz_cli
   cli/cmd_collision_list.cpp
   cli/cmd_compare.cpp
   cli/cmd_path.cpp
+  cli/run_arguments.cpp
+  cli/run_checkpoint.cpp
+  cli/stop_signals.cpp
 )
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli PRIVATE swz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli PRIVATE swz swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})
 
 install(TARGETS swz EXPORT swzTargets

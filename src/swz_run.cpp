@@ -6,7 +6,9 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
 
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -47,22 +49,46 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
   RunResult result;
   result.slices.resize(grid.size());
+  result.done.assign(grid.size(), false);
+  for (const auto& [k, slice] : options.finished) {
+    if (k >= grid.size()) throw InputError("finished slice " + std::to_string(k) + " is off the heave grid");
+    result.slices[k] = slice;
+    result.done[k] = true;
+  }
+  std::vector<size_t> todo;
+  if (options.only_indices.empty()) {
+    for (size_t k = 0; k < grid.size(); ++k) {
+      if (!result.done[k]) todo.push_back(k);
+    }
+  } else {
+    for (const size_t k : options.only_indices) {
+      if (k >= grid.size()) throw InputError("slice " + std::to_string(k) + " is off the heave grid");
+      if (!result.done[k]) todo.push_back(k);
+    }
+  }
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(grid.size())));
+  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(todo.size())));
   result.threads_used = threads;
   const auto start = std::chrono::steady_clock::now();
   const PlatformSpeedTable speeds(model);
   std::atomic<size_t> next{0};
-  std::atomic<int> done{0};
+  int done = static_cast<int>(options.finished.size());
   std::mutex progress_mutex;
+  auto stopped = [&options]() { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&]() {
-    for (size_t k = next++; k < grid.size(); k = next++) {
-      result.slices[k] = SearchSlice(model, grid[k], options.slice, &speeds);
-      const int finished = ++done;
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        options.progress(finished, static_cast<int>(grid.size()));
-      }
+    for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
+      const size_t k = todo[t];
+      const auto slice_start = std::chrono::steady_clock::now();
+      SliceResult slice = SearchSlice(model, grid[k], options.slice, &speeds);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count();
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      result.slices[k] = std::move(slice);
+      result.done[k] = true;
+      result.slice_time_s += seconds;
+      ++result.computed;
+      ++done;
+      if (options.on_slice) options.on_slice(k, result.slices[k]);
+      if (options.progress) options.progress(done, static_cast<int>(grid.size()));
     }
   };
   std::vector<std::thread> pool;
@@ -70,7 +96,10 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   worker();
   for (auto& t : pool) t.join();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const auto& s : result.slices) result.pose_evaluations += s.pose_evaluations;
+  result.complete = std::all_of(result.done.begin(), result.done.end(), [](bool d) { return d; });
+  for (size_t k = 0; k < grid.size(); ++k) {
+    if (result.done[k]) result.pose_evaluations += result.slices[k].pose_evaluations;
+  }
   return result;
 }
 

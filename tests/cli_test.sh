@@ -3,12 +3,7 @@
 # Usage: cli_test.sh PATH/TO/swz   (run from the repository root)
 set -u
 swz="$1"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-passes=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { passes=$((passes + 1)); }
+source "$(dirname "$0")/test_lib.sh"
 
 # --- help ---------------------------------------------------------------------------------------------
 "$swz" --help > "$tmp/help.txt" 2>&1 && grep -q "run" "$tmp/help.txt" && grep -q "pose" "$tmp/help.txt" \

@@ -1,7 +1,11 @@
-// A whole safe-working-zone computation: every heave slice of a range, on several threads.
+// A whole safe-working-zone computation: every heave slice of a range, on several threads; a run can be
+// stopped between slices and continued from the slices it finished.
 #pragma once
 
+#include <atomic>
+#include <cstddef>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "swz/slice_search.h"
@@ -14,22 +18,39 @@ struct RunOptions {
   double z_step_m = 5e-4;  ///< > 0.
   SliceSearchOptions slice;
   int threads = 0;         ///< 0: all hardware threads.
-  /// Called from the worker threads, serialised, after each finished slice: (done, total).
+  /// Called from the worker threads, serialised, after each finished slice: (done, total), counting the
+  /// slices in `finished`.
   std::function<void(int, int)> progress;
+  /// Called from the worker threads, serialised, after each slice computed by this call: (grid index,
+  /// result). Not called for the slices in `finished`.
+  std::function<void(size_t, const SliceResult&)> on_slice;
+  /// When set and true, workers take no new slice (the one in progress is finished): the run stops early
+  /// with RunResult::complete false. Safe to set from a signal handler (lock-free atomic).
+  const std::atomic<bool>* stop = nullptr;
+  /// Slices already computed for this grid and these options (grid index -> result), e.g. by an
+  /// interrupted run or by EstimateRun's sample: kept as they are, not recomputed.
+  std::map<size_t, SliceResult> finished;
+  /// When non-empty, only these grid indices are computed (in addition to `finished`).
+  std::vector<size_t> only_indices;
 };
 
 struct RunResult {
-  std::vector<SliceResult> slices;  ///< In increasing z; identical for any thread count.
+  std::vector<SliceResult> slices;  ///< One per grid slice, in increasing z; identical for any thread count.
+  std::vector<bool> done;           ///< done[k]: slices[k] holds a result (computed or from `finished`).
+  bool complete = false;            ///< Every grid slice is done.
   double wall_time_s = 0;
+  double slice_time_s = 0;          ///< Sum over the slices computed by this call of their own time.
   int threads_used = 1;
-  long long pose_evaluations = 0;
+  int computed = 0;                 ///< Slices computed by this call.
+  long long pose_evaluations = 0;   ///< Over the done slices.
 };
 
 /// The heave grid z_min + k z_step, k = 0 .. floor((z_max - z_min) / z_step + 1e-9).
 /// @throws InputError when a value is non-finite, the step is not positive or z_min > z_max.
 std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 
-/// Computes every slice. @throws InputError for invalid options.
+/// Computes every slice not in options.finished (or only options.only_indices), until done or stopped.
+/// @throws InputError for invalid options, or an index in `finished` / `only_indices` off the grid.
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);
 
 /// Checks the slice options (positive finite step, cap in (0, 85 deg]). @throws InputError.

@@ -1,6 +1,9 @@
 // swz run: the S1/S2 safe working zone of every heave slice, as a CSV table and a JSON summary.
 #include <unistd.h>
 
+#include <csignal>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,11 +17,16 @@
 
 #include "cli/commands.h"
 #include "cli/output_files.h"
+#include "cli/run_arguments.h"
+#include "cli/run_checkpoint.h"
+#include "cli/run_state.h"
+#include "cli/stop_signals.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
 #include "swz/error.h"
 #include "swz/interference.h"
+#include "swz/run_estimate.h"
 #include "swz/srdf_loader.h"
 #include "swz/swz_run.h"
 #include "swz/units.h"
@@ -27,25 +35,6 @@
 
 namespace swz::cli {
 namespace {
-
-struct RunArguments {
-  std::string robot = kDefaultRobot;
-  std::string z_min = "0";
-  std::string z_max;  // default: l + r of the robot
-  std::string z_step = "0.5mm";
-  std::string angle_step = "0.125deg";
-  std::string max_radius = "180deg";
-  std::string branch = "out";
-  std::string out_dir = "results";
-  std::string csv;
-  std::string srdf;
-  std::string collision = "fcl";
-  std::string method = "cover";
-  bool skip_s3 = false;
-  int threads = 0;
-  std::string cylinder_height;  // empty: not asked
-  std::string cylinder_radius;
-};
 
 /// The cylinders of a run, under r_s3 (r_s2 with --skip-s3).
 struct RunCylinders {
@@ -204,6 +193,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
     }
   }
   return {
+      {"complete", true},
       {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
       {"robot",
        {{"file", model.source_path},
@@ -277,9 +267,87 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
-int Run(const RunArguments& args) {
+/// A stored path as it was given, resolved against the folder the interrupted run was started from.
+std::string ResolveStored(const std::string& path, const std::string& working_directory) {
+  if (path.empty() || path == "-" || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(working_directory) / path).string();
+}
+
+/// What `--resume DIR` brings: the stored options (as given, for the next checkpoint), and the robot's
+/// names and fingerprints to compare with the files now.
+struct ResumeState {
+  nlohmann::json info;  // the "resume" object of DIR/summary.json
+  std::string summary_path;
+};
+
+/// Replaces the run-defining arguments by those stored in DIR (paths resolved against the original
+/// working directory) and returns what was stored. @throws InputError when DIR has no resumable run.
+ResumeState ApplyResume(RunArguments* args) {
+  ResumeState state;
+  state.summary_path = (std::filesystem::path(args->resume_dir) / "summary.json").string();
+  state.info = ReadResumeInfo(args->resume_dir);
+  const auto where = state.info.find("working_directory");
+  if (where == state.info.end() || !where->is_string() || !state.info.contains("arguments")) {
+    throw InputError(state.summary_path + ": resume.working_directory or resume.arguments missing");
+  }
+  const std::string working_directory = where->get<std::string>();
+  const std::string dir = args->resume_dir;
+  *args = RunArgumentsFromJson(state.info["arguments"], *args, state.summary_path);
+  args->robot = ResolveStored(args->robot, working_directory);
+  args->srdf = ResolveStored(args->srdf, working_directory);
+  args->csv = ResolveStored(args->csv, working_directory);
+  args->out_dir = dir;
+  return state;
+}
+
+/// The stored text field `key` of the resume object, or "".
+std::string StoredText(const nlohmann::json& info, const char* key) {
+  const auto it = info.find(key);
+  return it != info.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+/// Refuses to resume when the robot's URDF or SRDF differs from the interrupted run's (by fingerprint).
+void CheckSameRobot(const ResumeState& resume, const RobotModel& model, const std::string& urdf_path) {
+  if (FileFingerprint(urdf_path) != StoredText(resume.info, "urdf_fnv1a64")) {
+    throw InputError("--resume: " + urdf_path + " changed since the run in " + resume.summary_path +
+                     " started; start a new run instead");
+  }
+  if (FileFingerprint(model.srdf_path) != StoredText(resume.info, "srdf_fnv1a64")) {
+    throw InputError("--resume: the SRDF (" + (model.srdf_path.empty() ? std::string("none") : model.srdf_path) +
+                     ") changed since the run in " + resume.summary_path + " started; start a new run instead");
+  }
+}
+
+std::string Duration(double seconds) {
+  char text[64];
+  if (seconds < 120) {
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  } else if (seconds < 7200) {
+    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  }
+  return text;
+}
+
+int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options) {
   // Validate everything before anything is written.
-  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  std::optional<ResumeState> resume;
+  if (!args.resume_dir.empty()) {
+    for (const CLI::Option* option : table_options) {
+      if (option->count() > 0) {
+        throw InputError("--resume: the run's options come from " + args.resume_dir + "/summary.json; " +
+                         option->get_name() + " cannot be given with it");
+      }
+    }
+    resume = ApplyResume(&args);
+  }
+  RobotModel model = LoadRobot(args.robot, args.srdf);
+  if (resume) {
+    CheckSameRobot(*resume, model, args.robot);
+    model.source_path = StoredText(resume->info, "robot_file");  // as the interrupted run named them
+    model.srdf_path = StoredText(resume->info, "srdf_file");
+  }
   RunOptions options;
   options.slice.include_s3 = !args.skip_s3;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
@@ -295,7 +363,7 @@ int Run(const RunArguments& args) {
   if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
   options.threads = args.threads;
   ValidateSliceOptions(options.slice);
-  HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);  // throws on a bad range
+  const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
   if (!args.cylinder_height.empty() && !(ParseLength(args.cylinder_height, "--cylinder-height") > 0)) {
     throw InputError("--cylinder-height: must be a positive length");
@@ -303,20 +371,66 @@ int Run(const RunArguments& args) {
   if (!args.cylinder_radius.empty() && !(ParseAngle(args.cylinder_radius, "--cylinder-radius") > 0)) {
     throw InputError("--cylinder-radius: must be a positive angle");
   }
+  if (!(args.max_estimate_s >= 0)) throw InputError("--max-estimate: must be a non-negative number of seconds");
+  if (args.stop_after_slices < 0) throw InputError("--stop-after-slices: must be 0 (never) or positive");
+  if (resume) options.finished = ReadFinishedSlices(args.resume_dir, grid);
 
-  ProgressLine progress;
-  options.progress = [&progress](int done, int total) { progress.Update(done, total); };
-  const RunResult run = RunSafeWorkingZone(model, options);
-  progress.Finish();
+  // Long-run guard: time a few slices (kept for the run) and refuse a run estimated over the limit.
+  const RunEstimate estimate = EstimateRun(model, options);
+  if (estimate.seconds > args.max_estimate_s && !args.yes) {
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "run: estimated %s for %d more slices on %d threads (from %d timed slices), above %s; give "
+                  "--yes to run it anyway, or a coarser --z-step / --angle-step",
+                  Duration(estimate.seconds).c_str(), estimate.remaining, estimate.threads, estimate.sampled,
+                  Duration(args.max_estimate_s).c_str());
+    throw InputError(line);
+  }
+  options.finished.insert(estimate.sample.begin(), estimate.sample.end());
 
   const std::filesystem::path out_dir(args.out_dir);
   const bool csv_to_stdout = args.csv == "-";
   const std::string table_path = args.csv.empty() ? (out_dir / "slices.csv").string() : args.csv;
   const std::string summary_path = (out_dir / "summary.json").string();
-  const RunCylinders cylinders = FitCylinders(run, options.slice.include_s3, args);
-  const std::string table = SliceTableCsv(run, options.slice.include_s3);
   const bool cross_check = options.slice.include_s3 && options.slice.collision == CollisionBackend::kBoth;
   const std::string disagreements_path = cross_check ? (out_dir / "cross_check_disagreements.csv").string() : "";
+
+  // From here on the run can be interrupted and resumed.
+  const nlohmann::json resume_info =
+      resume ? resume->info
+             : nlohmann::json{{"command", "swz run --resume " + args.out_dir},
+                              {"arguments", RunArgumentsJson(args)},
+                              {"working_directory", std::filesystem::current_path().string()},
+                              {"robot_file", model.source_path},
+                              {"srdf_file", model.srdf_path},
+                              {"urdf_fnv1a64", FileFingerprint(args.robot)},
+                              {"srdf_fnv1a64", FileFingerprint(model.srdf_path)}};
+  std::vector<std::string> stale = {(out_dir / "cross_check_disagreements.csv").string()};
+  if (!csv_to_stdout) stale.push_back(table_path);
+  RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
+  StopSignals signals;
+  options.stop = &signals.flag();
+  int computed = 0;
+  options.on_slice = [&](size_t index, const SliceResult& slice) {
+    checkpoint.Append(index, slice);
+    if (args.stop_after_slices > 0 && ++computed >= args.stop_after_slices) signals.Request(SIGINT);
+  };
+  ProgressLine progress;
+  options.progress = [&progress](int done, int total) { progress.Update(done, total); };
+  const RunResult run = RunSafeWorkingZone(model, options);
+  progress.Finish();
+  if (!run.complete) {
+    const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
+    const int signal_number = signals.signal_number();
+    const long done = std::count(run.done.begin(), run.done.end(), true);
+    std::cerr << "swz: interrupted by " << (signal_number == SIGTERM ? "SIGTERM" : "SIGINT") << ": " << done
+              << " of " << grid.size() << " slices kept in " << partial << "; finish with: swz run --resume "
+              << args.out_dir << "\n";
+    return 128 + signal_number;
+  }
+
+  const RunCylinders cylinders = FitCylinders(run, options.slice.include_s3, args);
+  const std::string table = SliceTableCsv(run, options.slice.include_s3);
   if (csv_to_stdout) {
     std::cout << table << std::flush;
   } else {
@@ -325,6 +439,7 @@ int Run(const RunArguments& args) {
   if (cross_check) WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
   WriteFileAtomically(summary_path,
                       SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");
+  checkpoint.Finish();
   PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path, summary_path);
   return 0;
 }
@@ -365,7 +480,22 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--cylinder-radius", args->cylinder_radius,
                   "Also report the tallest cylinder of at least this radius (angle)");
   cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
-  return [args]() { return Run(*args); };
+  // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
+  auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
+  for (const CLI::Option* option : cmd->get_options()) {
+    if (option->get_name() != "--help" && option->get_name() != "--threads") table_options->push_back(option);
+  }
+  cmd->add_option("--resume", args->resume_dir,
+                  "Finish the interrupted run in this folder (its options, kept slices; same table as an "
+                  "uninterrupted run)");
+  cmd->add_flag("--yes", args->yes, "Run even when the estimate (from a few timed slices) exceeds an hour");
+  // Hidden knobs for tests (docs/reliability.md): the estimate's limit, and a deterministic interrupt.
+  cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
+      ->group("");
+  cmd->add_option("--stop-after-slices", args->stop_after_slices,
+                  "Stop as if by SIGINT once this many slices are computed")
+      ->group("");
+  return [args, table_options]() { return Run(*args, *table_options); };
 }
 
 }  // namespace swz::cli

@@ -1,0 +1,44 @@
+// The options of `swz run` as given on the command line (text, units unparsed), and their JSON form in an
+// interrupted run's summary.json, from which `swz run --resume DIR` takes them back.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+
+namespace swz::cli {
+
+struct RunArguments {
+  // What the table depends on; stored for --resume.
+  std::string robot = kDefaultRobot;
+  std::string z_min = "0";
+  std::string z_max;  // default: l + r of the robot
+  std::string z_step = "0.5mm";
+  std::string angle_step = "0.125deg";
+  std::string max_radius = "180deg";
+  std::string branch = "out";
+  std::string out_dir = "results";
+  std::string csv;
+  std::string srdf;
+  std::string collision = "fcl";
+  std::string method = "cover";
+  bool skip_s3 = false;
+  std::string cylinder_height;  // empty: not asked
+  std::string cylinder_radius;
+  // How this invocation runs; not stored.
+  int threads = 0;
+  bool yes = false;              // run even when the estimate exceeds max_estimate_s
+  double max_estimate_s = 3600;  // hidden --max-estimate
+  int stop_after_slices = 0;     // hidden --stop-after-slices: 0 = never
+  std::string resume_dir;
+};
+
+/// The stored options, as JSON (strings and a bool).
+nlohmann::json RunArgumentsJson(const RunArguments& args);
+/// Back from RunArgumentsJson; the fields not stored keep their values in `base`.
+/// @throws InputError naming `source` when a field is missing or of the wrong type.
+RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base, const std::string& source);
+
+}  // namespace swz::cli

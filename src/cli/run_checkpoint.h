@@ -1,0 +1,50 @@
+// The files of a `swz run` that has not finished, in its output folder DIR (docs/reliability.md):
+//   summary.json          from the start: {"complete": false, "resume": {the options, the robot's
+//                         fingerprints, ...}}; replaced by the full summary when the run completes
+//   slices.partial.jsonl  every finished slice, exactly (run_state.h), one line appended as each finishes
+//   slices.partial.csv    after an interruption: the finished slices as a table (slices.csv's columns)
+// No slices.csv exists while a run is incomplete: a stale one at the table path is removed at the start.
+#pragma once
+
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "swz/swz_run.h"
+
+namespace swz::cli {
+
+class RunCheckpoint {
+ public:
+  /// Writes summary.json (incomplete, `resume` under "resume") and slices.partial.jsonl with `finished`
+  /// (both atomically), removes the files in `stale` and DIR/slices.partial.csv, then opens the state for
+  /// appending. @throws InputError when DIR cannot be written.
+  RunCheckpoint(const std::string& dir, const nlohmann::json& resume, size_t total_slices,
+                const std::map<size_t, SliceResult>& finished, const std::vector<std::string>& stale);
+
+  /// Appends one finished slice and flushes. Callers serialise (RunOptions::on_slice is).
+  void Append(size_t index, const SliceResult& slice);
+  /// After a stop: DIR/slices.partial.csv (the done slices) and summary.json with the count done.
+  /// Returns the partial table's path.
+  std::string WritePartial(const RunResult& run, bool with_s3);
+  /// After completion, once slices.csv and summary.json are written: removes the partial files.
+  void Finish();
+
+ private:
+  std::string dir_, state_path_, table_path_, summary_path_;
+  nlohmann::json summary_;
+  std::ofstream state_;
+};
+
+/// The "resume" object of DIR/summary.json, for `swz run --resume DIR`.
+/// @throws InputError (one line) when DIR holds no resumable run: no or unreadable summary.json, a
+///         complete run, or no "resume" object.
+nlohmann::json ReadResumeInfo(const std::string& dir);
+/// The finished slices in DIR/slices.partial.jsonl (none when the file is missing) for heave `grid`.
+/// @throws InputError for a bad record (run_state.h).
+std::map<size_t, SliceResult> ReadFinishedSlices(const std::string& dir, const std::vector<double>& grid);
+
+}  // namespace swz::cli

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Interrupt and resume of `swz run` (issue 7), end to end: a run stopped by SIGINT, SIGTERM or the
+# deterministic --stop-after-slices hook keeps its finished slices in a table marked partial (never a
+# slices.csv), exits 130 / 143, and `swz run --resume DIR` then produces a slices.csv byte-identical to an
+# uninterrupted run's. Resume refuses (exit 2, one line) a folder without a resumable run, a changed robot,
+# changed options, a corrupt state file. The long-run guard refuses a run estimated above the limit.
+# Usage: resume_test.sh PATH/TO/swz   (run from the repository root)
+set -u
+swz="$1"
+source "$(dirname "$0")/test_lib.sh"
+
+# A copy of the robot, so that the test can edit it.
+cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
+robot="$tmp/3rrs_iztech.urdf"
+grid=(--z-min 0.3 --z-max 1.2 --z-step 2mm --angle-step 0.25)   # 451 slices, a few seconds on one thread
+
+"$swz" run "$robot" "${grid[@]}" --out "$tmp/reference" > /dev/null 2>&1 || fail "reference run"
+slices=$(($(wc -l < "$tmp/reference/slices.csv") - 1))
+check "reference has 451 slices" '[ "$slices" -eq 451 ]'
+
+# The partial marking of folder $1 after a stop: no slices.csv, a partial table whose rows are rows of the
+# reference table, summary.json with complete false and as many slices done as the table has rows.
+check_partial() {
+  local dir="$1" what="$2"
+  check "$what: no slices.csv" '[ ! -e "$dir/slices.csv" ]'
+  check "$what: partial table and state" '[ -s "$dir/slices.partial.csv" ] && [ -s "$dir/slices.partial.jsonl" ]'
+  python3 - "$dir" "$tmp/reference/slices.csv" <<'PY' && pass || fail "$what: partial table / summary.json"
+import json, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+rows = open(d + "/slices.partial.csv").read().splitlines()
+ref = open(sys.argv[2]).read().splitlines()
+assert s["complete"] is False and s["slices_total"] == 451, s
+assert s["slices_done"] == len(rows) - 1 and 0 < s["slices_done"] < 451, (s["slices_done"], len(rows))
+assert rows[0] == ref[0] and set(rows[1:]) <= set(ref[1:]), "partial rows differ from the reference"
+assert s["resume"]["arguments"]["z_step"] == "2mm" and s["resume"]["urdf_fnv1a64"]
+PY
+}
+# Resume folder $1 to completion and compare with the reference.
+check_resumed() {
+  local dir="$1" what="$2"
+  "$swz" run --resume "$dir" > /dev/null 2> "$tmp/resume.err"
+  check "$what: resume exit code 0 ($(cat "$tmp/resume.err"))" '[ $? -eq 0 ]'
+  check "$what: resumed table identical to the uninterrupted one" 'cmp -s "$dir/slices.csv" "$tmp/reference/slices.csv"'
+  check "$what: partial files removed" '[ ! -e "$dir/slices.partial.csv" ] && [ ! -e "$dir/slices.partial.jsonl" ]'
+  python3 - "$dir/summary.json" "$tmp/reference/summary.json" <<'PY' && pass || fail "$what: summary.json differs beyond timings"
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+assert a["complete"] is True
+for key in ("timings", "table"):
+    a.pop(key); b.pop(key)
+assert a == b, [k for k in a if a[k] != b.get(k)]
+PY
+}
+
+# --- deterministic stop (--stop-after-slices), on one thread -------------------------------------------
+"$swz" run "$robot" "${grid[@]}" --threads 1 --stop-after-slices 7 --out "$tmp/hook" > /dev/null 2> "$tmp/hook.err"
+check "stop hook exit code 130" '[ $? -eq 130 ]'
+check "stop hook: one line on stderr naming --resume" '[ "$(wc -l < "$tmp/hook.err")" -eq 1 ] && grep -q -- "--resume $tmp/hook" "$tmp/hook.err"'
+check_partial "$tmp/hook" "stop hook"
+# 6 slices timed by the estimate, then 7: exactly 13 on one thread.
+check "stop hook: 13 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 13 ]'
+# Resume, interrupted again, then to the end: a resumed run can itself be resumed.
+"$swz" run --resume "$tmp/hook" --threads 1 --stop-after-slices 50 > /dev/null 2>&1
+check "second stop exit code 130" '[ $? -eq 130 ]'
+check "second stop: 13 + 6 + 50 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 69 ]'
+check_partial "$tmp/hook" "second stop"
+# A last state line cut short (a kill while it was written) is dropped, not an error.
+head -c -40 "$tmp/hook/slices.partial.jsonl" > "$tmp/cut" && cat "$tmp/cut" > "$tmp/hook/slices.partial.jsonl"
+check_resumed "$tmp/hook" "stop hook"
+
+# --- real signals, sent while the run is in progress ----------------------------------------------------
+for sig in INT TERM; do
+  dir="$tmp/sig$sig"
+  "$swz" run "$robot" "${grid[@]}" --threads 1 --out "$dir" > /dev/null 2> "$tmp/sig.err" &
+  pid=$!
+  for _ in $(seq 1 3000); do   # until 20 slices are kept (6 of them from the estimate), at most 300 s
+    [ -f "$dir/slices.partial.jsonl" ] && [ "$(wc -l < "$dir/slices.partial.jsonl")" -ge 20 ] && break
+    sleep 0.1
+  done
+  kill -"$sig" "$pid"
+  wait "$pid"
+  code=$?
+  expected=$([ "$sig" = INT ] && echo 130 || echo 143)
+  check "SIG$sig: exit code $expected (got $code)" '[ "$code" -eq "$expected" ]'
+  check "SIG$sig: one line on stderr" '[ "$(wc -l < "$tmp/sig.err")" -eq 1 ] && grep -q "interrupted by SIG$sig" "$tmp/sig.err"'
+  check_partial "$dir" "SIG$sig"
+  check_resumed "$dir" "SIG$sig"
+done
+
+# --- refusals: exit 2, one line, nothing changed -----------------------------------------------------------
+refuse() {  # refuse WHAT PATTERN ARGS...: exit code 2 and one line on stderr matching PATTERN
+  local what="$1" pattern="$2"
+  shift 2
+  "$swz" "$@" > /dev/null 2> "$tmp/refuse.err"
+  local code=$?
+  check "$what: exit code 2 (got $code)" '[ "$code" -eq 2 ]'
+  check "$what: one line matching '$pattern' ($(head -c 300 "$tmp/refuse.err"))" \
+    '[ "$(wc -l < "$tmp/refuse.err")" -eq 1 ] && grep -q -- "$pattern" "$tmp/refuse.err"'
+}
+mkdir -p "$tmp/empty"
+refuse "resume an empty folder" "no resumable run" run --resume "$tmp/empty"
+refuse "resume a missing folder" "no resumable run" run --resume "$tmp/nowhere"
+refuse "resume a complete run" "no resumable run" run --resume "$tmp/reference"
+"$swz" run "$robot" "${grid[@]}" --threads 1 --stop-after-slices 3 --out "$tmp/p" > /dev/null 2>&1
+cp -r "$tmp/p" "$tmp/p_saved"
+refuse "resume with a table option" "--z-step cannot be given" run --resume "$tmp/p" --z-step 1mm
+refuse "resume with another robot" "robot cannot be given" run "$robot" --resume "$tmp/p"
+echo "<!-- edited -->" >> "$tmp/3rrs_iztech.srdf"
+refuse "resume after the SRDF changed" "SRDF .* changed" run --resume "$tmp/p"
+cp robots/3rrs_iztech.srdf "$tmp/"
+echo "<!-- edited -->" >> "$robot"
+refuse "resume after the URDF changed" "3rrs_iztech.urdf changed" run --resume "$tmp/p"
+cp robots/3rrs_iztech.urdf "$tmp/"
+check "refusals leave the folder as it was" 'diff -r "$tmp/p" "$tmp/p_saved" > /dev/null'
+sed -i '2s/.*/{"index": 1, "z_m": "x"}/' "$tmp/p/slices.partial.jsonl"
+refuse "resume a corrupt state line" "slices.partial.jsonl:2: bad slice record" run --resume "$tmp/p"
+sed -i '2s/.*/{"index": 999999}/' "$tmp/p/slices.partial.jsonl"
+refuse "resume a state line off the grid" "slices.partial.jsonl:2: slice 999999 is off the grid" run --resume "$tmp/p"
+
+# --- long-run guard ------------------------------------------------------------------------------------
+refuse "estimate above the limit" "give --yes to run it anyway" run "$robot" "${grid[@]}" --max-estimate 1e-9 --out "$tmp/guard"
+check "estimate refusal writes nothing" '[ ! -e "$tmp/guard" ]'
+"$swz" run "$robot" --z-min 0.3 --z-max 1.2 --z-step 0.1 --angle-step 0.5 --max-estimate 1e-9 --yes --out "$tmp/guard" > /dev/null 2>&1
+check "--yes runs it" '[ $? -eq 0 ] && [ -s "$tmp/guard/slices.csv" ]'
+
+echo "resume_test: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
