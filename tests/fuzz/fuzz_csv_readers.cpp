@@ -1,0 +1,66 @@
+// libFuzzer target: the command line's text readers. The first byte picks the reader, the rest is its
+// input: 't' a run's slice table (slices.csv, swz path --results), 'p' a pose chain (swz path --poses),
+// 'x' one pose "alpha,beta,z" (--from/--to) with unit suffixes, 's' an interrupted run's state
+// (slices.partial.jsonl, read by swz run --resume; heave grid 0.3..1.2 m by 2 mm); any other byte: the
+// slice table.
+// Expected outcomes: a value, or swz::InputError. Findings: a crash, a sanitizer report, any other
+// exception, a non-finite value or a table whose z_m does not increase.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/csv_readers.h"
+#include "cli/run_state.h"
+#include "fuzz_checks.h"
+#include "swz/error.h"
+#include "swz/swz_run.h"
+
+namespace {
+
+using swz::fuzz::Finite;
+using swz::fuzz::Require;
+
+void CheckPose(const swz::PlatformPose& x) {
+  Require(Finite(x.alpha_rad) && Finite(x.beta_rad) && Finite(x.z_m), "non-finite pose");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  const char reader = static_cast<char>(data[0]);
+  const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+  std::istringstream in(text);
+  try {
+    if (reader == 'p') {
+      const auto poses = swz::cli::ParsePosesCsv(in, "fuzz.csv");
+      Require(poses.size() >= 2, "pose chain shorter than 2");
+      for (const auto& x : poses) CheckPose(x);
+    } else if (reader == 's') {
+      static const std::vector<double> grid = swz::HeaveGrid(0.3, 1.2, 0.002);
+      for (const auto& [k, slice] : swz::cli::ParseSliceStates(in, "slices.partial.jsonl", grid)) {
+        Require(k < grid.size() && slice.z_m == grid[k], "state slice off the grid");
+        for (const swz::SliceRadius* r : {&slice.s1, &slice.s2, &slice.s3}) {
+          Require(Finite(r->radius_rad) && r->radius_rad >= 0 && Finite(r->direction_rad), "non-finite radius");
+          CheckPose(r->limiting_pose);
+        }
+        Require(Finite(slice.s2_at_centre), "non-finite S2 at the centre");
+      }
+    } else if (reader == 'x') {
+      CheckPose(swz::cli::ParsePose(text, "--from"));
+    } else {
+      const swz::SwzTable table = swz::cli::ParseSliceTable(in, "slices.csv");
+      Require(table.z_m.size() == table.radius_rad.size(), "table columns of different lengths");
+      for (size_t k = 0; k < table.z_m.size(); ++k) {
+        Require(Finite(table.z_m[k]) && Finite(table.radius_rad[k]) && table.radius_rad[k] >= 0,
+                "non-finite or negative table value");
+        Require(k == 0 || table.z_m[k] > table.z_m[k - 1], "table z_m not increasing");
+      }
+    }
+  } catch (const swz::InputError&) {
+    // The expected outcome for bad input.
+  }
+  return 0;
+}

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (tests/fuzz) with clang, AddressSanitizer and UndefinedBehaviorSanitizer in
+# build-fuzz/, then runs each for SECONDS (default 600), both at once, niced, and prints each target's
+# executions and findings. Seeds come from tests/fuzz/corpus/<target>/ (copied: the seed folders are never
+# written); new inputs collect in build-fuzz/corpus/<target>/, findings in build-fuzz/findings/<target>/.
+# Exit code: 0 when no target found anything, 1 otherwise.
+# Usage: tools/run_fuzzers.sh [SECONDS]      (SECONDS=0: each target runs once over its seeds only)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-600}"
+build=build-fuzz
+targets=(fuzz_robot_loader fuzz_csv_readers)
+CC=clang CXX=clang++ cmake -S . -B "$build" -DSWZ_FUZZ=ON -DSWZ_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+nice -n 10 cmake --build "$build" -j2 --target "${targets[@]}"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+for t in "${targets[@]}"; do
+  seeds="tests/fuzz/corpus/${t#fuzz_}"
+  mkdir -p "$build/corpus/$t" "$build/findings/$t"
+  cp -n "$seeds"/* "$build/corpus/$t/"
+  flags=(-dict=tests/fuzz/dictionary.txt -max_len=32768 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
+         -artifact_prefix="$build/findings/$t/")
+  if [ "$seconds" -gt 0 ]; then
+    nice -n 10 "$build/tests/fuzz/$t" "${flags[@]}" -max_total_time="$seconds" "$build/corpus/$t" \
+      > "$build/$t.log" 2>&1 &
+  else
+    nice -n 10 "$build/tests/fuzz/$t" "${flags[@]}" -runs=0 "$seeds" > "$build/$t.log" 2>&1 &
+  fi
+done
+status=0
+wait || true
+for t in "${targets[@]}"; do
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/$t.log" | grep -o '[0-9]*$' || true)
+  found=$(find "$build/findings/$t" -type f | wc -l)
+  crashed=$(grep -c -E 'ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error:|fuzz finding:' "$build/$t.log" || true)
+  echo "$t: ${seconds} s, ${runs:-?} executions, $((found > crashed ? found : crashed)) findings (log: $build/$t.log)"
+  if [ "$found" -gt 0 ] || [ "$crashed" -gt 0 ] || [ -z "$runs" ]; then status=1; fi
+done
+exit $status
