@@ -4,10 +4,10 @@
 
 namespace swz {
 
-void LegModel::SetAzimuth(double psi_rad) {
-  azimuth_rad_ = psi_rad;
-  radial_B_ = Eigen::Vector3d(std::cos(psi_rad), std::sin(psi_rad), 0.0);
-  normal_B_ = Eigen::Vector3d(-std::sin(psi_rad), std::cos(psi_rad), 0.0);  // e_z x u_i
+void LegModel::SetAzimuth(double azimuth_rad) {
+  azimuth_rad_ = azimuth_rad;  // psi_i
+  radial_B_ = Eigen::Vector3d(std::cos(azimuth_rad), std::sin(azimuth_rad), 0.0);
+  normal_B_ = Eigen::Vector3d(-std::sin(azimuth_rad), std::cos(azimuth_rad), 0.0);  // e_z x u_i
 }
 
 int RobotModel::BodyOfLink(const std::string& link_name) const {

@@ -7,7 +7,7 @@ namespace {
 
 /// For v = x u_i + y e_z in leg i's plane, returns -y u_i + x e_z (v turned by +90 deg towards +Z).
 Eigen::Vector3d PerpendicularInLegPlane(const LegModel& leg, const Eigen::Vector3d& v) {
-  const Eigen::Vector3d u = leg.radial_B();
+  const Eigen::Vector3d& u = leg.radial_B();
   return -v.z() * u + u.dot(v) * Eigen::Vector3d::UnitZ();
 }
 

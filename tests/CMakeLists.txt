@@ -61,3 +61,8 @@ set_tests_properties(plot_swz PROPERTIES TIMEOUT 120)
 add_test(NAME resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:swz_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(resume PROPERTIES TIMEOUT 900)
+
+# Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
+add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bad_input PROPERTIES TIMEOUT 600)

@@ -275,6 +275,7 @@ std::string ResolveStored(const std::string& path, const std::string& working_di
 
 /// What `--resume DIR` brings: the stored options (as given, for the next checkpoint), and the robot's
 /// names and fingerprints to compare with the files now.
+// NOLINTNEXTLINE(bugprone-exception-escape): false positive, nlohmann::json's noexcept members analysed as throwing
 struct ResumeState {
   nlohmann::json info;  // the "resume" object of DIR/summary.json
   std::string summary_path;

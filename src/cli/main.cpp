@@ -7,7 +7,9 @@
 #include "swz/error.h"
 #include "swz/version.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Main(int argc, char** argv) {
   CLI::App app{"swz " SWZ_VERSION_STRING
                ": safe working zone (free of loss- and gain-type singularities, link interference and joint "
                "limits) of a 3-RRS parallel "
@@ -46,4 +48,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Whatever escapes the subcommands' handlers (building the command line, an exception of another type)
+  // is still one line and exit code 1, never std::terminate.
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "swz: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "swz: internal error: unknown exception\n";
+  }
+  return 1;
 }

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Static analysis of src/: clang-tidy (checks in .clang-tidy: bugprone-*, performance-*, a few readability
+# ones) over every library and command-line source, with the compile flags of a build's
+# compile_commands.json, and cppcheck (warning, performance, portability). Exits 1 on any finding.
+# Usage: tools/static_check.sh [BUILD_DIR]   (default build-tidy, configured here when missing)
+# Inline suppressions (NOLINT(check) / cppcheck-suppress) must say why on the same line.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build-tidy}"
+if [ ! -f "$build/compile_commands.json" ]; then
+  cmake -S . -B "$build" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DSWZ_BUILD_TESTS=OFF > /dev/null
+fi
+sources=$(git ls-files 'src/*.cpp' 'src/**/*.cpp')
+status=0
+echo "static_check: clang-tidy on $(echo "$sources" | wc -l) files"
+if ! echo "$sources" | xargs -P 2 -n 1 clang-tidy -p "$build" --quiet 2> /dev/null > "$build/clang-tidy.log"; then
+  status=1
+fi
+if grep -E "(warning|error):" "$build/clang-tidy.log"; then status=1; fi
+echo "static_check: cppcheck"
+if ! cppcheck --quiet --error-exitcode=1 --enable=warning,performance,portability --std=c++17 --language=c++ \
+    --inline-suppr --suppress=missingIncludeSystem -I include -I src -I "$build/src/generated" $sources; then
+  status=1
+fi
+[ "$status" -eq 0 ] && echo "static_check: clean" || echo "static_check: findings above"
+exit $status
