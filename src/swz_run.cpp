@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -70,7 +71,10 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   threads = std::clamp(threads, 1, std::max(1, static_cast<int>(todo.size())));
   result.threads_used = threads;
   const auto start = std::chrono::steady_clock::now();
-  const PlatformSpeedTable speeds(model);
+  std::optional<PlatformSpeedTable> own_speeds;
+  if (options.speeds == nullptr && !todo.empty()) own_speeds.emplace(model);
+  const PlatformSpeedTable* speeds =
+      options.speeds != nullptr ? options.speeds : (own_speeds ? &*own_speeds : nullptr);
   std::atomic<size_t> next{0};
   int done = static_cast<int>(options.finished.size());
   std::mutex progress_mutex;
@@ -79,7 +83,7 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
     for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
       const size_t k = todo[t];
       const auto slice_start = std::chrono::steady_clock::now();
-      SliceResult slice = SearchSlice(model, grid[k], options.slice, &speeds);
+      SliceResult slice = SearchSlice(model, grid[k], options.slice, speeds);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count();
       std::lock_guard<std::mutex> lock(progress_mutex);
       result.slices[k] = std::move(slice);

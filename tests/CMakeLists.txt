@@ -15,6 +15,7 @@ add_executable(swz_tests
   path_check_test.cpp
   scene_export_test.cpp
   numerics_test.cpp
+  swz_run_test.cpp
 )
 target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -66,3 +67,14 @@ set_tests_properties(resume PROPERTIES TIMEOUT 900)
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:swz_cli>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bad_input PROPERTIES TIMEOUT 600)
+
+# The fuzz targets (tests/fuzz) built with a plain main that replays their seed corpora: the fuzzers keep
+# compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).
+foreach(target robot_loader csv_readers)
+  add_executable(fuzz_${target}_replay fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_${target}_replay PRIVATE swz swz_cli_io)
+  target_compile_options(fuzz_${target}_replay PRIVATE ${SWZ_WARNINGS})
+  add_test(NAME fuzz_seeds.${target}
+           COMMAND fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz_seeds.${target} PROPERTIES TIMEOUT 120)
+endforeach()

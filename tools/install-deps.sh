@@ -15,6 +15,8 @@ packages=(
   libbenchmark-dev                       # bench/ (optional)
   libcgal-dev                            # exact test oracle for the triangle test
   python3-matplotlib                     # tools/plot_*.py
+  clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
+  clang-tidy cppcheck                    # tools/static_check.sh
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -32,6 +32,9 @@ struct RunOptions {
   std::map<size_t, SliceResult> finished;
   /// When non-empty, only these grid indices are computed (in addition to `finished`).
   std::vector<size_t> only_indices;
+  /// The robot's speed table (slice_search.h), when the caller has one already (e.g. shared by EstimateRun
+  /// and the run); null: built by the run. Must belong to the same model.
+  const PlatformSpeedTable* speeds = nullptr;
 };
 
 struct RunResult {

@@ -377,6 +377,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   if (resume) options.finished = ReadFinishedSlices(args.resume_dir, grid);
 
   // Long-run guard: time a few slices (kept for the run) and refuse a run estimated over the limit.
+  const PlatformSpeedTable speeds(model);
+  options.speeds = &speeds;
   const RunEstimate estimate = EstimateRun(model, options);
   if (estimate.seconds > args.max_estimate_s && !args.yes) {
     char line[320];

@@ -1,0 +1,106 @@
+// RunSafeWorkingZone's stop flag and kept slices, and EstimateRun: what interrupt, resume and the
+// long-run guard rely on (the command line end to end: tests/resume_test.sh).
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+#include "swz/error.h"
+#include "swz/robot_builder.h"
+#include "swz/run_estimate.h"
+#include "swz/swz_run.h"
+#include "test_robots.h"
+
+namespace swz {
+namespace {
+
+RunOptions SmallRun() {
+  RunOptions options;
+  options.z_min_m = 0.3;
+  options.z_max_m = 1.2;
+  options.z_step_m = 0.05;  // 19 slices
+  options.slice.include_s3 = false;
+  options.slice.angle_step_rad = DegToRad(1);
+  options.threads = 2;
+  return options;
+}
+
+TEST(RunStopAndResume, AStopSetBeforehandComputesNothing) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options = SmallRun();
+  const std::atomic<bool> stop{true};
+  options.stop = &stop;
+  const RunResult run = RunSafeWorkingZone(model, options);
+  EXPECT_FALSE(run.complete);
+  EXPECT_EQ(run.computed, 0);
+  for (const bool done : run.done) EXPECT_FALSE(done);
+}
+
+TEST(RunStopAndResume, FinishedSlicesAreKeptAsGivenAndTheRestEqualsAFullRun) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options = SmallRun();
+  const RunResult full = RunSafeWorkingZone(model, options);
+  ASSERT_TRUE(full.complete);
+  ASSERT_EQ(full.slices.size(), 19u);
+  // A marked slice stands for a kept one: it must come back untouched, not recomputed.
+  SliceResult marked = full.slices[4];
+  marked.s1_rays = -7;
+  options.finished = {{4, marked}, {11, full.slices[11]}};
+  int callbacks = 0;
+  options.on_slice = [&callbacks](size_t index, const SliceResult&) {
+    EXPECT_NE(index, 4u);
+    EXPECT_NE(index, 11u);
+    ++callbacks;
+  };
+  const RunResult resumed = RunSafeWorkingZone(model, options);
+  ASSERT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.computed, 17);
+  EXPECT_EQ(callbacks, 17);
+  EXPECT_EQ(resumed.slices[4].s1_rays, -7);
+  for (size_t k = 0; k < full.slices.size(); ++k) {
+    if (k == 4) continue;
+    EXPECT_EQ(resumed.slices[k].s1.radius_rad, full.slices[k].s1.radius_rad) << k;
+    EXPECT_EQ(resumed.slices[k].s2.radius_rad, full.slices[k].s2.radius_rad) << k;
+    EXPECT_EQ(resumed.slices[k].s2.direction_rad, full.slices[k].s2.direction_rad) << k;
+  }
+  options.finished = {{19, marked}};
+  EXPECT_THROW(RunSafeWorkingZone(model, options), InputError);
+}
+
+TEST(RunStopAndResume, AStopRaisedMidwayKeepsWhatWasComputed) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options = SmallRun();
+  options.threads = 1;
+  std::atomic<bool> stop{false};
+  options.stop = &stop;
+  options.on_slice = [&stop](size_t, const SliceResult&) { stop = true; };
+  const RunResult run = RunSafeWorkingZone(model, options);
+  EXPECT_FALSE(run.complete);
+  EXPECT_EQ(run.computed, 1);  // one thread: the slice in hand is finished, no other is started
+  EXPECT_TRUE(run.done[0]);
+}
+
+TEST(RunEstimate, SamplesAreSpreadOverTheOpenSlicesAndAreTheRunsOwnResults) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options = SmallRun();
+  const RunResult full = RunSafeWorkingZone(model, options);
+  options.finished = {{0, full.slices[0]}};
+  const RunEstimate estimate = EstimateRun(model, options, 4);
+  EXPECT_EQ(estimate.sampled, 4);
+  EXPECT_EQ(estimate.remaining, 18 - 4);
+  EXPECT_GE(estimate.seconds, 0);
+  ASSERT_EQ(estimate.sample.count(0), 0u);  // a finished slice is not sampled again
+  EXPECT_EQ(estimate.sample.count(1), 1u);  // the first and the last open slices are
+  EXPECT_EQ(estimate.sample.count(18), 1u);
+  for (const auto& [k, slice] : estimate.sample) {
+    EXPECT_EQ(slice.s2.radius_rad, full.slices[k].s2.radius_rad) << k;
+    EXPECT_EQ(slice.z_m, full.slices[k].z_m) << k;
+  }
+  // Nothing left to estimate.
+  for (size_t k = 0; k < full.slices.size(); ++k) options.finished[k] = full.slices[k];
+  const RunEstimate none = EstimateRun(model, options);
+  EXPECT_EQ(none.sampled, 0);
+  EXPECT_EQ(none.seconds, 0);
+}
+
+}  // namespace
+}  // namespace swz
