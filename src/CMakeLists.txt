@@ -52,6 +52,7 @@ add_executable(swz_cli
   cli/cmd_path.cpp
   cli/run_arguments.cpp
   cli/run_checkpoint.cpp
+  cli/run_resume.cpp
   cli/stop_signals.cpp
 )
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)

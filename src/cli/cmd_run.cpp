@@ -19,7 +19,7 @@
 #include "cli/output_files.h"
 #include "cli/run_arguments.h"
 #include "cli/run_checkpoint.h"
-#include "cli/run_state.h"
+#include "cli/run_resume.h"
 #include "cli/stop_signals.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -267,58 +267,6 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
-/// A stored path as it was given, resolved against the folder the interrupted run was started from.
-std::string ResolveStored(const std::string& path, const std::string& working_directory) {
-  if (path.empty() || path == "-" || std::filesystem::path(path).is_absolute()) return path;
-  return (std::filesystem::path(working_directory) / path).string();
-}
-
-/// What `--resume DIR` brings: the stored options (as given, for the next checkpoint), and the robot's
-/// names and fingerprints to compare with the files now.
-// NOLINTNEXTLINE(bugprone-exception-escape): false positive, nlohmann::json's noexcept members analysed as throwing
-struct ResumeState {
-  nlohmann::json info;  // the "resume" object of DIR/summary.json
-  std::string summary_path;
-};
-
-/// Replaces the run-defining arguments by those stored in DIR (paths resolved against the original
-/// working directory) and returns what was stored. @throws InputError when DIR has no resumable run.
-ResumeState ApplyResume(RunArguments* args) {
-  ResumeState state;
-  state.summary_path = (std::filesystem::path(args->resume_dir) / "summary.json").string();
-  state.info = ReadResumeInfo(args->resume_dir);
-  const auto where = state.info.find("working_directory");
-  if (where == state.info.end() || !where->is_string() || !state.info.contains("arguments")) {
-    throw InputError(state.summary_path + ": resume.working_directory or resume.arguments missing");
-  }
-  const std::string working_directory = where->get<std::string>();
-  const std::string dir = args->resume_dir;
-  *args = RunArgumentsFromJson(state.info["arguments"], *args, state.summary_path);
-  args->robot = ResolveStored(args->robot, working_directory);
-  args->srdf = ResolveStored(args->srdf, working_directory);
-  args->csv = ResolveStored(args->csv, working_directory);
-  args->out_dir = dir;
-  return state;
-}
-
-/// The stored text field `key` of the resume object, or "".
-std::string StoredText(const nlohmann::json& info, const char* key) {
-  const auto it = info.find(key);
-  return it != info.end() && it->is_string() ? it->get<std::string>() : std::string();
-}
-
-/// Refuses to resume when the robot's URDF or SRDF differs from the interrupted run's (by fingerprint).
-void CheckSameRobot(const ResumeState& resume, const RobotModel& model, const std::string& urdf_path) {
-  if (FileFingerprint(urdf_path) != StoredText(resume.info, "urdf_fnv1a64")) {
-    throw InputError("--resume: " + urdf_path + " changed since the run in " + resume.summary_path +
-                     " started; start a new run instead");
-  }
-  if (FileFingerprint(model.srdf_path) != StoredText(resume.info, "srdf_fnv1a64")) {
-    throw InputError("--resume: the SRDF (" + (model.srdf_path.empty() ? std::string("none") : model.srdf_path) +
-                     ") changed since the run in " + resume.summary_path + " started; start a new run instead");
-  }
-}
-
 std::string Duration(double seconds) {
   char text[64];
   if (seconds < 120) {
@@ -344,11 +292,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     resume = ApplyResume(&args);
   }
   RobotModel model = LoadRobot(args.robot, args.srdf);
-  if (resume) {
-    CheckSameRobot(*resume, model, args.robot);
-    model.source_path = StoredText(resume->info, "robot_file");  // as the interrupted run named them
-    model.srdf_path = StoredText(resume->info, "srdf_file");
-  }
+  if (resume) CheckSameRobot(*resume, args.robot, &model);
   RunOptions options;
   options.slice.include_s3 = !args.skip_s3;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
@@ -399,15 +343,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   const std::string disagreements_path = cross_check ? (out_dir / "cross_check_disagreements.csv").string() : "";
 
   // From here on the run can be interrupted and resumed.
-  const nlohmann::json resume_info =
-      resume ? resume->info
-             : nlohmann::json{{"command", "swz run --resume " + args.out_dir},
-                              {"arguments", RunArgumentsJson(args)},
-                              {"working_directory", std::filesystem::current_path().string()},
-                              {"robot_file", model.source_path},
-                              {"srdf_file", model.srdf_path},
-                              {"urdf_fnv1a64", FileFingerprint(args.robot)},
-                              {"srdf_fnv1a64", FileFingerprint(model.srdf_path)}};
+  const nlohmann::json resume_info = resume ? resume->info : NewResumeInfo(args, model);
   std::vector<std::string> stale = {(out_dir / "cross_check_disagreements.csv").string()};
   if (!csv_to_stdout) stale.push_back(table_path);
   RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
