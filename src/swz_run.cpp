@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -78,8 +79,12 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   std::atomic<size_t> next{0};
   int done = static_cast<int>(options.finished.size());
   std::mutex progress_mutex;
-  auto stopped = [&options]() { return options.stop != nullptr && options.stop->load(); };
-  auto worker = [&]() {
+  // The first exception of any worker (a callback's, or a bug) stops the others and is rethrown here,
+  // after every thread is joined, instead of reaching std::terminate in a pool thread.
+  std::exception_ptr first_error;
+  std::atomic<bool> failed{false};
+  auto stopped = [&]() { return failed.load() || (options.stop != nullptr && options.stop->load()); };
+  auto work = [&]() {
     for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
       const size_t k = todo[t];
       const auto slice_start = std::chrono::steady_clock::now();
@@ -95,10 +100,20 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
       if (options.progress) options.progress(done, static_cast<int>(grid.size()));
     }
   };
+  auto worker = [&]() {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!first_error) first_error = std::current_exception();
+      failed = true;
+    }
+  };
   std::vector<std::thread> pool;
   for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (first_error) std::rethrow_exception(first_error);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.complete = std::all_of(result.done.begin(), result.done.end(), [](bool d) { return d; });
   for (size_t k = 0; k < grid.size(); ++k) {

@@ -79,6 +79,18 @@ TEST(RunStopAndResume, AStopRaisedMidwayKeepsWhatWasComputed) {
   EXPECT_TRUE(run.done[0]);
 }
 
+TEST(RunStopAndResume, AWorkersExceptionReachesTheCallerAfterAllThreadsStop) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options = SmallRun();
+  options.threads = 3;
+  std::atomic<int> calls{0};
+  options.on_slice = [&calls](size_t, const SliceResult&) {
+    if (++calls == 2) throw InputError("results/slices.partial.jsonl: write failed");
+  };
+  EXPECT_THROW(RunSafeWorkingZone(model, options), InputError);
+  EXPECT_LT(calls.load(), 19);  // the others took no new slice
+}
+
 TEST(RunEstimate, SamplesAreSpreadOverTheOpenSlicesAndAreTheRunsOwnResults) {
   const RobotModel model = test::IzmirInCode();
   RunOptions options = SmallRun();

@@ -53,7 +53,8 @@ struct RunResult {
 std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 
 /// Computes every slice not in options.finished (or only options.only_indices), until done or stopped.
-/// @throws InputError for invalid options, or an index in `finished` / `only_indices` off the grid.
+/// @throws InputError for invalid options, or an index in `finished` / `only_indices` off the grid; and
+///         rethrows the first exception of a worker (e.g. from on_slice) once all workers have stopped.
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);
 
 /// Checks the slice options (positive finite step, cap in (0, 85 deg]). @throws InputError.

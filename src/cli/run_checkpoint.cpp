@@ -42,6 +42,7 @@ RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resum
 void RunCheckpoint::Append(size_t index, const SliceResult& slice) {
   state_ << SliceStateLine(index, slice) << '\n';
   state_.flush();
+  if (!state_) throw InputError(state_path_ + ": write failed (disk full?)");
 }
 
 std::string RunCheckpoint::WritePartial(const RunResult& run, bool with_s3) {
