@@ -18,9 +18,11 @@ RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int 
   sample_options.on_slice = nullptr;
   const size_t m = std::min(open.size(), static_cast<size_t>(std::max(samples, 1)));
   sample_options.only_indices.clear();
-  for (size_t j = 0; j < m; ++j) sample_options.only_indices.push_back(open[m == 1 ? 0 : j * (open.size() - 1) / (m - 1)]);
-  sample_options.only_indices.erase(std::unique(sample_options.only_indices.begin(), sample_options.only_indices.end()),
-                                    sample_options.only_indices.end());
+  for (size_t j = 0; j < m; ++j)
+    sample_options.only_indices.push_back(open[m == 1 ? 0 : j * (open.size() - 1) / (m - 1)]);
+  sample_options.only_indices.erase(
+      std::unique(sample_options.only_indices.begin(), sample_options.only_indices.end()),
+      sample_options.only_indices.end());
   RunEstimate estimate;
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   estimate.threads = options.threads > 0 ? options.threads : hardware;

@@ -26,7 +26,9 @@ const WorkingMode kOut{Branch::kOut, Branch::kOut, Branch::kOut};
 
 /// The paper's robot with leg 1 at azimuth 0: at alpha = beta = 0 its ball centre is straight above b_1
 /// (a = b), so d_1 = z exactly.
-RobotModel Izmir() { return test::IzmirInCode(0); }
+RobotModel Izmir() {
+  return test::IzmirInCode(0);
+}
 
 /// Every number a reachable solution carries is finite; an unreachable one carries no NaN either.
 void ExpectNoNaN(const PoseSolution& s) {
@@ -83,8 +85,8 @@ TEST(Numerics, LawOfCosinesRoundingNeverGivesNaNNearEitherBoundary) {
   // cosine's rounding is clamped (within 1e-12) and the knee stays on the circle of radius l about b_i.
   const RobotModel model = Izmir();
   const double l = model.active_length_m;
-  for (const double boundary : {model.active_length_m + model.passive_length_m,
-                                model.passive_length_m - model.active_length_m}) {
+  for (const double boundary :
+       {model.active_length_m + model.passive_length_m, model.passive_length_m - model.active_length_m}) {
     for (const double tilt : {0.0, 1e-9, 1e-3}) {
       double z = boundary;
       for (int k = 0; k < 200; ++k) z = std::nextafter(z, -kInf);
@@ -115,8 +117,9 @@ TEST(Numerics, ParasiticYawAtItsBranchCut) {
   EXPECT_LT((inside.R_BP * inside.R_BP.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
   ExpectNoNaN(inside);
   // On the cut (cos alpha + cos beta = 0 exactly) and beyond it: NaN from ParasiticYaw, unreachable pose.
-  for (const auto& [alpha, beta] : {std::pair{kPi, 0.0}, std::pair{0.0, -kPi}, std::pair{half_pi + 1e-15, half_pi + 1e-15},
-                                    std::pair{DegToRad(100), DegToRad(100)}, std::pair{DegToRad(179), DegToRad(-2)}}) {
+  for (const auto& [alpha, beta] :
+       {std::pair{kPi, 0.0}, std::pair{0.0, -kPi}, std::pair{half_pi + 1e-15, half_pi + 1e-15},
+        std::pair{DegToRad(100), DegToRad(100)}, std::pair{DegToRad(179), DegToRad(-2)}}) {
     EXPECT_TRUE(std::isnan(ParasiticYaw(alpha, beta))) << alpha << " " << beta;
     const PoseSolution s = SolvePose(Izmir(), {alpha, beta, 0.9}, kOut);
     EXPECT_FALSE(s.parasitic_ok);
@@ -132,8 +135,9 @@ TEST(Numerics, ParasiticYawAtItsBranchCut) {
 
 TEST(Numerics, NonFinitePosesAreUnreachableWithoutNaN) {
   const RobotModel model = Izmir();
-  for (const PlatformPose& x : {PlatformPose{kNaN, 0, 0.9}, PlatformPose{0, kInf, 0.9}, PlatformPose{0, 0, kNaN},
-                                PlatformPose{0, 0, -kInf}, PlatformPose{-kInf, kInf, kInf}}) {
+  for (const PlatformPose& x :
+       {PlatformPose{kNaN, 0, 0.9}, PlatformPose{0, kInf, 0.9}, PlatformPose{0, 0, kNaN},
+        PlatformPose{0, 0, -kInf}, PlatformPose{-kInf, kInf, kInf}}) {
     const PoseSolution s = SolvePose(model, x, kOut);
     EXPECT_FALSE(s.parasitic_ok);
     EXPECT_FALSE(s.reachable);
@@ -190,7 +194,8 @@ TEST(Numerics, SlicesAtTheReachBoundariesGiveFiniteRadii) {
   SliceSearchOptions options;
   options.include_s3 = false;
   options.angle_step_rad = DegToRad(1);
-  for (const double z : {0.0, r - l, std::nextafter(r - l, 0.0), l + r, std::nextafter(l + r, kInf), l + r - 1e-15}) {
+  for (const double z :
+       {0.0, r - l, std::nextafter(r - l, 0.0), l + r, std::nextafter(l + r, kInf), l + r - 1e-15}) {
     const SliceResult slice = SearchSlice(model, z, options);
     EXPECT_TRUE(std::isfinite(slice.s1.radius_rad) && std::isfinite(slice.s2.radius_rad)) << z;
     EXPECT_TRUE(std::isfinite(slice.s2_at_centre)) << z;

@@ -57,7 +57,8 @@ SwzTable ParseSliceTable(std::istream& in, const std::string& source) {
   for (int row = 2; std::getline(in, line); ++row) {
     const std::string where = source + ":" + std::to_string(row);
     const auto cells = SplitCommas(line);
-    if (static_cast<int>(cells.size()) <= std::max(z_col, r_col)) throw InputError(where + ": too few columns");
+    if (static_cast<int>(cells.size()) <= std::max(z_col, r_col))
+      throw InputError(where + ": too few columns");
     const double z_m = CellNumber(cells[z_col], where);
     const double r_deg = CellNumber(cells[r_col], where);
     if (!table.z_m.empty() && !(z_m > table.z_m.back())) throw InputError(where + ": z_m must increase");

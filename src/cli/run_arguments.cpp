@@ -35,16 +35,19 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   return j;
 }
 
-RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base, const std::string& source) {
+RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base,
+                                  const std::string& source) {
   RunArguments args = base;
   if (!j.is_object()) throw InputError(source + ": \"arguments\" is not an object");
   for (const auto& [key, member] : TextFields()) {
     const auto it = j.find(key);
-    if (it == j.end() || !it->is_string()) throw InputError(source + ": arguments." + key + " missing or not text");
+    if (it == j.end() || !it->is_string())
+      throw InputError(source + ": arguments." + key + " missing or not text");
     args.*member = it->get<std::string>();
   }
   const auto skip = j.find("skip_s3");
-  if (skip == j.end() || !skip->is_boolean()) throw InputError(source + ": arguments.skip_s3 missing or not true/false");
+  if (skip == j.end() || !skip->is_boolean())
+    throw InputError(source + ": arguments.skip_s3 missing or not true/false");
   args.skip_s3 = skip->get<bool>();
   return args;
 }

@@ -39,6 +39,7 @@ struct RunArguments {
 nlohmann::json RunArgumentsJson(const RunArguments& args);
 /// Back from RunArgumentsJson; the fields not stored keep their values in `base`.
 /// @throws InputError naming `source` when a field is missing or of the wrong type.
-RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base, const std::string& source);
+RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base,
+                                  const std::string& source);
 
 }  // namespace swz::cli

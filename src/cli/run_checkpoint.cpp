@@ -12,22 +12,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string InDir(const std::string& dir, const char* file) { return (fs::path(dir) / file).string(); }
+std::string InDir(const std::string& dir, const char* file) {
+  return (fs::path(dir) / file).string();
+}
 
 }  // namespace
 
 RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resume, size_t total_slices,
-                             const std::map<size_t, SliceResult>& finished, const std::vector<std::string>& stale)
+                             const std::map<size_t, SliceResult>& finished,
+                             const std::vector<std::string>& stale)
     : dir_(dir),
       state_path_(InDir(dir, kPartialStateFile)),
       table_path_(InDir(dir, kPartialTableFile)),
       summary_path_(InDir(dir, "summary.json")) {
-  summary_ = {{"complete", false},
-              {"slices_total", total_slices},
-              {"slices_done", finished.size()},
-              {"state", state_path_},
-              {"partial_table", nullptr},
-              {"resume", resume}};
+  summary_ = {{"complete", false},    {"slices_total", total_slices}, {"slices_done", finished.size()},
+              {"state", state_path_}, {"partial_table", nullptr},     {"resume", resume}};
   std::string state;
   for (const auto& [k, slice] : finished) state += SliceStateLine(k, slice) + "\n";
   WriteFileAtomically(state_path_, state);
@@ -75,8 +74,8 @@ nlohmann::json ReadResumeInfo(const std::string& dir) {
   } catch (const nlohmann::json::exception&) {
     throw InputError(path + ": not valid JSON; no resumable run in " + dir);
   }
-  const bool incomplete = summary.is_object() && summary.contains("complete") && summary["complete"].is_boolean() &&
-                          !summary["complete"].get<bool>();
+  const bool incomplete = summary.is_object() && summary.contains("complete") &&
+                          summary["complete"].is_boolean() && !summary["complete"].get<bool>();
   if (!incomplete) {
     throw InputError(dir + ": no resumable run (summary.json does not describe an interrupted run)");
   }

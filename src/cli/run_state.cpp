@@ -19,15 +19,21 @@ struct BadRecord : std::runtime_error {
 };
 
 constexpr LimitKind kAllLimitKinds[] = {
-    LimitKind::kNone,     LimitKind::kCentreUnreachable, LimitKind::kLegStretched,   LimitKind::kLegFolded,
-    LimitKind::kParasitic, LimitKind::kGainSign,         LimitKind::kCentreSingular, LimitKind::kInterference,
-    LimitKind::kJointLimit};
+    LimitKind::kNone,           LimitKind::kCentreUnreachable, LimitKind::kLegStretched,
+    LimitKind::kLegFolded,      LimitKind::kParasitic,         LimitKind::kGainSign,
+    LimitKind::kCentreSingular, LimitKind::kInterference,      LimitKind::kJointLimit};
 
-json PoseJson(const PlatformPose& x) { return json::array({x.alpha_rad, x.beta_rad, x.z_m}); }
+json PoseJson(const PlatformPose& x) {
+  return json::array({x.alpha_rad, x.beta_rad, x.z_m});
+}
 
 json RadiusJson(const SliceRadius& r) {
-  return {{"radius_rad", r.radius_rad}, {"direction_rad", r.direction_rad}, {"pose", PoseJson(r.limiting_pose)},
-          {"limit", LimitKindName(r.limit)}, {"leg", r.limiting_leg}, {"element", r.limiting_element}};
+  return {{"radius_rad", r.radius_rad},
+          {"direction_rad", r.direction_rad},
+          {"pose", PoseJson(r.limiting_pose)},
+          {"limit", LimitKindName(r.limit)},
+          {"leg", r.limiting_leg},
+          {"element", r.limiting_element}};
 }
 
 /// j[key] as a finite number (null, a NaN written as null, or a string is refused).
@@ -153,7 +159,8 @@ std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::stri
         const json& index_json = j.at("index");
         if (!index_json.is_number_unsigned()) throw InputError(where + ": index is not a slice number");
         const size_t index = index_json.get<size_t>();
-        if (index >= grid.size()) throw InputError(where + ": slice " + std::to_string(index) + " is off the grid");
+        if (index >= grid.size())
+          throw InputError(where + ": slice " + std::to_string(index) + " is off the grid");
         SliceResult slice = SliceFrom(j);
         if (slice.z_m != grid[index]) {
           throw InputError(where + ": z_m " + std::to_string(slice.z_m) + " is not the grid's slice " +

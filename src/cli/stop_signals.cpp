@@ -34,8 +34,12 @@ StopSignals::~StopSignals() {
   sigaction(SIGTERM, &g_previous_term, nullptr);
 }
 
-const std::atomic<bool>& StopSignals::flag() const { return g_stop; }
-int StopSignals::signal_number() const { return g_signal.load(); }
+const std::atomic<bool>& StopSignals::flag() const {
+  return g_stop;
+}
+int StopSignals::signal_number() const {
+  return g_signal.load();
+}
 
 void StopSignals::Request(int signal_number) {
   g_signal.store(signal_number);

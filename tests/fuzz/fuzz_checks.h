@@ -19,11 +19,15 @@ inline void Require(bool ok, const char* what) {
   }
 }
 
-inline bool Finite(double x) { return std::isfinite(x); }
+inline bool Finite(double x) {
+  return std::isfinite(x);
+}
 template <typename Derived>
 bool Finite(const Eigen::MatrixBase<Derived>& m) {
   return m.allFinite();
 }
-inline bool Finite(const Eigen::Isometry3d& X) { return X.matrix().allFinite(); }
+inline bool Finite(const Eigen::Isometry3d& X) {
+  return X.matrix().allFinite();
+}
 
 }  // namespace swz::fuzz

@@ -43,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const auto& [k, slice] : swz::cli::ParseSliceStates(in, "slices.partial.jsonl", grid)) {
         Require(k < grid.size() && slice.z_m == grid[k], "state slice off the grid");
         for (const swz::SliceRadius* r : {&slice.s1, &slice.s2, &slice.s3}) {
-          Require(Finite(r->radius_rad) && r->radius_rad >= 0 && Finite(r->direction_rad), "non-finite radius");
+          Require(Finite(r->radius_rad) && r->radius_rad >= 0 && Finite(r->direction_rad),
+                  "non-finite radius");
           CheckPose(r->limiting_pose);
         }
         Require(Finite(slice.s2_at_centre), "non-finite S2 at the centre");
