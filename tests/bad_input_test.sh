@@ -146,6 +146,14 @@ bad "run options" "estimated above the limit without --yes" run --max-estimate 1
 bad "pose options" "--alpha NaN" pose --alpha nan --z 0.9
 bad "pose options" "--z 1e400" pose --z 1e400
 bad "pose options" "--branch unknown" pose --z 0.9 --branch sideways
+bad "pose options" "--scene with an unknown format" pose --z 0.9 --scene in/pose.xyz
+bad "collision-list options" "--samples negative" collision-list --samples -5
+bad "collision-list options" "--samples above 10^6" collision-list --samples 2000000
+bad "collision-list options" "--branch unknown" collision-list --samples 10 --branch sideways
+bad "collision-list options" "--max-tilt not an angle" collision-list --samples 10 --max-tilt wide
+bad "compare options" "--samples 0" compare --samples 0
+bad "compare options" "--max-tilt negative" compare --samples 10 --max-tilt -5
+bad "compare options" "--max-tilt unknown unit" compare --samples 10 --max-tilt 5furlong
 bad "path options" "--from with two values" path --from 0,0 --to 1,1,0.9 --results in/run
 bad "path options" "--from without --to" path --from 0,0,0.9 --results in/run
 bad "path options" "--poses and --from together" path --poses in/poses_one.csv --from 0,0,0.9 --to 1,1,0.9 --results in/run

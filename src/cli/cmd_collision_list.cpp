@@ -31,6 +31,11 @@ struct CollisionListArguments {
 
 int RunCollisionList(const CollisionListArguments& args) {
   const RobotModel model = LoadRobot(args.robot, args.srdf);
+  // Every option is checked before anything is printed.
+  if (args.samples < 0 || args.samples > 1000000) throw InputError("--samples: must be in 0..10^6 (0: none)");
+  const WorkingMode mode = ParseWorkingMode(args.branch);
+  const double max_tilt_rad = ParseAngle(args.max_tilt, "--max-tilt");
+  if (!(max_tilt_rad >= 0 && max_tilt_rad <= DegToRad(180))) throw InputError("--max-tilt: must be in [0, 180] deg");
   const auto link_pairs = CollisionLinkPairs(model);
   std::cout << "# " << model.name << ": " << link_pairs.size() << " link pairs ("
             << CollisionShapePairs(model).size() << " shape pairs) checked; SRDF: "
@@ -39,12 +44,10 @@ int RunCollisionList(const CollisionListArguments& args) {
   if (args.samples <= 0) return 0;
 
   // Sampling over the full list (no pair disabled), counting poses in contact per link pair.
-  if (args.samples > 1000000) throw InputError("--samples: at most 10^6");
   RobotModel full = model;
   full.disabled_collisions.clear();
   InterferenceChecker checker(full, CollisionBackend::kFcl);
-  const auto poses = SampleReachablePoses(full, ParseWorkingMode(args.branch), args.samples, args.seed,
-                                          ParseAngle(args.max_tilt, "--max-tilt"));
+  const auto poses = SampleReachablePoses(full, mode, args.samples, args.seed, max_tilt_rad);
   std::map<std::pair<std::string, std::string>, int> contacts;
   for (const auto& pair : CollisionLinkPairs(full)) contacts[pair] = 0;
   for (const PoseSolution& pose : poses) {

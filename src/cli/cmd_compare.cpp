@@ -35,6 +35,7 @@ int RunCompare(const CompareArguments& args) {
   if (args.samples <= 0 || args.samples > 10000000) throw InputError("--samples: must be in 1..10^7");
   const WorkingMode mode = ParseWorkingMode(args.branch);
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");
+  if (!(max_tilt >= 0 && max_tilt <= DegToRad(180))) throw InputError("--max-tilt: must be in [0, 180] deg");
   InterferenceChecker checker(model, CollisionBackend::kBoth);
   const auto poses = SampleReachablePoses(model, mode, args.samples, args.seed, max_tilt);
   long long checks = 0, agreements = 0, both_collide = 0, fcl_only = 0, triangle_only = 0, contained = 0;
