@@ -16,8 +16,9 @@ add_executable(swz_tests
   scene_export_test.cpp
   numerics_test.cpp
   swz_run_test.cpp
+  run_state_test.cpp
 )
-target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -12,11 +12,11 @@ source "$(dirname "$0")/test_lib.sh"
 # A copy of the robot, so that the test can edit it.
 cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
 robot="$tmp/3rrs_iztech.urdf"
-grid=(--z-min 0.3 --z-max 1.2 --z-step 2mm --angle-step 0.25)   # 451 slices, a few seconds on one thread
+grid=(--z-min 0.3 --z-max 1.2 --z-step 3mm --angle-step 0.5)   # 301 slices, about a second on one thread
 
 "$swz" run "$robot" "${grid[@]}" --out "$tmp/reference" > /dev/null 2>&1 || fail "reference run"
 slices=$(($(wc -l < "$tmp/reference/slices.csv") - 1))
-check "reference has 451 slices" '[ "$slices" -eq 451 ]'
+check "reference has 301 slices" '[ "$slices" -eq 301 ]'
 
 # The partial marking of folder $1 after a stop: no slices.csv, a partial table whose rows are rows of the
 # reference table, summary.json with complete false and as many slices done as the table has rows.
@@ -30,10 +30,10 @@ d = sys.argv[1]
 s = json.load(open(d + "/summary.json"))
 rows = open(d + "/slices.partial.csv").read().splitlines()
 ref = open(sys.argv[2]).read().splitlines()
-assert s["complete"] is False and s["slices_total"] == 451, s
-assert s["slices_done"] == len(rows) - 1 and 0 < s["slices_done"] < 451, (s["slices_done"], len(rows))
+assert s["complete"] is False and s["slices_total"] == 301, s
+assert s["slices_done"] == len(rows) - 1 and 0 < s["slices_done"] < 301, (s["slices_done"], len(rows))
 assert rows[0] == ref[0] and set(rows[1:]) <= set(ref[1:]), "partial rows differ from the reference"
-assert s["resume"]["arguments"]["z_step"] == "2mm" and s["resume"]["urdf_fnv1a64"]
+assert s["resume"]["arguments"]["z_step"] == "3mm" and s["resume"]["urdf_fnv1a64"]
 PY
 }
 # Resume folder $1 to completion and compare with the reference.

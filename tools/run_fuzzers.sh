@@ -17,6 +17,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 for t in "${targets[@]}"; do
   seeds="tests/fuzz/corpus/${t#fuzz_}"
   mkdir -p "$build/corpus/$t" "$build/findings/$t"
+  touch "$build/$t.log.start"
   cp -n "$seeds"/* "$build/corpus/$t/"
   flags=(-dict=tests/fuzz/dictionary.txt -max_len=32768 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
          -artifact_prefix="$build/findings/$t/")
@@ -31,9 +32,13 @@ status=0
 wait || true
 for t in "${targets[@]}"; do
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/$t.log" | grep -o '[0-9]*$' || true)
-  found=$(find "$build/findings/$t" -type f | wc -l)
-  crashed=$(grep -c -E 'ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error:|fuzz finding:' "$build/$t.log" || true)
-  echo "$t: ${seconds} s, ${runs:-?} executions, $((found > crashed ? found : crashed)) findings (log: $build/$t.log)"
-  if [ "$found" -gt 0 ] || [ "$crashed" -gt 0 ] || [ -z "$runs" ]; then status=1; fi
+  # libFuzzer stops at its first finding and writes it to findings/<target>/ (a crash without an input
+  # file still counts as one).
+  found=$(find "$build/findings/$t" -newer "$build/$t.log.start" -type f | wc -l)
+  if [ "$found" -eq 0 ] && grep -q -E 'ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error:|fuzz finding:' "$build/$t.log"; then
+    found=1
+  fi
+  echo "$t: ${seconds} s, ${runs:-?} executions, $found findings (log: $build/$t.log)"
+  if [ "$found" -gt 0 ] || [ -z "$runs" ]; then status=1; fi
 done
 exit $status

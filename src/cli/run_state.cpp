@@ -45,6 +45,22 @@ double Number(const json& j, const char* key) {
   return x;
 }
 
+/// j[key] as an integer in [lo, hi]. A JSON float (even 2.0), or an integer out of range, is refused:
+/// json::get<int> would cast it, which is undefined for a float out of int's range.
+long long Integer(const json& j, const char* key, long long lo, long long hi) {
+  const json& v = j.at(key);
+  if (!v.is_number_integer()) throw BadRecord(std::string(key) + " is not an integer");
+  const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                                               : v.get<long long>() >= lo && v.get<long long>() <= hi;
+  if (!in_range) throw BadRecord(std::string(key) + " is out of range");
+  return v.get<long long>();
+}
+
+/// A count: 0 .. 2^62.
+long long Count(const json& j, const char* key) { return Integer(j, key, 0, 1LL << 62); }
+/// A ray count: 0 .. INT_MAX.
+int Rays(const json& j, const char* key) { return static_cast<int>(Integer(j, key, 0, 2147483647)); }
+
 PlatformPose PoseFrom(const json& j) {
   if (!j.is_array() || j.size() != 3) throw BadRecord("pose is not [alpha, beta, z]");
   PlatformPose x;
@@ -71,11 +87,9 @@ SliceRadius RadiusFrom(const json& j) {
   r.direction_rad = Number(j, "direction_rad");
   r.limiting_pose = PoseFrom(j.at("pose"));
   r.limit = LimitFrom(j.at("limit").get<std::string>());
-  r.limiting_leg = j.at("leg").get<int>();
+  r.limiting_leg = static_cast<int>(Integer(j, "leg", -1, 2));
   r.limiting_element = j.at("element").get<std::string>();
-  if (r.radius_rad < 0 || r.limiting_leg < -1 || r.limiting_leg > 2) {
-    throw BadRecord("radius or leg out of range");
-  }
+  if (r.radius_rad < 0) throw BadRecord("radius_rad is negative");
   return r;
 }
 
@@ -87,14 +101,14 @@ SliceResult SliceFrom(const json& j) {
   s.s1 = RadiusFrom(j.at("s1"));
   s.s2 = RadiusFrom(j.at("s2"));
   s.s3 = RadiusFrom(j.at("s3"));
-  s.s1_rays = j.at("s1_rays").get<int>();
-  s.s2_rays = j.at("s2_rays").get<int>();
-  s.s3_rays = j.at("s3_rays").get<int>();
-  s.pose_evaluations = j.at("pose_evaluations").get<long long>();
+  s.s1_rays = Rays(j, "s1_rays");
+  s.s2_rays = Rays(j, "s2_rays");
+  s.s3_rays = Rays(j, "s3_rays");
+  s.pose_evaluations = Count(j, "pose_evaluations");
   const json& c = j.at("cross_check");
-  s.cross_check.poses = c.at("poses").get<long long>();
-  s.cross_check.pair_checks = c.at("pair_checks").get<long long>();
-  s.cross_check.agreements = c.at("agreements").get<long long>();
+  s.cross_check.poses = Count(c, "poses");
+  s.cross_check.pair_checks = Count(c, "pair_checks");
+  s.cross_check.agreements = Count(c, "agreements");
   for (const json& d : c.at("disagreements")) {
     CrossCheckDisagreement x;
     x.pose = PoseFrom(d.at("pose"));
