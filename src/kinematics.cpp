@@ -183,7 +183,7 @@ Eigen::Matrix<double, 9, 1> LoopClosureResidual(const RobotModel& model, const E
                                                 const Eigen::Vector3d& phi_rad, const PoseSolution& platform) {
   Eigen::Matrix<double, 9, 1> g;
   for (int i = 0; i < 3; ++i) {
-    g.segment<3>(static_cast<Eigen::Index>(3 * i)) = PlatformBallPosition(model, i, platform.p_BoPo_B, platform.R_BP) -
+    g.segment<3>(3 * static_cast<Eigen::Index>(i)) = PlatformBallPosition(model, i, platform.p_BoPo_B, platform.R_BP) -
                           LegBallPosition(model, i, theta_rad[i], phi_rad[i]);
   }
   return g;
