@@ -19,8 +19,11 @@ add_executable(swz_tests
   packing_test.cpp
   design_variation_test.cpp
   design_evaluation_test.cpp
+  numerics_test.cpp
+  swz_run_test.cpp
+  run_state_test.cpp
 )
-target_link_libraries(swz_tests PRIVATE swz assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
@@ -80,3 +83,23 @@ endif()
 add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:swz_cli> ${SWZ_SWEEP_TEST_MPI}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep PROPERTIES TIMEOUT 300)
+# Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
+add_test(NAME resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(resume PROPERTIES TIMEOUT 900)
+
+# Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
+add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:swz_cli>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bad_input PROPERTIES TIMEOUT 600)
+
+# The fuzz targets (tests/fuzz) built with a plain main that replays their seed corpora: the fuzzers keep
+# compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).
+foreach(target robot_loader csv_readers)
+  add_executable(fuzz_${target}_replay fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_${target}_replay PRIVATE swz swz_cli_io)
+  target_compile_options(fuzz_${target}_replay PRIVATE ${SWZ_WARNINGS})
+  add_test(NAME fuzz_seeds.${target}
+           COMMAND fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+  set_tests_properties(fuzz_seeds.${target} PROPERTIES TIMEOUT 120)
+endforeach()

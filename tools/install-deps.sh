@@ -16,6 +16,8 @@ packages=(
   libcgal-dev                            # exact test oracle for the triangle test
   libopenmpi-dev openmpi-bin             # swz sweep over MPI ranks (mpirun)
   python3-matplotlib                     # tools/plot_*.py
+  clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
+  clang-tidy cppcheck                    # tools/static_check.sh
 )
 missing=()
 for p in "${packages[@]}"; do
