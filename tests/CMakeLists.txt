@@ -1,4 +1,11 @@
 find_package(GTest REQUIRED)
+
+# A command-line test script: bash SCRIPT PATH/TO/swz [ARGS...], run from the repository root.
+function(swz_cli_test name script timeout)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:swz_cli> ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
+endfunction()
 include(GoogleTest)
 
 add_executable(swz_tests
@@ -51,14 +58,10 @@ add_test(NAME meshes_up_to_date COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/too
 set_tests_properties(meshes_up_to_date PROPERTIES TIMEOUT 60)
 
 # The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
-add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:swz_cli>
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli PROPERTIES TIMEOUT 300)
+swz_cli_test(cli cli_test.sh 300)
 
 # Meshes on the command line: every collision method agrees, swz pack, bad meshes refused.
-add_test(NAME mesh_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cli_test.sh $<TARGET_FILE:swz_cli>
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(mesh_cli PROPERTIES TIMEOUT 600)
+swz_cli_test(mesh_cli mesh_cli_test.sh 600)
 
 # Another project finds the installed package and calls the engine (not in a sanitizer build, whose
 # library needs the sanitizer runtime in the consumer too).
@@ -70,9 +73,7 @@ set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
 endif()
 
 # The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).
-add_test(NAME plot_swz COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.sh $<TARGET_FILE:swz_cli>
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(plot_swz PROPERTIES TIMEOUT 120)
+swz_cli_test(plot_swz plot_test.sh 120)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)
@@ -80,18 +81,12 @@ if(SWZ_WITH_MPI)
 else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
-add_test(NAME sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:swz_cli> ${SWZ_SWEEP_TEST_MPI}
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(sweep PROPERTIES TIMEOUT 300)
+swz_cli_test(sweep sweep_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
-add_test(NAME resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_test.sh $<TARGET_FILE:swz_cli>
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(resume PROPERTIES TIMEOUT 900)
+swz_cli_test(resume resume_test.sh 900)
 
 # Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
-add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:swz_cli>
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(bad_input PROPERTIES TIMEOUT 600)
+swz_cli_test(bad_input bad_input_test.sh 600)
 
 # The fuzz targets (tests/fuzz) built with a plain main that replays their seed corpora: the fuzzers keep
 # compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).

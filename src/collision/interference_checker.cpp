@@ -79,6 +79,13 @@ double PointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& axi
   return (p - t * axis).norm();
 }
 
+/// The box of a mesh's vertices in its frame, about `centre_S` (half extents, m).
+Eigen::Vector3d HullHalfExtents(const CollisionShape& s, const Eigen::Vector3d& centre_S) {
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : SolidMesh(s).vertices_S) half = half.cwiseMax((v - centre_S).cwiseAbs());
+  return half;
+}
+
 Capsule BoundingCapsule(const CollisionShape& s, const Eigen::Vector3d& centre_S) {
   Capsule c;
   switch (s.type) {
@@ -102,8 +109,7 @@ Capsule BoundingCapsule(const CollisionShape& s, const Eigen::Vector3d& centre_S
       // Along the longest side of the vertices' bounding box; the capsule is convex, so holding every
       // vertex it holds the mesh.
       const TriangleMesh& mesh = SolidMesh(s);
-      Eigen::Vector3d half = Eigen::Vector3d::Zero();
-      for (const Eigen::Vector3d& v : mesh.vertices_S) half = half.cwiseMax((v - centre_S).cwiseAbs());
+      const Eigen::Vector3d half = HullHalfExtents(s, centre_S);
       Eigen::Index longest = 0;
       half.maxCoeff(&longest);
       c.axis = Eigen::Vector3d::Unit(longest);
@@ -235,13 +241,6 @@ struct ShapeSlot {
   bool fcl_stale = true;   ///< FCL transform and AABB not yet updated for the current poses.
   bool hull_stale = true;  ///< hull_box transform not yet updated.
 };
-
-/// The box of a mesh's vertices in its frame, about `centre_S` (half extents, m).
-Eigen::Vector3d HullHalfExtents(const CollisionShape& s, const Eigen::Vector3d& centre_S) {
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& v : SolidMesh(s).vertices_S) half = half.cwiseMax((v - centre_S).cwiseAbs());
-  return half;
-}
 
 }  // namespace
 
