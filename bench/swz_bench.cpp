@@ -28,6 +28,7 @@
 #include "swz/link_poses.h"
 #include "swz/motion_bounds.h"
 #include "swz/pose_sampling.h"
+#include "swz/robot_loader.h"
 #include "swz/singularity.h"
 #include "swz/slice_search.h"
 #include "swz/srdf_loader.h"

@@ -1,30 +1,38 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h @ONLY)
 
+# The library, one folder per stage of the pipeline (docs/architecture.md):
+# io -> model -> kinematics -> collision -> margins (the pose verdict) -> search -> results; design on top.
 add_library(swz
-  robot_model.cpp
-  robot_builder.cpp
-  design_variation.cpp
-  design_evaluation.cpp
-  urdf_loader.cpp
-  srdf_loader.cpp
-  kinematics.cpp
-  singularity.cpp
-  link_poses.cpp
-  slice_search.cpp
-  swz_run.cpp
-  run_estimate.cpp
-  units.cpp
-  cylinders.cpp
-  path_check.cpp
-  scene_export.cpp
-  triangle_mesh.cpp
-  packing.cpp
-  collision_pairs.cpp
-  pose_sampling.cpp
-  joint_limits.cpp
-  motion_bounds.cpp
+  io/units.cpp
+  io/urdf_loader.cpp
+  io/srdf_loader.cpp
+  io/robot_loader.cpp
+  io/triangle_mesh.cpp
+  model/robot_model.cpp
+  model/robot_builder.cpp
+  kinematics/kinematics.cpp
+  kinematics/singularity.cpp
+  kinematics/link_poses.cpp
+  kinematics/joint_limits.cpp
+  kinematics/motion_bounds.cpp
+  kinematics/pose_sampling.cpp
+  collision/collision_pairs.cpp
   collision/interference_checker.cpp
   collision/tri_tri_intersect.cpp
+  collision/packing.cpp
+  margins/pose_margins.cpp
+  search/slice_search.cpp
+  search/ray_march.cpp
+  search/search_cover.cpp
+  search/search_rays.cpp
+  search/search_scan.cpp
+  results/swz_run.cpp
+  results/run_estimate.cpp
+  results/cylinders.cpp
+  results/path_check.cpp
+  results/scene_export.cpp
+  design/design_variation.cpp
+  design/design_evaluation.cpp
 )
 add_library(swz::swz ALIAS swz)
 target_include_directories(swz
@@ -36,41 +44,42 @@ target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom:
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The command line's file readers, in a library of their own so that the fuzzers (tests/fuzz/) link them.
+# The command line's file readers and pose report, in a library of their own so that the fuzzers
+# (tests/fuzz/) and the tests link them.
 add_library(swz_cli_io STATIC
-  cli/csv_readers.cpp
-  cli/run_state.cpp
+  cli/io/csv_readers.cpp
+  cli/run/run_state.cpp
+  cli/inspect/pose_json.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli_io PUBLIC swz PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
 
 add_executable(swz_cli
   cli/main.cpp
-  cli/cmd_run.cpp
-  cli/cmd_pose.cpp
-  cli/output_files.cpp
-  cli/pose_json.cpp
-  cli/cmd_collision_list.cpp
-  cli/cmd_compare.cpp
-  cli/cmd_path.cpp
-  cli/cmd_pack.cpp
-  cli/cmd_sweep.cpp
-  cli/sweep_spec.cpp
-  cli/sweep_records.cpp
-  cli/sweep_journal.cpp
-  cli/sweep_runner.cpp
-  cli/run_arguments.cpp
-  cli/run_checkpoint.cpp
-  cli/run_resume.cpp
-  cli/stop_signals.cpp
+  cli/io/output_files.cpp
+  cli/io/stop_signals.cpp
+  cli/run/cmd_run.cpp
+  cli/run/run_arguments.cpp
+  cli/run/run_checkpoint.cpp
+  cli/run/run_resume.cpp
+  cli/sweep/cmd_sweep.cpp
+  cli/sweep/sweep_spec.cpp
+  cli/sweep/sweep_records.cpp
+  cli/sweep/sweep_journal.cpp
+  cli/sweep/sweep_runner.cpp
+  cli/inspect/cmd_pose.cpp
+  cli/inspect/cmd_path.cpp
+  cli/inspect/cmd_compare.cpp
+  cli/inspect/cmd_collision_list.cpp
+  cli/inspect/cmd_pack.cpp
 )
-# MPI only in the command line, only in one file: sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
+# MPI only in the command line, only in one file: sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
 if(SWZ_WITH_MPI)
-  target_sources(swz_cli PRIVATE cli/sweep_mpi.cpp)
+  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi.cpp)
   target_link_libraries(swz_cli PRIVATE MPI::MPI_CXX)
 else()
-  target_sources(swz_cli PRIVATE cli/sweep_mpi_none.cpp)
+  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi_none.cpp)
 endif()
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

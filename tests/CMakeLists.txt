@@ -8,28 +8,31 @@ function(swz_cli_test name script timeout)
 endfunction()
 include(GoogleTest)
 
+# tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
-  kinematics_test.cpp
-  singularity_test.cpp
-  slice_search_test.cpp
-  units_test.cpp
-  urdf_loader_test.cpp
-  srdf_loader_test.cpp
-  motion_bounds_test.cpp
-  interference_test.cpp
-  s3_search_test.cpp
-  cylinders_test.cpp
-  path_check_test.cpp
-  scene_export_test.cpp
-  triangle_mesh_test.cpp
-  mesh_interference_test.cpp
-  packing_test.cpp
-  design_variation_test.cpp
-  design_evaluation_test.cpp
-  numerics_test.cpp
-  swz_run_test.cpp
-  run_state_test.cpp
+  io/units_test.cpp
+  io/urdf_loader_test.cpp
+  io/srdf_loader_test.cpp
+  io/triangle_mesh_test.cpp
+  kinematics/kinematics_test.cpp
+  kinematics/singularity_test.cpp
+  kinematics/motion_bounds_test.cpp
+  kinematics/numerics_test.cpp
+  collision/interference_test.cpp
+  collision/mesh_interference_test.cpp
+  collision/packing_test.cpp
+  margins/pose_margins_test.cpp
+  search/slice_search_test.cpp
+  search/s3_search_test.cpp
+  results/swz_run_test.cpp
+  results/cylinders_test.cpp
+  results/path_check_test.cpp
+  results/scene_export_test.cpp
+  design/design_variation_test.cpp
+  design/design_evaluation_test.cpp
+  cli/run_state_test.cpp
 )
+target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
@@ -37,7 +40,7 @@ gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY
 
 # The paper's triangle test against CGAL's exact predicates (a test-only dependency).
 find_package(CGAL REQUIRED)
-add_executable(swz_triangle_tests tri_tri_intersect_test.cpp)
+add_executable(swz_triangle_tests collision/tri_tri_intersect_test.cpp)
 target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
@@ -58,10 +61,10 @@ add_test(NAME meshes_up_to_date COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/too
 set_tests_properties(meshes_up_to_date PROPERTIES TIMEOUT 60)
 
 # The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
-swz_cli_test(cli cli_test.sh 300)
+swz_cli_test(cli cli/cli_test.sh 300)
 
 # Meshes on the command line: every collision method agrees, swz pack, bad meshes refused.
-swz_cli_test(mesh_cli mesh_cli_test.sh 600)
+swz_cli_test(mesh_cli cli/mesh_cli_test.sh 600)
 
 # Another project finds the installed package and calls the engine (not in a sanitizer build, whose
 # library needs the sanitizer runtime in the consumer too).
@@ -73,7 +76,7 @@ set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
 endif()
 
 # The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).
-swz_cli_test(plot_swz plot_test.sh 120)
+swz_cli_test(plot_swz cli/plot_test.sh 120)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)
@@ -81,12 +84,16 @@ if(SWZ_WITH_MPI)
 else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
-swz_cli_test(sweep sweep_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
+swz_cli_test(sweep cli/sweep_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
-swz_cli_test(resume resume_test.sh 900)
+swz_cli_test(resume cli/resume_test.sh 900)
+
+# Golden slice tables of coarse runs (box robot, mesh robot, a mixed working mode, rays, scan): a
+# refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).
+swz_cli_test(golden_tables cli/golden_tables_test.sh 300)
 
 # Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
-swz_cli_test(bad_input bad_input_test.sh 600)
+swz_cli_test(bad_input cli/bad_input_test.sh 600)
 
 # The fuzz targets (tests/fuzz) built with a plain main that replays their seed corpora: the fuzzers keep
 # compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).

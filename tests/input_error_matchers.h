@@ -12,7 +12,8 @@
 namespace swz::test {
 
 /// Passes when `load` throws an InputError whose one-line message contains a match of `pattern`.
-inline ::testing::AssertionResult ThrowsInputError(const std::function<void()>& load, const std::string& pattern) {
+inline ::testing::AssertionResult ThrowsInputError(const std::function<void()>& load,
+                                                   const std::string& pattern) {
   try {
     load();
   } catch (const InputError& e) {

@@ -13,14 +13,18 @@
 
 namespace swz::test {
 
-inline std::string SourcePath(const std::string& relative) { return std::string(SWZ_SOURCE_DIR) + "/" + relative; }
+inline std::string SourcePath(const std::string& relative) {
+  return std::string(SWZ_SOURCE_DIR) + "/" + relative;
+}
 
 /// The paper's robot (Sec. 4), built in code: a = b = 0.550, l = 0.700, r = 0.775 m.
 inline RobotModel IzmirInCode(double first_leg_azimuth_rad = 0) {
   return MakeSymmetricRobot({0.550, 0.550, 0.700, 0.775, first_leg_azimuth_rad});
 }
 
-inline RobotModel IzmirFromUrdf() { return LoadRobotModel(SourcePath("robots/3rrs_iztech.urdf")); }
+inline RobotModel IzmirFromUrdf() {
+  return LoadRobotModel(SourcePath("robots/3rrs_iztech.urdf"));
+}
 
 /// Body poses with every body at B's origin except the platform, at X_B_Platform (for checker tests).
 inline std::array<Eigen::Isometry3d, kNumBodies> PlatformAt(const Eigen::Isometry3d& X_B_Platform) {

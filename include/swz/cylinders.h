@@ -23,7 +23,8 @@ struct SwzCylinder {
 /// the smallest radius over its slices, so for each slice as that minimum the widest interval around it
 /// (nearest smaller radius on each side, by a stack) is the candidate; linear time.
 /// Precondition: equal sizes; z_m increasing. Empty when every radius is 0 or no interval has height > 0.
-std::optional<SwzCylinder> LargestVolumeCylinder(const std::vector<double>& z_m, const std::vector<double>& radius_rad);
+std::optional<SwzCylinder> LargestVolumeCylinder(const std::vector<double>& z_m,
+                                                 const std::vector<double>& radius_rad);
 
 /// The largest radius of a cylinder at least `height_m` tall (sliding-window minimum, linear time).
 /// Empty when the z range is shorter than the height or the best radius is 0.
@@ -32,7 +33,7 @@ std::optional<SwzCylinder> LargestRadiusForHeight(const std::vector<double>& z_m
 
 /// The tallest cylinder of radius at least `radius_rad` (the longest run of slices with radius >= it).
 /// Empty when no slice reaches the radius.
-std::optional<SwzCylinder> TallestForRadius(const std::vector<double>& z_m, const std::vector<double>& radius_rad,
-                                            double radius_rad_min);
+std::optional<SwzCylinder> TallestForRadius(const std::vector<double>& z_m,
+                                            const std::vector<double>& radius_rad, double radius_rad_min);
 
 }  // namespace swz

@@ -14,8 +14,8 @@
 namespace swz {
 
 struct DesignRunOptions {
-  RunOptions run;                 ///< z range, step, slice options; `threads` per design (1 in sweeps).
-  bool z_max_is_reach = false;    ///< Take z_max = l + r of each design instead of run.z_max_m.
+  RunOptions run;               ///< z range, step, slice options; `threads` per design (1 in sweeps).
+  bool z_max_is_reach = false;  ///< Take z_max = l + r of each design instead of run.z_max_m.
   std::optional<double> cylinder_height_m;  ///< Also the largest radius for this height (m, > 0).
   ConeAxis cone_axis = ConeAxis::kReaimAtHome;
 };

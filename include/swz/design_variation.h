@@ -51,12 +51,12 @@ enum class ConeAxis { kReaimAtHome, kFixed };
 
 /// New values of the design parameters; unset ones keep the base's.
 struct DesignParameters {
-  std::optional<double> platform_radius_m;  ///< a
-  std::optional<double> base_radius_m;      ///< b
-  std::optional<double> active_length_m;    ///< l
-  std::optional<double> passive_length_m;   ///< r
-  std::optional<double> ball_max_tilt_rad;  ///< All three cones, in (0, pi].
-  std::optional<double> link_section_scale; ///< > 0; 1 keeps the sections.
+  std::optional<double> platform_radius_m;                     ///< a
+  std::optional<double> base_radius_m;                         ///< b
+  std::optional<double> active_length_m;                       ///< l
+  std::optional<double> passive_length_m;                      ///< r
+  std::optional<double> ball_max_tilt_rad;                     ///< All three cones, in (0, pi].
+  std::optional<double> link_section_scale;                    ///< > 0; 1 keeps the sections.
   std::optional<double> active_lower_rad, active_upper_rad;    ///< All three active joints.
   std::optional<double> passive_lower_rad, passive_upper_rad;  ///< All three passive joints.
   ConeAxis cone_axis = ConeAxis::kReaimAtHome;

@@ -13,4 +13,18 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Bad input in an option of the library (RunOptions, SliceSearchOptions): the message names the
+/// quantity ("angle step: must be at most 10 deg"), never a command-line flag; a caller that took the
+/// value from a flag or a file key names that instead (quantity() tells which value it was).
+class OptionValueError : public InputError {
+ public:
+  OptionValueError(const std::string& quantity, const std::string& problem)
+      : InputError(quantity + ": " + problem), quantity_(quantity), problem_(problem) {}
+  const std::string& quantity() const { return quantity_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string quantity_, problem_;
+};
+
 }  // namespace swz

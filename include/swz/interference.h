@@ -29,16 +29,21 @@ namespace swz {
 enum class CollisionBackend { kFcl, kTriangle, kBoth };
 const char* CollisionBackendName(CollisionBackend backend);
 /// "fcl", "triangle" or "both". @throws InputError naming `option`.
-CollisionBackend ParseCollisionBackend(const std::string& text, const std::string& option = "--collision");
+CollisionBackend ParseCollisionBackend(const std::string& text,
+                                       const std::string& option = "collision method");
+
+/// Checks that every collision shape is one the checker accepts (a mesh must be loaded and closed),
+/// without building the collision model. @throws InputError naming the mesh file and link.
+void CheckCollisionGeometry(const RobotModel& model);
 
 inline constexpr double kClearanceSlack_m = 1e-7;
 
 /// The verdicts on one pair at one pose.
 struct PairVerdict {
-  bool interferes = false;        ///< The answer used: with kBoth, either method saying so.
+  bool interferes = false;  ///< The answer used: with kBoth, either method saying so.
   bool fcl_checked = false, fcl_interferes = false;
   bool triangle_checked = false, triangle_interferes = false;
-  bool contained = false;         ///< Triangle test: one shape wholly inside the other.
+  bool contained = false;  ///< Triangle test: one shape wholly inside the other.
   bool disagree() const { return fcl_checked && triangle_checked && fcl_interferes != triangle_interferes; }
 };
 

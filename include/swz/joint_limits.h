@@ -17,7 +17,8 @@ enum class JointKind { kActive, kPassive, kBall };
 struct JointLimitState {
   JointKind kind = JointKind::kActive;
   int leg = 0;
-  const std::string* name = nullptr;  ///< URDF joint name (revolute) or the socket link (ball); owned by the model.
+  const std::string* name =
+      nullptr;            ///< URDF joint name (revolute) or the socket link (ball); owned by the model.
   double value_rad = 0;   ///< URDF joint value, or the ball tilt.
   double lower_rad = 0;   ///< -infinity when unlimited; 0 for a ball.
   double upper_rad = 0;   ///< +infinity when unlimited; the cone half-angle for a ball.
@@ -33,6 +34,7 @@ double BallTilt(const RobotModel& model, int leg, const Eigen::Isometry3d& X_B_P
 /// with its limits modulo 2 pi (the best representative counts). Preconditions: `solution` solved with
 /// SolveDetail::kJointAngles and reachable; `X_B_Body` from BodyPoses(model, solution).
 std::array<JointLimitState, kNumLimitedJoints> JointLimitStates(
-    const RobotModel& model, const PoseSolution& solution, const std::array<Eigen::Isometry3d, kNumBodies>& X_B_Body);
+    const RobotModel& model, const PoseSolution& solution,
+    const std::array<Eigen::Isometry3d, kNumBodies>& X_B_Body);
 
 }  // namespace swz

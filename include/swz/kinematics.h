@@ -29,7 +29,7 @@ const char* BranchName(Branch branch);
 /// "out,out,in" style; all equal gives the single word ("out").
 std::string WorkingModeName(const WorkingMode& mode);
 /// Parses "out", "in" (all legs) or "out,in,out" (per leg). @throws InputError naming `option`.
-WorkingMode ParseWorkingMode(const std::string& text, const std::string& option = "--branch");
+WorkingMode ParseWorkingMode(const std::string& text, const std::string& option = "working mode");
 
 /// Why a leg cannot reach its ball centre.
 enum class LegReach { kOk, kTooFar, kTooNear };
@@ -37,10 +37,10 @@ enum class LegReach { kOk, kTooFar, kTooNear };
 /// Per-leg scratch data of one inverse-kinematics evaluation.
 struct LegSolution {
   LegReach reach = LegReach::kOk;
-  double distance_m = 0;        ///< |p_i - b_i|.
-  double theta_rad = 0;         ///< Active angle (paper convention); with SolveDetail::kJointAngles.
-  double phi_rad = 0;           ///< Passive angle (paper convention, absolute in the leg plane).
-  double q_active_rad = 0;      ///< URDF joint values; with SolveDetail::kJointAngles.
+  double distance_m = 0;    ///< |p_i - b_i|.
+  double theta_rad = 0;     ///< Active angle (paper convention); with SolveDetail::kJointAngles.
+  double phi_rad = 0;       ///< Passive angle (paper convention, absolute in the leg plane).
+  double q_active_rad = 0;  ///< URDF joint values; with SolveDetail::kJointAngles.
   double q_passive_rad = 0;
   Eigen::Vector3d p_BoAi_B = Eigen::Vector3d::Zero();  ///< Knee a_i.
   Eigen::Vector3d p_BoPi_B = Eigen::Vector3d::Zero();  ///< Ball centre p_i (from the platform side).
@@ -50,12 +50,12 @@ struct LegSolution {
 struct PoseSolution {
   PlatformPose pose;
   WorkingMode mode{};
-  bool parasitic_ok = false;   ///< false when cos(alpha) + cos(beta) <= 0 (gamma undefined; rule below).
-  double gamma_rad = 0;        ///< Parasitic yaw.
+  bool parasitic_ok = false;  ///< false when cos(alpha) + cos(beta) <= 0 (gamma undefined; rule below).
+  double gamma_rad = 0;       ///< Parasitic yaw.
   Eigen::Vector3d p_BoPo_B = Eigen::Vector3d::Zero();  ///< Platform frame origin p = (p_x, p_y, z).
   Eigen::Matrix3d R_BP = Eigen::Matrix3d::Identity();
   std::array<LegSolution, 3> legs;
-  bool reachable = false;      ///< parasitic_ok and every leg kOk.
+  bool reachable = false;  ///< parasitic_ok and every leg kOk.
 };
 
 /// Rotation R_Z(gamma) R_X(beta) R_Y(alpha) (eq. 3).
@@ -75,7 +75,7 @@ enum class SolveDetail { kPositions, kJointAngles };
 
 /// Solves the parasitic motions, then each leg's inverse kinematics on the branch `mode` selects.
 ///
-/// Numerics rules (tests/numerics_test.cpp checks each):
+/// Numerics rules (tests/kinematics/numerics_test.cpp checks each):
 ///  - Non-finite alpha, beta or z, and poses at or beyond the branch cut of gamma (ParasiticYaw), give
 ///    parasitic_ok = false and reachable = false; every other field of the solution is then left at its
 ///    default (finite) value. No NaN or infinity ever reaches a reachable solution.

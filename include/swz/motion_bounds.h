@@ -7,7 +7,8 @@
 //    (ParasiticYawRateBound).
 //  - The parasitic translation p_xy = -(2/3) sum n_i (n_i . s_i) moves at most 2 |s| |Omega|, |s| the
 //    ball centres' distance from the platform origin, so a ball centre moves at V = 3 |s| (1 + G).
-//  - Leg i's two-link inverse kinematics in its plane: |theta'| <= V / (l |sin k|), |phi'| <= V / (r |sin k|),
+//  - Leg i's two-link inverse kinematics in its plane: |theta'| <= V / (l |sin k|), |phi'| <= V / (r |sin
+//  k|),
 //    k = phi - theta the knee angle, whose sine is bounded below over a step from the leg distances.
 //  - Any point of the active body at distance rho from its joint origin moves at most |theta'| rho; of the
 //    passive body, l |theta'| + |phi'| rho; of the platform, 2 |s| (1 + G) + (1 + G) rho.
@@ -46,10 +47,10 @@ class PlatformSpeedTable {
 
 /// Rates valid over a step, given the disk radius reached and the smallest knee sine over the step.
 struct MotionRates {
-  double angular_speed = 0;   ///< Bound on |Omega|, rad/rad.
-  double ball_speed_m = 0;    ///< V, m/rad.
-  double theta_rate = 0;      ///< Bound on |theta_i'|, rad/rad (all legs).
-  double phi_rate = 0;        ///< Bound on |phi_i'|, rad/rad.
+  double angular_speed = 0;                       ///< Bound on |Omega|, rad/rad.
+  double ball_speed_m = 0;                        ///< V, m/rad.
+  double theta_rate = 0;                          ///< Bound on |theta_i'|, rad/rad (all legs).
+  double phi_rate = 0;                            ///< Bound on |phi_i'|, rad/rad.
   std::array<double, kNumBodies> body_speed_m{};  ///< Bound on any point's speed per body, m/rad.
 };
 

@@ -14,10 +14,11 @@ namespace swz {
 
 /// The tightest cuboid and cylinder around a point set whose axis is parallel to a given unit axis.
 struct AxisBoundingVolumes {
-  double length_m = 0;                   ///< Extent of the points along the axis.
-  double cuboid_width_m = 0, cuboid_depth_m = 0;  ///< Minimum-area rectangle of the projection (width >= depth).
-  double cuboid_angle_rad = 0;           ///< Its width direction, about the axis, from the frame's first normal.
-  double cylinder_radius_m = 0;          ///< Smallest circle holding the projection.
+  double length_m = 0;  ///< Extent of the points along the axis.
+  double cuboid_width_m = 0,
+         cuboid_depth_m = 0;     ///< Minimum-area rectangle of the projection (width >= depth).
+  double cuboid_angle_rad = 0;   ///< Its width direction, about the axis, from the frame's first normal.
+  double cylinder_radius_m = 0;  ///< Smallest circle holding the projection.
   Eigen::Vector2d cylinder_centre_m = Eigen::Vector2d::Zero();  ///< Its centre in that normal plane.
   double cuboid_volume_m3() const { return length_m * cuboid_width_m * cuboid_depth_m; }
   double cylinder_volume_m3() const;
@@ -27,16 +28,17 @@ struct AxisBoundingVolumes {
 /// Projection plane basis: any orthonormal pair normal to the axis (results do not depend on it).
 /// Exact: the rectangle by rotating calipers over the 2-D convex hull, the circle by Welzl's algorithm.
 /// Precondition: points not empty, axis non-zero.
-AxisBoundingVolumes BoundingVolumesAlongAxis(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& axis);
+AxisBoundingVolumes BoundingVolumesAlongAxis(const std::vector<Eigen::Vector3d>& points,
+                                             const Eigen::Vector3d& axis);
 
 /// One mesh collision element and its packing efficiencies.
 struct MeshPacking {
   std::string link_name;
   int index_in_link = 0;
   std::string mesh_path;
-  std::string axis_rule;         ///< How the axis was chosen (see MeshPackingOf).
+  std::string axis_rule;                                 ///< How the axis was chosen (see MeshPackingOf).
   Eigen::Vector3d axis_Body = Eigen::Vector3d::UnitX();  ///< Unit axis in the body frame.
-  double volume_m3 = 0;          ///< Enclosed by the (closed) mesh.
+  double volume_m3 = 0;                                  ///< Enclosed by the (closed) mesh.
   AxisBoundingVolumes bounds;
   double cuboid_efficiency() const { return volume_m3 / bounds.cuboid_volume_m3(); }
   double cylinder_efficiency() const { return volume_m3 / bounds.cylinder_volume_m3(); }

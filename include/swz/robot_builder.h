@@ -7,10 +7,10 @@
 namespace swz {
 
 struct SymmetricRobotDimensions {
-  double platform_radius_m;  ///< a
-  double base_radius_m;      ///< b
-  double active_length_m;    ///< l
-  double passive_length_m;   ///< r
+  double platform_radius_m;          ///< a
+  double base_radius_m;              ///< b
+  double active_length_m;            ///< l
+  double passive_length_m;           ///< r
   double first_leg_azimuth_rad = 0;  ///< psi_1; legs follow CCW at +120 deg, +240 deg.
 };
 

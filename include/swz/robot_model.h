@@ -23,12 +23,12 @@ namespace swz {
 struct CollisionShape {
   enum class Type { kBox, kCylinder, kSphere, kMesh };
   Type type = Type::kBox;
-  std::string link_name;           ///< URDF link that declared it (may be fixed to the body).
-  int index_in_link = 0;           ///< Position among that link's <collision> elements.
+  std::string link_name;  ///< URDF link that declared it (may be fixed to the body).
+  int index_in_link = 0;  ///< Position among that link's <collision> elements.
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  ///< Full edge lengths (kBox), m.
-  double radius_m = 0;             ///< kCylinder, kSphere, m.
-  double length_m = 0;             ///< kCylinder (along its local Z), m.
-  std::string mesh_path;           ///< kMesh: resolved absolute path.
+  double radius_m = 0;                                   ///< kCylinder, kSphere, m.
+  double length_m = 0;                                   ///< kCylinder (along its local Z), m.
+  std::string mesh_path;                                 ///< kMesh: resolved absolute path.
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< kMesh: URDF scale (already in `mesh`).
   /// kMesh: the triangles in the shape frame, m (scaled), read once by the loader and shared.
   std::shared_ptr<const TriangleMesh> mesh;
@@ -38,13 +38,21 @@ struct CollisionShape {
 /// The eight rigid bodies of a 3-RRS. Links joined by fixed joints are folded into one body.
 enum class BodyId : int {
   kBase = 0,
-  kActive1 = 1, kActive2 = 2, kActive3 = 3,
-  kPassive1 = 4, kPassive2 = 5, kPassive3 = 6,
+  kActive1 = 1,
+  kActive2 = 2,
+  kActive3 = 3,
+  kPassive1 = 4,
+  kPassive2 = 5,
+  kPassive3 = 6,
   kPlatform = 7,
 };
 inline constexpr int kNumBodies = 8;
-inline BodyId ActiveBody(int leg) { return static_cast<BodyId>(1 + leg); }
-inline BodyId PassiveBody(int leg) { return static_cast<BodyId>(4 + leg); }
+inline BodyId ActiveBody(int leg) {
+  return static_cast<BodyId>(1 + leg);
+}
+inline BodyId PassiveBody(int leg) {
+  return static_cast<BodyId>(4 + leg);
+}
 
 struct BodyModel {
   std::string name;                     ///< The URDF link that defines the body frame.
@@ -58,7 +66,7 @@ struct RevoluteJointModel {
   std::string name;
   Eigen::Isometry3d X_ParentJoint = Eigen::Isometry3d::Identity();  ///< <origin>, in the parent link frame.
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< Unit axis, in the joint (= child) frame.
-  bool has_limits = false;  ///< false for URDF "continuous".
+  bool has_limits = false;                            ///< false for URDF "continuous".
   double lower_rad = 0, upper_rad = 0;
 };
 
@@ -73,7 +81,7 @@ struct LegModel {
   double azimuth_rad() const { return azimuth_rad_; }
   Eigen::Vector3d p_BoBi_B = Eigen::Vector3d::Zero();  ///< Active joint centre b_i, m.
   RevoluteJointModel active, passive;
-  Eigen::Isometry3d X_PassiveBall = Eigen::Isometry3d::Identity();   ///< Ball centre frame in passive body.
+  Eigen::Isometry3d X_PassiveBall = Eigen::Isometry3d::Identity();     ///< Ball centre frame in passive body.
   Eigen::Isometry3d X_PlatformSocket = Eigen::Isometry3d::Identity();  ///< Socket frame in platform body.
   std::string ball_link, socket_link;  ///< URDF links naming the two ends of the loop closure.
   double theta_at_zero_rad = 0, theta_sign = 1;
@@ -101,12 +109,12 @@ struct DisabledCollision {
 };
 
 struct RobotModel {
-  std::string name;         ///< <robot name=...>.
-  std::string source_path;  ///< URDF it was read from; empty when built in code.
-  double base_radius_m = 0;      ///< b: circumradius of the active joint centres.
-  double platform_radius_m = 0;  ///< a: circumradius of the ball centres in P.
-  double active_length_m = 0;    ///< l.
-  double passive_length_m = 0;   ///< r.
+  std::string name;                   ///< <robot name=...>.
+  std::string source_path;            ///< URDF it was read from; empty when built in code.
+  double base_radius_m = 0;           ///< b: circumradius of the active joint centres.
+  double platform_radius_m = 0;       ///< a: circumradius of the ball centres in P.
+  double active_length_m = 0;         ///< l.
+  double passive_length_m = 0;        ///< r.
   double base_joint_height_m = 0;     ///< Z of the active joint centres in B (paper: 0).
   double platform_ball_height_m = 0;  ///< Z of the ball centres in P (paper: 0).
   std::array<LegModel, 3> legs;

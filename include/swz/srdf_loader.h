@@ -28,8 +28,4 @@ void ApplySrdf(const std::string& srdf_path, RobotModel* model);
 /// As ApplySrdf, from SRDF text; `source_name` names it in messages.
 void ApplySrdfFromString(const std::string& srdf_xml, const std::string& source_name, RobotModel* model);
 
-/// LoadRobotModel(urdf_path), then ApplySrdf with `srdf_path`, or with DefaultSrdfPath(urdf_path) when
-/// `srdf_path` is empty and that file exists.
-RobotModel LoadRobot(const std::string& urdf_path, const std::string& srdf_path = "");
-
 }  // namespace swz

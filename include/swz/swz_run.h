@@ -17,7 +17,7 @@ struct RunOptions {
   double z_max_m = 0;      ///< Included when it falls on the grid up to rounding.
   double z_step_m = 5e-4;  ///< > 0.
   SliceSearchOptions slice;
-  int threads = 0;         ///< 0: all hardware threads.
+  int threads = 0;  ///< 0: all hardware threads.
   /// Called from the worker threads, serialised, after each finished slice: (done, total), counting the
   /// slices in `finished`.
   std::function<void(int, int)> progress;
@@ -42,14 +42,24 @@ struct RunResult {
   std::vector<bool> done;           ///< done[k]: slices[k] holds a result (computed or from `finished`).
   bool complete = false;            ///< Every grid slice is done.
   double wall_time_s = 0;
-  double slice_time_s = 0;          ///< Sum over the slices computed by this call of their own time.
+  double slice_time_s = 0;  ///< Sum over the slices computed by this call of their own time.
   int threads_used = 1;
-  int computed = 0;                 ///< Slices computed by this call.
-  long long pose_evaluations = 0;   ///< Over the done slices.
+  int computed = 0;                ///< Slices computed by this call.
+  long long pose_evaluations = 0;  ///< Over the done slices.
 };
 
+/// The names of the run's quantities in OptionValueError (the command line maps them to its flags).
+inline constexpr const char* kQuantityZMin = "smallest heave";
+inline constexpr const char* kQuantityZMax = "largest heave";
+inline constexpr const char* kQuantityZStep = "heave step";
+inline constexpr const char* kQuantityAngleStep = "angle step";
+inline constexpr const char* kQuantityMaxRadius = "search cap";
+/// The most slices a run may have.
+inline constexpr double kMaxSlices = 1e7;
+
 /// The heave grid z_min + k z_step, k = 0 .. floor((z_max - z_min) / z_step + 1e-9).
-/// @throws InputError when a value is non-finite, the step is not positive or z_min > z_max.
+/// @throws OptionValueError when a value is non-finite, the step is not positive, z_min > z_max, or the
+///         grid has more than kMaxSlices slices.
 std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 
 /// Computes every slice not in options.finished (or only options.only_indices), until done or stopped.
@@ -57,7 +67,8 @@ std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 ///         rethrows the first exception of a worker (e.g. from on_slice) once all workers have stopped.
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);
 
-/// Checks the slice options (positive finite step, cap in (0, 85 deg]). @throws InputError.
+/// Checks the slice options: angle step in (0, kMaxAngleStepRad], search cap in (0, 180 deg].
+/// @throws OptionValueError.
 void ValidateSliceOptions(const SliceSearchOptions& options);
 
 }  // namespace swz

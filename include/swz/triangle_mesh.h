@@ -14,9 +14,9 @@ namespace swz {
 
 /// An indexed triangle mesh in its shape frame S, in metres (the URDF's `scale` already applied).
 struct TriangleMesh {
-  std::string source_path;                       ///< File it was read from (for messages).
-  std::vector<Eigen::Vector3d> vertices_S;       ///< Positions in S, m; identical positions merged.
-  std::vector<std::array<int, 3>> triangles;     ///< Indices into vertices_S.
+  std::string source_path;                    ///< File it was read from (for messages).
+  std::vector<Eigen::Vector3d> vertices_S;    ///< Positions in S, m; identical positions merged.
+  std::vector<std::array<int, 3>> triangles;  ///< Indices into vertices_S.
   /// Empty when the mesh is a closed, consistently oriented 2-manifold surface (every edge is used by
   /// exactly two triangles, once in each direction); otherwise why not, e.g. "edge 3-7 is used by 1
   /// triangle". Only closed meshes bound a solid: volume, containment and interference need one.

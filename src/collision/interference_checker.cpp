@@ -223,6 +223,18 @@ bool SolidContains(const CollisionShape& s, const Eigen::Vector3d& p_S) {
   return false;
 }
 
+}  // namespace
+
+void CheckCollisionGeometry(const RobotModel& model) {
+  for (const BodyModel& body : model.bodies) {
+    for (const CollisionShape& shape : body.shapes) {
+      if (shape.type == CollisionShape::Type::kMesh) SolidMesh(shape);
+    }
+  }
+}
+
+namespace {
+
 struct ShapeSlot {
   int body = 0;
   CollisionShape shape;  ///< A copy (meshes shared, immutable): the checker does not need the model.
@@ -329,8 +341,8 @@ double InterferenceChecker::BoundingClearance(int k) const {
   const ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
   const double sphere = (a.p_B_Centre - b.p_B_Centre).norm() - a.bounding_radius_m - b.bounding_radius_m;
   const double capsule =
-      SegmentDistance(a.p_B_Centre, a.X_B_Shape.linear() * (a.capsule.half_length_m * a.capsule.axis), b.p_B_Centre,
-                      b.X_B_Shape.linear() * (b.capsule.half_length_m * b.capsule.axis)) -
+      SegmentDistance(a.p_B_Centre, a.X_B_Shape.linear() * (a.capsule.half_length_m * a.capsule.axis),
+                      b.p_B_Centre, b.X_B_Shape.linear() * (b.capsule.half_length_m * b.capsule.axis)) -
       a.capsule.radius_m - b.capsule.radius_m;
   return std::max(sphere, capsule);
 }
@@ -347,7 +359,9 @@ fcl::DistanceRequestd DistanceRequest() {
   return request;
 }
 
-bool IsSurfaceMesh(const ShapeSlot& s) { return s.shape.type == CollisionShape::Type::kMesh && !s.shape.mesh->convex; }
+bool IsSurfaceMesh(const ShapeSlot& s) {
+  return s.shape.type == CollisionShape::Type::kMesh && !s.shape.mesh->convex;
+}
 
 /// With the surfaces apart: is one solid inside the other? (A shell point of one in the other.)
 bool OneInsideOther(const ShapeSlot& a, const ShapeSlot& b) {
@@ -355,7 +369,8 @@ bool OneInsideOther(const ShapeSlot& a, const ShapeSlot& b) {
     for (const Eigen::Vector3d& p_S : inner.shell_points_S) {
       const Eigen::Vector3d p_B = inner.X_B_Shape * p_S;
       // Outside the bounding sphere of `outer`: outside it (the exact test, a winding number, is dearer).
-      if ((p_B - outer.p_B_Centre).squaredNorm() > outer.bounding_radius_m * outer.bounding_radius_m) continue;
+      if ((p_B - outer.p_B_Centre).squaredNorm() > outer.bounding_radius_m * outer.bounding_radius_m)
+        continue;
       if (SolidContains(outer.shape, outer.X_B_Shape.inverse() * p_B)) return true;
     }
     return false;

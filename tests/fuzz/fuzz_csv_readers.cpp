@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/csv_readers.h"
-#include "cli/run_state.h"
+#include "cli/io/csv_readers.h"
+#include "cli/run/run_state.h"
 #include "fuzz_checks.h"
 #include "swz/error.h"
 #include "swz/swz_run.h"

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::printf("consumer: l + r = %.3f m, r_s1(0.9 m) = %.2f deg, r_s2(0.9 m) = %.2f deg\n",
               model.active_length_m + model.passive_length_m, swz::RadToDeg(slice.s1.radius_rad),
               swz::RadToDeg(slice.s2.radius_rad));
-  const bool ok = slice.centre_reachable && slice.s2.radius_rad > 0 && slice.s2.radius_rad <= slice.s1.radius_rad;
+  const bool ok =
+      slice.centre_reachable && slice.s2.radius_rad > 0 && slice.s2.radius_rad <= slice.s1.radius_rad;
   return ok ? 0 : 1;
 }

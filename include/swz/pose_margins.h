@@ -1,0 +1,181 @@
+// The pose verdict: is a pose (alpha, beta, z) safe, by how much, and on how large a disk about it in
+// (alpha, beta) is it provably safe? This module is the only place that decides; the slice search, `swz
+// path`, `swz pose` and the design sweeps all call it (docs/architecture.md).
+//
+// Levels (each includes the ones before it; Patel et al. 2017, Sec. 3):
+//  - S1: the working mode's inverse kinematics exists (every leg distance in [|l - r|, l + r]).
+//  - S2: in addition S2 = det(d eta / d phi) has the sign it has at the slice centre (0, 0, z).
+//  - S3: in addition every joint is within its limits (when asked) and no listed pair interferes.
+//
+// Margins and their units: a leg's distance margin (m) to the stretched or folded leg; S2's smallest
+// singular value sigma_min(d eta / d phi) (m^2, from the 3 x 3 Jacobian); a joint's margin to its nearer
+// limit (rad); a pair's clearance lower bound (m). A margin m at rate bound v (margin units per rad of
+// travel in (alpha, beta), motion_bounds.h) cannot vanish within m / v: the safe radius is the smallest of
+// these over the constraints of the level, and at most the step reach (below), over which the rates hold.
+//   - leg distance m_d: m_d / V, V the ball-centre speed bound;
+//   - S2: sigma_min / L, L = 2 sqrt(6) (2 V r + sqrt(3) a V / s_knee) bounds |d J / dt|_F (sigma_min is
+//     1-Lipschitz in the spectral norm); sigma_min is floored by 2 |det| / |J|_F^2;
+//   - joint: margin / (theta rate, theta + phi rate, or phi rate + angular speed for a ball);
+//   - pair: clearance / (speed_a + speed_b), the bodies' point-speed bounds.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swz/angles.h"
+#include "swz/interference.h"
+#include "swz/joint_limits.h"
+#include "swz/kinematics.h"
+#include "swz/motion_bounds.h"
+
+namespace swz {
+
+/// Which constraints a verdict covers: each level includes the ones before it.
+enum class ConstraintLevel { kS1, kS2, kS3 };
+
+/// What makes a pose fail (or bounds a radius).
+enum class LimitKind {
+  kNone,               ///< Nothing failed (as a radius's limit: the search cap was reached).
+  kCentreUnreachable,  ///< The slice's centre pose is outside the workspace.
+  kLegStretched,       ///< A leg reaches |p_i - b_i| = l + r (S1 = 0).
+  kLegFolded,          ///< A leg reaches |p_i - b_i| = |l - r| (S1 = 0).
+  kParasitic,          ///< cos(alpha) + cos(beta) reaches 0 (parametrisation limit).
+  kGainSign,           ///< S2 has not the sign it has at the slice centre (gain-type singularity).
+  kCentreSingular,     ///< S2 = 0 at the slice centre.
+  kInterference,       ///< Two listed shapes interfere (touching counts).
+  kJointLimit,         ///< A revolute joint leaves its URDF range or a ball joint its cone.
+};
+/// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap").
+const char* LimitKindName(LimitKind kind);
+
+/// One pose at which FCL and the triangle test disagreed on a pair (CollisionBackend::kBoth).
+struct CrossCheckDisagreement {
+  PlatformPose pose;
+  std::string pair;
+  double fcl_signed_distance_m = 0;  ///< Separation, or minus the penetration depth.
+  bool fcl_interferes = false, triangle_interferes = false;
+  bool contained = false;  ///< The triangle test found one box wholly inside the other.
+};
+
+/// Counts of the cross-check (CollisionBackend::kBoth).
+struct CrossCheckStats {
+  long long poses = 0;        ///< S3 poses evaluated.
+  long long pair_checks = 0;  ///< Pair verdicts computed both ways.
+  long long agreements = 0;
+  std::vector<CrossCheckDisagreement> disagreements;
+};
+
+/// The paper's angular grid, 0.125 deg (rad): the default resolution everywhere.
+inline constexpr double kDefaultPoseCheckAngleStepRad = 0.125 * kPi / 180;
+
+/// What the verdict is asked to cover and how far its safe radius may reach.
+struct PoseCheckOptions {
+  WorkingMode mode{Branch::kOut, Branch::kOut, Branch::kOut};
+  /// At S3: also the joint limits and ball cones (false: interference only).
+  bool joint_limits = true;
+  CollisionBackend collision = CollisionBackend::kFcl;
+  /// The resolution of the caller (rad, > 0): the safe radius reaches at most 64 of these and 8 deg, and
+  /// the disk the rates are bounded over is the caller's radius bound plus one of these.
+  double angle_step_rad = kDefaultPoseCheckAngleStepRad;
+};
+
+/// The verdict on one pose at one level.
+struct PoseVerdict {
+  bool ok = false;         ///< The pose satisfies every constraint of the level.
+  bool reachable = false;  ///< The inverse kinematics exists (S1).
+  /// When ok: the level provably holds on the disk of this radius (rad) about the pose in (alpha, beta)
+  /// at the same z (the bounds hold in every direction). 0 when not ok.
+  double safe_radius_rad = 0;
+  LimitKind limit = LimitKind::kNone;  ///< Why !ok.
+  int leg = -1;                        ///< 0-based leg for the leg and joint limits, else -1.
+  std::string element;                 ///< The pair ("link#i/link#j") or the joint, when one failed.
+};
+
+/// One listed pair at one pose, for inspection (PoseEvaluator::Inspect).
+struct PairMargin {
+  ShapePair shapes;                    ///< Which two shapes (collision_pairs.h).
+  std::string pair;                    ///< "link_a#i/link_b#j".
+  double clearance_lower_bound_m = 0;  ///< <= 0 when the pair may touch.
+  double signed_distance_m = 0;        ///< InterferenceChecker::SignedDistance.
+  PairVerdict verdict;                 ///< Both backends where they apply.
+};
+
+/// Every margin of one pose, for inspection (`swz pose`): the same rules as the verdict, nothing skipped.
+struct PoseMargins {
+  PoseVerdict verdict;                  ///< At S3, as Evaluate gives it.
+  double leg_margin_m = 0;              ///< The smallest leg distance margin (m); negative when unreachable.
+  double s2_m6 = 0;                     ///< S2 at the pose.
+  double s2_centre_m6 = 0;              ///< S2 at the slice centre (its sign is the reference).
+  double s2_sigma_min_m2 = 0;           ///< Lower bound on sigma_min(d eta / d phi).
+  std::vector<JointLimitState> joints;  ///< The 9 joints (empty when unreachable).
+  std::vector<PairMargin> pairs;        ///< Every listed pair (empty when unreachable).
+  bool joints_within_limits = true;
+  bool interference_free = true;
+};
+
+/// Evaluates poses of one robot. Per-thread scratch (a pose solution, an interference checker and a cache
+/// of pairs proven free on disks of poses); not thread-safe: make one per thread and reuse it across
+/// slices (SetSlice). `model` and `speeds` must outlive it.
+class PoseEvaluator {
+ public:
+  /// `speeds` (optional, built once per robot) tightens the speed bounds; `cross_check` (optional, with
+  /// CollisionBackend::kBoth) receives the comparison of the two backends on every pair checked both ways.
+  PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
+                const PlatformSpeedTable* speeds = nullptr);
+  ~PoseEvaluator();
+  PoseEvaluator(const PoseEvaluator&) = delete;
+  PoseEvaluator& operator=(const PoseEvaluator&) = delete;
+
+  /// Sets the heave (m) of the poses that follow and solves its centre (0, 0, z), whose S2 sign is the
+  /// reference for the S2 level. Forgets the proofs made at another heave.
+  void SetSlice(double z_m);
+  bool centre_reachable() const { return centre_reachable_; }
+  double s2_at_centre_m6() const { return s2_centre_; }
+  /// The centre's first failing leg (0-based; -1 when the centre is reachable).
+  int centre_failing_leg() const { return centre_failing_leg_; }
+
+  /// The radius (rad) of the disk about alpha = beta = 0 that the following poses lie in: the rate bounds
+  /// are taken over it (plus one angular step). A larger bound forgets the pair proofs.
+  void SetRadiusBound(double radius_rad);
+
+  /// The verdict on (alpha, beta, z of SetSlice) at `level`. Preconditions: SetSlice, SetRadiusBound.
+  PoseVerdict Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level);
+
+  /// Every margin of the pose at S3 (no cache, every pair and joint), and the verdict of Evaluate.
+  PoseMargins Inspect(double alpha_rad, double beta_rad);
+
+  /// Where the comparison of the two backends goes (CollisionBackend::kBoth); null: nowhere.
+  void SetCrossCheck(CrossCheckStats* stats) { cross_check_ = stats; }
+  long long evaluations() const { return evaluations_; }
+  const RobotModel& model() const { return model_; }
+
+ private:
+  void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, PoseVerdict* point,
+                  PoseMargins* detail);
+
+  /// A disk of poses (in alpha, beta) on which a pair is proven free.
+  struct FreeDisk {
+    double alpha_rad = 0, beta_rad = 0, radius_rad = -1;
+  };
+
+  const RobotModel& model_;
+  PoseCheckOptions options_;
+  const PlatformSpeedTable* speeds_;
+  CrossCheckStats* cross_check_ = nullptr;
+  std::unique_ptr<InterferenceChecker> checker_;  ///< Built once, on first use at S3.
+  std::vector<FreeDisk> pair_free_;
+  std::array<double, kNumBodies> reach_m_{};
+  double z_m_ = 0;
+  bool centre_reachable_ = false;
+  int centre_failing_leg_ = -1;
+  double s2_centre_ = 0, s2_sign_ = 0;
+  double radius_bound_rad_ = -1;
+  double ball_speed_m_ = HUGE_VAL;
+  PoseSolution scratch_;
+  long long evaluations_ = 0;
+};
+
+}  // namespace swz

@@ -1,0 +1,108 @@
+// swz path: is a straight path (or a chain of them) safe? By a run's SWZ table, and verified densely.
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/csv_readers.h"
+#include "swz/angles.h"
+#include "swz/error.h"
+#include "swz/path_check.h"
+#include "swz/robot_loader.h"
+#include "swz/srdf_loader.h"
+#include "swz/units.h"
+
+namespace swz::cli {
+namespace {
+
+struct PathArguments {
+  std::string robot = kDefaultRobot;
+  std::string srdf;
+  std::string from, to, poses_csv;
+  std::string results = "results";
+  std::string branch = "out";
+  std::string collision = "fcl";
+  std::string angle_step = "0.125deg";
+  std::string z_step = "0.5mm";
+};
+
+nlohmann::json PoseJson(const PlatformPose& x) {
+  return {{"alpha_deg", RadToDeg(x.alpha_rad)}, {"beta_deg", RadToDeg(x.beta_rad)}, {"z_m", x.z_m}};
+}
+
+int RunPath(const PathArguments& args) {
+  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  std::vector<PlatformPose> poses;
+  if (!args.poses_csv.empty()) {
+    if (!args.from.empty() || !args.to.empty())
+      throw InputError("--poses: give either --poses or --from/--to");
+    poses = ReadPosesCsv(args.poses_csv);
+  } else {
+    if (args.from.empty() || args.to.empty())
+      throw InputError("--from/--to: both are needed (or --poses FILE)");
+    poses = {ParsePose(args.from, "--from"), ParsePose(args.to, "--to")};
+  }
+  const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
+  const CollisionBackend collision = ParseCollisionBackend(args.collision, "--collision");
+  const double angle_step = ParseAngle(args.angle_step, "--angle-step");
+  const double z_step = ParseLength(args.z_step, "--z-step");
+  if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
+  const SwzTable table = ReadSliceTable(args.results);
+
+  nlohmann::json segments = nlohmann::json::array();
+  bool all_inside = true, all_safe = true;
+  for (size_t k = 0; k + 1 < poses.size(); ++k) {
+    const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
+    const DenseVerdict dense =
+        CheckSegmentDensely(model, mode, collision, poses[k], poses[k + 1], angle_step, z_step);
+    nlohmann::json s = {{"from", PoseJson(poses[k])},
+                        {"to", PoseJson(poses[k + 1])},
+                        {"inside_swz_table", in_table.inside},
+                        {"verified_safe", dense.safe},
+                        {"poses_checked", dense.samples}};
+    if (!in_table.inside) s["first_outside_table"] = PoseJson(in_table.first_outside);
+    if (!dense.safe) {
+      s["first_failure"] = PoseJson(dense.first_failure);
+      s["failure"] = LimitKindName(dense.limit);
+      if (!dense.element.empty()) s["failure_element"] = dense.element;
+    }
+    segments.push_back(s);
+    all_inside = all_inside && in_table.inside;
+    all_safe = all_safe && dense.safe;
+  }
+  const nlohmann::json report = {{"robot", model.source_path},      {"results", args.results + "/slices.csv"},
+                                 {"branch", WorkingModeName(mode)}, {"inside_swz_table", all_inside},
+                                 {"verified_safe", all_safe},       {"segments", segments}};
+  std::cout << report.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddPathCommand(CLI::App& app) {
+  auto args = std::make_shared<PathArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "path",
+      "Is a straight path safe? Checks it against a run's SWZ table and verifies S1, S2, S3 densely (JSON).");
+  cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_option("--from", args->from, "Start pose alpha,beta,z (deg, deg, m unless suffixed)");
+  cmd->add_option("--to", args->to, "End pose alpha,beta,z");
+  cmd->add_option("--poses", args->poses_csv, "CSV with header alpha_deg,beta_deg,z_m: a chain of segments");
+  cmd->add_option("--results", args->results, "Folder of the run whose slices.csv is the SWZ")
+      ->capture_default_str();
+  cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
+  cmd->add_option("--srdf", args->srdf,
+                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
+      ->capture_default_str();
+  cmd->add_option("--angle-step", args->angle_step, "Dense check: poses at most a quarter of this apart")
+      ->capture_default_str();
+  cmd->add_option("--z-step", args->z_step, "Dense check: heave spacing, a quarter of this")
+      ->capture_default_str();
+  return [args]() { return RunPath(*args); };
+}
+
+}  // namespace swz::cli

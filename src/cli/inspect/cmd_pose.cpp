@@ -1,0 +1,79 @@
+// swz pose: everything about one pose, as JSON on standard output.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "cli/inspect/pose_json.h"
+#include "swz/error.h"
+#include "swz/pose_margins.h"
+#include "swz/robot_loader.h"
+#include "swz/scene_export.h"
+#include "swz/srdf_loader.h"
+#include "swz/units.h"
+
+namespace swz::cli {
+namespace {
+
+struct PoseArguments {
+  std::string robot = kDefaultRobot;
+  std::string alpha = "0", beta = "0", z;
+  std::string branch = "out";
+  std::string srdf;
+  std::string scene;
+};
+
+int RunPose(const PoseArguments& args) {
+  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
+                          ParseLength(args.z, "--z")};
+  const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
+  const PoseSolution solution = SolvePose(model, pose, mode);
+  PoseCheckOptions check;
+  check.mode = mode;
+  check.collision = CollisionBackend::kBoth;  // the report shows both methods on every pair
+  PoseEvaluator evaluator(model, check);
+  evaluator.SetSlice(pose.z_m);
+  evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
+  const PoseMargins margins = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
+  const nlohmann::json report = PoseJson(model, solution, margins);
+  if (!args.scene.empty()) {
+    if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
+    // Shapes of every interfering pair in red.
+    std::vector<std::vector<bool>> red(kNumBodies);
+    for (int b = 0; b < kNumBodies; ++b) red[b].assign(model.bodies[b].shapes.size(), false);
+    for (const PairMargin& p : margins.pairs) {
+      if (!p.verdict.interferes) continue;
+      red[p.shapes.body_a][p.shapes.shape_a] = red[p.shapes.body_b][p.shapes.shape_b] = true;
+    }
+    ExportScene(model, solution, red, args.scene);
+  }
+  std::cout << report.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddPoseCommand(CLI::App& app) {
+  auto args = std::make_shared<PoseArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "pose",
+      "Solve one pose: parasitic motion, joint angles and limits, S1, S2, S3, every listed pair "
+      "(collide, distance), collision shapes (JSON).");
+  cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
+  cmd->add_option("--beta", args->beta, "Pitch beta (angle; bare number = deg)")->capture_default_str();
+  cmd->add_option("--z", args->z, "Heave z (length; bare number = m)")->required();
+  cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
+  cmd->add_option("--srdf", args->srdf,
+                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  cmd->add_option(
+      "--scene", args->scene,
+      "Also export the collision shapes at this pose (.gltf, .glb, .obj, .stl, .ply; interfering red)");
+  return [args]() { return RunPose(*args); };
+}
+
+}  // namespace swz::cli

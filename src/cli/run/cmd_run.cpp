@@ -1,0 +1,441 @@
+// swz run: the safe working zone (r_s1, r_s2, r_s3) of every heave slice, as a CSV table and a JSON summary.
+#include <unistd.h>
+
+#include <csignal>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/output_files.h"
+#include "cli/io/stop_signals.h"
+#include "cli/run/run_arguments.h"
+#include "cli/run/run_checkpoint.h"
+#include "cli/run/run_resume.h"
+#include "swz/angles.h"
+#include "swz/collision_pairs.h"
+#include "swz/cylinders.h"
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/robot_loader.h"
+#include "swz/run_estimate.h"
+#include "swz/srdf_loader.h"
+#include "swz/swz_run.h"
+#include "swz/units.h"
+#include "swz/urdf_loader.h"
+#include "swz/version.h"
+
+namespace swz::cli {
+namespace {
+
+/// The cylinders of a run, under r_s3 (r_s2 with --skip-s3).
+struct RunCylinders {
+  std::optional<SwzCylinder> largest_volume, for_height, for_radius;
+  double height_m = 0, radius_rad = 0;
+  bool height_asked = false, radius_asked = false;
+};
+
+RunCylinders FitCylinders(const RunResult& run, bool with_s3, const RunPlan& plan) {
+  std::vector<double> z, r;
+  for (const SliceResult& s : run.slices) {
+    z.push_back(s.z_m);
+    r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
+  }
+  RunCylinders c;
+  c.largest_volume = LargestVolumeCylinder(z, r);
+  if (plan.cylinder_height_m) {
+    c.height_asked = true;
+    c.height_m = *plan.cylinder_height_m;
+    c.for_height = LargestRadiusForHeight(z, r, c.height_m);
+  }
+  if (plan.cylinder_radius_rad) {
+    c.radius_asked = true;
+    c.radius_rad = *plan.cylinder_radius_rad;
+    c.for_radius = TallestForRadius(z, r, c.radius_rad);
+  }
+  return c;
+}
+
+nlohmann::json CylinderJson(const std::optional<SwzCylinder>& c) {
+  if (!c) return nullptr;
+  return {{"radius_deg", RadToDeg(c->radius_rad)},
+          {"z_min_m", c->z_min_m},
+          {"z_max_m", c->z_max_m},
+          {"height_m", c->height_m()},
+          {"volume_rad2_m", c->volume_rad2_m()}};
+}
+
+nlohmann::json CylindersJson(const RunCylinders& c, bool with_s3) {
+  nlohmann::json j = {{"under", with_s3 ? "r_s3_deg" : "r_s2_deg"},
+                      {"largest_volume", CylinderJson(c.largest_volume)},
+                      {"for_height", nullptr},
+                      {"for_radius", nullptr}};
+  if (c.height_asked) {
+    j["for_height"] = CylinderJson(c.for_height);
+    if (c.for_height) j["for_height"]["height_asked_m"] = c.height_m;
+  }
+  if (c.radius_asked) {
+    j["for_radius"] = CylinderJson(c.for_radius);
+    if (c.for_radius) j["for_radius"]["radius_asked_deg"] = RadToDeg(c.radius_rad);
+  }
+  return j;
+}
+
+std::string CylinderLine(const char* what, const std::optional<SwzCylinder>& c) {
+  char line[200];
+  if (!c) {
+    std::snprintf(line, sizeof line, "  %s: none\n", what);
+  } else {
+    std::snprintf(line, sizeof line, "  %s: radius %.4f deg, z %.4f..%.4f m (height %.4f m)\n", what,
+                  RadToDeg(c->radius_rad), c->z_min_m, c->z_max_m, c->height_m());
+  }
+  return line;
+}
+
+/// A live progress line on a terminal, after the first second; silent when stderr is not a terminal.
+class ProgressLine {
+ public:
+  ProgressLine() : enabled_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+  void Update(int done, int total) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0 || (done < total && now - last_ < std::chrono::milliseconds(100))) return;
+    last_ = now;
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0;
+    std::fprintf(stderr, "\rswz: slice %d/%d, %.1f s elapsed, ~%.0f s left   ", done, total, elapsed, eta);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void Finish() {
+    if (shown_) std::fprintf(stderr, "\r%80s\r", "");
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+nlohmann::json RadiusJson(const SliceRadius& r) {
+  return {{"radius_deg", RadToDeg(r.radius_rad)},
+          {"direction_deg", RadToDeg(r.direction_rad)},
+          {"limiting_pose",
+           {{"alpha_deg", RadToDeg(r.limiting_pose.alpha_rad)},
+            {"beta_deg", RadToDeg(r.limiting_pose.beta_rad)},
+            {"z_m", r.limiting_pose.z_m}}},
+          {"limit", LimitKindName(r.limit)},
+          {"leg", LegLabel(r.limiting_leg)},
+          {"element", r.limiting_element}};
+}
+
+nlohmann::json CrossCheckJson(const RunResult& run, const std::string& disagreements_path) {
+  long long poses = 0, pair_checks = 0, agreements = 0, disagreements = 0, contained = 0;
+  for (const SliceResult& s : run.slices) {
+    poses += s.cross_check.poses;
+    pair_checks += s.cross_check.pair_checks;
+    agreements += s.cross_check.agreements;
+    disagreements += static_cast<long long>(s.cross_check.disagreements.size());
+    for (const auto& d : s.cross_check.disagreements) contained += d.contained;
+  }
+  return {{"poses", poses},
+          {"pair_checks", pair_checks},
+          {"agreements", agreements},
+          {"disagreements", disagreements},
+          {"disagreements_with_containment", contained},
+          {"disagreements_table", disagreements_path}};
+}
+
+nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, const RunResult& run,
+                           const std::string& table_path, const std::string& disagreements_path,
+                           const RunCylinders& cylinders) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const LegModel& leg : model.legs) {
+    legs.push_back({{"azimuth_deg", RadToDeg(leg.azimuth_rad())},
+                    {"active_joint", leg.active.name},
+                    {"passive_joint", leg.passive.name}});
+  }
+  const bool with_s3 = options.slice.include_s3;
+  int reachable = 0;
+  for (const SliceResult& s : run.slices) reachable += s.centre_reachable;
+  nlohmann::json best = nlohmann::json::object();
+  for (int level = 0; level < (with_s3 ? 3 : 2); ++level) {
+    const SliceResult* best_slice = nullptr;
+    auto radius = [level](const SliceResult& s) -> const SliceRadius& {
+      return level == 0 ? s.s1 : (level == 1 ? s.s2 : s.s3);
+    };
+    for (const SliceResult& s : run.slices) {
+      if (s.centre_reachable && (!best_slice || radius(s).radius_rad > radius(*best_slice).radius_rad)) {
+        best_slice = &s;
+      }
+    }
+    if (best_slice) {
+      best[level == 0 ? "s1" : (level == 1 ? "s2" : "s3")] = {{"z_m", best_slice->z_m},
+                                                              {"radius", RadiusJson(radius(*best_slice))}};
+    }
+  }
+  nlohmann::json collision = nullptr;
+  if (with_s3) {
+    collision = {{"method", CollisionBackendName(options.slice.collision)},
+                 {"srdf", model.srdf_path},
+                 {"shape_pairs_checked", CollisionShapePairs(model).size()},
+                 {"touching_counts_as_interference", true},
+                 {"clearance_slack_m", kClearanceSlack_m}};
+    if (options.slice.collision == CollisionBackend::kBoth) {
+      collision["cross_check"] = CrossCheckJson(run, disagreements_path);
+    }
+  }
+  return {
+      {"complete", true},
+      {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
+      {"robot",
+       {{"file", model.source_path},
+        {"name", model.name},
+        {"dimensions_m",
+         {{"a", model.platform_radius_m},
+          {"b", model.base_radius_m},
+          {"l", model.active_length_m},
+          {"r", model.passive_length_m}}},
+        {"base_joint_height_m", model.base_joint_height_m},
+        {"platform_ball_height_m", model.platform_ball_height_m},
+        {"legs", legs}}},
+      {"branch", WorkingModeName(options.slice.mode)},
+      {"resolution",
+       {{"z_min_m", options.z_min_m},
+        {"z_max_m", options.z_max_m},
+        {"z_step_m", options.z_step_m},
+        {"angle_step_deg", RadToDeg(options.slice.angle_step_rad)},
+        {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
+        {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
+      {"method", SearchMethodName(options.slice.method)},
+      {"levels", with_s3 ? "s1,s2,s3" : "s1,s2"},
+      {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
+                         : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
+                                                      : nlohmann::json("interference")},
+      {"collision", collision},
+      {"slices", run.slices.size()},
+      {"slices_with_reachable_centre", reachable},
+      {"largest", best},
+      {"cylinders", CylindersJson(cylinders, options.slice.include_s3)},
+      {"table", table_path},
+      {"timings",
+       {{"wall_s", run.wall_time_s},
+        {"threads", run.threads_used},
+        {"pose_evaluations", run.pose_evaluations},
+        {"per_slice_ms",
+         run.slices.empty() ? 0.0 : 1e3 * run.wall_time_s / static_cast<double>(run.slices.size())}}},
+  };
+}
+
+void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& options, const RunResult& run,
+                  const RunCylinders& cylinders, const std::string& table_path,
+                  const std::string& summary_path) {
+  char line[256];
+  out << "swz " SWZ_VERSION_STRING ": " << model.name << " (" << model.source_path << ")\n";
+  std::snprintf(line, sizeof line, "  a = %.4f m, b = %.4f m, l = %.4f m, r = %.4f m, branch %s\n",
+                model.platform_radius_m, model.base_radius_m, model.active_length_m, model.passive_length_m,
+                WorkingModeName(options.slice.mode).c_str());
+  out << line;
+  std::snprintf(line, sizeof line,
+                "  %zu slices, z %.4f..%.4f m by %.4g mm, angle step %.4g deg: %.2f s on %d threads\n",
+                run.slices.size(), options.z_min_m, options.z_max_m, options.z_step_m * 1e3,
+                RadToDeg(options.slice.angle_step_rad), run.wall_time_s, run.threads_used);
+  out << line;
+  const bool with_s3 = options.slice.include_s3;
+  out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
+                  : "      z_m   r_s1_deg   r_s2_deg  s2_limit\n");
+  const size_t n = run.slices.size();
+  const size_t rows = std::min<size_t>(n, 11);
+  for (size_t k = 0; k < rows; ++k) {
+    const size_t index = rows == 1 ? 0 : k * (n - 1) / (rows - 1);
+    const SliceResult& s = run.slices[index];
+    if (with_s3) {
+      std::snprintf(line, sizeof line, "  %7.4f %10.4f %10.4f %10.4f  %s %s\n", s.z_m,
+                    RadToDeg(s.s1.radius_rad), RadToDeg(s.s2.radius_rad), RadToDeg(s.s3.radius_rad),
+                    LimitKindName(s.s3.limit), s.s3.limiting_element.c_str());
+    } else {
+      std::snprintf(line, sizeof line, "  %7.4f %10.4f %10.4f  %s\n", s.z_m, RadToDeg(s.s1.radius_rad),
+                    RadToDeg(s.s2.radius_rad), LimitKindName(s.s2.limit));
+    }
+    out << line;
+  }
+  out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2") << ":\n";
+  out << CylinderLine("largest volume", cylinders.largest_volume);
+  if (cylinders.height_asked)
+    out << CylinderLine("largest radius for the height asked", cylinders.for_height);
+  if (cylinders.radius_asked) out << CylinderLine("tallest for the radius asked", cylinders.for_radius);
+  out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
+}
+
+std::string Duration(double seconds) {
+  char text[64];
+  if (seconds < 120) {
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  } else if (seconds < 7200) {
+    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  }
+  return text;
+}
+
+int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options) {
+  // Validate everything before anything is written.
+  std::optional<ResumeState> resume;
+  if (!args.resume_dir.empty()) {
+    for (const CLI::Option* option : table_options) {
+      if (option->count() > 0) {
+        throw InputError("--resume: the run's options come from " + args.resume_dir + "/summary.json; " +
+                         option->get_name() + " cannot be given with it");
+      }
+    }
+    resume = ApplyResume(&args);
+  }
+  RobotModel model = LoadRobot(args.robot, args.srdf);
+  if (resume) CheckSameRobot(*resume, args.robot, &model);
+  RunPlan plan = PlanRun(args, model);
+  RunOptions& options = plan.options;
+  const std::vector<double>& grid = plan.grid;
+  if (resume) options.finished = ReadFinishedSlices(args.resume_dir, grid);
+
+  // Long-run guard: time a few slices (kept for the run) and refuse a run estimated over the limit.
+  const PlatformSpeedTable speeds(model);
+  options.speeds = &speeds;
+  const RunEstimate estimate = EstimateRun(model, options);
+  if (estimate.seconds > args.max_estimate_s && !args.yes) {
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "run: estimated %s for %d more slices on %d threads (from %d timed slices), above %s; give "
+                  "--yes to run it anyway, or a coarser --z-step / --angle-step",
+                  Duration(estimate.seconds).c_str(), estimate.remaining, estimate.threads, estimate.sampled,
+                  Duration(args.max_estimate_s).c_str());
+    throw InputError(line);
+  }
+  options.finished.insert(estimate.sample.begin(), estimate.sample.end());
+
+  const std::filesystem::path out_dir(args.out_dir);
+  const bool csv_to_stdout = args.csv == "-";
+  const std::string table_path = args.csv.empty() ? (out_dir / "slices.csv").string() : args.csv;
+  const std::string summary_path = (out_dir / "summary.json").string();
+  const bool cross_check = options.slice.include_s3 && options.slice.collision == CollisionBackend::kBoth;
+  const std::string disagreements_path =
+      cross_check ? (out_dir / "cross_check_disagreements.csv").string() : "";
+
+  // From here on the run can be interrupted and resumed.
+  const nlohmann::json resume_info = resume ? resume->info : NewResumeInfo(args, model);
+  std::vector<std::string> stale = {(out_dir / "cross_check_disagreements.csv").string()};
+  if (!csv_to_stdout) stale.push_back(table_path);
+  RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
+  StopSignals signals;
+  options.stop = &signals.flag();
+  int computed = 0;
+  options.on_slice = [&](size_t index, const SliceResult& slice) {
+    checkpoint.Append(index, slice);
+    if (args.stop_after_slices > 0 && ++computed >= args.stop_after_slices) signals.Request(SIGINT);
+  };
+  ProgressLine progress;
+  options.progress = [&progress](int done, int total) { progress.Update(done, total); };
+  const RunResult run = RunSafeWorkingZone(model, options);
+  progress.Finish();
+  if (!run.complete) {
+    const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
+    const int signal_number = signals.signal_number();
+    const long done = std::count(run.done.begin(), run.done.end(), true);
+    std::cerr << "swz: interrupted by " << (signal_number == SIGTERM ? "SIGTERM" : "SIGINT") << ": " << done
+              << " of " << grid.size() << " slices kept in " << partial << "; finish with: swz run --resume "
+              << args.out_dir << "\n";
+    return 128 + signal_number;
+  }
+
+  const RunCylinders cylinders = FitCylinders(run, options.slice.include_s3, plan);
+  const std::string table = SliceTableCsv(run, options.slice.include_s3);
+  if (csv_to_stdout) {
+    std::cout << table << std::flush;
+  } else {
+    WriteFileAtomically(table_path, table);
+  }
+  if (cross_check) WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
+  WriteFileAtomically(
+      summary_path,
+      SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");
+  checkpoint.Finish();
+  PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path,
+               summary_path);
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Compute the safe working zone slice by slice: r_s1 (workspace, S1), r_s2 (S2 sign kept), "
+      "r_s3 (no interference, joints within limits).");
+  cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_option("--z-min", args->z_min, "Lowest heave slice (length; bare number = m)")
+      ->capture_default_str();
+  cmd->add_option("--z-max", args->z_max,
+                  "Highest heave slice (length), included when on the grid [default: l + r of the robot]");
+  cmd->add_option("--z-step", args->z_step, "Heave step (length)")->capture_default_str();
+  cmd->add_option("--angle-step", args->angle_step,
+                  "Angular resolution in roll/pitch (angle; bare number = deg)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--max-radius", args->max_radius,
+         "Largest radius searched (angle), at most 180 deg (the paper scans alpha, beta in [-180, 180] deg)")
+      ->capture_default_str();
+  cmd->add_option("--branch", args->branch,
+                  "Working mode: out, in, or one per leg such as out,in,out (out: knee away from the centre)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "Output folder for slices.csv and summary.json")
+      ->capture_default_str();
+  cmd->add_option("--csv", args->csv, "Write the slice table to this file instead ('-': standard output)");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option(
+      "--srdf", args->srdf,
+      "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
+  cmd->add_option(
+         "--collision", args->collision,
+         "Interference test: fcl, triangle (Devillers-Guigue on box and mesh faces) or both (cross-check)")
+      ->capture_default_str();
+  cmd->add_option(
+         "--method", args->method,
+         "Search: cover (proven-safe cells, default), rays (dense rays), scan (the paper's rings, slow)")
+      ->capture_default_str();
+  cmd->add_option("--cylinder-height", args->cylinder_height,
+                  "Also report the largest-radius cylinder at least this tall (length)");
+  cmd->add_option("--cylinder-radius", args->cylinder_radius,
+                  "Also report the tallest cylinder of at least this radius (angle)");
+  cmd->add_flag("--skip-s3", args->skip_s3, "Compute only r_s1 and r_s2 (no interference or joint limits)");
+  cmd->add_flag(
+      "--ignore-joint-limits", args->ignore_joint_limits,
+      "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
+  // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
+  auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
+  for (const CLI::Option* option : cmd->get_options()) {
+    if (option->get_name() != "--help" && option->get_name() != "--threads") table_options->push_back(option);
+  }
+  cmd->add_option("--resume", args->resume_dir,
+                  "Finish the interrupted run in this folder (its options, kept slices; same table as an "
+                  "uninterrupted run)");
+  cmd->add_flag("--yes", args->yes, "Run even when the estimate (from a few timed slices) exceeds an hour");
+  // Hidden knobs for tests (docs/reliability.md): the estimate's limit, and a deterministic interrupt.
+  cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
+      ->group("");
+  cmd->add_option("--stop-after-slices", args->stop_after_slices,
+                  "Stop as if by SIGINT once this many slices are computed")
+      ->group("");
+  return [args, table_options]() { return Run(*args, *table_options); };
+}
+
+}  // namespace swz::cli

@@ -1,0 +1,117 @@
+#include "cli/run/run_arguments.h"
+
+#include <utility>
+#include <vector>
+
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/slice_search.h"
+#include "swz/units.h"
+
+namespace swz::cli {
+namespace {
+
+/// The stored text options: JSON key and member.
+std::vector<std::pair<const char*, std::string RunArguments::*>> TextFields() {
+  return {{"robot", &RunArguments::robot},
+          {"z_min", &RunArguments::z_min},
+          {"z_max", &RunArguments::z_max},
+          {"z_step", &RunArguments::z_step},
+          {"angle_step", &RunArguments::angle_step},
+          {"max_radius", &RunArguments::max_radius},
+          {"branch", &RunArguments::branch},
+          {"out", &RunArguments::out_dir},
+          {"csv", &RunArguments::csv},
+          {"srdf", &RunArguments::srdf},
+          {"collision", &RunArguments::collision},
+          {"method", &RunArguments::method},
+          {"cylinder_height", &RunArguments::cylinder_height},
+          {"cylinder_radius", &RunArguments::cylinder_radius}};
+}
+
+}  // namespace
+
+void WithRunFlags(const std::function<void()>& check) {
+  static const std::vector<std::pair<const char*, const char*>> flags = {
+      {kQuantityZMin, "--z-min"},
+      {kQuantityZMax, "--z-max"},
+      {kQuantityZStep, "--z-step"},
+      {kQuantityAngleStep, "--angle-step"},
+      {kQuantityMaxRadius, "--max-radius"}};
+  try {
+    check();
+  } catch (const OptionValueError& e) {
+    for (const auto& [quantity, flag] : flags) {
+      if (e.quantity() == quantity) throw InputError(std::string(flag) + ": " + e.problem());
+    }
+    throw;
+  }
+}
+
+RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
+  RunPlan plan;
+  RunOptions& options = plan.options;
+  options.slice.include_s3 = !args.skip_s3;
+  options.slice.joint_limits = !args.ignore_joint_limits;
+  options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
+  options.slice.method = ParseSearchMethod(args.method, "--method");
+  // The collision geometry is refused here (an open mesh, ...), before anything is written.
+  if (options.slice.include_s3) CheckCollisionGeometry(model);
+  options.z_min_m = ParseLength(args.z_min, "--z-min");
+  options.z_max_m = args.z_max.empty() ? model.active_length_m + model.passive_length_m
+                                       : ParseLength(args.z_max, "--z-max");
+  options.z_step_m = ParseLength(args.z_step, "--z-step");
+  options.slice.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
+  options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
+  options.slice.mode = ParseWorkingMode(args.branch, "--branch");
+  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  options.threads = args.threads;
+  WithRunFlags([&]() {
+    ValidateSliceOptions(options.slice);
+    plan.grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
+  });
+  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  if (!args.cylinder_height.empty()) {
+    plan.cylinder_height_m = ParseLength(args.cylinder_height, "--cylinder-height");
+    if (!(*plan.cylinder_height_m > 0)) throw InputError("--cylinder-height: must be a positive length");
+  }
+  if (!args.cylinder_radius.empty()) {
+    plan.cylinder_radius_rad = ParseAngle(args.cylinder_radius, "--cylinder-radius");
+    if (!(*plan.cylinder_radius_rad > 0)) throw InputError("--cylinder-radius: must be a positive angle");
+  }
+  if (!(args.max_estimate_s >= 0))
+    throw InputError("--max-estimate: must be a non-negative number of seconds");
+  if (args.stop_after_slices < 0) throw InputError("--stop-after-slices: must be 0 (never) or positive");
+  return plan;
+}
+
+nlohmann::json RunArgumentsJson(const RunArguments& args) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, member] : TextFields()) j[key] = args.*member;
+  j["skip_s3"] = args.skip_s3;
+  j["ignore_joint_limits"] = args.ignore_joint_limits;
+  return j;
+}
+
+RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& base,
+                                  const std::string& source) {
+  RunArguments args = base;
+  if (!j.is_object()) throw InputError(source + ": \"arguments\" is not an object");
+  for (const auto& [key, member] : TextFields()) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_string())
+      throw InputError(source + ": arguments." + key + " missing or not text");
+    args.*member = it->get<std::string>();
+  }
+  for (const auto& [key, member] :
+       {std::pair<const char*, bool RunArguments::*>{"skip_s3", &RunArguments::skip_s3},
+        {"ignore_joint_limits", &RunArguments::ignore_joint_limits}}) {
+    const auto flag = j.find(key);
+    if (flag == j.end() || !flag->is_boolean())
+      throw InputError(source + ": arguments." + key + " missing or not true/false");
+    args.*member = flag->get<bool>();
+  }
+  return args;
+}
+
+}  // namespace swz::cli

@@ -1,0 +1,223 @@
+#include "cli/run/run_state.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "swz/error.h"
+
+namespace swz::cli {
+namespace {
+
+using nlohmann::json;
+
+/// A record that parses as JSON but is not a slice; the reader turns it into an InputError with the line.
+struct BadRecord : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr LimitKind kAllLimitKinds[] = {
+    LimitKind::kNone,           LimitKind::kCentreUnreachable, LimitKind::kLegStretched,
+    LimitKind::kLegFolded,      LimitKind::kParasitic,         LimitKind::kGainSign,
+    LimitKind::kCentreSingular, LimitKind::kInterference,      LimitKind::kJointLimit};
+
+json PoseJson(const PlatformPose& x) {
+  return json::array({x.alpha_rad, x.beta_rad, x.z_m});
+}
+
+json RadiusJson(const SliceRadius& r) {
+  return {{"radius_rad", r.radius_rad},
+          {"direction_rad", r.direction_rad},
+          {"pose", PoseJson(r.limiting_pose)},
+          {"limit", LimitKindName(r.limit)},
+          {"leg", r.limiting_leg},
+          {"element", r.limiting_element}};
+}
+
+/// j[key] as a finite number (null, a NaN written as null, or a string is refused).
+double Number(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_number()) throw BadRecord(std::string(key) + " is not a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw BadRecord(std::string(key) + " is not finite");
+  return x;
+}
+
+/// j[key] as an integer in [lo, hi]. A JSON float (even 2.0), or an integer out of range, is refused:
+/// json::get<int> would cast it, which is undefined for a float out of int's range.
+long long Integer(const json& j, const char* key, long long lo, long long hi) {
+  const json& v = j.at(key);
+  if (!v.is_number_integer()) throw BadRecord(std::string(key) + " is not an integer");
+  const bool in_range = v.is_number_unsigned()
+                            ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                            : v.get<long long>() >= lo && v.get<long long>() <= hi;
+  if (!in_range) throw BadRecord(std::string(key) + " is out of range");
+  return v.get<long long>();
+}
+
+/// A count: 0 .. 2^62.
+long long Count(const json& j, const char* key) {
+  return Integer(j, key, 0, 1LL << 62);
+}
+/// A ray count: 0 .. INT_MAX.
+int Rays(const json& j, const char* key) {
+  return static_cast<int>(Integer(j, key, 0, 2147483647));
+}
+
+PlatformPose PoseFrom(const json& j) {
+  if (!j.is_array() || j.size() != 3) throw BadRecord("pose is not [alpha, beta, z]");
+  PlatformPose x;
+  double* fields[] = {&x.alpha_rad, &x.beta_rad, &x.z_m};
+  for (size_t k = 0; k < 3; ++k) {
+    if (!j[k].is_number() || !std::isfinite(j[k].get<double>())) {
+      throw BadRecord("pose value is not a finite number");
+    }
+    *fields[k] = j[k].get<double>();
+  }
+  return x;
+}
+
+LimitKind LimitFrom(const std::string& name) {
+  for (const LimitKind kind : kAllLimitKinds) {
+    if (name == LimitKindName(kind)) return kind;
+  }
+  throw BadRecord("unknown limit '" + name + "'");
+}
+
+SliceRadius RadiusFrom(const json& j) {
+  SliceRadius r;
+  r.radius_rad = Number(j, "radius_rad");
+  r.direction_rad = Number(j, "direction_rad");
+  r.limiting_pose = PoseFrom(j.at("pose"));
+  r.limit = LimitFrom(j.at("limit").get<std::string>());
+  r.limiting_leg = static_cast<int>(Integer(j, "leg", -1, 2));
+  r.limiting_element = j.at("element").get<std::string>();
+  if (r.radius_rad < 0) throw BadRecord("radius_rad is negative");
+  return r;
+}
+
+SliceResult SliceFrom(const json& j) {
+  SliceResult s;
+  s.z_m = Number(j, "z_m");
+  s.centre_reachable = j.at("centre_reachable").get<bool>();
+  s.s2_at_centre = Number(j, "s2_at_centre");
+  s.s1 = RadiusFrom(j.at("s1"));
+  s.s2 = RadiusFrom(j.at("s2"));
+  s.s3 = RadiusFrom(j.at("s3"));
+  s.s1_rays = Rays(j, "s1_rays");
+  s.s2_rays = Rays(j, "s2_rays");
+  s.s3_rays = Rays(j, "s3_rays");
+  s.pose_evaluations = Count(j, "pose_evaluations");
+  const json& c = j.at("cross_check");
+  s.cross_check.poses = Count(c, "poses");
+  s.cross_check.pair_checks = Count(c, "pair_checks");
+  s.cross_check.agreements = Count(c, "agreements");
+  for (const json& d : c.at("disagreements")) {
+    CrossCheckDisagreement x;
+    x.pose = PoseFrom(d.at("pose"));
+    x.pair = d.at("pair").get<std::string>();
+    x.fcl_signed_distance_m = Number(d, "fcl_signed_distance_m");
+    x.fcl_interferes = d.at("fcl_interferes").get<bool>();
+    x.triangle_interferes = d.at("triangle_interferes").get<bool>();
+    x.contained = d.at("contained").get<bool>();
+    s.cross_check.disagreements.push_back(x);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string SliceStateLine(size_t index, const SliceResult& s) {
+  json disagreements = json::array();
+  for (const CrossCheckDisagreement& d : s.cross_check.disagreements) {
+    disagreements.push_back({{"pose", PoseJson(d.pose)},
+                             {"pair", d.pair},
+                             {"fcl_signed_distance_m", d.fcl_signed_distance_m},
+                             {"fcl_interferes", d.fcl_interferes},
+                             {"triangle_interferes", d.triangle_interferes},
+                             {"contained", d.contained}});
+  }
+  const json j = {{"index", index},
+                  {"z_m", s.z_m},
+                  {"centre_reachable", s.centre_reachable},
+                  {"s2_at_centre", s.s2_at_centre},
+                  {"s1", RadiusJson(s.s1)},
+                  {"s2", RadiusJson(s.s2)},
+                  {"s3", RadiusJson(s.s3)},
+                  {"s1_rays", s.s1_rays},
+                  {"s2_rays", s.s2_rays},
+                  {"s3_rays", s.s3_rays},
+                  {"pose_evaluations", s.pose_evaluations},
+                  {"cross_check",
+                   {{"poses", s.cross_check.poses},
+                    {"pair_checks", s.cross_check.pair_checks},
+                    {"agreements", s.cross_check.agreements},
+                    {"disagreements", disagreements}}}};
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::string& source,
+                                               const std::vector<double>& grid) {
+  std::map<size_t, SliceResult> slices;
+  std::string line, next;
+  bool have = static_cast<bool>(std::getline(in, line));
+  for (int number = 1; have; ++number) {
+    const bool last = !std::getline(in, next);
+    const std::string where = source + ":" + std::to_string(number);
+    if (!line.empty()) {
+      json j;
+      try {
+        j = json::parse(line);
+      } catch (const json::exception&) {
+        if (last) break;  // cut short by a kill while it was written
+        throw InputError(where + ": not a JSON slice record");
+      }
+      try {
+        const json& index_json = j.at("index");
+        if (!index_json.is_number_unsigned()) throw InputError(where + ": index is not a slice number");
+        const size_t index = index_json.get<size_t>();
+        if (index >= grid.size())
+          throw InputError(where + ": slice " + std::to_string(index) + " is off the grid");
+        SliceResult slice = SliceFrom(j);
+        if (slice.z_m != grid[index]) {
+          throw InputError(where + ": z_m " + std::to_string(slice.z_m) + " is not the grid's slice " +
+                           std::to_string(index));
+        }
+        if (!slices.emplace(index, std::move(slice)).second) {
+          throw InputError(where + ": slice " + std::to_string(index) + " appears twice");
+        }
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {  // json::exception (missing key, wrong type) or BadRecord
+        throw InputError(where + ": bad slice record (" + std::string(e.what()) + ")");
+      }
+    }
+    line = next;
+    have = !last;
+  }
+  return slices;
+}
+
+std::string Fnv1a64Hex(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+std::string FileFingerprint(const std::string& path) {
+  if (path.empty()) return "";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return Fnv1a64Hex(text.str());
+}
+
+}  // namespace swz::cli

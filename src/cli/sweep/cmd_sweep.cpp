@@ -1,0 +1,274 @@
+// swz sweep SPEC.json: the SWZ of every design of a spec (docs/sweeps.md), on the threads of one machine or
+// on the ranks of an mpirun / srun job; results journaled as they arrive, tables written at the end.
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/output_files.h"
+#include "cli/sweep/sweep_journal.h"
+#include "cli/sweep/sweep_records.h"
+#include "cli/sweep/sweep_runner.h"
+#include "swz/angles.h"
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/robot_loader.h"
+#include "swz/srdf_loader.h"
+#include "swz/version.h"
+
+namespace swz::cli {
+namespace {
+
+struct SweepArguments {
+  std::string spec;
+  std::string out_dir = "sweep";
+  int threads = -1;  // -1: all cores on a single rank, 1 on rank 0 of a multi-rank job
+  bool resume = false;
+  bool fresh = false;
+  int max_designs = 0;
+};
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) {
+  g_interrupted = true;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
+}
+
+/// Everything every rank needs, checked before anything is written.
+struct SweepSetup {
+  SweepSpec spec;
+  RobotModel base;
+  std::vector<SweepDesign> designs;
+};
+
+SweepSetup Prepare(const SweepArguments& args) {
+  SweepSetup s;
+  s.spec = LoadSweepSpec(args.spec);
+  s.base = LoadRobot(s.spec.robot_path, s.spec.srdf_path);
+  const RunOptions& run = s.spec.design.run;
+  if (run.slice.include_s3) CheckCollisionGeometry(s.base);
+  s.designs = SweepDesigns(s.spec);
+  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  if (args.threads < -1) throw InputError("--threads: must be 0 (all cores) or positive");
+  if (args.max_designs < 0) throw InputError("--max-designs: must be 0 (no limit) or positive");
+  if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
+  return s;
+}
+
+std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
+  std::string label;
+  char buf[64];
+  for (size_t j = 0; j < spec.parameters.size(); ++j) {
+    std::snprintf(buf, sizeof buf, "%s%s = %.4f", j ? ", " : "", spec.parameters[j].key.c_str(), d.values[j]);
+    label += buf;
+  }
+  return label;
+}
+
+/// The best design: the largest-volume cylinder (ties: the lower id); -1 when no design has one.
+int BestDesign(const std::vector<DesignRecord>& records) {
+  int best = -1;
+  for (size_t k = 0; k < records.size(); ++k) {
+    const auto& c = records[k].evaluation.largest_volume;
+    if (!records[k].evaluation.valid || !c) continue;
+    if (best < 0 || c->volume_rad2_m() > records[best].evaluation.largest_volume->volume_rad2_m()) {
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>& records, int computed,
+                           double wall_s, int ranks, int threads) {
+  int valid = 0;
+  double total_s = 0, min_s = HUGE_VAL, max_s = 0;
+  for (const DesignRecord& r : records) {
+    valid += r.evaluation.valid;
+    total_s += r.evaluation.wall_time_s;
+    min_s = std::min(min_s, r.evaluation.wall_time_s);
+    max_s = std::max(max_s, r.evaluation.wall_time_s);
+  }
+  const std::vector<bool> front = SweepParetoFront(records);
+  nlohmann::json pareto = nlohmann::json::array();
+  for (size_t k = 0; k < records.size(); ++k) {
+    if (front[k]) pareto.push_back(records[k].id);
+  }
+  nlohmann::json best = nullptr;
+  if (const int b = BestDesign(records); b >= 0) {
+    const SwzCylinder& c = *records[b].evaluation.largest_volume;
+    nlohmann::json values;
+    for (size_t j = 0; j < s.spec.parameters.size(); ++j)
+      values[s.spec.parameters[j].key] = s.designs[b].values[j];
+    best = {{"design_id", b},
+            {"parameters", values},
+            {"cylinder_radius_deg", RadToDeg(c.radius_rad)},
+            {"cylinder_height_m", c.height_m()},
+            {"cylinder_z_min_m", c.z_min_m},
+            {"cylinder_z_max_m", c.z_max_m}};
+  }
+  const RunOptions& run = s.spec.design.run;
+  return {
+      {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
+      {"spec", s.spec.spec_path},
+      {"robot", s.spec.robot_path},
+      {"srdf", s.base.srdf_path},
+      {"fingerprint", s.spec.fingerprint},
+      {"designs", records.size()},
+      {"valid_designs", valid},
+      {"branch", WorkingModeName(run.slice.mode)},
+      {"resolution",
+       {{"z_min_m", run.z_min_m},
+        {"z_max_m",
+         s.spec.design.z_max_is_reach ? nlohmann::json("l + r of each design") : nlohmann::json(run.z_max_m)},
+        {"z_step_m", run.z_step_m},
+        {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)}}},
+      {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
+                                                            : nlohmann::json(nullptr)},
+      {"best_design", best},
+      {"pareto_design_ids", pareto},
+      {"tables", {{"designs", "designs.csv"}, {"curves", "curves.csv"}, {"journal", "journal.jsonl"}}},
+      {"timings",
+       {{"this_run_wall_s", wall_s},
+        {"this_run_designs", computed},
+        {"ranks", ranks},
+        {"threads_rank0", threads},
+        {"design_s_mean", records.empty() ? 0.0 : total_s / static_cast<double>(records.size())},
+        {"design_s_min", records.empty() ? 0.0 : min_s},
+        {"design_s_max", max_s}}}};
+}
+
+int Sweep(const SweepArguments& args) {
+  MpiSession mpi;
+  SweepSetup setup;
+  try {
+    setup = Prepare(args);
+  } catch (const InputError&) {
+    if (mpi.rank() != 0) return 2;  // rank 0 says why
+    throw;
+  }
+  const SweepSpec& spec = setup.spec;
+  const EvaluateFn evaluate = [&](int id) {
+    DesignRecord r;
+    r.id = id;
+    r.rank = mpi.rank();
+    r.evaluation = EvaluateDesign(setup.base, ToDesignParameters(spec, setup.designs[id]), spec.design);
+    return RecordJson(r);
+  };
+  if (mpi.rank() != 0) {
+    mpi.Work(evaluate);
+    return 0;
+  }
+
+  namespace fs = std::filesystem;
+  const fs::path out(args.out_dir);
+  const int n = static_cast<int>(setup.designs.size());
+  SweepJournal journal(
+      (out / "journal.jsonl").string(), spec.fingerprint, n,
+      args.fresh ? JournalMode::kFresh : (args.resume ? JournalMode::kResume : JournalMode::kAuto));
+  std::map<int, DesignRecord> records = journal.finished();
+  std::vector<int> pending;
+  for (int id = 0; id < n; ++id) {
+    if (!records.count(id)) pending.push_back(id);
+  }
+  const int threads = args.threads > 0 ? args.threads
+                      : (args.threads == -1 && mpi.size() > 1)
+                          ? 1
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
+            << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
+            << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;
+  if (!pending.empty()) {
+    std::error_code ec;
+    for (const char* stale : {"designs.csv", "curves.csv", "summary.json"}) fs::remove(out / stale, ec);
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  // Ctrl-C: finish the designs in flight, then stop (a SIGINT ignored by the caller, as nohup does, stays
+  // so).
+  const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
+  if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
+  DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  int computed = 0;
+  const RecordFn record = [&](int id, const std::string& line) {
+    DesignRecord r = ParseRecord(line);
+    if (r.id != id)
+      throw std::runtime_error("design record for " + std::to_string(r.id) + " sent as " +
+                               std::to_string(id));
+    journal.Append(line);
+    records[id] = std::move(r);
+    ++computed;
+    if (tty) {
+      std::fprintf(stderr, "\rswz sweep: %zu/%d designs   ", records.size(), n);
+      std::fflush(stderr);
+    }
+  };
+  RunDesigns(dispenser, evaluate, record, threads, mpi.remote());
+  std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
+  if (tty) std::fprintf(stderr, "\n");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (static_cast<int>(records.size()) < n) {
+    std::cout << "swz sweep: stopped after " << computed << " new designs (" << records.size() << " of " << n
+              << " in " << journal.path() << "); run the same command again to resume\n";
+    return g_interrupted ? 130 : 3;
+  }
+  std::vector<DesignRecord> sorted;
+  for (auto& [id, r] : records) sorted.push_back(r);
+  WriteFileAtomically((out / "designs.csv").string(), DesignsCsv(spec, setup.designs, sorted));
+  WriteFileAtomically((out / "curves.csv").string(), CurvesCsv(sorted));
+  WriteFileAtomically((out / "summary.json").string(),
+                      SummaryJson(setup, sorted, computed, wall_s, mpi.size(), threads).dump(2) + "\n");
+  char line[256];
+  std::snprintf(line, sizeof line, "  %d new designs in %.2f s (%.3f s per design of wall time)\n", computed,
+                wall_s, computed ? wall_s / computed : 0.0);
+  std::cout << line;
+  if (const int b = BestDesign(sorted); b >= 0) {
+    const SwzCylinder& c = *sorted[b].evaluation.largest_volume;
+    std::snprintf(line, sizeof line, "  best: design %d, cylinder %.4f deg x %.4f m (z %.4f..%.4f m)\n", b,
+                  RadToDeg(c.radius_rad), c.height_m(), c.z_min_m, c.z_max_m);
+    std::cout << line << "    " << DesignLabel(spec, setup.designs[b]) << "\n";
+  }
+  std::cout << "  tables: " << (out / "designs.csv").string() << ", " << (out / "curves.csv").string()
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddSweepCommand(CLI::App& app) {
+  auto args = std::make_shared<SweepArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "The SWZ of every design of a sweep spec (JSON; docs/sweeps.md): designs.csv, curves.csv. Under "
+      "mpirun the designs are shared out over the ranks; without it, over threads.");
+  cmd->add_option("spec", args->spec, "Sweep specification (JSON)")->required();
+  cmd->add_option("--out", args->out_dir,
+                  "Output folder (journal.jsonl, designs.csv, curves.csv, summary.json)")
+      ->capture_default_str();
+  cmd->add_option(
+      "--threads", args->threads,
+      "Designs computed at once on rank 0, each on one thread (0: all cores) [default: all cores; 1 "
+      "under mpirun with several ranks]");
+  cmd->add_flag("--resume", args->resume,
+                "Continue the sweep in --out (an error when it has no journal); "
+                "the default resumes a matching journal anyway");
+  cmd->add_flag("--fresh", args->fresh, "Discard the journal in --out and start over");
+  cmd->add_option("--max-designs", args->max_designs,
+                  "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
+      ->capture_default_str();
+  return [args]() { return Sweep(*args); };
+}
+
+}  // namespace swz::cli

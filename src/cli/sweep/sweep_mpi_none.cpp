@@ -1,0 +1,22 @@
+// The MPI session of `swz sweep` in a build without MPI: always a single rank.
+#include "cli/sweep/sweep_runner.h"
+
+namespace swz::cli {
+
+struct MpiSession::Remote {};
+
+MpiSession::MpiSession() = default;
+MpiSession::~MpiSession() {
+  // Nothing to finalise; the MPI build's fields stay unused here.
+  static_cast<void>(initialised_);
+  static_cast<void>(remote_);
+}
+RemoteWorkers* MpiSession::remote() {
+  return nullptr;
+}
+void MpiSession::Work(const EvaluateFn&) {}
+bool MpiSession::Built() {
+  return false;
+}
+
+}  // namespace swz::cli

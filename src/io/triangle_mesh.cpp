@@ -1,0 +1,248 @@
+#include "swz/triangle_mesh.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <tinyxml2.h>
+#include <assimp/Importer.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <tuple>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+
+namespace swz {
+namespace {
+
+/// The `<unit meter="...">` of a COLLADA file (1 when absent). assimp applies it, and the turn of the up
+/// axis to +Y, in the root node's transform, which is dropped (see LoadTriangleMesh); so the unit is read
+/// here, as MoveIt's geometric_shapes does.
+double ColladaUnitInMetres(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return 1;
+  const tinyxml2::XMLElement* root = doc.FirstChildElement("COLLADA");
+  const tinyxml2::XMLElement* asset = root ? root->FirstChildElement("asset") : nullptr;
+  const tinyxml2::XMLElement* unit = asset ? asset->FirstChildElement("unit") : nullptr;
+  double metres = 1;
+  if (unit && unit->QueryDoubleAttribute("meter", &metres) == tinyxml2::XML_SUCCESS &&
+      std::isfinite(metres) && metres > 0) {
+    return metres;
+  }
+  return 1;
+}
+
+bool IsCollada(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".dae";
+}
+
+/// Collects the triangles of `node` and its children, placed by the node transforms below `node` (its
+/// own transform X_ParentNode is replaced by `X_FileNode`).
+void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_FileNode,
+                      std::vector<std::array<Eigen::Vector3d, 3>>* out) {
+  const aiMatrix4x4& X = X_FileNode;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines bound no solid
+      std::array<Eigen::Vector3d, 3> t;
+      for (int k = 0; k < 3; ++k) {
+        const aiVector3D v = X * mesh.mVertices[face.mIndices[k]];
+        t[k] = Eigen::Vector3d(v.x, v.y, v.z);
+      }
+      out->push_back(t);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    CollectTriangles(scene, *node.mChildren[c], X * node.mChildren[c]->mTransformation, out);
+  }
+}
+
+/// Why the surface is not a closed, consistently oriented 2-manifold ("" when it is), and its
+/// orientation (+1 outward, -1 inward) when it is.
+std::string ClosedDefect(const TriangleMesh& mesh) {
+  // Each directed edge must appear exactly once and its reverse exactly once.
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& f : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) ++directed[{f[k], f[(k + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) {
+    const auto reverse = directed.find({edge.second, edge.first});
+    const int reverse_count = reverse == directed.end() ? 0 : reverse->second;
+    if (count != 1 || reverse_count != 1) {
+      const int users = count + reverse_count;
+      if (users != 2) {
+        return "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) + " is used by " +
+               std::to_string(users) + " triangle" + (users == 1 ? "" : "s");
+      }
+      return "triangles are not consistently oriented at edge " + std::to_string(edge.first) + "-" +
+             std::to_string(edge.second);
+    }
+  }
+  return "";
+}
+
+/// One vertex per connected component of the triangles (union-find over shared vertices).
+std::vector<int> ShellSeeds(const TriangleMesh& mesh) {
+  std::vector<int> parent(mesh.vertices_S.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<char> used(mesh.vertices_S.size(), 0);
+  for (const auto& f : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) used[f[k]] = 1;
+    parent[find(f[1])] = find(f[0]);
+    parent[find(f[2])] = find(f[0]);
+  }
+  std::vector<int> seeds;
+  for (int v = 0; v < static_cast<int>(parent.size()); ++v) {
+    if (used[v] && find(v) == v) seeds.push_back(v);
+  }
+  return seeds;
+}
+
+/// Six times the signed volume (divergence theorem over the triangles, as oriented).
+double SignedVolumeTimesSix(const TriangleMesh& mesh) {
+  double six_v = 0;
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const auto c = mesh.Corners(t);
+    six_v += c[0].dot(c[1].cross(c[2]));
+  }
+  return six_v;
+}
+
+/// Precondition: closed with orientation set.
+bool IsConvex(const TriangleMesh& mesh) {
+  Eigen::Vector3d lo = mesh.vertices_S.front(), hi = lo;
+  for (const Eigen::Vector3d& v : mesh.vertices_S) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double tolerance = 1e-9 * (hi - lo).norm();
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const auto c = mesh.Corners(t);
+    const Eigen::Vector3d normal = mesh.orientation * (c[1] - c[0]).cross(c[2] - c[0]);
+    const double length = normal.norm();
+    if (!(length > 0)) continue;  // a sliver: its neighbours decide
+    const Eigen::Vector3d unit = normal / length;
+    for (const Eigen::Vector3d& v : mesh.vertices_S) {
+      if (unit.dot(v - c[0]) > tolerance) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::shared_ptr<const TriangleMesh> MakeTriangleMesh(std::vector<Eigen::Vector3d> vertices_S,
+                                                     std::vector<std::array<int, 3>> triangles,
+                                                     const std::string& source_name) {
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->source_path = source_name;
+  for (const Eigen::Vector3d& v : vertices_S) {
+    if (!v.allFinite()) throw InputError(source_name + ": mesh has a non-finite vertex");
+  }
+  const int n = static_cast<int>(vertices_S.size());
+  for (const auto& f : triangles) {
+    for (int i : f) {
+      if (i < 0 || i >= n)
+        throw InputError(source_name + ": mesh triangle index " + std::to_string(i) + " out of range");
+    }
+  }
+  if (triangles.empty()) throw InputError(source_name + ": mesh has no triangles");
+  mesh->vertices_S = std::move(vertices_S);
+  mesh->triangles = std::move(triangles);
+  mesh->closed_defect = ClosedDefect(*mesh);
+  mesh->shell_seed_vertices = ShellSeeds(*mesh);
+  if (mesh->closed()) {
+    const double six_v = SignedVolumeTimesSix(*mesh);
+    if (!(std::abs(six_v) > 0)) {
+      mesh->closed_defect = "the surface encloses no volume";
+    } else {
+      mesh->orientation = six_v > 0 ? 1 : -1;
+      mesh->convex = IsConvex(*mesh);
+    }
+  }
+  return mesh;
+}
+
+std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, const Eigen::Vector3d& scale) {
+  if (!scale.allFinite() || (scale.array() == 0).any()) {
+    throw InputError(path + ": mesh scale must be finite and non-zero");
+  }
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    std::string reason = importer.GetErrorString();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    throw InputError(path + ": cannot read mesh (assimp: " + (reason.empty() ? "unknown error" : reason) +
+                     ")");
+  }
+  std::vector<std::array<Eigen::Vector3d, 3>> soup;
+  // The root node's transform is dropped: for COLLADA it holds assimp's turn of the file's up axis to
+  // +Y, which ROS tools (RViz, MoveIt) do not apply either (a mesh's coordinates are the link's), and
+  // the file's <unit>, which is applied below.
+  CollectTriangles(*scene, *scene->mRootNode, aiMatrix4x4(), &soup);
+  if (soup.empty()) throw InputError(path + ": mesh has no triangles");
+
+  const Eigen::Vector3d factor = (IsCollada(path) ? ColladaUnitInMetres(path) : 1.0) * scale;
+  const bool mirrored = factor.prod() < 0;
+
+  // Merge identical positions (formats like STL repeat each vertex per triangle).
+  std::map<std::tuple<double, double, double>, int> index_of;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(soup.size());
+  for (const auto& t : soup) {
+    std::array<int, 3> f{};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d p = t[k].cwiseProduct(factor);
+      if (!p.allFinite()) throw InputError(path + ": mesh has a non-finite vertex");
+      const auto [it, inserted] =
+          index_of.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(vertices.size()));
+      if (inserted) vertices.push_back(p);
+      f[k] = it->second;
+    }
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;  // a collapsed triangle has no area
+    if (mirrored) std::swap(f[1], f[2]);
+    triangles.push_back(f);
+  }
+  return MakeTriangleMesh(std::move(vertices), std::move(triangles), path);
+}
+
+double MeshVolume_m3(const TriangleMesh& mesh) {
+  if (!mesh.closed()) {
+    throw InputError(mesh.source_path + ": mesh is not closed (" + mesh.closed_defect +
+                     "); a volume needs a closed mesh");
+  }
+  return std::abs(SignedVolumeTimesSix(mesh)) / 6;
+}
+
+double WindingNumber(const TriangleMesh& mesh, const Eigen::Vector3d& p_S) {
+  // Solid angle of triangle (a, b, c) seen from the origin: 2 atan2(a.(b x c),
+  // |a||b||c| + (a.b)|c| + (b.c)|a| + (c.a)|b|)  (van Oosterom & Strackee 1983).
+  double total = 0;
+  for (const auto& f : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.vertices_S[f[0]] - p_S, b = mesh.vertices_S[f[1]] - p_S,
+                          c = mesh.vertices_S[f[2]] - p_S;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    total += 2 * std::atan2(numerator, denominator);
+  }
+  const double sign = mesh.orientation < 0 ? -1.0 : 1.0;
+  return sign * total / (4 * kPi);
+}
+
+}  // namespace swz

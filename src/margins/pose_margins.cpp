@@ -1,0 +1,289 @@
+#include "swz/pose_margins.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "swz/angles.h"
+#include "swz/collision_pairs.h"
+#include "swz/link_poses.h"
+#include "swz/singularity.h"
+
+namespace swz {
+namespace {
+
+/// A safe radius reaches at most this many angular steps, and at most kMaxStepRad: the rate bounds are
+/// taken over that reach, so a longer reach loosens them.
+constexpr double kMaxStepInAngleSteps = 64;
+constexpr double kMaxStepRad = DegToRad(8.0);
+
+/// The step (rad) that a margin m survives at a rate bound (margin units per rad). Rule: an unbounded
+/// margin (a joint without limits) allows any step, even at an unbounded rate (inf / inf would be NaN);
+/// an unbounded rate with a finite margin allows none.
+double StepWithin(double margin, double rate) {
+  if (margin == HUGE_VAL) return HUGE_VAL;
+  return rate < HUGE_VAL ? margin / rate : 0.0;
+}
+
+/// The rate bound of a joint's margin (rad per rad of travel in (alpha, beta)).
+double JointRate(JointKind kind, const MotionRates& rates) {
+  switch (kind) {
+    case JointKind::kActive: return rates.theta_rate;
+    case JointKind::kPassive: return rates.theta_rate + rates.phi_rate;
+    case JointKind::kBall: return rates.phi_rate + rates.angular_speed;
+  }
+  return HUGE_VAL;
+}
+
+}  // namespace
+
+const char* LimitKindName(LimitKind kind) {
+  switch (kind) {
+    case LimitKind::kNone: return "search_cap";
+    case LimitKind::kCentreUnreachable: return "centre_unreachable";
+    case LimitKind::kLegStretched: return "leg_stretched";
+    case LimitKind::kLegFolded: return "leg_folded";
+    case LimitKind::kParasitic: return "parametrisation_limit";
+    case LimitKind::kGainSign: return "s2_sign_change";
+    case LimitKind::kCentreSingular: return "centre_singular";
+    case LimitKind::kInterference: return "interference";
+    case LimitKind::kJointLimit: return "joint_limit";
+  }
+  return "unknown";
+}
+
+PoseEvaluator::PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
+                             const PlatformSpeedTable* speeds)
+    : model_(model), options_(options), speeds_(speeds) {}
+
+PoseEvaluator::~PoseEvaluator() = default;
+
+void PoseEvaluator::SetSlice(double z_m) {
+  z_m_ = z_m;
+  const PoseSolution centre = SolvePose(model_, {0, 0, z_m}, options_.mode);
+  centre_reachable_ = centre.reachable;
+  centre_failing_leg_ = -1;
+  for (int i = 0; i < 3 && !centre.reachable; ++i) {
+    if (centre.legs[i].reach != LegReach::kOk) {
+      centre_failing_leg_ = i;
+      break;
+    }
+  }
+  s2_centre_ = centre.reachable ? GainSingularity(model_, centre) : 0.0;
+  s2_sign_ = s2_centre_ > 0 ? 1.0 : (s2_centre_ < 0 ? -1.0 : 0.0);
+  radius_bound_rad_ = -1;
+  ball_speed_m_ = HUGE_VAL;
+  if (checker_) pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+}
+
+void PoseEvaluator::SetRadiusBound(double radius_rad) {
+  const double bound = std::min(radius_rad + options_.angle_step_rad, kPi);
+  if (bound == radius_bound_rad_) return;
+  if (bound > radius_bound_rad_ && checker_) pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+  radius_bound_rad_ = bound;
+  ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_).ball_speed_m;
+}
+
+PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level) {
+  ++evaluations_;
+  PoseVerdict point;
+  if (!centre_reachable_) {
+    point.limit = LimitKind::kCentreUnreachable;
+    point.leg = centre_failing_leg_;
+    return point;
+  }
+  if (level == ConstraintLevel::kS3 && !checker_) {
+    checker_ = std::make_unique<InterferenceChecker>(model_, options_.collision);
+    for (int b = 0; b < kNumBodies; ++b) reach_m_[b] = checker_->BodyReach(b);
+    pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+  }
+  const PlatformPose pose{alpha_rad, beta_rad, z_m_};
+  SolvePose(model_, pose, options_.mode, &scratch_,
+            level == ConstraintLevel::kS3 ? SolveDetail::kJointAngles : SolveDetail::kPositions);
+  if (!scratch_.parasitic_ok) {
+    point.limit = LimitKind::kParasitic;
+    return point;
+  }
+  // S1: the legs' distance margins.
+  const double l = model_.active_length_m, r = model_.passive_length_m;
+  double margin = HUGE_VAL;
+  for (int i = 0; i < 3; ++i) {
+    const double d = scratch_.legs[i].distance_m;
+    const double to_stretched = (l + r) - d, to_folded = d - std::abs(l - r);
+    if (to_stretched < margin) {
+      margin = to_stretched;
+      point.limit = LimitKind::kLegStretched;
+      point.leg = i;
+    }
+    if (to_folded < margin) {
+      margin = to_folded;
+      point.limit = LimitKind::kLegFolded;
+      point.leg = i;
+    }
+  }
+  point.reachable = scratch_.reachable;
+  if (!point.reachable) return point;
+  point.limit = LimitKind::kNone;
+  point.leg = -1;
+  const double s1_step = margin / ball_speed_m_;
+  point.safe_radius_rad = s1_step;
+  point.ok = true;
+  if (level == ConstraintLevel::kS1) return point;
+
+  // Over the candidate step the leg distances stay within +-V tau, so every knee sine is at least the
+  // smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
+  // with the distance).
+  const double tau = std::min({kMaxStepInAngleSteps * options_.angle_step_rad, kMaxStepRad, 0.5 * s1_step});
+  double knee_sine = HUGE_VAL;
+  for (int i = 0; i < 3; ++i) {
+    const double d = scratch_.legs[i].distance_m;
+    knee_sine = std::min(
+        {knee_sine, KneeSine(model_, d - ball_speed_m_ * tau), KneeSine(model_, d + ball_speed_m_ * tau)});
+  }
+  const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, knee_sine, reach_m_, speeds_);
+
+  // S2: the sign of det(deta/dphi) and the regularity margin.
+  if (s2_sign_ == 0) {
+    point.ok = false;
+    point.safe_radius_rad = 0;
+    point.limit = LimitKind::kCentreSingular;
+    return point;
+  }
+  const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
+  const double det = J.determinant();
+  if (!(det * s2_sign_ > 0)) {
+    point.ok = false;
+    point.safe_radius_rad = 0;
+    point.limit = LimitKind::kGainSign;
+    return point;
+  }
+  const double a = model_.platform_radius_m, V = rates.ball_speed_m;
+  if (level == ConstraintLevel::kS2) {
+    // sigma_min(J) from the eigenvalues of J^T J (closed form for 3 x 3), floored by 2 |det| / |J|_F^2.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
+    // Rule: a zero Jacobian (only where det = 0, refused above) would make the floor 0/0; it counts as 0.
+    const double j_norm_sq = J.squaredNorm();
+    const double sigma_min = std::max(j_norm_sq > 0 ? 2 * std::abs(det) / j_norm_sq : 0.0,
+                                      0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
+    const double jacobian_rate =
+        knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
+    point.safe_radius_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
+    return point;
+  }
+  // S3 is searched inside the disk already proven to keep S2's sign (r_S3 <= r_S2): the sign is still
+  // tested at every pose, but S2's margin does not shorten S3's steps.
+  point.safe_radius_rad = std::min(s1_step, tau);
+  EvaluateS3(pose, tau, rates, &point, nullptr);
+  if (!point.ok) point.safe_radius_rad = 0;
+  return point;
+}
+
+void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates,
+                               PoseVerdict* point, PoseMargins* detail) {
+  const auto X_B_Body = BodyPoses(model_, scratch_);
+  // The first failure decides the verdict; with `detail` every joint and pair is still recorded.
+  auto fail = [&](LimitKind limit, int leg, const std::string& element) {
+    if (!point->ok) return;
+    point->ok = false;
+    point->limit = limit;
+    point->leg = leg;
+    point->element = element;
+  };
+  // Joint limits.
+  const auto joints = JointLimitStates(model_, scratch_, X_B_Body);
+  if (detail) {
+    detail->joints.assign(joints.begin(), joints.end());
+    for (const JointLimitState& j : joints) detail->joints_within_limits &= j.margin_rad >= 0;
+  }
+  if (options_.joint_limits) {
+    for (const JointLimitState& j : joints) {
+      if (j.margin_rad < 0) {
+        fail(LimitKind::kJointLimit, j.leg, *j.name);
+        if (!detail) return;
+      }
+      point->safe_radius_rad =
+          std::min(point->safe_radius_rad, StepWithin(j.margin_rad, JointRate(j.kind, rates)));
+    }
+  }
+  // Interference over the collision list.
+  checker_->SetBodyPoses(X_B_Body);
+  if (cross_check_) ++cross_check_->poses;
+  const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
+  const auto& pairs = checker_->pairs();
+  for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    // A pair proven free on a disk of poses that contains this one needs no query.
+    FreeDisk& known = pair_free_[k];
+    const double da = pose.alpha_rad - known.alpha_rad, db = pose.beta_rad - known.beta_rad;
+    const double d_sq = da * da + db * db;
+    if (!detail && known.radius_rad > 0 && d_sq < known.radius_rad * known.radius_rad) {
+      point->safe_radius_rad = std::min(point->safe_radius_rad, known.radius_rad - std::sqrt(d_sq));
+      continue;
+    }
+    const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
+    const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : speed * tau);
+    const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
+    PairVerdict v;
+    if (clearance <= 0 || spheres_overlap) {
+      v = checker_->Check(k);
+      if (cross_check_ && v.fcl_checked && v.triangle_checked) {
+        ++cross_check_->pair_checks;
+        if (v.disagree()) {
+          cross_check_->disagreements.push_back({pose, ShapePairName(model_, pairs[k]),
+                                                 checker_->SignedDistance(k), v.fcl_interferes,
+                                                 v.triangle_interferes, v.contained});
+        } else {
+          ++cross_check_->agreements;
+        }
+      }
+    }
+    if (detail) {
+      // For the report, both backends on every pair (the verdict above is the one that counts).
+      const PairVerdict shown = clearance <= 0 || spheres_overlap ? v : checker_->Check(k);
+      detail->pairs.push_back(
+          {pairs[k], ShapePairName(model_, pairs[k]), clearance, checker_->SignedDistance(k), shown});
+      detail->interference_free &= !v.interferes;
+    }
+    if (v.interferes) {
+      fail(LimitKind::kInterference, -1, ShapePairName(model_, pairs[k]));
+      if (!detail) return;
+    }
+    if (clearance <= 0) {
+      point->safe_radius_rad = 0;
+    } else {
+      // The rates hold within tau of this pose; there the clearance survives clearance / speed.
+      const double free_for = speed > 0 ? std::min(clearance / speed, tau) : tau;
+      point->safe_radius_rad = std::min(point->safe_radius_rad, free_for);
+      if (!spheres_overlap && !detail) known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for};
+    }
+  }
+}
+
+PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
+  PoseMargins m;
+  m.s2_centre_m6 = s2_centre_;
+  m.verdict = Evaluate(alpha_rad, beta_rad, ConstraintLevel::kS3);
+  if (!centre_reachable_ || !scratch_.parasitic_ok) return m;
+  const double l = model_.active_length_m, r = model_.passive_length_m;
+  m.leg_margin_m = HUGE_VAL;
+  for (const LegSolution& leg : scratch_.legs) {
+    m.leg_margin_m = std::min({m.leg_margin_m, (l + r) - leg.distance_m, leg.distance_m - std::abs(l - r)});
+  }
+  if (!scratch_.reachable) return m;
+  const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
+  m.s2_m6 = GainSingularity(model_, scratch_);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
+  m.s2_sigma_min_m2 = std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
+  // Every joint and pair, with the verdict's rules (the reach of the proofs does not matter here).
+  PoseVerdict all = m.verdict;
+  all.ok = true;
+  all.safe_radius_rad = HUGE_VAL;
+  const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_);
+  EvaluateS3({alpha_rad, beta_rad, z_m_}, kMaxStepRad, rates, &all, &m);
+  return m;
+}
+
+}  // namespace swz

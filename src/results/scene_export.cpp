@@ -1,0 +1,193 @@
+#include "swz/scene_export.h"
+
+#include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+#include "swz/link_poses.h"
+
+namespace swz {
+namespace {
+
+using Triangle = std::array<Eigen::Vector3d, 3>;
+
+std::vector<Triangle> BoxTriangles(const Eigen::Vector3d& half) {
+  std::vector<Triangle> out;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign : {-1, 1}) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      auto corner = [&](double su, double sv) {
+        Eigen::Vector3d p;
+        p[axis] = sign * half[axis];
+        p[u] = su * half[u];
+        p[v] = sv * half[v];
+        return p;
+      };
+      // Counter-clockwise seen from outside.
+      const Eigen::Vector3d a = corner(-1, -1), b = corner(1, -1), c = corner(1, 1), d = corner(-1, 1);
+      if (sign > 0) {
+        out.push_back({a, b, c});
+        out.push_back({a, c, d});
+      } else {
+        out.push_back({a, c, b});
+        out.push_back({a, d, c});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<Triangle> CylinderTriangles(double radius, double length, int sides = 32) {
+  std::vector<Triangle> out;
+  const double h = 0.5 * length;
+  for (int k = 0; k < sides; ++k) {
+    const double a0 = 2 * kPi * k / sides, a1 = 2 * kPi * (k + 1) / sides;
+    const Eigen::Vector3d p0(radius * std::cos(a0), radius * std::sin(a0), 0),
+        p1(radius * std::cos(a1), radius * std::sin(a1), 0);
+    const Eigen::Vector3d up(0, 0, h);
+    out.push_back({p0 - up, p1 - up, p1 + up});
+    out.push_back({p0 - up, p1 + up, p0 + up});
+    out.push_back({-up, p1 - up, p0 - up});
+    out.push_back({up, p0 + up, p1 + up});
+  }
+  return out;
+}
+
+std::vector<Triangle> SphereTriangles(double radius, int rings = 12, int sides = 24) {
+  std::vector<Triangle> out;
+  auto point = [&](int i, int j) {
+    const double theta = kPi * i / rings, phi = 2 * kPi * j / sides;
+    return Eigen::Vector3d(radius * std::sin(theta) * std::cos(phi), radius * std::sin(theta) * std::sin(phi),
+                           radius * std::cos(theta));
+  };
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < sides; ++j) {
+      if (i > 0) out.push_back({point(i, j), point(i + 1, j), point(i, j + 1)});
+      if (i + 1 < rings) out.push_back({point(i, j + 1), point(i + 1, j), point(i + 1, j + 1)});
+    }
+  }
+  return out;
+}
+
+/// Body colours: base grey, active links blue, passive links orange, platform green; red for interfering.
+aiColor4D BodyColour(int body, bool interfering) {
+  if (interfering) return {0.9f, 0.1f, 0.1f, 1.0f};
+  if (body == static_cast<int>(BodyId::kBase)) return {0.6f, 0.6f, 0.6f, 1.0f};
+  if (body == static_cast<int>(BodyId::kPlatform)) return {0.3f, 0.7f, 0.4f, 1.0f};
+  if (body <= static_cast<int>(BodyId::kActive3)) return {0.3f, 0.45f, 0.85f, 1.0f};
+  return {0.95f, 0.6f, 0.25f, 1.0f};
+}
+
+const char* FormatId(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".gltf") return "gltf2";
+  if (ext == ".glb") return "glb2";
+  if (ext == ".obj") return "obj";
+  if (ext == ".stl") return "stl";
+  if (ext == ".ply") return "ply";
+  throw InputError(path + ": unknown scene format '" + ext + "' (expected .gltf, .glb, .obj, .stl or .ply)");
+}
+
+}  // namespace
+
+void ExportScene(const RobotModel& model, const PoseSolution& solution,
+                 const std::vector<std::vector<bool>>& interfering, const std::string& path) {
+  const char* format = FormatId(path);
+  const auto X_B_Body = BodyPoses(model, solution);
+  auto scene = std::make_unique<aiScene>();
+  scene->mRootNode = new aiNode("robot");
+  std::vector<aiMesh*> meshes;
+  std::vector<aiMaterial*> materials;
+  for (int b = 0; b < kNumBodies; ++b) {
+    const auto& shapes = model.bodies[b].shapes;
+    for (size_t s = 0; s < shapes.size(); ++s) {
+      const CollisionShape& shape = shapes[s];
+      std::vector<Triangle> triangles;
+      switch (shape.type) {
+        case CollisionShape::Type::kBox: triangles = BoxTriangles(0.5 * shape.box_size_m); break;
+        case CollisionShape::Type::kCylinder:
+          triangles = CylinderTriangles(shape.radius_m, shape.length_m);
+          break;
+        case CollisionShape::Type::kSphere: triangles = SphereTriangles(shape.radius_m); break;
+        case CollisionShape::Type::kMesh:
+          if (!shape.mesh) continue;
+          for (int t = 0; t < static_cast<int>(shape.mesh->triangles.size()); ++t) {
+            const auto c = shape.mesh->Corners(t);
+            triangles.push_back({c[0], c[1], c[2]});
+          }
+          break;
+      }
+      const Eigen::Isometry3d X_B_Shape = X_B_Body[b] * shape.X_BodyShape;
+      auto* mesh = new aiMesh();
+      mesh->mName = aiString(shape.link_name + "#" + std::to_string(shape.index_in_link));
+      mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+      mesh->mMaterialIndex = static_cast<unsigned>(materials.size());
+      mesh->mNumVertices = static_cast<unsigned>(3 * triangles.size());
+      mesh->mVertices = new aiVector3D[mesh->mNumVertices];
+      mesh->mNumFaces = static_cast<unsigned>(triangles.size());
+      mesh->mFaces = new aiFace[mesh->mNumFaces];
+      for (size_t t = 0; t < triangles.size(); ++t) {
+        aiFace& face = mesh->mFaces[t];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3];
+        for (int v = 0; v < 3; ++v) {
+          const Eigen::Vector3d p = X_B_Shape * triangles[t][v];
+          const unsigned index = static_cast<unsigned>(3 * t + v);
+          mesh->mVertices[index] = aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()),
+                                              static_cast<ai_real>(p.z()));
+          face.mIndices[v] = index;
+        }
+      }
+      auto* material = new aiMaterial();
+      const bool red =
+          b < static_cast<int>(interfering.size()) && s < interfering[b].size() && interfering[b][s];
+      const aiColor4D colour = BodyColour(b, red);
+      material->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+      material->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+      const aiString name(mesh->mName.C_Str());
+      material->AddProperty(&name, AI_MATKEY_NAME);
+      meshes.push_back(mesh);
+      materials.push_back(material);
+    }
+  }
+  scene->mNumMeshes = static_cast<unsigned>(meshes.size());
+  scene->mMeshes = new aiMesh*[meshes.size()];
+  std::copy(meshes.begin(), meshes.end(), scene->mMeshes);
+  scene->mNumMaterials = static_cast<unsigned>(materials.size());
+  scene->mMaterials = new aiMaterial*[materials.size()];
+  std::copy(materials.begin(), materials.end(), scene->mMaterials);
+  scene->mRootNode->mNumMeshes = scene->mNumMeshes;
+  scene->mRootNode->mMeshes = new unsigned[scene->mNumMeshes];
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) scene->mRootNode->mMeshes[k] = k;
+
+  // Written into a fresh folder beside the target (with the target's name, so that companion files such as
+  // .bin and .mtl are named and referenced right), then moved: an interrupted export leaves no half file.
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::path temp_dir;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    temp_dir = folder / (".swz_scene_" + std::to_string(attempt));
+    if (fs::create_directory(temp_dir, ec)) break;
+    temp_dir.clear();
+  }
+  if (temp_dir.empty()) throw InputError(path + ": cannot create a temporary folder beside it");
+  Assimp::Exporter exporter;
+  const bool ok = exporter.Export(scene.get(), format, (temp_dir / target.filename()).string()) == AI_SUCCESS;
+  if (ok) {
+    for (const auto& entry : fs::directory_iterator(temp_dir))
+      fs::rename(entry.path(), folder / entry.path().filename(), ec);
+  }
+  fs::remove_all(temp_dir, ec);
+  if (!ok) throw InputError(path + ": cannot export scene: " + exporter.GetErrorString());
+}
+
+}  // namespace swz

@@ -1,0 +1,134 @@
+#include "swz/swz_run.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+
+namespace swz {
+
+std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m) {
+  if (!std::isfinite(z_min_m)) throw OptionValueError(kQuantityZMin, "must be finite");
+  if (!std::isfinite(z_max_m)) throw OptionValueError(kQuantityZMax, "must be finite");
+  if (!std::isfinite(z_step_m) || z_step_m <= 0) {
+    std::ostringstream msg;
+    msg << "must be a positive length, got " << z_step_m << " m";
+    throw OptionValueError(kQuantityZStep, msg.str());
+  }
+  if (z_min_m > z_max_m) {
+    std::ostringstream msg;
+    msg << "must be at most the largest heave (" << z_min_m << " m > " << z_max_m << " m)";
+    throw OptionValueError(kQuantityZMin, msg.str());
+  }
+  const double count = std::floor((z_max_m - z_min_m) / z_step_m + 1e-9) + 1;
+  if (count > kMaxSlices) throw OptionValueError(kQuantityZStep, "more than 10^7 slices requested");
+  std::vector<double> grid(static_cast<size_t>(count));
+  for (size_t k = 0; k < grid.size(); ++k) grid[k] = z_min_m + static_cast<double>(k) * z_step_m;
+  return grid;
+}
+
+void ValidateSliceOptions(const SliceSearchOptions& options) {
+  if (!std::isfinite(options.angle_step_rad) || options.angle_step_rad <= 0) {
+    throw OptionValueError(kQuantityAngleStep, "must be a positive angle");
+  }
+  if (options.angle_step_rad > kMaxAngleStepRad) {
+    throw OptionValueError(kQuantityAngleStep,
+                           "must be at most " +
+                               std::to_string(static_cast<int>(std::lround(RadToDeg(kMaxAngleStepRad)))) +
+                               " deg");
+  }
+  if (!(options.max_radius_rad > 0 && options.max_radius_rad <= kPi)) {
+    throw OptionValueError(kQuantityMaxRadius, "must be in (0, 180] deg");
+  }
+}
+
+RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options) {
+  ValidateSliceOptions(options.slice);
+  const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
+  RunResult result;
+  result.slices.resize(grid.size());
+  result.done.assign(grid.size(), false);
+  for (const auto& [k, slice] : options.finished) {
+    if (k >= grid.size()) throw InputError("finished slice " + std::to_string(k) + " is off the heave grid");
+    result.slices[k] = slice;
+    result.done[k] = true;
+  }
+  std::vector<size_t> todo;
+  if (options.only_indices.empty()) {
+    for (size_t k = 0; k < grid.size(); ++k) {
+      if (!result.done[k]) todo.push_back(k);
+    }
+  } else {
+    for (const size_t k : options.only_indices) {
+      if (k >= grid.size()) throw InputError("slice " + std::to_string(k) + " is off the heave grid");
+      if (!result.done[k]) todo.push_back(k);
+    }
+  }
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(todo.size())));
+  result.threads_used = threads;
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<PlatformSpeedTable> own_speeds;
+  if (options.speeds == nullptr && !todo.empty()) own_speeds.emplace(model);
+  const PlatformSpeedTable* speeds =
+      options.speeds != nullptr ? options.speeds : (own_speeds ? &*own_speeds : nullptr);
+  std::atomic<size_t> next{0};
+  int done = static_cast<int>(options.finished.size());
+  std::mutex progress_mutex;
+  // The first exception of any worker (a callback's, or a bug) stops the others and is rethrown here,
+  // after every thread is joined, instead of reaching std::terminate in a pool thread.
+  std::exception_ptr first_error;
+  std::atomic<bool> failed{false};
+  auto stopped = [&]() { return failed.load() || (options.stop != nullptr && options.stop->load()); };
+  auto work = [&]() {
+    // One evaluator (and so one collision model) per thread, for every slice it computes.
+    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options.slice), speeds);
+    for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
+      const size_t k = todo[t];
+      const auto slice_start = std::chrono::steady_clock::now();
+      SliceResult slice = SearchSlice(evaluator, grid[k], options.slice);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count();
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      result.slices[k] = std::move(slice);
+      result.done[k] = true;
+      result.slice_time_s += seconds;
+      ++result.computed;
+      ++done;
+      if (options.on_slice) options.on_slice(k, result.slices[k]);
+      if (options.progress) options.progress(done, static_cast<int>(grid.size()));
+    }
+  };
+  auto worker = [&]() {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      if (!first_error) first_error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (first_error) std::rethrow_exception(first_error);
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.complete = std::all_of(result.done.begin(), result.done.end(), [](bool d) { return d; });
+  for (size_t k = 0; k < grid.size(); ++k) {
+    if (result.done[k]) result.pose_evaluations += result.slices[k].pose_evaluations;
+  }
+  return result;
+}
+
+}  // namespace swz

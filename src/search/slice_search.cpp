@@ -1,0 +1,135 @@
+// SearchSlice: the three radii of one slice, each level searched inside the previous one.
+#include "swz/slice_search.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "search/search_methods.h"
+#include "swz/error.h"
+
+namespace swz {
+namespace {
+
+/// Always-on check: a radius, direction or limiting pose that is not finite is a bug, not bad input.
+void CheckFinite(const SliceRadius& r, const char* level, double z_m) {
+  if (!(std::isfinite(r.radius_rad) && std::isfinite(r.direction_rad) &&
+        std::isfinite(r.limiting_pose.alpha_rad) && std::isfinite(r.limiting_pose.beta_rad) &&
+        std::isfinite(r.limiting_pose.z_m))) {
+    throw std::logic_error(std::string("slice search: non-finite ") + level +
+                           " result at z = " + std::to_string(z_m) + " m");
+  }
+}
+
+int SearchRadius(search::RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
+                 const SliceSearchOptions& options, double z_m, SliceRadius* radius) {
+  switch (options.method) {
+    case SearchMethod::kCover:
+      return search::SearchRadiusByCover(marcher, evaluator, level, options.angle_step_rad, z_m, radius);
+    case SearchMethod::kRays:
+      return search::SearchRadiusByRays(marcher, level, options.angle_step_rad, z_m, radius);
+    case SearchMethod::kScan:
+      return search::SearchRadiusByScan(evaluator, level, options.angle_step_rad, z_m, radius);
+  }
+  return 0;
+}
+
+/// A radius of 0 because the centre itself fails.
+SliceRadius CentreFailure(const PoseVerdict& centre, const PlatformPose& pose) {
+  SliceRadius r;
+  r.radius_rad = 0;
+  r.limit = centre.limit;
+  r.limiting_leg = centre.leg;
+  r.limiting_element = centre.element;
+  r.limiting_pose = pose;
+  return r;
+}
+
+}  // namespace
+
+const char* SearchMethodName(SearchMethod method) {
+  switch (method) {
+    case SearchMethod::kCover: return "cover";
+    case SearchMethod::kRays: return "rays";
+    case SearchMethod::kScan: return "scan";
+  }
+  return "unknown";
+}
+
+SearchMethod ParseSearchMethod(const std::string& text, const std::string& option) {
+  if (text == "cover") return SearchMethod::kCover;
+  if (text == "rays") return SearchMethod::kRays;
+  if (text == "scan") return SearchMethod::kScan;
+  throw InputError(option + ": unknown method '" + text + "' (expected cover, rays or scan)");
+}
+
+PoseCheckOptions PoseCheckOptionsFor(const SliceSearchOptions& options) {
+  PoseCheckOptions o;
+  o.mode = options.mode;
+  o.joint_limits = options.joint_limits;
+  o.collision = options.collision;
+  o.angle_step_rad = options.angle_step_rad;
+  return o;
+}
+
+SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOptions& options,
+                        const PlatformSpeedTable* speeds) {
+  PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), speeds);
+  return SearchSlice(evaluator, z_m, options);
+}
+
+SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options) {
+  SliceResult result;
+  result.z_m = z_m;
+  const PlatformPose centre_pose{0, 0, z_m};
+  evaluator.SetSlice(z_m);
+  const long long evaluations_before = evaluator.evaluations();
+  result.pose_evaluations = 1;
+  result.centre_reachable = evaluator.centre_reachable();
+  if (!result.centre_reachable) {
+    for (SliceRadius* r : {&result.s1, &result.s2, &result.s3}) {
+      *r = SliceRadius{};
+      r->limit = LimitKind::kCentreUnreachable;
+      r->limiting_leg = evaluator.centre_failing_leg();
+      r->limiting_pose = centre_pose;
+    }
+    return result;
+  }
+  result.s2_at_centre = evaluator.s2_at_centre_m6();
+  const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
+  evaluator.SetCrossCheck(cross_check ? &result.cross_check : nullptr);
+  search::RayMarcher marcher(options, &evaluator);
+
+  result.s1.radius_rad = options.max_radius_rad;
+  result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
+  if (result.s2_at_centre == 0) {
+    result.s2 = SliceRadius{};
+    result.s2.limit = LimitKind::kCentreSingular;
+    result.s2.limiting_pose = centre_pose;
+    result.s3 = result.s2;
+  } else {
+    // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further.
+    result.s2.radius_rad = result.s1.radius_rad;
+    result.s2_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS2, options, z_m, &result.s2);
+    if (result.s2.limit == LimitKind::kNone) result.s2 = result.s1;
+    if (options.include_s3) {
+      evaluator.SetRadiusBound(0);
+      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+      if (!at_centre.ok) {
+        result.s3 = CentreFailure(at_centre, centre_pose);
+      } else {
+        result.s3.radius_rad = result.s2.radius_rad;
+        result.s3_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS3, options, z_m, &result.s3);
+        if (result.s3.limit == LimitKind::kNone) result.s3 = result.s2;
+      }
+    }
+  }
+  evaluator.SetCrossCheck(nullptr);
+  result.pose_evaluations += evaluator.evaluations() - evaluations_before;
+  CheckFinite(result.s1, "r_s1", z_m);
+  CheckFinite(result.s2, "r_s2", z_m);
+  CheckFinite(result.s3, "r_s3", z_m);
+  return result;
+}
+
+}  // namespace swz

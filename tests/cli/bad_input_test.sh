@@ -1,0 +1,210 @@
+#!/usr/bin/env bash
+# Every input path of swz against bad input (issue 7): each case must exit 2 with exactly one line on
+# standard error ("swz: error: ..."), write nothing (the working folder is unchanged, nothing on standard
+# output), and finish within 60 s. The cases and what each gets are the table in docs/bad_input.md, which
+# this script generates, so that the document cannot go stale:
+#   bad_input_test.sh PATH/TO/swz               run the cases and compare with docs/bad_input.md
+#   bad_input_test.sh PATH/TO/swz --write FILE  run the cases and write the document to FILE
+# Run from the repository root.
+set -u
+swz="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+mode="${2:-}"
+repo="$(pwd)"
+source "$(dirname "$0")/test_lib.sh"
+work="$tmp/work"
+mkdir -p "$work/robots" "$work/in"
+cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$work/robots/"
+cd "$work" || exit 1
+urdf=robots/3rrs_iztech.urdf
+# A good run for swz path and --resume cases (made before the snapshot, so it is part of the folder).
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.1 --angle-step 1 --out in/run > /dev/null 2>&1 || fail "setup run"
+
+# --- bad files ---------------------------------------------------------------------------------------
+python3 - "$urdf" <<'PY'
+import re, sys
+u = open(sys.argv[1]).read()
+s = open(sys.argv[1].replace(".urdf", ".srdf")).read()
+def w(name, text): open("in/" + name, "w").write(text)
+w("empty.urdf", "")
+w("not_xml.urdf", "hello, robot\n")
+w("binary.urdf", "\x00\x01\xff\xfe<robot" * 10)
+w("truncated.urdf", u[:4000])
+w("not_robot.urdf", "<?xml version=\"1.0\"?>\n<foo/>\n")
+w("one_link.urdf", "<robot name=\"r\"><link name=\"base_link\"/></robot>\n")
+w("no_leg3_passive.urdf", re.sub(r'  <joint name="leg3_passive_joint".*?</joint>\n', "", u, flags=re.S))
+w("zero_axis.urdf", u.replace('<axis xyz="0 -1 0"/>', '<axis xyz="0 0 0"/>', 1))
+w("nan_origin.urdf", u.replace('<origin xyz="0.55 0 0" rpy="0 0 0"/>', '<origin xyz="nan 0 0" rpy="0 0 0"/>', 1))
+w("limits_swapped.urdf", u.replace('lower="-0.6981317007977318" upper="1.9198621771937625"',
+                                   'lower="1.9198621771937625" upper="-0.6981317007977318"', 1))
+w("unequal_legs.urdf", u.replace('<origin xyz="0.7 0 0" rpy="0 0 0"/>', '<origin xyz="0.8 0 0" rpy="0 0 0"/>', 1))
+w("missing_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                                 '<geometry><mesh filename="no_such_mesh.stl"/></geometry>\n    </collision>', 1))
+w("zero_box.urdf", u.replace('<box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                             '<box size="0 0.08 0.08"/></geometry>\n    </collision>', 1))
+w("malformed.srdf", s[:300])
+w("unknown_link.srdf", s.replace('link2="leg1_active_link"', 'link2="no_such_link"', 1))
+w("tilt_nan.srdf", s.replace('value="0.6981317007977318"', 'value="nan"', 1))
+w("tilt_big.srdf", s.replace('value="0.6981317007977318"', 'value="4"', 1))
+w("tilt_not_ball.srdf", s.replace('joint_name="platform_socket1_joint"', 'joint_name="leg1_active_joint"', 1))
+w("poses_empty.csv", "")
+w("poses_header.csv", "a,b,z\n0,0,0.7\n1,1,0.8\n")
+w("poses_two_values.csv", "alpha_deg,beta_deg,z_m\n0,0,0.7\n1,1\n")
+w("poses_nan.csv", "alpha_deg,beta_deg,z_m\n0,0,0.7\nnan,1,0.8\n")
+w("poses_inf.csv", "alpha_deg,beta_deg,z_m\n0,0,0.7\n1,1,inf\n")
+w("poses_unit.csv", "alpha_deg,beta_deg,z_m\n0,0,0.7\n1furlong,1,0.8\n")
+w("poses_one.csv", "alpha_deg,beta_deg,z_m\n0,0,0.7\n")
+import os
+def table(name, text):
+    os.makedirs("in/" + name, exist_ok=True)
+    open("in/" + name + "/slices.csv", "w").write(text)
+table("results_empty", "")
+table("results_no_radius", "z_m,r_s1_deg\n0.6,10\n0.7,12\n")
+table("results_text", "z_m,r_s3_deg\n0.6,10\n0.7,wide\n")
+table("results_nan", "z_m,r_s3_deg\n0.6,10\n0.7,nan\n")
+table("results_decreasing", "z_m,r_s3_deg\n0.7,10\n0.6,12\n")
+table("results_negative", "z_m,r_s3_deg\n0.6,10\n0.7,-1\n")
+table("results_short_row", "z_m,centre_reachable,r_s3_deg\n0.6,1,10\n0.7,1\n")
+os.makedirs("in/empty_dir", exist_ok=True)
+PY
+mkdir -p in/not_a_file.urdf
+
+# --- the cases -----------------------------------------------------------------------------------------
+snapshot() { find . -printf '%p %s %T@\n' | sort; }
+before=$(snapshot)
+rows=""
+count=0
+# bad INPUT CASE ARGS...: one case; checks it and appends a row to the table.
+bad() {
+  local input="$1" what="$2"
+  shift 2
+  count=$((count + 1))
+  timeout 60 "$swz" "$@" > "$tmp/out" 2> "$tmp/err"
+  local code=$?
+  local lines message
+  lines=$(wc -l < "$tmp/err")
+  # As the document shows it: the scratch folder's absolute path as ".", an estimate's duration as T.
+  message=$(head -c 400 "$tmp/err" | tr -d '\n' | sed -E -e "s|$work|.|g" -e 's/estimated [0-9.]+ (s|min|h) /estimated T /')
+  [ "$code" -eq 2 ] && pass || fail "$input / $what: exit code $code, expected 2 ($message)"
+  [ "$lines" -eq 1 ] && grep -q '^swz: error: ' "$tmp/err" && pass \
+    || fail "$input / $what: $lines lines on stderr, expected one 'swz: error:' line"
+  [ ! -s "$tmp/out" ] && pass || fail "$input / $what: wrote to standard output"
+  local now
+  now=$(snapshot)
+  if [ "$now" = "$before" ]; then pass; else fail "$input / $what: the folder changed"; before="$now"; fi
+  local command="swz $*"
+  rows+="| $input | $what | \`${command//|/\\|}\` | $code | \`${message//|/\\|}\` |"$'\n'
+}
+
+bad URDF "missing file" run in/nowhere.urdf
+bad URDF "a folder, not a file" run in/not_a_file.urdf
+bad URDF "empty file" run in/empty.urdf
+bad URDF "not XML" run in/not_xml.urdf
+bad URDF "binary bytes" run in/binary.urdf
+bad URDF "truncated XML" run in/truncated.urdf
+bad URDF "root element is not robot" run in/not_robot.urdf
+bad URDF "one link, not a 3-RRS" run in/one_link.urdf
+bad URDF "a leg's passive joint missing" run in/no_leg3_passive.urdf
+bad URDF "zero joint axis" run in/zero_axis.urdf
+bad URDF "NaN in a joint origin" run in/nan_origin.urdf
+bad URDF "joint limits lower > upper" run in/limits_swapped.urdf
+bad URDF "one leg longer than the others" run in/unequal_legs.urdf
+bad URDF "zero-size collision box" run in/zero_box.urdf
+bad "URDF (mesh)" "collision mesh file missing" run in/missing_mesh.urdf
+bad "URDF (swz pose)" "missing file" pose in/nowhere.urdf --z 0.9
+bad SRDF "--srdf file missing" run --srdf in/nowhere.srdf
+bad SRDF "malformed XML" run --srdf in/malformed.srdf
+bad SRDF "disable_collisions names an unknown link" run --srdf in/unknown_link.srdf
+bad SRDF "ball_max_tilt not a number" run --srdf in/tilt_nan.srdf
+bad SRDF "ball_max_tilt above pi" run --srdf in/tilt_big.srdf
+bad SRDF "ball_max_tilt on a joint that is not a ball end" run --srdf in/tilt_not_ball.srdf
+bad "run options" "--z-step 0" run --z-step 0
+bad "run options" "--z-step negative" run --z-step -1mm
+bad "run options" "--z-step so fine that there are over 10^7 slices" run --z-step 1e-9
+bad "run options" "--z-min above --z-max" run --z-min 1 --z-max 0.5
+bad "run options" "--z-min NaN" run --z-min nan
+bad "run options" "--z-max infinite" run --z-max inf
+bad "run options" "--z-max 1e400 (overflows)" run --z-max 1e400
+bad "run options" "--angle-step 0" run --angle-step 0
+bad "run options" "--angle-step above 10 deg" run --angle-step 20deg
+bad "run options" "unknown unit" run --angle-step 1furlong
+bad "run options" "length unit for an angle" run --angle-step 1mm
+bad "run options" "no number" run --z-min deep
+bad "run options" "--max-radius 0" run --max-radius 0
+bad "run options" "--max-radius above 180 deg" run --max-radius 200deg
+bad "run options" "--branch unknown" run --branch sideways
+bad "run options" "--branch with two legs" run --branch out,in
+bad "run options" "--threads negative" run --threads -1
+bad "run options" "--threads not a number" run --threads many
+bad "run options" "--collision unknown" run --collision magic
+bad "run options" "--method unknown" run --method dfs
+bad "run options" "--cylinder-height negative" run --cylinder-height -1
+bad "run options" "--cylinder-radius 0" run --cylinder-radius 0
+bad "run options" "--out empty" run --out ""
+bad "run options" "unknown option" run --frobnicate
+bad "run options" "no subcommand" --z-step 1
+bad "run options" "estimated above the limit without --yes" run --max-estimate 1e-9 --threads 2
+bad "pose options" "--alpha NaN" pose --alpha nan --z 0.9
+bad "pose options" "--z 1e400" pose --z 1e400
+bad "pose options" "--branch unknown" pose --z 0.9 --branch sideways
+bad "pose options" "--scene with an unknown format" pose --z 0.9 --scene in/pose.xyz
+bad "collision-list options" "--samples negative" collision-list --samples -5
+bad "collision-list options" "--samples above 10^6" collision-list --samples 2000000
+bad "collision-list options" "--branch unknown" collision-list --samples 10 --branch sideways
+bad "collision-list options" "--max-tilt not an angle" collision-list --samples 10 --max-tilt wide
+bad "compare options" "--samples 0" compare --samples 0
+bad "compare options" "--max-tilt negative" compare --samples 10 --max-tilt -5
+bad "compare options" "--max-tilt unknown unit" compare --samples 10 --max-tilt 5furlong
+bad "path options" "--from with two values" path --from 0,0 --to 1,1,0.9 --results in/run
+bad "path options" "--from without --to" path --from 0,0,0.9 --results in/run
+bad "path options" "--poses and --from together" path --poses in/poses_one.csv --from 0,0,0.9 --to 1,1,0.9 --results in/run
+bad "path options" "--angle-step 0" path --from 0,0,0.7 --to 1,1,0.8 --angle-step 0 --results in/run
+bad "pose CSV (--poses)" "missing file" path --poses in/nowhere.csv --results in/run
+bad "pose CSV (--poses)" "empty file" path --poses in/poses_empty.csv --results in/run
+bad "pose CSV (--poses)" "wrong header" path --poses in/poses_header.csv --results in/run
+bad "pose CSV (--poses)" "a row with two values" path --poses in/poses_two_values.csv --results in/run
+bad "pose CSV (--poses)" "NaN" path --poses in/poses_nan.csv --results in/run
+bad "pose CSV (--poses)" "infinite z" path --poses in/poses_inf.csv --results in/run
+bad "pose CSV (--poses)" "unknown unit" path --poses in/poses_unit.csv --results in/run
+bad "pose CSV (--poses)" "a single pose" path --poses in/poses_one.csv --results in/run
+bad "results folder (swz path)" "missing folder" path --from 0,0,0.7 --to 1,1,0.8 --results in/nowhere
+bad "results folder (swz path)" "folder without slices.csv" path --from 0,0,0.7 --to 1,1,0.8 --results in/empty_dir
+bad "results folder (swz path)" "empty slices.csv" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_empty
+bad "results folder (swz path)" "no r_s3_deg / r_s2_deg column" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_no_radius
+bad "results folder (swz path)" "a radius that is text" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_text
+bad "results folder (swz path)" "a NaN radius" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_nan
+bad "results folder (swz path)" "a negative radius" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_negative
+bad "results folder (swz path)" "z_m decreasing" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_decreasing
+bad "results folder (swz path)" "a row with too few columns" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_short_row
+bad "resume folder (run --resume)" "folder without a run" run --resume in/empty_dir
+bad "resume folder (run --resume)" "missing folder" run --resume in/nowhere
+bad "resume folder (run --resume)" "a complete run" run --resume in/run
+
+# --- the document --------------------------------------------------------------------------------------
+doc="$tmp/bad_input.md"
+{
+  echo "# Bad input: every case tried, and what it gets"
+  echo
+  echo "Generated by \`tests/cli/bad_input_test.sh build/src/swz --write docs/bad_input.md\` (run from the repository"
+  echo "root); the \`bad_input\` test reruns every case and fails when this table is out of date. Each case"
+  echo "gets exit code 2, exactly one line on standard error, nothing on standard output, no file written or"
+  echo "changed, and ends within 60 s. The commands run in a scratch folder holding \`robots/\` (the shipped"
+  echo "robot, the default) and \`in/\` (the bad files, and \`in/run\`, a good small run). Interrupted runs"
+  echo "and \`--resume\` refusals of changed robots and state files: \`tests/resume_test.sh\`; the readers"
+  echo "under fuzzing: docs/reliability.md."
+  echo
+  echo "$count cases."
+  echo
+  echo "| input | case | command | exit | standard error |"
+  echo "| --- | --- | --- | ---: | --- |"
+  printf '%s' "$rows"
+} > "$doc"
+cd "$repo" || exit 1
+if [ "$mode" = "--write" ]; then
+  cp "$doc" "$3"
+  echo "wrote $3 ($count cases)"
+else
+  diff -u docs/bad_input.md "$doc" > "$tmp/doc.diff" && pass \
+    || { fail "docs/bad_input.md is out of date; regenerate it with: tests/cli/bad_input_test.sh build/src/swz --write docs/bad_input.md"; head -40 "$tmp/doc.diff"; }
+fi
+echo "bad_input: $count cases; $passes passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,262 @@
+// Meshes: reading (every format the robots may use), closedness, volume, containment, convexity, and
+// the shipped meshes of the Izmir robot.
+#include "swz/triangle_mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "input_error_matchers.h"
+#include "swz/error.h"
+#include "test_robots.h"
+
+namespace swz {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The closed cube [0, side]^3 as 8 corners and 12 outward triangles.
+void Cube(double side, std::vector<Eigen::Vector3d>* v, std::vector<std::array<int, 3>>* f) {
+  v->clear();
+  for (int c = 0; c < 8; ++c) v->emplace_back(c & 1 ? side : 0, c & 2 ? side : 0, c & 4 ? side : 0);
+  *f = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+        {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+}
+
+/// Writes the cube through assimp's exporter in `format_id` (one mesh, identity root).
+void ExportCube(double side, const std::string& format_id, const std::string& path) {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> f;
+  Cube(side, &v, &f);
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
+  scene.mNumMaterials = 1;
+  auto* mesh = new aiMesh();
+  mesh->mMaterialIndex = 0;
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  mesh->mNumVertices = static_cast<unsigned>(v.size());
+  mesh->mVertices = new aiVector3D[v.size()];
+  for (size_t i = 0; i < v.size(); ++i)
+    mesh->mVertices[i] =
+        aiVector3D(static_cast<float>(v[i].x()), static_cast<float>(v[i].y()), static_cast<float>(v[i].z()));
+  mesh->mNumFaces = static_cast<unsigned>(f.size());
+  mesh->mFaces = new aiFace[f.size()];
+  for (size_t i = 0; i < f.size(); ++i) {
+    mesh->mFaces[i].mNumIndices = 3;
+    mesh->mFaces[i].mIndices = new unsigned[3]{static_cast<unsigned>(f[i][0]), static_cast<unsigned>(f[i][1]),
+                                               static_cast<unsigned>(f[i][2])};
+  }
+  scene.mMeshes = new aiMesh* [1] { mesh };
+  scene.mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mRootNode->mNumMeshes = 1;
+  Assimp::Exporter exporter;
+  ASSERT_EQ(exporter.Export(&scene, format_id, path), AI_SUCCESS) << exporter.GetErrorString();
+}
+
+class MeshFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("swz_mesh_files_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(MeshFiles, EveryFormatReadsTheSameClosedCube) {
+  for (const auto& [format, name] :
+       std::vector<std::pair<std::string, std::string>>{{"stl", "cube.stl"},
+                                                        {"stlb", "cube_binary.stl"},
+                                                        {"obj", "cube.obj"},
+                                                        {"collada", "cube.dae"},
+                                                        {"ply", "cube.ply"}}) {
+    SCOPED_TRACE(name);
+    ExportCube(0.25, format, Path(name));
+    const auto mesh = LoadTriangleMesh(Path(name));
+    EXPECT_EQ(mesh->vertices_S.size(), 8u);  // STL's repeated corners merged
+    EXPECT_EQ(mesh->triangles.size(), 12u);
+    EXPECT_TRUE(mesh->closed()) << mesh->closed_defect;
+    EXPECT_EQ(mesh->orientation, 1);
+    EXPECT_TRUE(mesh->convex);
+    EXPECT_EQ(mesh->shell_seed_vertices.size(), 1u);
+    EXPECT_NEAR(MeshVolume_m3(*mesh), 0.25 * 0.25 * 0.25, 1e-12);
+    // Scaled, and mirrored (the orientation is kept by flipping the triangles).
+    EXPECT_NEAR(MeshVolume_m3(*LoadTriangleMesh(Path(name), {2, 3, 4})), 24 * 0.015625, 1e-12);
+    const auto mirrored = LoadTriangleMesh(Path(name), {-1, 1, 1});
+    EXPECT_EQ(mirrored->orientation, 1);
+    EXPECT_TRUE(MeshContainsPoint(*mirrored, {-0.1, 0.1, 0.1}));
+  }
+}
+
+/// A COLLADA file, as CAD tools write them, with one triangle (0,0,0), (1,0,0), (0,2,3) in file units.
+std::string ColladaTriangle(const std::string& unit_m, const std::string& up_axis) {
+  return R"(<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit name="u" meter=")" +
+         unit_m + R"("/><up_axis>)" + up_axis + R"(</up_axis></asset>
+<library_geometries><geometry id="g"><mesh>
+<source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 2 3</float_array><technique_common>
+<accessor source="#pa" count="3" stride="3"><param name="X" type="float"/><param name="Y" type="float"/>
+<param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><translate>0 0 1</translate>
+<instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
+TEST_F(MeshFiles, ColladaUnitAppliedUpAxisNot) {
+  // As in RViz and MoveIt: the unit scales the file's coordinates, the up axis does not turn them, and
+  // node transforms inside the file place its meshes.
+  for (const std::string up : {"Y_UP", "Z_UP", "X_UP"}) {
+    SCOPED_TRACE(up);
+    std::ofstream(Path("t.dae")) << ColladaTriangle("0.001", up);
+    const auto mesh = LoadTriangleMesh(Path("t.dae"));
+    ASSERT_EQ(mesh->vertices_S.size(), 3u);
+    EXPECT_TRUE(mesh->vertices_S[0].isApprox(Eigen::Vector3d(0, 0, 0.001)));
+    EXPECT_TRUE(mesh->vertices_S[1].isApprox(Eigen::Vector3d(0.001, 0, 0.001)));
+    EXPECT_TRUE(mesh->vertices_S[2].isApprox(Eigen::Vector3d(0, 0.002, 0.004)));
+    EXPECT_FALSE(mesh->closed());  // one triangle bounds nothing
+  }
+}
+
+TEST_F(MeshFiles, UnreadableFilesNameThePath) {
+  std::ofstream(Path("empty.stl")) << "solid x\nendsolid x\n";
+  std::ofstream(Path("junk.obj")) << "\x01\x02 not a mesh";
+  EXPECT_TRUE(
+      test::ThrowsInputError([&] { LoadTriangleMesh(Path("empty.stl")); },
+                             "empty\\.stl: (mesh has no triangles|cannot read mesh \\(assimp: .*\\))$"));
+  EXPECT_TRUE(
+      test::ThrowsInputError([&] { LoadTriangleMesh(Path("junk.obj")); },
+                             "junk\\.obj: (mesh has no triangles|cannot read mesh \\(assimp: .*\\))$"));
+  EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("missing.stl")); },
+                                     "missing\\.stl: cannot read mesh"));
+  ExportCube(1.0, "stl", Path("cube.stl"));
+  EXPECT_TRUE(test::ThrowsInputError(
+      [&] {
+        LoadTriangleMesh(Path("cube.stl"), {1, 0, 1});
+      },
+      "scale must be finite"));
+}
+
+TEST(TriangleMesh, OpenOrInconsistentSurfacesAreNotSolids) {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> f;
+  Cube(1, &v, &f);
+  auto open = f;
+  open.pop_back();
+  const auto hole = MakeTriangleMesh(v, open, "hole.stl");
+  EXPECT_FALSE(hole->closed());
+  EXPECT_NE(hole->closed_defect.find("used by 1 triangle"), std::string::npos) << hole->closed_defect;
+  EXPECT_TRUE(
+      test::ThrowsInputError([&] { MeshVolume_m3(*hole); }, "^hole\\.stl: mesh is not closed \\(edge .*"));
+  auto flipped = f;
+  std::swap(flipped[3][1], flipped[3][2]);
+  EXPECT_NE(MakeTriangleMesh(v, flipped, "f.stl")->closed_defect.find("not consistently oriented"),
+            std::string::npos);
+  // Inward-facing throughout is a solid all the same.
+  auto inward = f;
+  for (auto& t : inward) std::swap(t[1], t[2]);
+  const auto in = MakeTriangleMesh(v, inward, "in.stl");
+  EXPECT_TRUE(in->closed());
+  EXPECT_EQ(in->orientation, -1);
+  EXPECT_NEAR(MeshVolume_m3(*in), 1, 1e-15);
+  EXPECT_NEAR(WindingNumber(*in, {0.5, 0.5, 0.5}), 1, 1e-12);
+  EXPECT_TRUE(test::ThrowsInputError(
+      [&] {
+        MakeTriangleMesh(v, {{0, 1, 8}}, "bad.stl");
+      },
+      "index 8 out of range"));
+}
+
+TEST(TriangleMesh, TwoShellsHaveTwoSeeds) {
+  std::vector<Eigen::Vector3d> v, w;
+  std::vector<std::array<int, 3>> f, g;
+  Cube(1, &v, &f);
+  Cube(1, &w, &g);
+  for (auto& p : w) p += Eigen::Vector3d(3, 0, 0);
+  for (auto& t : g) t = {t[0] + 8, t[1] + 8, t[2] + 8};
+  v.insert(v.end(), w.begin(), w.end());
+  f.insert(f.end(), g.begin(), g.end());
+  const auto two = MakeTriangleMesh(v, f, "two.stl");
+  EXPECT_TRUE(two->closed());
+  EXPECT_EQ(two->shell_seed_vertices.size(), 2u);
+  EXPECT_FALSE(two->convex);
+  EXPECT_NEAR(MeshVolume_m3(*two), 2, 1e-15);
+}
+
+/// Is (y, z) in the I-section of the shipped passive link? (The exact oracle for its winding number.)
+struct ISection {
+  double w, h, tf, tw;
+  bool Contains(double y, double z) const {
+    if (std::abs(y) > w / 2 || std::abs(z) > h / 2) return false;
+    return std::abs(z) >= h / 2 - tf || std::abs(y) <= tw / 2;
+  }
+};
+
+TEST(ShippedMeshes, ClosedOutwardAndInsideTheirBoxes) {
+  for (const auto& entry : fs::directory_iterator(test::SourcePath("meshes"))) {
+    SCOPED_TRACE(entry.path().string());
+    const auto mesh = LoadTriangleMesh(entry.path().string());
+    EXPECT_TRUE(mesh->closed()) << mesh->closed_defect;
+    EXPECT_EQ(mesh->orientation, 1);
+    EXPECT_EQ(mesh->shell_seed_vertices.size(), 1u);
+    EXPECT_GT(MeshVolume_m3(*mesh), 0);
+  }
+}
+
+TEST(ShippedMeshes, PassiveLinkWindingNumberMatchesTheISection) {
+  const auto mesh =
+      LoadTriangleMesh(test::SourcePath("meshes/passive_link_i_section.stl"), {1e-3, 1e-3, 1e-3});
+  EXPECT_FALSE(mesh->convex);
+  // Its section from its vertices: flange width, depth; flange and web thickness from the distinct |y|, |z|.
+  std::set<double> ys, zs;
+  double length = 0;
+  for (const auto& v : mesh->vertices_S) {
+    ys.insert(std::abs(v.y()));
+    zs.insert(std::abs(v.z()));
+    length = std::max(length, 2 * std::abs(v.x()));
+  }
+  ASSERT_EQ(ys.size(), 2u);
+  ASSERT_EQ(zs.size(), 2u);
+  const ISection section{2 * *ys.rbegin(), 2 * *zs.rbegin(), *zs.rbegin() - *zs.begin(), 2 * *ys.begin()};
+  const double area = 2 * section.w * section.tf + (section.h - 2 * section.tf) * section.tw;
+  EXPECT_NEAR(MeshVolume_m3(*mesh), area * length, 1e-9 * area * length);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  int inside = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector3d p(u(rng) * length, u(rng) * section.w * 1.2 * 1.4, u(rng) * section.h * 1.4);
+    const bool expected = std::abs(p.x()) <= length / 2 && section.Contains(p.y(), p.z());
+    // Away from the surface only (within 1e-6 m the answer may go either way).
+    const double margin =
+        std::min({std::abs(std::abs(p.x()) - length / 2), std::abs(std::abs(p.y()) - section.w / 2),
+                  std::abs(std::abs(p.y()) - section.tw / 2), std::abs(std::abs(p.z()) - section.h / 2),
+                  std::abs(std::abs(p.z()) - (section.h / 2 - section.tf))});
+    if (margin < 1e-6) continue;
+    EXPECT_EQ(MeshContainsPoint(*mesh, p), expected) << p.transpose();
+    const double w = WindingNumber(*mesh, p);
+    EXPECT_NEAR(w, expected ? 1.0 : 0.0, 1e-9);
+    inside += expected;
+  }
+  EXPECT_GT(inside, 200);  // the sample does probe the inside
+}
+
+}  // namespace
+}  // namespace swz
