@@ -13,12 +13,14 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "collision/exact_predicates.h"
 #include "collision/tri_tri_intersect.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -132,6 +134,7 @@ void RunCollisionList(benchmark::State& state, CollisionBackend backend, const c
   const int num_pairs = static_cast<int>(checker.pairs().size());
   size_t i = 0;
   long long interfering = 0;
+  const std::uint64_t exact_before = collision::detail::PredicateCountsOfThisThread().exact;
   for (auto _ : state) {
     checker.SetBodyPoses(c.body_poses[i]);
     for (int k = 0; k < num_pairs; ++k) interfering += query(checker, k);
@@ -144,6 +147,10 @@ void RunCollisionList(benchmark::State& state, CollisionBackend backend, const c
   state.counters["per_pair"] = PerElement(num_pairs);
   state.counters[hits_name] =
       benchmark::Counter(static_cast<double>(interfering), benchmark::Counter::kAvgIterations);
+  // How often the triangle test's orientation predicates needed the exact computation (per pose).
+  state.counters["exact_predicates_per_pose"] = benchmark::Counter(
+      static_cast<double>(collision::detail::PredicateCountsOfThisThread().exact - exact_before),
+      benchmark::Counter::kAvgIterations);
 }
 
 /// One FCL boolean check of the whole collision list.

@@ -41,6 +41,15 @@ target_include_directories(swz
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp)
+# The exact predicates (CGAL) in an object library of their own: CGAL's compile flags (-frounding-math)
+# reach only that file, its libraries (GMP, MPFR) the link.
+add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp)
+target_include_directories(swz_exact_predicates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_exact_predicates PRIVATE Eigen3::Eigen CGAL::CGAL)
+target_compile_options(swz_exact_predicates PRIVATE ${SWZ_WARNINGS})
+set_target_properties(swz_exact_predicates PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_sources(swz PRIVATE $<TARGET_OBJECTS:swz_exact_predicates>)
+target_link_libraries(swz PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -38,13 +38,27 @@ target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DI
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
-# The paper's triangle test against CGAL's exact predicates (a test-only dependency).
-find_package(CGAL REQUIRED)
+# The paper's triangle test against CGAL's exact kernel.
 add_executable(swz_triangle_tests collision/tri_tri_intersect_test.cpp)
 target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
+
+# The same tests with the triangle test and its predicates built for this CPU with fused multiply-add
+# contraction (-march=native -ffp-contract=fast): the verdicts must not depend on compiler flags. One
+# target with one set of flags (Eigen's alignment must agree across its translation units).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-march=native -ffp-contract=fast" SWZ_HAS_MARCH_NATIVE)
+if(SWZ_HAS_MARCH_NATIVE AND NOT SWZ_SANITIZE)
+  add_executable(swz_triangle_tests_fma collision/tri_tri_intersect_test.cpp
+                 ${PROJECT_SOURCE_DIR}/src/collision/tri_tri_intersect.cpp
+                 ${PROJECT_SOURCE_DIR}/src/collision/exact_predicates.cpp)
+  target_include_directories(swz_triangle_tests_fma PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
+  target_compile_options(swz_triangle_tests_fma PRIVATE ${SWZ_WARNINGS} -march=native -ffp-contract=fast)
+  target_link_libraries(swz_triangle_tests_fma PRIVATE Eigen3::Eigen CGAL::CGAL GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(swz_triangle_tests_fma TEST_PREFIX fma. DISCOVERY_TIMEOUT 60)
+endif()
 
 # Every shipped robot passes urdfdom's own checker.
 find_program(CHECK_URDF check_urdf REQUIRED)

@@ -13,7 +13,7 @@ packages=(
   nlohmann-json3-dev                     # JSON summary and pose output
   libgtest-dev libgmock-dev              # test suite
   libbenchmark-dev                       # bench/ (optional)
-  libcgal-dev                            # exact test oracle for the triangle test
+  libcgal-dev                            # exact predicates of the triangle test; its exact test oracle
   libopenmpi-dev openmpi-bin             # swz sweep over MPI ranks (mpirun)
   python3-matplotlib                     # tools/plot_*.py
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "collision/exact_predicates.h"
+
 namespace swz::collision {
 namespace {
 
@@ -28,21 +30,17 @@ bool Verdict(Leaf leaf, bool verdict) {
 }
 
 // ---------------------------------------------------------------------------------------------------
-// Predicates. Cross() is written out so that its component k is evaluated exactly like Orient2D() of
-// the points projected along axis k (see Project()): a triangle's projected orientation is then
-// bit-for-bit the component of its normal, never zero when that component is not.
+// Predicates: exact signs (exact_predicates.h). Every decision below is a sign of Orient2D or Orient3D
+// of input coordinates (projections drop a coordinate, so they are input coordinates too) or a comparison
+// of input coordinates; there is no other arithmetic in a decision.
 
 Vector3d Cross(const Vector3d& u, const Vector3d& v) {
   return Vector3d(u.y() * v.z() - u.z() * v.y(), u.z() * v.x() - u.x() * v.z(),
                   u.x() * v.y() - u.y() * v.x());
 }
 
-double Dot(const Vector3d& u, const Vector3d& v) {
-  return u.x() * v.x() + u.y() * v.y() + u.z() * v.z();
-}
-
-double Orient3D(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
-  return Dot(Cross(b - a, c - a), d - a);
+int Orient3D(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
+  return Orient3DSign(a, b, c, d);
 }
 
 struct Vec2 {
@@ -50,8 +48,8 @@ struct Vec2 {
   double y;
 };
 
-double Orient2D(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+int Orient2D(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return Orient2DSign(a.x, a.y, b.x, b.y, c.x, c.y);
 }
 
 /// Index of the largest |n_i| (the lowest index on ties).
@@ -62,9 +60,33 @@ int DominantAxis(const Vector3d& n) {
 }
 
 /// Drops coordinate `axis`; keeps the next two in cyclic order, so that Orient2D of the projection of
-/// a, b, c equals component `axis` of (b - a) x (c - a).
+/// a, b, c is the sign of component `axis` of (b - a) x (c - a) (exactly, as real numbers).
 Vec2 Project(const Vector3d& p, int axis) {
   return {p[(axis + 1) % 3], p[(axis + 2) % 3]};
+}
+
+/// Exact sign of component `axis` of the normal (b - a) x (c - a).
+int NormalSign(const Vector3d& a, const Vector3d& b, const Vector3d& c, int axis) {
+  return Orient2D(Project(a, axis), Project(b, axis), Project(c, axis));
+}
+
+/// An axis along which the projection of plane abc is one to one: a component of the normal that is
+/// exactly nonzero, trying the components in decreasing order of the rounded normal `n_rounded`.
+/// -1 when a, b, c are collinear (exactly).
+int ProjectionAxis(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& n_rounded) {
+  const int first = DominantAxis(n_rounded);
+  const int second = std::abs(n_rounded[(first + 1) % 3]) >= std::abs(n_rounded[(first + 2) % 3])
+                         ? (first + 1) % 3
+                         : (first + 2) % 3;
+  for (const int axis : {first, second, 3 - first - second}) {
+    if (NormalSign(a, b, c, axis) != 0) return axis;
+  }
+  return -1;
+}
+
+/// a, b, c on one line (exactly).
+bool Collinear(const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+  return NormalSign(a, b, c, 0) == 0 && NormalSign(a, b, c, 1) == 0 && NormalSign(a, b, c, 2) == 0;
 }
 
 /// For three collinear points given by their coordinates (dims 2 or 3), the indices of the two
@@ -96,7 +118,7 @@ struct Hull2 {
 };
 
 Hull2 MakeHull2(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double o = Orient2D(a, b, c);
+  const int o = Orient2D(a, b, c);
   if (o > 0) return {3, {a, b, c}};
   if (o < 0) return {3, {a, c, b}};
   const std::array<Vec2, 3> p = {a, b, c};
@@ -114,14 +136,14 @@ bool SegmentMeetsTriangle2D(const Vec2& a, const Vec2& b, const std::array<Vec2,
     const Vec2& w = t[(i + 1) % 3];
     if (Orient2D(u, w, a) < 0 && Orient2D(u, w, b) < 0) return false;
   }
-  const double o0 = Orient2D(a, b, t[0]), o1 = Orient2D(a, b, t[1]), o2 = Orient2D(a, b, t[2]);
+  const int o0 = Orient2D(a, b, t[0]), o1 = Orient2D(a, b, t[1]), o2 = Orient2D(a, b, t[2]);
   return !((o0 > 0 && o1 > 0 && o2 > 0) || (o0 < 0 && o1 < 0 && o2 < 0));
 }
 
 /// Closed segments [a, b] and [c, d] (either may be a point).
 bool SegmentsMeet2D(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double o1 = Orient2D(a, b, c), o2 = Orient2D(a, b, d);
-  const double o3 = Orient2D(c, d, a), o4 = Orient2D(c, d, b);
+  const int o1 = Orient2D(a, b, c), o2 = Orient2D(a, b, d);
+  const int o3 = Orient2D(c, d, a), o4 = Orient2D(c, d, b);
   if ((o1 > 0 && o2 > 0) || (o1 < 0 && o2 < 0)) return false;
   if ((o3 > 0 && o4 > 0) || (o3 < 0 && o4 < 0)) return false;
   if (o1 == 0 && o2 == 0 && o3 == 0 && o4 == 0) {
@@ -212,7 +234,7 @@ bool VertexRegion(const Vec2& p1, const Vec2& q1, const Vec2& r1, const Vec2& P2
 bool TrianglesMeet2D(const std::array<Vec2, 3>& t1, const std::array<Vec2, 3>& t2) {
   const Vec2 &p1 = t1[0], &q1 = t1[1], &r1 = t1[2];
   const Vec2 &p2 = t2[0], &q2 = t2[1], &r2 = t2[2];
-  const double o_pq = Orient2D(p2, q2, p1), o_qr = Orient2D(q2, r2, p1), o_rp = Orient2D(r2, p2, p1);
+  const int o_pq = Orient2D(p2, q2, p1), o_qr = Orient2D(q2, r2, p1), o_rp = Orient2D(r2, p2, p1);
   if (o_pq >= 0) {
     if (o_qr >= 0) {
       if (o_rp >= 0) return Verdict(Leaf::kP1InsideT2, true);
@@ -243,11 +265,11 @@ Hull2 ProjectHull(const Triangle& t, int axis) {
 // ---------------------------------------------------------------------------------------------------
 // 3-D, proper triangles.
 
-bool StrictlyOneSide(const std::array<double, 3>& d) {
+bool StrictlyOneSide(const std::array<int, 3>& d) {
   return (d[0] > 0 && d[1] > 0 && d[2] > 0) || (d[0] < 0 && d[1] < 0 && d[2] < 0);
 }
 
-bool AllZero(const std::array<double, 3>& d) {
+bool AllZero(const std::array<int, 3>& d) {
   return d[0] == 0 && d[1] == 0 && d[2] == 0;
 }
 
@@ -262,15 +284,15 @@ struct Apex {
 /// neither all zero nor all strictly of one sign. Finds k and s = +-1 with s d[k] >= 0 and
 /// s d[k+1], s d[k+2] <= 0 so that both edges from vertex k meet the plane in one point each:
 /// if d[k] = 0 the other two must be nonzero, which rules out e.g. (0, 0, +) with k = 0.
-Apex FindApex(const std::array<double, 3>& d) {
+Apex FindApex(const std::array<int, 3>& d) {
   for (int k = 0; k < 3; ++k) {
-    const double a = d[k], b = d[(k + 1) % 3], c = d[(k + 2) % 3];
+    const int a = d[k], b = d[(k + 1) % 3], c = d[(k + 2) % 3];
     if (a > 0 && b <= 0 && c <= 0) return {k, true, false};
     if (a < 0 && b >= 0 && c >= 0) return {k, false, false};
   }
   // Only (0, +, +) and (0, -, -) up to rotation remain.
   for (int k = 0; k < 3; ++k) {
-    const double b = d[(k + 1) % 3], c = d[(k + 2) % 3];
+    const int b = d[(k + 1) % 3], c = d[(k + 2) % 3];
     if (d[k] == 0 && b > 0 && c > 0) return {k, false, true};
     if (d[k] == 0 && b < 0 && c < 0) return {k, true, true};
   }
@@ -281,23 +303,24 @@ Triangle Rotated(const Triangle& t, int k) {
   return {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
 }
 
-/// Coplanar proper triangles: 2-D test in the coordinate plane that drops the dominant axis of n_p.
+/// Coplanar proper triangles: 2-D test in a coordinate plane onto which p's plane projects one to one.
 bool CoplanarTrianglesIntersect(const Triangle& p, const Vector3d& n_p, const Triangle& q) {
-  const int axis = DominantAxis(n_p);
+  const int axis = ProjectionAxis(p[0], p[1], p[2], n_p);
   const Hull2 hp = ProjectHull(p, axis), hq = ProjectHull(q, axis);
   if (hp.size == 3 && hq.size == 3) return TrianglesMeet2D(hp.v, hq.v);
   return Verdict(Leaf::kCoplanarFlatProjection, HullsMeet2D(hp, hq));
 }
 
-/// Proper triangles p, q with normals n_p = (p1 - p0) x (p2 - p0), n_q likewise (both nonzero).
-bool ProperTrianglesIntersect(const Triangle& p, const Vector3d& n_p, const Triangle& q,
-                              const Vector3d& n_q) {
-  std::array<double, 3> dq, dp;
-  for (int i = 0; i < 3; ++i) dq[i] = Dot(n_p, q[i] - p[0]);  // = Orient3D(p0, p1, p2, q_i)
+/// Proper triangles p, q with rounded normals n_p = (p1 - p0) x (p2 - p0) and their planes (p0, p1, p2),
+/// (q0, q1, q2) for the orientation predicates.
+bool ProperTrianglesIntersect(const Triangle& p, const Vector3d& n_p, const Orient3DPlane& plane_p,
+                              const Triangle& q, const Orient3DPlane& plane_q) {
+  std::array<int, 3> dq, dp;
+  for (int i = 0; i < 3; ++i) dq[i] = plane_p.Side(q[i]);
   if (StrictlyOneSide(dq)) return Verdict(Leaf::kSeparatedByPlaneOfP, false);
-  for (int i = 0; i < 3; ++i) dp[i] = Dot(n_q, p[i] - q[0]);
+  for (int i = 0; i < 3; ++i) dp[i] = plane_q.Side(p[i]);
   if (StrictlyOneSide(dp)) return Verdict(Leaf::kSeparatedByPlaneOfQ, false);
-  // Exactly, either all of dq and dp vanish or none does; with rounding, trust either.
+  // Exact signs: either all of dq and dp vanish (coplanar) or none of the two triples does.
   if (AllZero(dq) || AllZero(dp)) return CoplanarTrianglesIntersect(p, n_p, q);
 
   // Rotate each triangle so that its apex comes first; swapping the last two vertices of the OTHER
@@ -321,19 +344,22 @@ bool ProperTrianglesIntersect(const Triangle& p, const Vector3d& n_p, const Tria
 // ---------------------------------------------------------------------------------------------------
 // 3-D, degenerate triangles.
 
-/// Convex hull of a triangle's vertices: a proper triangle (normal n != 0), a segment [a, b] or a point a.
+/// Convex hull of a triangle's vertices: a proper triangle, a segment [a, b] or a point a. n is the
+/// normal as rounded (it only orders the projection axes to try; ProjectionAxis decides exactly).
 struct Hull3 {
   int size = 0;  // 3, 2 or 1
   Triangle t{};
   Vector3d n = Vector3d::Zero();
+  Orient3DPlane plane;  ///< Of t, when size == 3.
 };
 
 Hull3 MakeHull3(const Vector3d& p1, const Vector3d& p2, const Vector3d& p3) {
   Hull3 h;
   h.t = {p1, p2, p3};
   h.n = Cross(p2 - p1, p3 - p1);
-  if (h.n.x() != 0 || h.n.y() != 0 || h.n.z() != 0) {
+  if (!Collinear(p1, p2, p3)) {
     h.size = 3;
+    h.plane = Orient3DPlane(p1, p2, p3);
     return h;
   }
   const auto [lo, hi] =
@@ -345,7 +371,7 @@ Hull3 MakeHull3(const Vector3d& p1, const Vector3d& p2, const Vector3d& p3) {
 }
 
 bool PointOnSegment(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
-  if (Cross(b - a, p - a) != Vector3d::Zero()) return false;
+  if (!Collinear(a, b, p)) return false;
   for (int k = 0; k < 3; ++k) {
     if (p[k] < std::min(a[k], b[k]) || p[k] > std::max(a[k], b[k])) return false;
   }
@@ -355,27 +381,29 @@ bool PointOnSegment(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
 /// Closed segments [a, b] and [c, d], a != b, c != d.
 bool SegmentsIntersect3D(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
   const Vector3d u = b - a;
-  const Vector3d n_c = Cross(u, c - a), n_d = Cross(u, d - a);
-  if (n_c == Vector3d::Zero() && n_d == Vector3d::Zero()) {
-    // One line: compare the intervals along the dominant axis of the direction.
+  const bool c_on_line = Collinear(a, b, c), d_on_line = Collinear(a, b, d);
+  if (c_on_line && d_on_line) {
+    // One line: compare the intervals along an axis where a and b differ (the rounded u is zero in a
+    // component exactly when a and b agree in it, so its dominant component is one).
     const int k = DominantAxis(u);
     const bool meet = std::max(std::min(a[k], b[k]), std::min(c[k], d[k])) <=
                       std::min(std::max(a[k], b[k]), std::max(c[k], d[k]));
     return Verdict(Leaf::kSegmentSegmentCollinear, meet);
   }
-  if (Dot(n_c, d - a) != 0) return Verdict(Leaf::kSegmentSegmentSkew, false);  // Orient3D(a, b, c, d)
-  // Coplanar: project along the dominant axis of the common plane's normal (a bijection of the plane).
-  const int axis = DominantAxis(n_c != Vector3d::Zero() ? n_c : n_d);
+  if (Orient3D(a, b, c, d) != 0) return Verdict(Leaf::kSegmentSegmentSkew, false);
+  // Coplanar: project along an axis onto which the common plane projects one to one.
+  const int axis =
+      c_on_line ? ProjectionAxis(a, b, d, Cross(u, d - a)) : ProjectionAxis(a, b, c, Cross(u, c - a));
   return Verdict(Leaf::kSegmentSegmentCoplanar,
                  SegmentsMeet2D(Project(a, axis), Project(b, axis), Project(c, axis), Project(d, axis)));
 }
 
 /// Closed segment [a, b] (a != b) against proper triangle t with normal n.
 bool SegmentTriangleIntersect3D(const Vector3d& a, const Vector3d& b, const Triangle& t, const Vector3d& n) {
-  const double da = Dot(n, a - t[0]), db = Dot(n, b - t[0]);
+  const int da = Orient3D(t[0], t[1], t[2], a), db = Orient3D(t[0], t[1], t[2], b);
   if ((da > 0 && db > 0) || (da < 0 && db < 0)) return Verdict(Leaf::kSegmentTriangleSameSide, false);
   if (da == 0 && db == 0) {
-    const int axis = DominantAxis(n);
+    const int axis = ProjectionAxis(t[0], t[1], t[2], n);
     Hull2 s;
     s.size = 2;
     s.v = {Project(a, axis), Project(b, axis), Project(b, axis)};
@@ -383,15 +411,14 @@ bool SegmentTriangleIntersect3D(const Vector3d& a, const Vector3d& b, const Tria
   }
   // Line ab crosses the plane at one point x of [a, b]. Orient3D(a, b, t_i, t_j) = ((b - a) . n_hat) *
   // (twice the signed area of x t_i t_j), so x is in closed t iff the three have one sign (or vanish).
-  const double v0 = Orient3D(a, b, t[0], t[1]), v1 = Orient3D(a, b, t[1], t[2]),
-               v2 = Orient3D(a, b, t[2], t[0]);
+  const int v0 = Orient3D(a, b, t[0], t[1]), v1 = Orient3D(a, b, t[1], t[2]), v2 = Orient3D(a, b, t[2], t[0]);
   return Verdict(Leaf::kSegmentTriangleCrossing,
                  (v0 >= 0 && v1 >= 0 && v2 >= 0) || (v0 <= 0 && v1 <= 0 && v2 <= 0));
 }
 
 bool PointInTriangle3D(const Vector3d& p, const Triangle& t, const Vector3d& n) {
-  if (Dot(n, p - t[0]) != 0) return Verdict(Leaf::kPointTriangle, false);
-  const int axis = DominantAxis(n);
+  if (Orient3D(t[0], t[1], t[2], p) != 0) return Verdict(Leaf::kPointTriangle, false);
+  const int axis = ProjectionAxis(t[0], t[1], t[2], n);
   Hull2 s;
   s.size = 1;
   s.v = {Project(p, axis), Project(p, axis), Project(p, axis)};
@@ -412,6 +439,16 @@ bool DegenerateHullsIntersect(const Hull3& h1, const Hull3& h2) {
                         : Verdict(Leaf::kPointSegment, PointOnSegment(c, a, b));
   }
   return Verdict(Leaf::kPointPoint, a == c);
+}
+
+/// TrianglesIntersect on prepared hulls (their planes computed once for many pairs).
+bool HullsIntersect(const Hull3& hp, const Hull3& hq) {
+  if (hp.size == 3 && hq.size == 3) return ProperTrianglesIntersect(hp.t, hp.n, hp.plane, hq.t, hq.plane);
+  return hp.size >= hq.size ? DegenerateHullsIntersect(hp, hq) : DegenerateHullsIntersect(hq, hp);
+}
+
+Hull3 MakeHull3(const Triangle& t) {
+  return MakeHull3(t[0], t[1], t[2]);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -472,19 +509,20 @@ Aabb BoundsOf(const Triangle& t) {
   return box;
 }
 
-/// p_W in the closed box (X_WB, half_extents).
+/// p_W in the closed box (X_WB, half_extents) grown by kContainmentSlack (relative to the box's scale):
+/// conservative, the frame change rounds (see BoxesInterfereByTriangles).
 bool PointInBox(const Vector3d& p_W, const Eigen::Isometry3d& X_WB, const Vector3d& half_extents) {
   const Vector3d p_B = X_WB.linear().transpose() * (p_W - X_WB.translation());
-  return (p_B.cwiseAbs().array() <= half_extents.array()).all();
+  const double scale = std::max(
+      {1.0, half_extents.maxCoeff(), X_WB.translation().cwiseAbs().maxCoeff(), p_W.cwiseAbs().maxCoeff()});
+  return (p_B.cwiseAbs().array() <= half_extents.array() + kContainmentSlack * scale).all();
 }
 
 }  // namespace
 
 bool TrianglesIntersect(const Vector3d& p1, const Vector3d& p2, const Vector3d& p3, const Vector3d& q1,
                         const Vector3d& q2, const Vector3d& q3) {
-  const Hull3 hp = MakeHull3(p1, p2, p3), hq = MakeHull3(q1, q2, q3);
-  if (hp.size == 3 && hq.size == 3) return ProperTrianglesIntersect(hp.t, hp.n, hq.t, hq.n);
-  return hp.size >= hq.size ? DegenerateHullsIntersect(hp, hq) : DegenerateHullsIntersect(hq, hp);
+  return HullsIntersect(MakeHull3(p1, p2, p3), MakeHull3(q1, q2, q3));
 }
 
 std::array<Triangle, 12> BoxSurfaceTriangles(const Eigen::Isometry3d& X_WB, const Vector3d& half_extents) {
@@ -505,9 +543,12 @@ BoxPairVerdict BoxesInterfereByTriangles(const Eigen::Isometry3d& X_WA, const Ve
 
   const std::array<Triangle, 12> tri_a = TrianglesFromCorners(corners_a),
                                  tri_b = TrianglesFromCorners(corners_b);
+  std::array<Hull3, 12> hulls_b;
+  for (int j = 0; j < 12; ++j) hulls_b[j] = MakeHull3(tri_b[j]);
   for (const Triangle& s : tri_a) {
-    for (const Triangle& t : tri_b) {
-      if (TrianglesIntersect(s, t)) {
+    const Hull3 hull_s = MakeHull3(s);
+    for (const Hull3& hull_t : hulls_b) {
+      if (HullsIntersect(hull_s, hull_t)) {
         verdict.surfaces_intersect = true;
         return verdict;
       }

@@ -4,19 +4,20 @@
 //
 // Contract common to every function here:
 //  * Triangles are closed: touching at a single point or along an edge counts as intersecting.
-//  * Degenerate triangles are allowed. A triangle whose edge vectors have an exactly zero cross
-//    product (in double arithmetic) is replaced by the convex hull of its vertices: the segment
-//    between its two extreme vertices, or a point when all three coincide. It then intersects
-//    whatever that segment or point touches. No NaN is ever produced from such input.
-//  * Predicates are signs of 2x2 and 3x3 determinants evaluated in plain double arithmetic, with no
-//    tolerance and no division. They are exact, and so is every verdict, when all coordinates are
-//    integer multiples of one power of two 2^-k with magnitude below 2^(15-k) (small integers, or
-//    dyadic rationals with few bits: e.g. a 1/16 grid in (-2048, 2048)): every product and sum in a
-//    determinant is then representable. Otherwise they are approximate: a sign can come out wrong
-//    only when the determinant is within rounding error of zero (a vertex within ~1e-16, relative,
-//    of the other triangle's plane, or of an edge's line in the coplanar case), and only in such
-//    near-degenerate configurations can a verdict be wrong.
-//  * Coordinates must be finite and below ~1e50 in magnitude (the determinants must not overflow).
+//  * Degenerate triangles are allowed. A triangle whose vertices are collinear (exactly) is replaced by
+//    the convex hull of its vertices: the segment between its two extreme vertices, or a point when all
+//    three coincide. It then intersects whatever that segment or point touches. No NaN is ever produced.
+//  * Exact: every verdict of TrianglesIntersect is the exact answer for the given doubles, for every
+//    finite input (no size limit, no tolerance): each decision is the sign of an orientation
+//    determinant of input coordinates, evaluated by exact predicates (exact_predicates.h: a proven
+//    floating-point filter, then CGAL's exact predicates), or a comparison of input coordinates. So the
+//    verdict does not depend on the order of the triangles or of their vertices, nor on compiler flags
+//    (FMA contraction included); degenerate triangles are the segment or point they span, exactly.
+//  * The box and mesh wrappers are exact for the world coordinates of the corners and vertices that they
+//    compute from the poses (the AABB pre-checks compare those same coordinates). One step rounds: the
+//    containment test of BoxesInterfereByTriangles (a corner brought into the other box's frame) accepts
+//    points up to kContainmentSlack times the scale beyond the box, so that it never answers "free" for
+//    a box inside another; it can answer "interferes" for boxes apart by less than that.
 #pragma once
 
 #include <array>
@@ -27,12 +28,16 @@
 
 namespace swz::collision {
 
+/// Tolerance of the containment step of BoxesInterfereByTriangles, relative to max(1, the magnitudes of
+/// the coordinates and half extents involved): far above the rounding of a frame change (~1e-16).
+inline constexpr double kContainmentSlack = 1e-12;
+
 /// A triangle as three vertices. Orientation does not matter to the intersection tests.
 using Triangle = std::array<Eigen::Vector3d, 3>;
 
 /// True iff closed triangle (p1, p2, p3) and closed triangle (q1, q2, q3) share at least one point.
-/// Symmetric in the two triangles and invariant under any reordering of either's vertices (for exact
-/// input; see above).
+/// Symmetric in the two triangles and invariant under any reordering of either's vertices (exact; see
+/// above).
 /// Non-coplanar triangles: the paper's interval test on the line where the two planes meet, decided
 /// by two orientation predicates after a rotation and swap of each triangle's vertices.
 /// Coplanar triangles: projection onto the coordinate plane that drops the dominant axis of the
@@ -68,8 +73,8 @@ struct BoxPairVerdict {
 /// conservative, that returns "no interference" early when they are apart). If no pair meets, one box
 /// may still contain the other, which surface triangles cannot see: A is inside B iff a corner of A
 /// lies in the closed box B (a corner, not the centre: the centre of A lies in B also when a small B
-/// sits inside A). Exactness as stated at the top of this file, for the world coordinates of the
-/// corners as computed from the poses (exact e.g. for 90-degree rotations and dyadic translations).
+/// sits inside A). Exact for the world coordinates of the corners as computed from the poses, but for
+/// the containment step, conservative by kContainmentSlack (see the top of this file).
 /// Throws std::invalid_argument on negative or non-finite half extents.
 BoxPairVerdict BoxesInterfereByTriangles(const Eigen::Isometry3d& X_WA, const Eigen::Vector3d& half_a,
                                          const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half_b);

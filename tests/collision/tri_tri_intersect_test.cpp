@@ -9,6 +9,8 @@
 // oracle for proper pairs we use "some edge of one meets the other" with CGAL's segment-triangle test.
 #include "collision/tri_tri_intersect.h"
 
+#include "collision/exact_predicates.h"
+
 #include <gtest/gtest.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -508,19 +510,209 @@ TEST(TrianglesIntersect, NearlyCoplanarAgreesWithOracle) {
   EXPECT_LT(intersecting, cases);
 }
 
-TEST(TrianglesIntersect, FlatProjectionFallback) {
-  // Inexact input whose plane tests underflow to zero: P is taken as coplanar with a tiny Q whose
-  // projection along P's dominant axis is flat. The fallback must still answer like the oracle.
+TEST(TrianglesIntersect, FlatProjectionLeafIsUnreachableWithExactPredicates) {
+  // With rounded predicates these tiny triangles were taken as coplanar with p although they are not,
+  // and the projection of p came out flat. The exact predicates see them as they are.
   const Triangle p = {V(0, 0, 0), V(1, 0, 0), V(0, 0, 1e-150)};
   const Triangle touching = {V(0, 0, 0), V(1e-100, 0, 0), V(0, 1e-100, 0)};
   const Triangle apart = {V(-2e-100, 0, 0), V(-1e-100, 0, 0), V(-2e-100, 1e-100, 0)};
   ScopedTally tally;
-  EXPECT_TRUE(TrianglesIntersect(p, touching));
-  EXPECT_FALSE(TrianglesIntersect(p, apart));
-  EXPECT_EQ(tally.Hits(Leaf::kCoplanarFlatProjection, true), 1u) << tally.Table();
-  EXPECT_EQ(tally.Hits(Leaf::kCoplanarFlatProjection, false), 1u) << tally.Table();
+  EXPECT_EQ(PermutationMismatches(p, touching, OracleIntersect(p, touching)), 0);
+  EXPECT_EQ(PermutationMismatches(p, apart, OracleIntersect(p, apart)), 0);
   EXPECT_TRUE(OracleIntersect(p, touching));
   EXPECT_FALSE(OracleIntersect(p, apart));
+  EXPECT_EQ(
+      tally.Hits(Leaf::kCoplanarFlatProjection, true) + tally.Hits(Leaf::kCoplanarFlatProjection, false), 0u);
+}
+
+// -------------------------------------------------------------------------------------------------
+// Exactness: public cases that break Devillers-Guigue in doubles, and adversarial families, against CGAL's
+// exact answer, in all 72 orderings.
+
+/// Every pair of faces of a mesh (rows of V, triangles as index triples), all orderings.
+int MeshPairMismatches(const std::vector<Vector3d>& v, const std::vector<std::array<int, 3>>& f, int* pairs) {
+  int mismatches = 0;
+  for (size_t i = 0; i < f.size(); ++i) {
+    for (size_t j = i + 1; j < f.size(); ++j) {
+      const Triangle a = {v[f[i][0]], v[f[i][1]], v[f[i][2]]}, b = {v[f[j][0]], v[f[j][1]], v[f[j][2]]};
+      mismatches += PermutationMismatches(a, b, OracleIntersect(a, b));
+      ++*pairs;
+    }
+  }
+  return mismatches;
+}
+
+TEST(TrianglesIntersectExact, PublicCasesFromBugThreads) {
+  int pairs = 0, mismatches = 0;
+  // libigl issue #2381: a twice-subdivided triangle (coplanar faces sharing edges and vertices) in which
+  // fast_find_self_intersections reported 5 intersecting pairs of non-adjacent faces (there are none).
+  const std::vector<Vector3d> v2381 = {V(0.280039012432098, 0.82766300439834595, 0.46377500891685502),
+                                       V(0.33890101313590998, 0.78804200887680098, 0.48812699317932101),
+                                       V(0.31805300712585399, 0.76836401224136397, 0.49308800697326699),
+                                       V(0.30947001278400399, 0.80785250663757346, 0.47595100104808802),
+                                       V(0.299046009778976, 0.79801350831985496, 0.47843150794506101),
+                                       V(0.32847701013088199, 0.77820301055908248, 0.490607500076294),
+                                       V(0.29475451260805097, 0.81775775551795971, 0.46986300498247152),
+                                       V(0.28954251110553697, 0.81283825635910045, 0.47110325843095802),
+                                       V(0.32418551295995701, 0.79794725775718722, 0.48203899711370451),
+                                       V(0.33368901163339598, 0.78312250971794173, 0.48936724662780751),
+                                       V(0.30854950845241502, 0.78318876028060946, 0.485759757459164),
+                                       V(0.32326500862836799, 0.77328351140022322, 0.4918477535247805),
+                                       V(0.30425801128148999, 0.80293300747871421, 0.47719125449657451),
+                                       V(0.31897351145744302, 0.79302775859832797, 0.48327925056219101),
+                                       V(0.31376150995492902, 0.78810825943946872, 0.4845195040106775)};
+  const std::vector<std::array<int, 3>> f2381 = {
+      {2, 11, 10}, {1, 8, 9},  {0, 7, 6},  {3, 12, 13}, {5, 14, 11},  {3, 13, 8}, {4, 12, 7}, {4, 14, 12},
+      {4, 10, 14}, {5, 9, 13}, {3, 6, 12}, {5, 13, 14}, {14, 10, 11}, {13, 9, 8}, {12, 6, 7}, {14, 13, 12}};
+  mismatches += MeshPairMismatches(v2381, f2381, &pairs);
+  // libigl PR #2382 ("breaks Devillers' code in doubles"): two faces, a false positive.
+  const std::vector<Vector3d> v2382 = {V(0.39234799146652199, 0.38443601131439198, 0.44744500517845198),
+                                       V(0.38924700021743752, 0.385637506842613, 0.45762349665164948),
+                                       V(0.38700349628925301, 0.38789276033639897, 0.45634675025939975),
+                                       V(0.39079749584197976, 0.38503675907850249, 0.45253425091505073),
+                                       V(0.38769650459289529, 0.38623825460672351, 0.46271274238824822),
+                                       V(0.39279749989509577, 0.37299175560474374, 0.45553924888372399)};
+  mismatches += MeshPairMismatches(v2382, {{0, 3, 2}, {1, 5, 4}}, &pairs);
+  // benardp/contours issue #1 (the code the paper cites): disjoint, reported intersecting.
+  const Triangle c1 = {V(12.3015, -0.253368, 5.49101), V(18.6765, -2.55337, 4.91756),
+                       V(12.3015, -2.55337, 4.91756)};
+  const Triangle c2 = {V(-11.9885, -0.253368, 5.49101), V(1.61448, -0.253368, 5.49101),
+                       V(1.61448, -2.55337, 4.91756)};
+  EXPECT_FALSE(OracleIntersect(c1, c2));
+  mismatches += PermutationMismatches(c1, c2, false);
+  ++pairs;
+  // llnl/axom issue #152: coplanar triangles sharing a vertex, 6 of 36 orderings wrong there.
+  const Triangle a1 = {V(76.648, 54.6752, 15.0012), V(76.648, 54.6752, 14.5542), V(76.582, 54.6752, 14.7879)};
+  const Triangle a2 = {V(76.6252, 54.6752, 14.892), V(76.582, 54.6752, 14.7879),
+                       V(76.5617, 54.6752, 14.7929)};
+  EXPECT_TRUE(OracleIntersect(a1, a2));
+  mismatches += PermutationMismatches(a1, a2, true);
+  ++pairs;
+  // BrunoLevy/geogram issue #10: nearly coplanar, disjoint.
+  const Triangle g1 = {V(1898.68, 775, 1158.48), V(2000, 775, 1166.7), V(1898.68, 675, 1148.6)};
+  const Triangle g2 = {V(1966.41, 675, 1163.79), V(1971.63, 675, 1166.95), V(1967.56, 684.554, 1166.67)};
+  mismatches += PermutationMismatches(g1, g2, OracleIntersect(g1, g2));
+  ++pairs;
+  // erich666/jgt-code issue #10 (Guigue's own code): faces sharing an edge, and one off the plane.
+  const Vector3d A(-2.000000000000000000000000e+02, -7.661661997582373651027865e+00,
+                   1.107006972331142975463081e+02);
+  const Vector3d B(-2.000000000000000000000000e+02, -1.532332399516475796019677e+01,
+                   1.214013944662285808817614e+02);
+  const Vector3d C(-2.000000000000000000000000e+02, -1.041705198583709623960658e+01,
+                   1.221265882878931563482183e+02);
+  const Vector3d E(-2.000147534839701108921872e+02, -5.208525992918542790732772e+00,
+                   1.110632941439465781741092e+02);
+  mismatches += PermutationMismatches({A, B, C}, {B, E, C}, OracleIntersect({A, B, C}, {B, E, C}));
+  ++pairs;
+  EXPECT_EQ(mismatches, 0) << "over " << pairs << " pairs x 72 orderings";
+  std::cout << "public cases: " << pairs << " pairs x 72 orderings, " << mismatches << " mismatches\n";
+}
+
+/// The double nearest to the point of barycentric coordinates (u, v, 1 - u - v) of t.
+Vector3d RoundedBarycentric(const Triangle& t, double u, double v) {
+  return u * t[0] + v * t[1] + (1 - u - v) * t[2];
+}
+
+TEST(TrianglesIntersectExact, AdversarialFamiliesAgreeWithCgalInEveryOrder) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  std::uniform_int_distribution<int> pick(0, 2);
+  auto random_point = [&](double scale) {
+    const double x = sym(rng), y = sym(rng), z = sym(rng);
+    return Vector3d(scale * x, scale * y, scale * z);
+  };
+  auto random_triangle = [&](double scale) {
+    return Triangle{random_point(scale), random_point(scale), random_point(scale)};
+  };
+  std::map<std::string, std::array<int, 3>> tally;  // family -> pairs, intersecting, mismatches
+  auto check = [&](const std::string& family, const Triangle& p, const Triangle& q, bool all_orderings) {
+    const bool expected = OracleIntersect(p, q);
+    int mismatches = 0;
+    if (all_orderings) {
+      mismatches = PermutationMismatches(p, q, expected);
+    } else {
+      const auto op = Orderings(p), oq = Orderings(q);
+      const Triangle& a = op[pick(rng) * 2 % 6];
+      const Triangle& b = oq[pick(rng)];
+      mismatches = (TrianglesIntersect(a, b) != expected) + (TrianglesIntersect(b, a) != expected);
+    }
+    auto& t = tally[family];
+    ++t[0];
+    t[1] += expected;
+    t[2] += mismatches;
+    if (mismatches > 0 && t[2] == mismatches) {
+      ADD_FAILURE() << family << ": " << Describe(p) << "| " << Describe(q) << " expected " << expected;
+    }
+  };
+  int n = 0;
+  // 1. A vertex of q rounded onto p's face (barycentric, inside, on an edge, at a vertex), q random.
+  for (int i = 0; i < 30000; ++i, ++n) {
+    const Triangle p = random_triangle(1);
+    double u = unit(rng), v = unit(rng);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const int where = i % 4;  // interior, edge v = 0, edge u + v = 1, vertex
+    if (where == 1) v = 0;
+    if (where == 2) v = 1 - u;
+    if (where == 3) u = 1, v = 0;
+    Triangle q = random_triangle(1);
+    q[0] = RoundedBarycentric(p, u, v);
+    check("vertex rounded onto face/edge/vertex", p, q, n % 10 == 0);
+  }
+  // 2. Nearly coplanar: q in p's plane, one vertex lifted by a relative offset of 1e-18 .. 1e-12.
+  for (int i = 0; i < 30000; ++i, ++n) {
+    const Triangle p = random_triangle(1);
+    const Vector3d normal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    Triangle q;
+    for (int k = 0; k < 3; ++k) q[k] = RoundedBarycentric(p, 1.6 * sym(rng), 1.6 * sym(rng));
+    const double offset = std::pow(10.0, -18 + 6 * unit(rng)) * (i % 2 ? 1 : -1);
+    q[pick(rng)] += offset * normal;
+    check("nearly coplanar, offset 1e-18..1e-12", p, q, n % 10 == 0);
+  }
+  // 3. Coplanar as doubles: both in the plane z = c (c random), or sharing an edge or a vertex (mesh faces).
+  for (int i = 0; i < 20000; ++i, ++n) {
+    Triangle p = random_triangle(1), q = random_triangle(1);
+    if (i % 3 == 0) {
+      const double c = sym(rng);
+      for (Vector3d& x : p) x.z() = c;
+      for (Vector3d& x : q) x.z() = c;
+    } else if (i % 3 == 1) {
+      q[0] = p[1];
+      q[1] = p[0];  // shared edge, opposite orientation as in a mesh
+    } else {
+      q[0] = p[pick(rng)];  // shared vertex
+    }
+    check("coplanar / shared edge / shared vertex", p, q, n % 10 == 0);
+  }
+  // 4. Huge and tiny coordinates: scales 1e-300 .. 1e300, with vertices rounded onto the other's edges.
+  for (int i = 0; i < 20000; ++i, ++n) {
+    const double scale = std::pow(10.0, -300 + 600 * unit(rng));
+    const Triangle p = random_triangle(scale);
+    Triangle q = random_triangle(scale);
+    if (i % 2) q[0] = RoundedBarycentric(p, unit(rng), 0);
+    check("huge and tiny (1e-300..1e300)", p, q, n % 10 == 0);
+  }
+  // 5. Degenerate triangles: collinear as rounded, repeated vertices, against triangles and each other.
+  for (int i = 0; i < 10000; ++i, ++n) {
+    const Triangle p = random_triangle(1);
+    Triangle q;
+    const Vector3d a = RoundedBarycentric(p, unit(rng), 0), b = RoundedBarycentric(p, 0, unit(rng));
+    q = {a, b, (i % 2) ? a : 0.5 * (a + b)};
+    check("degenerate (segments, points)", p, q, n % 10 == 0);
+  }
+  int mismatches = 0, pairs = 0;
+  for (const auto& [family, t] : tally) {
+    std::cout << family << ": " << t[0] << " pairs, " << t[1] << " intersecting, " << t[2] << " mismatches\n";
+    EXPECT_GT(t[1], 0) << family << " never intersects";
+    EXPECT_LT(t[1], t[0]) << family << " always intersects";
+    mismatches += t[2];
+    pairs += t[0];
+  }
+  const detail::PredicateCounts counts = detail::PredicateCountsOfThisThread();
+  std::cout << "adversarial: " << pairs << " pairs (one in ten in all 72 orderings), " << mismatches
+            << " mismatches; exact fallbacks of the orientation predicates: " << counts.exact << "\n";
+  EXPECT_GE(pairs, 100000);
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(counts.exact, 0u);  // the families do reach the exact fallback
 }
 
 // -------------------------------------------------------------------------------------------------
