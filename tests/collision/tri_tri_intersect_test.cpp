@@ -807,6 +807,32 @@ TEST(BoxSurfaceTriangles, OutwardAndClosed) {
   EXPECT_THROW(BoxesInterfereByTriangles(X_WB, V(1, 1, NAN), X_WB, half), std::invalid_argument);
 }
 
+TEST(BoxesInterfereByTriangles, NestedBoxWithACornerJustInsideIsNeverFree) {
+  // A small rotated box inside a big one, moved so that its farthest corner lies within 1e-15 (relative)
+  // of the big box's face, from inside: the surfaces do not meet, so only the containment step can see
+  // the interference, and it rounds (a frame change). Its stated slack must keep it conservative.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> sym(-1, 1);
+  int checked = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(3 * sym(rng), Vector3d(sym(rng), sym(rng), sym(rng)).normalized())
+            .toRotationMatrix();
+    const Vector3d half_small(0.1, 0.05, 0.02), half_big(1, 1, 1);
+    // The small box's extent along +x in W, and a centre that puts its farthest corner at x = 1 - d.
+    const double extent_x = (R.cwiseAbs() * half_small).x();
+    const double d = std::ldexp(1.0, -54 + static_cast<int>(3 * sym(rng)));  // 2^-56 .. 2^-52
+    const Eigen::Isometry3d X_small = Pose(R, V(1 - d - extent_x, 0.3 * sym(rng), 0.3 * sym(rng)));
+    const BoxPairVerdict a =
+        BoxesInterfereByTriangles(Eigen::Isometry3d::Identity(), half_big, X_small, half_small);
+    const BoxPairVerdict b =
+        BoxesInterfereByTriangles(X_small, half_small, Eigen::Isometry3d::Identity(), half_big);
+    EXPECT_TRUE(a.interferes() && b.interferes()) << "n = " << n << ", d = " << d;
+    checked += !a.surfaces_intersect;  // the cases where containment alone decides
+  }
+  EXPECT_GT(checked, 300);
+}
+
 TEST(BoxesInterfereByTriangles, TouchingAndContainedBoxes) {
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   const Vector3d unit(1, 1, 1);

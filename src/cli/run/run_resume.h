@@ -17,8 +17,7 @@ namespace swz::cli {
 nlohmann::json NewResumeInfo(const RunArguments& args, const RobotModel& model);
 
 /// What --resume DIR read from DIR/summary.json.
-// NOLINTNEXTLINE(bugprone-exception-escape): false positive, nlohmann::json's noexcept members analysed as
-// throwing
+// NOLINTNEXTLINE(bugprone-exception-escape): false positive, json's noexcept members seen as throwing
 struct ResumeState {
   nlohmann::json info;  ///< The "resume" object, stored again unchanged if the run stops once more.
   std::string summary_path;
