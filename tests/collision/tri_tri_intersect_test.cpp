@@ -822,11 +822,16 @@ TEST(BoxesInterfereByTriangles, NestedBoxWithACornerJustInsideIsNeverFree) {
     // The small box's extent along +x in W, and a centre that puts its farthest corner at x = 1 - d.
     const double extent_x = (R.cwiseAbs() * half_small).x();
     const double d = std::ldexp(1.0, -54 + static_cast<int>(3 * sym(rng)));  // 2^-56 .. 2^-52
-    const Eigen::Isometry3d X_small = Pose(R, V(1 - d - extent_x, 0.3 * sym(rng), 0.3 * sym(rng)));
-    const BoxPairVerdict a =
-        BoxesInterfereByTriangles(Eigen::Isometry3d::Identity(), half_big, X_small, half_small);
-    const BoxPairVerdict b =
-        BoxesInterfereByTriangles(X_small, half_small, Eigen::Isometry3d::Identity(), half_big);
+    const Eigen::Isometry3d X_BigSmall = Pose(R, V(1 - d - extent_x, 0.3 * sym(rng), 0.3 * sym(rng)));
+    // The pair placed in W by a random rotation, so that every corner is rounded and the frame change
+    // of the containment step rounds too.
+    const Eigen::Isometry3d X_WBig =
+        Pose(Eigen::AngleAxisd(3 * sym(rng), Vector3d(sym(rng), sym(rng), sym(rng)).normalized())
+                 .toRotationMatrix(),
+             V(sym(rng), sym(rng), sym(rng)));
+    const Eigen::Isometry3d X_WSmall = X_WBig * X_BigSmall;
+    const BoxPairVerdict a = BoxesInterfereByTriangles(X_WBig, half_big, X_WSmall, half_small);
+    const BoxPairVerdict b = BoxesInterfereByTriangles(X_WSmall, half_small, X_WBig, half_big);
     EXPECT_TRUE(a.interferes() && b.interferes()) << "n = " << n << ", d = " << d;
     checked += !a.surfaces_intersect;  // the cases where containment alone decides
   }
