@@ -150,7 +150,6 @@ class PoseEvaluator {
   /// Where the comparison of the two backends goes (CollisionBackend::kBoth); null: nowhere.
   void SetCrossCheck(CrossCheckStats* stats) { cross_check_ = stats; }
   long long evaluations() const { return evaluations_; }
-  const RobotModel& model() const { return model_; }
 
  private:
   void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, PoseVerdict* point,

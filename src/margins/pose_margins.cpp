@@ -37,6 +37,35 @@ double JointRate(JointKind kind, const MotionRates& rates) {
   return HUGE_VAL;
 }
 
+/// The smallest leg distance margin (m) of a solved pose, and which leg and which end of its reach.
+struct LegMargin {
+  double margin_m = HUGE_VAL;
+  LimitKind limit = LimitKind::kNone;
+  int leg = -1;
+};
+LegMargin SmallestLegMargin(const RobotModel& model, const PoseSolution& s) {
+  const double l = model.active_length_m, r = model.passive_length_m;
+  LegMargin m;
+  for (int i = 0; i < 3; ++i) {
+    const double d = s.legs[i].distance_m;
+    const double to_stretched = (l + r) - d, to_folded = d - std::abs(l - r);
+    if (to_stretched < m.margin_m) m = {to_stretched, LimitKind::kLegStretched, i};
+    if (to_folded < m.margin_m) m = {to_folded, LimitKind::kLegFolded, i};
+  }
+  return m;
+}
+
+/// A lower bound on sigma_min(J) (m^2): from the eigenvalues of J^T J (closed form for 3 x 3), slightly
+/// lowered, and floored by 2 |det| / |J|_F^2. Rule: a zero Jacobian (only where det = 0) would make the
+/// floor 0/0; it counts as 0.
+double SigmaMinLowerBound(const Eigen::Matrix3d& J, double det) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
+  const double j_norm_sq = J.squaredNorm();
+  return std::max(j_norm_sq > 0 ? 2 * std::abs(det) / j_norm_sq : 0.0,
+                  0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
+}
+
 }  // namespace
 
 const char* LimitKindName(LimitKind kind) {
@@ -107,22 +136,10 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
     return point;
   }
   // S1: the legs' distance margins.
-  const double l = model_.active_length_m, r = model_.passive_length_m;
-  double margin = HUGE_VAL;
-  for (int i = 0; i < 3; ++i) {
-    const double d = scratch_.legs[i].distance_m;
-    const double to_stretched = (l + r) - d, to_folded = d - std::abs(l - r);
-    if (to_stretched < margin) {
-      margin = to_stretched;
-      point.limit = LimitKind::kLegStretched;
-      point.leg = i;
-    }
-    if (to_folded < margin) {
-      margin = to_folded;
-      point.limit = LimitKind::kLegFolded;
-      point.leg = i;
-    }
-  }
+  const LegMargin legs = SmallestLegMargin(model_, scratch_);
+  const double margin = legs.margin_m;
+  point.limit = legs.limit;
+  point.leg = legs.leg;
   point.reachable = scratch_.reachable;
   if (!point.reachable) return point;
   point.limit = LimitKind::kNone;
@@ -159,15 +176,9 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
     point.limit = LimitKind::kGainSign;
     return point;
   }
-  const double a = model_.platform_radius_m, V = rates.ball_speed_m;
+  const double a = model_.platform_radius_m, r = model_.passive_length_m, V = rates.ball_speed_m;
   if (level == ConstraintLevel::kS2) {
-    // sigma_min(J) from the eigenvalues of J^T J (closed form for 3 x 3), floored by 2 |det| / |J|_F^2.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-    eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
-    // Rule: a zero Jacobian (only where det = 0, refused above) would make the floor 0/0; it counts as 0.
-    const double j_norm_sq = J.squaredNorm();
-    const double sigma_min = std::max(j_norm_sq > 0 ? 2 * std::abs(det) / j_norm_sq : 0.0,
-                                      0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
+    const double sigma_min = SigmaMinLowerBound(J, det);
     const double jacobian_rate =
         knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
     point.safe_radius_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
@@ -266,17 +277,11 @@ PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   m.s2_centre_m6 = s2_centre_;
   m.verdict = Evaluate(alpha_rad, beta_rad, ConstraintLevel::kS3);
   if (!centre_reachable_ || !scratch_.parasitic_ok) return m;
-  const double l = model_.active_length_m, r = model_.passive_length_m;
-  m.leg_margin_m = HUGE_VAL;
-  for (const LegSolution& leg : scratch_.legs) {
-    m.leg_margin_m = std::min({m.leg_margin_m, (l + r) - leg.distance_m, leg.distance_m - std::abs(l - r)});
-  }
+  m.leg_margin_m = SmallestLegMargin(model_, scratch_).margin_m;
   if (!scratch_.reachable) return m;
   const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
-  m.s2_m6 = GainSingularity(model_, scratch_);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
-  m.s2_sigma_min_m2 = std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
+  m.s2_m6 = J.determinant();
+  m.s2_sigma_min_m2 = SigmaMinLowerBound(J, m.s2_m6);
   // Every joint and pair, with the verdict's rules (the reach of the proofs does not matter here).
   PoseVerdict all = m.verdict;
   all.ok = true;
