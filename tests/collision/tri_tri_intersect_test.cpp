@@ -542,6 +542,48 @@ int MeshPairMismatches(const std::vector<Vector3d>& v, const std::vector<std::ar
   return mismatches;
 }
 
+TEST(ExactPredicates, SignsEqualCgalsOnDegenerateAndNearlyDegenerateInput) {
+  // The predicates themselves, not only the verdicts built on them: d on plane abc as rounded, then
+  // nudged by 0..4 ulps; exact zeros from aligned integer grids; scales 1e-300 .. 1e300.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1), sym(-1, 1);
+  std::uniform_int_distribution<int> grid(-3, 3), ulps(-4, 4);
+  int mismatches = 0, zeros = 0, cases = 0;
+  for (int n = 0; n < 200000; ++n, ++cases) {
+    const double scale = n % 4 == 3 ? std::pow(10.0, -300 + 600 * unit(rng)) : 1.0;
+    Vector3d a, b, c, d;
+    if (n % 4 == 0) {  // integer grid: many exact zeros (aligned faces)
+      auto g = [&]() {
+        const double x = grid(rng), y = grid(rng), z = grid(rng);
+        return Vector3d(x, y, z);
+      };
+      a = g(), b = g(), c = g(), d = g();
+    } else {
+      auto r = [&]() {
+        const double x = sym(rng), y = sym(rng), z = sym(rng);
+        return Vector3d(scale * x, scale * y, scale * z);
+      };
+      a = r(), b = r(), c = r();
+      const double u = sym(rng), v = sym(rng);
+      d = a + u * (b - a) + v * (c - a);
+      for (int k = 0; k < 3; ++k) {
+        for (int m = ulps(rng); m != 0; m += m > 0 ? -1 : 1)
+          d[k] = std::nextafter(d[k], m > 0 ? HUGE_VAL : -HUGE_VAL);
+      }
+    }
+    const int exact3 = static_cast<int>(CGAL::orientation(ToCgal(a), ToCgal(b), ToCgal(c), ToCgal(d)));
+    const int exact2 = static_cast<int>(
+        CGAL::orientation(K::Point_2(a.x(), a.y()), K::Point_2(b.x(), b.y()), K::Point_2(d.x(), d.y())));
+    mismatches += Orient3DSign(a, b, c, d) != exact3;
+    mismatches += Orient2DSign(a.x(), a.y(), b.x(), b.y(), d.x(), d.y()) != exact2;
+    zeros += exact3 == 0;
+  }
+  std::cout << "predicates: " << cases << " cases, " << zeros << " exactly coplanar, " << mismatches
+            << " mismatches\n";
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(zeros, 1000);
+}
+
 TEST(TrianglesIntersectExact, PublicCasesFromBugThreads) {
   int pairs = 0, mismatches = 0;
   // libigl issue #2381: a twice-subdivided triangle (coplanar faces sharing edges and vertices) in which
