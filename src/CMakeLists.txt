@@ -15,6 +15,7 @@ add_library(swz
   kinematics/link_poses.cpp
   kinematics/joint_limits.cpp
   kinematics/motion_bounds.cpp
+  kinematics/heave_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
   collision/interference_checker.cpp
@@ -24,6 +25,7 @@ add_library(swz
   search/slice_search.cpp
   search/ray_march.cpp
   search/search_cover.cpp
+  search/heave_proofs.cpp
   search/search_rays.cpp
   search/search_scan.cpp
   results/swz_run.cpp

@@ -24,6 +24,7 @@ add_executable(swz_tests
   margins/pose_margins_test.cpp
   search/slice_search_test.cpp
   search/s3_search_test.cpp
+  search/certified_audit_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp

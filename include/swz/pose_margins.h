@@ -13,10 +13,16 @@
 // travel in (alpha, beta), motion_bounds.h) cannot vanish within m / v: the safe radius is the smallest of
 // these over the constraints of the level, and at most the step reach (below), over which the rates hold.
 //   - leg distance m_d: m_d / V, V the ball-centre speed bound;
-//   - S2: sigma_min / L, L = 2 sqrt(6) (2 V r + sqrt(3) a V / s_knee) bounds |d J / dt|_F (sigma_min is
-//     1-Lipschitz in the spectral norm); sigma_min is floored by 2 |det| / |J|_F^2;
+//   - S2: sigma_min / L, L = 2 sqrt(6) |d| (|Omega| r + V / s_knee) bounds |d J / dt|_F (|d| the distance
+//     between ball centres, fixed on the rigid platform; sigma_min is 1-Lipschitz in the spectral norm);
+//     sigma_min is floored by 2 |det| / |J|_F^2;
 //   - joint: margin / (theta rate, theta + phi rate, or phi rate + angular speed for a ball);
 //   - pair: clearance / (speed_a + speed_b), the bodies' point-speed bounds.
+// Heave: at fixed (alpha, beta) the platform translates along Z at unit speed (gamma and the parasitic
+// translation do not depend on z), so per metre of heave every ball centre moves 1 m, the platform does
+// not turn, and each rate above holds with V = 1 and |Omega| = 0 (HeaveMotionRates). A verdict asked
+// for a heave half-extent h proves the cylinder {tilt distance <= safe radius} x [z - h, z + h]: each
+// margin m must exceed v rho + w h (v its tilt rate, w its heave rate), so the radius is min (m - w h) / v.
 #pragma once
 
 #include <array>
@@ -142,7 +148,11 @@ class PoseEvaluator {
   void SetRadiusBound(double radius_rad);
 
   /// The verdict on (alpha, beta, z of SetSlice) at `level`. Preconditions: SetSlice, SetRadiusBound.
-  PoseVerdict Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level);
+  /// With `heave_half_m` > 0 the safe radius holds on the same disk at every heave within that distance
+  /// of the slice's (m), and is 0 when some margin does not survive the heave alone; `ok` is still the
+  /// verdict on the pose itself. The S2 sign's reference stays the slice centre's: a caller proving a
+  /// heave range must also prove the axis alpha = beta = 0 over it (its S2 sign is then constant).
+  PoseVerdict Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level, double heave_half_m = 0);
 
   /// Every margin of the pose at S3 (no cache, every pair and joint), and the verdict of Evaluate.
   PoseMargins Inspect(double alpha_rad, double beta_rad);
@@ -152,12 +162,13 @@ class PoseEvaluator {
   long long evaluations() const { return evaluations_; }
 
  private:
-  void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, PoseVerdict* point,
-                  PoseMargins* detail);
+  void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, const MotionRates& heave,
+                  double heave_half_m, PoseVerdict* point, PoseMargins* detail);
 
-  /// A disk of poses (in alpha, beta) on which a pair is proven free.
+  /// A disk of poses (in alpha, beta), over heaves within heave_half_m of the slice's, on which a pair is
+  /// proven free.
   struct FreeDisk {
-    double alpha_rad = 0, beta_rad = 0, radius_rad = -1;
+    double alpha_rad = 0, beta_rad = 0, radius_rad = -1, heave_half_m = 0;
   };
 
   const RobotModel& model_;

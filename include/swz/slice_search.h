@@ -20,12 +20,14 @@
 namespace swz {
 
 /// How a slice's disks are found.
-///  - kCover (default): 16 rays give a first radius, then the disk (64 sectors) is covered by polar cells: a
-///  cell is
-///    proven safe when the safe disk of its centre pose contains it, else split, down to cells of one
-///    angular step (then its verified centre stands for it, as a grid point of the paper's scan does).
-///    A failing cell centre sends a ray from the centre of the slice to find the first failure exactly.
-///  - kRays: rays with arc spacing <= the angular step at the radius found, each sphere-traced.
+///  - kCover (default, certified): 16 rays find first failing poses (witnesses), then the disk is covered
+///    by polar cells, each proven safe when the safe disk of its centre pose contains it, else split; a
+///    failing cell centre sends a ray from the slice centre that finds a failure on it and lowers the
+///    witness. No cell is accepted by its centre alone: the reported radius is proven (every pose of tilt
+///    at most it is shown safe by the bounds), and the witness's tilt r_upper is at most `tolerance_rad`
+///    beyond it (cells are proven up to r_upper - tolerance / 2).
+///  - kRays: rays with arc spacing <= the angular step at the radius found, each sphere-traced (a
+///    baseline: a radius verified on rays, not proven between them).
 ///  - kScan: the paper's method, as a baseline: grow the disk in rings one angular step apart, testing
 ///    every point of each ring at that spacing, until a point fails (no bisection: the radius is the
 ///    last ring that passed).
@@ -37,6 +39,9 @@ SearchMethod ParseSearchMethod(const std::string& text, const std::string& optio
 /// The angular resolution when none is asked (the paper's grid), and the largest accepted.
 inline constexpr double kDefaultAngleStepRad = kDefaultPoseCheckAngleStepRad;
 inline constexpr double kMaxAngleStepRad = 10 * kPi / 180;
+/// The certified bracket r_upper - r asked when none is (rad): 0.01 deg; and the largest accepted.
+inline constexpr double kDefaultToleranceRad = 0.01 * kPi / 180;
+inline constexpr double kMaxToleranceRad = 1.0 * kPi / 180;
 
 struct SliceSearchOptions {
   SearchMethod method = SearchMethod::kCover;
@@ -44,6 +49,9 @@ struct SliceSearchOptions {
   double angle_step_rad = kDefaultAngleStepRad;  ///< Resolution; in (0, kMaxAngleStepRad].
   double max_radius_rad = kPi;                   ///< Search cap; in (0, pi].
   double bisection_tolerance_rad = 1e-9;
+  /// kCover: the largest bracket r_upper - r between the proven radius and its witness's tilt; in
+  /// (0, kMaxToleranceRad]. Not used by the baselines.
+  double tolerance_rad = kDefaultToleranceRad;
   bool include_s3 = true;  ///< Compute r_S3 (interference and joint limits).
   /// With include_s3: also bound r_S3 by the joint limits and ball cones (false: interference only, to
   /// see what the collision geometry alone allows, e.g. boxes against meshes).
@@ -53,9 +61,14 @@ struct SliceSearchOptions {
 
 /// One radius of one slice, and where it is attained.
 struct SliceRadius {
-  double radius_rad = 0;       ///< Largest verified radius.
+  /// kCover: proven radius (every pose of tilt <= it satisfies the level); the baselines: the largest
+  /// radius verified on their rays or rings.
+  double radius_rad = 0;
+  /// The tilt of the witness `limiting_pose` (a pose that fails the level), >= radius_rad; with kCover
+  /// at most radius_rad + tolerance. When nothing failed (limit kNone, the search cap): the cap.
+  double upper_rad = 0;
   double direction_rad = 0;    ///< Direction w of the limiting ray.
-  PlatformPose limiting_pose;  ///< First failing pose found on that ray (just beyond radius_rad).
+  PlatformPose limiting_pose;  ///< The witness: a failing pose just beyond radius_rad.
   LimitKind limit = LimitKind::kNone;
   int limiting_leg = -1;         ///< 0-based leg for kLegStretched / kLegFolded / kJointLimit, else -1.
   std::string limiting_element;  ///< kInterference: "link_a/link_b"; kJointLimit: the joint.

@@ -54,6 +54,7 @@ inline constexpr const char* kQuantityZMax = "largest heave";
 inline constexpr const char* kQuantityZStep = "heave step";
 inline constexpr const char* kQuantityAngleStep = "angle step";
 inline constexpr const char* kQuantityMaxRadius = "search cap";
+inline constexpr const char* kQuantityTolerance = "certified bracket";
 /// The most slices a run may have.
 inline constexpr double kMaxSlices = 1e7;
 

@@ -8,6 +8,7 @@
 
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
+#include "swz/heave_bounds.h"
 #include "swz/link_poses.h"
 #include "swz/singularity.h"
 
@@ -25,6 +26,14 @@ constexpr double kMaxStepRad = DegToRad(8.0);
 double StepWithin(double margin, double rate) {
   if (margin == HUGE_VAL) return HUGE_VAL;
   return rate < HUGE_VAL ? margin / rate : 0.0;
+}
+
+/// The step (rad) that a margin m survives at tilt rate v when the heave also moves by up to h at heave
+/// rate w: (m - w h) / v, 0 when nothing is left (StepWithin's rules; h = 0 ignores w, even unbounded).
+double StepWithin(double margin, double rate, double heave_rate, double heave_half_m) {
+  if (margin == HUGE_VAL) return HUGE_VAL;
+  const double left = heave_half_m > 0 ? margin - heave_rate * heave_half_m : margin;
+  return left > 0 ? StepWithin(left, rate) : 0.0;
 }
 
 /// The rate bound of a joint's margin (rad per rad of travel in (alpha, beta)).
@@ -115,7 +124,9 @@ void PoseEvaluator::SetRadiusBound(double radius_rad) {
   ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_).ball_speed_m;
 }
 
-PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level) {
+PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level,
+                                    double heave_half_m) {
+  const double h = std::max(heave_half_m, 0.0);
   ++evaluations_;
   PoseVerdict point;
   if (!centre_reachable_) {
@@ -144,22 +155,36 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   if (!point.reachable) return point;
   point.limit = LimitKind::kNone;
   point.leg = -1;
-  const double s1_step = margin / ball_speed_m_;
+  // The rates are bounded over the poses a step can reach: tilt at most this pose's plus the step cap
+  // (and the radius bound), much tighter near the centre of a wide disk than the bound over the disk.
+  const double step_cap = std::min(kMaxStepInAngleSteps * options_.angle_step_rad, kMaxStepRad);
+  const double local_bound_rad = std::min(radius_bound_rad_, std::hypot(alpha_rad, beta_rad) + step_cap);
+  const double ball_speed_m =
+      local_bound_rad == radius_bound_rad_
+          ? ball_speed_m_
+          : BoundMotionRates(model_, local_bound_rad, 1.0, reach_m_, speeds_).ball_speed_m;
+  // A leg's distance moves at most V per rad of tilt and 1 per metre of heave.
+  const double s1_step = std::min(step_cap, StepWithin(margin, ball_speed_m, 1.0, h));
   point.safe_radius_rad = s1_step;
   point.ok = true;
   if (level == ConstraintLevel::kS1) return point;
 
-  // Over the candidate step the leg distances stay within +-V tau, so every knee sine is at least the
-  // smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
+  // Over the candidate step the leg distances stay within +-(V tau + h), so every knee sine is at least
+  // the smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
   // with the distance).
-  const double tau = std::min({kMaxStepInAngleSteps * options_.angle_step_rad, kMaxStepRad, 0.5 * s1_step});
-  double knee_sine = HUGE_VAL;
-  for (int i = 0; i < 3; ++i) {
-    const double d = scratch_.legs[i].distance_m;
-    knee_sine = std::min(
-        {knee_sine, KneeSine(model_, d - ball_speed_m_ * tau), KneeSine(model_, d + ball_speed_m_ * tau)});
-  }
-  const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, knee_sine, reach_m_, speeds_);
+  auto knee_sine_within = [&](double step_rad) {
+    const double reach_m = ball_speed_m * step_rad + h;
+    double knee_sine = HUGE_VAL;
+    for (int i = 0; i < 3; ++i) {
+      const double d = scratch_.legs[i].distance_m;
+      knee_sine = std::min({knee_sine, KneeSine(model_, d - reach_m), KneeSine(model_, d + reach_m)});
+    }
+    return knee_sine;
+  };
+  const double tau = std::min(step_cap, 0.5 * s1_step);
+  const double knee_sine = knee_sine_within(tau);
+  const MotionRates rates = BoundMotionRates(model_, local_bound_rad, knee_sine, reach_m_, speeds_);
+  const MotionRates heave = HeaveMotionRates(model_, knee_sine, reach_m_);
 
   // S2: the sign of det(deta/dphi) and the regularity margin.
   if (s2_sign_ == 0) {
@@ -176,24 +201,44 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
     point.limit = LimitKind::kGainSign;
     return point;
   }
-  const double a = model_.platform_radius_m, r = model_.passive_length_m, V = rates.ball_speed_m;
   if (level == ConstraintLevel::kS2) {
     const double sigma_min = SigmaMinLowerBound(J, det);
-    const double jacobian_rate =
-        knee_sine > 0 ? 2 * std::sqrt(6.0) * (2 * V * r + std::sqrt(3.0) * a * V / knee_sine) : HUGE_VAL;
-    point.safe_radius_rad = std::min({s1_step, tau, sigma_min / jacobian_rate});
+    // |dJ/dt|_F: each of J's six non-zero entries is 2 d.w with d = p_j - p_i (rigid: |d| fixed, d' =
+    // Omega x d) and w = the passive link vector turned in its leg plane (|w| = r, |w'| = r |phi'| <=
+    // V / s_knee), so |d(2 d.w)/dt| <= 2 |d| (|Omega| r + V / s_knee).
+    double side_m = 0;
+    for (int k = 0; k < 3; ++k) {
+      side_m = std::max(side_m, (scratch_.legs[(k + 1) % 3].p_BoPi_B - scratch_.legs[k].p_BoPi_B).norm());
+    }
+    const double r = model_.passive_length_m;
+    auto jacobian_rate = [&](const MotionRates& m, double ks) {
+      return ks > 0 ? 2 * std::sqrt(6.0) * side_m * (m.angular_speed * r + m.ball_speed_m / ks) : HUGE_VAL;
+    };
+    // The step trades reach against the knee sine over it: the best of a few candidate steps.
+    double best = 0;
+    for (const double fraction : {0.25, 0.5, 0.75, 0.95}) {
+      const double step = std::min(step_cap, fraction * s1_step);
+      const double ks = fraction == 0.5 ? knee_sine : knee_sine_within(step);
+      const MotionRates& m =
+          fraction == 0.5 ? rates : BoundMotionRates(model_, local_bound_rad, ks, reach_m_, speeds_);
+      const MotionRates& w = fraction == 0.5 ? heave : HeaveMotionRates(model_, ks, reach_m_);
+      best = std::max(best,
+                      std::min(step, StepWithin(sigma_min, jacobian_rate(m, ks), jacobian_rate(w, ks), h)));
+    }
+    point.safe_radius_rad = std::min(s1_step, best);
     return point;
   }
   // S3 is searched inside the disk already proven to keep S2's sign (r_S3 <= r_S2): the sign is still
   // tested at every pose, but S2's margin does not shorten S3's steps.
   point.safe_radius_rad = std::min(s1_step, tau);
-  EvaluateS3(pose, tau, rates, &point, nullptr);
+  EvaluateS3(pose, tau, rates, heave, h, &point, nullptr);
   if (!point.ok) point.safe_radius_rad = 0;
   return point;
 }
 
 void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates,
-                               PoseVerdict* point, PoseMargins* detail) {
+                               const MotionRates& heave, double heave_half_m, PoseVerdict* point,
+                               PoseMargins* detail) {
   const auto X_B_Body = BodyPoses(model_, scratch_);
   // The first failure decides the verdict; with `detail` every joint and pair is still recorded.
   auto fail = [&](LimitKind limit, int leg, const std::string& element) {
@@ -215,8 +260,9 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
         fail(LimitKind::kJointLimit, j.leg, *j.name);
         if (!detail) return;
       }
-      point->safe_radius_rad =
-          std::min(point->safe_radius_rad, StepWithin(j.margin_rad, JointRate(j.kind, rates)));
+      point->safe_radius_rad = std::min(
+          point->safe_radius_rad,
+          StepWithin(j.margin_rad, JointRate(j.kind, rates), JointRate(j.kind, heave), heave_half_m));
     }
   }
   // Interference over the collision list.
@@ -225,16 +271,22 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
   const auto& pairs = checker_->pairs();
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
-    // A pair proven free on a disk of poses that contains this one needs no query.
+    // A pair proven free on a disk of poses that contains this one needs no query, unless what is left
+    // of that disk would shorten the safe radius: then a fresh query may give a longer one.
     FreeDisk& known = pair_free_[k];
     const double da = pose.alpha_rad - known.alpha_rad, db = pose.beta_rad - known.beta_rad;
     const double d_sq = da * da + db * db;
-    if (!detail && known.radius_rad > 0 && d_sq < known.radius_rad * known.radius_rad) {
-      point->safe_radius_rad = std::min(point->safe_radius_rad, known.radius_rad - std::sqrt(d_sq));
-      continue;
+    double known_left_rad = 0;
+    if (!detail && known.radius_rad > 0 && known.heave_half_m >= heave_half_m &&
+        d_sq < known.radius_rad * known.radius_rad) {
+      known_left_rad = known.radius_rad - std::sqrt(d_sq);
+      if (known_left_rad >= point->safe_radius_rad) continue;
     }
     const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
-    const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : speed * tau);
+    const double heave_speed = heave.body_speed_m[pairs[k].body_a] + heave.body_speed_m[pairs[k].body_b];
+    const double heave_travel_m = heave_half_m > 0 ? heave_speed * heave_half_m : 0.0;
+    const double clearance =
+        checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : speed * tau + heave_travel_m);
     const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
     PairVerdict v;
     if (clearance <= 0 || spheres_overlap) {
@@ -261,13 +313,17 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       fail(LimitKind::kInterference, -1, ShapePairName(model_, pairs[k]));
       if (!detail) return;
     }
-    if (clearance <= 0) {
+    if (clearance <= heave_travel_m) {
       point->safe_radius_rad = 0;
     } else {
-      // The rates hold within tau of this pose; there the clearance survives clearance / speed.
-      const double free_for = speed > 0 ? std::min(clearance / speed, tau) : tau;
+      // The rates hold within tau of this pose; there the clearance left after the heave travel survives
+      // (clearance - heave travel) / speed.
+      const double left = clearance - heave_travel_m;
+      const double free_for = std::max(speed > 0 ? std::min(left / speed, tau) : tau, known_left_rad);
       point->safe_radius_rad = std::min(point->safe_radius_rad, free_for);
-      if (!spheres_overlap && !detail) known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for};
+      if (!spheres_overlap && !detail && free_for > known_left_rad) {
+        known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for, heave_half_m};
+      }
     }
   }
 }
@@ -287,7 +343,8 @@ PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   all.ok = true;
   all.safe_radius_rad = HUGE_VAL;
   const MotionRates rates = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_);
-  EvaluateS3({alpha_rad, beta_rad, z_m_}, kMaxStepRad, rates, &all, &m);
+  EvaluateS3({alpha_rad, beta_rad, z_m_}, kMaxStepRad, rates, HeaveMotionRates(model_, 1.0, reach_m_), 0,
+             &all, &m);
   return m;
 }
 

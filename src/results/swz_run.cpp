@@ -50,6 +50,9 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
   if (!(options.max_radius_rad > 0 && options.max_radius_rad <= kPi)) {
     throw OptionValueError(kQuantityMaxRadius, "must be in (0, 180] deg");
   }
+  if (!(options.tolerance_rad > 0 && options.tolerance_rad <= kMaxToleranceRad)) {
+    throw OptionValueError(kQuantityTolerance, "must be in (0, 1] deg");
+  }
 }
 
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options) {

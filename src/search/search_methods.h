@@ -36,8 +36,10 @@ void RecordRay(double omega, const RayOutcome& o, double z_m, SliceRadius* r);
 
 /// The methods (SearchMethod). Each lowers `radius` (whose radius_rad is the cap on entry) to the level's
 /// radius and returns the number of rays (rings, for the scan) it used.
-int SearchRadiusByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level, double step_rad,
-                        double z_m, SliceRadius* radius);
+/// kCover reads the cap or the previous level's witness from radius->upper_rad (and its witness fields,
+/// which a failure of the previous level also is at this one) and sets radius_rad to the proven radius.
+int SearchRadiusByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
+                        double tolerance_rad, double z_m, SliceRadius* radius);
 int SearchRadiusByRays(RayMarcher& marcher, ConstraintLevel level, double step_rad, double z_m,
                        SliceRadius* radius);
 int SearchRadiusByScan(PoseEvaluator& evaluator, ConstraintLevel level, double step_rad, double z_m,

@@ -15,7 +15,7 @@ namespace {
 void CheckFinite(const SliceRadius& r, const char* level, double z_m) {
   if (!(std::isfinite(r.radius_rad) && std::isfinite(r.direction_rad) &&
         std::isfinite(r.limiting_pose.alpha_rad) && std::isfinite(r.limiting_pose.beta_rad) &&
-        std::isfinite(r.limiting_pose.z_m))) {
+        std::isfinite(r.limiting_pose.z_m) && std::isfinite(r.upper_rad))) {
     throw std::logic_error(std::string("slice search: non-finite ") + level +
                            " result at z = " + std::to_string(z_m) + " m");
   }
@@ -23,21 +23,29 @@ void CheckFinite(const SliceRadius& r, const char* level, double z_m) {
 
 int SearchRadius(search::RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
                  const SliceSearchOptions& options, double z_m, SliceRadius* radius) {
+  int rays = 0;
   switch (options.method) {
     case SearchMethod::kCover:
-      return search::SearchRadiusByCover(marcher, evaluator, level, options.angle_step_rad, z_m, radius);
+      return search::SearchRadiusByCover(marcher, evaluator, level, options.tolerance_rad, z_m, radius);
     case SearchMethod::kRays:
-      return search::SearchRadiusByRays(marcher, level, options.angle_step_rad, z_m, radius);
+      rays = search::SearchRadiusByRays(marcher, level, options.angle_step_rad, z_m, radius);
+      break;
     case SearchMethod::kScan:
-      return search::SearchRadiusByScan(evaluator, level, options.angle_step_rad, z_m, radius);
+      rays = search::SearchRadiusByScan(evaluator, level, options.angle_step_rad, z_m, radius);
+      break;
   }
-  return 0;
+  // The baselines' witness is their first failing pose; without one, the cap.
+  radius->upper_rad = radius->limit == LimitKind::kNone
+                          ? radius->radius_rad
+                          : std::hypot(radius->limiting_pose.alpha_rad, radius->limiting_pose.beta_rad);
+  return rays;
 }
 
 /// A radius of 0 because the centre itself fails.
 SliceRadius CentreFailure(const PoseVerdict& centre, const PlatformPose& pose) {
   SliceRadius r;
   r.radius_rad = 0;
+  r.upper_rad = 0;
   r.limit = centre.limit;
   r.limiting_leg = centre.leg;
   r.limiting_element = centre.element;
@@ -100,7 +108,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   evaluator.SetCrossCheck(cross_check ? &result.cross_check : nullptr);
   search::RayMarcher marcher(options, &evaluator);
 
-  result.s1.radius_rad = options.max_radius_rad;
+  result.s1.radius_rad = result.s1.upper_rad = options.max_radius_rad;
   result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
   if (result.s2_at_centre == 0) {
     result.s2 = SliceRadius{};
@@ -108,19 +116,22 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
     result.s2.limiting_pose = centre_pose;
     result.s3 = result.s2;
   } else {
-    // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further.
-    result.s2.radius_rad = result.s1.radius_rad;
+    // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further: each
+    // level starts from the previous one's radius, cap and witness (a pose failing a level fails the
+    // next), and keeps them when it finds no failure of its own. S2's proofs include S1's margins; S3's
+    // include S1's but test S2 only pose by pose, so r_S3 is also held to the proven r_S2.
+    result.s2 = result.s1;
     result.s2_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS2, options, z_m, &result.s2);
-    if (result.s2.limit == LimitKind::kNone) result.s2 = result.s1;
+    result.s2.radius_rad = std::min(result.s2.radius_rad, result.s1.radius_rad);
     if (options.include_s3) {
       evaluator.SetRadiusBound(0);
       const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
       if (!at_centre.ok) {
         result.s3 = CentreFailure(at_centre, centre_pose);
       } else {
-        result.s3.radius_rad = result.s2.radius_rad;
+        result.s3 = result.s2;
         result.s3_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS3, options, z_m, &result.s3);
-        if (result.s3.limit == LimitKind::kNone) result.s3 = result.s2;
+        result.s3.radius_rad = std::min(result.s3.radius_rad, result.s2.radius_rad);
       }
     }
   }

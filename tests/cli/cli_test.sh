@@ -51,19 +51,25 @@ for key in ("largest_volume", "for_height", "for_radius"):
     assert cyl is not None, key
     inside = [float(r["r_s3_deg"]) for r in rows if cyl["z_min_m"] - 1e-9 <= float(r["z_m"]) <= cyl["z_max_m"] + 1e-9]
     assert inside and min(inside) >= cyl["radius_deg"] - 1e-6, (key, cyl)  # the table has 6 decimals
+    # Proven between the slices too: the radius at most the one chosen on the slices.
+    assert cyl["proven_for_every_z"] is True and cyl["heave_intervals_proven"] >= 1, (key, cyl)
+    assert cyl["radius_deg"] <= cyl["slice_radius_deg"] + 1e-12, (key, cyl)
 assert c["for_height"]["height_m"] >= 0.3 - 1e-9 and abs(c["for_radius"]["radius_deg"] - 10) < 1e-9
 PY
 
 # swz path against the cylinder run's table.
 "$swz" path --results "$tmp/cyl" --from 0,0,0.7 --to 5deg,-3,0.9m > "$tmp/path.json" || fail "path exit code"
-python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['inside_swz_table'] and d['verified_safe'], d" \
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['inside_swz_table'] and d['verified_safe'], d
+assert d['proven_safe'] and d['segments'][0]['proof'] == 'proven_safe', d" \
   "$tmp/path.json" && pass || fail "path inside the SWZ"
 printf 'alpha_deg,beta_deg,z_m\n0,0,0.7\n5,0,0.8\n60,0,0.8\n' > "$tmp/poses.csv"
 "$swz" path --results "$tmp/cyl" --poses "$tmp/poses.csv" > "$tmp/path2.json" || fail "path --poses exit code"
 python3 -c "
 import json,sys; d=json.load(open(sys.argv[1])); s=d['segments']
 assert len(s)==2 and s[0]['verified_safe'] and s[0]['inside_swz_table'] and not s[1]['verified_safe'] and not s[1]['inside_swz_table']
-assert 'first_failure' in s[1], d" "$tmp/path2.json" && pass || fail "path --poses verdicts"
+assert 'first_failure' in s[1], d
+assert s[0]['proof'] == 'proven_safe' and s[1]['proof'] == 'unsafe' and 'proof_failure' in s[1] and not d['proven_safe'], d" \
+  "$tmp/path2.json" && pass || fail "path --poses verdicts"
 
 # S3 and the cross-check.
 "$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" 2>/dev/null | head -1 | grep -q "r_s3" \

@@ -23,6 +23,7 @@ SliceResult Awkward() {
   s.centre_reachable = true;
   s.s2_at_centre = -0.3358792899398809;
   s.s1.radius_rad = 0.1 + 0.2;  // not a short decimal
+  s.s1.upper_rad = std::nextafter(s.s1.radius_rad, 1.0);
   s.s1.direction_rad = std::nextafter(3.141592653589793, 0.0);
   s.s1.limiting_pose = {std::numeric_limits<double>::denorm_min(), -0.0, kGrid[7]};
   s.s1.limit = LimitKind::kLegFolded;
@@ -60,6 +61,7 @@ TEST(RunState, ASliceReadsBackBitForBit) {
   const SliceResult& r = read.at(7);
   EXPECT_TRUE(SameBits(r.z_m, s.z_m));
   EXPECT_TRUE(SameBits(r.s1.radius_rad, s.s1.radius_rad));
+  EXPECT_TRUE(SameBits(r.s1.upper_rad, s.s1.upper_rad));
   EXPECT_TRUE(SameBits(r.s1.direction_rad, s.s1.direction_rad));
   EXPECT_TRUE(SameBits(r.s1.limiting_pose.alpha_rad, s.s1.limiting_pose.alpha_rad));
   EXPECT_TRUE(SameBits(r.s1.limiting_pose.beta_rad, -0.0));

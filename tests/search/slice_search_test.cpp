@@ -56,23 +56,32 @@ void ExpectDisksAreSafe(const RobotModel& model, double z, Branch branch, double
   const double sign = slice.s2_at_centre > 0 ? 1 : -1;
   std::mt19937 rng(static_cast<unsigned>(z * 1000));
   std::uniform_real_distribution<double> unit(0, 1);
+  // The cover's radii are proven (every pose inside holds), the baselines' only up to one step.
+  const double shrink = method == SearchMethod::kCover ? 0.0 : step;
+  if (method == SearchMethod::kCover) {
+    for (const SliceRadius* r : {&slice.s1, &slice.s2}) {
+      EXPECT_LE(r->upper_rad - r->radius_rad, options.tolerance_rad) << "z " << z;
+      EXPECT_GE(r->upper_rad, r->radius_rad) << "z " << z;
+    }
+  }
   for (int k = 0; k < 3000; ++k) {
     const double w = 2 * kPi * unit(rng), rho = std::sqrt(unit(rng));
-    const double t1 = rho * (slice.s1.radius_rad - step), t2 = rho * (slice.s2.radius_rad - step);
+    const double t1 = rho * (slice.s1.radius_rad - shrink), t2 = rho * (slice.s2.radius_rad - shrink);
     EXPECT_TRUE(SolvePose(model, {t1 * std::cos(w), t1 * std::sin(w), z}, options.mode).reachable);
     const PoseSolution s = SolvePose(model, {t2 * std::cos(w), t2 * std::sin(w), z}, options.mode);
     ASSERT_TRUE(s.reachable);
     EXPECT_GT(sign * GainSingularity(model, s), 0) << "z " << z << " w " << w << " t " << t2;
   }
-  // The limits are real: the S1 limiting pose is unreachable, the S2 one has lost the sign (or the
-  // workspace), and the poses at the reported radii on the limiting rays are still valid.
+  // The limits are real: the S1 limiting pose (the witness, at r_upper) is unreachable, the S2 one has
+  // lost the sign (or the workspace), and the poses at the reported radii on the limiting rays are valid.
   EXPECT_FALSE(SolvePose(model, slice.s1.limiting_pose, options.mode).reachable);
   const PoseSolution s2_limit = SolvePose(model, slice.s2.limiting_pose, options.mode);
   EXPECT_FALSE(s2_limit.reachable && sign * GainSingularity(model, s2_limit) > 0);
   const double w2 = slice.s2.direction_rad, r2 = slice.s2.radius_rad;
   const PoseSolution inside = SolvePose(model, {r2 * std::cos(w2), r2 * std::sin(w2), z}, options.mode);
   EXPECT_TRUE(inside.reachable && sign * GainSingularity(model, inside) > 0);
-  EXPECT_NEAR(std::hypot(slice.s2.limiting_pose.alpha_rad, slice.s2.limiting_pose.beta_rad), r2, 1e-8);
+  EXPECT_NEAR(std::hypot(slice.s2.limiting_pose.alpha_rad, slice.s2.limiting_pose.beta_rad),
+              slice.s2.upper_rad, 1e-12);
 }
 
 TEST(SliceSearch, ReportedDisksAreSafeBranchOut) {

@@ -1,4 +1,5 @@
-// swz path: is a straight path (or a chain of them) safe? By a run's SWZ table, and verified densely.
+// swz path: is a straight path (or a chain of them) safe? Proven pose by pose (heave_proofs.h), and
+// checked against a run's SWZ table and densely.
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "cli/io/csv_readers.h"
 #include "swz/angles.h"
 #include "swz/error.h"
+#include "swz/heave_proofs.h"
 #include "swz/path_check.h"
 #include "swz/robot_loader.h"
 #include "swz/srdf_loader.h"
@@ -52,17 +54,32 @@ int RunPath(const PathArguments& args) {
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   const SwzTable table = ReadSliceTable(args.results);
 
+  PoseCheckOptions check;
+  check.mode = mode;
+  check.collision = collision;
+  check.angle_step_rad = angle_step;
+  const PlatformSpeedTable speeds(model);
+  PoseEvaluator evaluator(model, check, &speeds);
   nlohmann::json segments = nlohmann::json::array();
-  bool all_inside = true, all_safe = true;
+  bool all_inside = true, all_safe = true, all_proven = true;
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
+    const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1]);
     const DenseVerdict dense =
         CheckSegmentDensely(model, mode, collision, poses[k], poses[k + 1], angle_step, z_step);
     nlohmann::json s = {{"from", PoseJson(poses[k])},
                         {"to", PoseJson(poses[k + 1])},
+                        {"proof", SegmentOutcomeName(proof.outcome)},
+                        {"proof_verdicts", proof.verdicts},
                         {"inside_swz_table", in_table.inside},
                         {"verified_safe", dense.safe},
                         {"poses_checked", dense.samples}};
+    if (proof.outcome != SegmentProof::Outcome::kProvenSafe) {
+      s[proof.outcome == SegmentProof::Outcome::kUnsafe ? "proof_failure" : "proof_stuck_at"] =
+          PoseJson(proof.pose);
+      s["proof_limit"] = LimitKindName(proof.limit);
+      if (!proof.element.empty()) s["proof_element"] = proof.element;
+    }
     if (!in_table.inside) s["first_outside_table"] = PoseJson(in_table.first_outside);
     if (!dense.safe) {
       s["first_failure"] = PoseJson(dense.first_failure);
@@ -72,10 +89,15 @@ int RunPath(const PathArguments& args) {
     segments.push_back(s);
     all_inside = all_inside && in_table.inside;
     all_safe = all_safe && dense.safe;
+    all_proven = all_proven && proof.outcome == SegmentProof::Outcome::kProvenSafe;
   }
-  const nlohmann::json report = {{"robot", model.source_path},      {"results", args.results + "/slices.csv"},
-                                 {"branch", WorkingModeName(mode)}, {"inside_swz_table", all_inside},
-                                 {"verified_safe", all_safe},       {"segments", segments}};
+  const nlohmann::json report = {{"robot", model.source_path},
+                                 {"results", args.results + "/slices.csv"},
+                                 {"branch", WorkingModeName(mode)},
+                                 {"proven_safe", all_proven},
+                                 {"inside_swz_table", all_inside},
+                                 {"verified_safe", all_safe},
+                                 {"segments", segments}};
   std::cout << report.dump(2) << "\n";
   return 0;
 }
@@ -86,7 +108,8 @@ std::function<int()> AddPathCommand(CLI::App& app) {
   auto args = std::make_shared<PathArguments>();
   CLI::App* cmd = app.add_subcommand(
       "path",
-      "Is a straight path safe? Checks it against a run's SWZ table and verifies S1, S2, S3 densely (JSON).");
+      "Is a straight path safe? Proves S1, S2, S3 on every pose of it (every heave included), and checks it "
+      "against a run's SWZ table and densely (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_option("--from", args->from, "Start pose alpha,beta,z (deg, deg, m unless suffixed)");
   cmd->add_option("--to", args->to, "End pose alpha,beta,z");

@@ -49,8 +49,8 @@ namespace {
 
 void AppendRadius(std::ostringstream& out, const SliceRadius& r) {
   char buffer[160];
-  std::snprintf(buffer, sizeof buffer, ",%.6f,%.4f,%.6f,%.6f,%s,%s,", RadToDeg(r.radius_rad),
-                RadToDeg(r.direction_rad), RadToDeg(r.limiting_pose.alpha_rad),
+  std::snprintf(buffer, sizeof buffer, ",%.6f,%.6f,%.4f,%.6f,%.6f,%s,%s,", RadToDeg(r.radius_rad),
+                RadToDeg(r.upper_rad), RadToDeg(r.direction_rad), RadToDeg(r.limiting_pose.alpha_rad),
                 RadToDeg(r.limiting_pose.beta_rad), LimitKindName(r.limit), LegLabel(r.limiting_leg).c_str());
   out << buffer << r.limiting_element;
 }
@@ -63,8 +63,8 @@ std::string SliceTableCsv(const RunResult& run, bool with_s3) {
   std::vector<const char*> levels = {"s1", "s2"};
   if (with_s3) levels.push_back("s3");
   for (const char* s : levels) {
-    out << ",r_" << s << "_deg," << s << "_direction_deg," << s << "_alpha_deg," << s << "_beta_deg," << s
-        << "_limit," << s << "_leg," << s << "_element";
+    out << ",r_" << s << "_deg,r_" << s << "_upper_deg," << s << "_direction_deg," << s << "_alpha_deg," << s
+        << "_beta_deg," << s << "_limit," << s << "_leg," << s << "_element";
   }
   out << ",s2_centre_sign,s1_rays,s2_rays" << (with_s3 ? ",s3_rays" : "") << "\n";
   for (const SliceResult& slice : run.slices) {

@@ -25,6 +25,7 @@
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
 #include "swz/error.h"
+#include "swz/heave_proofs.h"
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
 #include "swz/run_estimate.h"
@@ -37,66 +38,99 @@
 namespace swz::cli {
 namespace {
 
-/// The cylinders of a run, under r_s3 (r_s2 with --skip-s3).
+/// The cylinders of a run, under r_s3 (r_s2 with --skip-s3). With the cover method each is proven for
+/// every heave of its range (heave_proofs.h): its radius is lowered to what the intervals between its
+/// slices prove.
 struct RunCylinders {
-  std::optional<SwzCylinder> largest_volume, for_height, for_radius;
+  std::optional<CertifiedCylinder> largest_volume, for_height, for_radius;
   double height_m = 0, radius_rad = 0;
   bool height_asked = false, radius_asked = false;
+  bool certified = false;
 };
 
-RunCylinders FitCylinders(const RunResult& run, bool with_s3, const RunPlan& plan) {
+RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
+                          const RunPlan& plan) {
+  const bool with_s3 = options.slice.include_s3;
   std::vector<double> z, r;
   for (const SliceResult& s : run.slices) {
     z.push_back(s.z_m);
     r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
   }
   RunCylinders c;
-  c.largest_volume = LargestVolumeCylinder(z, r);
+  c.certified = options.slice.method == SearchMethod::kCover;
+  std::optional<PlatformSpeedTable> speeds;
+  auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
+    if (!found) return std::nullopt;
+    if (!c.certified) return CertifiedCylinder{*found, found->radius_rad, 0, {}, 0};
+    if (!speeds) speeds.emplace(model);
+    return CertifyCylinder(model, options.slice, &*speeds,
+                           with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2, z, *found,
+                           options.threads > 0 ? options.threads : run.threads_used);
+  };
+  c.largest_volume = certify(LargestVolumeCylinder(z, r));
   if (plan.cylinder_height_m) {
     c.height_asked = true;
     c.height_m = *plan.cylinder_height_m;
-    c.for_height = LargestRadiusForHeight(z, r, c.height_m);
+    c.for_height = certify(LargestRadiusForHeight(z, r, c.height_m));
   }
   if (plan.cylinder_radius_rad) {
     c.radius_asked = true;
     c.radius_rad = *plan.cylinder_radius_rad;
-    c.for_radius = TallestForRadius(z, r, c.radius_rad);
+    c.for_radius = certify(TallestForRadius(z, r, c.radius_rad));
+    if (c.certified && c.for_radius) {
+      // This one keeps the radius asked: shortened to its longest run of intervals proven at it.
+      const std::optional<SwzCylinder> run_proven = LongestProvenRun(*c.for_radius, z);
+      if (run_proven) {
+        c.for_radius->cylinder = *run_proven;
+      } else {
+        c.for_radius.reset();
+      }
+    }
   }
   return c;
 }
 
-nlohmann::json CylinderJson(const std::optional<SwzCylinder>& c) {
+nlohmann::json CylinderJson(const std::optional<CertifiedCylinder>& c, bool certified) {
   if (!c) return nullptr;
-  return {{"radius_deg", RadToDeg(c->radius_rad)},
-          {"z_min_m", c->z_min_m},
-          {"z_max_m", c->z_max_m},
-          {"height_m", c->height_m()},
-          {"volume_rad2_m", c->volume_rad2_m()}};
+  const SwzCylinder& y = c->cylinder;
+  nlohmann::json j = {{"radius_deg", RadToDeg(y.radius_rad)},
+                      {"z_min_m", y.z_min_m},
+                      {"z_max_m", y.z_max_m},
+                      {"height_m", y.height_m()},
+                      {"volume_rad2_m", y.volume_rad2_m()},
+                      {"slice_radius_deg", RadToDeg(c->slice_radius_rad)},
+                      {"proven_for_every_z", certified}};
+  if (certified) {
+    j["heave_intervals_proven"] = c->intervals;
+    j["proof_pose_evaluations"] = c->pose_evaluations;
+  }
+  return j;
 }
 
 nlohmann::json CylindersJson(const RunCylinders& c, bool with_s3) {
   nlohmann::json j = {{"under", with_s3 ? "r_s3_deg" : "r_s2_deg"},
-                      {"largest_volume", CylinderJson(c.largest_volume)},
+                      {"largest_volume", CylinderJson(c.largest_volume, c.certified)},
                       {"for_height", nullptr},
                       {"for_radius", nullptr}};
   if (c.height_asked) {
-    j["for_height"] = CylinderJson(c.for_height);
+    j["for_height"] = CylinderJson(c.for_height, c.certified);
     if (c.for_height) j["for_height"]["height_asked_m"] = c.height_m;
   }
   if (c.radius_asked) {
-    j["for_radius"] = CylinderJson(c.for_radius);
+    j["for_radius"] = CylinderJson(c.for_radius, c.certified);
     if (c.for_radius) j["for_radius"]["radius_asked_deg"] = RadToDeg(c.radius_rad);
   }
   return j;
 }
 
-std::string CylinderLine(const char* what, const std::optional<SwzCylinder>& c) {
+std::string CylinderLine(const char* what, const std::optional<CertifiedCylinder>& found) {
   char line[200];
-  if (!c) {
+  if (!found) {
     std::snprintf(line, sizeof line, "  %s: none\n", what);
   } else {
+    const SwzCylinder& c = found->cylinder;
     std::snprintf(line, sizeof line, "  %s: radius %.4f deg, z %.4f..%.4f m (height %.4f m)\n", what,
-                  RadToDeg(c->radius_rad), c->z_min_m, c->z_max_m, c->height_m());
+                  RadToDeg(c.radius_rad), c.z_min_m, c.z_max_m, c.height_m());
   }
   return line;
 }
@@ -215,8 +249,13 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"z_step_m", options.z_step_m},
         {"angle_step_deg", RadToDeg(options.slice.angle_step_rad)},
         {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
+        {"tolerance_deg", RadToDeg(options.slice.tolerance_rad)},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
       {"method", SearchMethodName(options.slice.method)},
+      {"certified", options.slice.method == SearchMethod::kCover},
+      {"certified_tolerance_deg", options.slice.method == SearchMethod::kCover
+                                      ? nlohmann::json(RadToDeg(options.slice.tolerance_rad))
+                                      : nlohmann::json(nullptr)},
       {"levels", with_s3 ? "s1,s2,s3" : "s1,s2"},
       {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
                          : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
@@ -268,7 +307,8 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
     }
     out << line;
   }
-  out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2") << ":\n";
+  out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2")
+      << (cylinders.certified ? ", proven for every z of their range" : "") << ":\n";
   out << CylinderLine("largest volume", cylinders.largest_volume);
   if (cylinders.height_asked)
     out << CylinderLine("largest radius for the height asked", cylinders.for_height);
@@ -356,7 +396,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     return 128 + signal_number;
   }
 
-  const RunCylinders cylinders = FitCylinders(run, options.slice.include_s3, plan);
+  const RunCylinders cylinders = FitCylinders(model, options, run, plan);
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
   if (csv_to_stdout) {
     std::cout << table << std::flush;
@@ -389,6 +429,10 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--z-step", args->z_step, "Heave step (length)")->capture_default_str();
   cmd->add_option("--angle-step", args->angle_step,
                   "Angular resolution in roll/pitch (angle; bare number = deg)")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance,
+                  "Certified bracket: each radius is proven and its witness (a failing pose) lies at most "
+                  "this much beyond it (angle; cover method)")
       ->capture_default_str();
   cmd->add_option(
          "--max-radius", args->max_radius,

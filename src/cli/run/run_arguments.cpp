@@ -19,6 +19,7 @@ std::vector<std::pair<const char*, std::string RunArguments::*>> TextFields() {
           {"z_step", &RunArguments::z_step},
           {"angle_step", &RunArguments::angle_step},
           {"max_radius", &RunArguments::max_radius},
+          {"tolerance", &RunArguments::tolerance},
           {"branch", &RunArguments::branch},
           {"out", &RunArguments::out_dir},
           {"csv", &RunArguments::csv},
@@ -33,11 +34,9 @@ std::vector<std::pair<const char*, std::string RunArguments::*>> TextFields() {
 
 void WithRunFlags(const std::function<void()>& check) {
   static const std::vector<std::pair<const char*, const char*>> flags = {
-      {kQuantityZMin, "--z-min"},
-      {kQuantityZMax, "--z-max"},
-      {kQuantityZStep, "--z-step"},
-      {kQuantityAngleStep, "--angle-step"},
-      {kQuantityMaxRadius, "--max-radius"}};
+      {kQuantityZMin, "--z-min"},           {kQuantityZMax, "--z-max"},
+      {kQuantityZStep, "--z-step"},         {kQuantityAngleStep, "--angle-step"},
+      {kQuantityMaxRadius, "--max-radius"}, {kQuantityTolerance, "--tolerance"}};
   try {
     check();
   } catch (const OptionValueError& e) {
@@ -63,6 +62,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.z_step_m = ParseLength(args.z_step, "--z-step");
   options.slice.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
   options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
+  options.slice.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
   if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
   options.threads = args.threads;

@@ -23,6 +23,7 @@ struct RunArguments {
   std::string z_step = "0.5mm";
   std::string angle_step = "0.125deg";
   std::string max_radius = "180deg";
+  std::string tolerance = "0.01deg";  // the certified bracket r_upper - r
   std::string branch = "out";
   std::string out_dir = "results";
   std::string csv;

@@ -28,11 +28,9 @@ json PoseJson(const PlatformPose& x) {
 }
 
 json RadiusJson(const SliceRadius& r) {
-  return {{"radius_rad", r.radius_rad},
-          {"direction_rad", r.direction_rad},
-          {"pose", PoseJson(r.limiting_pose)},
-          {"limit", LimitKindName(r.limit)},
-          {"leg", r.limiting_leg},
+  return {{"radius_rad", r.radius_rad},       {"upper_rad", r.upper_rad},
+          {"direction_rad", r.direction_rad}, {"pose", PoseJson(r.limiting_pose)},
+          {"limit", LimitKindName(r.limit)},  {"leg", r.limiting_leg},
           {"element", r.limiting_element}};
 }
 
@@ -89,12 +87,14 @@ LimitKind LimitFrom(const std::string& name) {
 SliceRadius RadiusFrom(const json& j) {
   SliceRadius r;
   r.radius_rad = Number(j, "radius_rad");
+  r.upper_rad = Number(j, "upper_rad");
   r.direction_rad = Number(j, "direction_rad");
   r.limiting_pose = PoseFrom(j.at("pose"));
   r.limit = LimitFrom(j.at("limit").get<std::string>());
   r.limiting_leg = static_cast<int>(Integer(j, "leg", -1, 2));
   r.limiting_element = j.at("element").get<std::string>();
   if (r.radius_rad < 0) throw BadRecord("radius_rad is negative");
+  if (r.upper_rad < r.radius_rad) throw BadRecord("upper_rad is below radius_rad");
   return r;
 }
 

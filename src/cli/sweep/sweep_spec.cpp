@@ -195,7 +195,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   if (spec.parameters.empty()) top.Fail("parameters", "names no parameter to vary");
 
   const Reader resolution(path, top.Get("resolution"), "resolution");
-  resolution.OnlyKeys({"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg"});
+  resolution.OnlyKeys(
+      {"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg", "tolerance_deg"});
   RunOptions& run = spec.design.run;
   run.threads = 1;
   run.z_min_m = resolution.Has("z_min_m") ? resolution.Number("z_min_m") : 0.0;
@@ -208,6 +209,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   run.slice.angle_step_rad = DegToRad(resolution.Positive("angle_step_deg"));
   if (resolution.Has("max_radius_deg"))
     run.slice.max_radius_rad = DegToRad(resolution.Positive("max_radius_deg"));
+  if (resolution.Has("tolerance_deg"))
+    run.slice.tolerance_rad = DegToRad(resolution.Positive("tolerance_deg"));
   // The library's own checks of the resolution, its errors naming the spec's keys.
   try {
     ValidateSliceOptions(run.slice);
@@ -218,7 +221,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
         {kQuantityZMax, "resolution.z_max_m"},
         {kQuantityZStep, "resolution.z_step_m"},
         {kQuantityAngleStep, "resolution.angle_step_deg"},
-        {kQuantityMaxRadius, "resolution.max_radius_deg"}};
+        {kQuantityMaxRadius, "resolution.max_radius_deg"},
+        {kQuantityTolerance, "resolution.tolerance_deg"}};
     for (const auto& [quantity, key] : keys) {
       if (e.quantity() == quantity) resolution.Fail(key, e.problem());
     }

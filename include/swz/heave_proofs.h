@@ -1,0 +1,76 @@
+// Proofs that cover a range of heave, not only the computed slices: a disk of tilts held over a z
+// interval (the summary's cylinders) and a straight path in (alpha, beta, z) (`swz path`). Both are made
+// of pose verdicts asked for a heave half-extent (PoseEvaluator::Evaluate, pose_margins.h), whose safe
+// radius holds on a cylinder {tilt distance <= radius} x [z - h, z + h] about the pose.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swz/cylinders.h"
+#include "swz/kinematics.h"
+#include "swz/pose_margins.h"
+#include "swz/slice_search.h"
+
+namespace swz {
+
+/// The largest radius (rad) at most `radius_rad` such that every pose with tilt sqrt(alpha^2 + beta^2) at
+/// most it and heave in [z_lo_m, z_hi_m] is proven to satisfy `level`: polar cells over the disk, each
+/// proven by the verdict at its centre (heave at the interval's middle, half-extent its half-height),
+/// refined down to cells of `floor_rad`; the radius is lowered to the inner edge of the nearest cell left
+/// unproven (a failing centre or a cell at the floor). 0 when the axis itself cannot be proven.
+/// Preconditions: z_lo_m <= z_hi_m, radius_rad >= 0, floor_rad > 0. Uses and resets the evaluator's slice.
+double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
+                          double radius_rad, double floor_rad);
+
+/// A cylinder of the run table whose radius is proven for every heave of its z range.
+struct CertifiedCylinder {
+  SwzCylinder cylinder;         ///< Its radius_rad is the proven one (<= slice_radius_rad).
+  double slice_radius_rad = 0;  ///< The radius chosen on the slices (the smallest slice radius it spans).
+  int intervals = 0;            ///< Heave intervals proven (one per pair of neighbouring slices).
+  /// The radius proven on each interval [z_m[first + i], z_m[first + i + 1]] (rad).
+  std::vector<double> interval_radius_rad;
+  long long pose_evaluations = 0;
+};
+
+/// Proves `cylinder` (found on the slices z_m[first..last] of a run with `options`) between its slices:
+/// each interval [z_m[k], z_m[k + 1]] is proven at the cylinder's radius by ProveDiskOverHeave (floor
+/// options.tolerance_rad / 64) at `level`, and the radius becomes the smallest result. The same for any
+/// thread count (each interval is proven independently). `speeds` may be null.
+CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
+                                  const PlatformSpeedTable* speeds, ConstraintLevel level,
+                                  const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads);
+
+/// For a cylinder that must keep its radius (the tallest for a radius asked): the longest run of its
+/// intervals proven at that radius, as a cylinder over those slices; empty when no interval is.
+std::optional<SwzCylinder> LongestProvenRun(const CertifiedCylinder& certified,
+                                            const std::vector<double>& z_m);
+
+/// A straight path from `from` to `to` (alpha, beta, z linear in the parameter) proven by bisection: a
+/// piece is proven when the verdict at its midpoint, asked for the piece's heave half-extent, has a safe
+/// radius of at least the piece's half-length in (alpha, beta) (the piece lies in that cylinder).
+struct SegmentProof {
+  enum class Outcome {
+    kProvenSafe,  ///< Every pose on the segment satisfies the level.
+    kUnsafe,      ///< `pose` is on the segment and fails the level (`limit`, `element`).
+    kUnproven,    ///< Neither: a piece below the floor stayed unproven near `pose` (or its heave's centre
+                  ///< pose, the S2 reference, is unreachable or singular: `limit`).
+  };
+  Outcome outcome = Outcome::kUnproven;
+  PlatformPose pose;
+  LimitKind limit = LimitKind::kNone;
+  std::string element;
+  int verdicts = 0;  ///< Pose verdicts evaluated.
+};
+/// Name in JSON: "proven_safe", "unsafe", "unproven".
+const char* SegmentOutcomeName(SegmentProof::Outcome outcome);
+
+/// Proves the segment at `level` with `evaluator` (its options say the mode, backend and joint limits).
+/// Pieces are halved until proven, failing, or shorter than `floor_rad` in tilt and `floor_m` in heave.
+/// The S2 reference of a piece is the centre pose of its middle heave; neighbouring proven pieces share an
+/// end, so S2 keeps one sign along a proven segment. Uses and resets the evaluator's slice.
+SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const PlatformPose& from,
+                          const PlatformPose& to, double floor_rad = 1e-7, double floor_m = 1e-7);
+
+}  // namespace swz
