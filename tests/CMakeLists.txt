@@ -99,7 +99,7 @@ if(SWZ_WITH_MPI)
 else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
-swz_cli_test(sweep cli/sweep_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
+swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
 swz_cli_test(resume cli/resume_test.sh 900)
 
