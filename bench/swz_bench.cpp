@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -160,16 +161,29 @@ void BM_FclCollisionList(benchmark::State& state) {
 }
 BENCHMARK(BM_FclCollisionList);
 
-/// The signed FCL distance (GJK, or EPA penetration) of every pair.
+/// FCL's signed value of every pair (libccd GJK distance, or minus collide()'s contact depth): not a
+/// bound (docs/collision.md), for comparison with the proven clearance below.
 void BM_FclDistanceList(benchmark::State& state) {
   RunCollisionList(state, CollisionBackend::kFcl, "interfering_per_pose",
                    [](InterferenceChecker& checker, int k) {
-                     const double d = checker.SignedDistance(k);
+                     const double d = checker.FclSignedDistance(k);
                      benchmark::DoNotOptimize(d);
                      return d <= 0 ? 1 : 0;
                    });
 }
 BENCHMARK(BM_FclDistanceList);
+
+/// The proven clearance lower bound of every pair, as tight as it gets (wanted infinite: every stage
+/// that applies; box pairs never reach FCL).
+void BM_ClearanceLowerBoundList(benchmark::State& state) {
+  RunCollisionList(state, CollisionBackend::kFcl, "may_touch_per_pose",
+                   [](InterferenceChecker& checker, int k) {
+                     const double d = checker.ClearanceLowerBound(k, HUGE_VAL);
+                     benchmark::DoNotOptimize(d);
+                     return d <= 0 ? 1 : 0;
+                   });
+}
+BENCHMARK(BM_ClearanceLowerBoundList);
 
 /// The same list by the paper's triangle test (12 x 12 Devillers-Guigue tests per box pair at most).
 void BM_TriangleCollisionList(benchmark::State& state) {

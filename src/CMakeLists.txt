@@ -17,6 +17,7 @@ add_library(swz
   kinematics/motion_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
+  collision/convex_separation.cpp
   collision/interference_checker.cpp
   collision/tri_tri_intersect.cpp
   collision/packing.cpp

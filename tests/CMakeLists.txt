@@ -20,6 +20,7 @@ add_executable(swz_tests
   kinematics/numerics_test.cpp
   collision/interference_test.cpp
   collision/mesh_interference_test.cpp
+  collision/contact_policy_test.cpp
   collision/packing_test.cpp
   margins/pose_margins_test.cpp
   search/slice_search_test.cpp
@@ -44,6 +45,14 @@ target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
+
+# The clearance bounds against CGAL's exact distance of polytopes (Polytope_distance_d, Gmpzf).
+add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp)
+target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(swz_clearance_tests PRIVATE ${SWZ_WARNINGS})
+gtest_discover_tests(swz_clearance_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The same tests with the triangle test and its predicates built for this CPU with fused multiply-add
 # contraction (-march=native -ffp-contract=fast): the verdicts must not depend on compiler flags. One

@@ -2,12 +2,34 @@
 // triangle test (Devillers & Guigue), or both as a cross-check. FCL stays out of this header.
 //
 // Contract: shapes are closed solids (a mesh must be closed and consistently oriented, see
-// triangle_mesh.h; the checker refuses one that is not); two shapes that touch (distance 0) interfere.
-// A pair's clearance is the FCL distance (libccd GJK for primitives, accurate to ~1e-9 m for boxes;
-// triangle distances for meshes) minus kClearanceSlack_m, so it is a lower bound. When the pair
-// interferes the signed value is minus the penetration depth (EPA) for primitives; for a pair with a
-// mesh it is 0 when the surfaces meet and minus the surfaces' distance when one solid is wholly inside
-// the other.
+// triangle_mesh.h; the checker refuses one that is not).
+//
+// Contact policy: a pair interferes when its solids share a point or are apart by at most
+// kContactTolerance_m. Each backend's verdict is its intersection test (FCL's collide(), or the exact
+// triangle test) OR "the proven separation bound is at most the tolerance" (ClearanceLowerBound <= 0),
+// so that the two backends agree at contact (faces that touch by design, whatever the sign of a rounding
+// error). A disagreement is then a test finding interference where the bound proves the pair apart by
+// more than the tolerance; a test missing a real contact is overruled by the bound, not reported (the
+// tests in tests/collision check each test on its own).
+//
+// Clearances: ClearanceLowerBound is a proven lower bound on the separation, less kContactTolerance_m;
+// it never uses FCL's distance as a value, which is not a bound (FCL 0.7's libccd box-box distance is
+// centimetres too large for aligned boxes, FCL issue #508). The bound is the largest of (see
+// src/collision/convex_separation.h for the proof and its rounding allowance):
+//  1. bounding spheres and capsules;
+//  2. two boxes (the shapes themselves when boxes, else the boxes that hold them): the separation over
+//     their 15 separating axes, and the support gap along the direction from the vertex nearest to the
+//     other box; tight to rounding for two boxes, which end here;
+//  3. every other pair: the support gap along the direction of FCL's nearest points (a non-convex mesh
+//     counts here as the hull of its vertices, which holds it): valid for any direction, tight for
+//     convex solids where FCL is right, loose for a non-convex mesh where the other shape is near its
+//     hull but not near it (in a notch or a channel);
+//  4. for two triangulated shapes (a box or a mesh each) that stages 1-3 leave within the tolerance, so
+//     to settle contact, and for a non-convex mesh when wanted_m is infinite (a report: swz pose): a
+//     bound on the distance of the surfaces, triangle pair by triangle pair (one solid inside the
+//     other ruled out by the containment test below). A search keeps stage 3's bound for a non-convex
+//     mesh apart by more than the tolerance: stage 4 costs up to ~1 ms a pair there.
+// docs/collision.md says which routine replaces FCL's answer for which pair of shapes, and why.
 //
 // Meshes: FCL (a BVH of OBBRSS) and the triangle test (the mesh's own triangles, after the bounding
 // sphere and capsule pre-check) both see surfaces only. The blind spot, a solid wholly inside another,
@@ -16,7 +38,9 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -36,7 +60,23 @@ CollisionBackend ParseCollisionBackend(const std::string& text,
 /// without building the collision model. @throws InputError naming the mesh file and link.
 void CheckCollisionGeometry(const RobotModel& model);
 
-inline constexpr double kClearanceSlack_m = 1e-7;
+/// The contact policy's tolerance (m): apart by at most this counts as touching, and touching interferes.
+/// Far above the bounds' rounding allowance (1e-12 m at metre scale), far below any clearance that matters.
+inline constexpr double kContactTolerance_m = 1e-9;
+
+/// FCL's view of one pair, for reports (none of these is a bound), and the exact depth of a box pair.
+struct PairDistances {
+  /// FCL's distance (fcl::distance, libccd GJK; for a non-convex mesh, between surfaces) when FCL finds
+  /// the pair apart, else 0. Not a bound: too large by centimetres for aligned boxes (FCL #508).
+  double fcl_distance_m = 0;
+  /// When FCL finds contact: the largest depth of collide()'s contacts (box-box: boxBoxIntersect; other
+  /// solids: libccd MPR), an estimate up to ~5x the penetration depth; for a pair with a non-convex mesh
+  /// and one solid inside the other, the surfaces' distance. 0 otherwise.
+  double fcl_contact_depth_m = 0;
+  /// Box pairs only (NaN otherwise): the penetration depth, the smallest translation that separates the
+  /// boxes (the smallest overlap over the 15 separating axes, exact but for rounding); 0 when apart.
+  double penetration_depth_m = std::numeric_limits<double>::quiet_NaN();
+};
 
 /// The verdicts on one pair at one pose.
 struct PairVerdict {
@@ -62,17 +102,28 @@ class InterferenceChecker {
   /// Places every shape: X_B_Body indexed by BodyId (see BodyPoses). Must precede the queries.
   void SetBodyPoses(const std::array<Eigen::Isometry3d, kNumBodies>& X_B_Body);
 
-  /// A cheap lower bound on pair k's clearance (m) from bounding spheres; may be negative.
+  /// Bounding spheres: the distance of their centres less their radii (m), exact but for rounding;
+  /// <= 0 when they overlap. Cheap.
   double SphereClearance(int k) const;
-  /// A cheap lower bound on pair k's clearance (m): the larger of the bounding spheres' and the bounding
-  /// capsules' (a box's capsule runs along its longest edge); may be negative.
+  /// Bounding spheres and capsules (a box's capsule runs along its longest edge): the larger of the two
+  /// bounds on pair k's separation (m), but for rounding (ClearanceLowerBound allows for it); may be
+  /// negative. Cheap.
   double BoundingClearance(int k) const;
-  /// Lower bound on pair k's clearance (m): BoundingClearance when it is at least `wanted_m`,
-  /// otherwise the FCL distance minus kClearanceSlack_m (<= 0 when the pair may touch).
+  /// A proven lower bound on pair k's separation (m) less kContactTolerance_m (the stages at the top of
+  /// this file, the first that exceeds `wanted_m` ending the search; a rounding allowance of 1e-12 of the
+  /// pair's scale subtracted). > 0: the pair is apart by more than the tolerance, and Check finds it
+  /// free. <= 0: Check finds it interfering (the contact policy). The pose verdict turns it into a safe
+  /// step. Precondition: SetBodyPoses.
+  /// @param wanted_m the clearance (m) that is enough for the caller; HUGE_VAL for the tightest bound.
   double ClearanceLowerBound(int k, double wanted_m);
-  /// Signed FCL distance of pair k (m): separation, or minus the penetration depth.
-  double SignedDistance(int k);
-  /// Does pair k interfere, by the chosen backend(s)?
+  /// FCL's signed value of pair k (m), for the cross-check's records: fcl::distance when FCL finds the
+  /// pair apart, else minus PairDistances::fcl_contact_depth_m. Not a bound (FCL #508), not a penetration
+  /// depth (see PairDistances).
+  double FclSignedDistance(int k);
+  /// FCL's distance and contact depth of pair k, and the exact depth of a box pair (see PairDistances).
+  PairDistances Distances(int k);
+  /// Does pair k interfere, by the chosen backend(s)? Each backend's verdict is its intersection test or
+  /// ClearanceLowerBound(k, 0) <= 0 (the contact policy at the top of this file).
   PairVerdict Check(int k);
 
   /// Largest distance (m) of a point of body b's shapes from the body frame origin.

@@ -55,7 +55,9 @@ const char* LimitKindName(LimitKind kind);
 struct CrossCheckDisagreement {
   PlatformPose pose;
   std::string pair;
-  double fcl_signed_distance_m = 0;  ///< Separation, or minus the penetration depth.
+  /// InterferenceChecker::FclSignedDistance: FCL's distance, or minus collide()'s contact depth (neither
+  /// a bound nor a penetration depth: see PairDistances).
+  double fcl_signed_distance_m = 0;
   bool fcl_interferes = false, triangle_interferes = false;
   bool contained = false;  ///< The triangle test found one box wholly inside the other.
 };
@@ -96,11 +98,13 @@ struct PoseVerdict {
 
 /// One listed pair at one pose, for inspection (PoseEvaluator::Inspect).
 struct PairMargin {
-  ShapePair shapes;                    ///< Which two shapes (collision_pairs.h).
-  std::string pair;                    ///< "link_a#i/link_b#j".
-  double clearance_lower_bound_m = 0;  ///< <= 0 when the pair may touch.
-  double signed_distance_m = 0;        ///< InterferenceChecker::SignedDistance.
-  PairVerdict verdict;                 ///< Both backends where they apply.
+  ShapePair shapes;  ///< Which two shapes (collision_pairs.h).
+  std::string pair;  ///< "link_a#i/link_b#j".
+  /// InterferenceChecker::ClearanceLowerBound: a proven lower bound on the separation (m) less
+  /// kContactTolerance_m; > 0: free by the contact policy, <= 0 when the pair may touch.
+  double clearance_lower_bound_m = 0;
+  PairDistances distances;  ///< FCL's distance and contact depth (not bounds); a box pair's exact depth.
+  PairVerdict verdict;      ///< Both backends where they apply.
 };
 
 /// Every margin of one pose, for inspection (`swz pose`): the same rules as the verdict, nothing skipped.

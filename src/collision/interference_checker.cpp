@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/convex_separation.h"
 #include "collision/tri_tri_intersect.h"
 #include "swz/error.h"
 #include "swz/interference.h"
@@ -123,16 +124,19 @@ Capsule BoundingCapsule(const CollisionShape& s, const Eigen::Vector3d& centre_S
   return c;
 }
 
-/// Distance between the segments p0 + s d0 and p1 + t d1, s, t in [-1, 1] (closest points, clamped).
-double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Eigen::Vector3d& p1,
-                       const Eigen::Vector3d& d1) {
+/// A lower bound on the distance between the segments p0 + s d0 and p1 + t d1, s, t in [-1, 1]: the gap
+/// between their endpoints along the direction of their closest points (clamped, Ericson's order), a
+/// bound for any direction (convex_separation.h); 0 when the closest points coincide.
+double SegmentGap(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Eigen::Vector3d& p1,
+                  const Eigen::Vector3d& d1) {
   const Eigen::Vector3d w = p0 - p1;
   const double a = d0.squaredNorm(), b = d0.dot(d1), c = d1.squaredNorm(), d = d0.dot(w), e = d1.dot(w);
   auto clamp = [](double x) { return std::clamp(x, -1.0, 1.0); };
   double s = 0, t = 0;
   const double denominator = a * c - b * b;
-  if (a <= 1e-300 && c <= 1e-300) return w.norm();
-  if (a <= 1e-300) {
+  if (a <= 1e-300 && c <= 1e-300) {
+    // two points
+  } else if (a <= 1e-300) {
     t = clamp(e / c);
   } else if (c <= 1e-300) {
     s = clamp(-d / a);
@@ -144,7 +148,12 @@ double SegmentDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, con
       s = clamp((b * t - d) / a);
     }
   }
-  return (w + s * d0 - t * d1).norm();
+  const Eigen::Vector3d between = w + s * d0 - t * d1;  // from segment 1's point to segment 0's
+  const double length = between.norm();
+  if (!(length > 0)) return 0;
+  const Eigen::Vector3d n = between / length;  // from segment 1 towards segment 0
+  const double min_0 = n.dot(p0) - std::abs(n.dot(d0)), max_1 = n.dot(p1) + std::abs(n.dot(d1));
+  return min_0 - max_1;
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
@@ -238,20 +247,43 @@ namespace {
 struct ShapeSlot {
   int body = 0;
   CollisionShape shape;  ///< A copy (meshes shared, immutable): the checker does not need the model.
-  Eigen::Vector3d bounding_centre_S = Eigen::Vector3d::Zero();  ///< Of the sphere and the capsule.
+  Eigen::Vector3d bounding_centre_S = Eigen::Vector3d::Zero();  ///< Of the sphere, capsule and box.
   double bounding_radius_m = 0;
   Capsule capsule;
+  /// Half extents (m) of a box about bounding_centre_S, along S's axes, that holds the shape (the box
+  /// itself for a box; a mesh's vertices' box; a cylinder's or sphere's box): for the SAT bound.
+  Eigen::Vector3d box_half_m = Eigen::Vector3d::Zero();
   std::vector<collision::Triangle> triangles_S;  ///< Surface, for the triangle test (boxes, meshes).
   std::vector<Eigen::Vector3d> shell_points_S;   ///< See ShellPoints_S.
-  /// Meshes: the box of the vertices in the shape frame (centred at bounding_centre_S), as an FCL box:
-  /// its distance to the other shape is a cheap lower bound on the mesh's.
-  std::unique_ptr<fcl::CollisionObjectd> hull_box;
   std::unique_ptr<fcl::CollisionObjectd> object;
   Eigen::Isometry3d X_B_Shape = Eigen::Isometry3d::Identity();
   Eigen::Vector3d p_B_Centre = Eigen::Vector3d::Zero();  ///< bounding_centre_S in B.
-  bool pose_stale = true;  ///< X_B_Shape not yet computed for the current body poses.
-  bool fcl_stale = true;   ///< FCL transform and AABB not yet updated for the current poses.
-  bool hull_stale = true;  ///< hull_box transform not yet updated.
+  std::vector<collision::Triangle> triangles_B;          ///< triangles_S placed in B, when used.
+  bool pose_stale = true;       ///< X_B_Shape not yet computed for the current body poses.
+  bool fcl_stale = true;        ///< FCL transform and AABB not yet updated for the current poses.
+  bool triangles_stale = true;  ///< triangles_B not yet computed for the current poses.
+};
+
+/// Box half extents about `centre_S` holding the shape (see ShapeSlot::box_half_m).
+Eigen::Vector3d HoldingBoxHalfExtents(const CollisionShape& s, const Eigen::Vector3d& centre_S) {
+  switch (s.type) {
+    case CollisionShape::Type::kBox: return 0.5 * s.box_size_m;
+    case CollisionShape::Type::kCylinder: return {s.radius_m, s.radius_m, 0.5 * s.length_m};
+    case CollisionShape::Type::kSphere: return Eigen::Vector3d::Constant(s.radius_m);
+    case CollisionShape::Type::kMesh: return HullHalfExtents(s, centre_S);
+  }
+  return Eigen::Vector3d::Constant(HUGE_VAL);
+}
+
+/// What the current poses have computed of one pair (FCL's distance and the surfaces' bound are dear).
+struct PairScratch {
+  unsigned long long fcl_epoch = 0;  ///< SetBodyPoses epoch of the fcl_ values; 0: never computed.
+  double fcl_distance_m = 0;         ///< fcl::distance(), as FCL gives it (negative when it finds contact).
+  Eigen::Vector3d fcl_p_a_B = Eigen::Vector3d::Zero(),
+                  fcl_p_b_B = Eigen::Vector3d::Zero();  ///< Its nearest points.
+  unsigned long long surfaces_epoch = 0;                ///< Epoch of surfaces_m.
+  double surfaces_m = 0;      ///< SurfaceSeparationBound; -HUGE_VAL when it bounds nothing.
+  double surfaces_cap_m = 0;  ///< The cap it was computed with (surfaces_m = min(cap, the bound)).
 };
 
 }  // namespace
@@ -260,6 +292,8 @@ struct InterferenceChecker::Impl {
   std::vector<ShapeSlot> slots;
   std::array<int, kNumBodies> first_slot{};  ///< Slot index of each body's first shape.
   std::array<Eigen::Isometry3d, kNumBodies> X_B_Body;
+  std::vector<PairScratch> scratch;  ///< Per pair.
+  unsigned long long epoch = 1;      ///< Incremented by SetBodyPoses.
 
   /// The slot with its world pose up to date (computed on first use after SetBodyPoses).
   ShapeSlot& Slot(int body, int shape) {
@@ -282,17 +316,62 @@ struct InterferenceChecker::Impl {
     return *slot.object;
   }
 
-  /// The shape for the cheap distance bound: a mesh's hull box, else the shape itself.
-  fcl::CollisionObjectd& Hull(ShapeSlot& slot) {
-    if (!slot.hull_box) return Fcl(slot);
-    if (slot.hull_stale) {
-      slot.hull_box->setTransform(slot.X_B_Shape.linear(), slot.p_B_Centre);
-      slot.hull_box->computeAABB();
-      slot.hull_stale = false;
+  const std::vector<collision::Triangle>& TrianglesB(ShapeSlot& slot) {
+    if (slot.triangles_stale) {
+      slot.triangles_B.resize(slot.triangles_S.size());
+      for (size_t t = 0; t < slot.triangles_S.size(); ++t) {
+        for (int c = 0; c < 3; ++c) slot.triangles_B[t][c] = slot.X_B_Shape * slot.triangles_S[t][c];
+      }
+      slot.triangles_stale = false;
     }
-    return *slot.hull_box;
+    return slot.triangles_B;
   }
+
+  /// FCL's distance of pair k and its nearest points, computed once per poses.
+  const PairScratch& FclDistance(int k, ShapeSlot& a, ShapeSlot& b);
+  /// The surfaces' bound of pair k (both triangulated), capped at `cap_m` (see
+  /// TriangleSetsSeparationLowerBound); -HUGE_VAL when one solid holds the other. Cached per poses.
+  double SurfaceSeparationBound(int k, ShapeSlot& a, ShapeSlot& b, double cap_m);
 };
+
+namespace {
+
+/// The shape's holding box, placed (for the SAT bound).
+collision::OrientedBox HoldingBox(const ShapeSlot& s) {
+  collision::OrientedBox box;
+  box.centre_W = s.p_B_Centre;
+  box.axes_W = s.X_B_Shape.linear();
+  box.half_m = s.box_half_m;
+  return box;
+}
+
+/// The shape by its support function, placed: a box, a mesh's vertices, a cylinder or a sphere.
+collision::SupportShape PlacedSupport(const ShapeSlot& s) {
+  collision::SupportShape support;
+  support.X_WS = s.X_B_Shape;
+  switch (s.shape.type) {
+    case CollisionShape::Type::kBox:
+      support.kind = collision::SupportShape::Kind::kBox;
+      support.box = HoldingBox(s);
+      break;
+    case CollisionShape::Type::kMesh:
+      support.kind = collision::SupportShape::Kind::kPoints;
+      support.points_S = &s.shape.mesh->vertices_S;
+      break;
+    case CollisionShape::Type::kCylinder:
+      support.kind = collision::SupportShape::Kind::kCylinder;
+      support.radius_m = s.shape.radius_m;
+      support.half_length_m = 0.5 * s.shape.length_m;
+      break;
+    case CollisionShape::Type::kSphere:
+      support.kind = collision::SupportShape::Kind::kSphere;
+      support.radius_m = s.shape.radius_m;
+      break;
+  }
+  return support;
+}
+
+}  // namespace
 
 InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBackend backend)
     : impl_(std::make_unique<Impl>()), backend_(backend), pairs_(CollisionShapePairs(model)) {
@@ -306,26 +385,24 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
       slot.bounding_centre_S = BoundingCentre_S(shape);
       slot.bounding_radius_m = BoundingRadius(shape, slot.bounding_centre_S);
       slot.capsule = BoundingCapsule(shape, slot.bounding_centre_S);
+      slot.box_half_m = HoldingBoxHalfExtents(shape, slot.bounding_centre_S);
       slot.triangles_S = SurfaceTriangles_S(shape);
       slot.shell_points_S = ShellPoints_S(shape);
       slot.object = std::make_unique<fcl::CollisionObjectd>(MakeGeometry(shape));
-      if (shape.type == CollisionShape::Type::kMesh) {
-        const Eigen::Vector3d size = 2 * HullHalfExtents(shape, slot.bounding_centre_S);
-        slot.hull_box = std::make_unique<fcl::CollisionObjectd>(
-            std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
-      }
       reach = std::max(reach, (shape.X_BodyShape * slot.bounding_centre_S).norm() + slot.bounding_radius_m);
       impl_->slots.push_back(std::move(slot));
     }
     body_reach_m_[b] = reach;
   }
+  impl_->scratch.resize(pairs_.size());
 }
 
 InterferenceChecker::~InterferenceChecker() = default;
 
 void InterferenceChecker::SetBodyPoses(const std::array<Eigen::Isometry3d, kNumBodies>& X_B_Body) {
   impl_->X_B_Body = X_B_Body;
-  for (ShapeSlot& slot : impl_->slots) slot.pose_stale = slot.fcl_stale = slot.hull_stale = true;
+  ++impl_->epoch;
+  for (ShapeSlot& slot : impl_->slots) slot.pose_stale = slot.fcl_stale = slot.triangles_stale = true;
 }
 
 double InterferenceChecker::SphereClearance(int k) const {
@@ -341,26 +418,32 @@ double InterferenceChecker::BoundingClearance(int k) const {
   const ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
   const double sphere = (a.p_B_Centre - b.p_B_Centre).norm() - a.bounding_radius_m - b.bounding_radius_m;
   const double capsule =
-      SegmentDistance(a.p_B_Centre, a.X_B_Shape.linear() * (a.capsule.half_length_m * a.capsule.axis),
-                      b.p_B_Centre, b.X_B_Shape.linear() * (b.capsule.half_length_m * b.capsule.axis)) -
+      SegmentGap(a.p_B_Centre, a.X_B_Shape.linear() * (a.capsule.half_length_m * a.capsule.axis),
+                 b.p_B_Centre, b.X_B_Shape.linear() * (b.capsule.half_length_m * b.capsule.axis)) -
       a.capsule.radius_m - b.capsule.radius_m;
   return std::max(sphere, capsule);
 }
 
 namespace {
 
-/// A non-convex mesh: FCL sees only its surface (a BVH of triangles).
-/// libccd GJK, iterated to 1e-9 m (FCL's default, 1e-6 m, leaves convex-mesh distances up to ~2e-6 m
-/// too large, which would break the lower-bound contract).
+/// FCL's distance query: libccd GJK, iterated to 1e-9 m (FCL's default, 1e-6 m, leaves convex-mesh
+/// distances up to ~2e-6 m too large), with the nearest points (in the world frame, here B), whose
+/// direction the support gap uses.
 fcl::DistanceRequestd DistanceRequest() {
   fcl::DistanceRequestd request;
   request.gjk_solver_type = fcl::GST_LIBCCD;
   request.distance_tolerance = 1e-9;
+  request.enable_nearest_points = true;
   return request;
 }
 
+/// A non-convex mesh: FCL sees only its surface (a BVH of triangles).
 bool IsSurfaceMesh(const ShapeSlot& s) {
   return s.shape.type == CollisionShape::Type::kMesh && !s.shape.mesh->convex;
+}
+
+bool IsBox(const ShapeSlot& s) {
+  return s.shape.type == CollisionShape::Type::kBox;
 }
 
 /// With the surfaces apart: is one solid inside the other? (A shell point of one in the other.)
@@ -380,18 +463,43 @@ bool OneInsideOther(const ShapeSlot& a, const ShapeSlot& b) {
 
 }  // namespace
 
-double InterferenceChecker::SignedDistance(int k) {
+const PairScratch& InterferenceChecker::Impl::FclDistance(int k, ShapeSlot& a, ShapeSlot& b) {
+  PairScratch& s = scratch[k];
+  if (s.fcl_epoch != epoch) {
+    fcl::DistanceResultd result;
+    s.fcl_distance_m = fcl::distance(&Fcl(a), &Fcl(b), DistanceRequest(), result);
+    s.fcl_p_a_B = result.nearest_points[0];
+    s.fcl_p_b_B = result.nearest_points[1];
+    s.fcl_epoch = epoch;
+  }
+  return s;
+}
+
+double InterferenceChecker::Impl::SurfaceSeparationBound(int k, ShapeSlot& a, ShapeSlot& b, double cap_m) {
+  PairScratch& s = scratch[k];
+  // A cached min(cap', bound) answers any cap <= cap', and any cap at all when below cap'.
+  const bool cached =
+      s.surfaces_epoch == epoch && (cap_m <= s.surfaces_cap_m || s.surfaces_m < s.surfaces_cap_m);
+  if (!cached) {
+    s.surfaces_m = collision::TriangleSetsSeparationLowerBound(TrianglesB(a), TrianglesB(b), cap_m);
+    s.surfaces_cap_m = cap_m;
+    // Surfaces apart bound the solids' distance unless one solid holds the other.
+    if (s.surfaces_m > 0 && OneInsideOther(a, b)) s.surfaces_m = -HUGE_VAL;
+    s.surfaces_epoch = epoch;
+  }
+  return std::min(s.surfaces_m, cap_m);
+}
+
+double InterferenceChecker::FclSignedDistance(int k) {
   const ShapePair& p = pairs_[k];
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
-  fcl::DistanceRequestd request = DistanceRequest();
-  fcl::DistanceResultd result;
+  const double distance_m = impl_->FclDistance(k, a, b).fcl_distance_m;
   if (!IsSurfaceMesh(a) && !IsSurfaceMesh(b)) {  // solids to GJK: primitives and convex meshes
-    // Separation by GJK; when they meet, the depth from collide()'s contact (libccd MPR). Not FCL's
-    // signed distance: its EPA can throw on nearly touching boxes ("The origin is outside of the
-    // polytope") and then leaks its polytope.
-    const double separation_m = fcl::distance(&impl_->Fcl(a), &impl_->Fcl(b), request, result);
-    if (separation_m > 0) return separation_m;
+    // Separation by GJK; when they meet, the depth from collide()'s contact (box-box: boxBoxIntersect;
+    // others: libccd MPR). Not FCL's signed distance: its EPA can throw on nearly touching boxes ("The
+    // origin is outside of the polytope") and then leaks its polytope.
+    if (distance_m > 0) return distance_m;
     fcl::CollisionRequestd contact_request(1, true);
     fcl::CollisionResultd contact_result;
     if (fcl::collide(&impl_->Fcl(a), &impl_->Fcl(b), contact_request, contact_result) == 0) return 0;
@@ -404,27 +512,69 @@ double InterferenceChecker::SignedDistance(int k) {
   // A mesh is a surface to FCL: its distance is between surfaces, 0 when they meet, and positive also
   // when one solid holds the other. That case is caught here and given the negative sign (its magnitude,
   // the surfaces' distance, is then a lower bound on the penetration depth).
-  const double surfaces_m = fcl::distance(&impl_->Fcl(a), &impl_->Fcl(b), request, result);
-  if (surfaces_m <= 0) return 0;
-  return OneInsideOther(a, b) ? -surfaces_m : surfaces_m;
+  if (distance_m <= 0) return 0;
+  return OneInsideOther(a, b) ? -distance_m : distance_m;
+}
+
+PairDistances InterferenceChecker::Distances(int k) {
+  PairDistances d;
+  const double fcl_m = FclSignedDistance(k);
+  d.fcl_distance_m = fcl_m > 0 ? fcl_m : 0.0;
+  d.fcl_contact_depth_m = fcl_m < 0 ? -fcl_m : 0.0;
+  const ShapePair& p = pairs_[k];
+  const ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
+  const ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
+  if (IsBox(a) && IsBox(b)) {
+    d.penetration_depth_m = std::max(0.0, -collision::BoxSatSeparation(HoldingBox(a), HoldingBox(b)).gap_m);
+  }
+  return d;
 }
 
 double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
-  double bound = BoundingClearance(k);
-  if (bound >= wanted_m) return bound;
   const ShapePair& p = pairs_[k];
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
-  if (a.hull_box || b.hull_box) {
-    // A mesh distance walks a BVH, or runs GJK over every vertex; the hull boxes' distance (GJK on
-    // boxes) bounds it from below, cheaply.
-    fcl::DistanceRequestd request = DistanceRequest();
-    fcl::DistanceResultd result;
-    const double hull_m = fcl::distance(&impl_->Hull(a), &impl_->Hull(b), request, result);
-    bound = std::max(bound, hull_m - kClearanceSlack_m);
-    if (bound >= wanted_m) return bound;
+  // Each stage is a lower bound on the separation but for rounding, allowed for once here.
+  const double scale_m = a.p_B_Centre.cwiseAbs().maxCoeff() + b.p_B_Centre.cwiseAbs().maxCoeff() +
+                         a.bounding_radius_m + b.bounding_radius_m;
+  const double offset_m = kContactTolerance_m + collision::RoundingAllowance_m(scale_m);
+  const double target_m = wanted_m + offset_m;  // stop once the clearance exceeds wanted_m
+  // 1. Bounding spheres (most pairs end here), then capsules.
+  double bound_m = SphereClearance(k);
+  if (bound_m > target_m) return bound_m - offset_m;
+  bound_m = BoundingClearance(k);
+  if (bound_m > target_m) return bound_m - offset_m;
+  // 2. Two boxes (a box itself; the holding box of any other shape): the 15 separating axes, and the
+  // direction from the nearest vertex. Tight (to rounding) for two boxes: FCL is not asked.
+  bound_m = std::max(bound_m, collision::BoxDistanceLowerBound(HoldingBox(a), HoldingBox(b), target_m));
+  if (bound_m > target_m || (IsBox(a) && IsBox(b))) return bound_m - offset_m;
+  // 3. The support gap along FCL's nearest points' direction (libccd GJK for convex solids, a BVH walk
+  // for a non-convex mesh, which counts here as the hull of its vertices: that holds it, so a bound still).
+  // Tight for convex solids where FCL is right, a bound where it is not (FCL #508).
+  const PairScratch& fcl = impl_->FclDistance(k, a, b);
+  const Eigen::Vector3d between_B = fcl.fcl_p_b_B - fcl.fcl_p_a_B;
+  const double length_m = between_B.norm();
+  if (fcl.fcl_distance_m > 0 && length_m > 0) {
+    bound_m =
+        std::max(bound_m, collision::SupportGap(PlacedSupport(a), PlacedSupport(b), between_B / length_m));
   }
-  return std::max(bound, SignedDistance(k) - kClearanceSlack_m);
+  if (bound_m > target_m) return bound_m - offset_m;
+  const bool triangulated = !a.triangles_S.empty() && !b.triangles_S.empty();  // boxes and meshes
+  const bool convex = !IsSurfaceMesh(a) && !IsSurfaceMesh(b);
+  // The surfaces' bound below settles contact. For convex solids the gap above is tight anyway (FCL's
+  // direction can be off by enough to leave a pair just apart below the tolerance, no more); for a
+  // non-convex mesh the hull's gap is loose, but the surfaces' bound costs up to ~1 ms a pair (the
+  // I-section's long triangles defeat the sphere pruning), so a search takes the loose bound and a
+  // report (wanted_m infinite: swz pose) the tight one.
+  const bool tighten = !convex && !std::isfinite(wanted_m);
+  if (!triangulated || (!tighten && bound_m > offset_m)) return bound_m - offset_m;
+  // 4. The surfaces' bound, with containment ruled out: the tight bound of a non-convex mesh. Capped at
+  // what is wanted (but above the offset, so that it can prove a pair free) and at FCL's distance plus
+  // 1 um: any cap keeps it a bound (convex_separation.h), and it prunes the triangle pairs to those
+  // whose spheres come that close.
+  const double cap_m = std::min(std::max(target_m, 2 * offset_m), std::max(fcl.fcl_distance_m, 0.0) + 1e-6);
+  bound_m = std::max(bound_m, impl_->SurfaceSeparationBound(k, a, b, cap_m));
+  return bound_m - offset_m;
 }
 
 PairVerdict InterferenceChecker::Check(int k) {
@@ -432,7 +582,7 @@ PairVerdict InterferenceChecker::Check(int k) {
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
   PairVerdict v;
-  const bool boxes = a.shape.type == CollisionShape::Type::kBox && b.shape.type == CollisionShape::Type::kBox;
+  const bool boxes = IsBox(a) && IsBox(b);
   const bool has_mesh = IsSurfaceMesh(a) || IsSurfaceMesh(b);
   const bool triangulated = !a.triangles_S.empty() && !b.triangles_S.empty();  // boxes and meshes
   const bool use_triangles = triangulated && backend_ != CollisionBackend::kFcl;
@@ -464,6 +614,15 @@ PairVerdict InterferenceChecker::Check(int k) {
         v.triangle_interferes = v.contained = true;
       }
     }
+  }
+  // The contact policy: apart by at most kContactTolerance_m (as far as the proven bound can tell)
+  // interferes, whichever test ran. So the backends agree at contact, whatever the rounding. (A pair a
+  // test finds interfering has a bound <= 0 anyway: no need to ask.)
+  const bool some_test_free =
+      (v.fcl_checked && !v.fcl_interferes) || (v.triangle_checked && !v.triangle_interferes);
+  if (some_test_free && ClearanceLowerBound(k, 0) <= 0) {
+    v.fcl_interferes = v.fcl_checked;
+    v.triangle_interferes = v.triangle_checked;
   }
   v.interferes = (v.fcl_checked && v.fcl_interferes) || (v.triangle_checked && v.triangle_interferes);
   return v;

@@ -243,7 +243,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
         ++cross_check_->pair_checks;
         if (v.disagree()) {
           cross_check_->disagreements.push_back({pose, ShapePairName(model_, pairs[k]),
-                                                 checker_->SignedDistance(k), v.fcl_interferes,
+                                                 checker_->FclSignedDistance(k), v.fcl_interferes,
                                                  v.triangle_interferes, v.contained});
         } else {
           ++cross_check_->agreements;
@@ -254,7 +254,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       // For the report, both backends on every pair (the verdict above is the one that counts).
       const PairVerdict shown = clearance <= 0 || spheres_overlap ? v : checker_->Check(k);
       detail->pairs.push_back(
-          {pairs[k], ShapePairName(model_, pairs[k]), clearance, checker_->SignedDistance(k), shown});
+          {pairs[k], ShapePairName(model_, pairs[k]), clearance, checker_->Distances(k), shown});
       detail->interference_free &= !v.interferes;
     }
     if (v.interferes) {

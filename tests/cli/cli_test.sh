@@ -150,6 +150,25 @@ assert len(boxes) >= 8
 for b in boxes:
     assert len(b["centre_m"]) == 3 and len(b["rotation"]) == 3 and len(b["half_extents_m"]) == 3
 PY
+# The level platform at z = 0.10 m: each socket housing lies face to face on two base plates. Under the
+# contact policy every such pair interferes by both methods, alike on the three legs; FCL's values are
+# under FCL's name, the proven bound beside them, a box pair's penetration depth from its 15 axes.
+"$swz" pose --z 0.10 > "$tmp/level.json" || fail "pose at the level platform exit code"
+python3 - "$tmp/level.json" <<'PY' && pass || fail "pose JSON: contact policy and field names"
+import json, sys
+d = json.load(open(sys.argv[1]))
+per_socket = {}
+for p in d["collision_pairs"]:
+    assert "signed_distance_m" not in p, p
+    for key in ("clearance_lower_bound_m", "fcl_distance_m", "fcl_contact_depth_m", "penetration_depth_m"):
+        assert key in p, (key, p)
+    assert p["fcl_distance_m"] >= 0 and p["fcl_contact_depth_m"] >= 0 and p["penetration_depth_m"] >= 0
+    assert p["collide"] == p["triangle_test_collide"] == (p["clearance_lower_bound_m"] <= 0), p
+    a, b = p["pair"].split("/")
+    if a.startswith("base_link#") and b.startswith("platform_socket") and p["collide"]:
+        per_socket[b] = per_socket.get(b, 0) + 1
+assert per_socket == {"platform_socket1": 2, "platform_socket2": 2, "platform_socket3": 2}, per_socket
+PY
 "$swz" pose --alpha 5 --z 0.9 --scene "$tmp/pose.glb" > /dev/null && [ -s "$tmp/pose.glb" ] && pass || fail "pose --scene"
 "$swz" pose --z 0.9 --scene "$tmp/pose.xyz" > /dev/null 2>&1; [ $? -eq 2 ] && [ ! -e "$tmp/pose.xyz" ] && pass \
   || fail "pose --scene with an unknown format"

@@ -46,10 +46,16 @@ TEST_P(InterferenceTraps, TouchingFacesInterfere) {
   EXPECT_TRUE(checker.Check(0).interferes);
 }
 
+// The contact policy at the scale of its tolerance: apart by twice kContactTolerance_m is free, apart by
+// half of it touches (and interferes), and a nanometre of overlap interferes, by every backend.
 TEST_P(InterferenceTraps, NanometreSeparationsAreResolved) {
   InterferenceChecker checker(TwoBoxes({1, 1, 1}, {1, 1, 1}), GetParam());
-  checker.SetBodyPoses(PlatformAt(Shifted(1.0 + 1e-9)));
+  checker.SetBodyPoses(PlatformAt(Shifted(1.0 + 2 * kContactTolerance_m)));
   EXPECT_FALSE(checker.Check(0).interferes);
+  EXPECT_GT(checker.ClearanceLowerBound(0, HUGE_VAL), 0);
+  checker.SetBodyPoses(PlatformAt(Shifted(1.0 + 0.5 * kContactTolerance_m)));
+  EXPECT_TRUE(checker.Check(0).interferes);
+  EXPECT_LE(checker.ClearanceLowerBound(0, HUGE_VAL), 0);
   checker.SetBodyPoses(PlatformAt(Shifted(1.0 - 1e-9)));
   EXPECT_TRUE(checker.Check(0).interferes);
 }
@@ -62,7 +68,7 @@ TEST_P(InterferenceTraps, OneBoxWhollyInsideAnotherInterferes) {
   if (v.triangle_checked) {
     EXPECT_TRUE(v.contained);  // the surfaces do not meet: only containment sees it
   }
-  EXPECT_LT(checker.SignedDistance(0), 0);
+  EXPECT_LT(checker.FclSignedDistance(0), 0);
 }
 
 TEST_P(InterferenceTraps, FortyFiveDegreeRotations) {
@@ -84,7 +90,7 @@ TEST_P(InterferenceTraps, MovingAnObjectRefreshesItsBoundingVolume) {
     EXPECT_TRUE(checker.Check(0).interferes);
     checker.SetBodyPoses(PlatformAt(Shifted(3.0)));
     EXPECT_FALSE(checker.Check(0).interferes);
-    EXPECT_NEAR(checker.SignedDistance(0), 2.0, 1e-9);
+    EXPECT_NEAR(checker.FclSignedDistance(0), 2.0, 1e-9);
   }
 }
 
@@ -109,8 +115,8 @@ TEST(Interference, ClearanceIsALowerBoundThatSurvivesPerturbation) {
     X.translation() = p;
     checker.SetBodyPoses(PlatformAt(X));
     const double clearance = checker.ClearanceLowerBound(0, HUGE_VAL);
-    EXPECT_LE(checker.SphereClearance(0), clearance + 1e-12);
-    EXPECT_LE(checker.BoundingClearance(0), checker.SignedDistance(0) + 1e-12);
+    EXPECT_LE(checker.SphereClearance(0), clearance + kContactTolerance_m + 1e-11);
+    EXPECT_LE(checker.BoundingClearance(0), checker.FclSignedDistance(0) + 1e-12);
     const PairVerdict v = checker.Check(0);
     EXPECT_FALSE(v.disagree()) << "pose " << k;
     if (clearance <= 0) continue;

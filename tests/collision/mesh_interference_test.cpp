@@ -107,13 +107,13 @@ TEST(MeshInterference, BoxMeshActsAsTheBox) {
       const auto X = PlatformAt(RandomPose(rng, 0.35));
       boxes.SetBodyPoses(X);
       meshes.SetBodyPoses(X);
-      const double d = boxes.SignedDistance(0);
+      const double d = boxes.FclSignedDistance(0);
       if (std::abs(d) < 1e-6) continue;  // within FCL's accuracy of touching
       const bool interferes = boxes.Check(0).interferes;
       EXPECT_EQ(meshes.Check(0).interferes, interferes) << i;
       hits += interferes;
       if (d > 0) {
-        EXPECT_NEAR(meshes.SignedDistance(0), d, 1e-6);
+        EXPECT_NEAR(meshes.FclSignedDistance(0), d, 1e-6);
       }
       EXPECT_LE(meshes.ClearanceLowerBound(0, HUGE_VAL), std::max(d, 0.0) + 1e-9);
     }
@@ -130,8 +130,8 @@ TEST(MeshInterference, FclAndTrianglesAgreeOnNonConvexMeshes) {
   int hits = 0, free = 0;
   for (int i = 0; i < 3000; ++i) {
     checker.SetBodyPoses(PlatformAt(RandomPose(rng, 0.8)));
-    const double d = checker.SignedDistance(0);  // 0 when the surfaces meet
-    if (d != 0 && std::abs(d) < 1e-6) continue;  // within FCL's accuracy of touching
+    const double d = checker.FclSignedDistance(0);  // 0 when the surfaces meet
+    if (d != 0 && std::abs(d) < 1e-6) continue;     // within FCL's accuracy of touching
     const PairVerdict v = checker.Check(0);
     ASSERT_TRUE(v.fcl_checked && v.triangle_checked);
     EXPECT_FALSE(v.disagree()) << i;
@@ -156,20 +156,20 @@ TEST(MeshInterference, SolidInsideAnotherIsFoundByBothMethods) {
     PairVerdict v = checker.Check(0);
     EXPECT_TRUE(v.interferes);
     EXPECT_TRUE(v.contained);
-    EXPECT_LT(checker.SignedDistance(0), 0);
+    EXPECT_LT(checker.FclSignedDistance(0), 0);
     EXPECT_LE(checker.ClearanceLowerBound(0, HUGE_VAL), 0);
     // In the notch (the removed quarter): free, 0.2 m from the L's inner faces.
     X.translation() = Eigen::Vector3d(0.25, 0.25, 0);
     checker.SetBodyPoses(PlatformAt(X));
     v = checker.Check(0);
     EXPECT_FALSE(v.interferes);
-    EXPECT_NEAR(checker.SignedDistance(0), 0.2, 1e-9);
+    EXPECT_NEAR(checker.FclSignedDistance(0), 0.2, 1e-9);
     // And the other way round: a non-convex mesh inside a box primitive.
     InterferenceChecker inside_box(
         TwoShapes(BoxShape("base_link", {3, 3, 3}), MeshShape("platform_link", LPrism())), backend);
     inside_box.SetBodyPoses(PlatformAt(Eigen::Isometry3d::Identity()));
     EXPECT_TRUE(inside_box.Check(0).interferes);
-    EXPECT_LE(inside_box.SignedDistance(0), 0);  // FCL: the L's triangles are in the solid box
+    EXPECT_LE(inside_box.FclSignedDistance(0), 0);  // FCL: the L's triangles are in the solid box
     EXPECT_LE(inside_box.ClearanceLowerBound(0, HUGE_VAL), 0);
   }
 }
@@ -206,7 +206,7 @@ TEST(MeshRobot, MeshesAreNeverCloserThanTheirBoxes) {
     box_checker.SetBodyPoses(X);
     mesh_checker.SetBodyPoses(X);
     for (int k = 0; k < static_cast<int>(box_checker.pairs().size()); ++k) {
-      const double d_box = box_checker.SignedDistance(k), d_mesh = mesh_checker.SignedDistance(k);
+      const double d_box = box_checker.FclSignedDistance(k), d_mesh = mesh_checker.FclSignedDistance(k);
       if (d_box > 0) {
         EXPECT_GE(d_mesh, d_box - 1e-6) << ShapePairName(meshes, mesh_checker.pairs()[k]);
       }

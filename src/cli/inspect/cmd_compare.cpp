@@ -54,9 +54,9 @@ int RunCompare(const CompareArguments& args) {
         continue;
       }
       (v.fcl_interferes ? fcl_only : triangle_only) += 1;
-      rows +=
-          DisagreementCsvRow({pose.pose, ShapePairName(model, checker.pairs()[k]), checker.SignedDistance(k),
-                              v.fcl_interferes, v.triangle_interferes, v.contained});
+      rows += DisagreementCsvRow({pose.pose, ShapePairName(model, checker.pairs()[k]),
+                                  checker.FclSignedDistance(k), v.fcl_interferes, v.triangle_interferes,
+                                  v.contained});
     }
   }
   if (!args.csv.empty()) WriteFileAtomically(args.csv, rows);

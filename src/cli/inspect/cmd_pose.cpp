@@ -62,7 +62,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "pose",
       "Solve one pose: parasitic motion, joint angles and limits, S1, S2, S3, every listed pair "
-      "(collide, distance), collision shapes (JSON).");
+      "(collide, proven clearance bound, FCL's distance), collision shapes (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
   cmd->add_option("--beta", args->beta, "Pitch beta (angle; bare number = deg)")->capture_default_str();

@@ -141,10 +141,15 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   j["joint_limits"] = joints;
   nlohmann::json pairs = nlohmann::json::array();
   for (const PairMargin& p : margins.pairs) {
-    nlohmann::json pj = {{"pair", p.pair},
-                         {"collide", p.verdict.fcl_interferes},
-                         {"signed_distance_m", p.signed_distance_m},
-                         {"clearance_lower_bound_m", p.clearance_lower_bound_m}};
+    // The proven bound, FCL's values under FCL's name (not bounds: FCL #508), a box pair's exact depth.
+    const double depth_m = p.distances.penetration_depth_m;
+    nlohmann::json pj = {
+        {"pair", p.pair},
+        {"collide", p.verdict.fcl_interferes},
+        {"clearance_lower_bound_m", p.clearance_lower_bound_m},
+        {"fcl_distance_m", p.distances.fcl_distance_m},
+        {"fcl_contact_depth_m", p.distances.fcl_contact_depth_m},
+        {"penetration_depth_m", std::isnan(depth_m) ? nlohmann::json() : nlohmann::json(depth_m)}};
     if (p.verdict.triangle_checked) {
       pj["triangle_test_collide"] = p.verdict.triangle_interferes;
       pj["contained"] = p.verdict.contained;

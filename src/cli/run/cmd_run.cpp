@@ -189,7 +189,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
                  {"srdf", model.srdf_path},
                  {"shape_pairs_checked", CollisionShapePairs(model).size()},
                  {"touching_counts_as_interference", true},
-                 {"clearance_slack_m", kClearanceSlack_m}};
+                 {"contact_tolerance_m", kContactTolerance_m}};
     if (options.slice.collision == CollisionBackend::kBoth) {
       collision["cross_check"] = CrossCheckJson(run, disagreements_path);
     }
