@@ -255,11 +255,13 @@ BENCHMARK_CAPTURE(BM_Slice, rays, SearchMethod::kRays)->Unit(benchmark::kMillise
 // The paper's scan: seconds per slice, so a single iteration whatever --benchmark_min_time says.
 BENCHMARK_CAPTURE(BM_Slice, scan, SearchMethod::kScan)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-/// Building the per-robot speed table (once per run).
+/// Building the per-robot speed table (once per run), for a platform not seen before: the sockets are
+/// raised by 10 um more each time, so the process never reuses a table (PlatformSpeedTable).
 void BM_PlatformSpeedTable(benchmark::State& state) {
-  const Context& c = Shared();
+  RobotModel model = Shared().model;
   for (auto _ : state) {
-    PlatformSpeedTable table(c.model);
+    for (LegModel& leg : model.legs) leg.X_PlatformSocket.translation().z() += 1e-5;
+    PlatformSpeedTable table(model);
     benchmark::DoNotOptimize(table.BallSpeed(0.1));
   }
 }

@@ -17,6 +17,7 @@ add_executable(swz_tests
   kinematics/kinematics_test.cpp
   kinematics/singularity_test.cpp
   kinematics/motion_bounds_test.cpp
+  kinematics/interval_test.cpp
   kinematics/numerics_test.cpp
   collision/interference_test.cpp
   collision/mesh_interference_test.cpp
@@ -32,7 +33,7 @@ add_executable(swz_tests
   design/design_evaluation_test.cpp
   cli/run_state_test.cpp
 )
-target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
