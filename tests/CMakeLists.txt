@@ -27,6 +27,7 @@ add_executable(swz_tests
   search/slice_search_test.cpp
   search/s3_search_test.cpp
   search/certified_audit_test.cpp
+  search/readme_numbers_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp
@@ -54,6 +55,11 @@ target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_clearance_tests PRIVATE ${SWZ_WARNINGS})
+# GCC 12 warns inside CGAL's QP solver (Polytope_distance_d, Access_coordinates_begin_3) that a default
+# iterator is used uninitialized when the sanitizers change the inlining: CGAL's code, not ours.
+if(SWZ_SANITIZE)
+  target_compile_options(swz_clearance_tests PRIVATE -Wno-uninitialized)
+endif()
 gtest_discover_tests(swz_clearance_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # The same tests with the triangle test and its predicates built for this CPU with fused multiply-add
