@@ -100,7 +100,7 @@ CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOpti
   auto work = [&](int worker) {
     PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), speeds);
     for (int i = next++; i < intervals; i = next++) {
-      const size_t k = static_cast<size_t>(cylinder.first + i);
+      const size_t k = static_cast<size_t>(cylinder.first) + static_cast<size_t>(i);
       proven[static_cast<size_t>(i)] = ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1],
                                                           cylinder.radius_rad, options.tolerance_rad / 64);
     }
