@@ -227,10 +227,14 @@ TEST(MeshRobot, MeshesAreNeverCloserThanTheirBoxes) {
 // The SWZ with meshes is never smaller than with the boxes that enclose them (interference alone, so
 // that the joint limits, the same for both, do not hide the difference).
 TEST(MeshRobot, SafeWorkingZoneIsNeverSmallerWithMeshes) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "about 100 s in Release, past the sanitizer suite's timeout; the Release suite runs it";
+#endif
   const RobotModel boxes = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   const RobotModel meshes = LoadRobot(test::SourcePath("robots/3rrs_iztech_mesh.urdf"));
   SliceSearchOptions options;
   options.angle_step_rad = DegToRad(1);
+  options.tolerance_rad = DegToRad(0.5);  // the comparison is within one angular step: a coarse bracket
   options.joint_limits = false;
   int larger = 0, box_interference = 0;
   for (double z : {0.15, 0.25}) {
