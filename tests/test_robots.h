@@ -9,6 +9,7 @@
 #include "swz/angles.h"
 #include "swz/kinematics.h"
 #include "swz/robot_builder.h"
+#include "swz/robot_loader.h"
 #include "swz/urdf_loader.h"
 
 namespace swz::test {
@@ -24,6 +25,19 @@ inline RobotModel IzmirInCode(double first_leg_azimuth_rad = 0) {
 
 inline RobotModel IzmirFromUrdf() {
   return LoadRobotModel(SourcePath("robots/3rrs_iztech.urdf"));
+}
+
+/// The shipped robot with a tool hanging under the platform: a box that the passive links hit when the
+/// platform tilts, so that interference, not a joint limit, bounds r_S3.
+inline RobotModel RobotWithTool() {
+  RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  CollisionShape tool;
+  tool.link_name = "platform_link";
+  tool.index_in_link = 99;
+  tool.box_size_m = Eigen::Vector3d(0.75, 0.75, 0.9);
+  tool.X_BodyShape.translation() = Eigen::Vector3d(0, 0, -0.47);
+  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes.push_back(tool);
+  return model;
 }
 
 /// Body poses with every body at B's origin except the platform, at X_B_Platform (for checker tests).

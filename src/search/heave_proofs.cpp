@@ -8,21 +8,13 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "swz/angles.h"
+#include "search/polar_cells.h"
 
 namespace swz {
 namespace {
 
 /// Sectors of the first cells (as the slice cover's).
 constexpr int kSectors = 64;
-
-/// A polar cell [t0, t1] x [w0, w1] with the unit directions of its sides (sectors under pi wide).
-struct PolarCell {
-  double t0, t1, w0, w1;
-  Eigen::Vector2d u0, u1;
-};
 
 PlatformPose Lerp(const PlatformPose& a, const PlatformPose& b, double s) {
   return {a.alpha_rad + s * (b.alpha_rad - a.alpha_rad), a.beta_rad + s * (b.beta_rad - a.beta_rad),
@@ -41,46 +33,22 @@ double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doubl
   const double z_mid = 0.5 * (z_lo_m + z_hi_m), h = 0.5 * (z_hi_m - z_lo_m);
   evaluator.SetSlice(z_mid);
   evaluator.SetRadiusBound(radius_rad);
-  auto direction = [](double w) { return Eigen::Vector2d(std::cos(w), std::sin(w)); };
-  std::vector<PolarCell> stack;
-  for (int j = kSectors - 1; j >= 0; --j) {
-    const double w0 = 2 * kPi * j / kSectors, w1 = 2 * kPi * (j + 1) / kSectors;
-    stack.push_back({0, radius_rad, w0, w1, direction(w0), direction(w1)});
-  }
+  std::vector<search::PolarCell> stack = search::FirstSectors(kSectors, radius_rad);
   // Every cell left unproven has its inner edge at or beyond `proven`, so the closed disk of that radius
   // lies in proven cells (a cell's inner edge is the outer edge of cells proven or split further).
   double proven = radius_rad;
   while (!stack.empty()) {
-    const PolarCell cell = stack.back();
+    const search::PolarCell cell = stack.back();
     stack.pop_back();
     if (cell.t0 >= proven) continue;
-    const double t1 = std::min(cell.t1, proven);
-    const double tc = 0.5 * (cell.t0 + t1), wc = 0.5 * (cell.w0 + cell.w1);
-    const Eigen::Vector2d uc = (cell.u0 + cell.u1).normalized();
-    const Eigen::Vector2d c = tc * uc;
-    const PoseVerdict centre = evaluator.Evaluate(c.x(), c.y(), level, h);
-    if (centre.ok) {
-      double circumradius_sq = 0;  // the farthest corner: the cell's farthest point from a bisector point
-      for (double t : {cell.t0, t1}) {
-        for (const Eigen::Vector2d* u : {&cell.u0, &cell.u1}) {
-          circumradius_sq = std::max(circumradius_sq, (t * *u - c).squaredNorm());
-        }
-      }
-      if (centre.safe_radius_rad * centre.safe_radius_rad >= circumradius_sq) continue;
-    }
-    const double radial = t1 - cell.t0, arc = t1 * (cell.w1 - cell.w0);
-    if (std::max(radial, arc) <= floor_rad || IsCentreFailure(centre.limit)) {
+    const search::CellGeometry g = search::Geometry(cell, std::min(cell.t1, proven));
+    const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level, h);
+    if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;
+    if (std::max(g.radial, g.arc) <= floor_rad || IsCentreFailure(centre.limit)) {
       proven = std::min(proven, cell.t0);
       continue;
     }
-    if (radial >= arc) {
-      const double tm = 0.5 * (cell.t0 + t1);
-      stack.push_back({tm, t1, cell.w0, cell.w1, cell.u0, cell.u1});
-      stack.push_back({cell.t0, tm, cell.w0, cell.w1, cell.u0, cell.u1});
-    } else {
-      stack.push_back({cell.t0, t1, wc, cell.w1, uc, cell.u1});
-      stack.push_back({cell.t0, t1, cell.w0, wc, cell.u0, uc});
-    }
+    search::PushHalves(cell, g, &stack);
   }
   return proven;
 }

@@ -33,14 +33,18 @@ RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel lev
   return out;
 }
 
+void RecordLimitingPose(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {
+  r->direction_rad = omega;
+  r->limiting_pose = PlatformPose{o.fail_rad * std::cos(omega), o.fail_rad * std::sin(omega), z_m};
+  r->limit = o.failure.limit;
+  r->limiting_leg = o.failure.leg;
+  r->limiting_element = o.failure.element;
+}
+
 void RecordRay(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {
   if (o.safe_rad < r->radius_rad) {
     r->radius_rad = o.safe_rad;
-    r->direction_rad = omega;
-    r->limiting_pose = PlatformPose{o.fail_rad * std::cos(omega), o.fail_rad * std::sin(omega), z_m};
-    r->limit = o.failure.limit;
-    r->limiting_leg = o.failure.leg;
-    r->limiting_element = o.failure.element;
+    RecordLimitingPose(omega, o, z_m, r);
   }
 }
 

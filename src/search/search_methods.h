@@ -31,6 +31,9 @@ class RayMarcher {
   PoseEvaluator* evaluator_;
 };
 
+/// Sets r's limiting pose (the failure of ray `omega` at o.fail_rad), direction, limit, leg and element.
+void RecordLimitingPose(double omega, const RayOutcome& o, double z_m, SliceRadius* r);
+
 /// Keeps the outcome of ray `omega` in `r` when it is the smallest radius so far.
 void RecordRay(double omega, const RayOutcome& o, double z_m, SliceRadius* r);
 

@@ -31,11 +31,16 @@
 #include "swz/robot_loader.h"
 #include "swz/triangle_mesh.h"
 #include "test_robots.h"
+#include "test_shapes.h"
 
 namespace swz {
 namespace {
 
 using Eigen::Vector3d;
+using test::BoxShape;
+using test::LPrism;
+using test::MeshShape;
+using test::TwoShapes;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using ET = CGAL::Gmpzf;
 using Traits = CGAL::Polytope_distance_d_traits_3<K, ET, double>;
@@ -91,30 +96,6 @@ Eigen::Matrix3d ExactQuarterTurn(int axis) {
   R(j, i) = 1;
   R(i, j) = -1;
   return R;
-}
-
-/// A robot with one shape on the base and one on the platform.
-RobotModel TwoShapes(const CollisionShape& on_base, const CollisionShape& on_platform) {
-  RobotModel model = test::IzmirInCode();
-  model.bodies[static_cast<int>(BodyId::kBase)].shapes = {on_base};
-  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes = {on_platform};
-  return model;
-}
-
-CollisionShape BoxShape(const std::string& link, const Vector3d& size_m) {
-  CollisionShape s;
-  s.link_name = link;
-  s.box_size_m = size_m;
-  return s;
-}
-
-CollisionShape MeshShape(const std::string& link, std::shared_ptr<const TriangleMesh> mesh) {
-  CollisionShape s;
-  s.type = CollisionShape::Type::kMesh;
-  s.link_name = link;
-  s.mesh = std::move(mesh);
-  s.mesh_path = s.mesh->source_path;
-  return s;
 }
 
 /// A convex mesh: the octahedron with vertices at +-r_m[i] along axis i.
@@ -408,24 +389,6 @@ TEST(ClearanceOracle, ConvexMeshesNeverExceedTheExactDistance) {
     EXPECT_GT(apart, 200);
     EXPECT_GE(tight, 0.9 * apart) << "mesh pair " << mesh_pair;  // FCL's direction is mostly right
   }
-}
-
-/// A non-convex closed mesh: an L-shaped prism (the square [-0.5, 0.5]^2 less its +x+y quarter), 1 m
-/// along z, centred; and the three boxes whose union it is (quarter squares), for the oracle.
-std::shared_ptr<const TriangleMesh> LPrism() {
-  const std::vector<Eigen::Vector2d> p = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0}, {0, 0}, {0, 0.5}, {-0.5, 0.5}};
-  std::vector<Vector3d> v;
-  for (double z : {-0.5, 0.5}) {
-    for (const auto& q : p) v.emplace_back(q.x(), q.y(), z);
-  }
-  std::vector<std::array<int, 3>> f = {{0, 2, 1}, {0, 3, 2}, {0, 5, 3},  {3, 5, 4},     // bottom (-z)
-                                       {6, 7, 8}, {6, 8, 9}, {6, 9, 11}, {9, 10, 11}};  // top (+z)
-  for (int i = 0; i < 6; ++i) {
-    const int j = (i + 1) % 6;
-    f.push_back({i, j, 6 + j});
-    f.push_back({i, 6 + j, 6 + i});
-  }
-  return MakeTriangleMesh(v, f, "l_prism");
 }
 
 // A non-convex mesh (the L prism) against a box: the bound, in the search (wanted 0) and in a report

@@ -15,6 +15,7 @@
 #include "swz/srdf_loader.h"
 #include "swz/triangle_mesh.h"
 #include "test_robots.h"
+#include "test_shapes.h"
 
 namespace swz {
 namespace {
@@ -41,49 +42,11 @@ std::shared_ptr<const TriangleMesh> BoxMesh(const Eigen::Vector3d& size) {
                           "box");
 }
 
-/// A non-convex closed mesh: an L-shaped prism (a unit square with its +x+y quarter removed), extruded
-/// 1 m along z, centred.
-std::shared_ptr<const TriangleMesh> LPrism() {
-  const std::vector<Eigen::Vector2d> p = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0}, {0, 0}, {0, 0.5}, {-0.5, 0.5}};
-  std::vector<Eigen::Vector3d> v;
-  for (double z : {-0.5, 0.5}) {
-    for (const auto& q : p) v.emplace_back(q.x(), q.y(), z);
-  }
-  std::vector<std::array<int, 3>> f = {{0, 2, 1}, {0, 3, 2}, {0, 5, 3},  {3, 5, 4},     // bottom (-z)
-                                       {6, 7, 8}, {6, 8, 9}, {6, 9, 11}, {9, 10, 11}};  // top (+z)
-  for (int i = 0; i < 6; ++i) {
-    const int j = (i + 1) % 6;
-    f.push_back({i, j, 6 + j});
-    f.push_back({i, 6 + j, 6 + i});
-  }
-  return MakeTriangleMesh(v, f, "l_prism");
-}
-
-CollisionShape MeshShape(const std::string& link, std::shared_ptr<const TriangleMesh> mesh) {
-  CollisionShape s;
-  s.type = CollisionShape::Type::kMesh;
-  s.link_name = link;
-  s.mesh = std::move(mesh);
-  s.mesh_path = s.mesh->source_path;
-  return s;
-}
-
-CollisionShape BoxShape(const std::string& link, const Eigen::Vector3d& size) {
-  CollisionShape s;
-  s.link_name = link;
-  s.box_size_m = size;
-  return s;
-}
-
-/// A robot with one shape on the base and one on the platform.
-RobotModel TwoShapes(const CollisionShape& on_base, const CollisionShape& on_platform) {
-  RobotModel model = test::IzmirInCode();
-  model.bodies[static_cast<int>(BodyId::kBase)].shapes = {on_base};
-  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes = {on_platform};
-  return model;
-}
-
+using test::BoxShape;
+using test::LPrism;
+using test::MeshShape;
 using test::PlatformAt;
+using test::TwoShapes;
 
 Eigen::Isometry3d RandomPose(std::mt19937& rng, double reach_m) {
   std::uniform_real_distribution<double> u(-1, 1);

@@ -151,20 +151,8 @@ TEST(CertifiedAudit, MeshRobot) {
   }
 }
 
-/// The shipped robot with a tool under the platform that the passive links hit (as s3_search_test).
-RobotModel RobotWithTool() {
-  RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
-  CollisionShape tool;
-  tool.link_name = "platform_link";
-  tool.index_in_link = 99;
-  tool.box_size_m = Eigen::Vector3d(0.75, 0.75, 0.9);
-  tool.X_BodyShape.translation() = Eigen::Vector3d(0, 0, -0.47);
-  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes.push_back(tool);
-  return model;
-}
-
 TEST(CertifiedAudit, ToolRobotInterferenceBoundsTheDisk) {
-  const RobotModel model = RobotWithTool();
+  const RobotModel model = test::RobotWithTool();
   const WorkingMode mode = ParseWorkingMode("out");
   PointwiseOracle oracle(model, mode);
   int by_interference = 0;

@@ -117,21 +117,8 @@ TEST(S3Search, FclAndTriangleTestAgreeOnEveryPairAtRandomPoses) {
 namespace swz {
 namespace {
 
-/// The shipped robot with a tool hanging under the platform: a box that the passive links hit when the
-/// platform tilts, so that interference, not a joint limit, bounds r_S3.
-RobotModel RobotWithTool() {
-  RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
-  CollisionShape tool;
-  tool.link_name = "platform_link";
-  tool.index_in_link = 99;
-  tool.box_size_m = Eigen::Vector3d(0.75, 0.75, 0.9);
-  tool.X_BodyShape.translation() = Eigen::Vector3d(0, 0, -0.47);
-  model.bodies[static_cast<int>(BodyId::kPlatform)].shapes.push_back(tool);
-  return model;
-}
-
 TEST(S3Search, InterferenceBoundsTheDiskAndEveryPoseInsideIsFree) {
-  const RobotModel model = RobotWithTool();
+  const RobotModel model = test::RobotWithTool();
   InterferenceChecker checker(model, CollisionBackend::kFcl);
   const PlatformSpeedTable speeds(model);
   int by_interference = 0;

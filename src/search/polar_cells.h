@@ -1,0 +1,73 @@
+// Polar cells over a disk about alpha = beta = 0, shared by the certified slice cover (search_cover.cpp)
+// and the proofs over a heave range (heave_proofs.cpp). Private header of the swz library.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swz/angles.h"
+
+namespace swz::search {
+
+/// A polar cell [t0, t1] x [w0, w1] (radii and directions, rad), with the unit directions (cos w, sin w)
+/// of its two sides: no trigonometry in the loops, a side's bisector being the normalised sum of the
+/// sides' directions (sectors are under pi wide).
+struct PolarCell {
+  double t0, t1, w0, w1;
+  Eigen::Vector2d u0, u1;
+};
+
+/// `sectors` cells [0, t1] x [2 pi j / sectors, 2 pi (j + 1) / sectors], sector 0 last (popped first).
+inline std::vector<PolarCell> FirstSectors(int sectors, double t1) {
+  auto direction = [](double w) { return Eigen::Vector2d(std::cos(w), std::sin(w)); };
+  std::vector<PolarCell> cells;
+  for (int j = sectors - 1; j >= 0; --j) {
+    const double w0 = 2 * kPi * j / sectors, w1 = 2 * kPi * (j + 1) / sectors;
+    cells.push_back({0, t1, w0, w1, direction(w0), direction(w1)});
+  }
+  return cells;
+}
+
+/// The cell cut at radius `t1` (<= cell.t1): its centre on the bisector, and what proving it takes.
+struct CellGeometry {
+  double t1 = 0;               ///< The outer radius used (rad).
+  double wc = 0;               ///< The bisector's direction (rad).
+  Eigen::Vector2d uc;          ///< Its unit vector.
+  Eigen::Vector2d centre;      ///< (alpha, beta) of the midpoint of the bisector between t0 and t1.
+  double circumradius_sq = 0;  ///< Squared distance from the centre to the farthest point of the cell.
+  double radial = 0, arc = 0;  ///< The cell's radial and (outer) arc lengths (rad).
+};
+inline CellGeometry Geometry(const PolarCell& cell, double t1) {
+  CellGeometry g;
+  g.t1 = t1;
+  g.wc = 0.5 * (cell.w0 + cell.w1);
+  g.uc = (cell.u0 + cell.u1).normalized();
+  g.centre = 0.5 * (cell.t0 + t1) * g.uc;
+  // From a point of the bisector the farthest point of the cell is a corner: along each arc the distance
+  // grows away from the bisector, along each side it is convex.
+  for (double t : {cell.t0, t1}) {
+    for (const Eigen::Vector2d* u : {&cell.u0, &cell.u1}) {
+      g.circumradius_sq = std::max(g.circumradius_sq, (t * *u - g.centre).squaredNorm());
+    }
+  }
+  g.radial = t1 - cell.t0;
+  g.arc = t1 * (cell.w1 - cell.w0);
+  return g;
+}
+
+/// Pushes the two halves of `cell` (cut at g.t1) along its longer side, the inner or first half last.
+inline void PushHalves(const PolarCell& cell, const CellGeometry& g, std::vector<PolarCell>* stack) {
+  if (g.radial >= g.arc) {
+    const double tm = 0.5 * (cell.t0 + g.t1);
+    stack->push_back({tm, g.t1, cell.w0, cell.w1, cell.u0, cell.u1});
+    stack->push_back({cell.t0, tm, cell.w0, cell.w1, cell.u0, cell.u1});
+  } else {
+    stack->push_back({cell.t0, g.t1, g.wc, cell.w1, g.uc, cell.u1});
+    stack->push_back({cell.t0, g.t1, cell.w0, g.wc, cell.u0, g.uc});
+  }
+}
+
+}  // namespace swz::search
