@@ -207,7 +207,17 @@ TEST(HeaveBounds, RatesPerMetreBoundFiniteDifferences) {
   const double eps = 1e-6;
   int checked = 0;
   for (int k = 0; k < 4000; ++k) {
-    const PlatformPose x = sampler.Next();
+    // The first 800 poses are degenerate: level, alpha = 0, beta = 0, alpha = beta and tilts of 1e-6 deg.
+    PlatformPose x = sampler.Next();
+    if (k < 800) {
+      const double tiny = DegToRad(1e-6);
+      const int kind = k % 5;
+      if (kind == 0) x.alpha_rad = x.beta_rad = 0;
+      if (kind == 1) x.alpha_rad = 0;
+      if (kind == 2) x.beta_rad = 0;
+      if (kind == 3) x.beta_rad = x.alpha_rad;
+      if (kind == 4) x = {tiny * (k % 2 ? 1 : -1), tiny, x.z_m};
+    }
     const PoseSolution a = SolvePose(model, {x.alpha_rad, x.beta_rad, x.z_m - eps}, mode);
     const PoseSolution b = SolvePose(model, {x.alpha_rad, x.beta_rad, x.z_m + eps}, mode);
     const PoseSolution c = SolvePose(model, x, mode);
