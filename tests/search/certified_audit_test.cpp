@@ -111,21 +111,28 @@ SliceSearchOptions AuditOptions(const WorkingMode& mode) {
   return o;
 }
 
-long long g_audited = 0;  // the poses of every audit test in this file (printed at the end)
+// The poses each audit test checks (their sum, 1.96 million, is the audit's size; each test asserts its
+// own share, so that a slice whose disk vanished would show).
+constexpr long long kBoxAllLevelsPoses = 880000, kBoxS1S2Poses = 960000, kMeshPoses = 36000,
+                    kToolPoses = 84000;
+static_assert(kBoxAllLevelsPoses + kBoxS1S2Poses + kMeshPoses + kToolPoses >= 1000000, "the audit's size");
 
 TEST(CertifiedAudit, BoxRobotEveryBranchEveryLevel) {
+  long long audited = 0;
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   for (const char* branch : {"out", "in", "out,in,out"}) {
     const WorkingMode mode = ParseWorkingMode(branch);
     PointwiseOracle oracle(model, mode);
     for (double z : {0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2, 1.35}) {
-      g_audited += AuditSlice(model, AuditOptions(mode), z, 16000, true, &oracle);
+      audited += AuditSlice(model, AuditOptions(mode), z, 16000, true, &oracle);
       ASSERT_FALSE(HasFailure()) << branch << " z " << z;
     }
   }
+  EXPECT_GE(audited, kBoxAllLevelsPoses);
 }
 
 TEST(CertifiedAudit, BoxRobotS1S2AtManySlices) {
+  long long audited = 0;
   // S1 and S2 are cheap to check: many slices, the whole heave range, with a finer tolerance.
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   for (const char* branch : {"out", "in,out,in"}) {
@@ -135,23 +142,27 @@ TEST(CertifiedAudit, BoxRobotS1S2AtManySlices) {
     o.include_s3 = false;
     o.tolerance_rad = DegToRad(0.003);
     for (double z = 0.17; z < 1.45; z += 0.0437) {
-      g_audited += AuditSlice(model, o, z, 8000, false, &oracle);
+      audited += AuditSlice(model, o, z, 8000, false, &oracle);
       ASSERT_FALSE(HasFailure()) << branch << " z " << z;
     }
   }
+  EXPECT_GE(audited, kBoxS1S2Poses);
 }
 
 TEST(CertifiedAudit, MeshRobot) {
+  long long audited = 0;
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech_mesh.urdf"));
   const WorkingMode mode = ParseWorkingMode("out");
   PointwiseOracle oracle(model, mode);
   for (double z : {0.6, 0.95}) {
-    g_audited += AuditSlice(model, AuditOptions(mode), z, 6000, true, &oracle);
+    audited += AuditSlice(model, AuditOptions(mode), z, 6000, true, &oracle);
     ASSERT_FALSE(HasFailure()) << "z " << z;
   }
+  EXPECT_GE(audited, kMeshPoses);
 }
 
 TEST(CertifiedAudit, ToolRobotInterferenceBoundsTheDisk) {
+  long long audited = 0;
   const RobotModel model = test::RobotWithTool();
   const WorkingMode mode = ParseWorkingMode("out");
   PointwiseOracle oracle(model, mode);
@@ -159,17 +170,11 @@ TEST(CertifiedAudit, ToolRobotInterferenceBoundsTheDisk) {
   for (double z : {0.9, 1.0, 1.1}) {
     const SliceSearchOptions o = AuditOptions(mode);
     by_interference += SearchSlice(model, z, o).s3.limit == LimitKind::kInterference;
-    g_audited += AuditSlice(model, o, z, 12000, true, &oracle);
+    audited += AuditSlice(model, o, z, 12000, true, &oracle);
     ASSERT_FALSE(HasFailure()) << "z " << z;
   }
   EXPECT_GE(by_interference, 2) << "the tool should bound r_S3 by interference";
-}
-
-TEST(CertifiedAudit, CountOfPosesAudited) {
-  // Runs after the tests above (gtest keeps file order): the audit is at least 10^6 poses.
-  if (g_audited == 0) GTEST_SKIP() << "run with the audit tests above";
-  std::printf("certified audit: %lld poses checked pointwise\n", g_audited);
-  EXPECT_GE(g_audited, 1000000);
+  EXPECT_GE(audited, kToolPoses);
 }
 
 // The two cases measured before the certified search (issue 12): each radius excluded a failing pose.
@@ -271,7 +276,6 @@ TEST(HeaveProofs, CylinderHoldsBetweenTheSlices) {
     ASSERT_TRUE(oracle.Holds(ConstraintLevel::kS3, x, sign))
         << x.alpha_rad << " " << x.beta_rad << " " << x.z_m;
   }
-  g_audited += 20000;
 }
 
 TEST(HeaveProofs, ProvenSegmentsHoldAndFailingOnesAreCaught) {
