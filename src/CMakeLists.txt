@@ -19,6 +19,7 @@ add_library(swz
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
   collision/convex_separation.cpp
+  collision/gjk_direction.cpp
   collision/interference_checker.cpp
   collision/tri_tri_intersect.cpp
   collision/packing.cpp
@@ -44,9 +45,9 @@ target_include_directories(swz
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp)
-# The exact predicates (CGAL) in an object library of their own: CGAL's compile flags (-frounding-math)
+# The exact predicates and convex hulls (CGAL) in an object library of their own: CGAL's compile flags (-frounding-math)
 # reach only that file, its libraries (GMP, MPFR) the link.
-add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp)
+add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp collision/convex_hull.cpp)
 target_include_directories(swz_exact_predicates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_exact_predicates PRIVATE Eigen3::Eigen CGAL::CGAL)
 target_compile_options(swz_exact_predicates PRIVATE ${SWZ_WARNINGS})

@@ -114,8 +114,14 @@ class InterferenceChecker {
   /// pair's scale subtracted). > 0: the pair is apart by more than the tolerance, and Check finds it
   /// free. <= 0: Check finds it interfering (the contact policy). The pose verdict turns it into a safe
   /// step. Precondition: SetBodyPoses.
+  /// A pair that reaches the support-gap stage first tries the direction that stage found for it at an
+  /// earlier pose (a warm start: neighbouring poses have nearly the same one) and ends there when that
+  /// already proves more than `wanted_m`; otherwise it asks GJK as if there were no warm start.
   /// @param wanted_m the clearance (m) that is enough for the caller; HUGE_VAL for the tightest bound.
   double ClearanceLowerBound(int k, double wanted_m);
+  /// Drops the warm-start directions: the answers from here on depend only on the poses queried after
+  /// this call (e.g. one slice's search, whichever thread computed the slices before).
+  void ForgetWarmStarts();
   /// FCL's signed value of pair k (m), for the cross-check's records: fcl::distance when FCL finds the
   /// pair apart, else minus PairDistances::fcl_contact_depth_m. Not a bound (FCL #508), not a penetration
   /// depth (see PairDistances).

@@ -29,6 +29,11 @@ struct TriangleMesh {
   /// Closed and convex: no vertex lies outside any triangle's plane by more than 1e-9 of the mesh's
   /// size. Convex meshes are solids to GJK, so FCL takes them as fcl::Convex (fast, exact distance).
   bool convex = false;
+  /// The convex hull of the vertices (closed meshes; empty otherwise): its vertices, a subset of
+  /// vertices_S, and its triangles (indices into hull_vertices_S, counter-clockwise seen from outside).
+  /// Supports and GJK use these: the same support as all vertices, from fewer points.
+  std::vector<Eigen::Vector3d> hull_vertices_S;
+  std::vector<std::array<int, 3>> hull_triangles;
 
   bool closed() const { return closed_defect.empty(); }
   /// Triangle t's three vertices, in S.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "collision/convex_separation.h"
+#include "collision/gjk_direction.h"
 #include "collision/tri_tri_intersect.h"
 #include "swz/error.h"
 #include "swz/interference.h"
@@ -156,6 +157,16 @@ double SegmentGap(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Ei
   return min_0 - max_1;
 }
 
+/// The convex hull of a closed mesh as an fcl::Convex (hull triangles face outwards), for GJK.
+std::shared_ptr<fcl::CollisionGeometryd> MakeHullGeometry(const TriangleMesh& mesh) {
+  // A closed mesh encloses a volume (MakeTriangleMesh), so its vertices span 3-D and have a hull.
+  if (mesh.hull_triangles.empty()) throw InputError(mesh.source_path + ": mesh has no convex hull");
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(mesh.hull_vertices_S);
+  auto faces = std::make_shared<std::vector<int>>();
+  for (const auto& f : mesh.hull_triangles) faces->insert(faces->end(), {3, f[0], f[1], f[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.hull_triangles.size()), faces);
+}
+
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
   switch (s.type) {
     case CollisionShape::Type::kBox:
@@ -164,19 +175,8 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
     case CollisionShape::Type::kSphere: return std::make_shared<fcl::Sphered>(s.radius_m);
     case CollisionShape::Type::kMesh: {
       const TriangleMesh& mesh = SolidMesh(s);
-      if (mesh.convex) {
-        // A solid to GJK/EPA, as the primitives are.
-        auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(mesh.vertices_S);
-        auto faces = std::make_shared<std::vector<int>>();
-        for (const auto& f : mesh.triangles) {
-          if (mesh.orientation > 0) {
-            faces->insert(faces->end(), {3, f[0], f[1], f[2]});
-          } else {
-            faces->insert(faces->end(), {3, f[0], f[2], f[1]});
-          }
-        }
-        return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.triangles.size()), faces);
-      }
+      // A solid to GJK/EPA, as the primitives are: its hull (the same solid, fewer vertices to search).
+      if (mesh.convex) return MakeHullGeometry(mesh);
       auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
       std::vector<fcl::Triangle> triangles;
       triangles.reserve(mesh.triangles.size());
@@ -281,8 +281,11 @@ struct PairScratch {
   double fcl_distance_m = 0;         ///< fcl::distance(), as FCL gives it (negative when it finds contact).
   Eigen::Vector3d fcl_p_a_B = Eigen::Vector3d::Zero(),
                   fcl_p_b_B = Eigen::Vector3d::Zero();  ///< Its nearest points.
-  unsigned long long surfaces_epoch = 0;                ///< Epoch of surfaces_m.
-  double surfaces_m = 0;      ///< SurfaceSeparationBound; -HUGE_VAL when it bounds nothing.
+  /// The last unit direction (in B) of the support-gap stage, from a's nearest point towards b's; zero
+  /// when none since ForgetWarmStarts.
+  Eigen::Vector3d warm_direction_B = Eigen::Vector3d::Zero();
+  unsigned long long surfaces_epoch = 0;  ///< Epoch of surfaces_m.
+  double surfaces_m = 0;                  ///< SurfaceSeparationBound; -HUGE_VAL when it bounds nothing.
   double surfaces_cap_m = 0;  ///< The cap it was computed with (surfaces_m = min(cap, the bound)).
 };
 
@@ -329,6 +332,7 @@ struct InterferenceChecker::Impl {
 
   /// FCL's distance of pair k and its nearest points, computed once per poses.
   const PairScratch& FclDistance(int k, ShapeSlot& a, ShapeSlot& b);
+
   /// The surfaces' bound of pair k (both triangulated), capped at `cap_m` (see
   /// TriangleSetsSeparationLowerBound); -HUGE_VAL when one solid holds the other. Cached per poses.
   double SurfaceSeparationBound(int k, ShapeSlot& a, ShapeSlot& b, double cap_m);
@@ -356,7 +360,8 @@ collision::SupportShape PlacedSupport(const ShapeSlot& s) {
       break;
     case CollisionShape::Type::kMesh:
       support.kind = collision::SupportShape::Kind::kPoints;
-      support.points_S = &s.shape.mesh->vertices_S;
+      support.points_S =
+          s.shape.mesh->hull_vertices_S.empty() ? &s.shape.mesh->vertices_S : &s.shape.mesh->hull_vertices_S;
       break;
     case CollisionShape::Type::kCylinder:
       support.kind = collision::SupportShape::Kind::kCylinder;
@@ -403,6 +408,10 @@ void InterferenceChecker::SetBodyPoses(const std::array<Eigen::Isometry3d, kNumB
   impl_->X_B_Body = X_B_Body;
   ++impl_->epoch;
   for (ShapeSlot& slot : impl_->slots) slot.pose_stale = slot.fcl_stale = slot.triangles_stale = true;
+}
+
+void InterferenceChecker::ForgetWarmStarts() {
+  for (PairScratch& s : impl_->scratch) s.warm_direction_B = Eigen::Vector3d::Zero();
 }
 
 double InterferenceChecker::SphereClearance(int k) const {
@@ -546,32 +555,37 @@ double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
   if (bound_m > target_m) return bound_m - offset_m;
   // 2. Two boxes (a box itself; the holding box of any other shape): the 15 separating axes, and the
   // direction from the nearest vertex. Tight (to rounding) for two boxes: FCL is not asked.
-  bound_m = std::max(bound_m, collision::BoxDistanceLowerBound(HoldingBox(a), HoldingBox(b), target_m));
-  if (bound_m > target_m || (IsBox(a) && IsBox(b))) return bound_m - offset_m;
-  // 3. The support gap along FCL's nearest points' direction (libccd GJK for convex solids, a BVH walk
-  // for a non-convex mesh, which counts here as the hull of its vertices: that holds it, so a bound still).
-  // Tight for convex solids where FCL is right, a bound where it is not (FCL #508).
-  const PairScratch& fcl = impl_->FclDistance(k, a, b);
-  const Eigen::Vector3d between_B = fcl.fcl_p_b_B - fcl.fcl_p_a_B;
-  const double length_m = between_B.norm();
-  if (fcl.fcl_distance_m > 0 && length_m > 0) {
-    bound_m =
-        std::max(bound_m, collision::SupportGap(PlacedSupport(a), PlacedSupport(b), between_B / length_m));
+  if (IsBox(a) && IsBox(b)) {
+    bound_m = std::max(bound_m, collision::BoxDistanceLowerBound(HoldingBox(a), HoldingBox(b), target_m));
+    return bound_m - offset_m;
+  }
+  // 3. The support gap along the direction of the nearest points of the two convex solids (GJK on their
+  // support functions, warm-started from this pair's last direction; a non-convex mesh counts here as
+  // its hull, which holds it: a bound still, loose in its recesses). Tight for convex solids but for
+  // GJK's tolerance; FCL is not asked (FCL #508, and its cost).
+  PairScratch& scratch = impl_->scratch[k];
+  const collision::SupportShape support_a = PlacedSupport(a), support_b = PlacedSupport(b);
+  const collision::GjkDirection nearest =
+      collision::NearestDirection(support_a, support_b, scratch.warm_direction_B, target_m);
+  if (nearest.n_W != Eigen::Vector3d::Zero()) {
+    scratch.warm_direction_B = nearest.n_W;
+    bound_m = std::max(bound_m, collision::SupportGap(support_a, support_b, nearest.n_W));
   }
   if (bound_m > target_m) return bound_m - offset_m;
   const bool triangulated = !a.triangles_S.empty() && !b.triangles_S.empty();  // boxes and meshes
-  const bool convex = !IsSurfaceMesh(a) && !IsSurfaceMesh(b);
+  const bool both_convex = !IsSurfaceMesh(a) && !IsSurfaceMesh(b);
   // The surfaces' bound below settles contact. For convex solids the gap above is tight anyway (FCL's
   // direction can be off by enough to leave a pair just apart below the tolerance, no more); for a
   // non-convex mesh the hull's gap is loose, but the surfaces' bound costs up to ~1 ms a pair (the
   // I-section's long triangles defeat the sphere pruning), so a search takes the loose bound and a
   // report (wanted_m infinite: swz pose) the tight one.
-  const bool tighten = !convex && !std::isfinite(wanted_m);
+  const bool tighten = !both_convex && !std::isfinite(wanted_m);
   if (!triangulated || (!tighten && bound_m > offset_m)) return bound_m - offset_m;
   // 4. The surfaces' bound, with containment ruled out: the tight bound of a non-convex mesh. Capped at
   // what is wanted (but above the offset, so that it can prove a pair free) and at FCL's distance plus
   // 1 um: any cap keeps it a bound (convex_separation.h), and it prunes the triangle pairs to those
   // whose spheres come that close.
+  const PairScratch& fcl = impl_->FclDistance(k, a, b);
   const double cap_m = std::min(std::max(target_m, 2 * offset_m), std::max(fcl.fcl_distance_m, 0.0) + 1e-6);
   bound_m = std::max(bound_m, impl_->SurfaceSeparationBound(k, a, b, cap_m));
   return bound_m - offset_m;
@@ -608,7 +622,7 @@ PairVerdict InterferenceChecker::Check(int k) {
     // then containment, which surfaces cannot show (a shell point of one solid inside the other).
     v.triangle_checked = true;
     if (BoundingClearance(k) <= 0) {
-      if (collision::TriangleSetsIntersect(a.triangles_S, a.X_B_Shape, b.triangles_S, b.X_B_Shape)) {
+      if (collision::PlacedTriangleSetsIntersect(impl_->TrianglesB(a), impl_->TrianglesB(b))) {
         v.triangle_interferes = true;
       } else if (OneInsideOther(a, b)) {
         v.triangle_interferes = v.contained = true;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -560,38 +561,62 @@ BoxPairVerdict BoxesInterfereByTriangles(const Eigen::Isometry3d& X_WA, const Ve
   return verdict;
 }
 
-bool TriangleSetsIntersect(const std::vector<Triangle>& a, const Eigen::Isometry3d& X_WA,
-                           const std::vector<Triangle>& b, const Eigen::Isometry3d& X_WB) {
-  using Placed = std::vector<std::pair<Triangle, Aabb>>;
-  auto to_world = [](const std::vector<Triangle>& mesh, const Eigen::Isometry3d& X, Aabb* all) {
-    Placed out;
-    out.reserve(mesh.size());
-    for (const Triangle& t : mesh) {
-      const Triangle t_W = {X * t[0], X * t[1], X * t[2]};
-      out.emplace_back(t_W, BoundsOf(t_W));
-      all->Add(out.back().second.lo);
-      all->Add(out.back().second.hi);
-    }
-    return out;
-  };
-  Aabb all_a, all_b;
-  const Placed world_a = to_world(a, X_WA, &all_a), world_b = to_world(b, X_WB, &all_b);
+namespace {
+
+using PlacedTriangles = std::vector<std::pair<const Triangle*, Aabb>>;
+
+PlacedTriangles Bounded(const std::vector<Triangle>& triangles_W, Aabb* all) {
+  PlacedTriangles out;
+  out.reserve(triangles_W.size());
+  for (const Triangle& t : triangles_W) {
+    out.emplace_back(&t, BoundsOf(t));
+    all->Add(out.back().second.lo);
+    all->Add(out.back().second.hi);
+  }
+  return out;
+}
+
+bool BoundedSetsIntersect(const PlacedTriangles& a, const Aabb& all_a, const PlacedTriangles& b,
+                          const Aabb& all_b) {
   // Only triangles that reach into the other set's box can meet one of its triangles (conservative:
   // the boxes are of the same world coordinates that TrianglesIntersect sees).
-  auto near = [](const Placed& set, const Aabb& other) {
-    Placed out;
-    for (const auto& placed : set) {
-      if (placed.second.Overlaps(other)) out.push_back(placed);
-    }
-    return out;
-  };
-  const Placed near_a = near(world_a, all_b), near_b = near(world_b, all_a);
-  for (const auto& [s, box_s] : near_a) {
-    for (const auto& [t, box_t] : near_b) {
-      if (box_s.Overlaps(box_t) && TrianglesIntersect(s, t)) return true;
+  std::vector<size_t> near_b;
+  std::vector<Hull3> hulls_b;  // each triangle's hull (its degeneracy, by exact predicates) once
+  for (size_t j = 0; j < b.size(); ++j) {
+    if (!b[j].second.Overlaps(all_a)) continue;
+    near_b.push_back(j);
+    hulls_b.push_back(MakeHull3(*b[j].first));
+  }
+  if (near_b.empty()) return false;
+  for (const auto& [s, box_s] : a) {
+    if (!box_s.Overlaps(all_b)) continue;
+    std::optional<Hull3> hull_s;
+    for (size_t n = 0; n < near_b.size(); ++n) {
+      if (!box_s.Overlaps(b[near_b[n]].second)) continue;
+      if (!hull_s) hull_s = MakeHull3(*s);
+      if (HullsIntersect(*hull_s, hulls_b[n])) return true;
     }
   }
   return false;
+}
+
+}  // namespace
+
+bool PlacedTriangleSetsIntersect(const std::vector<Triangle>& a_W, const std::vector<Triangle>& b_W) {
+  Aabb all_a, all_b;
+  const PlacedTriangles a = Bounded(a_W, &all_a), b = Bounded(b_W, &all_b);
+  return BoundedSetsIntersect(a, all_a, b, all_b);
+}
+
+bool TriangleSetsIntersect(const std::vector<Triangle>& a, const Eigen::Isometry3d& X_WA,
+                           const std::vector<Triangle>& b, const Eigen::Isometry3d& X_WB) {
+  auto to_world = [](const std::vector<Triangle>& mesh, const Eigen::Isometry3d& X) {
+    std::vector<Triangle> out;
+    out.reserve(mesh.size());
+    for (const Triangle& t : mesh) out.push_back({X * t[0], X * t[1], X * t[2]});
+    return out;
+  };
+  return PlacedTriangleSetsIntersect(to_world(a, X_WA), to_world(b, X_WB));
 }
 
 namespace detail {

@@ -85,6 +85,9 @@ BoxPairVerdict BoxesInterfereByTriangles(const Eigen::Isometry3d& X_WA, const Ei
 /// TrianglesIntersect would accept for the same world coordinates).
 bool TriangleSetsIntersect(const std::vector<Triangle>& a, const Eigen::Isometry3d& X_WA,
                            const std::vector<Triangle>& b, const Eigen::Isometry3d& X_WB);
+/// The same for triangles already placed in W (e.g. cached per pose): TriangleSetsIntersect(a_W, I,
+/// b_W, I) without the copies.
+bool PlacedTriangleSetsIntersect(const std::vector<Triangle>& a_W, const std::vector<Triangle>& b_W);
 
 namespace detail {
 

@@ -13,6 +13,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "collision/convex_hull.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -171,6 +172,9 @@ std::shared_ptr<const TriangleMesh> MakeTriangleMesh(std::vector<Eigen::Vector3d
     } else {
       mesh->orientation = six_v > 0 ? 1 : -1;
       mesh->convex = IsConvex(*mesh);
+      collision::ConvexHull3 hull = collision::ComputeConvexHull3(mesh->vertices_S);
+      mesh->hull_vertices_S = std::move(hull.vertices);
+      mesh->hull_triangles = std::move(hull.triangles);
     }
   }
   return mesh;

@@ -113,7 +113,10 @@ void PoseEvaluator::SetSlice(double z_m) {
   s2_sign_ = s2_centre_ > 0 ? 1.0 : (s2_centre_ < 0 ? -1.0 : 0.0);
   radius_bound_rad_ = -1;
   ball_speed_m_ = HUGE_VAL;
-  if (checker_) pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+  if (checker_) {
+    pair_free_.assign(checker_->pairs().size(), FreeDisk{});
+    checker_->ForgetWarmStarts();  // a slice's answers do not depend on the slices before it
+  }
 }
 
 void PoseEvaluator::SetRadiusBound(double radius_rad) {

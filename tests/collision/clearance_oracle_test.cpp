@@ -381,13 +381,13 @@ TEST(ClearanceOracle, ConvexMeshesNeverExceedTheExactDistance) {
       EXPECT_FALSE(checker.Check(0).disagree()) << i;
       if (exact.distance_m() > 0) {
         ++apart;
-        tight += clearance_m + kContactTolerance_m >= exact.distance_m() - 1e-6;
+        tight += clearance_m + kContactTolerance_m >= exact.distance_m() - 1e-9;
       }
     }
-    std::printf("convex %s: %d of %d pairs apart are tight to 1e-6 m\n", mesh_pair ? "mesh-mesh" : "box-mesh",
+    std::printf("convex %s: %d of %d pairs apart are tight to 1e-9 m\n", mesh_pair ? "mesh-mesh" : "box-mesh",
                 tight, apart);
     EXPECT_GT(apart, 200);
-    EXPECT_GE(tight, 0.9 * apart) << "mesh pair " << mesh_pair;  // FCL's direction is mostly right
+    EXPECT_EQ(tight, apart) << "mesh pair " << mesh_pair;  // GJK's direction, to its 1e-10 m tolerance
   }
 }
 

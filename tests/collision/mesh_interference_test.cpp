@@ -191,7 +191,7 @@ TEST(MeshRobot, MeshesAreNeverCloserThanTheirBoxes) {
 // that the joint limits, the same for both, do not hide the difference).
 TEST(MeshRobot, SafeWorkingZoneIsNeverSmallerWithMeshes) {
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "about 100 s in Release, past the sanitizer suite's timeout; the Release suite runs it";
+  GTEST_SKIP() << "5 s in Release, ten times that under the sanitizers; the Release suite runs it";
 #endif
   const RobotModel boxes = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   const RobotModel meshes = LoadRobot(test::SourcePath("robots/3rrs_iztech_mesh.urdf"));
