@@ -123,6 +123,12 @@ swz_cli_test(resume cli/resume_test.sh 900)
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).
 swz_cli_test(golden_tables cli/golden_tables_test.sh 300)
 
+# The sanitizer suite (README "Checked builds", .ci/run) leaves these out with -LE release_suite_only:
+# long end-to-end runs of code that cli, bad_input and the fuzzers' seed corpora run under the sanitizers
+# too; there about 10x slower (mesh_cli 440 s, resume 220 s, sweep 215 s, golden_tables 90 s), past the
+# CI budget. The Release suite runs them.
+set_tests_properties(mesh_cli golden_tables sweep resume PROPERTIES LABELS release_suite_only)
+
 # Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
 swz_cli_test(bad_input cli/bad_input_test.sh 600)
 

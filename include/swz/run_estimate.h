@@ -10,10 +10,12 @@
 namespace swz {
 
 struct RunEstimate {
-  double seconds = 0;  ///< Estimated wall time of the slices still to compute after the sample, s.
-  int sampled = 0;     ///< Slices timed.
-  int remaining = 0;   ///< Slices left after the sample.
-  int threads = 1;     ///< Threads the estimate assumes.
+  double seconds = 0;             ///< Estimated wall time of the slices still to compute after the sample, s.
+  int sampled = 0;                ///< Slices timed.
+  int remaining = 0;              ///< Slices left after the sample.
+  int threads = 1;                ///< Threads the estimate assumes.
+  double sample_wall_time_s = 0;  ///< Wall time spent computing the sample, s.
+  int sample_threads_used = 0;    ///< Threads that computed the sample (0: nothing sampled).
   /// The sampled slices' results (grid index -> result): give them to the run as RunOptions::finished so
   /// that the estimate costs nothing extra.
   std::map<size_t, SliceResult> sample;

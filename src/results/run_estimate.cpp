@@ -28,6 +28,8 @@ RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int 
   estimate.threads = options.threads > 0 ? options.threads : hardware;
   if (open.empty()) return estimate;
   const RunResult run = RunSafeWorkingZone(model, sample_options);
+  estimate.sample_wall_time_s = run.wall_time_s;
+  estimate.sample_threads_used = run.threads_used;
   for (const size_t k : sample_options.only_indices) {
     if (run.done[k]) estimate.sample.emplace(k, run.slices[k]);
   }

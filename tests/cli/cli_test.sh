@@ -22,6 +22,11 @@ head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert abs(d['robot']['dimensions_m']['l']-0.7)<1e-12; \
 assert d['slices']==4; assert d['branch']=='out'; assert d['software']['version']" "$tmp/out/summary.json" \
   && pass || fail "summary.json content"
+# Four slices are all the long-run guard's sample: their time and threads still count.
+python3 -c "import json,sys; t=json.load(open(sys.argv[1]))['timings']; \
+assert t['wall_s'] > 1e-3 and t['threads'] >= 1 and t['pose_evaluations'] > 1000, t" "$tmp/out/summary.json" \
+  && pass || fail "summary.json timings of a run that is all sample: $(grep -A4 timings "$tmp/out/summary.json")"
+grep -q "0\.00 s on" "$tmp/stdout.txt" && fail "terminal summary says 0.00 s: $(grep ' s on ' "$tmp/stdout.txt")" || pass
 ls -A "$tmp/out" | grep -q '\.tmp' && fail "temporary files left in the output folder" || pass
 [ ! -s "$tmp/stderr.txt" ] && pass || fail "quiet on stderr when not a terminal: $(cat "$tmp/stderr.txt")"
 
@@ -72,8 +77,9 @@ assert s[0]['proof'] == 'proven_safe' and s[1]['proof'] == 'unsafe' and 'proof_f
   "$tmp/path2.json" && pass || fail "path --poses verdicts"
 
 # S3 and the cross-check.
-"$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" 2>/dev/null | head -1 | grep -q "r_s3" \
-  && fail "--skip-s3 still has r_s3" || pass
+"$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" > "$tmp/skip_s3.csv" 2> /dev/null \
+  && [ "$(wc -l < "$tmp/skip_s3.csv")" -eq 5 ] && head -1 "$tmp/skip_s3.csv" | grep -q "r_s2_deg" \
+  && ! head -1 "$tmp/skip_s3.csv" | grep -q "r_s3" && pass || fail "--skip-s3: exit code, 4 rows, no r_s3 column"
 "$swz" run "${small[@]}" --collision both --out "$tmp/both" > /dev/null 2>&1 || fail "--collision both exit code"
 python3 - "$tmp/both/summary.json" "$tmp/out/slices.csv" "$tmp/both/slices.csv" <<'PY' && pass || fail "--collision both summary"
 import json, sys

@@ -40,7 +40,8 @@ PY
 check_resumed() {
   local dir="$1" what="$2"
   "$swz" run --resume "$dir" > /dev/null 2> "$tmp/resume.err"
-  check "$what: resume exit code 0 ($(cat "$tmp/resume.err"))" '[ $? -eq 0 ]'
+  local rc=$?  # before the message's $(cat ...), which would reset $?
+  check "$what: resume exit code 0, got $rc ($(cat "$tmp/resume.err"))" '[ "$rc" -eq 0 ]'
   check "$what: resumed table identical to the uninterrupted one" 'cmp -s "$dir/slices.csv" "$tmp/reference/slices.csv"'
   check "$what: partial files removed" '[ ! -e "$dir/slices.partial.csv" ] && [ ! -e "$dir/slices.partial.jsonl" ]'
   python3 - "$dir/summary.json" "$tmp/reference/summary.json" <<'PY' && pass || fail "$what: summary.json differs beyond timings"

@@ -104,34 +104,42 @@ python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['timings']['thi
 printf '{"design_id": 5, "curve": [[0.2' >> "$tmp/cut/journal.jsonl"
 "$swz" sweep "$spec" --out "$tmp/cut" > "$tmp/cut.txt" 2>&1 && same_tables "$tmp/ref" "$tmp/cut" && unique_ids "$tmp/cut" 8 \
   && pass || fail "resume after a truncated journal line: $(cat "$tmp/cut.txt")"
-# A kill -9 midway (or after the end, if the machine is fast: then there is nothing to resume).
+# Waits until sweep $1 (pid) has journaled 2 designs into folder $2, then pauses it (SIGSTOP); true when
+# it is paused midway (fewer than all 8 journaled), so that the signal that follows tests something.
+pause_midway() {
+  for _ in $(seq 1 1500); do
+    [ -f "$2/journal.jsonl" ] && [ "$(wc -l < "$2/journal.jsonl")" -ge 2 ] && break
+    sleep 0.02
+  done
+  kill -STOP "$1" 2> /dev/null
+  [ -f "$2/journal.jsonl" ] && [ "$(records "$2")" -lt 8 ]
+}
+# A kill -9 midway.
 "$swz" sweep "$spec" --out "$tmp/kill" --threads 1 > /dev/null 2>&1 &
 pid=$!
-for _ in $(seq 1 400); do
-  [ -f "$tmp/kill/journal.jsonl" ] && [ "$(wc -l < "$tmp/kill/journal.jsonl")" -ge 2 ] && break
-  sleep 0.02
-done
+pause_midway "$pid" "$tmp/kill" && pass || fail "kill -9: the sweep was not caught midway ($(records "$tmp/kill") of 8)"
 exec 3>&2 2> /dev/null  # no "Killed" notice from the shell
 kill -9 "$pid"
 wait "$pid"
+code=$?
 exec 2>&3 3>&-
 echo "sweep_test: killed with $(records "$tmp/kill") of 8 designs journaled"
+[ "$code" -eq 137 ] && pass || fail "kill -9: exit $code, expected 137"
 "$swz" sweep "$spec" --out "$tmp/kill" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/kill" && unique_ids "$tmp/kill" 8 \
   && pass || fail "resume after kill -9"
-# SIGINT: the designs in flight are journaled, exit 130, then resume. (A background job of a script starts
-# with SIGINT ignored, which swz keeps; env gives it the default disposition, as in a terminal.)
+# SIGINT midway: the designs in flight are journaled, exit 130, then resume. (A background job of a
+# script starts with SIGINT ignored, which swz keeps; env gives it the default disposition, as in a
+# terminal.)
 env --default-signal=INT "$swz" sweep "$spec" --out "$tmp/int" --threads 1 > "$tmp/int.txt" 2>&1 &
 pid=$!
-for _ in $(seq 1 400); do
-  [ -f "$tmp/int/journal.jsonl" ] && [ "$(wc -l < "$tmp/int/journal.jsonl")" -ge 2 ] && break
-  sleep 0.02
-done
+pause_midway "$pid" "$tmp/int" && pass || fail "SIGINT: the sweep was not caught midway ($(records "$tmp/int") of 8)"
 kill -INT "$pid" 2> /dev/null
+kill -CONT "$pid" 2> /dev/null
 wait "$pid"
 code=$?
 echo "sweep_test: SIGINT gave exit $code with $(records "$tmp/int") of 8 designs journaled"
-{ [ $code -eq 130 ] && grep -q "run the same command again" "$tmp/int.txt"; } || [ $code -eq 0 ] && pass \
-  || fail "SIGINT: exit $code: $(cat "$tmp/int.txt")"
+[ $code -eq 130 ] && grep -q "run the same command again" "$tmp/int.txt" && [ "$(records "$tmp/int")" -lt 8 ] \
+  && pass || fail "SIGINT: exit $code: $(cat "$tmp/int.txt")"
 "$swz" sweep "$spec" --out "$tmp/int" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/int" && unique_ids "$tmp/int" 8 \
   && pass || fail "resume after SIGINT"
 

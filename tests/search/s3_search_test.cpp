@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "swz/collision_pairs.h"
 #include "swz/interference.h"
@@ -77,7 +78,12 @@ TEST(S3Search, FclAndTriangleTestGiveTheSameRadius) {
   both.collision = CollisionBackend::kBoth;
   SliceSearchOptions triangle = fcl;
   triangle.collision = CollisionBackend::kTriangle;
-  for (double z : {0.45, 0.6, 1.0}) {
+#if defined(__SANITIZE_ADDRESS__)
+  const std::vector<double> heights_m = {0.6};  // 200 s for three under the sanitizers
+#else
+  const std::vector<double> heights_m = {0.45, 0.6, 1.0};
+#endif
+  for (double z : heights_m) {
     const SliceResult a = SearchSlice(model, z, fcl);
     const SliceResult b = SearchSlice(model, z, both);
     const SliceResult c = SearchSlice(model, z, triangle);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "swz/error.h"
 #include "swz/robot_loader.h"
@@ -93,8 +94,13 @@ TEST(SliceSearch, ReportedDisksAreSafeBranchOut) {
 
 TEST(SliceSearch, ReportedDisksAreSafeBranchIn) {
   const RobotModel model = test::IzmirInCode();
+#if defined(__SANITIZE_ADDRESS__)
+  const std::vector<double> heights_m = {0.6, 1.2};  // 90 s for four under the sanitizers
+#else
+  const std::vector<double> heights_m = {0.3, 0.6, 0.9, 1.2};
+#endif
   for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
-    for (double z : {0.3, 0.6, 0.9, 1.2}) ExpectDisksAreSafe(model, z, Branch::kIn, 0.25, method);
+    for (double z : heights_m) ExpectDisksAreSafe(model, z, Branch::kIn, 0.25, method);
   }
 }
 

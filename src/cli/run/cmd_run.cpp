@@ -384,8 +384,11 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   };
   ProgressLine progress;
   options.progress = [&progress](int done, int total) { progress.Update(done, total); };
-  const RunResult run = RunSafeWorkingZone(model, options);
+  RunResult run = RunSafeWorkingZone(model, options);
   progress.Finish();
+  // The estimate's sample is part of this run: its time counts (a short run is all sample).
+  run.wall_time_s += estimate.sample_wall_time_s;
+  if (run.computed == 0) run.threads_used = std::max(1, estimate.sample_threads_used);
   if (!run.complete) {
     const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
     const int signal_number = signals.signal_number();
