@@ -72,7 +72,7 @@ Eigen::Vector3d ClosestOnSegment(Simplex* s) {
   const double t = -a.dot(ab), length_sq = ab.squaredNorm();
   if (t <= 0) {
     s->Keep({0});
-    return a;
+    return s->w[0];
   }
   if (t >= length_sq) {
     s->Keep({1});
@@ -89,12 +89,12 @@ Eigen::Vector3d ClosestOnTriangle(Simplex* s) {
   const double d1 = -ab.dot(a), d2 = -ac.dot(a);
   if (d1 <= 0 && d2 <= 0) {
     s->Keep({0});
-    return a;
+    return s->w[0];
   }
   const double d3 = -ab.dot(b), d4 = -ac.dot(b);
   if (d3 >= 0 && d4 <= d3) {
     s->Keep({1});
-    return b;
+    return s->w[0];  // b
   }
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) {
@@ -104,7 +104,7 @@ Eigen::Vector3d ClosestOnTriangle(Simplex* s) {
   const double d5 = -ab.dot(c), d6 = -ac.dot(c);
   if (d6 >= 0 && d5 <= d6) {
     s->Keep({2});
-    return c;
+    return s->w[0];  // c
   }
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) {
