@@ -209,6 +209,19 @@ GjkDirection NearestDirection(const SupportShape& a, const SupportShape& b, cons
       default: v = ClosestOnTetrahedron(&simplex); break;
     }
   }
+  // Near contact |v| is a small difference of large coordinates, and so is its direction: at a gap of
+  // 1e-12 m between faces 0.3 m wide it is off by ~1e-5 rad, the gap along it by microns. When the last
+  // simplex is a triangle (the nearest feature of b - a is a face: parallel faces, the aligned case),
+  // its normal, from differences of points far apart, is the face's normal to rounding: try it too.
+  if (simplex.size == 3 && out.gap_m <= enough_m) {
+    Eigen::Vector3d normal = (simplex.w[1] - simplex.w[0]).cross(simplex.w[2] - simplex.w[0]);
+    const double length = normal.norm();
+    if (length > 0 && std::isfinite(length)) {
+      normal /= length;
+      if (normal.dot(simplex.w[0]) < 0) normal = -normal;  // towards b: the origin's side is behind it
+      consider(normal, lowest(normal));
+    }
+  }
   if (!(out.gap_m > 0)) out.n_W = Eigen::Vector3d::Zero();
   return out;
 }

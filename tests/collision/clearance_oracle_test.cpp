@@ -11,11 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Gmpzf.h>
-#include <CGAL/Polytope_distance_d.h>
-#include <CGAL/Polytope_distance_d_traits_3.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/exact_distance_oracle.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/interference.h"
@@ -37,38 +33,13 @@ namespace swz {
 namespace {
 
 using Eigen::Vector3d;
+using test::At;
 using test::BoxShape;
+using test::ExactDistance;
 using test::LPrism;
 using test::MeshShape;
+using test::RandomRotation;
 using test::TwoShapes;
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using ET = CGAL::Gmpzf;
-using Traits = CGAL::Polytope_distance_d_traits_3<K, ET, double>;
-using PolytopeDistance = CGAL::Polytope_distance_d<Traits>;
-
-/// The exact squared distance of the convex hulls of two point sets, as numerator / denominator.
-class ExactDistance {
- public:
-  ExactDistance(const std::vector<Vector3d>& p, const std::vector<Vector3d>& q) {
-    std::vector<K::Point_3> cp, cq;
-    for (const Vector3d& v : p) cp.emplace_back(v.x(), v.y(), v.z());
-    for (const Vector3d& v : q) cq.emplace_back(v.x(), v.y(), v.z());
-    PolytopeDistance pd(cp.begin(), cp.end(), cq.begin(), cq.end());
-    numerator_ = pd.squared_distance_numerator();
-    denominator_ = pd.squared_distance_denominator();
-    EXPECT_GT(CGAL::sign(denominator_), 0);
-  }
-  /// Is bound_a_m + bound_b_m (summed exactly) at most the exact distance?
-  bool BoundHolds(double bound_a_m, double bound_b_m = 0) const {
-    const ET bound = ET(bound_a_m) + ET(bound_b_m);
-    if (CGAL::sign(bound) <= 0) return true;
-    return bound * bound * denominator_ <= numerator_;
-  }
-  double distance_m() const { return std::sqrt(CGAL::to_double(numerator_) / CGAL::to_double(denominator_)); }
-
- private:
-  ET numerator_, denominator_;
-};
 
 /// The 8 corners of a box of edge lengths `size_m` placed at X_B_Shape, in doubles.
 std::vector<Vector3d> BoxCorners_B(const Eigen::Isometry3d& X_B_Shape, const Vector3d& size_m) {
@@ -139,13 +110,6 @@ class BoxPairOracle {
   Eigen::Isometry3d X_a_ = Eigen::Isometry3d::Identity(), X_b_ = Eigen::Isometry3d::Identity();
 };
 
-Eigen::Isometry3d At(const Eigen::Matrix3d& R, const Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
-
 /// The checker's proven separation (its bound plus the contact tolerance it subtracts) is at most the
 /// exact distance, and so is the SAT separation; returns the exact distance.
 double ExpectBoundsHold(BoxPairOracle& o, const std::string& where) {
@@ -162,11 +126,6 @@ double ExpectBoundsHold(BoxPairOracle& o, const std::string& where) {
   EXPECT_EQ(v.interferes, clearance_m <= 0) << where;
   EXPECT_FALSE(v.disagree()) << where;
   return exact.distance_m();
-}
-
-Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  return Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
 }
 
 // Random boxes at random poses, and the same moved towards each other to near contact: the bound holds,
@@ -225,6 +184,125 @@ TEST(ClearanceOracle, AlignedBoxesAreTight) {
     EXPECT_GE(o.checker().ClearanceLowerBound(0, HUGE_VAL) + kContactTolerance_m, exact_m - 1e-11) << where;
     EXPECT_EQ(o.checker().Check(0).interferes, gap_m <= kContactTolerance_m) << where;
   }
+}
+
+/// A box of edge lengths `size_m` about the origin as a closed convex triangle mesh (8 corners, bit k of
+/// a corner's index set: +half along axis k; triangles counter-clockwise seen from outside).
+std::shared_ptr<const TriangleMesh> BoxMesh(const Vector3d& size_m) {
+  std::vector<Vector3d> corners;
+  for (int c = 0; c < 8; ++c) {
+    corners.push_back((0.5 * size_m).cwiseProduct(Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1)));
+  }
+  return MakeTriangleMesh(corners,
+                          {{0, 4, 6},
+                           {0, 6, 2},
+                           {1, 3, 7},
+                           {1, 7, 5},
+                           {0, 1, 5},
+                           {0, 5, 4},
+                           {2, 6, 7},
+                           {2, 7, 3},
+                           {0, 2, 3},
+                           {0, 3, 1},
+                           {4, 5, 7},
+                           {4, 7, 6}},
+                          "box_mesh");
+}
+
+// AlignedBoxesAreTight with the boxes as convex meshes (a box mesh against a box, and two box meshes):
+// the GJK of the support-gap stage at its most degenerate (parallel faces, every support point a tie).
+// The bound holds exactly, is tight to GJK's tolerance, and the verdict is "interferes" exactly when
+// the gap is at most the contact tolerance.
+TEST(ClearanceOracle, AlignedBoxMeshesAreTight) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1), size(0.02, 0.6);
+  const std::array<double, 7> gaps_m = {0, 1e-12, 1e-9, 2e-9, 1e-6, 1e-3, 0.25};
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d size_a(size(rng), size(rng), size(rng)), size_b(size(rng), size(rng), size(rng));
+    const int axis = i % 3;
+    const double gap_m = gaps_m[i % gaps_m.size()];
+    const Eigen::Matrix3d R_b = (i / 3) % 2 ? ExactQuarterTurn((i / 6) % 3) : Eigen::Matrix3d::Identity();
+    const Vector3d half_b_B = (R_b * (0.5 * size_b)).cwiseAbs();
+    Vector3d p = Vector3d::Zero();
+    for (int j = 0; j < 3; ++j) p[j] = 0.9 * u(rng) * std::min(0.5 * size_a[j], half_b_B[j]);
+    p[axis] = 0.5 * size_a[axis] + half_b_B[axis] + gap_m;
+    const Vector3d p_a = 0.125 * Vector3d(u(rng), u(rng), u(rng)).array().round().matrix();
+    const bool both_meshes = i % 2 == 1;
+    InterferenceChecker checker(TwoShapes(MeshShape("base_link", BoxMesh(size_a)),
+                                          both_meshes ? MeshShape("platform_link", BoxMesh(size_b))
+                                                      : BoxShape("platform_link", size_b)),
+                                CollisionBackend::kBoth);
+    std::array<Eigen::Isometry3d, kNumBodies> X;
+    X.fill(Eigen::Isometry3d::Identity());
+    X[static_cast<int>(BodyId::kBase)] = At(Eigen::Matrix3d::Identity(), p_a);
+    X[static_cast<int>(BodyId::kPlatform)] = At(R_b, p_a + p);
+    checker.SetBodyPoses(X);
+    const ExactDistance exact(BoxCorners_B(X[static_cast<int>(BodyId::kBase)], size_a),
+                              BoxCorners_B(X[static_cast<int>(BodyId::kPlatform)], size_b));
+    const std::string where = "pose " + std::to_string(i) + " gap " + std::to_string(gap_m) +
+                              (both_meshes ? " mesh-mesh" : " mesh-box");
+    EXPECT_NEAR(exact.distance_m(), gap_m, 1e-12) << where;
+    for (const double wanted_m : {0.0, 1e-3, HUGE_VAL}) {
+      const double clearance_m = checker.ClearanceLowerBound(0, wanted_m);
+      EXPECT_TRUE(exact.BoundHolds(clearance_m, kContactTolerance_m))
+          << where << ": bound " << clearance_m + kContactTolerance_m << " > exact " << exact.distance_m();
+      if (wanted_m == HUGE_VAL && exact.distance_m() > 0) {
+        EXPECT_GE(clearance_m + kContactTolerance_m, exact.distance_m() - 1e-10) << where;
+      }
+    }
+    const PairVerdict v = checker.Check(0);
+    EXPECT_EQ(v.interferes, gap_m <= kContactTolerance_m) << where;
+    EXPECT_FALSE(v.disagree()) << where;
+  }
+}
+
+// The mesh robot at level poses (socket housings on the base plates face to face at z = 0.10 m, links
+// and housings aligned with the platform): for every pair of convex solids (boxes, convex meshes), the
+// proven bound is at most the exact distance of the placed vertices' hulls and tight to 1e-10 m.
+TEST(ClearanceOracle, LevelPlatformPairsOfTheMeshRobot) {
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech_mesh.urdf"));
+  InterferenceChecker checker(model, CollisionBackend::kBoth);
+  auto placed_points = [&](const CollisionShape& shape, const Eigen::Isometry3d& X_B_Shape) {
+    if (shape.type == CollisionShape::Type::kBox) return BoxCorners_B(X_B_Shape, shape.box_size_m);
+    std::vector<Vector3d> points;
+    for (const Vector3d& v : shape.mesh->vertices_S) points.push_back(X_B_Shape * v);
+    return points;
+  };
+  int convex_pairs = 0, with_mesh = 0, touching = 0;
+  for (double z_m : {0.10, 0.3, 0.5, 0.9}) {
+    const PoseSolution s =
+        SolvePose(model, PlatformPose{0, 0, z_m}, {Branch::kOut, Branch::kOut, Branch::kOut});
+    ASSERT_TRUE(s.reachable);
+    const auto X_B_Body = BodyPoses(model, s);
+    checker.SetBodyPoses(X_B_Body);
+    for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
+      const ShapePair& p = checker.pairs()[k];
+      const CollisionShape& a = model.bodies[p.body_a].shapes[p.shape_a];
+      const CollisionShape& b = model.bodies[p.body_b].shapes[p.shape_b];
+      auto convex_solid = [](const CollisionShape& c) {
+        return c.type == CollisionShape::Type::kBox ||
+               (c.type == CollisionShape::Type::kMesh && c.mesh->convex);
+      };
+      if (!convex_solid(a) || !convex_solid(b)) continue;
+      ++convex_pairs;
+      with_mesh += a.type == CollisionShape::Type::kMesh || b.type == CollisionShape::Type::kMesh;
+      const ExactDistance exact(placed_points(a, X_B_Body[p.body_a] * a.X_BodyShape),
+                                placed_points(b, X_B_Body[p.body_b] * b.X_BodyShape));
+      touching += exact.distance_m() == 0;
+      const double clearance_m = checker.ClearanceLowerBound(k, HUGE_VAL);
+      EXPECT_TRUE(exact.BoundHolds(clearance_m, kContactTolerance_m))
+          << ShapePairName(model, p) << " at z " << z_m << ": " << clearance_m << " vs "
+          << exact.distance_m();
+      if (exact.distance_m() > 0) {  // touching: any bound <= 0 is right
+        EXPECT_GE(clearance_m + kContactTolerance_m, exact.distance_m() - 1e-10)
+            << ShapePairName(model, p) << " at z " << z_m;
+      }
+    }
+  }
+  std::printf("mesh robot, level poses: %d convex pairs (%d with a mesh, %d touching)\n", convex_pairs,
+              with_mesh, touching);
+  EXPECT_GT(with_mesh, 100);
+  EXPECT_GT(touching, 0);  // the socket housings on the base plates at z = 0.10 m
 }
 
 // Degenerate contacts: touching faces with random offsets, edges along edges, vertices on vertices,

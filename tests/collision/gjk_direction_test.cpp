@@ -7,11 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Gmpzf.h>
-#include <CGAL/Polytope_distance_d.h>
-#include <CGAL/Polytope_distance_d_traits_3.h>
-
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -20,30 +15,15 @@
 #include <vector>
 
 #include "collision/convex_hull.h"
+#include "collision/exact_distance_oracle.h"
 #include "collision/exact_predicates.h"
 
 namespace swz::collision {
 namespace {
 
 using Eigen::Vector3d;
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using PolytopeDistance =
-    CGAL::Polytope_distance_d<CGAL::Polytope_distance_d_traits_3<K, CGAL::Gmpzf, double>>;
-
-/// The exact distance of the convex hulls of two point sets (to double precision).
-double ExactDistance_m(const std::vector<Vector3d>& p, const std::vector<Vector3d>& q) {
-  std::vector<K::Point_3> cp, cq;
-  for (const Vector3d& v : p) cp.emplace_back(v.x(), v.y(), v.z());
-  for (const Vector3d& v : q) cq.emplace_back(v.x(), v.y(), v.z());
-  const PolytopeDistance pd(cp.begin(), cp.end(), cq.begin(), cq.end());
-  return std::sqrt(CGAL::to_double(pd.squared_distance_numerator()) /
-                   CGAL::to_double(pd.squared_distance_denominator()));
-}
-
-Eigen::Matrix3d RandomRotation(std::mt19937& rng) {
-  std::normal_distribution<double> g;
-  return Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
-}
+using test::At;
+using test::RandomRotation;
 
 /// `n` random points in a box of half sizes `half_m` about the origin.
 std::vector<Vector3d> RandomCloud(std::mt19937& rng, int n, const Vector3d& half_m) {
@@ -51,13 +31,6 @@ std::vector<Vector3d> RandomCloud(std::mt19937& rng, int n, const Vector3d& half
   std::vector<Vector3d> points;
   for (int i = 0; i < n; ++i) points.push_back(half_m.cwiseProduct(Vector3d(u(rng), u(rng), u(rng))));
   return points;
-}
-
-Eigen::Isometry3d At(const Eigen::Matrix3d& R, const Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
 }
 
 SupportShape Points(const std::vector<Vector3d>* points_S, const Eigen::Isometry3d& X_WS) {
@@ -135,7 +108,7 @@ TEST(NearestDirection, RandomHullsAreTightFromAnyStart) {
     const Eigen::Isometry3d X_a = At(RandomRotation(rng), 0.2 * Vector3d(u(rng), u(rng), u(rng)));
     const Eigen::Isometry3d X_b = At(RandomRotation(rng), 0.7 * Vector3d(u(rng), u(rng), u(rng)));
     const SupportShape a = Points(&a_S, X_a), b = Points(&b_S, X_b);
-    const double exact_m = ExactDistance_m(Placed(a_S, X_a), Placed(b_S, X_b));
+    const double exact_m = test::ExactDistance(Placed(a_S, X_a), Placed(b_S, X_b)).distance_m();
     const Vector3d wrong = Vector3d(u(rng), u(rng), u(rng));
     for (const Vector3d& start : {Vector3d(Vector3d::Zero()), wrong}) {
       const GjkDirection d = NearestDirection(a, b, start);
