@@ -37,6 +37,8 @@ const TriangleMesh& SolidMesh(const CollisionShape& s) {
     throw InputError(s.mesh->source_path + ": mesh is not closed (" + s.mesh->closed_defect +
                      "); collision meshes must bound a solid (link '" + s.link_name + "')");
   }
+  // A closed mesh encloses a volume (MakeTriangleMesh), so its vertices span 3-D and have a hull.
+  if (s.mesh->hull_triangles.empty()) throw InputError(s.mesh->source_path + ": mesh has no convex hull");
   return *s.mesh;
 }
 
@@ -158,9 +160,8 @@ double SegmentGap(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Ei
 }
 
 /// The convex hull of a closed mesh as an fcl::Convex (hull triangles face outwards), for GJK.
+/// Precondition: SolidMesh accepted the mesh (it has a hull).
 std::shared_ptr<fcl::CollisionGeometryd> MakeHullGeometry(const TriangleMesh& mesh) {
-  // A closed mesh encloses a volume (MakeTriangleMesh), so its vertices span 3-D and have a hull.
-  if (mesh.hull_triangles.empty()) throw InputError(mesh.source_path + ": mesh has no convex hull");
   auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(mesh.hull_vertices_S);
   auto faces = std::make_shared<std::vector<int>>();
   for (const auto& f : mesh.hull_triangles) faces->insert(faces->end(), {3, f[0], f[1], f[2]});
@@ -360,8 +361,7 @@ collision::SupportShape PlacedSupport(const ShapeSlot& s) {
       break;
     case CollisionShape::Type::kMesh:
       support.kind = collision::SupportShape::Kind::kPoints;
-      support.points_S =
-          s.shape.mesh->hull_vertices_S.empty() ? &s.shape.mesh->vertices_S : &s.shape.mesh->hull_vertices_S;
+      support.points_S = &s.shape.mesh->hull_vertices_S;  // never empty (SolidMesh)
       break;
     case CollisionShape::Type::kCylinder:
       support.kind = collision::SupportShape::Kind::kCylinder;

@@ -122,8 +122,9 @@ double SignedVolumeTimesSix(const TriangleMesh& mesh) {
   return six_v;
 }
 
-/// Precondition: closed with orientation set.
+/// Precondition: closed with orientation set, hull computed.
 bool IsConvex(const TriangleMesh& mesh) {
+  if (mesh.hull_vertices_S.empty()) return false;
   Eigen::Vector3d lo = mesh.vertices_S.front(), hi = lo;
   for (const Eigen::Vector3d& v : mesh.vertices_S) {
     lo = lo.cwiseMin(v);
@@ -136,7 +137,9 @@ bool IsConvex(const TriangleMesh& mesh) {
     const double length = normal.norm();
     if (!(length > 0)) continue;  // a sliver: its neighbours decide
     const Eigen::Vector3d unit = normal / length;
-    for (const Eigen::Vector3d& v : mesh.vertices_S) {
+    // The farthest point beyond the plane is a vertex of the hull: the hull's vertices suffice
+    // (O(triangles x hull vertices), not x all vertices).
+    for (const Eigen::Vector3d& v : mesh.hull_vertices_S) {
       if (unit.dot(v - c[0]) > tolerance) return false;
     }
   }
@@ -171,10 +174,10 @@ std::shared_ptr<const TriangleMesh> MakeTriangleMesh(std::vector<Eigen::Vector3d
       mesh->closed_defect = "the surface encloses no volume";
     } else {
       mesh->orientation = six_v > 0 ? 1 : -1;
-      mesh->convex = IsConvex(*mesh);
       collision::ConvexHull3 hull = collision::ComputeConvexHull3(mesh->vertices_S);
       mesh->hull_vertices_S = std::move(hull.vertices);
       mesh->hull_triangles = std::move(hull.triangles);
+      mesh->convex = IsConvex(*mesh);
     }
   }
   return mesh;
