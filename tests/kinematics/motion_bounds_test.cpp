@@ -260,23 +260,28 @@ TEST(MotionBounds, PlatformSpeedTableHoldsNextToTheBranchCut) {
   }
 }
 
+/// At tilt radius k degrees the table bounds the speeds measured by finite differences (a local
+/// maximum over the disk), never below them (up to the differences' 1e-8 m/rad) and within the
+/// refinement's tolerance (0.5% + 1e-3 |s|, motion_bounds.cpp) above them.
+void ExpectTableBoundsMeasuredSpeeds(const RobotModel& model, const PlatformSpeedTable& table, int k) {
+  const double R = DegToRad(k);
+  const double s = std::hypot(model.platform_radius_m, model.platform_ball_height_m);
+  const double ball =
+      LocalMaximum([&](double a, double b) { return MeasureSpeeds(model, a, b).ball_m; }, R, 3, 120);
+  const double origin =
+      LocalMaximum([&](double a, double b) { return MeasureSpeeds(model, a, b).origin_m; }, R, 3, 120);
+  EXPECT_GE(table.BallSpeed(R) + 1e-8, ball) << k << " deg";
+  EXPECT_GE(table.OriginSpeed(R) + 1e-8, origin) << k << " deg";
+  EXPECT_LE(table.BallSpeed(R), (1 + 5e-3) * ball + 1e-3 * s) << k << " deg";
+  EXPECT_LE(table.OriginSpeed(R), (1 + 5e-3) * origin + 1e-3 * s) << k << " deg";
+}
+
 TEST(MotionBounds, PlatformSpeedTableIsAtLeastTheLocalMaximumAndTight) {
-  // Entries against the maxima of the measured speeds over their disks (sampling + local maximisation):
-  // never below them (up to the differences' 1e-8 m/rad), and within the refinement's tolerance
-  // (0.5% + 1e-3 |s|, motion_bounds.cpp) above them.
+  // Entries against the maxima of the measured speeds over their disks (sampling + local maximisation).
   for (const RobotModel& model : SpeedTestRobots()) {
     const PlatformSpeedTable table(model);
-    const double s = std::hypot(model.platform_radius_m, model.platform_ball_height_m);
     for (int k : {1, 2, 3, 5, 8, 13, 20, 30, 45, 60, 75, 90, 105, 115, 120, 124, 126}) {
-      const double R = DegToRad(k);
-      const double ball =
-          LocalMaximum([&](double a, double b) { return MeasureSpeeds(model, a, b).ball_m; }, R, 3, 120);
-      const double origin =
-          LocalMaximum([&](double a, double b) { return MeasureSpeeds(model, a, b).origin_m; }, R, 3, 120);
-      EXPECT_GE(table.BallSpeed(R) + 1e-8, ball) << k << " deg";
-      EXPECT_GE(table.OriginSpeed(R) + 1e-8, origin) << k << " deg";
-      EXPECT_LE(table.BallSpeed(R), (1 + 5e-3) * ball + 1e-3 * s) << k << " deg";
-      EXPECT_LE(table.OriginSpeed(R), (1 + 5e-3) * origin + 1e-3 * s) << k << " deg";
+      ExpectTableBoundsMeasuredSpeeds(model, table, k);
     }
   }
 }
@@ -288,19 +293,11 @@ TEST(MotionBounds, PlatformSpeedTableOfAScaledPlatformIsTheScaledTable) {
   const PlatformSpeedTable first(test::IzmirInCode());  // a = 0.55 m
   const RobotModel scaled = MakeSymmetricRobot({0.40, 0.55, 0.7, 0.775, 0});
   const PlatformSpeedTable table(scaled);
-  const double s = std::hypot(scaled.platform_radius_m, scaled.platform_ball_height_m);
   for (int k : {1, 5, 20, 45, 90, 126}) {
     const double R = DegToRad(k);
     EXPECT_NEAR(table.BallSpeed(R), first.BallSpeed(R) * 0.40 / 0.55, 1e-10) << k;
     EXPECT_NEAR(table.OriginSpeed(R), first.OriginSpeed(R) * 0.40 / 0.55, 1e-10) << k;
-    const double ball =
-        LocalMaximum([&](double a, double b) { return MeasureSpeeds(scaled, a, b).ball_m; }, R, 3, 120);
-    const double origin =
-        LocalMaximum([&](double a, double b) { return MeasureSpeeds(scaled, a, b).origin_m; }, R, 3, 120);
-    EXPECT_GE(table.BallSpeed(R) + 1e-8, ball) << k << " deg";
-    EXPECT_GE(table.OriginSpeed(R) + 1e-8, origin) << k << " deg";
-    EXPECT_LE(table.BallSpeed(R), (1 + 5e-3) * ball + 1e-3 * s) << k << " deg";
-    EXPECT_LE(table.OriginSpeed(R), (1 + 5e-3) * origin + 1e-3 * s) << k << " deg";
+    ExpectTableBoundsMeasuredSpeeds(scaled, table, k);
   }
   EXPECT_FALSE(std::isfinite(table.BallSpeed(DegToRad(128))));
   // Sockets raised above the platform origin are not a scaled copy: that table is its own, and bounds.
@@ -309,16 +306,7 @@ TEST(MotionBounds, PlatformSpeedTableOfAScaledPlatformIsTheScaledTable) {
   raised.platform_ball_height_m += 0.08;
   const PlatformSpeedTable raised_table(raised);
   for (int k : {1, 20, 60, 120}) {
-    const double R = DegToRad(k);
-    const double ball =
-        LocalMaximum([&](double a, double b) { return MeasureSpeeds(raised, a, b).ball_m; }, R, 3, 120);
-    const double origin =
-        LocalMaximum([&](double a, double b) { return MeasureSpeeds(raised, a, b).origin_m; }, R, 3, 120);
-    EXPECT_GE(raised_table.BallSpeed(R) + 1e-8, ball) << k << " deg";
-    EXPECT_GE(raised_table.OriginSpeed(R) + 1e-8, origin) << k << " deg";
-    const double s_raised = std::hypot(raised.platform_radius_m, raised.platform_ball_height_m);
-    EXPECT_LE(raised_table.BallSpeed(R), (1 + 5e-3) * ball + 1e-3 * s_raised) << k << " deg";
-    EXPECT_LE(raised_table.OriginSpeed(R), (1 + 5e-3) * origin + 1e-3 * s_raised) << k << " deg";
+    ExpectTableBoundsMeasuredSpeeds(raised, raised_table, k);
   }
 }
 
