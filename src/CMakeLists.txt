@@ -4,6 +4,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h 
 # io -> model -> kinematics -> collision -> margins (the pose verdict) -> search -> results; design on top.
 add_library(swz
   io/units.cpp
+  io/input_limits.cpp
   io/urdf_loader.cpp
   io/srdf_loader.cpp
   io/robot_loader.cpp
@@ -60,8 +61,10 @@ set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The command line's file readers and pose report, in a library of their own so that the fuzzers
 # (tests/fuzz/) and the tests link them.
 add_library(swz_cli_io STATIC
+  cli/io/checksum.cpp
   cli/io/csv_readers.cpp
   cli/run/run_state.cpp
+  cli/sweep/sweep_spec.cpp
   cli/inspect/pose_json.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -71,13 +74,13 @@ target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
 add_executable(swz_cli
   cli/main.cpp
   cli/io/output_files.cpp
+  cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
   cli/run/cmd_run.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp
   cli/run/run_resume.cpp
   cli/sweep/cmd_sweep.cpp
-  cli/sweep/sweep_spec.cpp
   cli/sweep/sweep_records.cpp
   cli/sweep/sweep_journal.cpp
   cli/sweep/sweep_runner.cpp

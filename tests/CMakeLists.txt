@@ -11,6 +11,7 @@ include(GoogleTest)
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
   io/units_test.cpp
+  io/input_limits_test.cpp
   io/urdf_loader_test.cpp
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
@@ -118,6 +119,8 @@ endif()
 swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
 swz_cli_test(resume cli/resume_test.sh 900)
+# One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
+swz_cli_test(output_lock cli/lock_test.sh 300)
 
 # Golden slice tables of coarse runs (box robot, mesh robot, a mixed working mode, rays, scan): a
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).
@@ -129,16 +132,24 @@ swz_cli_test(golden_tables cli/golden_tables_test.sh 300)
 # CI budget. The Release suite runs them.
 set_tests_properties(mesh_cli golden_tables sweep resume PROPERTIES LABELS release_suite_only)
 
+# Soak: 500 random designs, valid and broken, as URDF (+ STL) files, each through a coarse swz run: each
+# computes or is refused in one line, none crashes, hangs or writes a partial file (about a minute).
+add_test(NAME soak COMMAND ${SWZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/soak_test.py $<TARGET_FILE:swz_cli>
+                           --designs 500)
+set_tests_properties(soak PROPERTIES TIMEOUT 900 LABELS release_suite_only)
+
 # Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
 swz_cli_test(bad_input cli/bad_input_test.sh 600)
 
 # The fuzz targets (tests/fuzz) built with a plain main that replays their seed corpora: the fuzzers keep
 # compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).
-foreach(target robot_loader csv_readers)
+foreach(target robot_loader csv_readers mesh_reader sweep_spec)
   add_executable(fuzz_${target}_replay fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(fuzz_${target}_replay PRIVATE swz swz_cli_io)
   target_compile_options(fuzz_${target}_replay PRIVATE ${SWZ_WARNINGS})
+  target_compile_definitions(fuzz_${target}_replay PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME fuzz_seeds.${target}
            COMMAND fuzz_${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
-  set_tests_properties(fuzz_seeds.${target} PROPERTIES TIMEOUT 120)
+  set_tests_properties(fuzz_seeds.${target} PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan_suppressions.txt:print_suppressions=0")
 endforeach()

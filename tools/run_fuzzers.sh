@@ -1,25 +1,33 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz) with clang, AddressSanitizer and UndefinedBehaviorSanitizer in
-# build-fuzz/, then runs each for SECONDS (default 600), both at once, niced, and prints each target's
+# build-fuzz/, then runs each for SECONDS (default 600), two at a time (one per core), niced, and prints each target's
 # executions and findings. Seeds come from tests/fuzz/corpus/<target>/ (copied: the seed folders are never
 # written); new inputs collect in build-fuzz/corpus/<target>/, findings in build-fuzz/findings/<target>/.
 # Exit code: 0 when no target found anything, 1 otherwise.
-# Usage: tools/run_fuzzers.sh [SECONDS]      (SECONDS=0: each target runs once over its seeds only)
+# Usage: tools/run_fuzzers.sh [SECONDS [TARGET...]]   (SECONDS=0: each target runs once over its seeds only;
+#        TARGETs: some of fuzz_robot_loader fuzz_csv_readers fuzz_mesh_reader fuzz_sweep_spec, default all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 build=build-fuzz
-targets=(fuzz_robot_loader fuzz_csv_readers)
+targets=(fuzz_robot_loader fuzz_csv_readers fuzz_mesh_reader fuzz_sweep_spec)
+[ $# -gt 1 ] && targets=("${@:2}")
 CC=clang CXX=clang++ cmake -S . -B "$build" -DSWZ_FUZZ=ON -DSWZ_BUILD_TESTS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 nice -n 10 cmake --build "$build" -j2 --target "${targets[@]}"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export LSAN_OPTIONS="suppressions=$(pwd)/tests/fuzz/lsan_suppressions.txt:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+running=0
 for t in "${targets[@]}"; do
+  if [ "$running" -ge 2 ]; then wait -n || true; running=$((running - 1)); fi
+  running=$((running + 1))
   seeds="tests/fuzz/corpus/${t#fuzz_}"
   mkdir -p "$build/corpus/$t" "$build/findings/$t"
   touch "$build/$t.log.start"
   cp -n "$seeds"/* "$build/corpus/$t/"
-  flags=(-dict=tests/fuzz/dictionary.txt -max_len=32768 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
+  dict=tests/fuzz/dictionary_${t#fuzz_}.txt
+  [ -f "$dict" ] || dict=tests/fuzz/dictionary.txt
+  flags=(-dict="$dict" -max_len=32768 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1
          -artifact_prefix="$build/findings/$t/")
   if [ "$seconds" -gt 0 ]; then
     nice -n 10 "$build/tests/fuzz/$t" "${flags[@]}" -max_total_time="$seconds" "$build/corpus/$t" \

@@ -26,8 +26,10 @@ struct TriangleMesh {
   /// +1 when closed and the triangles face outwards (counter-clockwise seen from outside), -1 when they
   /// all face inwards (the solid is still well defined), 0 when not closed.
   int orientation = 0;
-  /// Closed and convex: no vertex lies outside any triangle's plane by more than 1e-9 of the mesh's
-  /// size. Convex meshes are solids to GJK, so FCL takes them as fcl::Convex (fast, exact distance).
+  /// Closed and convex: no vertex lies outside any triangle's plane by more than 1e-6 of the mesh's
+  /// size (the bounding box's diagonal; STL's single precision makes curved CAD parts convex only to
+  /// about 1e-7). Convex meshes are solids to GJK as their hull, which holds the mesh (conservative),
+  /// so FCL takes them as fcl::Convex (fast, exact distance to the hull).
   bool convex = false;
   /// The convex hull of the vertices (closed meshes; empty otherwise): its vertices, a subset of
   /// vertices_S, and its triangles (indices into hull_vertices_S, counter-clockwise seen from outside).

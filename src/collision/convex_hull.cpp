@@ -1,6 +1,11 @@
 #include "collision/convex_hull.h"
+#include "collision/position_hash.h"
 
-#include <map>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -15,7 +20,9 @@ ConvexHull3 ComputeConvexHull3(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return hull;
   std::vector<Point> input;
   input.reserve(points.size());
-  std::map<std::array<double, 3>, int> index_of;  // the hull's vertices are input points, bit for bit
+  // The hull's vertices are input points, bit for bit; hashed on the bits (meshes of a million points).
+  std::unordered_map<std::array<double, 3>, int, PositionBitsHash> index_of;
+  index_of.reserve(2 * points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     input.emplace_back(points[i].x(), points[i].y(), points[i].z());
     index_of.emplace(std::array<double, 3>{points[i].x(), points[i].y(), points[i].z()}, static_cast<int>(i));

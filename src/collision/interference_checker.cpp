@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include "collision/convex_separation.h"
 #include "collision/gjk_direction.h"
@@ -168,6 +172,25 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeHullGeometry(const TriangleMesh& me
   return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.hull_triangles.size()), faces);
 }
 
+/// MakeHullGeometry of `mesh`, one per mesh for the whole process: every shape and every checker (one
+/// per worker thread) that uses the mesh shares it (FCL queries read it only). Building an fcl::Convex
+/// checks its topology and collects each vertex's neighbours: seconds for a hull of 10^5 vertices.
+std::shared_ptr<fcl::CollisionGeometryd> SharedHullGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+  using MeshKey = std::weak_ptr<const TriangleMesh>;
+  static std::mutex mutex;
+  static std::map<MeshKey, std::weak_ptr<fcl::CollisionGeometryd>, std::owner_less<MeshKey>> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = cache.begin(); it != cache.end();)
+    it = it->first.expired() ? cache.erase(it) : std::next(it);
+  std::weak_ptr<fcl::CollisionGeometryd>& entry = cache[MeshKey(mesh)];
+  std::shared_ptr<fcl::CollisionGeometryd> geometry = entry.lock();
+  if (!geometry) {
+    geometry = MakeHullGeometry(*mesh);
+    entry = geometry;
+  }
+  return geometry;
+}
+
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
   switch (s.type) {
     case CollisionShape::Type::kBox:
@@ -177,7 +200,7 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
     case CollisionShape::Type::kMesh: {
       const TriangleMesh& mesh = SolidMesh(s);
       // A solid to GJK/EPA, as the primitives are: its hull (the same solid, fewer vertices to search).
-      if (mesh.convex) return MakeHullGeometry(mesh);
+      if (mesh.convex) return SharedHullGeometry(s.mesh);
       auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
       std::vector<fcl::Triangle> triangles;
       triangles.reserve(mesh.triangles.size());

@@ -22,6 +22,7 @@
 
 #include <tinyxml2.h>
 
+#include "io/input_limits.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/urdf_loader.h"
@@ -226,6 +227,7 @@ std::string DefaultSrdfPath(const std::string& urdf_path) {
 }
 
 void ApplySrdfFromString(const std::string& srdf_xml, const std::string& source_name, RobotModel* model) {
+  CheckXmlLimits(srdf_xml, source_name, kRobotXmlLimits);
   RobotModel updated = *model;  // all or nothing: *model is untouched when the SRDF is refused
   SrdfReader(source_name, &updated).Read(srdf_xml);
   updated.srdf_path = source_name;
@@ -234,6 +236,7 @@ void ApplySrdfFromString(const std::string& srdf_xml, const std::string& source_
 
 void ApplySrdf(const std::string& srdf_path, RobotModel* model) {
   std::string text;
+  CheckFileSize(srdf_path, kRobotXmlLimits);
   if (!ReadFile(srdf_path, &text)) throw InputError(srdf_path + ": cannot read file");
   ApplySrdfFromString(text, srdf_path, model);
 }

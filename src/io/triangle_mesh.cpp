@@ -8,12 +8,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
-#include <map>
+#include <fstream>
 #include <numeric>
-#include <tuple>
+#include <sstream>
+#include <unordered_map>
+#include <utility>
 
 #include "collision/convex_hull.h"
+#include "collision/position_hash.h"
+#include "io/input_limits.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -70,14 +76,29 @@ void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x
 /// Why the surface is not a closed, consistently oriented 2-manifold ("" when it is), and its
 /// orientation (+1 outward, -1 inward) when it is.
 std::string ClosedDefect(const TriangleMesh& mesh) {
-  // Each directed edge must appear exactly once and its reverse exactly once.
-  std::map<std::pair<int, int>, int> directed;
+  // Each directed edge must appear exactly once and its reverse exactly once. The directed edges as
+  // sorted 64-bit keys (from << 32 | to): lexicographic order, as a map of pairs would visit them, at a
+  // fraction of the memory and time (meshes of millions of triangles).
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * mesh.triangles.size());
+  const auto key = [](int from, int to) {
+    return static_cast<std::uint64_t>(from) << 32 | static_cast<std::uint32_t>(to);
+  };
   for (const auto& f : mesh.triangles) {
-    for (int k = 0; k < 3; ++k) ++directed[{f[k], f[(k + 1) % 3]}];
+    for (int k = 0; k < 3; ++k) keys.push_back(key(f[k], f[(k + 1) % 3]));
   }
-  for (const auto& [edge, count] : directed) {
-    const auto reverse = directed.find({edge.second, edge.first});
-    const int reverse_count = reverse == directed.end() ? 0 : reverse->second;
+  std::sort(keys.begin(), keys.end());
+  const auto count_of = [&keys](std::uint64_t k) {
+    const auto range = std::equal_range(keys.begin(), keys.end(), k);
+    return static_cast<int>(range.second - range.first);
+  };
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    const std::pair<int, int> edge{static_cast<int>(keys[i] >> 32), static_cast<int>(keys[i] & 0xffffffffu)};
+    const int count = static_cast<int>(j - i);
+    i = j;
+    const int reverse_count = count_of(key(edge.second, edge.first));
     if (count != 1 || reverse_count != 1) {
       const int users = count + reverse_count;
       if (users != 2) {
@@ -122,26 +143,59 @@ double SignedVolumeTimesSix(const TriangleMesh& mesh) {
   return six_v;
 }
 
+/// The hull vertices adjacent to each hull vertex (from the hull's triangles).
+std::vector<std::vector<int>> HullNeighbours(const TriangleMesh& mesh) {
+  std::vector<std::vector<int>> neighbours(mesh.hull_vertices_S.size());
+  for (const auto& t : mesh.hull_triangles) {
+    for (int k = 0; k < 3; ++k) neighbours[t[k]].push_back(t[(k + 1) % 3]);
+  }
+  return neighbours;
+}
+
+/// The hull vertex farthest along `u`, by hill climbing over the hull's edges from `start`: a linear
+/// function on a convex polytope's vertex graph has no local maximum that is not global.
+int HullSupport(const TriangleMesh& mesh, const std::vector<std::vector<int>>& neighbours,
+                const Eigen::Vector3d& u, int start) {
+  int best = start;
+  double best_value = u.dot(mesh.hull_vertices_S[best]);
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const int v : neighbours[best]) {
+      const double value = u.dot(mesh.hull_vertices_S[v]);
+      if (value > best_value) {
+        best = v;
+        best_value = value;
+        moved = true;
+      }
+    }
+  }
+  return best;
+}
+
 /// Precondition: closed with orientation set, hull computed.
 bool IsConvex(const TriangleMesh& mesh) {
   if (mesh.hull_vertices_S.empty()) return false;
+  const std::vector<std::vector<int>> neighbours = HullNeighbours(mesh);
+  int support = 0;  // warm start: neighbouring triangles have nearby normals
   Eigen::Vector3d lo = mesh.vertices_S.front(), hi = lo;
   for (const Eigen::Vector3d& v : mesh.vertices_S) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
-  const double tolerance = 1e-9 * (hi - lo).norm();
+  // 1e-6 of the size: STL stores single precision (a float32 round-off is 6e-8 of a coordinate), so a
+  // curved convex part exported from CAD is not convex to 1e-9. Taking a mesh within it as its hull is
+  // conservative: the hull holds the mesh and lies at most this far outside it.
+  const double tolerance = 1e-6 * (hi - lo).norm();
   for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
     const auto c = mesh.Corners(t);
     const Eigen::Vector3d normal = mesh.orientation * (c[1] - c[0]).cross(c[2] - c[0]);
     const double length = normal.norm();
     if (!(length > 0)) continue;  // a sliver: its neighbours decide
     const Eigen::Vector3d unit = normal / length;
-    // The farthest point beyond the plane is a vertex of the hull: the hull's vertices suffice
-    // (O(triangles x hull vertices), not x all vertices).
-    for (const Eigen::Vector3d& v : mesh.hull_vertices_S) {
-      if (unit.dot(v - c[0]) > tolerance) return false;
-    }
+    // The farthest point beyond the plane is a vertex of the hull, found by hill climbing (about
+    // O(triangles), not O(triangles x hull vertices)).
+    support = HullSupport(mesh, neighbours, unit, support);
+    if (unit.dot(mesh.hull_vertices_S[support] - c[0]) > tolerance) return false;
   }
   return true;
 }
@@ -187,6 +241,13 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
   if (!scale.allFinite() || (scale.array() == 0).any()) {
     throw InputError(path + ": mesh scale must be finite and non-zero");
   }
+  if (IsCollada(path)) {  // XML: assimp's reader recurses per <node> level, so the limits come first
+    CheckFileSize(path, kColladaLimits);
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    if (in) text << in.rdbuf();
+    CheckXmlLimits(text.str(), path, kColladaLimits);
+  }
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
@@ -206,8 +267,10 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
   const Eigen::Vector3d factor = (IsCollada(path) ? ColladaUnitInMetres(path) : 1.0) * scale;
   const bool mirrored = factor.prod() < 0;
 
-  // Merge identical positions (formats like STL repeat each vertex per triangle).
-  std::map<std::tuple<double, double, double>, int> index_of;
+  // Merge identical positions (formats like STL repeat each vertex per triangle); numbered in order of
+  // first appearance. Hashed on the coordinates' bits, -0.0 made +0.0 first so that equal values merge.
+  std::unordered_map<std::array<double, 3>, int, collision::PositionBitsHash> index_of;
+  index_of.reserve(soup.size() * 2);
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   triangles.reserve(soup.size());
@@ -217,7 +280,7 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
       const Eigen::Vector3d p = t[k].cwiseProduct(factor);
       if (!p.allFinite()) throw InputError(path + ": mesh has a non-finite vertex");
       const auto [it, inserted] =
-          index_of.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(vertices.size()));
+          index_of.try_emplace({p.x() + 0.0, p.y() + 0.0, p.z() + 0.0}, static_cast<int>(vertices.size()));
       if (inserted) vertices.push_back(p);
       f[k] = it->second;
     }

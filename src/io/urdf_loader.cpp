@@ -17,6 +17,7 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "io/input_limits.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/triangle_mesh.h"
@@ -667,6 +668,7 @@ RobotModel Loader::Load() {
 
 RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::string& source_name,
                                     const std::string& base_dir) {
+  CheckXmlLimits(urdf_xml, source_name, kRobotXmlLimits);  // before TinyXML recurses into it
   Loader loader(ParseUrdf(urdf_xml, source_name), source_name, base_dir.empty() ? "." : base_dir);
   return loader.Load();
 }
@@ -676,6 +678,7 @@ RobotModel LoadRobotModel(const std::string& urdf_path) {
   std::ifstream in;
   if (fs::is_regular_file(urdf_path, ec)) in.open(urdf_path, std::ios::binary);
   if (!in.is_open() || !in) throw InputError(urdf_path + ": cannot read file");
+  CheckFileSize(urdf_path, kRobotXmlLimits);
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(urdf_path + ": cannot read file");

@@ -65,7 +65,28 @@ table("results_decreasing", "z_m,r_s3_deg\n0.7,10\n0.6,12\n")
 table("results_negative", "z_m,r_s3_deg\n0.6,10\n0.7,-1\n")
 table("results_short_row", "z_m,centre_reachable,r_s3_deg\n0.6,1,10\n0.7,1\n")
 os.makedirs("in/empty_dir", exist_ok=True)
+# Input limits (src/io/input_limits.h): nesting that would make a recursive parser overflow its stack,
+# too many elements, too many bytes.
+def nested(open_tag, close_tag, n): return open_tag * n + close_tag * n
+w("deep.urdf", '<robot name="r">' + nested("<a>", "</a>", 50000) + "</robot>\n")
+w("deep65.urdf", u.replace("</link>", nested("<extra>", "</extra>", 63) + "</link>", 1))
+w("wide.urdf", '<robot name="r">' + "<a/>" * 1000000 + "</robot>\n")
+w("big.urdf", u.replace("</robot>", "<!--" + "x" * (33 << 20) + "--></robot>"))
+w("deep.srdf", '<robot name="r">' + nested("<a>", "</a>", 50000) + "</robot>\n")
+w("deep.dae", '<?xml version="1.0"?><COLLADA>' + nested("<node>", "</node>", 50000) + "</COLLADA>\n")
+w("deep_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                              '<geometry><mesh filename="deep.dae"/></geometry>\n    </collision>', 1))
+w("deep_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 2, "parameters": '
+                    + nested("[", "]", 100000) + "}\n")
+w("overflow_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 1e400}\n')
+os.makedirs("in/deep_summary", exist_ok=True)
+open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
+# An interrupted run whose state file has a line nested 100,000 deep before its last line.
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
+python3 -c "
+import sys; p = 'in/deep_state/slices.partial.jsonl'; lines = open(p).read()
+open(p, 'w').write('[' * 100000 + ']' * 100000 + '\n' + lines)"
 mkdir -p in/not_a_file.urdf
 
 # --- the cases -----------------------------------------------------------------------------------------
@@ -109,10 +130,16 @@ bad URDF "NaN in a joint origin" run in/nan_origin.urdf
 bad URDF "joint limits lower > upper" run in/limits_swapped.urdf
 bad URDF "one leg longer than the others" run in/unequal_legs.urdf
 bad URDF "zero-size collision box" run in/zero_box.urdf
+bad URDF "nested 50,000 deep (crashed TinyXML)" run in/deep.urdf
+bad URDF "an element nested 65 deep in a link" run in/deep65.urdf
+bad URDF "a million and one elements" run in/wide.urdf
+bad URDF "33 MiB" run in/big.urdf
 bad "URDF (mesh)" "collision mesh file missing" run in/missing_mesh.urdf
+bad "URDF (mesh)" "COLLADA mesh nested 50,000 deep" run in/deep_mesh.urdf
 bad "URDF (swz pose)" "missing file" pose in/nowhere.urdf --z 0.9
 bad SRDF "--srdf file missing" run --srdf in/nowhere.srdf
 bad SRDF "malformed XML" run --srdf in/malformed.srdf
+bad SRDF "nested 50,000 deep" run --srdf in/deep.srdf
 bad SRDF "disable_collisions names an unknown link" run --srdf in/unknown_link.srdf
 bad SRDF "ball_max_tilt not a number" run --srdf in/tilt_nan.srdf
 bad SRDF "ball_max_tilt above pi" run --srdf in/tilt_big.srdf
@@ -178,6 +205,10 @@ bad "results folder (swz path)" "a row with too few columns" path --from 0,0,0.7
 bad "resume folder (run --resume)" "folder without a run" run --resume in/empty_dir
 bad "resume folder (run --resume)" "missing folder" run --resume in/nowhere
 bad "resume folder (run --resume)" "a complete run" run --resume in/run
+bad "resume folder (run --resume)" "summary.json nested 100,000 deep" run --resume in/deep_summary
+bad "resume folder (run --resume)" "a state line nested 100,000 deep" run --resume in/deep_state
+bad "sweep spec" "nested 100,000 deep" sweep in/deep_spec.json --out in/sweep_out
+bad "sweep spec" "a number that overflows a double (fuzz finding)" sweep in/overflow_spec.json --out in/sweep_out
 
 # --- the document --------------------------------------------------------------------------------------
 doc="$tmp/bad_input.md"
@@ -191,6 +222,16 @@ doc="$tmp/bad_input.md"
   echo "robot, the default) and \`in/\` (the bad files, and \`in/run\`, a good small run). Interrupted runs"
   echo "and \`--resume\` refusals of changed robots and state files: \`tests/resume_test.sh\`; the readers"
   echo "under fuzzing: docs/reliability.md."
+  echo
+  echo "Input limits (src/io/input_limits.h), checked before any parser reads a file, because urdfdom's XML"
+  echo "parser and assimp's COLLADA reader recurse once per nesting level (a URDF nested 50,000 deep used to"
+  echo "end in SIGSEGV):"
+  echo
+  echo "| file | largest | deepest nesting | most elements |"
+  echo "| --- | ---: | ---: | ---: |"
+  echo "| URDF, SRDF | 32 MiB | 64 elements (the shipped URDF needs 5) | 1,000,000 |"
+  echo "| COLLADA mesh (.dae) | 2 GiB | 256 elements | 50,000,000 |"
+  echo "| JSON: sweep spec, summary.json, each state or journal line | 256 MiB | 64 arrays/objects | - |"
   echo
   echo "$count cases."
   echo

@@ -114,10 +114,53 @@ echo "<!-- edited -->" >> "$robot"
 refuse "resume after the URDF changed" "3rrs_iztech.urdf changed" run --resume "$tmp/p"
 cp robots/3rrs_iztech.urdf "$tmp/"
 check "refusals leave the folder as it was" 'diff -r "$tmp/p" "$tmp/p_saved" > /dev/null'
+# Every state line carries a checksum of its content and of the run (run_state.h): an edit that still
+# parses (r_s3 set to 1 rad, the issue's case), a line of another run, a line without its checksum are
+# refused in one line naming the file and line, and nothing is written.
+python3 - "$tmp/p/slices.partial.jsonl" << 'EOF_PY'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+record = json.loads(lines[1])
+record["s3"]["radius_rad"] = 1.0
+lines[1] = json.dumps(record, separators=(",", ":"), sort_keys=True)
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+EOF_PY
+cp -r "$tmp/p" "$tmp/p_edited"
+refuse "resume an edited state line" "slices.partial.jsonl:2: checksum mismatch" run --resume "$tmp/p"
+check "the refused resume writes nothing" 'diff -r "$tmp/p" "$tmp/p_edited" > /dev/null'
+rm -r "$tmp/p" && cp -r "$tmp/p_saved" "$tmp/p"
+# The same edit with its checksum recomputed (as run_state.h defines it): the invariants refuse it.
+python3 - "$tmp/p" << 'EOF_PY'
+import json, sys
+def compact(j): return json.dumps(j, separators=(",", ":"), sort_keys=True, ensure_ascii=False)
+def fnv1a64(text):
+    h = 14695981039346656037
+    for byte in text.encode():
+        h = ((h ^ byte) * 1099511628211) % 2**64
+    return "%016x" % h
+run_id = fnv1a64(compact(json.load(open(sys.argv[1] + "/summary.json"))["resume"]))
+path = sys.argv[1] + "/slices.partial.jsonl"
+lines = open(path).read().splitlines()
+record = json.loads(lines[1])
+del record["check"]
+assert fnv1a64(run_id + "\n" + compact(record)) == json.loads(lines[1])["check"], "checksum rule"
+record["s3"]["radius_rad"] = record["s3"]["upper_rad"] = 1.0
+record["check"] = fnv1a64(run_id + "\n" + compact(record))
+lines[1] = compact(record)
+open(path, "w").write("\n".join(lines) + "\n")
+EOF_PY
+check "the test recomputes the writer's checksum" '[ $? -eq 0 ]'
+refuse "resume a re-signed r_s3 above r_s2" "slices.partial.jsonl:2: bad slice record (radii not nested" run --resume "$tmp/p"
+"$swz" run "$robot" --z-min 0.3 --z-max 1.2 --z-step 3mm --angle-step 1deg --threads 1 --stop-after-slices 3 \
+  --out "$tmp/other" > /dev/null 2>&1
+check "another run stopped (exit 130)" '[ $? -eq 130 ] && [ -s "$tmp/other/slices.partial.jsonl" ]'
+{ sed -n 1p "$tmp/other/slices.partial.jsonl" && sed 1d "$tmp/p/slices.partial.jsonl"; } > "$tmp/mixed"
+cp "$tmp/mixed" "$tmp/p/slices.partial.jsonl"
+refuse "resume a line of another run" "slices.partial.jsonl:1: checksum mismatch" run --resume "$tmp/p"
+rm -r "$tmp/p" && cp -r "$tmp/p_saved" "$tmp/p"
 sed -i '2s/.*/{"index": 1, "z_m": "x"}/' "$tmp/p/slices.partial.jsonl"
-refuse "resume a corrupt state line" "slices.partial.jsonl:2: bad slice record" run --resume "$tmp/p"
-sed -i '2s/.*/{"index": 999999}/' "$tmp/p/slices.partial.jsonl"
-refuse "resume a state line off the grid" "slices.partial.jsonl:2: slice 999999 is off the grid" run --resume "$tmp/p"
+refuse "resume a line without checksum" "slices.partial.jsonl:2: no checksum" run --resume "$tmp/p"
+check "refused resumes leave the folder's table unwritten" '[ ! -e "$tmp/p/slices.csv" ]'
 
 # --- long-run guard ------------------------------------------------------------------------------------
 refuse "estimate above the limit" "give --yes to run it anyway" run "$robot" "${grid[@]}" --max-estimate 1e-9 --out "$tmp/guard"

@@ -1,5 +1,6 @@
 // The resume state (src/cli/run_state.h): a slice written by SliceStateLine reads back bit for bit, and
-// ParseSliceStates refuses what is not a slice of the grid (the fuzzer's findings stay fixed here).
+// ParseSliceStates refuses what is not a slice of the grid, a line whose checksum does not verify, and a
+// slice that breaks the run's invariants (the fuzzer's findings stay fixed here).
 #include "cli/run/run_state.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@ namespace swz::cli {
 namespace {
 
 const std::vector<double> kGrid = HeaveGrid(0.3, 1.2, 0.002);
+const std::string kRunId = RunIdentity({{"z_step", 0.002}, {"robot", "robots/3rrs_iztech.urdf"}});
+constexpr double kBracketRad = 1e-4;
 
 SliceResult Awkward() {
   SliceResult s;
@@ -47,7 +50,17 @@ SliceResult Awkward() {
 
 std::map<size_t, SliceResult> Parse(const std::string& text) {
   std::istringstream in(text);
-  return ParseSliceStates(in, "state.jsonl", kGrid);
+  return ParseSliceStates(in, "state.jsonl", SliceStateRules{kGrid, kRunId, kBracketRad});
+}
+
+/// `line` (a state line, possibly edited) with its checksum recomputed as run_state.h defines it, so that
+/// the reader's other checks are what refuses an edit.
+std::string Resigned(const std::string& line, const std::string& run_id = kRunId) {
+  nlohmann::json j = nlohmann::json::parse(line);
+  j.erase("check");
+  const std::string body = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  j["check"] = Fnv1a64Hex(run_id + "\n" + body);
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 bool SameBits(double a, double b) {
@@ -56,7 +69,7 @@ bool SameBits(double a, double b) {
 
 TEST(RunState, ASliceReadsBackBitForBit) {
   const SliceResult s = Awkward();
-  const auto read = Parse(SliceStateLine(7, s) + "\n");
+  const auto read = Parse(SliceStateLine(7, s, kRunId) + "\n");
   ASSERT_EQ(read.size(), 1u);
   const SliceResult& r = read.at(7);
   EXPECT_TRUE(SameBits(r.z_m, s.z_m));
@@ -80,14 +93,55 @@ TEST(RunState, ASliceReadsBackBitForBit) {
 
 /// The state line of Awkward() with `from` replaced by `to` (once).
 std::string Edited(const std::string& from, const std::string& to) {
-  std::string line = SliceStateLine(7, Awkward());
+  std::string line = SliceStateLine(7, Awkward(), kRunId);
   const size_t at = line.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return line.replace(at, from.size(), to);
 }
 
+TEST(RunState, RefusesALineWhoseChecksumDoesNotVerify) {
+  const std::string good = SliceStateLine(7, Awkward(), kRunId);
+  EXPECT_EQ(Resigned(good), good);  // the test's resigning is the writer's checksum
+  // A value that parses, changed by an editor or a flipped bit: refused, also as the last line.
+  const std::string edited =
+      Edited("\"s2_at_centre\":-0.3358792899398809", "\"s2_at_centre\":-0.3358792899398808");
+  EXPECT_THROW(Parse(edited + "\n"), InputError);
+  EXPECT_THROW(Parse(good + "\n" + edited + "\n"), InputError);
+  // Resigned, the same edit passes the checksum (a value still inside the invariants).
+  EXPECT_EQ(Parse(Resigned(edited) + "\n").size(), 1u);
+  // A line of another run (another identity), or one without its checksum.
+  EXPECT_THROW(Parse(Resigned(good, RunIdentity({{"z_step", 0.001}})) + "\n"), InputError);
+  nlohmann::json unsigned_line = nlohmann::json::parse(good);
+  unsigned_line.erase("check");
+  EXPECT_THROW(Parse(unsigned_line.dump() + "\n"), InputError);
+  try {
+    Parse(good + "\n" + edited + "\n");
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("state.jsonl:2: checksum mismatch"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunState, RefusesASliceThatBreaksTheInvariants) {
+  SliceResult s = Awkward();
+  EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u);
+  s.s2.radius_rad = s.s1.radius_rad + 1e-9;  // r_s2 above r_s1: the edit (r_s3 = 1 rad)
+  s.s2.upper_rad = s.s2.radius_rad;
+  EXPECT_THROW(Parse(SliceStateLine(7, s, kRunId) + "\n"), InputError);
+  s = Awkward();
+  s.s3.radius_rad = 1e-9;  // r_s3 above r_s2 (0)
+  s.s3.upper_rad = 1e-9;
+  EXPECT_THROW(Parse(SliceStateLine(7, s, kRunId) + "\n"), InputError);
+  s = Awkward();
+  s.s1.upper_rad = s.s1.radius_rad + kBracketRad;  // at the bracket: kept
+  EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u);
+  s.s1.upper_rad = s.s1.radius_rad + 1.01 * kBracketRad;  // beyond it: refused
+  EXPECT_THROW(Parse(SliceStateLine(7, s, kRunId) + "\n"), InputError);
+  s.s1.limit = LimitKind::kNone;  // a capped radius has no bracket to keep
+  EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u);
+}
+
 TEST(RunState, RefusesWhatIsNotASliceOfTheGrid) {
-  const std::string good = SliceStateLine(7, Awkward());
+  const std::string good = SliceStateLine(7, Awkward(), kRunId);
   for (const std::string& bad : {
            Edited("\"leg\":2", "\"leg\":-1.7777777777777778e+38"),  // fuzzer finding: a float cast to int
            Edited("\"leg\":2", "\"leg\":2.0"),
@@ -103,7 +157,7 @@ TEST(RunState, RefusesWhatIsNotASliceOfTheGrid) {
            Edited("\"index\":7", "\"index\":-7"),
            Edited("\"centre_reachable\":true", "\"centre_reachable\":1"),
        }) {
-    EXPECT_THROW(Parse(bad + "\n" + good + "\n"), InputError) << bad;
+    EXPECT_THROW(Parse(Resigned(bad) + "\n" + good + "\n"), InputError) << bad;
   }
   EXPECT_THROW(Parse(good + "\n" + good + "\n"), InputError);                // twice
   EXPECT_THROW(Parse(good.substr(0, 40) + "\n" + good + "\n"), InputError);  // cut short, not last

@@ -104,6 +104,23 @@ python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['timings']['thi
 printf '{"design_id": 5, "curve": [[0.2' >> "$tmp/cut/journal.jsonl"
 "$swz" sweep "$spec" --out "$tmp/cut" > "$tmp/cut.txt" 2>&1 && same_tables "$tmp/ref" "$tmp/cut" && unique_ids "$tmp/cut" 8 \
   && pass || fail "resume after a truncated journal line: $(cat "$tmp/cut.txt")"
+# An edited record (a value that still parses) is refused on resume: one line naming the file and line,
+# exit 2, the journal left as it was and no tables written.
+"$swz" sweep "$spec" --out "$tmp/edit" --max-designs 2 > /dev/null 2>&1
+python3 - "$tmp/edit/journal.jsonl" << 'EOF_PY'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+record = json.loads(lines[2])
+record["design_id"] = 7
+lines[2] = json.dumps(record, separators=(",", ":"), sort_keys=True)
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+EOF_PY
+cp "$tmp/edit/journal.jsonl" "$tmp/edit_journal"
+"$swz" sweep "$spec" --out "$tmp/edit" > /dev/null 2> "$tmp/edit.err"
+code=$?
+[ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/edit.err")" -eq 1 ] && grep -q "edit/journal.jsonl:3: checksum mismatch" "$tmp/edit.err" \
+  && cmp -s "$tmp/edit/journal.jsonl" "$tmp/edit_journal" && [ ! -e "$tmp/edit/designs.csv" ] && pass \
+  || fail "an edited journal record (exit $code): $(cat "$tmp/edit.err")"
 # Waits until sweep $1 (pid) has journaled 2 designs into folder $2, then pauses it (SIGSTOP); true when
 # it is paused midway (fewer than all 8 journaled), so that the signal that follows tests something.
 pause_midway() {

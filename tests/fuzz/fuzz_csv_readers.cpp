@@ -1,8 +1,9 @@
 // libFuzzer target: the command line's text readers. The first byte picks the reader, the rest is its
 // input: 't' a run's slice table (slices.csv, swz path --results), 'p' a pose chain (swz path --poses),
 // 'x' one pose "alpha,beta,z" (--from/--to) with unit suffixes, 's' an interrupted run's state
-// (slices.partial.jsonl, read by swz run --resume; heave grid 0.3..1.2 m by 2 mm); any other byte: the
-// slice table.
+// (slices.partial.jsonl, read by swz run --resume; heave grid 0.3..1.2 m by 2 mm), each line that parses
+// as a JSON object re-signed first so that mutations reach the checks behind the checksum ('c': as is,
+// the checksum itself); any other byte: the slice table.
 // Expected outcomes: a value, or swz::InputError. Findings: a crash, a sanitizer report, any other
 // exception, a non-finite value or a table whose z_m does not increase.
 #include <cstddef>
@@ -10,6 +11,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/io/csv_readers.h"
 #include "cli/run/run_state.h"
@@ -21,6 +24,26 @@ namespace {
 
 using swz::fuzz::Finite;
 using swz::fuzz::Require;
+
+constexpr const char* kFuzzRunId = "fuzz";
+
+/// Each line of `text` that parses as a JSON object, with its "check" recomputed (run_state.h's rule).
+std::string Resigned(const std::string& text) {
+  std::istringstream in(text);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_object()) {
+      j.erase("check");
+      const std::string body = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      j["check"] = swz::cli::Fnv1a64Hex(std::string(kFuzzRunId) + "\n" + body);
+      line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    out += line;
+    if (!in.eof()) out += '\n';
+  }
+  return out;
+}
 
 void CheckPose(const swz::PlatformPose& x) {
   Require(Finite(x.alpha_rad) && Finite(x.beta_rad) && Finite(x.z_m), "non-finite pose");
@@ -38,9 +61,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       const auto poses = swz::cli::ParsePosesCsv(in, "fuzz.csv");
       Require(poses.size() >= 2, "pose chain shorter than 2");
       for (const auto& x : poses) CheckPose(x);
-    } else if (reader == 's') {
-      static const std::vector<double> grid = swz::HeaveGrid(0.3, 1.2, 0.002);
-      for (const auto& [k, slice] : swz::cli::ParseSliceStates(in, "slices.partial.jsonl", grid)) {
+    } else if (reader == 's' || reader == 'c') {
+      static const swz::cli::SliceStateRules rules{swz::HeaveGrid(0.3, 1.2, 0.002), kFuzzRunId,
+                                                   1.0 * 3.141592653589793 / 180};
+      std::istringstream state(reader == 's' ? Resigned(text) : text);
+      for (const auto& [k, slice] : swz::cli::ParseSliceStates(state, "slices.partial.jsonl", rules)) {
+        const std::vector<double>& grid = rules.grid;
         Require(k < grid.size() && slice.z_m == grid[k], "state slice off the grid");
         for (const swz::SliceRadius* r : {&slice.s1, &slice.s2, &slice.s3}) {
           Require(Finite(r->radius_rad) && r->radius_rad >= 0 && Finite(r->direction_rad),
@@ -48,6 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           CheckPose(r->limiting_pose);
         }
         Require(Finite(slice.s2_at_centre), "non-finite S2 at the centre");
+        Require(slice.s3.radius_rad <= slice.s2.radius_rad && slice.s2.radius_rad <= slice.s1.radius_rad,
+                "state radii not nested");
       }
     } else if (reader == 'x') {
       CheckPose(swz::cli::ParsePose(text, "--from"));

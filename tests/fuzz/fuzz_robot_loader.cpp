@@ -20,38 +20,9 @@ namespace {
 
 constexpr const char* kSrdfSeparator = "\n<!--SRDF-->\n";
 
+using swz::fuzz::CheckModel;
 using swz::fuzz::Finite;
 using swz::fuzz::Require;
-
-void CheckModel(const swz::RobotModel& m) {
-  Require(Finite(m.base_radius_m) && Finite(m.platform_radius_m) && Finite(m.active_length_m) &&
-              Finite(m.passive_length_m) && Finite(m.base_joint_height_m) && Finite(m.platform_ball_height_m),
-          "non-finite robot dimension");
-  Require(m.active_length_m > 0 && m.passive_length_m > 0 && m.platform_radius_m > 0,
-          "non-positive l, r or a");
-  for (const swz::LegModel& leg : m.legs) {
-    Require(Finite(leg.p_BoBi_B) && Finite(leg.X_PassiveBall) && Finite(leg.X_PlatformSocket) &&
-                Finite(leg.azimuth_rad()) && Finite(leg.theta_at_zero_rad) && Finite(leg.phi_rel_at_zero_rad),
-            "non-finite leg geometry");
-    for (const swz::RevoluteJointModel* j : {&leg.active, &leg.passive}) {
-      Require(Finite(j->X_ParentJoint) && Finite(j->axis_J) && std::abs(j->axis_J.norm() - 1) < 1e-9,
-              "non-finite joint origin or non-unit axis");
-      Require(
-          !j->has_limits || (Finite(j->lower_rad) && Finite(j->upper_rad) && j->lower_rad <= j->upper_rad),
-          "bad joint limits");
-    }
-    Require(leg.ball_max_tilt_rad > 0 && (leg.ball_max_tilt_rad <= 3.14159265358979323846 + 1e-12 ||
-                                          leg.ball_max_tilt_rad == HUGE_VAL),
-            "ball tilt outside (0, pi] and not unset");
-  }
-  for (const swz::BodyModel& body : m.bodies) {
-    for (const swz::CollisionShape& s : body.shapes) {
-      Require(Finite(s.box_size_m) && Finite(s.radius_m) && Finite(s.length_m) && Finite(s.mesh_scale) &&
-                  Finite(s.X_BodyShape),
-              "non-finite collision shape");
-    }
-  }
-}
 
 void CheckPoses(const swz::RobotModel& m) {
   const swz::WorkingMode mode{swz::Branch::kOut, swz::Branch::kIn, swz::Branch::kOut};

@@ -17,10 +17,12 @@
 
 #include "cli/commands.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_lock.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/run_arguments.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_resume.h"
+#include "cli/run/run_state.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
@@ -345,7 +347,22 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   RunPlan plan = PlanRun(args, model);
   RunOptions& options = plan.options;
   const std::vector<double>& grid = plan.grid;
-  if (resume) options.finished = ReadFinishedSlices(args.resume_dir, grid);
+  // One run per output folder, until the run ends: taken now when the folder exists (always for
+  // --resume: before its state is read), else just before the first write, so that a refusal below
+  // leaves no folder behind.
+  const char* lock_holder = resume ? "swz run --resume" : "swz run";
+  std::optional<OutputFolderLock> lock;
+  std::error_code no_folder;
+  if (std::filesystem::is_directory(args.out_dir, no_folder))
+    lock.emplace(args.out_dir, lock_holder, &std::cerr);
+  if (resume) {
+    // The bracket each method leaves between a radius and its witness (slice_search.h).
+    const double max_bracket_rad = options.slice.method == SearchMethod::kCover
+                                       ? options.slice.tolerance_rad
+                                       : options.slice.angle_step_rad;
+    options.finished = ReadFinishedSlices(args.resume_dir,
+                                          SliceStateRules{grid, RunIdentity(resume->info), max_bracket_rad});
+  }
 
   // Long-run guard: time a few slices (kept for the run) and refuse a run estimated over the limit.
   const PlatformSpeedTable speeds(model);
@@ -374,6 +391,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   const nlohmann::json resume_info = resume ? resume->info : NewResumeInfo(args, model);
   std::vector<std::string> stale = {(out_dir / "cross_check_disagreements.csv").string()};
   if (!csv_to_stdout) stale.push_back(table_path);
+  if (!lock) lock.emplace(args.out_dir, lock_holder, &std::cerr);
+  lock->WriteHolder();
   RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
   StopSignals signals;
   options.stop = &signals.flag();

@@ -5,6 +5,7 @@
 
 #include "cli/io/output_files.h"
 #include "cli/run/run_state.h"
+#include "io/input_limits.h"
 #include "swz/error.h"
 
 namespace swz::cli {
@@ -24,11 +25,12 @@ RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resum
     : dir_(dir),
       state_path_(InDir(dir, kPartialStateFile)),
       table_path_(InDir(dir, kPartialTableFile)),
-      summary_path_(InDir(dir, "summary.json")) {
+      summary_path_(InDir(dir, "summary.json")),
+      run_id_(RunIdentity(resume)) {
   summary_ = {{"complete", false},    {"slices_total", total_slices}, {"slices_done", finished.size()},
               {"state", state_path_}, {"partial_table", nullptr},     {"resume", resume}};
   std::string state;
-  for (const auto& [k, slice] : finished) state += SliceStateLine(k, slice) + "\n";
+  for (const auto& [k, slice] : finished) state += SliceStateLine(k, slice, run_id_) + "\n";
   WriteFileAtomically(state_path_, state);
   WriteFileAtomically(summary_path_, summary_.dump(2) + "\n");
   std::error_code ec;
@@ -39,7 +41,7 @@ RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resum
 }
 
 void RunCheckpoint::Append(size_t index, const SliceResult& slice) {
-  state_ << SliceStateLine(index, slice) << '\n';
+  state_ << SliceStateLine(index, slice, run_id_) << '\n';
   state_.flush();
   if (!state_) throw InputError(state_path_ + ": write failed (disk full?)");
 }
@@ -66,11 +68,15 @@ void RunCheckpoint::Finish() {
 
 nlohmann::json ReadResumeInfo(const std::string& dir) {
   const std::string path = InDir(dir, "summary.json");
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(dir + ": no resumable run (" + path + " cannot be read)");
+  CheckFileSize(path, kJsonLimits);
+  std::ostringstream text;
+  text << in.rdbuf();
+  CheckJsonLimits(text.str(), path, kJsonLimits);
   nlohmann::json summary;
   try {
-    summary = nlohmann::json::parse(in);
+    summary = nlohmann::json::parse(text.str());
   } catch (const nlohmann::json::exception&) {
     throw InputError(path + ": not valid JSON; no resumable run in " + dir);
   }
@@ -84,11 +90,11 @@ nlohmann::json ReadResumeInfo(const std::string& dir) {
   return *resume;
 }
 
-std::map<size_t, SliceResult> ReadFinishedSlices(const std::string& dir, const std::vector<double>& grid) {
+std::map<size_t, SliceResult> ReadFinishedSlices(const std::string& dir, const SliceStateRules& rules) {
   const std::string path = InDir(dir, kPartialStateFile);
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
-  return ParseSliceStates(in, path, grid);
+  return ParseSliceStates(in, path, rules);
 }
 
 }  // namespace swz::cli

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/run/run_state.h"
 #include "swz/swz_run.h"
 
 namespace swz::cli {
@@ -35,6 +36,7 @@ class RunCheckpoint {
 
  private:
   std::string dir_, state_path_, table_path_, summary_path_;
+  std::string run_id_;  ///< RunIdentity(resume): what each state line's checksum covers.
   nlohmann::json summary_;
   std::ofstream state_;
 };
@@ -43,8 +45,8 @@ class RunCheckpoint {
 /// @throws InputError (one line) when DIR holds no resumable run: no or unreadable summary.json, a
 ///         complete run, or no "resume" object.
 nlohmann::json ReadResumeInfo(const std::string& dir);
-/// The finished slices in DIR/slices.partial.jsonl (none when the file is missing) for heave `grid`.
-/// @throws InputError for a bad record (run_state.h).
-std::map<size_t, SliceResult> ReadFinishedSlices(const std::string& dir, const std::vector<double>& grid);
+/// The finished slices in DIR/slices.partial.jsonl (none when the file is missing), verified against
+/// `rules` (run_state.h). @throws InputError for a bad record, naming the file and line.
+std::map<size_t, SliceResult> ReadFinishedSlices(const std::string& dir, const SliceStateRules& rules);
 
 }  // namespace swz::cli

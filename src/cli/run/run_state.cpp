@@ -1,11 +1,9 @@
 #include "cli/run/run_state.h"
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
+#include "io/input_limits.h"
 #include "swz/error.h"
 
 namespace swz::cli {
@@ -127,9 +125,30 @@ SliceResult SliceFrom(const json& j) {
   return s;
 }
 
+/// The invariants every finished slice satisfies (slice_search.h): the levels nest, r_s3 <= r_s2 <= r_s1,
+/// and an uncapped radius's witness lies within the run's bracket.
+void CheckInvariants(const SliceResult& s, double max_bracket_rad) {
+  if (!(s.s2.radius_rad <= s.s1.radius_rad && s.s3.radius_rad <= s.s2.radius_rad)) {
+    throw BadRecord("radii not nested (r_s3 <= r_s2 <= r_s1 fails)");
+  }
+  const char* names[] = {"s1", "s2", "s3"};
+  const SliceRadius* radii[] = {&s.s1, &s.s2, &s.s3};
+  for (int k = 0; k < 3; ++k) {
+    const SliceRadius& r = *radii[k];
+    const bool capped = r.limit == LimitKind::kNone || r.limit == LimitKind::kCentreUnreachable;
+    if (!capped && r.upper_rad - r.radius_rad > max_bracket_rad + 1e-12) {
+      throw BadRecord(std::string(names[k]) + " bracket upper_rad - radius_rad exceeds the run's");
+    }
+  }
+}
+
 }  // namespace
 
-std::string SliceStateLine(size_t index, const SliceResult& s) {
+std::string RunIdentity(const nlohmann::json& resume_info) {
+  return Fnv1a64Hex(resume_info.dump(-1, ' ', false, json::error_handler_t::replace));
+}
+
+std::string SliceStateLine(size_t index, const SliceResult& s, const std::string& run_id) {
   json disagreements = json::array();
   for (const CrossCheckDisagreement& d : s.cross_check.disagreements) {
     disagreements.push_back({{"pose", PoseJson(d.pose)},
@@ -155,11 +174,12 @@ std::string SliceStateLine(size_t index, const SliceResult& s) {
                     {"pair_checks", s.cross_check.pair_checks},
                     {"agreements", s.cross_check.agreements},
                     {"disagreements", disagreements}}}};
-  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+  return SignedJsonLine(j, run_id);
 }
 
 std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::string& source,
-                                               const std::vector<double>& grid) {
+                                               const SliceStateRules& rules) {
+  const std::vector<double>& grid = rules.grid;
   std::map<size_t, SliceResult> slices;
   std::string line, next;
   bool have = static_cast<bool>(std::getline(in, line));
@@ -169,18 +189,26 @@ std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::stri
     if (!line.empty()) {
       json j;
       try {
+        CheckJsonLimits(line, where, kJsonLimits);
         j = json::parse(line);
       } catch (const json::exception&) {
         if (last) break;  // cut short by a kill while it was written
         throw InputError(where + ": not a JSON slice record");
       }
       try {
+        const LineCheck verdict = VerifyAndStripCheck(&j, rules.run_id);
+        if (verdict == LineCheck::kMissing) throw InputError(where + ": no checksum (\"check\")");
+        if (verdict == LineCheck::kMismatch) {
+          throw InputError(where +
+                           ": checksum mismatch: the line was edited or corrupted, or is another run's");
+        }
         const json& index_json = j.at("index");
         if (!index_json.is_number_unsigned()) throw InputError(where + ": index is not a slice number");
         const size_t index = index_json.get<size_t>();
         if (index >= grid.size())
           throw InputError(where + ": slice " + std::to_string(index) + " is off the grid");
         SliceResult slice = SliceFrom(j);
+        CheckInvariants(slice, rules.max_bracket_rad);
         if (slice.z_m != grid[index]) {
           throw InputError(where + ": z_m " + std::to_string(slice.z_m) + " is not the grid's slice " +
                            std::to_string(index));
@@ -198,26 +226,6 @@ std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::stri
     have = !last;
   }
   return slices;
-}
-
-std::string Fnv1a64Hex(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
-
-std::string FileFingerprint(const std::string& path) {
-  if (path.empty()) return "";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Fnv1a64Hex(text.str());
 }
 
 }  // namespace swz::cli

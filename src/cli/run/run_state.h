@@ -1,6 +1,8 @@
 // What an interrupted `swz run` keeps so that `swz run --resume DIR` can finish it: every finished slice,
 // exactly (doubles as JSON numbers, which round-trip), one JSON object a line in DIR/slices.partial.jsonl,
-// appended as each slice finishes. docs/reliability.md describes the files.
+// appended as each slice finishes. Each line carries a checksum of its content and of the run's identity,
+// so that an edited, corrupted or foreign line is refused on resume. docs/reliability.md describes the
+// files.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/io/checksum.h"
 #include "swz/slice_search.h"
 
 namespace swz::cli {
@@ -18,19 +21,28 @@ namespace swz::cli {
 inline constexpr const char* kPartialStateFile = "slices.partial.jsonl";
 inline constexpr const char* kPartialTableFile = "slices.partial.csv";
 
-/// One slice as one line of JSON (no newline): {"index": k, "z_m": ..., ...}, every field of SliceResult.
-std::string SliceStateLine(size_t index, const SliceResult& slice);
+/// The identity of a run: Fnv1a64Hex of its "resume" object (options, robot fingerprints). Every state
+/// line's checksum covers it, so a line copied from another run's folder does not verify.
+std::string RunIdentity(const nlohmann::json& resume_info);
 
-/// Reads the lines SliceStateLine wrote. `grid` is the run's heave grid: each line's index must be on it
-/// and its z_m equal to grid[index] exactly; an index may appear once. A last line that does not parse is
-/// ignored (the run was killed while writing it); any other bad line is an error.
+/// One slice as one line of JSON (no newline): {"index": k, "z_m": ..., ..., "check": C}, every field of
+/// SliceResult; C = Fnv1a64Hex(run_id + "\n" + the line's JSON without "check").
+std::string SliceStateLine(size_t index, const SliceResult& slice, const std::string& run_id);
+
+/// What a run's state lines must satisfy to be resumed.
+struct SliceStateRules {
+  std::vector<double> grid;  ///< The run's heave grid (m): an index is on it, its z_m equals grid[index].
+  std::string run_id;        ///< RunIdentity of the run: the checksum must match with it.
+  /// The largest bracket upper_rad - radius_rad of a radius that is not capped (limit search_cap or
+  /// centre_unreachable): the run's tolerance (cover) or angle step (scan, rays); rad.
+  double max_bracket_rad = 0;
+};
+
+/// Reads the lines SliceStateLine wrote, and verifies each: its checksum, index and z on the grid (an
+/// index appears once), r_s3 <= r_s2 <= r_s1, and each radius's bracket. A last line that does not parse
+/// is ignored (the run was killed while writing it); any other bad line is an error.
 /// @throws InputError naming `source` and the line.
 std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::string& source,
-                                               const std::vector<double>& grid);
-
-/// 64-bit FNV-1a of `bytes`, as 16 hex digits: detects an edited robot file (not cryptographic).
-std::string Fnv1a64Hex(const std::string& bytes);
-/// Fnv1a64Hex of the file's contents; "" for an empty path. @throws InputError when it cannot be read.
-std::string FileFingerprint(const std::string& path);
+                                               const SliceStateRules& rules);
 
 }  // namespace swz::cli

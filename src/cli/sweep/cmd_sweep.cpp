@@ -16,6 +16,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_lock.h"
 #include "cli/sweep/sweep_journal.h"
 #include "cli/sweep/sweep_records.h"
 #include "cli/sweep/sweep_runner.h"
@@ -173,6 +174,8 @@ int Sweep(const SweepArguments& args) {
   namespace fs = std::filesystem;
   const fs::path out(args.out_dir);
   const int n = static_cast<int>(setup.designs.size());
+  OutputFolderLock lock(args.out_dir, "swz sweep", &std::cerr);
+  lock.WriteHolder();
   SweepJournal journal(
       (out / "journal.jsonl").string(), spec.fingerprint, n,
       args.fresh ? JournalMode::kFresh : (args.resume ? JournalMode::kResume : JournalMode::kAuto));

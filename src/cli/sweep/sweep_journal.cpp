@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/io/checksum.h"
+#include "io/input_limits.h"
 #include "swz/error.h"
 
 namespace swz::cli {
@@ -24,11 +26,11 @@ std::string Header(const std::string& fingerprint, int design_count) {
 
 SweepJournal::SweepJournal(const std::string& path, const std::string& fingerprint, int design_count,
                            JournalMode mode)
-    : path_(path) {
+    : path_(path), identity_(Header(fingerprint, design_count)) {
   std::error_code ec;
   const bool exists = fs::exists(path, ec);
   if (mode == JournalMode::kResume && !exists) throw InputError(path + ": --resume: no journal to resume");
-  const std::string header = Header(fingerprint, design_count);
+  const std::string& header = identity_;
   if (exists && mode != JournalMode::kFresh) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot read file");
@@ -42,19 +44,27 @@ SweepJournal::SweepJournal(const std::string& path, const std::string& fingerpri
     int line_number = 1;
     while (std::getline(in, line)) {
       ++line_number;
-      const bool complete = !in.eof();  // a line without its newline was cut short by a kill
-      try {
-        if (!complete) throw std::runtime_error("truncated");
-        DesignRecord r = ParseRecord(line);
-        if (r.id < 0 || r.id >= design_count) throw std::runtime_error("design_id out of range");
-        finished_.emplace(r.id, std::move(r));
-        good_end = in.tellg();
-      } catch (const std::exception& e) {
-        if (complete && in.peek() != EOF) {
-          throw InputError(path + ":" + std::to_string(line_number) + ": " + e.what());
-        }
-        break;  // the last line: drop it
+      if (in.eof()) break;  // a last line without its newline was cut short by a kill: dropped
+      const std::string where = path + ":" + std::to_string(line_number) + ": ";
+      CheckJsonLimits(line, path + ":" + std::to_string(line_number), kJsonLimits);
+      nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+      const LineCheck verdict = VerifyAndStripCheck(&j, header);
+      if (verdict == LineCheck::kMissing) throw InputError(where + "not a checksummed design record");
+      if (verdict == LineCheck::kMismatch) {
+        throw InputError(where +
+                         "checksum mismatch: the line was edited or corrupted, or is another sweep's");
       }
+      try {
+        DesignRecord r = ParseRecord(j.dump());
+        if (r.id < 0 || r.id >= design_count) throw std::runtime_error("design_id out of range");
+        const int id = r.id;
+        if (!finished_.emplace(id, std::move(r)).second) {
+          throw std::runtime_error("design " + std::to_string(id) + " appears twice");
+        }
+      } catch (const std::exception& e) {
+        throw InputError(where + e.what());
+      }
+      good_end = in.tellg();
     }
     in.close();
     fs::resize_file(path, static_cast<std::uintmax_t>(good_end), ec);
@@ -76,7 +86,7 @@ SweepJournal::~SweepJournal() {
 }
 
 void SweepJournal::Append(const std::string& record_line) {
-  const std::string line = record_line + "\n";
+  const std::string line = SignedJsonLine(nlohmann::json::parse(record_line), identity_) + "\n";
   if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0 ||
       ::fdatasync(::fileno(file_)) != 0) {
     throw InputError(path_ + ": write failed");

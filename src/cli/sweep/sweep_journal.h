@@ -1,6 +1,7 @@
 // The sweep's append-only journal (OUT/journal.jsonl): a header line naming the spec's fingerprint and
-// design count, then one line per finished design (a DesignRecord), flushed to disk as it arrives. A
-// stopped sweep resumes from it; a truncated last line (a kill mid-write) is dropped.
+// design count, then one line per finished design (a DesignRecord), flushed to disk as it arrives, with a
+// checksum of its content and of the header (cli/io/checksum.h). A stopped sweep resumes from it; a
+// truncated last line (a kill mid-write) is dropped; an edited, corrupted or foreign line is refused.
 #pragma once
 
 #include <cstdio>
@@ -19,8 +20,9 @@ enum class JournalMode {
 
 class SweepJournal {
  public:
-  /// Opens or creates `path`. @throws InputError naming the file when it belongs to another spec or
-  /// design count, is malformed before its last line, or (kResume) does not exist.
+  /// Opens or creates `path`. @throws InputError naming the file and line when it belongs to another spec
+  /// or design count, a complete line does not verify or is no record of this sweep (id out of range or
+  /// twice), or (kResume) the file does not exist.
   SweepJournal(const std::string& path, const std::string& fingerprint, int design_count, JournalMode mode);
   ~SweepJournal();
   SweepJournal(const SweepJournal&) = delete;
@@ -28,12 +30,14 @@ class SweepJournal {
 
   /// The designs finished before this run, by id.
   const std::map<int, DesignRecord>& finished() const { return finished_; }
-  /// Appends one record line (RecordJson) and flushes it to disk. @throws InputError on a write error.
+  /// Appends one record line (RecordJson), checksummed, and flushes it to disk.
+  /// @throws InputError on a write error.
   void Append(const std::string& record_line);
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
+  std::string identity_;  ///< The header line: what each record's checksum covers besides the record.
   std::FILE* file_ = nullptr;
   std::map<int, DesignRecord> finished_;
 };

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/input_limits.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/interference.h"
@@ -161,11 +162,13 @@ const std::vector<std::string>& SweepParameterKeys() {
 }
 
 SweepSpec LoadSweepSpec(const std::string& path) {
+  CheckFileSize(path, kJsonLimits);
   const std::string text = ReadFile(path);
+  CheckJsonLimits(text, path, kJsonLimits);
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e400
     std::string what = e.what();
     for (char& c : what) c = c == '\n' ? ' ' : c;
     throw InputError(path + ": not valid JSON: " + what);
