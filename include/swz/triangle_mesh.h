@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,21 @@ struct TriangleMesh {
 ///         non-finite coordinate. A mesh that is not closed is returned with closed_defect set.
 std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path,
                                                      const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+/// Meshes above this many triangles (estimated before reading) are loaded only when asked (--yes): about
+/// 1 kB of memory and 10 us per triangle (docs/meshes.md, "Large meshes").
+inline constexpr std::size_t kMaxMeshTrianglesUnasked = 2000000;
+/// Bytes of memory a loaded triangle costs, about (measured: 0.7 kB convex, more through FCL's BVH).
+inline constexpr double kMeshBytesPerTriangle = 1000;
+
+/// The triangle count of a mesh file, from its header where the format has one (binary STL, PLY: exact)
+/// and from its size otherwise (ASCII STL about 200 bytes a triangle, OBJ 50, COLLADA and others 40),
+/// without reading the data. 0 when the file cannot be read (the reader says why).
+std::size_t EstimateMeshTriangles(const std::string& path);
+
+/// Refuses (InputError "PATH: about N triangles, about M GB to load ...; give --yes") a mesh estimated
+/// above kMaxMeshTrianglesUnasked triangles.
+void CheckMeshLoadEstimate(const std::string& path);
 
 /// Builds a mesh from vertices and triangles (computes closed_defect, shells, orientation).
 /// @throws InputError naming `source_name` on an index out of range or a non-finite vertex.

@@ -9,14 +9,20 @@
 
 namespace swz {
 
+struct RobotLoadOptions {
+  /// Load meshes estimated above kMaxMeshTrianglesUnasked triangles (the command line's --yes).
+  bool allow_large_meshes = false;
+};
+
 /// Loads and validates the robot in `urdf_path`.
 /// @throws InputError (one line naming the file and the element) when the file is missing or malformed,
-///         or is not a 3-RRS of the documented shape.
-RobotModel LoadRobotModel(const std::string& urdf_path);
+///         is not a 3-RRS of the documented shape, or names a mesh estimated above
+///         kMaxMeshTrianglesUnasked triangles without options.allow_large_meshes.
+RobotModel LoadRobotModel(const std::string& urdf_path, const RobotLoadOptions& options = {});
 
 /// As LoadRobotModel, from URDF text; `source_name` names it in error messages and is kept as
 /// source_path; mesh paths resolve against `base_dir`.
 RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::string& source_name,
-                                    const std::string& base_dir = ".");
+                                    const std::string& base_dir = ".", const RobotLoadOptions& options = {});
 
 }  // namespace swz

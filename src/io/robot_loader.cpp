@@ -8,8 +8,9 @@
 
 namespace swz {
 
-RobotModel LoadRobot(const std::string& urdf_path, const std::string& srdf_path) {
-  RobotModel model = LoadRobotModel(urdf_path);
+RobotModel LoadRobot(const std::string& urdf_path, const std::string& srdf_path,
+                     const RobotLoadOptions& options) {
+  RobotModel model = LoadRobotModel(urdf_path, options);
   if (!srdf_path.empty()) {
     ApplySrdf(srdf_path, &model);
   } else {

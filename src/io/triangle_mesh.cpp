@@ -9,6 +9,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -289,6 +291,44 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
     triangles.push_back(f);
   }
   return MakeTriangleMesh(std::move(vertices), std::move(triangles), path);
+}
+
+std::size_t EstimateMeshTriangles(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) return 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return 0;
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".stl") {
+    char header[84] = {};
+    in.read(header, sizeof header);
+    std::uint32_t count = 0;
+    std::memcpy(&count, header + 80, sizeof count);
+    if (in && bytes == 84 + 50 * static_cast<std::uintmax_t>(count)) return count;  // binary: exact
+    return static_cast<std::size_t>(bytes / 200);
+  }
+  if (extension == ".ply") {  // the header names the face count: "element face N"
+    std::string line;
+    for (int k = 0; k < 200 && std::getline(in, line); ++k) {
+      if (line.rfind("element face ", 0) == 0)
+        return static_cast<std::size_t>(std::strtoull(line.c_str() + 13, nullptr, 10));
+      if (line.rfind("end_header", 0) == 0) break;
+    }
+    return static_cast<std::size_t>(bytes / 25);
+  }
+  return static_cast<std::size_t>(bytes / (extension == ".obj" ? 50 : 40));
+}
+
+void CheckMeshLoadEstimate(const std::string& path) {
+  const std::size_t triangles = EstimateMeshTriangles(path);
+  if (triangles <= kMaxMeshTrianglesUnasked) return;
+  char text[160];
+  std::snprintf(text, sizeof text, ": about %zu triangles, about %.1f GB to load (above %zu);", triangles,
+                static_cast<double>(triangles) * kMeshBytesPerTriangle / 1e9, kMaxMeshTrianglesUnasked);
+  throw InputError(path + text + " give --yes to load it anyway, or decimate the mesh");
 }
 
 double MeshVolume_m3(const TriangleMesh& mesh) {

@@ -169,8 +169,12 @@ using LinkPoses = std::map<std::string, Eigen::Isometry3d>;
 
 class Loader {
  public:
-  Loader(urdf::ModelInterfaceSharedPtr model, std::string source, fs::path base_dir)
-      : model_(std::move(model)), source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+  Loader(urdf::ModelInterfaceSharedPtr model, std::string source, fs::path base_dir,
+         const RobotLoadOptions& options)
+      : model_(std::move(model)),
+        source_(std::move(source)),
+        base_dir_(std::move(base_dir)),
+        options_(options) {}
 
   RobotModel Load();
 
@@ -205,6 +209,7 @@ class Loader {
   urdf::ModelInterfaceSharedPtr model_;
   std::string source_;
   fs::path base_dir_;
+  RobotLoadOptions options_;
 };
 
 void Loader::CheckSingleParents() const {
@@ -371,7 +376,10 @@ CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& orig
       // A file used by several elements (say <visual> and <collision>) at one scale is read once.
       auto& cached = mesh_cache_[{s.mesh_path, {s.mesh_scale.x(), s.mesh_scale.y(), s.mesh_scale.z()}}];
       try {
-        if (!cached) cached = LoadTriangleMesh(s.mesh_path, s.mesh_scale);
+        if (!cached) {
+          if (!options_.allow_large_meshes) CheckMeshLoadEstimate(s.mesh_path);
+          cached = LoadTriangleMesh(s.mesh_path, s.mesh_scale);
+        }
       } catch (const InputError& e) {
         Fail(element + ": " + e.what());
       }
@@ -667,13 +675,13 @@ RobotModel Loader::Load() {
 }  // namespace
 
 RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::string& source_name,
-                                    const std::string& base_dir) {
+                                    const std::string& base_dir, const RobotLoadOptions& options) {
   CheckXmlLimits(urdf_xml, source_name, kRobotXmlLimits);  // before TinyXML recurses into it
-  Loader loader(ParseUrdf(urdf_xml, source_name), source_name, base_dir.empty() ? "." : base_dir);
+  Loader loader(ParseUrdf(urdf_xml, source_name), source_name, base_dir.empty() ? "." : base_dir, options);
   return loader.Load();
 }
 
-RobotModel LoadRobotModel(const std::string& urdf_path) {
+RobotModel LoadRobotModel(const std::string& urdf_path, const RobotLoadOptions& options) {
   std::error_code ec;
   std::ifstream in;
   if (fs::is_regular_file(urdf_path, ec)) in.open(urdf_path, std::ios::binary);
@@ -684,7 +692,7 @@ RobotModel LoadRobotModel(const std::string& urdf_path) {
   if (in.bad()) throw InputError(urdf_path + ": cannot read file");
   fs::path dir = fs::path(urdf_path).parent_path();
   if (dir.empty()) dir = ".";
-  return LoadRobotModelFromString(text.str(), urdf_path, dir.string());
+  return LoadRobotModelFromString(text.str(), urdf_path, dir.string(), options);
 }
 
 }  // namespace swz

@@ -79,6 +79,13 @@ w("deep_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 w("deep_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 2, "parameters": '
                     + nested("[", "]", 100000) + "}\n")
 w("overflow_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 1e400}\n')
+# A binary STL whose header and size say 3 million triangles (sparse: no disk used), as a collision mesh.
+with open("in/huge.stl", "wb") as f:
+    import struct
+    f.write(bytes(80) + struct.pack("<I", 3000000))
+    f.truncate(84 + 50 * 3000000)
+w("huge_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                              '<geometry><mesh filename="huge.stl"/></geometry>\n    </collision>', 1))
 os.makedirs("in/deep_summary", exist_ok=True)
 open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
@@ -136,6 +143,8 @@ bad URDF "a million and one elements" run in/wide.urdf
 bad URDF "33 MiB" run in/big.urdf
 bad "URDF (mesh)" "collision mesh file missing" run in/missing_mesh.urdf
 bad "URDF (mesh)" "COLLADA mesh nested 50,000 deep" run in/deep_mesh.urdf
+bad "URDF (mesh)" "a mesh of 3 million triangles without --yes" run in/huge_mesh.urdf
+bad "URDF (mesh)" "the same mesh for swz pose without --yes" pose in/huge_mesh.urdf --z 0.9
 bad "URDF (swz pose)" "missing file" pose in/nowhere.urdf --z 0.9
 bad SRDF "--srdf file missing" run --srdf in/nowhere.srdf
 bad SRDF "malformed XML" run --srdf in/malformed.srdf

@@ -7,6 +7,7 @@
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -98,6 +99,39 @@ TEST_F(MeshFiles, EveryFormatReadsTheSameClosedCube) {
     const auto mirrored = LoadTriangleMesh(Path(name), {-1, 1, 1});
     EXPECT_EQ(mirrored->orientation, 1);
     EXPECT_TRUE(MeshContainsPoint(*mirrored, {-0.1, 0.1, 0.1}));
+  }
+}
+
+TEST_F(MeshFiles, TriangleCountsAreEstimatedBeforeReading) {
+  ExportCube(0.25, "stlb", Path("cube_binary.stl"));
+  ExportCube(0.25, "ply", Path("cube.ply"));
+  ExportCube(0.25, "stl", Path("cube.stl"));
+  EXPECT_EQ(EstimateMeshTriangles(Path("cube_binary.stl")), 12u);  // binary STL: the header's count
+  EXPECT_EQ(EstimateMeshTriangles(Path("cube.ply")), 12u);         // PLY: "element face 12"
+  const size_t ascii = EstimateMeshTriangles(Path("cube.stl"));    // ASCII STL: from the size
+  EXPECT_GE(ascii, 4u);                                            // within a factor of 3
+  EXPECT_LE(ascii, 36u);
+  EXPECT_EQ(EstimateMeshTriangles(Path("none.stl")), 0u);
+  // A binary STL of exactly the limit loads unasked, one triangle more is refused (sparse files: the
+  // estimate reads the header and the size only).
+  for (const size_t n : {kMaxMeshTrianglesUnasked, kMaxMeshTrianglesUnasked + 1}) {
+    const std::string path = Path("big" + std::to_string(n) + ".stl");
+    {
+      std::ofstream out(path, std::ios::binary);
+      const char header[80] = {};
+      out.write(header, sizeof header);
+      const auto count = static_cast<std::uint32_t>(n);
+      out.write(reinterpret_cast<const char*>(&count), sizeof count);
+    }
+    fs::resize_file(path, 84 + 50 * static_cast<std::uintmax_t>(n));
+    EXPECT_EQ(EstimateMeshTriangles(path), n);
+    if (n == kMaxMeshTrianglesUnasked) {
+      EXPECT_NO_THROW(CheckMeshLoadEstimate(path));
+    } else {
+      EXPECT_TRUE(test::ThrowsInputError([&] { CheckMeshLoadEstimate(path); },
+                                         "big2000001.stl: about 2000001 triangles, about 2.0 GB to load "
+                                         "\\(above 2000000\\); give --yes"));
+    }
   }
 }
 

@@ -22,6 +22,7 @@ namespace swz::cli {
 namespace {
 
 struct CollisionListArguments {
+  bool yes = false;  ///< --yes: load large meshes
   std::string robot = kDefaultRobot;
   std::string srdf;
   int samples = 0;
@@ -31,7 +32,7 @@ struct CollisionListArguments {
 };
 
 int RunCollisionList(const CollisionListArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   // Every option is checked before anything is printed.
   if (args.samples < 0 || args.samples > 1000000) throw InputError("--samples: must be in 0..10^6 (0: none)");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
@@ -83,6 +84,7 @@ std::function<int()> AddCollisionListCommand(CLI::App& app) {
                          "Print the link pairs checked for interference (URDF + SRDF); with --samples, "
                          "report which pairs touch at every sampled pose.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--srdf", args->srdf, "Collision list [default: the URDF's path with .srdf]");
   cmd->add_option("--samples", args->samples, "Random reachable poses to sample (0: none)")
       ->capture_default_str();

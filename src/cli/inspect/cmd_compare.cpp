@@ -22,6 +22,7 @@ namespace swz::cli {
 namespace {
 
 struct CompareArguments {
+  bool yes = false;  ///< --yes: load large meshes
   std::string robot = kDefaultRobot;
   std::string srdf;
   int samples = 10000;
@@ -32,7 +33,7 @@ struct CompareArguments {
 };
 
 int RunCompare(const CompareArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   if (args.samples <= 0 || args.samples > 10000000) throw InputError("--samples: must be in 1..10^7");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");
@@ -86,6 +87,7 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
       "compare",
       "Check every listed pair by FCL and by the triangle test at random poses; report agreement (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--srdf", args->srdf, "Collision list [default: the URDF's path with .srdf]");
   cmd->add_option("--samples", args->samples, "Random reachable poses")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();

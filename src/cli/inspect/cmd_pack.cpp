@@ -19,6 +19,7 @@ namespace swz::cli {
 namespace {
 
 struct PackArguments {
+  bool yes = false;  ///< --yes: load large meshes
   std::string robot = kDefaultRobot;
   std::string json;
 };
@@ -45,7 +46,7 @@ nlohmann::json PackingJson(const RobotModel& model, const std::vector<MeshPackin
 }
 
 int RunPack(const PackArguments& args) {
-  const RobotModel model = LoadRobotModel(args.robot);
+  const RobotModel model = LoadRobotModel(args.robot, {args.yes});
   const std::vector<MeshPacking> rows = MeshPackingOf(model);  // throws on an open mesh
   if (rows.empty()) throw InputError(args.robot + ": no <collision> element is a mesh; nothing to pack");
   if (!args.json.empty()) WriteFileAtomically(args.json, PackingJson(model, rows).dump(2) + "\n");
@@ -75,6 +76,7 @@ std::function<int()> AddPackCommand(CLI::App& app) {
       "Packing efficiency of each mesh collision element: its volume over its tight bounding cuboid's and "
       "cylinder's along the link axis (Patel et al. 2017, Sec. 3.3.1).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--json", args->json, "Also write the table as JSON to this file");
   return [args]() { return RunPack(*args); };
 }

@@ -21,6 +21,7 @@ namespace swz::cli {
 namespace {
 
 struct PathArguments {
+  bool yes = false;  ///< --yes: load large meshes
   std::string robot = kDefaultRobot;
   std::string srdf;
   std::string from, to, poses_csv;
@@ -36,7 +37,7 @@ nlohmann::json PoseJson(const PlatformPose& x) {
 }
 
 int RunPath(const PathArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   std::vector<PlatformPose> poses;
   if (!args.poses_csv.empty()) {
     if (!args.from.empty() || !args.to.empty())
@@ -111,6 +112,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
       "Is a straight path safe? Proves S1, S2, S3 on every pose of it (every heave included), and checks it "
       "against a run's SWZ table and densely (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--from", args->from, "Start pose alpha,beta,z (deg, deg, m unless suffixed)");
   cmd->add_option("--to", args->to, "End pose alpha,beta,z");
   cmd->add_option("--poses", args->poses_csv, "CSV with header alpha_deg,beta_deg,z_m: a chain of segments");

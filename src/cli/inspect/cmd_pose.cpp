@@ -19,6 +19,7 @@ namespace swz::cli {
 namespace {
 
 struct PoseArguments {
+  bool yes = false;  ///< --yes: load large meshes
   std::string robot = kDefaultRobot;
   std::string alpha = "0", beta = "0", z;
   std::string branch = "out";
@@ -27,7 +28,7 @@ struct PoseArguments {
 };
 
 int RunPose(const PoseArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf);
+  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
                           ParseLength(args.z, "--z")};
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
@@ -64,6 +65,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
       "Solve one pose: parasitic motion, joint angles and limits, S1, S2, S3, every listed pair "
       "(collide, proven clearance bound, FCL's distance), collision shapes (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
   cmd->add_option("--beta", args->beta, "Pitch beta (angle; bare number = deg)")->capture_default_str();
   cmd->add_option("--z", args->z, "Heave z (length; bare number = m)")->required();

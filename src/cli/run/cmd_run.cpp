@@ -342,7 +342,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     }
     resume = ApplyResume(&args);
   }
-  RobotModel model = LoadRobot(args.robot, args.srdf);
+  RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   if (resume) CheckSameRobot(*resume, args.robot, &model);
   RunPlan plan = PlanRun(args, model);
   RunOptions& options = plan.options;
@@ -494,7 +494,10 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--resume", args->resume_dir,
                   "Finish the interrupted run in this folder (its options, kept slices; same table as an "
                   "uninterrupted run)");
-  cmd->add_flag("--yes", args->yes, "Run even when the estimate (from a few timed slices) exceeds an hour");
+  cmd->add_flag(
+      "--yes", args->yes,
+      "Run even when the estimate (from a few timed slices) exceeds an hour, and load meshes estimated "
+      "above 2 million triangles");
   // Hidden knobs for tests (docs/reliability.md): the estimate's limit, and a deterministic interrupt.
   cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
       ->group("");

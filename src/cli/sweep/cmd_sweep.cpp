@@ -37,6 +37,7 @@ struct SweepArguments {
   bool resume = false;
   bool fresh = false;
   int max_designs = 0;
+  bool yes = false;  ///< --yes: load large meshes
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -56,7 +57,7 @@ struct SweepSetup {
 SweepSetup Prepare(const SweepArguments& args) {
   SweepSetup s;
   s.spec = LoadSweepSpec(args.spec);
-  s.base = LoadRobot(s.spec.robot_path, s.spec.srdf_path);
+  s.base = LoadRobot(s.spec.robot_path, s.spec.srdf_path, {args.yes});
   const RunOptions& run = s.spec.design.run;
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
@@ -268,6 +269,7 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
                 "Continue the sweep in --out (an error when it has no journal); "
                 "the default resumes a matching journal anyway");
   cmd->add_flag("--fresh", args->fresh, "Discard the journal in --out and start over");
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--max-designs", args->max_designs,
                   "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
       ->capture_default_str();
