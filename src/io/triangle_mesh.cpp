@@ -52,6 +52,23 @@ bool IsCollada(const std::string& path) {
   return extension == ".dae";
 }
 
+/// assimp 5.2's PLY reader never returns on a header without its "end_header" line (found by
+/// fuzz_mesh_reader): a file that starts as PLY must have one within its first MiB.
+void CheckPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 20, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.compare(0, 3, "ply") != 0) return;
+  for (size_t at = head.find("end_header"); at != std::string::npos; at = head.find("end_header", at + 1)) {
+    const bool line_start = at > 0 && head[at - 1] == '\n';
+    const size_t end = at + 10;
+    const bool line_end = end < head.size() && (head[end] == '\n' || head[end] == '\r');
+    if (line_start && line_end) return;
+  }
+  throw InputError(path + ": not a PLY mesh (no end_header line in its first MiB)");
+}
+
 /// Collects the triangles of `node` and its children, placed by the node transforms below `node` (its
 /// own transform X_ParentNode is replaced by `X_FileNode`).
 void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_FileNode,
@@ -250,6 +267,7 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
     if (in) text << in.rdbuf();
     CheckXmlLimits(text.str(), path, kColladaLimits);
   }
+  CheckPlyHeader(path);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);

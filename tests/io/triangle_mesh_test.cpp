@@ -187,6 +187,14 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
         LoadTriangleMesh(Path("cube.stl"), {1, 0, 1});
       },
       "scale must be finite"));
+  // fuzz_mesh_reader's finding: assimp's PLY reader never returns on a header without "end_header" (the
+  // test would hang, and ctest time it out, if the check went).
+  std::ofstream(Path("no_end.ply")) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float z\nelement face 1\n"
+                                       "property list uchar int vertex_indices\nend_headep\n0 0 0\n1 0 0\n"
+                                       "0 1 0\n3 0 1 2\n";
+  EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("no_end.ply")); },
+                                     "no_end\\.ply: not a PLY mesh \\(no end_header line"));
 }
 
 TEST(TriangleMesh, OpenOrInconsistentSurfacesAreNotSolids) {
