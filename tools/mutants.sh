@@ -216,6 +216,9 @@ for id in "${ids[@]}"; do
     invalid=$((invalid + 1))
   else
     current=$file
+    # Without the previous run's cost data ctest runs the tests in their order (the unit tests first,
+    # seconds each) instead of the longest first (soak, mesh_cli: minutes before the first verdict).
+    rm -f build/Testing/Temporary/CTestCostData.txt
     if ! cmake --build build -j2 > "$logs/$id.build.log" 2>&1; then
       outcome="invalid (does not compile)"
       invalid=$((invalid + 1))

@@ -69,6 +69,35 @@ void CheckPlyHeader(const std::string& path) {
   throw InputError(path + ": not a PLY mesh (no end_header line in its first MiB)");
 }
 
+/// Refuses a scene whose faces assimp's post-processing cannot take: an empty face, an index past the
+/// mesh's vertices, or faces of a kind the mesh's primitive types do not list.
+void CheckFaces(const aiScene& scene, const std::string& path) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+        throw InputError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                         " has no vertices");
+      }
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh.mNumVertices || mesh.mVertices == nullptr) {
+          throw InputError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                           " names a vertex it does not have");
+        }
+      }
+      types |= face.mNumIndices == 1   ? aiPrimitiveType_POINT
+               : face.mNumIndices == 2 ? aiPrimitiveType_LINE
+               : face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+    }
+    if (types != mesh.mPrimitiveTypes) {
+      throw InputError(path + ": mesh " + std::to_string(m) + ": its faces do not match its primitive types");
+    }
+  }
+}
+
 /// Collects the triangles of `node` and its children, placed by the node transforms below `node` (its
 /// own transform X_ParentNode is replaced by `X_FileNode`).
 void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_FileNode,
@@ -270,13 +299,19 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
   CheckPlyHeader(path);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
+  const auto refuse_unread = [&] {
     std::string reason = importer.GetErrorString();
     std::replace(reason.begin(), reason.end(), '\n', ' ');
     throw InputError(path + ": cannot read mesh (assimp: " + (reason.empty() ? "unknown error" : reason) +
                      ")");
-  }
+  };
+  // Read first, check the faces, then triangulate: assimp 5.2's triangulation aborts the process
+  // (ai_assert) on a mesh whose faces do not match its primitive types (fuzz_mesh_reader finding).
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
+  CheckFaces(*scene, path);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
   std::vector<std::array<Eigen::Vector3d, 3>> soup;
   // The root node's transform is dropped: for COLLADA it holds assimp's turn of the file's up axis to
   // +Y, which ROS tools (RViz, MoveIt) do not apply either (a mesh's coordinates are the link's), and

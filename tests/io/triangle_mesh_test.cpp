@@ -195,6 +195,26 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
                                        "0 1 0\n3 0 1 2\n";
   EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("no_end.ply")); },
                                      "no_end\\.ply: not a PLY mesh \\(no end_header line"));
+  // The second finding: faces that do not match the mesh's primitive types made assimp's triangulation
+  // abort the process (ai_assert); they are checked before it runs.
+  std::ofstream(Path("bad_faces.ply")) << "ply\n"
+                                          "format ascii 1.0\n"
+                                          "element vertex 4\n"
+                                          "property float x\n"
+                                          "property float y\n"
+                                          "property flodt z\n"
+                                          "element face 4\n"
+                                          "property list uchar int vertex_indices\n"
+                                          "end_header\n"
+                                          "0 0 0\n"
+                                          "1 0 0\n"
+                                          "0 1 0\n"
+                                          "0 0 1\n"
+                                          "<up_axis>Y_UP</up_axis>\n"
+                                          "3 1 2 3\n"
+                                          "";
+  EXPECT_TRUE(
+      test::ThrowsInputError([&] { LoadTriangleMesh(Path("bad_faces.ply")); }, "bad_faces\\.ply: mesh 0"));
 }
 
 TEST(TriangleMesh, OpenOrInconsistentSurfacesAreNotSolids) {
