@@ -172,10 +172,25 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeHullGeometry(const TriangleMesh& me
   return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(mesh.hull_triangles.size()), faces);
 }
 
-/// MakeHullGeometry of `mesh`, one per mesh for the whole process: every shape and every checker (one
+/// A closed mesh to FCL: a convex one as its hull (MakeHullGeometry: a solid to GJK/EPA, as the primitives
+/// are, from fewer vertices), any other as a BVH of its triangles.
+std::shared_ptr<fcl::CollisionGeometryd> MakeMeshGeometry(const TriangleMesh& mesh) {
+  if (mesh.convex) return MakeHullGeometry(mesh);
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& f : mesh.triangles) triangles.emplace_back(f[0], f[1], f[2]);
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(mesh.vertices_S.size()));
+  bvh->addSubModel(mesh.vertices_S, triangles);
+  bvh->endModel();
+  return bvh;
+}
+
+/// MakeMeshGeometry of `mesh`, one per mesh for the whole process: every shape and every checker (one
 /// per worker thread) that uses the mesh shares it (FCL queries read it only). Building an fcl::Convex
-/// checks its topology and collects each vertex's neighbours: seconds for a hull of 10^5 vertices.
-std::shared_ptr<fcl::CollisionGeometryd> SharedHullGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+/// checks its topology and collects each vertex's neighbours, a BVH fits two bounding volumes per
+/// triangle: seconds, and hundreds of bytes a triangle, for a part of 10^6 triangles.
+std::shared_ptr<fcl::CollisionGeometryd> SharedMeshGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
   using MeshKey = std::weak_ptr<const TriangleMesh>;
   static std::mutex mutex;
   static std::map<MeshKey, std::weak_ptr<fcl::CollisionGeometryd>, std::owner_less<MeshKey>> cache;
@@ -185,7 +200,7 @@ std::shared_ptr<fcl::CollisionGeometryd> SharedHullGeometry(const std::shared_pt
   std::weak_ptr<fcl::CollisionGeometryd>& entry = cache[MeshKey(mesh)];
   std::shared_ptr<fcl::CollisionGeometryd> geometry = entry.lock();
   if (!geometry) {
-    geometry = MakeHullGeometry(*mesh);
+    geometry = MakeMeshGeometry(*mesh);
     entry = geometry;
   }
   return geometry;
@@ -197,19 +212,9 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
       return std::make_shared<fcl::Boxd>(s.box_size_m.x(), s.box_size_m.y(), s.box_size_m.z());
     case CollisionShape::Type::kCylinder: return std::make_shared<fcl::Cylinderd>(s.radius_m, s.length_m);
     case CollisionShape::Type::kSphere: return std::make_shared<fcl::Sphered>(s.radius_m);
-    case CollisionShape::Type::kMesh: {
-      const TriangleMesh& mesh = SolidMesh(s);
-      // A solid to GJK/EPA, as the primitives are: its hull (the same solid, fewer vertices to search).
-      if (mesh.convex) return SharedHullGeometry(s.mesh);
-      auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-      std::vector<fcl::Triangle> triangles;
-      triangles.reserve(mesh.triangles.size());
-      for (const auto& f : mesh.triangles) triangles.emplace_back(f[0], f[1], f[2]);
-      bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(mesh.vertices_S.size()));
-      bvh->addSubModel(mesh.vertices_S, triangles);
-      bvh->endModel();
-      return bvh;
-    }
+    case CollisionShape::Type::kMesh:
+      SolidMesh(s);  // refuses a mesh that bounds no solid
+      return SharedMeshGeometry(s.mesh);
   }
   return nullptr;
 }
