@@ -52,6 +52,41 @@ bool IsCollada(const std::string& path) {
   return extension == ".dae";
 }
 
+/// assimp 5.2's COLLADA reader does not return on an index list holding a byte that is not part of a
+/// number (fuzz_mesh_reader finding): the text of every index list (<p>, <vcount>, <v>, <int_array>) must
+/// be digits, signs and white space, and of every <float_array> that and '.', 'e', 'E', "NaN", "INF".
+void CheckColladaArrays(const std::string& xml, const std::string& path) {
+  struct List {
+    const char* open;
+    const char* close;
+    bool floats;
+  };
+  for (const List& list :
+       {List{"<p>", "</p>", false}, List{"<vcount>", "</vcount>", false}, List{"<v>", "</v>", false},
+        List{"<int_array", "</int_array>", false}, List{"<float_array", "</float_array>", true}}) {
+    for (size_t at = xml.find(list.open); at != std::string::npos; at = xml.find(list.open, at + 1)) {
+      const size_t begin = xml.find('>', at);
+      const size_t end = begin == std::string::npos ? begin : xml.find(list.close, begin);
+      if (end == std::string::npos) return;  // unterminated: the reader says so
+      for (size_t k = begin + 1; k < end; ++k) {
+        const char c = xml[k];
+        const bool ok = std::isdigit(static_cast<unsigned char>(c)) || c == ' ' || c == '\t' || c == '\n' ||
+                        c == '\r' || c == '-' || c == '+' ||
+                        (list.floats &&
+                         (c == '.' || c == 'e' || c == 'E' || c == 'N' || c == 'a' || c == 'I' || c == 'F'));
+        if (!ok) {
+          const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(k), '\n');
+          std::string name(list.open + 1);  // "<p>" -> "p", "<float_array" -> "float_array"
+          if (name.back() == '>') name.pop_back();
+          throw InputError(path + ":" + std::to_string(line) + ": a <" + name +
+                           "> list holds a character that is not part of " +
+                           (list.floats ? "a number" : "an index"));
+        }
+      }
+    }
+  }
+}
+
 /// assimp 5.2's PLY reader never returns on a header without its "end_header" line (found by
 /// fuzz_mesh_reader): a file that starts as PLY must have one within its first MiB.
 void CheckPlyHeader(const std::string& path) {
@@ -295,6 +330,7 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
     std::ostringstream text;
     if (in) text << in.rdbuf();
     CheckXmlLimits(text.str(), path, kColladaLimits);
+    CheckColladaArrays(text.str(), path);
   }
   CheckPlyHeader(path);
   Assimp::Importer importer;

@@ -215,6 +215,13 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
                                           "";
   EXPECT_TRUE(
       test::ThrowsInputError([&] { LoadTriangleMesh(Path("bad_faces.ply")); }, "bad_faces\\.ply: mesh 0"));
+  // The third: a COLLADA index list with a byte that is not part of a number hung assimp's reader.
+  std::string dae = ColladaTriangle("1", "Z_UP");
+  dae.replace(dae.find("<p>0 1 2"), 8, "<p>0 1\xff 2");
+  std::ofstream(Path("bad_index.dae")) << dae;
+  EXPECT_TRUE(test::ThrowsInputError(
+      [&] { LoadTriangleMesh(Path("bad_index.dae")); },
+      "bad_index\\.dae:[0-9]+: a <p> list holds a character that is not part of an index"));
 }
 
 TEST(TriangleMesh, OpenOrInconsistentSurfacesAreNotSolids) {
