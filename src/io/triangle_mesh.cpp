@@ -104,8 +104,12 @@ void CheckPlyHeader(const std::string& path) {
   throw InputError(path + ": not a PLY mesh (no end_header line in its first MiB)");
 }
 
-/// Refuses a scene whose faces assimp's post-processing cannot take: an empty face, an index past the
-/// mesh's vertices, or faces of a kind the mesh's primitive types do not list.
+/// The most corners a mesh face (a polygon, before triangulation) may have.
+constexpr unsigned kMaxFaceCorners = 1024;
+
+/// Refuses a scene whose faces assimp's post-processing cannot take: an empty face, a face of more than
+/// kMaxFaceCorners corners, an index past the mesh's vertices, or faces of a kind the mesh's primitive
+/// types do not list.
 void CheckFaces(const aiScene& scene, const std::string& path) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[m];
@@ -115,6 +119,13 @@ void CheckFaces(const aiScene& scene, const std::string& path) {
       if (face.mNumIndices == 0 || face.mIndices == nullptr) {
         throw InputError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
                          " has no vertices");
+      }
+      // Triangulating a polygon costs O(n^2): one of 355,555 corners (a PLY list count gone wrong) took
+      // minutes (fuzz_mesh_reader finding). CAD polygons have a handful.
+      if (face.mNumIndices > kMaxFaceCorners) {
+        throw InputError(path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) + " has " +
+                         std::to_string(face.mNumIndices) + " corners, more than " +
+                         std::to_string(kMaxFaceCorners));
       }
       for (unsigned k = 0; k < face.mNumIndices; ++k) {
         if (face.mIndices[k] >= mesh.mNumVertices || mesh.mVertices == nullptr) {

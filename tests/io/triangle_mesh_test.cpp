@@ -7,6 +7,7 @@
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +216,17 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
                                           "";
   EXPECT_TRUE(
       test::ThrowsInputError([&] { LoadTriangleMesh(Path("bad_faces.ply")); }, "bad_faces\\.ply: mesh 0"));
+  // A polygon of 2000 corners (triangulating one of 355,555 took minutes): refused.
+  {
+    std::ofstream obj(Path("huge_face.obj"));
+    for (int k = 0; k < 2000; ++k)
+      obj << "v " << std::cos(k * 0.00314) << " " << std::sin(k * 0.00314) << " 0\n";
+    obj << "f";
+    for (int k = 1; k <= 2000; ++k) obj << " " << k;
+    obj << "\n";
+  }
+  EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("huge_face.obj")); },
+                                     "huge_face\\.obj: mesh 0 face 0 has 2000 corners, more than 1024"));
   // The third: a COLLADA index list with a byte that is not part of a number hung assimp's reader.
   std::string dae = ColladaTriangle("1", "Z_UP");
   dae.replace(dae.find("<p>0 1 2"), 8, "<p>0 1\xff 2");
