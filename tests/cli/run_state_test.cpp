@@ -159,6 +159,14 @@ TEST(RunState, RefusesWhatIsNotASliceOfTheGrid) {
        }) {
     EXPECT_THROW(Parse(Resigned(bad) + "\n" + good + "\n"), InputError) << bad;
   }
+  // The first index past the grid is off it (not read as grid[size()]: mutants.sh's survivor).
+  const std::string past = Resigned(Edited("\"index\":7", "\"index\":" + std::to_string(kGrid.size())));
+  try {
+    Parse(past + "\n");
+    ADD_FAILURE() << "index " << kGrid.size() << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is off the grid"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(Parse(good + "\n" + good + "\n"), InputError);                // twice
   EXPECT_THROW(Parse(good.substr(0, 40) + "\n" + good + "\n"), InputError);  // cut short, not last
   EXPECT_EQ(Parse(good + "\n" + good.substr(0, 40)).size(), 1u);             // cut short last line: dropped
