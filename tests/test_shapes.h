@@ -24,6 +24,29 @@ inline RobotModel TwoShapes(const CollisionShape& on_base, const CollisionShape&
   return model;
 }
 
+/// The closed box of edge lengths `size` (m) centred at the origin, as a mesh: 8 corners (bit k of a
+/// corner's index set: +half along axis k), 12 triangles counter-clockwise seen from outside.
+inline std::shared_ptr<const TriangleMesh> BoxMesh(const Eigen::Vector3d& size) {
+  std::vector<Eigen::Vector3d> v;
+  for (int c = 0; c < 8; ++c) {
+    v.push_back(0.5 * Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1).cwiseProduct(size));
+  }
+  return MakeTriangleMesh(v,
+                          {{0, 2, 1},
+                           {1, 2, 3},
+                           {4, 5, 6},
+                           {5, 7, 6},
+                           {0, 1, 4},
+                           {1, 5, 4},
+                           {2, 6, 3},
+                           {3, 6, 7},
+                           {0, 4, 2},
+                           {2, 4, 6},
+                           {1, 3, 5},
+                           {3, 7, 5}},
+                          "box");
+}
+
 inline CollisionShape BoxShape(const std::string& link, const Eigen::Vector3d& size_m) {
   CollisionShape s;
   s.link_name = link;

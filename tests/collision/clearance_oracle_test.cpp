@@ -32,6 +32,8 @@
 namespace swz {
 namespace {
 
+using test::BoxMesh;
+
 using Eigen::Vector3d;
 using test::At;
 using test::BoxShape;
@@ -158,23 +160,41 @@ TEST(ClearanceOracle, RandomPosesNeverExceedTheExactDistanceAndAreTight) {
   EXPECT_GT(near, 50);
 }
 
+/// Two aligned boxes for case `i`: sizes, box b turned by an exact quarter turn or not at all (still
+/// aligned), b's centre p from a's separated by gap_m along axis i % 3 (the other projections
+/// overlapping), a's centre p_a on a dyadic grid. The gaps cycle through 0, 1e-12 ... 0.25 m.
+struct AlignedPair {
+  Vector3d size_a, size_b, p, p_a;
+  Eigen::Matrix3d R_b;
+  double gap_m = 0;
+};
+AlignedPair DrawAlignedPair(int i, std::mt19937* rng) {
+  std::uniform_real_distribution<double> u(-1, 1), size(0.02, 0.6);
+  const std::array<double, 7> gaps_m = {0, 1e-12, 1e-9, 2e-9, 1e-6, 1e-3, 0.25};
+  AlignedPair pair;
+  pair.size_a = Vector3d(size(*rng), size(*rng), size(*rng));
+  pair.size_b = Vector3d(size(*rng), size(*rng), size(*rng));
+  const int axis = i % 3;
+  pair.gap_m = gaps_m[i % gaps_m.size()];
+  pair.R_b = (i / 3) % 2 ? ExactQuarterTurn((i / 6) % 3) : Eigen::Matrix3d::Identity();
+  const Vector3d half_b_B = (pair.R_b * (0.5 * pair.size_b)).cwiseAbs();
+  pair.p = Vector3d::Zero();
+  for (int j = 0; j < 3; ++j) pair.p[j] = 0.9 * u(*rng) * std::min(0.5 * pair.size_a[j], half_b_B[j]);
+  pair.p[axis] =
+      0.5 * pair.size_a[axis] + half_b_B[axis] + pair.gap_m;  // in doubles: the oracle has the real gap
+  pair.p_a = 0.125 * Vector3d(u(*rng), u(*rng), u(*rng)).array().round().matrix();  // dyadic
+  return pair;
+}
+
 // Aligned boxes, separated along a face normal (the other two projections overlapping): the SAT
 // separation is the exact distance, and the checker's bound is tight to its allowances.
 TEST(ClearanceOracle, AlignedBoxesAreTight) {
   std::mt19937 rng(12);
-  std::uniform_real_distribution<double> u(-1, 1), size(0.02, 0.6);
-  const std::array<double, 7> gaps_m = {0, 1e-12, 1e-9, 2e-9, 1e-6, 1e-3, 0.25};
   for (int i = 0; i < 300; ++i) {
-    const Vector3d size_a(size(rng), size(rng), size(rng)), size_b(size(rng), size(rng), size(rng));
-    const int axis = i % 3;
-    const double gap_m = gaps_m[i % gaps_m.size()];
-    // Turned by exactly 90 degrees or not at all, about any axis: still aligned.
-    const Eigen::Matrix3d R_b = (i / 3) % 2 ? ExactQuarterTurn((i / 6) % 3) : Eigen::Matrix3d::Identity();
-    const Vector3d half_b_B = (R_b * (0.5 * size_b)).cwiseAbs();
-    Vector3d p = Vector3d::Zero();
-    for (int j = 0; j < 3; ++j) p[j] = 0.9 * u(rng) * std::min(0.5 * size_a[j], half_b_B[j]);
-    p[axis] = 0.5 * size_a[axis] + half_b_B[axis] + gap_m;  // in doubles: the oracle has the real gap
-    const Vector3d p_a = 0.125 * Vector3d(u(rng), u(rng), u(rng)).array().round().matrix();  // dyadic
+    const AlignedPair pair = DrawAlignedPair(i, &rng);
+    const Vector3d &size_a = pair.size_a, &size_b = pair.size_b, &p = pair.p, &p_a = pair.p_a;
+    const Eigen::Matrix3d& R_b = pair.R_b;
+    const double gap_m = pair.gap_m;
     BoxPairOracle o(size_a, size_b, CollisionBackend::kBoth);
     o.Place(At(Eigen::Matrix3d::Identity(), p_a), At(R_b, p_a + p));
     const std::string where = "pose " + std::to_string(i) + " gap " + std::to_string(gap_m);
@@ -186,47 +206,17 @@ TEST(ClearanceOracle, AlignedBoxesAreTight) {
   }
 }
 
-/// A box of edge lengths `size_m` about the origin as a closed convex triangle mesh (8 corners, bit k of
-/// a corner's index set: +half along axis k; triangles counter-clockwise seen from outside).
-std::shared_ptr<const TriangleMesh> BoxMesh(const Vector3d& size_m) {
-  std::vector<Vector3d> corners;
-  for (int c = 0; c < 8; ++c) {
-    corners.push_back((0.5 * size_m).cwiseProduct(Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1)));
-  }
-  return MakeTriangleMesh(corners,
-                          {{0, 4, 6},
-                           {0, 6, 2},
-                           {1, 3, 7},
-                           {1, 7, 5},
-                           {0, 1, 5},
-                           {0, 5, 4},
-                           {2, 6, 7},
-                           {2, 7, 3},
-                           {0, 2, 3},
-                           {0, 3, 1},
-                           {4, 5, 7},
-                           {4, 7, 6}},
-                          "box_mesh");
-}
-
 // AlignedBoxesAreTight with the boxes as convex meshes (a box mesh against a box, and two box meshes):
 // the GJK of the support-gap stage at its most degenerate (parallel faces, every support point a tie).
 // The bound holds exactly, is tight to GJK's tolerance, and the verdict is "interferes" exactly when
 // the gap is at most the contact tolerance.
 TEST(ClearanceOracle, AlignedBoxMeshesAreTight) {
   std::mt19937 rng(13);
-  std::uniform_real_distribution<double> u(-1, 1), size(0.02, 0.6);
-  const std::array<double, 7> gaps_m = {0, 1e-12, 1e-9, 2e-9, 1e-6, 1e-3, 0.25};
   for (int i = 0; i < 200; ++i) {
-    const Vector3d size_a(size(rng), size(rng), size(rng)), size_b(size(rng), size(rng), size(rng));
-    const int axis = i % 3;
-    const double gap_m = gaps_m[i % gaps_m.size()];
-    const Eigen::Matrix3d R_b = (i / 3) % 2 ? ExactQuarterTurn((i / 6) % 3) : Eigen::Matrix3d::Identity();
-    const Vector3d half_b_B = (R_b * (0.5 * size_b)).cwiseAbs();
-    Vector3d p = Vector3d::Zero();
-    for (int j = 0; j < 3; ++j) p[j] = 0.9 * u(rng) * std::min(0.5 * size_a[j], half_b_B[j]);
-    p[axis] = 0.5 * size_a[axis] + half_b_B[axis] + gap_m;
-    const Vector3d p_a = 0.125 * Vector3d(u(rng), u(rng), u(rng)).array().round().matrix();
+    const AlignedPair pair = DrawAlignedPair(i, &rng);
+    const Vector3d &size_a = pair.size_a, &size_b = pair.size_b, &p = pair.p, &p_a = pair.p_a;
+    const Eigen::Matrix3d& R_b = pair.R_b;
+    const double gap_m = pair.gap_m;
     const bool both_meshes = i % 2 == 1;
     InterferenceChecker checker(TwoShapes(MeshShape("base_link", BoxMesh(size_a)),
                                           both_meshes ? MeshShape("platform_link", BoxMesh(size_b))

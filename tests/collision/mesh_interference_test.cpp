@@ -20,28 +20,7 @@
 namespace swz {
 namespace {
 
-/// The closed box of edge lengths `size` centred at the origin, as a mesh (12 outward triangles).
-std::shared_ptr<const TriangleMesh> BoxMesh(const Eigen::Vector3d& size) {
-  std::vector<Eigen::Vector3d> v;
-  for (int c = 0; c < 8; ++c) {
-    v.push_back(0.5 * Eigen::Vector3d(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1).cwiseProduct(size));
-  }
-  return MakeTriangleMesh(v,
-                          {{0, 2, 1},
-                           {1, 2, 3},
-                           {4, 5, 6},
-                           {5, 7, 6},
-                           {0, 1, 4},
-                           {1, 5, 4},
-                           {2, 6, 3},
-                           {3, 6, 7},
-                           {0, 4, 2},
-                           {2, 4, 6},
-                           {1, 3, 5},
-                           {3, 7, 5}},
-                          "box");
-}
-
+using test::BoxMesh;
 using test::BoxShape;
 using test::LPrism;
 using test::MeshShape;

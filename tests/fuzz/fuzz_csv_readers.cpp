@@ -27,18 +27,13 @@ using swz::fuzz::Require;
 
 constexpr const char* kFuzzRunId = "fuzz";
 
-/// Each line of `text` that parses as a JSON object, with its "check" recomputed (run_state.h's rule).
+/// Each line of `text` that parses as a JSON object, signed again as the writer signs it.
 std::string Resigned(const std::string& text) {
   std::istringstream in(text);
   std::string out, line;
   while (std::getline(in, line)) {
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_object()) {
-      j.erase("check");
-      const std::string body = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-      j["check"] = swz::cli::Fnv1a64Hex(std::string(kFuzzRunId) + "\n" + body);
-      line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    }
+    if (j.is_object()) line = swz::cli::SignedJsonLine(j, kFuzzRunId);
     out += line;
     if (!in.eof()) out += '\n';
   }
