@@ -9,6 +9,7 @@ add_library(swz
   io/srdf_loader.cpp
   io/robot_loader.cpp
   io/triangle_mesh.cpp
+  io/isolated_read.cpp
   model/robot_model.cpp
   model/robot_builder.cpp
   kinematics/kinematics.cpp

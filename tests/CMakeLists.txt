@@ -15,6 +15,7 @@ add_executable(swz_tests
   io/urdf_loader_test.cpp
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
+  io/isolated_read_test.cpp
   kinematics/kinematics_test.cpp
   kinematics/singularity_test.cpp
   kinematics/motion_bounds_test.cpp

@@ -43,10 +43,17 @@ for t in "${targets[@]}"; do
   # libFuzzer stops at its first finding and writes it to findings/<target>/ (a crash without an input
   # file still counts as one).
   found=$(find "$build/findings/$t" -newer "$build/$t.log.start" -type f | wc -l)
-  if [ "$found" -eq 0 ] && grep -q -E 'ERROR: (AddressSanitizer|libFuzzer|LeakSanitizer)|runtime error:|fuzz finding:' "$build/$t.log"; then
+  # A run that did not end with libFuzzer's "Done N runs" died: a finding even without an input file.
+  # Sanitizer reports in a run that did end come from the mesh reader's child process (assimp runs
+  # there, src/io/isolated_read.h), whose death the target turned into an InputError: contained.
+  contained=""
+  if grep -q -E '^Done [0-9]+ runs in' "$build/$t.log"; then
+    reports=$(grep -c -E 'ERROR: (AddressSanitizer|LeakSanitizer)' "$build/$t.log" || true)
+    if [ "$reports" -gt 0 ]; then contained=", $reports sanitizer reports of the mesh reader's child (contained)"; fi
+  elif [ "$found" -eq 0 ]; then
     found=1
   fi
-  echo "$t: ${seconds} s, ${runs:-?} executions, $found findings (log: $build/$t.log)"
+  echo "$t: ${seconds} s, ${runs:-?} executions, $found findings$contained (log: $build/$t.log)"
   if [ "$found" -gt 0 ] || [ -z "$runs" ]; then status=1; fi
 done
 exit $status

@@ -57,6 +57,12 @@ enum class LimitKind {
 /// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap").
 const char* LimitKindName(LimitKind kind);
 
+/// A bound on how fast a joint's limit margin (rad) changes per rad of platform travel in
+/// (alpha, beta), from motion rates proven on the disk travelled: an active joint moves at theta's rate,
+/// a passive one (phi - theta) at theta's plus phi's, a ball joint's tilt at phi's plus the platform's
+/// angular speed.
+double JointMarginRate(JointKind kind, const MotionRates& rates);
+
 /// One pose at which FCL and the triangle test disagreed on a pair (CollisionBackend::kBoth).
 struct CrossCheckDisagreement {
   PlatformPose pose;

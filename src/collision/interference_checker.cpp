@@ -186,24 +186,32 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeMeshGeometry(const TriangleMesh& me
   return bvh;
 }
 
-/// MakeMeshGeometry of `mesh`, one per mesh for the whole process: every shape and every checker (one
-/// per worker thread) that uses the mesh shares it (FCL queries read it only). Building an fcl::Convex
-/// checks its topology and collects each vertex's neighbours, a BVH fits two bounding volumes per
-/// triangle: seconds, and hundreds of bytes a triangle, for a part of 10^6 triangles.
-std::shared_ptr<fcl::CollisionGeometryd> SharedMeshGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+/// `make(*mesh)`, made once per mesh for the whole process and shared by every shape and every checker
+/// (one per worker thread) that uses the mesh, for as long as one holds it (readers only). One cache per
+/// type T; thread-safe.
+template <typename T, typename Make>
+std::shared_ptr<T> SharedPerMesh(const std::shared_ptr<const TriangleMesh>& mesh, Make make) {
   using MeshKey = std::weak_ptr<const TriangleMesh>;
   static std::mutex mutex;
-  static std::map<MeshKey, std::weak_ptr<fcl::CollisionGeometryd>, std::owner_less<MeshKey>> cache;
+  static std::map<MeshKey, std::weak_ptr<T>, std::owner_less<MeshKey>> cache;
   const std::lock_guard<std::mutex> lock(mutex);
   for (auto it = cache.begin(); it != cache.end();)
     it = it->first.expired() ? cache.erase(it) : std::next(it);
-  std::weak_ptr<fcl::CollisionGeometryd>& entry = cache[MeshKey(mesh)];
-  std::shared_ptr<fcl::CollisionGeometryd> geometry = entry.lock();
-  if (!geometry) {
-    geometry = MakeMeshGeometry(*mesh);
-    entry = geometry;
+  std::weak_ptr<T>& entry = cache[MeshKey(mesh)];
+  std::shared_ptr<T> value = entry.lock();
+  if (!value) {
+    value = make(*mesh);
+    entry = value;
   }
-  return geometry;
+  return value;
+}
+
+/// MakeMeshGeometry of `mesh`, one per mesh for the whole process, made on the first FCL query that
+/// needs it. Building an fcl::Convex checks its topology and collects each vertex's neighbours, a BVH
+/// fits two bounding volumes per triangle: seconds, and hundreds of bytes a triangle, for a part of 10^6
+/// triangles.
+std::shared_ptr<fcl::CollisionGeometryd> SharedMeshGeometry(const std::shared_ptr<const TriangleMesh>& mesh) {
+  return SharedPerMesh<fcl::CollisionGeometryd>(mesh, MakeMeshGeometry);
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
@@ -219,15 +227,27 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& s) {
   return nullptr;
 }
 
-/// The shape's surface triangles in its frame, for the triangle test (boxes and meshes).
-std::vector<collision::Triangle> SurfaceTriangles_S(const CollisionShape& s) {
-  std::vector<collision::Triangle> out;
+/// Does the shape have a surface of triangles (boxes and meshes; SurfaceTriangles_S)?
+bool Triangulated(const CollisionShape& s) {
+  return s.type == CollisionShape::Type::kBox || s.type == CollisionShape::Type::kMesh;
+}
+
+/// The shape's surface triangles in its frame, for the triangle test and the surfaces' bound (boxes and
+/// meshes; empty for the others). A mesh's are made once per mesh (SharedPerMesh): 72 bytes a triangle.
+std::shared_ptr<const std::vector<collision::Triangle>> SurfaceTriangles_S(const CollisionShape& s) {
+  if (s.type == CollisionShape::Type::kMesh) {
+    SolidMesh(s);
+    return SharedPerMesh<const std::vector<collision::Triangle>>(s.mesh, [](const TriangleMesh& mesh) {
+      auto out = std::make_shared<std::vector<collision::Triangle>>();
+      out->reserve(mesh.triangles.size());
+      for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) out->push_back(mesh.Corners(t));
+      return out;
+    });
+  }
+  auto out = std::make_shared<std::vector<collision::Triangle>>();
   if (s.type == CollisionShape::Type::kBox) {
     const auto box = collision::BoxSurfaceTriangles(Eigen::Isometry3d::Identity(), 0.5 * s.box_size_m);
-    out.assign(box.begin(), box.end());
-  } else if (s.type == CollisionShape::Type::kMesh) {
-    const TriangleMesh& mesh = SolidMesh(s);
-    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) out.push_back(mesh.Corners(t));
+    out->assign(box.begin(), box.end());
   }
   return out;
 }
@@ -282,9 +302,11 @@ struct ShapeSlot {
   /// Half extents (m) of a box about bounding_centre_S, along S's axes, that holds the shape (the box
   /// itself for a box; a mesh's vertices' box; a cylinder's or sphere's box): for the SAT bound.
   Eigen::Vector3d box_half_m = Eigen::Vector3d::Zero();
-  std::vector<collision::Triangle> triangles_S;  ///< Surface, for the triangle test (boxes, meshes).
-  std::vector<Eigen::Vector3d> shell_points_S;   ///< See ShellPoints_S.
-  std::unique_ptr<fcl::CollisionObjectd> object;
+  bool triangulated = false;  ///< Has a surface of triangles (Triangulated).
+  /// The surface (SurfaceTriangles_S), made on first use: the triangle test and the surfaces' bound.
+  std::shared_ptr<const std::vector<collision::Triangle>> triangles_S;
+  std::vector<Eigen::Vector3d> shell_points_S;    ///< See ShellPoints_S.
+  std::unique_ptr<fcl::CollisionObjectd> object;  ///< Made on the first FCL query (Impl::Fcl).
   Eigen::Isometry3d X_B_Shape = Eigen::Isometry3d::Identity();
   Eigen::Vector3d p_B_Centre = Eigen::Vector3d::Zero();  ///< bounding_centre_S in B.
   std::vector<collision::Triangle> triangles_B;          ///< triangles_S placed in B, when used.
@@ -339,6 +361,10 @@ struct InterferenceChecker::Impl {
   }
 
   fcl::CollisionObjectd& Fcl(ShapeSlot& slot) {
+    if (!slot.object) {
+      slot.object = std::make_unique<fcl::CollisionObjectd>(MakeGeometry(slot.shape));
+      slot.fcl_stale = true;
+    }
     if (slot.fcl_stale) {
       // FCL caches each object's AABB: it must be recomputed after every move.
       slot.object->setTransform(slot.X_B_Shape.linear(), slot.X_B_Shape.translation());
@@ -350,9 +376,11 @@ struct InterferenceChecker::Impl {
 
   const std::vector<collision::Triangle>& TrianglesB(ShapeSlot& slot) {
     if (slot.triangles_stale) {
-      slot.triangles_B.resize(slot.triangles_S.size());
-      for (size_t t = 0; t < slot.triangles_S.size(); ++t) {
-        for (int c = 0; c < 3; ++c) slot.triangles_B[t][c] = slot.X_B_Shape * slot.triangles_S[t][c];
+      if (!slot.triangles_S) slot.triangles_S = SurfaceTriangles_S(slot.shape);
+      const std::vector<collision::Triangle>& triangles_S = *slot.triangles_S;
+      slot.triangles_B.resize(triangles_S.size());
+      for (size_t t = 0; t < triangles_S.size(); ++t) {
+        for (int c = 0; c < 3; ++c) slot.triangles_B[t][c] = slot.X_B_Shape * triangles_S[t][c];
       }
       slot.triangles_stale = false;
     }
@@ -419,9 +447,9 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
       slot.bounding_radius_m = BoundingRadius(shape, slot.bounding_centre_S);
       slot.capsule = BoundingCapsule(shape, slot.bounding_centre_S);
       slot.box_half_m = HoldingBoxHalfExtents(shape, slot.bounding_centre_S);
-      slot.triangles_S = SurfaceTriangles_S(shape);
+      slot.triangulated = Triangulated(shape);
       slot.shell_points_S = ShellPoints_S(shape);
-      slot.object = std::make_unique<fcl::CollisionObjectd>(MakeGeometry(shape));
+      if (shape.type == CollisionShape::Type::kMesh) SolidMesh(shape);  // refused now, not at a query
       reach = std::max(reach, (shape.X_BodyShape * slot.bounding_centre_S).norm() + slot.bounding_radius_m);
       impl_->slots.push_back(std::move(slot));
     }
@@ -600,7 +628,7 @@ double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
     bound_m = std::max(bound_m, collision::SupportGap(support_a, support_b, nearest.n_W));
   }
   if (bound_m > target_m) return bound_m - offset_m;
-  const bool triangulated = !a.triangles_S.empty() && !b.triangles_S.empty();  // boxes and meshes
+  const bool triangulated = a.triangulated && b.triangulated;  // boxes and meshes
   const bool both_convex = !IsSurfaceMesh(a) && !IsSurfaceMesh(b);
   // The surfaces' bound below settles contact. For convex solids the gap above is tight anyway (FCL's
   // direction can be off by enough to leave a pair just apart below the tolerance, no more); for a
@@ -626,7 +654,7 @@ PairVerdict InterferenceChecker::Check(int k) {
   PairVerdict v;
   const bool boxes = IsBox(a) && IsBox(b);
   const bool has_mesh = IsSurfaceMesh(a) || IsSurfaceMesh(b);
-  const bool triangulated = !a.triangles_S.empty() && !b.triangles_S.empty();  // boxes and meshes
+  const bool triangulated = a.triangulated && b.triangulated;  // boxes and meshes
   const bool use_triangles = triangulated && backend_ != CollisionBackend::kFcl;
   if (backend_ != CollisionBackend::kTriangle || !use_triangles) {
     fcl::CollisionRequestd request;

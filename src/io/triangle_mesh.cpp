@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -22,28 +23,12 @@
 #include "collision/convex_hull.h"
 #include "collision/position_hash.h"
 #include "io/input_limits.h"
+#include "io/isolated_read.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
 namespace swz {
 namespace {
-
-/// The `<unit meter="...">` of a COLLADA file (1 when absent). assimp applies it, and the turn of the up
-/// axis to +Y, in the root node's transform, which is dropped (see LoadTriangleMesh); so the unit is read
-/// here, as MoveIt's geometric_shapes does.
-double ColladaUnitInMetres(const std::string& path) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return 1;
-  const tinyxml2::XMLElement* root = doc.FirstChildElement("COLLADA");
-  const tinyxml2::XMLElement* asset = root ? root->FirstChildElement("asset") : nullptr;
-  const tinyxml2::XMLElement* unit = asset ? asset->FirstChildElement("unit") : nullptr;
-  double metres = 1;
-  if (unit && unit->QueryDoubleAttribute("meter", &metres) == tinyxml2::XML_SUCCESS &&
-      std::isfinite(metres) && metres > 0) {
-    return metres;
-  }
-  return 1;
-}
 
 bool IsCollada(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
@@ -52,39 +37,145 @@ bool IsCollada(const std::string& path) {
   return extension == ".dae";
 }
 
+/// Calls `visit` on every element of `doc` in document order, without recursion.
+template <typename Visit>
+void ForEachElement(const tinyxml2::XMLDocument& doc, Visit visit) {
+  const tinyxml2::XMLElement* e = doc.FirstChildElement();
+  while (e != nullptr) {
+    visit(*e);
+    if (const tinyxml2::XMLElement* child = e->FirstChildElement()) {
+      e = child;
+      continue;
+    }
+    while (e != nullptr && e->NextSiblingElement() == nullptr) {
+      const tinyxml2::XMLNode* parent = e->Parent();
+      e = parent ? parent->ToElement() : nullptr;
+    }
+    if (e != nullptr) e = e->NextSiblingElement();
+  }
+}
+
+/// An unsigned attribute of `e` (`fallback` when absent); refuses one that is not a non-negative integer.
+std::uint64_t UnsignedAttribute(const tinyxml2::XMLElement& e, const char* name, std::uint64_t fallback,
+                                const std::string& path) {
+  const char* text = e.Attribute(name);
+  if (text == nullptr) return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text, &end, 10);
+  if (end == text || *end != '\0' || errno == ERANGE || text[0] == '-') {
+    throw InputError(path + ":" + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> " + name + "=\"" +
+                     text + "\" is not a non-negative integer");
+  }
+  return value;
+}
+
 /// assimp 5.2's COLLADA reader does not return on an index list holding a byte that is not part of a
-/// number (fuzz_mesh_reader finding): the text of every index list (<p>, <vcount>, <v>, <int_array>) must
-/// be digits, signs and white space, and of every <float_array> that and '.', 'e', 'E', "NaN", "INF".
-void CheckColladaArrays(const std::string& xml, const std::string& path) {
-  struct List {
-    const char* open;
-    const char* close;
-    bool floats;
-  };
-  for (const List& list :
-       {List{"<p>", "</p>", false}, List{"<vcount>", "</vcount>", false}, List{"<v>", "</v>", false},
-        List{"<int_array", "</int_array>", false}, List{"<float_array", "</float_array>", true}}) {
-    for (size_t at = xml.find(list.open); at != std::string::npos; at = xml.find(list.open, at + 1)) {
-      const size_t begin = xml.find('>', at);
-      const size_t end = begin == std::string::npos ? begin : xml.find(list.close, begin);
-      if (end == std::string::npos) return;  // unterminated: the reader says so
-      for (size_t k = begin + 1; k < end; ++k) {
-        const char c = xml[k];
-        const bool ok = std::isdigit(static_cast<unsigned char>(c)) || c == ' ' || c == '\t' || c == '\n' ||
-                        c == '\r' || c == '-' || c == '+' ||
-                        (list.floats &&
-                         (c == '.' || c == 'e' || c == 'E' || c == 'N' || c == 'a' || c == 'I' || c == 'F'));
-        if (!ok) {
-          const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(k), '\n');
-          std::string name(list.open + 1);  // "<p>" -> "p", "<float_array" -> "float_array"
-          if (name.back() == '>') name.pop_back();
-          throw InputError(path + ":" + std::to_string(line) + ": a <" + name +
-                           "> list holds a character that is not part of " +
-                           (list.floats ? "a number" : "an index"));
-        }
+/// number (fuzz_mesh_reader finding): the text of every index list (<p>, <h>, <vcount>, <v>, <int_array>)
+/// must be digits, signs and white space, and of every <float_array> that and '.', 'e', 'E', "NaN", "INF".
+void CheckColladaList(const tinyxml2::XMLElement& e, const std::string& path) {
+  const std::string name = e.Name();
+  const bool floats = name == "float_array";
+  if (!floats && name != "p" && name != "h" && name != "vcount" && name != "v" && name != "int_array") return;
+  for (const tinyxml2::XMLNode* n = e.FirstChild(); n != nullptr; n = n->NextSibling()) {
+    const tinyxml2::XMLText* text = n->ToText();
+    if (text == nullptr || text->Value() == nullptr) continue;
+    for (const char* c = text->Value(); *c != '\0'; ++c) {
+      const bool ok = std::isdigit(static_cast<unsigned char>(*c)) || *c == ' ' || *c == '\t' || *c == '\n' ||
+                      *c == '\r' || *c == '-' || *c == '+' ||
+                      (floats && (*c == '.' || *c == 'e' || *c == 'E' || *c == 'N' || *c == 'a' ||
+                                  *c == 'I' || *c == 'F'));
+      if (!ok) {
+        throw InputError(path + ":" + std::to_string(e.GetLineNum()) + ": a <" + name +
+                         "> list holds a character that is not part of " +
+                         (floats ? "a number" : "an index"));
       }
     }
   }
+}
+
+/// What the checks of a COLLADA file found that the mesh reader needs.
+struct ColladaFacts {
+  double unit_m = 1;  ///< the <asset><unit meter="..."> (1 when absent)
+};
+
+/// Checks a COLLADA file before assimp reads it, and reads its unit.
+///
+/// - Its size and nesting are within kColladaLimits (assimp's reader recurses per <node> level).
+/// - It is well-formed XML.
+/// - Its number lists hold only numbers (CheckColladaList).
+/// - Every <accessor> stays inside the array it names: assimp 5.2 reads an accessor's element k at
+///   offset + k * stride + (the position of its X/Y/Z, R/G/B/A or S/T/P param), up to 4 values, without
+///   checking the array's length, so count * stride past the array's end is a read past a heap buffer
+///   (SIGSEGV, fuzz_mesh_reader finding). Required: offset + (count - 1) * stride + max(params, 1) <= the
+///   array's count, and stride >= params.
+///
+/// The unit: assimp applies it, and the turn of the up axis to +Y, in the root node's transform, which
+/// is dropped (see LoadTriangleMesh); so the unit is read here, as MoveIt's geometric_shapes does.
+ColladaFacts CheckCollada(const std::string& path) {
+  CheckFileSize(path, kColladaLimits);
+  std::string xml;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    if (in) text << in.rdbuf();
+    xml = text.str();
+  }
+  CheckXmlLimits(xml, path, kColladaLimits);
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw InputError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": not well-formed XML (" +
+                     doc.ErrorName() + ")");
+  }
+  xml = std::string();  // the document holds its own copy
+
+  std::unordered_map<std::string, std::uint64_t> array_count;  // id -> count, of every *_array
+  std::vector<const tinyxml2::XMLElement*> accessors;
+  ForEachElement(doc, [&](const tinyxml2::XMLElement& e) {
+    CheckColladaList(e, path);
+    const std::string name = e.Name();
+    if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0 && e.Attribute("id") != nullptr) {
+      array_count[e.Attribute("id")] = UnsignedAttribute(e, "count", 0, path);
+    } else if (name == "accessor") {
+      accessors.push_back(&e);
+    }
+  });
+  for (const tinyxml2::XMLElement* accessor : accessors) {
+    const char* source = accessor->Attribute("source");
+    if (source == nullptr || source[0] != '#') continue;  // the reader refuses it
+    const auto array = array_count.find(source + 1);
+    if (array == array_count.end()) continue;  // the reader refuses it
+    const std::uint64_t count = UnsignedAttribute(*accessor, "count", 0, path);
+    const std::uint64_t stride = UnsignedAttribute(*accessor, "stride", 1, path);
+    const std::uint64_t offset = UnsignedAttribute(*accessor, "offset", 0, path);
+    std::uint64_t params = 0;
+    for (const tinyxml2::XMLElement* p = accessor->FirstChildElement("param"); p != nullptr;
+         p = p->NextSiblingElement("param")) {
+      ++params;
+    }
+    // In long double: count * stride of two 64-bit attributes would wrap in 64 bits.
+    const long double last_read = static_cast<long double>(offset) +
+                                  static_cast<long double>(count == 0 ? 0 : count - 1) * stride +
+                                  static_cast<long double>(std::max<std::uint64_t>(params, 1));
+    if (count > 0 && (stride < params || last_read > static_cast<long double>(array->second))) {
+      throw InputError(path + ":" + std::to_string(accessor->GetLineNum()) + ": <accessor source=\"" +
+                       source + "\"> reads past its array (count " + std::to_string(count) + ", stride " +
+                       std::to_string(stride) + ", offset " + std::to_string(offset) + ", " +
+                       std::to_string(params) + " params; the array holds " + std::to_string(array->second) +
+                       " values)");
+    }
+  }
+
+  ColladaFacts facts;
+  const tinyxml2::XMLElement* root = doc.FirstChildElement("COLLADA");
+  const tinyxml2::XMLElement* asset = root ? root->FirstChildElement("asset") : nullptr;
+  const tinyxml2::XMLElement* unit = asset ? asset->FirstChildElement("unit") : nullptr;
+  double metres = 1;
+  if (unit && unit->QueryDoubleAttribute("meter", &metres) == tinyxml2::XML_SUCCESS &&
+      std::isfinite(metres) && metres > 0) {
+    facts.unit_m = metres;
+  }
+  return facts;
 }
 
 /// assimp 5.2's PLY reader never returns on a header without its "end_header" line (found by
@@ -147,7 +238,7 @@ void CheckFaces(const aiScene& scene, const std::string& path) {
 /// Collects the triangles of `node` and its children, placed by the node transforms below `node` (its
 /// own transform X_ParentNode is replaced by `X_FileNode`).
 void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_FileNode,
-                      std::vector<std::array<Eigen::Vector3d, 3>>* out) {
+                      TriangleSoup* out) {
   const aiMatrix4x4& X = X_FileNode;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
@@ -165,6 +256,33 @@ void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
     CollectTriangles(scene, *node.mChildren[c], X * node.mChildren[c]->mTransformation, out);
   }
+}
+
+/// The mesh file's triangles as assimp reads them, in file units, placed by the file's node transforms.
+/// Runs in the mesh reader's child process (ReadTrianglesInChild).
+TriangleSoup ReadTrianglesWithAssimp(const std::string& path) {
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const auto refuse_unread = [&] {
+    std::string reason = importer.GetErrorString();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    throw InputError(path + ": cannot read mesh (assimp: " + (reason.empty() ? "unknown error" : reason) +
+                     ")");
+  };
+  // Read first, check the faces, then triangulate: assimp 5.2's triangulation aborts the process
+  // (ai_assert) on a mesh whose faces do not match its primitive types (fuzz_mesh_reader finding).
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
+  CheckFaces(*scene, path);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
+  TriangleSoup soup;
+  // The root node's transform is dropped: for COLLADA it holds assimp's turn of the file's up axis to
+  // +Y, which ROS tools (RViz, MoveIt) do not apply either (a mesh's coordinates are the link's), and
+  // the file's <unit>, which is applied by the caller.
+  CollectTriangles(*scene, *scene->mRootNode, aiMatrix4x4(), &soup);
+  if (soup.empty()) throw InputError(path + ": mesh has no triangles");
+  return soup;
 }
 
 /// Why the surface is not a closed, consistently oriented 2-manifold ("" when it is), and its
@@ -335,38 +453,15 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, co
   if (!scale.allFinite() || (scale.array() == 0).any()) {
     throw InputError(path + ": mesh scale must be finite and non-zero");
   }
-  if (IsCollada(path)) {  // XML: assimp's reader recurses per <node> level, so the limits come first
-    CheckFileSize(path, kColladaLimits);
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    if (in) text << in.rdbuf();
-    CheckXmlLimits(text.str(), path, kColladaLimits);
-    CheckColladaArrays(text.str(), path);
-  }
+  const ColladaFacts collada_facts = IsCollada(path) ? CheckCollada(path) : ColladaFacts{};
   CheckPlyHeader(path);
-  Assimp::Importer importer;
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const auto refuse_unread = [&] {
-    std::string reason = importer.GetErrorString();
-    std::replace(reason.begin(), reason.end(), '\n', ' ');
-    throw InputError(path + ": cannot read mesh (assimp: " + (reason.empty() ? "unknown error" : reason) +
-                     ")");
-  };
-  // Read first, check the faces, then triangulate: assimp 5.2's triangulation aborts the process
-  // (ai_assert) on a mesh whose faces do not match its primitive types (fuzz_mesh_reader finding).
-  const aiScene* scene = importer.ReadFile(path, 0);
-  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
-  CheckFaces(*scene, path);
-  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr) refuse_unread();
-  std::vector<std::array<Eigen::Vector3d, 3>> soup;
-  // The root node's transform is dropped: for COLLADA it holds assimp's turn of the file's up axis to
-  // +Y, which ROS tools (RViz, MoveIt) do not apply either (a mesh's coordinates are the link's), and
-  // the file's <unit>, which is applied below.
-  CollectTriangles(*scene, *scene->mRootNode, aiMatrix4x4(), &soup);
-  if (soup.empty()) throw InputError(path + ": mesh has no triangles");
+  // assimp runs in a child process: a crash or a hang of it on a broken file is one line, not the end.
+  std::error_code size_error;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+  const TriangleSoup soup = ReadTrianglesInChild(
+      path, [&path] { return ReadTrianglesWithAssimp(path); }, MeshReadDeadline_s(size_error ? 0 : bytes));
 
-  const Eigen::Vector3d factor = (IsCollada(path) ? ColladaUnitInMetres(path) : 1.0) * scale;
+  const Eigen::Vector3d factor = collada_facts.unit_m * scale;
   const bool mirrored = factor.prod() < 0;
 
   // Merge identical positions (formats like STL repeat each vertex per triangle); numbered in order of

@@ -36,16 +36,6 @@ double StepWithin(double margin, double rate, double heave_rate, double heave_ha
   return left > 0 ? StepWithin(left, rate) : 0.0;
 }
 
-/// The rate bound of a joint's margin (rad per rad of travel in (alpha, beta)).
-double JointRate(JointKind kind, const MotionRates& rates) {
-  switch (kind) {
-    case JointKind::kActive: return rates.theta_rate;
-    case JointKind::kPassive: return rates.theta_rate + rates.phi_rate;
-    case JointKind::kBall: return rates.phi_rate + rates.angular_speed;
-  }
-  return HUGE_VAL;
-}
-
 /// The smallest leg distance margin (m) of a solved pose, and which leg and which end of its reach.
 struct LegMargin {
   double margin_m = HUGE_VAL;
@@ -76,6 +66,15 @@ double SigmaMinLowerBound(const Eigen::Matrix3d& J, double det) {
 }
 
 }  // namespace
+
+double JointMarginRate(JointKind kind, const MotionRates& rates) {
+  switch (kind) {
+    case JointKind::kActive: return rates.theta_rate;
+    case JointKind::kPassive: return rates.theta_rate + rates.phi_rate;
+    case JointKind::kBall: return rates.phi_rate + rates.angular_speed;
+  }
+  return HUGE_VAL;
+}
 
 const char* LimitKindName(LimitKind kind) {
   switch (kind) {
@@ -263,9 +262,9 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
         fail(LimitKind::kJointLimit, j.leg, *j.name);
         if (!detail) return;
       }
-      point->safe_radius_rad = std::min(
-          point->safe_radius_rad,
-          StepWithin(j.margin_rad, JointRate(j.kind, rates), JointRate(j.kind, heave), heave_half_m));
+      point->safe_radius_rad =
+          std::min(point->safe_radius_rad, StepWithin(j.margin_rad, JointMarginRate(j.kind, rates),
+                                                      JointMarginRate(j.kind, heave), heave_half_m));
     }
   }
   // Interference over the collision list.

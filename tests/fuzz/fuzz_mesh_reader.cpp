@@ -5,7 +5,13 @@
 // Expected outcomes: a mesh, or swz::InputError. Findings: a crash, a hang (libFuzzer's -timeout), a
 // sanitizer report, any other exception, or a mesh that breaks TriangleMesh's invariants (non-finite
 // vertex, index out of range, a closed mesh without a positive finite volume or a hull).
+// assimp itself runs in a child process (src/io/isolated_read.h): its crashes and hangs are expected
+// InputErrors here ("the mesh reader crashed: ..."), and the deadline is 5 s, below libFuzzer's
+// -timeout, so that a hang is seen to end in one.
+#include <pthread.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +23,12 @@
 #include "fuzz_checks.h"
 #include "swz/error.h"
 #include "swz/triangle_mesh.h"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#include <sanitizer/common_interface_defs.h>
+#endif
+#endif
 
 namespace {
 
@@ -67,6 +79,29 @@ void CheckMesh(const swz::TriangleMesh& mesh) {
 }
 
 }  // namespace
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SWZ_FUZZ_WITH_ASAN 1
+#endif
+#endif
+/// In the mesh reader's child process: its death is the parent's to report (as an InputError), so
+/// libFuzzer's crash handlers, inherited through fork, must not record it as a finding of the fuzzer.
+/// (AddressSanitizer still prints its report of the child's error, e.g. an operator new of 52 GB for a
+/// PLY face count of 10^21, which a Release build's assimp catches as std::bad_alloc; run_fuzzers.sh
+/// counts those reports as contained.)
+static void ForgetTheFuzzersHandlers() {
+#ifdef SWZ_FUZZ_WITH_ASAN
+  __sanitizer_set_death_callback(nullptr);
+#endif
+  for (const int s : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE}) std::signal(s, SIG_DFL);
+}
+
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  ::setenv("SWZ_MESH_READ_TIMEOUT_S", "5", 0);
+  ::pthread_atfork(nullptr, nullptr, ForgetTheFuzzersHandlers);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;

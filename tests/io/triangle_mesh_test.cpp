@@ -9,8 +9,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <regex>
 #include <set>
@@ -234,6 +236,72 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
   EXPECT_TRUE(test::ThrowsInputError(
       [&] { LoadTriangleMesh(Path("bad_index.dae")); },
       "bad_index\\.dae:[0-9]+: a <p> list holds a character that is not part of an index"));
+  // The fifth: a PLY header that assimp's PLY reader answers with a free() of memory it had not
+  // allocated (glibc aborts the process). No check before assimp: the reader runs in a child process,
+  // and its crash is one line (tests/io/isolated_read_test.cpp tests the child on its own).
+  {
+    std::ifstream seed(test::SourcePath("tests/fuzz/corpus/mesh_reader/regression_ply_bad_free"),
+                       std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(seed)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 1u);
+    std::ofstream(Path("bad_free.ply"), std::ios::binary) << bytes.substr(1);  // byte 0 picks the format
+  }
+  // (What the reader does with it depends on the allocator: glibc aborts, under AddressSanitizer it
+  // reports the bad free, or the free goes unnoticed and the reader fails later; each is one line.)
+  EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("bad_free.ply")); },
+                                     "^.*bad_free\\.ply: cannot read mesh \\((the mesh reader crashed: "
+                                     "SIG[A-Z]+|the mesh reader failed with exit code 1|assimp: .*)\\)$"));
+}
+
+TEST_F(MeshFiles, ColladaAccessorsStayInsideTheirArrays) {
+  // fuzz_mesh_reader's fourth finding: assimp 5.2 reads an accessor's values at offset + k * stride
+  // without checking the array's length, so an accessor reaching past its array read past a heap buffer
+  // (SIGSEGV). Each accessor is checked first; files at the limit load.
+  const auto with = [](const std::string& from, const std::string& to) {
+    std::string dae = ColladaTriangle("1", "Z_UP");
+    dae.replace(dae.find(from), from.size(), to);
+    return dae;
+  };
+  const std::string accessor = R"(<accessor source="#pa" count="3" stride="3">)";
+  struct Case {
+    std::string name, from, to, refusal;  // refusal "" : loads
+  };
+  const std::vector<Case> cases = {
+      {"stride6", accessor, R"(<accessor source="#pa" count="3" stride="6">)",
+       "count 3, stride 6, offset 0, 3 params; the array holds 9 values"},
+      {"count4", accessor, R"(<accessor source="#pa" count="4" stride="3">)", "count 4, stride 3"},
+      {"offset1", accessor, R"(<accessor source="#pa" count="3" stride="3" offset="1">)", "offset 1"},
+      {"stride2", accessor, R"(<accessor source="#pa" count="3" stride="2">)", "stride 2"},
+      {"huge", accessor, R"(<accessor source="#pa" count="18446744073709551615" stride="3">)",
+       "count 18446744073709551615"},
+      {"negative", accessor, R"(<accessor source="#pa" count="3" stride="-3">)",
+       "<accessor> stride=\"-3\" is not a non-negative integer"},
+      {"offset_at_limit", R"(<float_array id="pa" count="9">0 0 0)",
+       R"(<float_array id="pa" count="10">7 0 0 0)", ""},
+      {"not_xml", "</COLLADA>", "</COLLADA", "not well-formed XML"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::string dae = with(c.from, c.to);
+    if (c.name == "offset_at_limit") {
+      dae.replace(dae.find(accessor), accessor.size(),
+                  R"(<accessor source="#pa" count="3" stride="3" offset="1">)");
+    }
+    const std::string path = Path(c.name + ".dae");
+    std::ofstream(path) << dae;
+    if (c.refusal.empty()) {
+      const auto mesh = LoadTriangleMesh(path);
+      ASSERT_EQ(mesh->vertices_S.size(), 3u);
+      EXPECT_TRUE(mesh->vertices_S[2].isApprox(Eigen::Vector3d(0, 2, 4)));  // 0 2 3, moved up by the node
+    } else {
+      std::string pattern = c.name + "\\.dae:[0-9]+: .*";
+      for (const char ch : c.refusal) {
+        if (std::strchr("()[]{}.*+?^$|\\", ch)) pattern += '\\';
+        pattern += ch;
+      }
+      EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(path); }, pattern));
+    }
+  }
 }
 
 TEST(TriangleMesh, OpenOrInconsistentSurfacesAreNotSolids) {

@@ -9,8 +9,10 @@
 #include <string>
 
 #include "cli/inspect/pose_json.h"
+#include "swz/heave_bounds.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
+#include "swz/motion_bounds.h"
 #include "swz/path_check.h"
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
@@ -184,6 +186,61 @@ TEST(PoseMargins, AReusedEvaluatorGivesTheFreshResult) {
     EXPECT_EQ(a.pose_evaluations, b.pose_evaluations);
     EXPECT_EQ(a.cross_check.pair_checks, b.cross_check.pair_checks);
   }
+}
+
+TEST(PoseMargins, JointMarginsMoveNoFasterThanTheirRateBounds) {
+  // Every joint's limit margin, differentiated numerically along a random direction in (alpha, beta)
+  // and along z, against JointMarginRate of the tilt and heave rates proven there: the safe step a joint
+  // margin grants is margin / rate, so a rate below the true one (a passive joint bounded by phi's rate
+  // alone, say) credits a step that leaves the limit. The shipped robot with its SRDF's ball cones.
+  const RobotModel model =
+      LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"), test::SourcePath("robots/3rrs_iztech.srdf"));
+  std::array<double, kNumBodies> reach{};
+  const PlatformSpeedTable table(model);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double h = 1e-6;
+  int checked = 0;
+  std::array<double, 3> worst_ratio{};  // by JointKind: the largest observed rate / bound
+  for (const WorkingMode& mode : test::AllWorkingModes()) {
+    for (int k = 0; k < 300; ++k) {
+      const double radius = DegToRad(40) * std::sqrt(unit(rng)), omega = 2 * kPi * unit(rng);
+      const double heading = 2 * kPi * unit(rng), z = 0.3 + 1.1 * unit(rng);
+      const PlatformPose x{radius * std::cos(omega), radius * std::sin(omega), z};
+      const double da = h * std::cos(heading), db = h * std::sin(heading);
+      const std::array<PlatformPose, 4> around = {PlatformPose{x.alpha_rad + da, x.beta_rad + db, z},
+                                                  PlatformPose{x.alpha_rad - da, x.beta_rad - db, z},
+                                                  PlatformPose{x.alpha_rad, x.beta_rad, z + h},
+                                                  PlatformPose{x.alpha_rad, x.beta_rad, z - h}};
+      std::array<PoseSolution, 4> s;
+      bool reachable = true;
+      double knee_sine = HUGE_VAL;
+      for (int q = 0; q < 4; ++q) {
+        s[q] = SolvePose(model, around[q], mode);
+        reachable &= s[q].reachable;
+        for (const auto& leg : s[q].legs) knee_sine = std::min(knee_sine, KneeSine(model, leg.distance_m));
+      }
+      if (!reachable) continue;
+      const MotionRates tilt = BoundMotionRates(model, radius + h, knee_sine, reach, &table);
+      const MotionRates heave = HeaveMotionRates(model, knee_sine, reach);
+      std::array<std::array<JointLimitState, kNumLimitedJoints>, 4> joints;
+      for (int q = 0; q < 4; ++q) joints[q] = JointLimitStates(model, s[q], BodyPoses(model, s[q]));
+      for (int j = 0; j < kNumLimitedJoints; ++j) {
+        const JointKind kind = joints[0][j].kind;
+        ASSERT_TRUE(std::isfinite(joints[0][j].margin_rad)) << *joints[0][j].name;  // every joint limited
+        const double tilt_rate = std::abs(joints[0][j].margin_rad - joints[1][j].margin_rad) / (2 * h);
+        const double heave_rate = std::abs(joints[2][j].margin_rad - joints[3][j].margin_rad) / (2 * h);
+        EXPECT_LE(tilt_rate, JointMarginRate(kind, tilt) * (1 + 1e-6) + 1e-6) << *joints[0][j].name;
+        EXPECT_LE(heave_rate, JointMarginRate(kind, heave) * (1 + 1e-6) + 1e-6) << *joints[0][j].name;
+        double& worst = worst_ratio[static_cast<int>(kind)];
+        worst = std::max(worst, tilt_rate / JointMarginRate(kind, tilt));
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  // Not vacuous: each kind's margin moves at a good part of its bound somewhere.
+  for (int kind = 0; kind < 3; ++kind) EXPECT_GT(worst_ratio[kind], 0.2) << kind;
 }
 
 }  // namespace
