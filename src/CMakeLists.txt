@@ -37,6 +37,7 @@ add_library(swz
   results/cylinders.cpp
   results/path_check.cpp
   results/scene_export.cpp
+  results/gltf_extras.cpp
   design/design_variation.cpp
   design/design_evaluation.cpp
 )
@@ -46,7 +47,8 @@ target_include_directories(swz
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp)
+target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp
+                                  nlohmann_json::nlohmann_json)
 # The exact predicates and convex hulls (CGAL) in an object library of their own: CGAL's compile flags (-frounding-math)
 # reach only that file, its libraries (GMP, MPFR) the link.
 add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp collision/convex_hull.cpp)

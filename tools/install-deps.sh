@@ -19,16 +19,27 @@ packages=(
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
   clang-tidy cppcheck                    # tools/static_check.sh
 )
+# Node.js and npm, for the glTF validator of the scene-export test (tests/cli/gltf_validate_test.sh),
+# from Debian when the machine has no npm of its own.
+command -v npm > /dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-deps: installing ${missing[*]}"
-$SUDO apt-get update -q
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The Khronos glTF validator (npm package gltf-validator, a pinned version) into tools/node_modules,
+# for tools/validate_gltf.js; nothing is written outside tools/.
+gltf_validator=gltf-validator@2.0.0-dev.3.10
+tools_dir="$(cd "$(dirname "$0")" && pwd)"
+if command -v npm > /dev/null && [ ! -f "$tools_dir/node_modules/gltf-validator/package.json" ]; then
+  echo "install-deps: npm install $gltf_validator (into tools/node_modules)"
+  npm install --prefix "$tools_dir" --no-save --no-audit --no-fund --no-package-lock "$gltf_validator" > /dev/null
+fi

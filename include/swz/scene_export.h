@@ -1,5 +1,8 @@
-// The robot at a pose as a 3-D scene file (glTF 2, OBJ, STL, PLY: by the file's extension), through
-// assimp, for any viewer: one mesh per collision shape, coloured by body, interfering shapes red.
+// The robot at a pose as a 3-D scene file (glTF 2, OBJ, STL, PLY: by the file's extension, any case),
+// through assimp, for any viewer: one node and mesh per collision shape, named "link#index", with flat
+// per-face normals, coloured by body (PLY: vertex colours), interfering shapes red. glTF is +Y up: its
+// root node turns the base frame B (Z up) to Y up, (x, y, z) -> (x, z, -y); each node's extras hold its
+// body and link. OBJ, STL and PLY are in B.
 #pragma once
 
 #include <string>

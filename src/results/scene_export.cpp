@@ -3,12 +3,18 @@
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 
+#include <Eigen/Geometry>
+
+#include "results/gltf_extras.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/link_poses.h"
@@ -86,7 +92,9 @@ aiColor4D BodyColour(int body, bool interfering) {
 }
 
 const char* FormatId(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".gltf") return "gltf2";
   if (ext == ".glb") return "glb2";
   if (ext == ".obj") return "obj";
@@ -100,11 +108,22 @@ const char* FormatId(const std::string& path) {
 void ExportScene(const RobotModel& model, const PoseSolution& solution,
                  const std::vector<std::vector<bool>>& interfering, const std::string& path) {
   const char* format = FormatId(path);
+  const std::string format_id = format;
+  const bool gltf = format_id == "gltf2" || format_id == "glb2";
+  const bool ply = format_id == "ply";
   const auto X_B_Body = BodyPoses(model, solution);
   auto scene = std::make_unique<aiScene>();
   scene->mRootNode = new aiNode("robot");
+  if (gltf) {
+    // glTF is +Y up (glTF 2.0, 3.4), the robot +Z up: the root node turns B's Z-up coordinates, which
+    // the meshes keep, to Y-up, (x, y, z) -> (x, z, -y), so that every glTF viewer shows the robot
+    // standing on its base.
+    scene->mRootNode->mTransformation = aiMatrix4x4(1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 0, 0, 1);
+  }
   std::vector<aiMesh*> meshes;
   std::vector<aiMaterial*> materials;
+  std::vector<aiNode*> nodes;
+  std::map<std::string, NodeExtras> extras;  // of each node, by name
   for (int b = 0; b < kNumBodies; ++b) {
     const auto& shapes = model.bodies[b].shapes;
     for (size_t s = 0; s < shapes.size(); ++s) {
@@ -131,28 +150,50 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
       mesh->mMaterialIndex = static_cast<unsigned>(materials.size());
       mesh->mNumVertices = static_cast<unsigned>(3 * triangles.size());
       mesh->mVertices = new aiVector3D[mesh->mNumVertices];
+      mesh->mNormals = new aiVector3D[mesh->mNumVertices];
       mesh->mNumFaces = static_cast<unsigned>(triangles.size());
       mesh->mFaces = new aiFace[mesh->mNumFaces];
+      const bool red =
+          b < static_cast<int>(interfering.size()) && s < interfering[b].size() && interfering[b][s];
+      const aiColor4D colour = BodyColour(b, red);
+      if (ply) {  // PLY has no materials: the colours go with the vertices
+        mesh->mColors[0] = new aiColor4D[mesh->mNumVertices];
+        std::fill(mesh->mColors[0], mesh->mColors[0] + mesh->mNumVertices, colour);
+      }
       for (size_t t = 0; t < triangles.size(); ++t) {
         aiFace& face = mesh->mFaces[t];
         face.mNumIndices = 3;
         face.mIndices = new unsigned[3];
+        std::array<Eigen::Vector3d, 3> p_B;
+        for (int v = 0; v < 3; ++v) p_B[v] = X_B_Shape * triangles[t][v];
+        // Flat shading: each corner carries its face's normal (the corners are not shared), so that a
+        // box shows sharp edges; a sliver without area gets +Z.
+        Eigen::Vector3d normal = (p_B[1] - p_B[0]).cross(p_B[2] - p_B[0]);
+        normal = normal.norm() > 0 ? normal.normalized() : Eigen::Vector3d::UnitZ();
         for (int v = 0; v < 3; ++v) {
-          const Eigen::Vector3d p = X_B_Shape * triangles[t][v];
           const unsigned index = static_cast<unsigned>(3 * t + v);
-          mesh->mVertices[index] = aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()),
-                                              static_cast<ai_real>(p.z()));
+          mesh->mVertices[index] =
+              aiVector3D(static_cast<ai_real>(p_B[v].x()), static_cast<ai_real>(p_B[v].y()),
+                         static_cast<ai_real>(p_B[v].z()));
+          mesh->mNormals[index] =
+              aiVector3D(static_cast<ai_real>(normal.x()), static_cast<ai_real>(normal.y()),
+                         static_cast<ai_real>(normal.z()));
           face.mIndices[v] = index;
         }
       }
       auto* material = new aiMaterial();
-      const bool red =
-          b < static_cast<int>(interfering.size()) && s < interfering[b].size() && interfering[b][s];
-      const aiColor4D colour = BodyColour(b, red);
       material->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
       material->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
       const aiString name(mesh->mName.C_Str());
       material->AddProperty(&name, AI_MATKEY_NAME);
+      // One node per shape, named as the shape ("link#index"); glTF: its body and link in the node's
+      // extras.
+      auto* node = new aiNode(mesh->mName.C_Str());
+      node->mNumMeshes = 1;
+      node->mMeshes = new unsigned[1]{static_cast<unsigned>(meshes.size())};
+      extras[node->mName.C_Str()] = {{"body", model.bodies[b].name}, {"link", shape.link_name}};
+      node->mParent = scene->mRootNode;
+      nodes.push_back(node);
       meshes.push_back(mesh);
       materials.push_back(material);
     }
@@ -163,9 +204,9 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
   scene->mNumMaterials = static_cast<unsigned>(materials.size());
   scene->mMaterials = new aiMaterial*[materials.size()];
   std::copy(materials.begin(), materials.end(), scene->mMaterials);
-  scene->mRootNode->mNumMeshes = scene->mNumMeshes;
-  scene->mRootNode->mMeshes = new unsigned[scene->mNumMeshes];
-  for (unsigned k = 0; k < scene->mNumMeshes; ++k) scene->mRootNode->mMeshes[k] = k;
+  scene->mRootNode->mNumChildren = static_cast<unsigned>(nodes.size());
+  scene->mRootNode->mChildren = new aiNode*[nodes.size()];
+  std::copy(nodes.begin(), nodes.end(), scene->mRootNode->mChildren);
 
   // Written into a fresh folder beside the target (with the target's name, so that companion files such as
   // .bin and .mtl are named and referenced right), then moved: an interrupted export leaves no half file.
@@ -181,7 +222,16 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
   }
   if (temp_dir.empty()) throw InputError(path + ": cannot create a temporary folder beside it");
   Assimp::Exporter exporter;
-  const bool ok = exporter.Export(scene.get(), format, (temp_dir / target.filename()).string()) == AI_SUCCESS;
+  const std::string written = (temp_dir / target.filename()).string();
+  bool ok = exporter.Export(scene.get(), format, written) == AI_SUCCESS;
+  if (ok && gltf) {
+    try {
+      AddGltfNodeExtras(written, extras);
+    } catch (const InputError&) {
+      fs::remove_all(temp_dir, ec);
+      throw;
+    }
+  }
   if (ok) {
     for (const auto& entry : fs::directory_iterator(temp_dir))
       fs::rename(entry.path(), folder / entry.path().filename(), ec);
