@@ -85,3 +85,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/swzConfigVersion.cm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/swzConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/swzConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/swz)
 install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/robots)
+# The meshes and the package manifest beside them: share/swz is the ROS package "swz" whose URIs
+# package://swz/meshes/... the mesh robot uses.
+install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/meshes)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/swz)

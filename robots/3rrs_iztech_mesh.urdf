@@ -20,14 +20,14 @@
     <visual name="leg1_plate">
       <origin xyz="0.34 0.15 -0.195" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
       <material name="base_grey" />
     </visual>
     <collision name="leg1_plate">
       <origin xyz="0.34 0.15 -0.195" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
     </collision>
     <visual name="leg1_pedestal">
@@ -46,27 +46,27 @@
     <visual name="leg1_gearbox">
       <origin xyz="0.55 0.125 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg1_gearbox">
       <origin xyz="0.55 0.125 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
     </collision>
     <visual name="leg1_motor">
       <origin xyz="0.55 0.31 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg1_motor">
       <origin xyz="0.55 0.31 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
     </collision>
     <visual name="leg1_bearing">
@@ -85,14 +85,14 @@
     <visual name="leg2_plate">
       <origin xyz="-0.299903810567666 0.219448637286709 -0.195" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
       <material name="base_grey" />
     </visual>
     <collision name="leg2_plate">
       <origin xyz="-0.299903810567666 0.219448637286709 -0.195" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
     </collision>
     <visual name="leg2_pedestal">
@@ -111,27 +111,27 @@
     <visual name="leg2_gearbox">
       <origin xyz="-0.383253175473055 0.413813972081441 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg2_gearbox">
       <origin xyz="-0.383253175473055 0.413813972081441 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
     </collision>
     <visual name="leg2_motor">
       <origin xyz="-0.543467875173176 0.321313972081441 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg2_motor">
       <origin xyz="-0.543467875173176 0.321313972081441 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
     </collision>
     <visual name="leg2_bearing">
@@ -150,14 +150,14 @@
     <visual name="leg3_plate">
       <origin xyz="-0.040096189432334 -0.369448637286709 -0.195" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
       <material name="base_grey" />
     </visual>
     <collision name="leg3_plate">
       <origin xyz="-0.040096189432334 -0.369448637286709 -0.195" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/base_plate.stl" />
+        <mesh filename="package://swz/meshes/base_plate.stl" />
       </geometry>
     </collision>
     <visual name="leg3_pedestal">
@@ -176,27 +176,27 @@
     <visual name="leg3_gearbox">
       <origin xyz="-0.166746824526945 -0.538813972081441 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg3_gearbox">
       <origin xyz="-0.166746824526945 -0.538813972081441 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/gearbox.stl" />
+        <mesh filename="package://swz/meshes/gearbox.stl" />
       </geometry>
     </collision>
     <visual name="leg3_motor">
       <origin xyz="-0.006532124826824 -0.631313972081441 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="leg3_motor">
       <origin xyz="-0.006532124826824 -0.631313972081441 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/motor.stl" />
+        <mesh filename="package://swz/meshes/motor.stl" />
       </geometry>
     </collision>
     <visual name="leg3_bearing">
@@ -224,27 +224,27 @@
     <visual name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
     </collision>
     <visual name="leg1_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg1_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
     </collision>
   </link>
@@ -259,14 +259,14 @@
     <visual name="leg1_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
       <material name="passive_orange" />
     </visual>
     <collision name="leg1_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
     </collision>
   </link>
@@ -287,27 +287,27 @@
     <visual name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
     </collision>
     <visual name="leg2_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg2_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
     </collision>
   </link>
@@ -322,14 +322,14 @@
     <visual name="leg2_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
       <material name="passive_orange" />
     </visual>
     <collision name="leg2_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
     </collision>
   </link>
@@ -350,27 +350,27 @@
     <visual name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_bar.stl" />
+        <mesh filename="package://swz/meshes/active_bar.stl" />
       </geometry>
     </collision>
     <visual name="leg3_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
       <material name="active_blue" />
     </visual>
     <collision name="leg3_active_hub">
       <origin xyz="0 -0.03 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/active_hub.stl" />
+        <mesh filename="package://swz/meshes/active_hub.stl" />
       </geometry>
     </collision>
   </link>
@@ -385,14 +385,14 @@
     <visual name="leg3_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
       <material name="passive_orange" />
     </visual>
     <collision name="leg3_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
+        <mesh filename="package://swz/meshes/passive_link_i_section.stl" scale="0.001 0.001 0.001" />
       </geometry>
     </collision>
   </link>
@@ -411,53 +411,53 @@
     <visual name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/platform_hub.stl" />
+        <mesh filename="package://swz/meshes/platform_hub.stl" />
       </geometry>
       <material name="platform_green" />
     </visual>
     <collision name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/platform_hub.stl" />
+        <mesh filename="package://swz/meshes/platform_hub.stl" />
       </geometry>
     </collision>
     <visual name="platform_arm1">
       <origin xyz="0.275 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
       <material name="platform_green" />
     </visual>
     <collision name="platform_arm1">
       <origin xyz="0.275 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
     </collision>
     <visual name="platform_arm2">
       <origin xyz="-0.1375 0.238156986040721 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
       <material name="platform_green" />
     </visual>
     <collision name="platform_arm2">
       <origin xyz="-0.1375 0.238156986040721 0" rpy="0 0 2.0943951023931953" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
     </collision>
     <visual name="platform_arm3">
       <origin xyz="-0.1375 -0.238156986040721 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
       <material name="platform_green" />
     </visual>
     <collision name="platform_arm3">
       <origin xyz="-0.1375 -0.238156986040721 0" rpy="0 0 4.1887902047863905" />
       <geometry>
-        <mesh filename="../meshes/platform_arm.stl" />
+        <mesh filename="package://swz/meshes/platform_arm.stl" />
       </geometry>
     </collision>
   </link>
@@ -470,14 +470,14 @@
     <visual name="platform_socket1_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="platform_socket1_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
     </collision>
   </link>
@@ -490,14 +490,14 @@
     <visual name="platform_socket2_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="platform_socket2_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
     </collision>
   </link>
@@ -510,14 +510,14 @@
     <visual name="platform_socket3_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
       <material name="motor_black" />
     </visual>
     <collision name="platform_socket3_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
-        <mesh filename="../meshes/socket_housing.stl" />
+        <mesh filename="package://swz/meshes/socket_housing.stl" />
       </geometry>
     </collision>
   </link>

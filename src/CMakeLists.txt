@@ -65,6 +65,7 @@ set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # (tests/fuzz/) and the tests link them.
 add_library(swz_cli_io STATIC
   cli/io/checksum.cpp
+  cli/io/data_folders.cpp
   cli/io/csv_readers.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
@@ -73,6 +74,8 @@ add_library(swz_cli_io STATIC
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
+# The last data folder searched for the default robot: this source tree (cli/io/data_folders.h).
+set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIONS SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(swz_cli
   cli/main.cpp

@@ -44,6 +44,27 @@ target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DI
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+# The shipped robots as ROS tools read them (Debian's ROS packages, installed by tools/install-deps.sh):
+# resource_retriever resolves their mesh URIs, kdl_parser + orocos-kdl close their loops at the joint
+# vector swz pose exports. Built when the three are found.
+find_path(SWZ_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp)
+find_path(SWZ_RESOURCE_RETRIEVER_INCLUDE resource_retriever/retriever.h)
+find_library(SWZ_KDL_PARSER_LIBRARY kdl_parser)
+find_library(SWZ_OROCOS_KDL_LIBRARY orocos-kdl)
+find_library(SWZ_RESOURCE_RETRIEVER_LIBRARY resource_retriever)
+if(SWZ_KDL_PARSER_INCLUDE AND SWZ_RESOURCE_RETRIEVER_INCLUDE AND SWZ_KDL_PARSER_LIBRARY AND SWZ_OROCOS_KDL_LIBRARY
+   AND SWZ_RESOURCE_RETRIEVER_LIBRARY)
+  add_executable(swz_ros_tests ros/ros_consumers_test.cpp)
+  target_include_directories(swz_ros_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
+                             ${SWZ_KDL_PARSER_INCLUDE} ${SWZ_RESOURCE_RETRIEVER_INCLUDE})
+  target_link_libraries(swz_ros_tests PRIVATE swz swz_cli_io tinyxml2::tinyxml2 ${SWZ_KDL_PARSER_LIBRARY}
+                        ${SWZ_OROCOS_KDL_LIBRARY} ${SWZ_RESOURCE_RETRIEVER_LIBRARY} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(swz_ros_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(swz_ros_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+else()
+  message(STATUS "swz: ROS consumer tests off (libkdl-parser-dev, liborocos-kdl-dev, libresource-retriever-dev)")
+endif()
+
 # The paper's triangle test against CGAL's exact kernel.
 add_executable(swz_triangle_tests collision/tri_tri_intersect_test.cpp)
 target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

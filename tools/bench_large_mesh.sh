@@ -41,7 +41,7 @@ with open(out, "wb") as f:
 
 EOF_PY
   triangles=$(python3 -c "import struct; print(struct.unpack('<I', open('$work/part.stl','rb').read()[80:84])[0])")
-  sed -e "s|\.\./meshes/gearbox\.stl|$work/part.stl|" -e "s|\.\./meshes/|$repo/meshes/|" robots/3rrs_iztech_mesh.urdf > "$work/robot.urdf"
+  sed -e "s|package://swz/meshes/gearbox\.stl|$work/part.stl|" -e "s|package://swz/meshes/|$repo/meshes/|" robots/3rrs_iztech_mesh.urdf > "$work/robot.urdf"
   cp robots/3rrs_iztech_mesh.srdf "$work/robot.srdf"
   /usr/bin/time -f "%e %M" -o "$work/time" "$swz" run "$work/robot.urdf" --z-min 0.9 --z-max 0.9 --threads 2 \
     --out "$work/out" > "$work/stdout" 2> "$work/stderr" || { echo "swz run failed: $(cat "$work/stderr")"; exit 1; }

@@ -18,6 +18,7 @@ packages=(
   python3-matplotlib                     # tools/plot_*.py
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
   clang-tidy cppcheck                    # tools/static_check.sh
+  libresource-retriever-dev libkdl-parser-dev liborocos-kdl-dev  # ROS consumers of the URDFs (tests/ros)
 )
 # Node.js and npm, for the glTF validator of the scene-export test (tests/cli/gltf_validate_test.sh),
 # from Debian when the machine has no npm of its own.

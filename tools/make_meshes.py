@@ -206,7 +206,7 @@ def generate():
             path = os.path.join(MESH_DIR, stem + ".stl")
             files[path] = stl_text(stem, vertices, faces, unit)
             geometry.remove(box)
-            mesh = ET.SubElement(geometry, "mesh", filename="../meshes/%s.stl" % stem)
+            mesh = ET.SubElement(geometry, "mesh", filename="package://swz/meshes/%s.stl" % stem)
             if unit != 1.0:
                 mesh.set("scale", " ".join(["%g" % unit] * 3))
     ET.indent(tree, space="  ")

@@ -28,7 +28,8 @@ struct CollisionShape {
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  ///< Full edge lengths (kBox), m.
   double radius_m = 0;                                   ///< kCylinder, kSphere, m.
   double length_m = 0;                                   ///< kCylinder (along its local Z), m.
-  std::string mesh_path;                                 ///< kMesh: resolved absolute path.
+  std::string mesh_uri;   ///< kMesh: the filename as the URDF gives it (package://, file://, a path).
+  std::string mesh_path;  ///< kMesh: resolved absolute path.
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();  ///< kMesh: URDF scale (already in `mesh`).
   /// kMesh: the triangles in the shape frame, m (scaled), read once by the loader and shared.
   std::shared_ptr<const TriangleMesh> mesh;
@@ -120,7 +121,10 @@ struct RobotModel {
   std::array<LegModel, 3> legs;
   std::array<BodyModel, kNumBodies> bodies;
   std::string platform_joint;  ///< The URDF floating joint that frees the platform.
-  std::string srdf_path;       ///< SRDF applied (collision list, ball cones); empty when none.
+  /// Its <origin>: where URDF consumers (KDL, Pinocchio, urdf-loader) put the platform frame P at a
+  /// floating joint value q as X_B_P = X_B_PlatformJointOrigin * X(q). swz ignores it (the pose solves P).
+  Eigen::Isometry3d X_B_PlatformJointOrigin = Eigen::Isometry3d::Identity();
+  std::string srdf_path;  ///< SRDF applied (collision list, ball cones); empty when none.
   std::vector<DisabledCollision> disabled_collisions;
 
   const BodyModel& body(BodyId id) const { return bodies[static_cast<int>(id)]; }

@@ -372,6 +372,7 @@ CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& orig
       if (!s.mesh_scale.allFinite() || (s.mesh_scale.array() == 0).any()) {
         Fail(element + ": mesh scale must be finite and non-zero, got " + Vec(s.mesh_scale));
       }
+      s.mesh_uri = mesh.filename;
       s.mesh_path = ResolveMesh(mesh.filename, element);
       // A file used by several elements (say <visual> and <collision>) at one scale is read once.
       auto& cached = mesh_cache_[{s.mesh_path, {s.mesh_scale.x(), s.mesh_scale.y(), s.mesh_scale.z()}}];
@@ -495,6 +496,8 @@ RobotModel Loader::Load() {
          "); expected one, for the platform");
   }
   robot.platform_joint = floating_joints.front()->name;
+  robot.X_B_PlatformJointOrigin = ToIsometry(floating_joints.front()->parent_to_joint_origin_transform,
+                                             "joint " + Q(robot.platform_joint));
 
   // Bodies: the base, then per leg the active and passive bodies, then the platform.
   std::array<LinkPoses, kNumBodies> poses;

@@ -181,6 +181,10 @@ for p in d["collision_pairs"]:
         per_socket[b] = per_socket.get(b, 0) + 1
 assert per_socket == {"platform_socket1": 2, "platform_socket2": 2, "platform_socket3": 2}, per_socket
 PY
+# The default robot from any folder (found in the source tree or PREFIX/share/swz, not only ./robots).
+mkdir -p "$tmp/elsewhere"
+(cd "$tmp/elsewhere" && "$swz" pose --z 0.9 > pose.json)
+check "swz pose with the default robot from another folder" '[ $? -eq 0 ] && grep -q "\"reachable\": true" "$tmp/elsewhere/pose.json"'
 "$swz" pose --alpha 5 --z 0.9 --scene "$tmp/pose.glb" > /dev/null && [ -s "$tmp/pose.glb" ] && pass || fail "pose --scene"
 "$swz" pose --z 0.9 --scene "$tmp/pose.xyz" > /dev/null 2>&1; [ $? -eq 2 ] && [ ! -e "$tmp/pose.xyz" ] && pass \
   || fail "pose --scene with an unknown format"

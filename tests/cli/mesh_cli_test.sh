@@ -70,7 +70,7 @@ bad_mesh() {
   pass
 }
 sed 's|passive_link_i_section.stl|nope.stl|' "$robot" > "$tmp/robot/robots/r.urdf"
-bad_mesh "missing mesh" "mesh file '.*/meshes/nope.stl' (from '../meshes/nope.stl') does not exist"
+bad_mesh "missing mesh" "mesh file '.*/meshes/nope.stl' (from 'package://swz/meshes/nope.stl') does not exist"
 sed 's|passive_link_i_section.stl|empty.stl|' "$robot" > "$tmp/robot/robots/r.urdf"
 printf 'solid e\nendsolid e\n' > "$tmp/robot/meshes/empty.stl"
 bad_mesh "empty mesh" "meshes/empty.stl: "

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/data_folders.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -32,7 +33,7 @@ struct CollisionListArguments {
 };
 
 int RunCollisionList(const CollisionListArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   // Every option is checked before anything is printed.
   if (args.samples < 0 || args.samples > 1000000) throw InputError("--samples: must be in 0..10^6 (0: none)");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");

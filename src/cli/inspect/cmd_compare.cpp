@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -33,7 +34,7 @@ struct CompareArguments {
 };
 
 int RunCompare(const CompareArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   if (args.samples <= 0 || args.samples > 10000000) throw InputError("--samples: must be in 1..10^7");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -46,7 +47,7 @@ nlohmann::json PackingJson(const RobotModel& model, const std::vector<MeshPackin
 }
 
 int RunPack(const PackArguments& args) {
-  const RobotModel model = LoadRobotModel(args.robot, {args.yes});
+  const RobotModel model = LoadRobotModel(FindDataFile(args.robot), {args.yes});
   const std::vector<MeshPacking> rows = MeshPackingOf(model);  // throws on an open mesh
   if (rows.empty()) throw InputError(args.robot + ": no <collision> element is a mesh; nothing to pack");
   if (!args.json.empty()) WriteFileAtomically(args.json, PackingJson(model, rows).dump(2) + "\n");

@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
+#include "cli/io/data_folders.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
@@ -37,7 +38,7 @@ nlohmann::json PoseJson(const PlatformPose& x) {
 }
 
 int RunPath(const PathArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   std::vector<PlatformPose> poses;
   if (!args.poses_csv.empty()) {
     if (!args.from.empty() || !args.to.empty())

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/inspect/pose_json.h"
+#include "cli/io/data_folders.h"
 #include "swz/error.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
@@ -28,7 +29,7 @@ struct PoseArguments {
 };
 
 int RunPose(const PoseArguments& args) {
-  const RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
                           ParseLength(args.z, "--z")};
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");

@@ -86,6 +86,26 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   j["S1_m6"] = LossSingularity(model, s);
   j["S2_m6"] = GainSingularity(model, s);
   const auto X_B_Body = BodyPoses(model, s);
+  // The pose as the URDF's joint vector, for URDF consumers (KDL, Pinocchio, urdf-loader, RViz's joint
+  // states): each revolute joint's position, and the floating joint's value relative to its <origin>
+  // (X_B_P = X_origin * X(xyz, quaternion)), so that the URDF chains close every loop.
+  {
+    nlohmann::json revolute = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i) {
+      revolute.push_back({{"name", model.legs[i].active.name}, {"position_rad", s.legs[i].q_active_rad}});
+    }
+    for (int i = 0; i < 3; ++i) {
+      revolute.push_back({{"name", model.legs[i].passive.name}, {"position_rad", s.legs[i].q_passive_rad}});
+    }
+    const Eigen::Isometry3d X_Origin_P =
+        model.X_B_PlatformJointOrigin.inverse() * X_B_Body[static_cast<int>(BodyId::kPlatform)];
+    const Eigen::Quaterniond q(X_Origin_P.linear());
+    j["urdf_joint_positions"] = {{"revolute", revolute},
+                                 {"floating",
+                                  {{"name", model.platform_joint},
+                                   {"xyz_m", Vec(X_Origin_P.translation())},
+                                   {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
+  }
   nlohmann::json shapes = nlohmann::json::array();
   for (int b = 0; b < kNumBodies; ++b) {
     for (const CollisionShape& shape : model.bodies[b].shapes) {

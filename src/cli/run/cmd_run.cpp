@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/stop_signals.h"
@@ -341,6 +342,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
       }
     }
     resume = ApplyResume(&args);
+  } else {
+    args.robot = FindDataFile(args.robot);  // the default robot from any folder
   }
   RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
   if (resume) CheckSameRobot(*resume, args.robot, &model);
