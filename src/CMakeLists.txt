@@ -74,6 +74,7 @@ add_library(swz_cli_io STATIC
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
+set_target_properties(swz_cli_io PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
 # The last data folder searched for the default robot: this source tree (cli/io/data_folders.h).
 set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIONS SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

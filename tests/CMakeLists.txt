@@ -65,6 +65,14 @@ else()
   message(STATUS "swz: ROS consumer tests off (libkdl-parser-dev, liborocos-kdl-dev, libresource-retriever-dev)")
 endif()
 
+# The Python bindings (python/), against swz run and against themselves, with Debian's python3 + pytest.
+if(SWZ_WITH_PYTHON)
+  add_test(NAME python_bindings COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                        ${PROJECT_SOURCE_DIR}/python/tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PYTHONPATH=$<TARGET_FILE_DIR:swz_python>;SWZ_CLI=$<TARGET_FILE:swz_cli>")
+endif()
+
 # The paper's triangle test against CGAL's exact kernel.
 add_executable(swz_triangle_tests collision/tri_tri_intersect_test.cpp)
 target_include_directories(swz_triangle_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -16,6 +16,7 @@ packages=(
   libcgal-dev                            # exact predicates of the triangle test; its exact test oracle
   libopenmpi-dev openmpi-bin             # swz sweep over MPI ranks (mpirun)
   python3-matplotlib                     # tools/plot_*.py
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
   clang-tidy cppcheck                    # tools/static_check.sh
   libresource-retriever-dev libkdl-parser-dev liborocos-kdl-dev  # ROS consumers of the URDFs (tests/ros)
