@@ -162,6 +162,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg1_active_link">
+    <inertial>
+      <origin xyz="0.285927771 -0.00549190535 0" rpy="0 0 0" />
+      <mass value="17.3448" />
+      <inertia ixx="0.0339862831" ixy="-0.0272363357" ixz="0" iyy="1.12187737" iyz="0" izz="1.13815633" />
+    </inertial>
     <visual name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
       <geometry><box size="0.82 0.08 0.08"/></geometry>
@@ -189,6 +194,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg1_passive_link">
+    <inertial>
+      <origin xyz="0.3775 0 0" rpy="0 0 0" />
+      <mass value="13.851" />
+      <inertia ixx="0.0156978" ixy="0" ixz="0" iyy="0.855328106" iyz="0" izz="0.847940906" />
+    </inertial>
     <visual name="leg1_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0"/>
       <geometry><box size="0.855 0.06 0.1"/></geometry>
@@ -214,6 +224,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg2_active_link">
+    <inertial>
+      <origin xyz="0.285927771 -0.00549190535 0" rpy="0 0 0" />
+      <mass value="17.3448" />
+      <inertia ixx="0.0339862831" ixy="-0.0272363357" ixz="0" iyy="1.12187737" iyz="0" izz="1.13815633" />
+    </inertial>
     <visual name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
       <geometry><box size="0.82 0.08 0.08"/></geometry>
@@ -241,6 +256,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg2_passive_link">
+    <inertial>
+      <origin xyz="0.3775 0 0" rpy="0 0 0" />
+      <mass value="13.851" />
+      <inertia ixx="0.0156978" ixy="0" ixz="0" iyy="0.855328106" iyz="0" izz="0.847940906" />
+    </inertial>
     <visual name="leg2_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0"/>
       <geometry><box size="0.855 0.06 0.1"/></geometry>
@@ -266,6 +286,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg3_active_link">
+    <inertial>
+      <origin xyz="0.285927771 -0.00549190535 0" rpy="0 0 0" />
+      <mass value="17.3448" />
+      <inertia ixx="0.0339862831" ixy="-0.0272363357" ixz="0" iyy="1.12187737" iyz="0" izz="1.13815633" />
+    </inertial>
     <visual name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0"/>
       <geometry><box size="0.82 0.08 0.08"/></geometry>
@@ -293,6 +318,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
   </joint>
   <link name="leg3_passive_link">
+    <inertial>
+      <origin xyz="0.3775 0 0" rpy="0 0 0" />
+      <mass value="13.851" />
+      <inertia ixx="0.0156978" ixy="0" ixz="0" iyy="0.855328106" iyz="0" izz="0.847940906" />
+    </inertial>
     <visual name="leg3_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0"/>
       <geometry><box size="0.855 0.06 0.1"/></geometry>
@@ -316,6 +346,11 @@
     <origin xyz="0 0 0.9" rpy="0 0 0"/>
   </joint>
   <link name="platform_link">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0" />
+      <mass value="33.8688" />
+      <inertia ixx="1.21572648" ixy="-3.65918233e-17" ixz="0" iyy="1.21572648" iyz="0" izz="2.42242128" />
+    </inertial>
     <visual name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.34 0.34 0.04"/></geometry>
@@ -359,6 +394,11 @@
     <origin xyz="0.55 0 0" rpy="0 -0.8500491275017508 0"/>
   </joint>
   <link name="platform_socket1">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0" />
+      <mass value="2.7" />
+      <inertia ixx="0.0045" ixy="0" ixz="0" iyy="0.0045" iyz="0" izz="0.0045" />
+    </inertial>
     <visual name="platform_socket1_housing">
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.1 0.1 0.1"/></geometry>
@@ -375,6 +415,11 @@
     <origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.8500491275017508 2.0943951023931953"/>
   </joint>
   <link name="platform_socket2">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0" />
+      <mass value="2.7" />
+      <inertia ixx="0.0045" ixy="0" ixz="0" iyy="0.0045" iyz="0" izz="0.0045" />
+    </inertial>
     <visual name="platform_socket2_housing">
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.1 0.1 0.1"/></geometry>
@@ -391,6 +436,11 @@
     <origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.8500491275017508 4.1887902047863905"/>
   </joint>
   <link name="platform_socket3">
+    <inertial>
+      <origin xyz="0 0 0" rpy="0 0 0" />
+      <mass value="2.7" />
+      <inertia ixx="0.0045" ixy="0" ixz="0" iyy="0.0045" iyz="0" izz="0.0045" />
+    </inertial>
     <visual name="platform_socket3_housing">
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <geometry><box size="0.1 0.1 0.1"/></geometry>

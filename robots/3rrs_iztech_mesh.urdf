@@ -221,6 +221,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
   </joint>
   <link name="leg1_active_link">
+    <inertial>
+      <origin xyz="0.295831137 -0.00464304543 -9.82090807e-20" rpy="0 0 0" />
+      <mass value="16.0097712" />
+      <inertia ixx="0.0279836042" ixy="-0.0219903398" ixz="1.03268468e-18" iyy="1.02302882" iyz="1.53404787e-20" izz="1.03605319" />
+    </inertial>
     <visual name="leg1_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
@@ -256,6 +261,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
   </joint>
   <link name="leg1_passive_link">
+    <inertial>
+      <origin xyz="0.3775 2.40960317e-19 1.60640211e-19" rpy="0 0 0" />
+      <mass value="7.11835767" />
+      <inertia ixx="0.00968253491" ixy="-1.2695339e-34" ixz="2.8587362e-19" iyy="0.441784538" iyz="2.75536792e-37" izz="0.435180899" />
+    </inertial>
     <visual name="leg1_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
@@ -284,6 +294,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
   </joint>
   <link name="leg2_active_link">
+    <inertial>
+      <origin xyz="0.295831137 -0.00464304543 -9.82090807e-20" rpy="0 0 0" />
+      <mass value="16.0097712" />
+      <inertia ixx="0.0279836042" ixy="-0.0219903398" ixz="1.03268468e-18" iyy="1.02302882" iyz="1.53404787e-20" izz="1.03605319" />
+    </inertial>
     <visual name="leg2_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
@@ -319,6 +334,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
   </joint>
   <link name="leg2_passive_link">
+    <inertial>
+      <origin xyz="0.3775 2.40960317e-19 1.60640211e-19" rpy="0 0 0" />
+      <mass value="7.11835767" />
+      <inertia ixx="0.00968253491" ixy="-1.2695339e-34" ixz="2.8587362e-19" iyy="0.441784538" iyz="2.75536792e-37" izz="0.435180899" />
+    </inertial>
     <visual name="leg2_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
@@ -347,6 +367,11 @@
     <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
   </joint>
   <link name="leg3_active_link">
+    <inertial>
+      <origin xyz="0.295831137 -0.00464304543 -9.82090807e-20" rpy="0 0 0" />
+      <mass value="16.0097712" />
+      <inertia ixx="0.0279836042" ixy="-0.0219903398" ixz="1.03268468e-18" iyy="1.02302882" iyz="1.53404787e-20" izz="1.03605319" />
+    </inertial>
     <visual name="leg3_active_bar">
       <origin xyz="0.35 0 0" rpy="0 0 0" />
       <geometry>
@@ -382,6 +407,11 @@
     <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
   </joint>
   <link name="leg3_passive_link">
+    <inertial>
+      <origin xyz="0.3775 2.40960317e-19 1.60640211e-19" rpy="0 0 0" />
+      <mass value="7.11835767" />
+      <inertia ixx="0.00968253491" ixy="-1.2695339e-34" ixz="2.8587362e-19" iyy="0.441784538" iyz="2.75536792e-37" izz="0.435180899" />
+    </inertial>
     <visual name="leg3_passive_beam">
       <origin xyz="0.3775 0 0" rpy="0 0 0" />
       <geometry>
@@ -408,6 +438,11 @@
     <origin xyz="0 0 0.9" rpy="0 0 0" />
   </joint>
   <link name="platform_link">
+    <inertial>
+      <origin xyz="5.44424763e-18 0 -5.31664808e-21" rpy="0 0 0" />
+      <mass value="26.8847604" />
+      <inertia ixx="0.835682793" ixy="-3.65918233e-17" ixz="-7.14684049e-20" iyy="0.835682793" iyz="1.38470035e-19" izz="1.66419632" />
+    </inertial>
     <visual name="platform_hub">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
@@ -467,6 +502,11 @@
     <origin xyz="0.55 0 0" rpy="0 -0.8500491275017508 0" />
   </joint>
   <link name="platform_socket1">
+    <inertial>
+      <origin xyz="-3.05068828e-19 1.66401179e-18 6.96111599e-18" rpy="0 0 0" />
+      <mass value="1.28848375" />
+      <inertia ixx="0.0012119524" ixy="3.12674272e-20" ixz="-4.46677531e-21" iyy="0.0012119524" iyz="2.23338765e-20" izz="0.0012119524" />
+    </inertial>
     <visual name="platform_socket1_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
@@ -487,6 +527,11 @@
     <origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.8500491275017508 2.0943951023931953" />
   </joint>
   <link name="platform_socket2">
+    <inertial>
+      <origin xyz="-3.05068828e-19 1.66401179e-18 6.96111599e-18" rpy="0 0 0" />
+      <mass value="1.28848375" />
+      <inertia ixx="0.0012119524" ixy="3.12674272e-20" ixz="-4.46677531e-21" iyy="0.0012119524" iyz="2.23338765e-20" izz="0.0012119524" />
+    </inertial>
     <visual name="platform_socket2_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>
@@ -507,6 +552,11 @@
     <origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.8500491275017508 4.1887902047863905" />
   </joint>
   <link name="platform_socket3">
+    <inertial>
+      <origin xyz="-3.05068828e-19 1.66401179e-18 6.96111599e-18" rpy="0 0 0" />
+      <mass value="1.28848375" />
+      <inertia ixx="0.0012119524" ixy="3.12674272e-20" ixz="-4.46677531e-21" iyy="0.0012119524" iyz="2.23338765e-20" izz="0.0012119524" />
+    </inertial>
     <visual name="platform_socket3_housing">
       <origin xyz="0 0 0" rpy="0 0 0" />
       <geometry>

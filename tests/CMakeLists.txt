@@ -16,6 +16,7 @@ add_executable(swz_tests
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
   io/isolated_read_test.cpp
+  io/inertial_test.cpp
   kinematics/kinematics_test.cpp
   kinematics/singularity_test.cpp
   kinematics/motion_bounds_test.cpp
@@ -39,7 +40,8 @@ add_executable(swz_tests
   cli/run_state_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp GTest::gtest GTest::gmock GTest::gtest_main)
+target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
+                      GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -2,9 +2,14 @@
 """Generates the mesh robot from the box robot, so the two stay consistent.
 
 Reads robots/3rrs_iztech.urdf and writes:
+  robots/3rrs_iztech.urdf       itself, with an <inertial> in every moving link that has collision
+                                geometry: DENSITY_KG_M3 times that geometry (mass, centre of mass,
+                                inertia about it), so that dynamics libraries (Pinocchio, Gazebo, KDL)
+                                load a usable model; swz ignores it;
   meshes/*.stl                  closed, outward-oriented ASCII STL meshes of the parts, each inside the
                                 collision box it replaces (same frame, same centre);
-  robots/3rrs_iztech_mesh.urdf  the same robot, those boxes replaced by the meshes (collision and visual);
+  robots/3rrs_iztech_mesh.urdf  the same robot, those boxes replaced by the meshes (collision and visual),
+                                its inertials from the meshes;
   robots/3rrs_iztech_mesh.srdf  a copy of robots/3rrs_iztech.srdf (same links, same collision list).
 
 The passive link is the paper's I-section (Sec. 3.3.1, Fig. 3): its section is chosen so that the
@@ -18,6 +23,7 @@ Usage: tools/make_meshes.py [--check]   (--check: exit 1 if a generated file dif
 """
 import math
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -29,6 +35,7 @@ MESH_SRDF = os.path.join(ROOT, "robots", "3rrs_iztech_mesh.srdf")
 MESH_DIR = os.path.join(ROOT, "meshes")
 
 CUBOID_EFFICIENCY = 0.541   # the paper's values for the passive link
+DENSITY_KG_M3 = 2700.0      # aluminium: the inertials are this times the collision geometry
 CYLINDER_EFFICIENCY = 0.311
 
 
@@ -180,6 +187,90 @@ def part_mesh(name, size):
     return None  # pedestal, bearing: boxy parts stay boxes
 
 
+# ---- inertials ----------------------------------------------------------------------------------------
+
+def mat_mul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+
+
+def transpose(a):
+    return [[a[j][i] for j in range(3)] for i in range(3)]
+
+
+def rpy_matrix(roll, pitch, yaw):
+    """URDF's fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    cr, sr, cp, sp, cy, sy = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch), math.cos(yaw), math.sin(yaw)
+    return [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr]]
+
+
+def mesh_moments(vertices, faces):
+    """Volume, first moment (integral of x) and second moment (integral of x x^T) of a closed, outward
+    mesh, from the signed tetrahedra (origin, a, b, c): V = det / 6, its integral of x = V (a + b + c) / 4,
+    of x x^T = V / 20 (sum of v v^T over its 4 corners + s s^T, s the sum of the corners)."""
+    volume, first, second = 0.0, [0.0] * 3, [[0.0] * 3 for _ in range(3)]
+    for f in faces:
+        a, b, c = (vertices[k] for k in f)
+        det = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+               a[2] * (b[0] * c[1] - b[1] * c[0]))
+        v = det / 6.0
+        volume += v
+        s = [a[i] + b[i] + c[i] for i in range(3)]
+        for i in range(3):
+            first[i] += v * s[i] / 4.0
+            for j in range(3):
+                second[i][j] += v / 20.0 * (a[i] * a[j] + b[i] * b[j] + c[i] * c[j] + s[i] * s[j])
+    return volume, first, second
+
+
+def box_moments(size):
+    x, y, z = size
+    volume = x * y * z
+    return volume, [0.0] * 3, [[volume * x * x / 12, 0, 0], [0, volume * y * y / 12, 0], [0, 0, volume * z * z / 12]]
+
+
+def placed(moments, origin):
+    """The moments of a solid placed by a URDF <origin> (R, t): about the link frame."""
+    volume, m1, m2 = moments
+    xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()] if origin is not None else [0.0] * 3
+    rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()] if origin is not None else [0.0] * 3
+    R = rpy_matrix(*rpy)
+    r1 = [sum(R[i][k] * m1[k] for k in range(3)) for i in range(3)]
+    r2 = mat_mul(mat_mul(R, m2), transpose(R))
+    f1 = [r1[i] + volume * xyz[i] for i in range(3)]
+    f2 = [[r2[i][j] + xyz[i] * r1[j] + r1[i] * xyz[j] + volume * xyz[i] * xyz[j] for j in range(3)] for i in range(3)]
+    return volume, f1, f2
+
+
+def set_inertial(link, solids):
+    """Replaces the link's <inertial> with DENSITY_KG_M3 times the solids' moments (list of placed
+    (volume, first, second)); no inertial when there are none."""
+    for old in link.findall("inertial"):
+        link.remove(old)
+    volume = sum(v for v, _, _ in solids)
+    if not solids or volume <= 0:
+        return
+    first = [sum(m1[i] for _, m1, _ in solids) for i in range(3)]
+    second = [[sum(m2[i][j] for _, _, m2 in solids) for j in range(3)] for i in range(3)]
+    c = [first[i] / volume for i in range(3)]
+    about_c = [[second[i][j] - volume * c[i] * c[j] for j in range(3)] for i in range(3)]
+    trace = sum(about_c[i][i] for i in range(3))
+    inertia = [[DENSITY_KG_M3 * ((trace if i == j else 0.0) - about_c[i][j]) for j in range(3)] for i in range(3)]
+    inertial = ET.Element("inertial")
+    ET.SubElement(inertial, "origin", xyz=" ".join("%.9g" % v for v in c), rpy="0 0 0")
+    ET.SubElement(inertial, "mass", value="%.9g" % (DENSITY_KG_M3 * volume))
+    ET.SubElement(inertial, "inertia", ixx="%.9g" % inertia[0][0], ixy="%.9g" % inertia[0][1],
+                  ixz="%.9g" % inertia[0][2], iyy="%.9g" % inertia[1][1], iyz="%.9g" % inertia[1][2],
+                  izz="%.9g" % inertia[2][2])
+    link.insert(0, inertial)
+
+
+def root_link(robot):
+    children = {j.find("child").get("link") for j in robot.iter("joint")}
+    return next(l.get("name") for l in robot.iter("link") if l.get("name") not in children)
+
+
 def generate():
     """Returns {path: text} of every generated file."""
     files = {}
@@ -190,7 +281,26 @@ def generate():
         "The same robot with its parts as closed meshes (meshes/), each inside the box it replaces; "
         "pedestals and bearings stay boxes. ")
     robot.insert(0, comment)
+    base = root_link(robot)
+    # The box robot itself, with its inertials (the root is fixed: KDL refuses an inertia there), written
+    # into its own text after each <link ...> line so that the hand-written file keeps its layout.
+    with open(BOX_URDF) as f:
+        box_text = re.sub(r"\n *<inertial>.*?</inertial>", "", f.read(), flags=re.S)
+    for link in ET.fromstring(box_text).iter("link"):
+        solids = [] if link.get("name") == base else [
+            placed(box_moments([float(x) for x in c.find("geometry/box").get("size").split()]), c.find("origin"))
+            for c in link.findall("collision") if c.find("geometry/box") is not None]
+        set_inertial(link, solids)
+        inertial = link.find("inertial")
+        if inertial is None:
+            continue
+        ET.indent(inertial, space="  ", level=2)
+        block = "\n    " + ET.tostring(inertial, encoding="unicode").rstrip()
+        opening = re.search(r'<link name="%s">' % re.escape(link.get("name")), box_text)
+        box_text = box_text[:opening.end()] + block + box_text[opening.end():]
+    files[BOX_URDF] = box_text
     for link in robot.iter("link"):
+        solids = []
         for element in list(link):
             if element.tag not in ("collision", "visual"):
                 continue
@@ -201,14 +311,19 @@ def generate():
             size = [float(x) for x in box.get("size").split()]
             made = part_mesh(element.get("name", ""), size)
             if made is None:
+                if element.tag == "collision":
+                    solids.append(placed(box_moments(size), element.find("origin")))
                 continue
             stem, vertices, faces, unit = made
+            if element.tag == "collision":
+                solids.append(placed(mesh_moments(vertices, faces), element.find("origin")))  # metres
             path = os.path.join(MESH_DIR, stem + ".stl")
             files[path] = stl_text(stem, vertices, faces, unit)
             geometry.remove(box)
             mesh = ET.SubElement(geometry, "mesh", filename="package://swz/meshes/%s.stl" % stem)
             if unit != 1.0:
                 mesh.set("scale", " ".join(["%g" % unit] * 3))
+        set_inertial(link, [] if link.get("name") == base else solids)
     ET.indent(tree, space="  ")
     files[MESH_URDF] = '<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
     with open(BOX_SRDF) as f:
