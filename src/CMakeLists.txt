@@ -10,6 +10,7 @@ add_library(swz
   io/robot_loader.cpp
   io/triangle_mesh.cpp
   io/isolated_read.cpp
+  io/urdf_writer.cpp
   model/robot_model.cpp
   model/robot_builder.cpp
   kinematics/kinematics.cpp

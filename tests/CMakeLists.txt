@@ -17,6 +17,7 @@ add_executable(swz_tests
   io/triangle_mesh_test.cpp
   io/isolated_read_test.cpp
   io/inertial_test.cpp
+  io/urdf_writer_test.cpp
   kinematics/kinematics_test.cpp
   kinematics/singularity_test.cpp
   kinematics/motion_bounds_test.cpp

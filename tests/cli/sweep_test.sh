@@ -32,6 +32,23 @@ EOF
 [ -f "$tmp/ref/designs.csv" ] && [ -f "$tmp/ref/curves.csv" ] && [ -f "$tmp/ref/summary.json" ] && pass \
   || fail "sweep outputs"
 ls -A "$tmp/ref" | grep -q '\.tmp' && fail "temporary files left" || pass
+# The best design as URDF + SRDF: swz run on it at the sweep's resolution gives that design's curves.
+best=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['best_design']['design_id'])" "$tmp/ref/summary.json")
+zr=$(python3 -c "
+import csv, sys; z = [float(r['z_m']) for r in csv.DictReader(open(sys.argv[1])) if r['design_id'] == sys.argv[2]]
+print(min(z), max(z))" "$tmp/ref/curves.csv" "$best")
+"$swz" run "$tmp/ref/best_design/design_$best.urdf" --z-min ${zr% *} --z-max ${zr#* } --z-step 0.05 --angle-step 2 \
+  --out "$tmp/best_run" > /dev/null 2>&1
+check "the best design's URDF runs" '[ $? -eq 0 ] && [ -s "$tmp/ref/best_design/design_$best.srdf" ]'
+python3 - "$tmp/ref/curves.csv" "$best" "$tmp/best_run/slices.csv" <<'PY' && pass || fail "best design's URDF: swz run's table differs from the sweep's curves"
+import csv, sys
+curves = [r for r in csv.DictReader(open(sys.argv[1])) if r["design_id"] == sys.argv[2]]
+run = list(csv.DictReader(open(sys.argv[3])))
+assert len(curves) == len(run) > 10, (len(curves), len(run))
+for c, r in zip(curves, run):
+    assert [c[k] for k in ("z_m", "r_s1_deg", "r_s2_deg", "r_s3_deg", "s3_limit")] == \
+           [r[k] for k in ("z_m", "r_s1_deg", "r_s2_deg", "r_s3_deg", "s3_limit")], (c, r)
+PY
 python3 - "$tmp/ref" <<'PY' && pass || fail "designs.csv / curves.csv content"
 import csv, sys
 d = list(csv.DictReader(open(sys.argv[1] + "/designs.csv")))

@@ -21,10 +21,12 @@
 #include "cli/sweep/sweep_records.h"
 #include "cli/sweep/sweep_runner.h"
 #include "swz/angles.h"
+#include "swz/design_variation.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
 #include "swz/srdf_loader.h"
+#include "swz/urdf_writer.h"
 #include "swz/version.h"
 
 namespace swz::cli {
@@ -243,6 +245,16 @@ int Sweep(const SweepArguments& args) {
     std::snprintf(line, sizeof line, "  best: design %d, cylinder %.4f deg x %.4f m (z %.4f..%.4f m)\n", b,
                   RadToDeg(c.radius_rad), c.height_m(), c.z_min_m, c.z_max_m);
     std::cout << line << "    " << DesignLabel(spec, setup.designs[b]) << "\n";
+    // The best design as URDF + SRDF (+ meshes), to run at full resolution, view, or hand on.
+    const DesignParameters params = ToDesignParameters(spec, setup.designs[b]);
+    const VariedDesign best = VaryDesign(setup.base, params, spec.design.run.slice.mode);
+    if (best.model) {
+      const fs::path urdf = out / "best_design" / ("design_" + std::to_string(b) + ".urdf");
+      std::error_code ec;
+      fs::create_directories(urdf.parent_path(), ec);
+      WriteRobotUrdf(*best.model, urdf.string());
+      std::cout << "  best design's URDF: " << urdf.string() << "\n";
+    }
   }
   std::cout << "  tables: " << (out / "designs.csv").string() << ", " << (out / "curves.csv").string()
             << "\n";
