@@ -12,6 +12,7 @@
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -143,6 +144,52 @@ TEST(RosConsumers, KdlTreeClosesEveryLoopAtTheExportedJointVector) {
       }
     }
     EXPECT_GT(closed, 100);
+  }
+}
+
+TEST(RosConsumers, SrdfHomeIsTheAssembledRobot) {
+  // The SRDF's group_state "home" (what MoveIt shows first) is swz pose's joint vector at the floating
+  // joint's origin, level, branch out; in KDL it closes every loop with the platform at that origin.
+  for (const std::string& robot : kShippedRobots) {
+    SCOPED_TRACE(robot);
+    const RobotModel model = LoadRobot(test::SourcePath(robot));
+    tinyxml2::XMLDocument srdf;
+    ASSERT_EQ(srdf.LoadFile(model.srdf_path.c_str()), tinyxml2::XML_SUCCESS);
+    std::map<std::string, double> home;
+    for (const tinyxml2::XMLElement* state = srdf.RootElement()->FirstChildElement("group_state"); state;
+         state = state->NextSiblingElement("group_state")) {
+      if (std::string(state->Attribute("name")) != "home") continue;
+      for (const tinyxml2::XMLElement* j = state->FirstChildElement("joint"); j;
+           j = j->NextSiblingElement("joint")) {
+        home[j->Attribute("name")] = j->DoubleAttribute("value");
+      }
+    }
+    ASSERT_EQ(home.size(), 6u);
+    const double z_home = model.X_B_PlatformJointOrigin.translation().z();
+    const PoseSolution s = SolvePose(model, {0, 0, z_home}, {Branch::kOut, Branch::kOut, Branch::kOut});
+    ASSERT_TRUE(s.reachable);
+    PoseEvaluator evaluator(model, PoseCheckOptions{});
+    evaluator.SetSlice(z_home);
+    evaluator.SetRadiusBound(0);
+    const nlohmann::json exported = cli::PoseJson(model, s, evaluator.Inspect(0, 0))["urdf_joint_positions"];
+    for (const nlohmann::json& joint : exported["revolute"]) {
+      EXPECT_NEAR(home.at(joint["name"].get<std::string>()), joint["position_rad"].get<double>(), 1e-12)
+          << joint["name"];
+    }
+    const auto& t = exported["floating"]["xyz_m"];
+    EXPECT_LT(std::hypot(t[0].get<double>(), t[1].get<double>(), t[2].get<double>()), 1e-12)
+        << "at home the platform is at the floating joint's origin";
+    KDL::Tree tree;
+    ASSERT_TRUE(kdl_parser::treeFromFile(test::SourcePath(robot), tree));
+    KDL::JntArray q(tree.getNrOfJoints());
+    for (const auto& [name, element] : tree.getSegments()) {
+      const KDL::Joint& joint = element.segment.getJoint();
+      if (joint.getType() != KDL::Joint::None) q(element.q_nr) = home.at(joint.getName());
+    }
+    for (const LegModel& leg : model.legs) {
+      EXPECT_LT((Fk(tree, q, leg.ball_link).p - Fk(tree, q, leg.socket_link).p).Norm(), 1e-12)
+          << leg.ball_link;
+    }
   }
 }
 
