@@ -8,15 +8,21 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli/inspect/pose_json.h"
+#include "swz/cylinders.h"
 #include "swz/error.h"
 #include "swz/kinematics.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
 #include "swz/slice_search.h"
+#include "swz/swz_run.h"
 #include "swz/version.h"
 
 namespace py = pybind11;
@@ -131,6 +137,69 @@ py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string&
   return d;
 }
 
+py::object CylinderDict(const std::optional<SwzCylinder>& c) {
+  if (!c) return py::none();
+  py::dict d;
+  d["radius_rad"] = c->radius_rad;
+  d["z_min_m"] = c->z_min_m;
+  d["z_max_m"] = c->z_max_m;
+  d["height_m"] = c->height_m();
+  d["volume_rad2_m"] = c->volume_rad2_m();
+  return d;
+}
+
+/// A whole run over a heave range, as NumPy arrays per column (one entry per slice, increasing z).
+py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, double z_step_m,
+                    const std::string& mode, double angle_step_rad, double tolerance_rad, bool include_s3,
+                    bool joint_limits, const std::string& collision, int threads) {
+  RunOptions run;
+  run.z_min_m = z_min_m;
+  run.z_max_m = z_max_m;
+  run.z_step_m = z_step_m;
+  run.threads = threads;
+  run.slice.mode = ParseWorkingMode(mode, "mode");
+  run.slice.angle_step_rad = angle_step_rad;
+  run.slice.tolerance_rad = tolerance_rad;
+  run.slice.include_s3 = include_s3;
+  run.slice.joint_limits = joint_limits;
+  run.slice.collision = ParseCollisionBackend(collision, "collision");
+  RunResult result;
+  {
+    py::gil_scoped_release release;
+    result = RunSafeWorkingZone(model, run);
+  }
+  const size_t n = result.slices.size();
+  std::vector<double> z(n), centre(n);
+  std::map<std::string, std::vector<double>> radius, upper;
+  std::map<std::string, std::vector<std::string>> limit;
+  for (size_t k = 0; k < n; ++k) {
+    const SliceResult& r = result.slices[k];
+    z[k] = r.z_m;
+    centre[k] = r.centre_reachable;
+    for (const auto& [name, level] :
+         {std::pair<const char*, const SliceRadius*>{"s1", &r.s1}, {"s2", &r.s2}, {"s3", &r.s3}}) {
+      radius[name].push_back(level->radius_rad);
+      upper[name].push_back(level->upper_rad);
+      limit[name].push_back(LimitKindName(level->limit));
+    }
+  }
+  const auto array = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
+  py::dict d;
+  d["z_m"] = array(z);
+  d["centre_reachable"] = py::array_t<double>(centre.size(), centre.data()).attr("astype")("bool");
+  const char* levels[] = {"s1", "s2", "s3"};
+  for (const char* level : levels) {
+    if (std::string(level) == "s3" && !include_s3) continue;
+    d[("r_" + std::string(level) + "_rad").c_str()] = array(radius[level]);
+    d[("r_" + std::string(level) + "_upper_rad").c_str()] = array(upper[level]);
+    d[(std::string(level) + "_limit").c_str()] = limit[level];
+  }
+  d["largest_volume_cylinder"] = CylinderDict(LargestVolumeCylinder(z, radius[include_s3 ? "s3" : "s2"]));
+  d["pose_evaluations"] = result.pose_evaluations;
+  d["wall_time_s"] = result.wall_time_s;
+  return d;
+}
+
 }  // namespace
 }  // namespace swz
 
@@ -176,4 +245,19 @@ PYBIND11_MODULE(swz, m) {
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
         "The certified radii of one heave slice, as one row of `swz run`: s1, s2, s3 each with the proven "
         "radius_rad, the witness's tilt upper_rad, the limit and the witness pose.");
+  m.def("run_swz", &RunSwzDict, py::arg("robot"), py::arg("z_min_m"), py::arg("z_max_m"),
+        py::arg("z_step_m") = 5e-4, py::arg("mode") = "out", py::arg("angle_step_rad") = kDefaultAngleStepRad,
+        py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
+        py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 0,
+        "The safe working zone over a heave range, as swz run's table: NumPy arrays per column (z_m, "
+        "r_s1_rad, r_s1_upper_rad, ...; limits as lists of names) and the largest-volume cylinder on the "
+        "slices. The GIL is released while it runs.");
+  m.def(
+      "largest_volume_cylinder",
+      [](const std::vector<double>& z_m, const std::vector<double>& radius_rad) {
+        if (z_m.size() != radius_rad.size()) throw InputError("z_m and radius_rad: not of the same length");
+        return CylinderDict(LargestVolumeCylinder(z_m, radius_rad));
+      },
+      py::arg("z_m"), py::arg("radius_rad"),
+      "The cylinder of largest volume under a radius curve (Fig. 5's), or None.");
 }

@@ -6,6 +6,7 @@ import csv
 import math
 import os
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
@@ -85,3 +86,30 @@ def test_bad_input_is_a_value_error_with_the_message(robot):
     with pytest.raises(ValueError, match="tolerance_rad"):
         swz.search_slice(robot, 0.9, tolerance_rad=0)
     assert issubclass(swz.InputError, ValueError)
+
+
+def test_run_swz_is_swz_runs_table_and_fig5_draws_it(robot, tmp_path):
+    out = tmp_path / "run"
+    subprocess.run([CLI, "run", ROBOT, "--z-min", "0.5", "--z-max", "1.0", "--z-step", "0.1", "--out", str(out)],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(out / "slices.csv") as f:
+        rows = list(csv.DictReader(f))
+    table = swz.run_swz(robot, 0.5, 1.0, 0.1)
+    assert len(table["z_m"]) == len(rows) == 6
+    deg = lambda x: f"{math.degrees(x):.6f}"
+    for k, row in enumerate(rows):
+        assert f"{table['z_m'][k]:.6f}" == row["z_m"]
+        for level in ("s1", "s2", "s3"):
+            assert deg(table[f"r_{level}_rad"][k]) == row[f"r_{level}_deg"]
+            assert table[f"{level}_limit"][k] == row[f"{level}_limit"]
+    c = table["largest_volume_cylinder"]
+    inside = [r for z, r in zip(table["z_m"], table["r_s3_rad"]) if c["z_min_m"] - 1e-12 <= z <= c["z_max_m"] + 1e-12]
+    assert c["radius_rad"] == min(inside)  # its radius is the smallest slice radius it spans
+    full = math.pi * min(table["r_s3_rad"]) ** 2 * (table["z_m"][-1] - table["z_m"][0])
+    assert c["volume_rad2_m"] >= full - 1e-15  # at least the cylinder over all slices
+    assert swz.largest_volume_cylinder(list(table["z_m"]), list(table["r_s3_rad"])) == c
+    # examples/fig5.py, coarse: it runs and writes the figure.
+    png = tmp_path / "fig5.png"
+    subprocess.run([sys.executable, os.path.join(ROOT, "examples", "fig5.py"), "0.05", str(png)], check=True,
+                   cwd=ROOT, env={**os.environ, "MPLBACKEND": "Agg"})
+    assert png.stat().st_size > 10000
