@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <string>
 
@@ -50,6 +51,7 @@ bool WriteAll(int fd, const void* data, std::size_t size) {
 #ifdef __linux__
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // dies with swz
 #endif
+  ::setenv("LIBC_FATAL_STDERR_", "1", 1);  // glibc's fatal messages to stderr (the scratch file), not the tty
   ChildStatus status = ChildStatus::kOtherError;
   std::string message;
   TriangleSoup soup;
@@ -102,6 +104,34 @@ std::size_t ReadUntil(int fd, void* data, std::size_t size, std::chrono::steady_
   return done;
 }
 
+/// What the child wrote to its standard error, for the message: the first line naming an error (a
+/// sanitizer's report, glibc's "free(): invalid pointer"), else the last line; "" when nothing.
+std::string ChildStderrLine(std::FILE* err) {
+  if (err == nullptr) return "";
+  std::rewind(err);
+  std::string text(1 << 16, '\0');
+  text.resize(std::fread(text.data(), 1, text.size(), err));
+  std::string first_error, last;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) continue;
+    last = line;
+    if (first_error.empty() &&
+        (line.find("ERROR") != std::string::npos || line.find("error") != std::string::npos ||
+         line.find("(): ") != std::string::npos)) {
+      first_error = line;
+    }
+  }
+  std::string line = first_error.empty() ? last : first_error;
+  if (line.size() > 200) line = line.substr(0, 200) + "...";
+  return line;
+}
+
 std::string SignalName(int signal) {
   const char* abbreviation = sigabbrev_np(signal);
   return abbreviation ? std::string("SIG") + abbreviation : "signal " + std::to_string(signal);
@@ -129,6 +159,9 @@ TriangleSoup ReadTrianglesInChild(const std::string& path, const std::function<T
   };
   int fds[2];
   if (::pipe(fds) != 0) throw refuse(std::string("no pipe for the mesh reader: ") + std::strerror(errno));
+  // The child's standard error goes to a scratch file, so that what a dying reader prints (glibc's
+  // "free(): invalid pointer", a sanitizer's report) ends up in the one-line message, not on swz's.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> child_stderr(std::tmpfile(), &std::fclose);
   const pid_t child = ::fork();
   if (child < 0) {
     const int error = errno;
@@ -138,6 +171,7 @@ TriangleSoup ReadTrianglesInChild(const std::string& path, const std::function<T
   }
   if (child == 0) {
     ::close(fds[0]);
+    if (child_stderr) ::dup2(::fileno(child_stderr.get()), STDERR_FILENO);
     RunChild(fds[1], read);
   }
   ::close(fds[1]);
@@ -172,12 +206,17 @@ TriangleSoup ReadTrianglesInChild(const std::string& path, const std::function<T
     throw refuse(std::string("the mesh reader did not finish in ") + seconds +
                  " s; SWZ_MESH_READ_TIMEOUT_S sets the limit");
   }
-  if (WIFSIGNALED(wait_status)) throw refuse("the mesh reader crashed: " + SignalName(WTERMSIG(wait_status)));
+  const std::string said = ChildStderrLine(child_stderr.get());
+  const std::string detail = said.empty() ? "" : ": " + said;
+  if (WIFSIGNALED(wait_status)) {
+    throw refuse("the mesh reader crashed: " + SignalName(WTERMSIG(wait_status)) + detail);
+  }
   if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) != 0 || !complete) {
     throw refuse("the mesh reader failed" +
                  (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) != 0
                       ? " with exit code " + std::to_string(WEXITSTATUS(wait_status))
-                      : std::string()));
+                      : std::string()) +
+                 detail);
   }
   if (status == ChildStatus::kInputError) throw InputError(message);
   if (status == ChildStatus::kOtherError) throw refuse(message);

@@ -64,8 +64,14 @@ std::uint64_t UnsignedAttribute(const tinyxml2::XMLElement& e, const char* name,
   errno = 0;
   const unsigned long long value = std::strtoull(text, &end, 10);
   if (end == text || *end != '\0' || errno == ERANGE || text[0] == '-') {
+    std::string shown;  // printable, and short: the message is one line
+    for (const char* c = text; *c != '\0' && shown.size() < 40; ++c) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(*c));
+      shown += std::isprint(static_cast<unsigned char>(*c)) ? std::string(1, *c) : std::string(hex);
+    }
     throw InputError(path + ":" + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> " + name + "=\"" +
-                     text + "\" is not a non-negative integer");
+                     shown + "\" is not a non-negative integer");
   }
   return value;
 }

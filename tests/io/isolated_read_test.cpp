@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -70,13 +71,13 @@ TEST(IsolatedRead, EveryWayTheReaderCanFailIsOneInputError) {
             30);
       },
       // (Under AddressSanitizer its SEGV handler reports the crash and exits with 1.)
-      "^c\\.dae: cannot read mesh \\(the mesh reader (crashed: SIGSEGV|failed with exit code 1)\\)$"));
+      "^c\\.dae: cannot read mesh \\(the mesh reader (crashed: SIGSEGV|failed with exit code 1)(: .*)?\\)$"));
   EXPECT_TRUE(test::ThrowsInputError(
       [] {
         ReadTrianglesInChild(
             "d.ply", []() -> TriangleSoup { std::abort(); }, 30);
       },
-      "^d\\.ply: cannot read mesh \\(the mesh reader crashed: SIGABRT\\)$"));
+      "^d\\.ply: cannot read mesh \\(the mesh reader crashed: SIGABRT(: .*)?\\)$"));
   EXPECT_TRUE(test::ThrowsInputError(
       [] {
         ReadTrianglesInChild(
@@ -98,6 +99,19 @@ TEST(IsolatedRead, EveryWayTheReaderCanFailIsOneInputError) {
       "^f\\.ply: cannot read mesh \\(the mesh reader did not finish in 0\\.3 s; SWZ_MESH_READ_TIMEOUT_S "
       "sets"));
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  // What a dying reader prints (glibc: "free(): invalid pointer") is in the message, not on swz's stderr.
+  EXPECT_TRUE(test::ThrowsInputError(
+      [] {
+        ReadTrianglesInChild(
+            "h.ply",
+            []() -> TriangleSoup {
+              std::fputs("some progress\nfree(): invalid pointer\n", stderr);
+              std::fflush(stderr);
+              std::abort();
+            },
+            30);
+      },
+      "^h\\.ply: cannot read mesh \\(the mesh reader crashed: SIGABRT: free\\(\\): invalid pointer\\)$"));
   // And the caller goes on: the next read works.
   EXPECT_EQ(ReadTrianglesInChild(
                 "g.stl", [] { return TriangleSoup(2); }, 30)

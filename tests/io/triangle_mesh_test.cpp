@@ -248,9 +248,10 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
   }
   // (What the reader does with it depends on the allocator: glibc aborts, under AddressSanitizer it
   // reports the bad free, or the free goes unnoticed and the reader fails later; each is one line.)
-  EXPECT_TRUE(test::ThrowsInputError([&] { LoadTriangleMesh(Path("bad_free.ply")); },
-                                     "^.*bad_free\\.ply: cannot read mesh \\((the mesh reader crashed: "
-                                     "SIG[A-Z]+|the mesh reader failed with exit code 1|assimp: .*)\\)$"));
+  EXPECT_TRUE(test::ThrowsInputError(
+      [&] { LoadTriangleMesh(Path("bad_free.ply")); },
+      "^.*bad_free\\.ply: cannot read mesh \\((the mesh reader crashed: "
+      "SIG[A-Z]+(: .*)?|the mesh reader failed with exit code 1(: .*)?|assimp: .*)\\)$"));
 }
 
 TEST_F(MeshFiles, ColladaAccessorsStayInsideTheirArrays) {
