@@ -128,7 +128,7 @@ std::string ChildStderrLine(std::FILE* err) {
     }
   }
   std::string line = first_error.empty() ? last : first_error;
-  if (line.size() > 200) line = line.substr(0, 200) + "...";
+  if (line.size() > 200) line.replace(200, std::string::npos, "...");
   return line;
 }
 
