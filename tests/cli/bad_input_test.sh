@@ -79,9 +79,10 @@ w("deep_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 w("deep_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 2, "parameters": '
                     + nested("[", "]", 100000) + "}\n")
 w("overflow_spec.json", '{"robot": "../robots/3rrs_iztech.urdf", "samples": 1e400}\n')
-# Meshes that assimp 5.2 does not survive (fuzz findings; the seed's first byte picks the format): an
-# accessor past its array (checked before assimp), a PLY header that makes assimp free() what it did not
-# allocate (the reader's child process dies; glibc aborts it).
+# A mesh that assimp 5.2 does not survive (a fuzz finding): an accessor past its array, checked before
+# assimp. (The PLY that makes assimp free() what it did not allocate is not a row here: what follows
+# depends on the allocator, glibc aborts the reader's child, AddressSanitizer's may not notice;
+# MeshFiles.UnreadableFilesNameThePath takes it in every build.)
 tetra = ('<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">'
          '<library_geometries><geometry id="g"><mesh><source id="p">'
          '<float_array id="pa" count="12">0 0 0 1 0 0 0 1 0 0 0 1</float_array><technique_common>'
@@ -92,8 +93,7 @@ tetra = ('<?xml version="1.0"?><COLLADA xmlns="http://www.collada.org/2005/11/CO
          '</library_geometries><library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/>'
          '</node></visual_scene></library_visual_scenes><scene><instance_visual_scene url="#s"/></scene></COLLADA>\n')
 w("accessor.dae", tetra)
-open("in/bad_free.ply", "wb").write(open(sys.argv[2] + "/tests/fuzz/corpus/mesh_reader/regression_ply_bad_free", "rb").read()[1:])
-for name in ("accessor.dae", "bad_free.ply"):
+for name in ("accessor.dae",):
     w(name.split(".")[0] + "_mesh.urdf",
       u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
                 '<geometry><mesh filename="%s"/></geometry>\n    </collision>' % name, 1))
@@ -162,7 +162,6 @@ bad URDF "33 MiB" run in/big.urdf
 bad "URDF (mesh)" "collision mesh file missing" run in/missing_mesh.urdf
 bad "URDF (mesh)" "COLLADA mesh nested 50,000 deep" run in/deep_mesh.urdf
 bad "URDF (mesh)" "COLLADA accessor reading past its array (crashed assimp)" run in/accessor_mesh.urdf
-bad "URDF (mesh)" "PLY that makes assimp's reader crash (a bad free)" run in/bad_free_mesh.urdf
 bad "URDF (mesh)" "a mesh of 3 million triangles without --yes" run in/huge_mesh.urdf
 bad "URDF (mesh)" "the same mesh for swz pose without --yes" pose in/huge_mesh.urdf --z 0.9
 bad "URDF (swz pose)" "missing file" pose in/nowhere.urdf --z 0.9
