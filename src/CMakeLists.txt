@@ -97,6 +97,7 @@ add_executable(swz_cli
   cli/inspect/cmd_compare.cpp
   cli/inspect/cmd_collision_list.cpp
   cli/inspect/cmd_pack.cpp
+  cli/inspect/cmd_design.cpp
 )
 # MPI only in the command line, only in one file: sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
 if(SWZ_WITH_MPI)

@@ -27,5 +27,7 @@ std::function<int()> AddPathCommand(CLI::App& app);
 std::function<int()> AddPackCommand(CLI::App& app);
 /// Registers `swz sweep`.
 std::function<int()> AddSweepCommand(CLI::App& app);
+/// Registers `swz design`.
+std::function<int()> AddDesignCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -24,6 +24,7 @@ int Main(int argc, char** argv) {
   const auto path = swz::cli::AddPathCommand(app);
   const auto pack = swz::cli::AddPackCommand(app);
   const auto sweep = swz::cli::AddSweepCommand(app);
+  const auto design = swz::cli::AddDesignCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -43,6 +44,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("compare")) return compare();
     if (app.got_subcommand("path")) return path();
     if (app.got_subcommand("pack")) return pack();
+    if (app.got_subcommand("design")) return design();
     if (app.got_subcommand("sweep")) return sweep();
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";

@@ -213,6 +213,7 @@ void WriteRobotUrdf(const RobotModel& model, const std::string& urdf_path) {
   Writer writer(model, urdf);
   const std::string urdf_text = writer.Urdf();
   std::error_code ec;
+  if (urdf.has_parent_path()) fs::create_directories(urdf.parent_path(), ec);
   if (!writer.meshes().empty()) fs::create_directories(urdf.parent_path() / "meshes", ec);
   for (const auto& [path, mesh] : writer.meshes()) {
     if (mesh == nullptr || !WriteStl(*mesh, path))

@@ -181,6 +181,21 @@ for p in d["collision_pairs"]:
         per_socket[b] = per_socket.get(b, 0) + 1
 assert per_socket == {"platform_socket1": 2, "platform_socket2": 2, "platform_socket3": 2}, per_socket
 PY
+# swz design: the base robot with a new platform radius, as a robot of its own that swz runs.
+"$swz" design --a 0.5 --l 750mm --out "$tmp/design/d.urdf" > /dev/null
+check "swz design writes a URDF and SRDF" '[ $? -eq 0 ] && [ -s "$tmp/design/d.urdf" ] && [ -s "$tmp/design/d.srdf" ]'
+python3 - "$tmp/design/d.urdf" <<'PY' && pass || fail "swz design: the written robot has a = 0.5 m"
+import math, sys, xml.etree.ElementTree as ET
+for j in ET.parse(sys.argv[1]).getroot().iter("joint"):
+    if j.find("child").get("link").startswith("platform_socket"):
+        x = [float(v) for v in j.find("origin").get("xyz").split()]
+        assert abs(math.hypot(x[0], x[1]) - 0.5) < 1e-12, x
+PY
+"$swz" run "$tmp/design/d.urdf" --z-min 0.9 --z-max 0.9 --angle-step 1 --out "$tmp/design/run" > /dev/null
+check "swz run on the written design" '[ $? -eq 0 ] && [ -s "$tmp/design/run/slices.csv" ]'
+"$swz" design --a -1 --out "$tmp/design/bad.urdf" 2> "$tmp/design_err.txt" > /dev/null
+check "swz design refuses an impossible design in one line, writing nothing" \
+  '[ $? -eq 2 ] && [ "$(wc -l < "$tmp/design_err.txt")" -eq 1 ] && grep -q "a_m = -1" "$tmp/design_err.txt" && [ ! -e "$tmp/design/bad.urdf" ]'
 # The default robot from any folder (found in the source tree or PREFIX/share/swz, not only ./robots).
 mkdir -p "$tmp/elsewhere"
 (cd "$tmp/elsewhere" && "$swz" pose --z 0.9 > pose.json)

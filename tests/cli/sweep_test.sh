@@ -49,6 +49,10 @@ for c, r in zip(curves, run):
     assert [c[k] for k in ("z_m", "r_s1_deg", "r_s2_deg", "r_s3_deg", "s3_limit")] == \
            [r[k] for k in ("z_m", "r_s1_deg", "r_s2_deg", "r_s3_deg", "s3_limit")], (c, r)
 PY
+# swz design --sweep DIR --id N writes the same robot (all but the comment naming the base's path).
+"$swz" design --sweep "$tmp/ref" --id "$best" --out "$tmp/design_cmd/d.urdf" > /dev/null 2>&1
+check "swz design --sweep --id writes the sweep's best design" \
+  '[ $? -eq 0 ] && cmp -s <(tail -n +3 "$tmp/design_cmd/d.urdf") <(tail -n +3 "$tmp/ref/best_design/design_$best.urdf") && cmp -s "$tmp/design_cmd/d.srdf" "$tmp/ref/best_design/design_$best.srdf"'
 python3 - "$tmp/ref" <<'PY' && pass || fail "designs.csv / curves.csv content"
 import csv, sys
 d = list(csv.DictReader(open(sys.argv[1] + "/designs.csv")))

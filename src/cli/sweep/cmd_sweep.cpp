@@ -124,7 +124,7 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
   const RunOptions& run = s.spec.design.run;
   return {
       {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
-      {"spec", s.spec.spec_path},
+      {"spec", std::filesystem::absolute(s.spec.spec_path).lexically_normal().string()},
       {"robot", s.spec.robot_path},
       {"srdf", s.base.srdf_path},
       {"fingerprint", s.spec.fingerprint},

@@ -1,0 +1,129 @@
+// swz design: one design as a robot of its own (URDF + SRDF + meshes, swz/urdf_writer.h), given by its
+// parameters on a base robot or by its id in a sweep's folder, mapped exactly as the sweep maps it.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/data_folders.h"
+#include "cli/sweep/sweep_spec.h"
+#include "swz/design_variation.h"
+#include "swz/error.h"
+#include "swz/robot_loader.h"
+#include "swz/units.h"
+#include "swz/urdf_writer.h"
+
+namespace swz::cli {
+namespace {
+
+struct DesignArguments {
+  std::string robot = kDefaultRobot;
+  std::string srdf;
+  std::string a, b, l, r, cone;  ///< Lengths / angle with unit suffixes; empty: the base's.
+  double section_scale = 0;      ///< 0: the base's.
+  std::string cone_axis = "reaim";
+  std::string branch = "out";
+  std::string sweep_dir;
+  int id = -1;
+  std::string out;
+  bool yes = false;
+};
+
+int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
+  RobotModel base;
+  DesignParameters params;
+  WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
+  if (!args.sweep_dir.empty()) {
+    for (const char* option :
+         {"--a", "--b", "--l", "--r", "--cone", "--section-scale", "--cone-axis", "--branch"}) {
+      if (cmd.count(option) > 0)
+        throw InputError(std::string(option) + ": not with --sweep (the sweep's spec says it)");
+    }
+    if (args.id < 0) throw InputError("--id: a design id of the sweep is needed with --sweep");
+    const std::string summary_path = args.sweep_dir + "/summary.json";
+    std::ifstream in(summary_path);
+    if (!in) throw InputError(summary_path + ": cannot read file (a finished swz sweep's folder?)");
+    nlohmann::json summary;
+    try {
+      summary = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(summary_path + ": not JSON");
+    }
+    if (!summary.contains("spec") || !summary["spec"].is_string())
+      throw InputError(summary_path + ": no \"spec\"");
+    // The spec as the sweep named it: absolute, or relative to where the sweep ran (the folder above its
+    // output folder, or the working directory).
+    std::filesystem::path spec_path = summary["spec"].get<std::string>();
+    if (spec_path.is_relative() && !std::filesystem::exists(spec_path)) {
+      const std::filesystem::path beside = std::filesystem::path(args.sweep_dir).parent_path() / spec_path;
+      if (std::filesystem::exists(beside)) spec_path = beside;
+    }
+    const SweepSpec spec = LoadSweepSpec(spec_path.string());
+    const std::vector<SweepDesign> designs = SweepDesigns(spec);
+    if (args.id >= static_cast<int>(designs.size())) {
+      throw InputError("--id " + std::to_string(args.id) + ": the sweep has designs 0.." +
+                       std::to_string(designs.size() - 1));
+    }
+    base = LoadRobot(spec.robot_path, spec.srdf_path, {args.yes});
+    params = ToDesignParameters(spec, designs[args.id]);
+    mode = spec.design.run.slice.mode;
+  } else {
+    base = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+    if (!args.a.empty()) params.platform_radius_m = ParseLength(args.a, "--a");
+    if (!args.b.empty()) params.base_radius_m = ParseLength(args.b, "--b");
+    if (!args.l.empty()) params.active_length_m = ParseLength(args.l, "--l");
+    if (!args.r.empty()) params.passive_length_m = ParseLength(args.r, "--r");
+    if (!args.cone.empty()) params.ball_max_tilt_rad = ParseAngle(args.cone, "--cone");
+    if (cmd.count("--section-scale") > 0) params.link_section_scale = args.section_scale;
+    if (args.cone_axis == "fixed") {
+      params.cone_axis = ConeAxis::kFixed;
+    } else if (args.cone_axis != "reaim") {
+      throw InputError("--cone-axis: must be reaim or fixed, not '" + args.cone_axis + "'");
+    }
+  }
+  const VariedDesign design = VaryDesign(base, params, mode);
+  if (!design.model) throw InputError("the design cannot be built: " + design.error.reason);
+  WriteRobotUrdf(*design.model, args.out);
+  std::cout << "swz design: " << args.out << " (its SRDF beside it"
+            << (std::filesystem::exists(std::filesystem::path(args.out).parent_path() / "meshes")
+                    ? ", meshes/"
+                    : "")
+            << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddDesignCommand(CLI::App& app) {
+  auto args = std::make_shared<DesignArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "design",
+      "Write one design as a robot of its own (URDF + SRDF + meshes): the base robot with new a, b, l, r, "
+      "cones "
+      "or sections, or design --id of a sweep's folder, mapped as swz sweep maps it (docs/sweeps.md).");
+  cmd->add_option("robot", args->robot, "Base robot URDF file")->capture_default_str();
+  cmd->add_option("--srdf", args->srdf, "SRDF file (default: the URDF's name with .srdf, if present)");
+  cmd->add_option("--a", args->a, "Platform radius a (m; unit suffixes)");
+  cmd->add_option("--b", args->b, "Base radius b (m)");
+  cmd->add_option("--l", args->l, "Active link length l (m)");
+  cmd->add_option("--r", args->r, "Passive link length r (m)");
+  cmd->add_option("--cone", args->cone, "Ball joint cone half-angle (deg; unit suffixes)");
+  cmd->add_option("--section-scale", args->section_scale, "Links' section scale (1: unchanged)");
+  cmd->add_option("--cone-axis", args->cone_axis,
+                  "reaim (socket frames re-aimed at the design's home) or fixed")
+      ->capture_default_str();
+  cmd->add_option("--branch", args->branch, "Working mode whose home pose re-aims the cones")
+      ->capture_default_str();
+  cmd->add_option("--sweep", args->sweep_dir, "A finished swz sweep's output folder (with --id)");
+  cmd->add_option("--id", args->id, "The design's id in that sweep (designs.csv)");
+  cmd->add_option("--out", args->out, "The URDF to write (the SRDF and meshes/ go beside it)")->required();
+  cmd->add_flag("--yes", args->yes, "Load meshes above the size limit");
+  return [args, cmd] { return RunDesign(*args, *cmd); };
+}
+
+}  // namespace swz::cli
