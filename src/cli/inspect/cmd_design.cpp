@@ -1,7 +1,6 @@
 // swz design: one design as a robot of its own (URDF + SRDF + meshes, swz/urdf_writer.h), given by its
 // parameters on a base robot or by its id in a sweep's folder, mapped exactly as the sweep maps it.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -46,14 +45,7 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
     }
     if (args.id < 0) throw InputError("--id: a design id of the sweep is needed with --sweep");
     const std::string summary_path = args.sweep_dir + "/summary.json";
-    std::ifstream in(summary_path);
-    if (!in) throw InputError(summary_path + ": cannot read file (a finished swz sweep's folder?)");
-    nlohmann::json summary;
-    try {
-      summary = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(summary_path + ": not JSON");
-    }
+    const nlohmann::json summary = ReadJsonFile(summary_path);
     if (!summary.contains("spec") || !summary["spec"].is_string())
       throw InputError(summary_path + ": no \"spec\"");
     // The spec as the sweep named it: absolute, or relative to where the sweep ran (the folder above its

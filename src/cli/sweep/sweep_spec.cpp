@@ -161,18 +161,21 @@ const std::vector<std::string>& SweepParameterKeys() {
   return keys;
 }
 
-SweepSpec LoadSweepSpec(const std::string& path) {
+json ReadJsonFile(const std::string& path) {
   CheckFileSize(path, kJsonLimits);
   const std::string text = ReadFile(path);
   CheckJsonLimits(text, path, kJsonLimits);
-  json root;
   try {
-    root = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number such as 1e400
     std::string what = e.what();
     for (char& c : what) c = c == '\n' ? ' ' : c;
     throw InputError(path + ": not valid JSON: " + what);
   }
+}
+
+SweepSpec LoadSweepSpec(const std::string& path) {
+  const json root = ReadJsonFile(path);
   const Reader top(path, root, "");
   top.OnlyKeys({"robot", "srdf", "parameters", "samples", "seed", "resolution", "branch", "collision",
                 "method", "skip_s3", "cylinder_height_m", "cone_axis"});

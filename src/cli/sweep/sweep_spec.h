@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "swz/design_evaluation.h"
 
 namespace swz::cli {
@@ -36,6 +38,11 @@ const std::vector<std::string>& SweepParameterKeys();
 
 /// Reads and checks a spec. @throws InputError, one line "FILE: key 'a.b': reason".
 SweepSpec LoadSweepSpec(const std::string& path);
+
+/// A JSON file (a spec, a sweep's summary.json) within the input limits (kJsonLimits: size and nesting
+/// checked before the parser sees it). @throws InputError "PATH: cannot read file", a limit, or
+/// "PATH: not valid JSON: ...".
+nlohmann::json ReadJsonFile(const std::string& path);
 
 /// One design: its id (0-based) and the value of each spec parameter (same order, spec units).
 struct SweepDesign {
