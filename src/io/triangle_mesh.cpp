@@ -22,6 +22,7 @@
 
 #include "collision/convex_hull.h"
 #include "collision/position_hash.h"
+#include "io/file_extension.h"
 #include "io/input_limits.h"
 #include "io/isolated_read.h"
 #include "swz/angles.h"
@@ -31,10 +32,7 @@ namespace swz {
 namespace {
 
 bool IsCollada(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".dae";
+  return LowercaseExtension(path) == ".dae";
 }
 
 /// Calls `visit` on every element of `doc` in document order, without recursion.
@@ -500,9 +498,7 @@ std::size_t EstimateMeshTriangles(const std::string& path) {
   if (ec) return 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) return 0;
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = LowercaseExtension(path);
   if (extension == ".stl") {
     char header[84] = {};
     in.read(header, sizeof header);

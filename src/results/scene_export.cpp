@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "io/file_extension.h"
 #include "results/gltf_extras.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -92,9 +92,7 @@ aiColor4D BodyColour(int body, bool interfering) {
 }
 
 const char* FormatId(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = LowercaseExtension(path);
   if (ext == ".gltf") return "gltf2";
   if (ext == ".glb") return "glb2";
   if (ext == ".obj") return "obj";
