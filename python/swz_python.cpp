@@ -84,12 +84,7 @@ py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad
   options.mode = ParseWorkingMode(mode, "mode");
   options.collision = ParseCollisionBackend(collision, "collision");
   options.joint_limits = joint_limits;
-  PoseEvaluator evaluator(model, options);
-  evaluator.SetSlice(z_m);
-  evaluator.SetRadiusBound(std::hypot(alpha_rad, beta_rad));
-  const PoseMargins margins = evaluator.Inspect(alpha_rad, beta_rad);
-  const nlohmann::json report =
-      cli::PoseJson(model, SolvePose(model, {alpha_rad, beta_rad, z_m}, options.mode), margins);
+  const nlohmann::json report = cli::PoseReport(model, {alpha_rad, beta_rad, z_m}, options);
   return py::module_::import("json").attr("loads")(report.dump());
 }
 

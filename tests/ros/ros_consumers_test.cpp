@@ -111,16 +111,12 @@ TEST(RosConsumers, KdlTreeClosesEveryLoopAtTheExportedJointVector) {
     for (const WorkingMode& mode : test::AllWorkingModes()) {
       PoseCheckOptions options;
       options.mode = mode;
-      PoseEvaluator evaluator(model, options);
       for (int k = 0; k < 20; ++k) {
         const double tilt = DegToRad(25) * std::sqrt(unit(rng)), w = 2 * kPi * unit(rng);
         const PlatformPose x{tilt * std::cos(w), tilt * std::sin(w), 0.4 + 0.9 * unit(rng)};
         const PoseSolution s = SolvePose(model, x, mode);
         if (!s.reachable) continue;
-        evaluator.SetSlice(x.z_m);
-        evaluator.SetRadiusBound(tilt);
-        const nlohmann::json exported =
-            cli::PoseJson(model, s, evaluator.Inspect(x.alpha_rad, x.beta_rad))["urdf_joint_positions"];
+        const nlohmann::json exported = cli::PoseReport(model, x, options)["urdf_joint_positions"];
         KDL::JntArray q(tree.getNrOfJoints());
         for (const nlohmann::json& joint : exported["revolute"]) {
           q(q_index.at(joint["name"].get<std::string>())) = joint["position_rad"].get<double>();
@@ -168,10 +164,8 @@ TEST(RosConsumers, SrdfHomeIsTheAssembledRobot) {
     const double z_home = model.X_B_PlatformJointOrigin.translation().z();
     const PoseSolution s = SolvePose(model, {0, 0, z_home}, {Branch::kOut, Branch::kOut, Branch::kOut});
     ASSERT_TRUE(s.reachable);
-    PoseEvaluator evaluator(model, PoseCheckOptions{});
-    evaluator.SetSlice(z_home);
-    evaluator.SetRadiusBound(0);
-    const nlohmann::json exported = cli::PoseJson(model, s, evaluator.Inspect(0, 0))["urdf_joint_positions"];
+    const nlohmann::json exported =
+        cli::PoseReport(model, {0, 0, z_home}, PoseCheckOptions{})["urdf_joint_positions"];
     for (const nlohmann::json& joint : exported["revolute"]) {
       EXPECT_NEAR(home.at(joint["name"].get<std::string>()), joint["position_rad"].get<double>(), 1e-12)
           << joint["name"];

@@ -37,11 +37,8 @@ int RunPose(const PoseArguments& args) {
   PoseCheckOptions check;
   check.mode = mode;
   check.collision = CollisionBackend::kBoth;  // the report shows both methods on every pair
-  PoseEvaluator evaluator(model, check);
-  evaluator.SetSlice(pose.z_m);
-  evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
-  const PoseMargins margins = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
-  const nlohmann::json report = PoseJson(model, solution, margins);
+  PoseMargins margins;
+  const nlohmann::json report = PoseReport(model, pose, check, &margins);
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.

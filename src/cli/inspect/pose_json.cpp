@@ -1,6 +1,7 @@
 #include "cli/inspect/pose_json.h"
 
 #include <cmath>
+#include <utility>
 
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -182,6 +183,17 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   j["joints_within_limits"] = margins.joints_within_limits;
   j["S3"] = (margins.interference_free && margins.joints_within_limits) ? 0 : 1;
   return j;
+}
+
+nlohmann::json PoseReport(const RobotModel& model, const PlatformPose& pose, const PoseCheckOptions& options,
+                          PoseMargins* margins) {
+  PoseEvaluator evaluator(model, options);
+  evaluator.SetSlice(pose.z_m);
+  evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
+  PoseMargins inspected = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
+  nlohmann::json report = PoseJson(model, SolvePose(model, pose, options.mode), inspected);
+  if (margins) *margins = std::move(inspected);
+  return report;
 }
 
 }  // namespace swz::cli

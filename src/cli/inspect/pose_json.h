@@ -12,4 +12,10 @@ namespace swz::cli {
 /// PoseEvaluator::Inspect of the same pose: the verdict, the joint limits and every pair come from it.
 nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& solution, const PoseMargins& margins);
 
+/// The report of `swz pose` for `pose`: solved on `options.mode`, inspected by a PoseEvaluator with
+/// `options` on the pose's slice (radius bound: the pose's tilt), then PoseJson. `margins`, when given,
+/// receives the inspection (e.g. to colour the interfering shapes).
+nlohmann::json PoseReport(const RobotModel& model, const PlatformPose& pose, const PoseCheckOptions& options,
+                          PoseMargins* margins = nullptr);
+
 }  // namespace swz::cli
