@@ -203,9 +203,16 @@ TEST(PoseMargins, JointMarginsMoveNoFasterThanTheirRateBounds) {
   int checked = 0;
   std::array<double, 3> worst_ratio{};  // by JointKind: the largest observed rate / bound
   for (const WorkingMode& mode : test::AllWorkingModes()) {
-    for (int k = 0; k < 300; ++k) {
-      const double radius = DegToRad(40) * std::sqrt(unit(rng)), omega = 2 * kPi * unit(rng);
-      const double heading = 2 * kPi * unit(rng), z = 0.3 + 1.1 * unit(rng);
+    for (int k = 0; k < 312; ++k) {
+      double radius = DegToRad(40) * std::sqrt(unit(rng)), omega = 2 * kPi * unit(rng);
+      const double heading = 2 * kPi * unit(rng);
+      double z = 0.3 + 1.1 * unit(rng);
+      if (k >= 300) {  // degenerate poses too: level, alpha = 0, beta = 0, alpha = beta, at three heights
+        const int d = k - 300;
+        radius = d % 4 == 0 ? 0.0 : DegToRad(15);
+        omega = (d % 4) * 0.5 * kPi - (d % 4 == 3 ? 0.25 * kPi + kPi : 0.0);
+        z = 0.5 + 0.35 * (d / 4);
+      }
       const PlatformPose x{radius * std::cos(omega), radius * std::sin(omega), z};
       const double da = h * std::cos(heading), db = h * std::sin(heading);
       const std::array<PlatformPose, 4> around = {PlatformPose{x.alpha_rad + da, x.beta_rad + db, z},
