@@ -18,6 +18,7 @@ add_library(swz
   kinematics/link_poses.cpp
   kinematics/joint_limits.cpp
   kinematics/motion_bounds.cpp
+  kinematics/cell_enclosure.cpp
   kinematics/heave_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
@@ -30,6 +31,7 @@ add_library(swz
   search/slice_search.cpp
   search/ray_march.cpp
   search/search_cover.cpp
+  search/cell_proof.cpp
   search/heave_proofs.cpp
   search/search_rays.cpp
   search/search_scan.cpp

@@ -22,6 +22,7 @@ add_executable(swz_tests
   kinematics/singularity_test.cpp
   kinematics/motion_bounds_test.cpp
   kinematics/interval_test.cpp
+  kinematics/cell_enclosure_test.cpp
   kinematics/numerics_test.cpp
   collision/interference_test.cpp
   collision/mesh_interference_test.cpp

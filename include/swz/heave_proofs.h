@@ -16,13 +16,17 @@
 namespace swz {
 
 /// The largest radius (rad) at most `radius_rad` such that every pose with tilt sqrt(alpha^2 + beta^2) at
-/// most it and heave in [z_lo_m, z_hi_m] is proven to satisfy `level`: polar cells over the disk, each
-/// proven by the verdict at its centre (heave at the interval's middle, half-extent its half-height),
-/// refined down to cells of `floor_rad`; the radius is lowered to the inner edge of the nearest cell left
-/// unproven (a failing centre or a cell at the floor). 0 when the axis itself cannot be proven.
-/// Preconditions: z_lo_m <= z_hi_m, radius_rad >= 0, floor_rad > 0. Uses and resets the evaluator's slice.
+/// most it and heave in [z_lo_m, z_hi_m] is proven to satisfy `level`: cells in (tilt, direction, heave)
+/// over the cylinder, each proven by the verdict at its centre (heave at the cell's middle, half-extent its
+/// half-height) or by its enclosures (search/cell_proof.h); an unproven cell is split in heave when the
+/// heave is what is missing (at the tilt floor, or when its centre's safe disk at its own heave would
+/// contain it), down to heave ranges of `heave_floor_m` (<= 0: a 64th of the range), else in tilt down to
+/// cells of `floor_rad`; the radius is lowered to the inner edge of the nearest cell left unproven (a
+/// failing centre or a cell at both floors). 0 when the axis itself cannot be proven. The S2 reference
+/// is the centre of the middle heave. Preconditions: z_lo_m <= z_hi_m, radius_rad >= 0, floor_rad > 0.
+/// Uses and resets the evaluator's slice.
 double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
-                          double radius_rad, double floor_rad);
+                          double radius_rad, double floor_rad, double heave_floor_m = 0);
 
 /// A cylinder of the run table whose radius is proven for every heave of its z range.
 struct CertifiedCylinder {
@@ -35,9 +39,10 @@ struct CertifiedCylinder {
 };
 
 /// Proves `cylinder` (found on the slices z_m[first..last] of a run with `options`) between its slices:
-/// each interval [z_m[k], z_m[k + 1]] is proven at the cylinder's radius by ProveDiskOverHeave (floor
-/// options.tolerance_rad / 64) at `level`, and the radius becomes the smallest result. The same for any
-/// thread count (each interval is proven independently). `speeds` may be null.
+/// blocks of 32 intervals [z_m[k], z_m[k + 1]] are proven at the cylinder's radius by ProveDiskOverHeave
+/// (floor options.tolerance_rad / 64, heave floor a 64th of an interval) at `level`, a block that falls
+/// short interval by interval, and the radius becomes the smallest result. The same for any thread count
+/// (the blocks are fixed by the cylinder's first slice and proven independently). `speeds` may be null.
 CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
                                   const PlatformSpeedTable* speeds, ConstraintLevel level,
                                   const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads);

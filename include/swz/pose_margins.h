@@ -153,6 +153,11 @@ class PoseEvaluator {
   /// The centre's first failing leg (0-based; -1 when the centre is reachable).
   int centre_failing_leg() const { return centre_failing_leg_; }
 
+  /// Moves the heave (m) of the poses that follow, keeping the slice's S2 reference, its centre's
+  /// reachability and the pair proofs (each holds over its own heave range): for proofs over a heave range
+  /// about the slice (heave_proofs.h). Precondition: SetSlice.
+  void SetHeave(double z_m);
+
   /// The radius (rad) of the disk about alpha = beta = 0 that the following poses lie in: the rate bounds
   /// are taken over it (plus one angular step). A larger bound forgets the pair proofs.
   void SetRadiusBound(double radius_rad);
@@ -164,8 +169,19 @@ class PoseEvaluator {
   /// heave range must also prove the axis alpha = beta = 0 over it (its S2 sign is then constant).
   PoseVerdict Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level, double heave_half_m = 0);
 
+  /// Whether every listed pair is proven free on the disk of `radius_rad` (rad, in alpha, beta) about the
+  /// pose of the last Evaluate, at every heave of its heave half-extent, when that verdict was at S3 and ok
+  /// (else false): each pair's clearance lower bound exceeds its bodies' speed bounds times the radius
+  /// plus their heave speeds times the half-extent, with the rates of that verdict (so the radius must be
+  /// within its rates' reach; beyond it, false). For cells whose joints and S1 are proven otherwise.
+  bool PairsFreeOnDisk(double radius_rad);
+
   /// Every margin of the pose at S3 (no cache, every pair and joint), and the verdict of Evaluate.
   PoseMargins Inspect(double alpha_rad, double beta_rad);
+
+  const RobotModel& model() const { return model_; }
+  const PoseCheckOptions& options() const { return options_; }
+  double z_m() const { return z_m_; }
 
   /// Where the comparison of the two backends goes (CollisionBackend::kBoth); null: nowhere.
   void SetCrossCheck(CrossCheckStats* stats) { cross_check_ = stats; }
@@ -175,10 +191,12 @@ class PoseEvaluator {
   void EvaluateS3(const PlatformPose& pose, double tau, const MotionRates& rates, const MotionRates& heave,
                   double heave_half_m, PoseVerdict* point, PoseMargins* detail);
 
-  /// A disk of poses (in alpha, beta), over heaves within heave_half_m of the slice's, on which a pair is
-  /// proven free.
+  /// A disk of poses (in alpha, beta), over heaves within heave_half_m of z_m, on which a pair is proven
+  /// free.
   struct FreeDisk {
-    double alpha_rad = 0, beta_rad = 0, radius_rad = -1, heave_half_m = 0;
+    double alpha_rad = 0, beta_rad = 0, radius_rad = -1, z_m = 0, heave_half_m = 0;
+    /// [z - h, z + h] lies in the disk's heave range.
+    bool CoversHeave(double z, double h) const { return std::abs(z - z_m) + h <= heave_half_m; }
   };
 
   const RobotModel& model_;
@@ -196,6 +214,12 @@ class PoseEvaluator {
   double ball_speed_m_ = HUGE_VAL;
   PoseSolution scratch_;
   long long evaluations_ = 0;
+  /// The last S3 verdict's pose, rates, heave half-extent and the rates' reach (for PairsFreeOnDisk);
+  /// last_s3_ok_ false when the last verdict was not an ok S3 one.
+  bool last_s3_ok_ = false;
+  PlatformPose last_pose_;
+  MotionRates last_rates_, last_heave_rates_;
+  double last_heave_half_m_ = 0, last_tau_ = 0;
 };
 
 }  // namespace swz

@@ -20,12 +20,13 @@
 namespace swz {
 
 /// How a slice's disks are found.
-///  - kCover (default, certified): 16 rays find first failing poses (witnesses), then the disk is covered
-///    by polar cells, each proven safe when the safe disk of its centre pose contains it, else split; a
-///    failing cell centre sends a ray from the slice centre that finds a failure on it and lowers the
-///    witness. No cell is accepted by its centre alone: the reported radius is proven (every pose of tilt
-///    at most it is shown safe by the bounds), and the witness's tilt r_upper is at most `tolerance_rad`
-///    beyond it (cells are proven up to r_upper - tolerance / 2).
+///  - kCover (default, certified): 4 rays find first failing poses (witnesses), then the disk is covered
+///    by polar cells, each proven safe when the safe disk of its centre pose contains it or when the
+///    enclosures of the whole cell prove it (search/cell_proof.h), else split; a failing cell centre sends
+///    a ray from the slice centre that finds a failure on it and lowers the witness. No cell is accepted
+///    by its centre alone: the reported radius is proven (every pose of tilt at most it is shown safe by
+///    the bounds), and the witness's tilt r_upper is at most `tolerance_rad` beyond it (cells are proven
+///    up to r_upper - 0.95 tolerance).
 ///  - kRays: rays with arc spacing <= the angular step at the radius found, each sphere-traced (a
 ///    baseline: a radius verified on rays, not proven between them).
 ///  - kScan: the paper's method, as a baseline: grow the disk in rings one angular step apart, testing

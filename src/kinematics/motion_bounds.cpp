@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "kinematics/cell_enclosure.h"
 #include "kinematics/interval.h"
 #include "swz/angles.h"
 #include "swz/kinematics.h"
@@ -159,21 +160,7 @@ double AtCentre(const Affine& x) {
   return kinematics::Down(x.c - x.err);
 }
 
-/// cos and sin of alpha = r cos(omega) and beta = r sin(omega) over the polar cell R x W (r the cell's
-/// first coordinate e1, omega its second e2).
-struct Trig {
-  Affine ca, sa, cb, sb;
-  Trig(const Interval& R, const Interval& W) {
-    const Affine r = Affine::Coordinate(R, 1), w = Affine::Coordinate(W, 2);
-    const Affine alpha = r * Cos(w), beta = r * Sin(w);
-    ca = Cos(alpha), sa = Sin(alpha), cb = Cos(beta), sb = Sin(beta);
-  }
-  /// cos(alpha) + cos(beta) > 0 over the whole cell: gamma is defined there.
-  bool YawDefined(Affine* cos_sum) const {
-    *cos_sum = ca + cb;
-    return cos_sum->Range().lo > 0;
-  }
-};
+using Trig = kinematics::PolarTrig;
 
 /// For a cell where gamma may be undefined: whether it is undefined at the cell's centre (up to the
 /// rounding of one pose's enclosure).

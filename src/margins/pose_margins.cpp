@@ -118,6 +118,10 @@ void PoseEvaluator::SetSlice(double z_m) {
   }
 }
 
+void PoseEvaluator::SetHeave(double z_m) {
+  z_m_ = z_m;
+}
+
 void PoseEvaluator::SetRadiusBound(double radius_rad) {
   const double bound = std::min(radius_rad + options_.angle_step_rad, kPi);
   if (bound == radius_bound_rad_) return;
@@ -130,6 +134,7 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
                                     double heave_half_m) {
   const double h = std::max(heave_half_m, 0.0);
   ++evaluations_;
+  last_s3_ok_ = false;
   PoseVerdict point;
   if (!centre_reachable_) {
     point.limit = LimitKind::kCentreUnreachable;
@@ -235,6 +240,12 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   point.safe_radius_rad = std::min(s1_step, tau);
   EvaluateS3(pose, tau, rates, heave, h, &point, nullptr);
   if (!point.ok) point.safe_radius_rad = 0;
+  last_s3_ok_ = point.ok;
+  last_pose_ = pose;
+  last_rates_ = rates;
+  last_heave_rates_ = heave;
+  last_heave_half_m_ = h;
+  last_tau_ = tau;
   return point;
 }
 
@@ -279,7 +290,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
     const double da = pose.alpha_rad - known.alpha_rad, db = pose.beta_rad - known.beta_rad;
     const double d_sq = da * da + db * db;
     double known_left_rad = 0;
-    if (!detail && known.radius_rad > 0 && known.heave_half_m >= heave_half_m &&
+    if (!detail && known.radius_rad > 0 && known.CoversHeave(pose.z_m, heave_half_m) &&
         d_sq < known.radius_rad * known.radius_rad) {
       known_left_rad = known.radius_rad - std::sqrt(d_sq);
       if (known_left_rad >= point->safe_radius_rad) continue;
@@ -324,10 +335,42 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       const double free_for = std::max(speed > 0 ? std::min(left / speed, tau) : tau, known_left_rad);
       point->safe_radius_rad = std::min(point->safe_radius_rad, free_for);
       if (!spheres_overlap && !detail && free_for > known_left_rad) {
-        known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for, heave_half_m};
+        known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for, pose.z_m, heave_half_m};
       }
     }
   }
+}
+
+bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
+  if (!last_s3_ok_ || !(radius_rad <= last_tau_)) return false;
+  const auto& pairs = checker_->pairs();
+  for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    FreeDisk& known = pair_free_[k];
+    const double d = std::hypot(last_pose_.alpha_rad - known.alpha_rad, last_pose_.beta_rad - known.beta_rad);
+    const double h = last_heave_half_m_;
+    if (known.radius_rad > 0 && known.CoversHeave(last_pose_.z_m, h) && d + radius_rad <= known.radius_rad) {
+      continue;
+    }
+    const double speed =
+        last_rates_.body_speed_m[pairs[k].body_a] + last_rates_.body_speed_m[pairs[k].body_b];
+    const double heave_travel_m = h > 0 ? (last_heave_rates_.body_speed_m[pairs[k].body_a] +
+                                           last_heave_rates_.body_speed_m[pairs[k].body_b]) *
+                                              h
+                                        : 0.0;
+    const double needed_m = speed * radius_rad + heave_travel_m;
+    // The body poses of the last verdict are still set (EvaluateS3).
+    const double clearance = checker_->ClearanceLowerBound(k, needed_m);
+    if (!(clearance > needed_m)) return false;
+    const double left = clearance - heave_travel_m;
+    const double free_for = speed > 0 ? std::min(left / speed, last_tau_) : last_tau_;
+    // As in EvaluateS3: with the triangle test, pairs whose spheres overlap are checked at every pose.
+    const bool spheres_overlap =
+        options_.collision != CollisionBackend::kFcl && checker_->SphereClearance(k) <= 0;
+    if (!spheres_overlap && free_for > known.radius_rad - d) {
+      known = FreeDisk{last_pose_.alpha_rad, last_pose_.beta_rad, free_for, last_pose_.z_m, h};
+    }
+  }
+  return true;
 }
 
 PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {

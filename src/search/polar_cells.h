@@ -58,9 +58,11 @@ inline CellGeometry Geometry(const PolarCell& cell, double t1) {
   return g;
 }
 
-/// Pushes the two halves of `cell` (cut at g.t1) along its longer side, the inner or first half last.
-inline void PushHalves(const PolarCell& cell, const CellGeometry& g, std::vector<PolarCell>* stack) {
-  if (g.radial >= g.arc) {
+/// Pushes the two halves of `cell` (cut at g.t1), in radius when `radially`, else in direction, the
+/// inner or first half last.
+inline void PushHalvesAlong(const PolarCell& cell, const CellGeometry& g, bool radially,
+                            std::vector<PolarCell>* stack) {
+  if (radially) {
     const double tm = 0.5 * (cell.t0 + g.t1);
     stack->push_back({tm, g.t1, cell.w0, cell.w1, cell.u0, cell.u1});
     stack->push_back({cell.t0, tm, cell.w0, cell.w1, cell.u0, cell.u1});
@@ -68,6 +70,11 @@ inline void PushHalves(const PolarCell& cell, const CellGeometry& g, std::vector
     stack->push_back({cell.t0, g.t1, g.wc, cell.w1, g.uc, cell.u1});
     stack->push_back({cell.t0, g.t1, cell.w0, g.wc, cell.u0, g.uc});
   }
+}
+
+/// Pushes the two halves of `cell` (cut at g.t1) along its longer side.
+inline void PushHalves(const PolarCell& cell, const CellGeometry& g, std::vector<PolarCell>* stack) {
+  PushHalvesAlong(cell, g, g.radial >= g.arc, stack);
 }
 
 }  // namespace swz::search

@@ -5,7 +5,9 @@
 
 namespace swz::search {
 
-RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel level) {
+RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel level,
+                             double bisection_tolerance_rad) {
+  const double tolerance = std::max(options_.bisection_tolerance_rad, bisection_tolerance_rad);
   RayOutcome out;
   if (!(limit_rad > 0)) return out;
   evaluator_->SetRadiusBound(limit_rad);
@@ -18,7 +20,7 @@ RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel lev
     const PoseVerdict next = evaluate(t_next);
     if (!next.ok) {
       double t_ok = t, t_fail = t_next;
-      while (t_fail - t_ok > options_.bisection_tolerance_rad) {
+      while (t_fail - t_ok > tolerance) {
         const double mid = 0.5 * (t_ok + t_fail);
         (evaluate(mid).ok ? t_ok : t_fail) = mid;
       }

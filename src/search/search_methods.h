@@ -23,8 +23,8 @@ class RayMarcher {
 
   /// Marches along ray `omega` up to `limit_rad` at `level`. Steps are the verdict's safe radii, but never
   /// less than the angular step (the stated resolution); the first failing bracket is bisected to
-  /// options.bisection_tolerance_rad.
-  RayOutcome March(double omega, double limit_rad, ConstraintLevel level);
+  /// options.bisection_tolerance_rad, or to `bisection_tolerance_rad` when that is larger.
+  RayOutcome March(double omega, double limit_rad, ConstraintLevel level, double bisection_tolerance_rad = 0);
 
  private:
   const SliceSearchOptions& options_;

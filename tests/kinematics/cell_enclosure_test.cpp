@@ -1,0 +1,220 @@
+// The cell enclosures behind the whole-cell proofs (kinematics/cell_enclosure.h) contain the functions'
+// values at every pose of the cell: cos(alpha) + cos(beta), each leg's d^2, S2 and the joints' limit
+// functions, recomputed at sampled poses (corners, edges, random interior points) by the point code
+// (SolvePose, GainSingularity, JointLimitStates), for all 8 working modes, at random cells and at
+// degenerate ones (cells at the centre, on the axes alpha = 0 and beta = 0, tilts of 1e-6 deg, heave
+// ranges of zero width, cells one ulp wide). A cell proven at S1, S2 or its joints has every sampled pose
+// reachable, of the asked S2 sign and inside its limits. The enclosures are also tight (a small cell's
+// enclosure is small), so that a vacuous [-inf, inf] cannot pass.
+#include "kinematics/cell_enclosure.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "swz/joint_limits.h"
+#include "swz/link_poses.h"
+#include "swz/robot_loader.h"
+#include "swz/singularity.h"
+#include "test_robots.h"
+
+namespace swz::kinematics {
+namespace {
+
+using test::AllWorkingModes;
+using test::IzmirFromUrdf;
+using test::IzmirInCode;
+using test::SourcePath;
+
+/// v lies in x, allowing the point code's own rounding (relative 1e-10 of the larger magnitude).
+::testing::AssertionResult Encloses(const Interval& x, double v, const char* what) {
+  const double slack = 1e-10 * std::max({std::abs(x.lo), std::abs(x.hi), std::abs(v)}) + 1e-300;
+  if (x.lo - slack <= v && v <= x.hi + slack) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << what << " = " << v << " outside [" << x.lo << ", " << x.hi << "]";
+}
+
+/// The point value of a joint's limit function (cell_enclosure.h): cos(q - c) - cos(h) for a limited
+/// revolute joint, cos(tilt) - cos(max tilt) for a ball joint; +inf without limits.
+double JointFunction(const JointLimitState& j) {
+  if (j.kind == JointKind::kBall) {
+    return j.upper_rad < kPi ? std::cos(j.value_rad) - std::cos(j.upper_rad) : HUGE_VAL;
+  }
+  if (!(j.upper_rad - j.lower_rad < 2 * kPi)) return HUGE_VAL;
+  const double c = 0.5 * (j.lower_rad + j.upper_rad), h = 0.5 * (j.upper_rad - j.lower_rad);
+  return std::cos(j.value_rad - c) - std::cos(h);
+}
+
+struct CellCase {
+  PoseCell cell;
+  const char* kind;
+};
+
+/// Random cells of sizes from 1e-7 to 0.3 rad and heave ranges up to 5 mm, and degenerate ones.
+std::vector<CellCase> Cells(unsigned seed, int random_cells) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double t_sizes[] = {1e-7, 1e-4, 1e-2, 0.1, 0.3};
+  const double w_sizes[] = {1e-7, 1e-4, 1e-2, 0.1, 0.5};
+  const double z_sizes[] = {0, 1e-4, 5e-3};
+  std::vector<CellCase> cells;
+  for (int n = 0; n < random_cells; ++n) {
+    const double t0 = DegToRad(50) * unit(rng), w0 = 2 * kPi * unit(rng), z0 = 0.15 + 1.3 * unit(rng);
+    const double dt = t_sizes[rng() % 5], dw = w_sizes[rng() % 5], dz = z_sizes[rng() % 3];
+    cells.push_back({{Interval(t0, t0 + dt), Interval(w0, w0 + dw), Interval(z0, z0 + dz)}, "random"});
+  }
+  for (const double z : {0.3, 0.6, 0.9, 1.2}) {
+    for (const double w : {0.0, kPi / 2, kPi, 3 * kPi / 2, kPi / 4}) {
+      // At the centre, on the axes and the diagonal, tiny tilts, one-ulp cells.
+      cells.push_back({{Interval(0, DegToRad(1)), Interval(w, w + 0.1), Interval(z)}, "centre"});
+      cells.push_back({{Interval(0, DegToRad(1e-6)), Interval(w, w + 1e-3), Interval(z, z + 1e-4)}, "tiny"});
+      cells.push_back({{Interval(DegToRad(20), DegToRad(20.5)), Interval(w), Interval(z)}, "axis"});
+      const double t = DegToRad(15);
+      cells.push_back({{Interval(t, std::nextafter(t, 1.0)), Interval(w, std::nextafter(w + 1e-9, 9.0)),
+                        Interval(z)},
+                       "ulp"});
+    }
+  }
+  return cells;
+}
+
+/// Poses of the cell: its corners, edge midpoints and random interior points.
+std::vector<PlatformPose> Samples(const PoseCell& c, std::mt19937* rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<PlatformPose> poses;
+  auto add = [&](double ft, double fw, double fz) {
+    const double t = c.t.lo + ft * (c.t.hi - c.t.lo), w = c.w.lo + fw * (c.w.hi - c.w.lo);
+    poses.push_back({t * std::cos(w), t * std::sin(w), c.z.lo + fz * (c.z.hi - c.z.lo)});
+  };
+  for (const double ft : {0.0, 0.5, 1.0}) {
+    for (const double fw : {0.0, 0.5, 1.0}) {
+      for (const double fz : {0.0, 1.0}) add(ft, fw, fz);
+    }
+  }
+  for (int n = 0; n < 12; ++n) add(unit(*rng), unit(*rng), unit(*rng));
+  return poses;
+}
+
+struct Counts {
+  int cells = 0, s1 = 0, s2 = 0, joints = 0, poses = 0;
+};
+
+void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
+  std::mt19937 rng(seed);
+  for (const WorkingMode& mode : AllWorkingModes()) {
+    const CellProver prover(model, mode);
+    for (const CellCase& cc : Cells(seed + 17, 150)) {
+      const PoseCell& cell = cc.cell;
+      // The reference sign: S2 at the cell's first corner when reachable (either sign is asked somewhere).
+      const PoseSolution first = SolvePose(model, {cell.t.lo * std::cos(cell.w.lo), cell.t.lo * std::sin(cell.w.lo),
+                                                   cell.z.lo},
+                                           mode);
+      CellProofRequest request;
+      request.s2 = true;
+      request.joints = true;
+      request.s2_sign = first.reachable && GainSingularity(model, first) < 0 ? -1 : 1;
+      const CellProof proof = prover.Prove(cell, request);
+      ++counts->cells;
+      counts->s1 += proof.s1;
+      counts->s2 += proof.s2;
+      counts->joints += proof.joints;
+      for (const PlatformPose& pose : Samples(cell, &rng)) {
+        SCOPED_TRACE(::testing::Message() << cc.kind << " cell t [" << cell.t.lo << ", " << cell.t.hi << "] w ["
+                                          << cell.w.lo << ", " << cell.w.hi << "] z [" << cell.z.lo << ", "
+                                          << cell.z.hi << "], pose " << pose.alpha_rad << ", " << pose.beta_rad
+                                          << ", " << pose.z_m);
+        ++counts->poses;
+        ASSERT_TRUE(Encloses(proof.cos_sum, std::cos(pose.alpha_rad) + std::cos(pose.beta_rad), "cos_sum"));
+        if (!(proof.cos_sum.lo > 0)) continue;
+        const PoseSolution s = SolvePose(model, pose, mode);
+        for (int i = 0; i < 3; ++i) {
+          const double d = s.legs[i].distance_m;
+          ASSERT_TRUE(Encloses(proof.leg_distance_sq_m2[i], d * d, "d^2"));
+        }
+        if (!proof.s1) continue;
+        ASSERT_TRUE(s.reachable);
+        const double s2 = GainSingularity(model, s);
+        ASSERT_TRUE(Encloses(proof.s2_m6, s2, "S2"));
+        if (proof.s2) {
+          ASSERT_GT(s2 * request.s2_sign, 0);
+        }
+        const auto joints = JointLimitStates(model, s, BodyPoses(model, s));
+        for (int k = 0; k < kNumLimitedJoints; ++k) {
+          const double f = JointFunction(joints[k]);
+          if (f < HUGE_VAL) {
+            ASSERT_TRUE(Encloses(proof.joint_margin[k], f, joints[k].name->c_str()));
+          } else {
+            ASSERT_EQ(proof.joint_margin[k].lo, HUGE_VAL);
+          }
+          if (proof.joints) {
+            ASSERT_GT(joints[k].margin_rad, -1e-12) << *joints[k].name;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(CellEnclosure, ContainsEveryFunctionAtSampledPosesOfRandomAndDegenerateCells) {
+  Counts counts;
+  CheckRobot(IzmirFromUrdf(), 1, &counts);
+  CheckRobot(LoadRobot(SourcePath("robots/3rrs_iztech.urdf")), 2, &counts);  // with the SRDF's ball cones
+  CheckRobot(IzmirInCode(0.3), 3, &counts);                                    // legs turned, no limits
+  // The cases reach every branch of the proofs: cells proven and not, at every level.
+  EXPECT_GT(counts.s1, counts.cells / 10);
+  EXPECT_LT(counts.s1, counts.cells);
+  EXPECT_GT(counts.s2, counts.cells / 20);
+  EXPECT_GT(counts.joints, counts.cells / 50);
+  EXPECT_LT(counts.joints, counts.s1);
+  RecordProperty("poses", counts.poses);
+}
+
+TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
+  const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  const CellProver prover(model, {Branch::kOut, Branch::kOut, Branch::kOut});
+  CellProofRequest request;
+  request.s2 = true;
+  request.joints = true;
+  request.s2_sign = -1;  // S2 at the centre of this robot's working mode out at z = 0.9 m
+  for (const double size : {1e-3, 1e-5}) {
+    const double t = DegToRad(10), w = 0.7;
+    const CellProof proof = prover.Prove({Interval(t, t + size), Interval(w, w + size), Interval(0.9)}, request);
+    ASSERT_TRUE(proof.s1);
+    ASSERT_TRUE(proof.s2);
+    ASSERT_TRUE(proof.joints);
+    // d^2 moves at about 2 d V < 3 m^2/rad: the enclosure is within a few times the cell's reach.
+    for (const Interval& d_sq : proof.leg_distance_sq_m2) EXPECT_LT(d_sq.hi - d_sq.lo, 10 * size);
+    EXPECT_LT(proof.s2_m6.hi - proof.s2_m6.lo, 0.01 * std::abs(proof.s2_m6.lo));
+  }
+}
+
+TEST(CellEnclosure, CellsAcrossABoundaryAreNotProven) {
+  const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
+  const CellProver prover(model, out);
+  CellProofRequest request;
+  request.joints = true;
+  // Along alpha at z = 0.9 m the ball cone of a socket fails between 24 and 40 deg (r_s3 = 24.87 deg).
+  const double z = 0.9;
+  double t_fail = 0;
+  for (double t = DegToRad(20); t < DegToRad(60); t += DegToRad(0.01)) {
+    const PoseSolution s = SolvePose(model, {t, 0, z}, out);
+    const auto joints = JointLimitStates(model, s, BodyPoses(model, s));
+    if (!s.reachable || std::any_of(joints.begin(), joints.end(), [](const auto& j) { return j.margin_rad < 0; })) {
+      t_fail = t;
+      break;
+    }
+  }
+  ASSERT_GT(t_fail, 0);
+  const CellProof across = prover.Prove({Interval(t_fail - 1e-4, t_fail + 1e-4), Interval(-1e-4, 1e-4), Interval(z)},
+                                        request);
+  EXPECT_FALSE(across.s1 && across.joints);
+  const CellProof inside = prover.Prove(
+      {Interval(t_fail - 2e-2, t_fail - 1e-2), Interval(-1e-3, 1e-3), Interval(z)}, request);
+  EXPECT_TRUE(inside.s1 && inside.joints);
+}
+
+}  // namespace
+}  // namespace swz::kinematics
