@@ -220,6 +220,9 @@ class PoseEvaluator {
   PlatformPose last_pose_;
   MotionRates last_rates_, last_heave_rates_;
   double last_heave_half_m_ = 0, last_tau_ = 0;
+  /// Per pair, the free radius the last S3 verdict found for it at its pose (rad), -1 when it was not
+  /// queried there (a free disk covered it).
+  std::vector<double> pair_free_here_;
 };
 
 }  // namespace swz

@@ -58,6 +58,11 @@ struct SliceSearchOptions {
   /// see what the collision geometry alone allows, e.g. boxes against meshes).
   bool joint_limits = true;
   CollisionBackend collision = CollisionBackend::kFcl;
+  /// SearchBlock (kCover): a cell over several slices, heave span s, is kept over all of them only
+  /// inside every slice's goal by max(2 tolerances, this * s) (rad per metre of span); closer to a
+  /// boundary the slices are searched one by one. Only the work depends on it (16: the fastest measured
+  /// on the paper's robot), not the proofs; tests set 0 to prove shared cells right up to the goals.
+  double shared_gap_rad_per_m = 16;
 };
 
 /// One radius of one slice, and where it is attained.
@@ -99,5 +104,15 @@ PoseCheckOptions PoseCheckOptionsFor(const SliceSearchOptions& options);
 /// As above with the caller's evaluator (made with PoseCheckOptionsFor(options)), so that one evaluator
 /// (and its collision model) serves every slice a thread computes. The same result as a fresh evaluator.
 SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options);
+
+/// The radii of a block of slices at heaves z_m (increasing), searched together: with kCover, cells over
+/// several slices (a range of heave, proven by the heave bounds of pose_margins.h and the cell
+/// enclosures) prove what all of them need, so the work far from the boundaries is shared; near a
+/// boundary each slice is searched on its own. Each slice's result keeps SearchSlice's contract (proven
+/// radius, witness, bracket at most the tolerance), but its numbers may differ from SearchSlice's within
+/// that contract; they depend only on the block (the same for any thread or block order). The baselines
+/// and CollisionBackend::kBoth (whose cross-check is counted per slice) search slice by slice.
+std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector<double>& z_m,
+                                     const SliceSearchOptions& options);
 
 }  // namespace swz

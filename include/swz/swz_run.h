@@ -63,7 +63,15 @@ inline constexpr double kMaxSlices = 1e7;
 ///         grid has more than kMaxSlices slices.
 std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 
-/// Computes every slice not in options.finished (or only options.only_indices), until done or stopped.
+/// The slices are computed in blocks of neighbouring slices about kBlockHeaveM of heave long (at most
+/// kMaxBlockSlices), fixed by the grid: BlockSlices(z_step_m) slices each, the first from index 0.
+inline constexpr double kBlockHeaveM = 0.008;
+inline constexpr long kMaxBlockSlices = 256;
+size_t BlockSlices(double z_step_m);
+
+/// Computes every slice not in options.finished (or only options.only_indices), until done or stopped,
+/// block by block (SearchBlock): a block with a slice to compute is computed whole, and its other slices
+/// that are not finished are kept too (so the table is the same however the work was asked or shared).
 /// @throws InputError for invalid options, or an index in `finished` / `only_indices` off the grid; and
 ///         rethrows the first exception of a worker (e.g. from on_slice) once all workers have stopped.
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);

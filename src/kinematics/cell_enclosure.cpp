@@ -77,8 +77,8 @@ CellProver::CellProver(const RobotModel& model, const WorkingMode& mode) : model
     ball.limited = true;
     // At q_active = q_passive = 0 the passive body is X_ParentJoint(active) X_ParentJoint(passive) and
     // its link points at phi = theta at zero + phi_rel at zero.
-    const Eigen::Vector3d stud =
-        leg.active.X_ParentJoint.linear() * leg.passive.X_ParentJoint.linear() * leg.X_PassiveBall.linear().col(2);
+    const Eigen::Vector3d stud = leg.active.X_ParentJoint.linear() * leg.passive.X_ParentJoint.linear() *
+                                 leg.X_PassiveBall.linear().col(2);
     ball.stud_r = leg.radial_B().dot(stud);
     ball.stud_z = stud.z();
     ball.stud_n = leg.normal_B().dot(stud);

@@ -283,6 +283,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   if (cross_check_) ++cross_check_->poses;
   const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
   const auto& pairs = checker_->pairs();
+  if (!detail) pair_free_here_.assign(pairs.size(), -1.0);
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
     // A pair proven free on a disk of poses that contains this one needs no query, unless what is left
     // of that disk would shorten the safe radius: then a fresh query may give a longer one.
@@ -326,6 +327,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       fail(LimitKind::kInterference, -1, ShapePairName(model_, pairs[k]));
       if (!detail) return;
     }
+    if (!detail) pair_free_here_[k] = 0;
     if (clearance <= heave_travel_m) {
       point->safe_radius_rad = 0;
     } else {
@@ -334,6 +336,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       const double left = clearance - heave_travel_m;
       const double free_for = std::max(speed > 0 ? std::min(left / speed, tau) : tau, known_left_rad);
       point->safe_radius_rad = std::min(point->safe_radius_rad, free_for);
+      if (!detail) pair_free_here_[k] = free_for;
       if (!spheres_overlap && !detail && free_for > known_left_rad) {
         known = FreeDisk{pose.alpha_rad, pose.beta_rad, free_for, pose.z_m, heave_half_m};
       }
@@ -344,10 +347,16 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
 bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
   if (!last_s3_ok_ || !(radius_rad <= last_tau_)) return false;
   const auto& pairs = checker_->pairs();
+  // The pairs the verdict queried have their free radius at this pose already (a query asked for less
+  // would stop no later): any of them short decides at once, before a new query.
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    if (pair_free_here_[k] >= 0 && pair_free_here_[k] < radius_rad) return false;
+  }
+  const double h = last_heave_half_m_;
+  for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    if (pair_free_here_[k] >= 0) continue;
     FreeDisk& known = pair_free_[k];
     const double d = std::hypot(last_pose_.alpha_rad - known.alpha_rad, last_pose_.beta_rad - known.beta_rad);
-    const double h = last_heave_half_m_;
     if (known.radius_rad > 0 && known.CoversHeave(last_pose_.z_m, h) && d + radius_rad <= known.radius_rad) {
       continue;
     }

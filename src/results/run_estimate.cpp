@@ -30,7 +30,8 @@ RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int 
   const RunResult run = RunSafeWorkingZone(model, sample_options);
   estimate.sample_wall_time_s = run.wall_time_s;
   estimate.sample_threads_used = run.threads_used;
-  for (const size_t k : sample_options.only_indices) {
+  // Every slice the sample computed (its blocks' slices too: RunSafeWorkingZone) is kept.
+  for (size_t k = 0; k < grid.size(); ++k) {
     if (run.done[k]) estimate.sample.emplace(k, run.slices[k]);
   }
   estimate.sampled = static_cast<int>(estimate.sample.size());

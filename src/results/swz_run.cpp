@@ -55,6 +55,11 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
   }
 }
 
+size_t BlockSlices(double z_step_m) {
+  if (!(z_step_m > 0)) return 1;
+  return static_cast<size_t>(std::clamp(std::lround(kBlockHeaveM / z_step_m), 1L, kMaxBlockSlices));
+}
+
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options) {
   ValidateSliceOptions(options.slice);
   const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
@@ -66,15 +71,22 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
     result.slices[k] = slice;
     result.done[k] = true;
   }
-  std::vector<size_t> todo;
-  if (options.only_indices.empty()) {
-    for (size_t k = 0; k < grid.size(); ++k) {
-      if (!result.done[k]) todo.push_back(k);
-    }
-  } else {
-    for (const size_t k : options.only_indices) {
-      if (k >= grid.size()) throw InputError("slice " + std::to_string(k) + " is off the heave grid");
-      if (!result.done[k]) todo.push_back(k);
+  std::vector<bool> wanted(grid.size(), options.only_indices.empty());
+  for (const size_t k : options.only_indices) {
+    if (k >= grid.size()) throw InputError("slice " + std::to_string(k) + " is off the heave grid");
+    wanted[k] = true;
+  }
+  // The work is done in blocks of neighbouring slices (SearchBlock), fixed by the grid alone, and always
+  // computed whole: a slice's result depends only on its block, whichever thread computes it, whatever was
+  // asked or finished before. A block's slices that are neither finished nor asked are kept too.
+  const size_t block = BlockSlices(options.z_step_m);
+  std::vector<size_t> todo;  // first slices of the blocks to compute
+  for (size_t k0 = 0; k0 < grid.size(); k0 += block) {
+    for (size_t k = k0; k < std::min(grid.size(), k0 + block); ++k) {
+      if (wanted[k] && !result.done[k]) {
+        todo.push_back(k0);
+        break;
+      }
     }
   }
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
@@ -94,22 +106,30 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   std::atomic<bool> failed{false};
   auto stopped = [&]() { return failed.load() || (options.stop != nullptr && options.stop->load()); };
   auto work = [&]() {
-    // One evaluator (and so one collision model) per thread, for every slice it computes.
+    // One evaluator (and so one collision model) per thread, for every block it computes.
     PoseEvaluator evaluator(model, PoseCheckOptionsFor(options.slice), speeds);
     for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
-      const size_t k = todo[t];
-      const auto slice_start = std::chrono::steady_clock::now();
-      SliceResult slice = SearchSlice(evaluator, grid[k], options.slice);
+      const size_t k0 = todo[t], k1 = std::min(grid.size(), k0 + block);
+      const auto block_start = std::chrono::steady_clock::now();
+      std::vector<SliceResult> slices =
+          SearchBlock(evaluator,
+                      std::vector<double>(grid.begin() + static_cast<std::ptrdiff_t>(k0),
+                                          grid.begin() + static_cast<std::ptrdiff_t>(k1)),
+                      options.slice);
       const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count();
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
       std::lock_guard<std::mutex> lock(progress_mutex);
-      result.slices[k] = std::move(slice);
-      result.done[k] = true;
-      result.slice_time_s += seconds;
-      ++result.computed;
-      ++done;
-      if (options.on_slice) options.on_slice(k, result.slices[k]);
-      if (options.progress) options.progress(done, static_cast<int>(grid.size()));
+      const double per_slice_s = seconds / static_cast<double>(k1 - k0);
+      for (size_t k = k0; k < k1; ++k) {
+        if (result.done[k]) continue;  // finished before: kept as it is
+        result.slices[k] = std::move(slices[k - k0]);
+        result.done[k] = true;
+        result.slice_time_s += per_slice_s;
+        ++result.computed;
+        ++done;
+        if (options.on_slice) options.on_slice(k, result.slices[k]);
+        if (options.progress) options.progress(done, static_cast<int>(grid.size()));
+      }
     }
   };
   auto worker = [&]() {

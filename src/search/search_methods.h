@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "swz/pose_margins.h"
 #include "swz/slice_search.h"
@@ -23,8 +24,19 @@ class RayMarcher {
 
   /// Marches along ray `omega` up to `limit_rad` at `level`. Steps are the verdict's safe radii, but never
   /// less than the angular step (the stated resolution); the first failing bracket is bisected to
-  /// options.bisection_tolerance_rad, or to `bisection_tolerance_rad` when that is larger.
-  RayOutcome March(double omega, double limit_rad, ConstraintLevel level, double bisection_tolerance_rad = 0);
+  /// options.bisection_tolerance_rad, or to `bisection_tolerance_rad` when that is larger. The rates are
+  /// bounded over the disk of radius max(limit_rad, rates_bound_rad) (SetRadiusBound).
+  RayOutcome March(double omega, double limit_rad, ConstraintLevel level, double bisection_tolerance_rad = 0,
+                   double rates_bound_rad = 0);
+
+  /// A failing pose on ray `omega` near tilt `guess_rad` (a neighbouring slice's witness): steps from the
+  /// guess down (when it fails) or up (when it holds) by `step_rad`, growing fourfold, to a bracket
+  /// [ok, failing], bisected to `bisection_tolerance_rad`. Not the first failure on the ray (a witness
+  /// needs only to fail); no failure (fail_rad infinite) when none is found below `limit_rad`.
+  /// Precondition: the slice centre satisfies `level`.
+  RayOutcome Bracket(double omega, double guess_rad, double limit_rad, double step_rad, ConstraintLevel level,
+                     double bisection_tolerance_rad, double rates_bound_rad);
+  const SliceSearchOptions& options() const { return options_; }
 
  private:
   const SliceSearchOptions& options_;
@@ -43,6 +55,14 @@ void RecordRay(double omega, const RayOutcome& o, double z_m, SliceRadius* r);
 /// which a failure of the previous level also is at this one) and sets radius_rad to the proven radius.
 int SearchRadiusByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
                         double tolerance_rad, double z_m, SliceRadius* radius);
+/// The cover method over a block of slices at heaves z_m (increasing; every slice's centre reachable
+/// and of the same nonzero S2 sign, the evaluator's slice one of them), radii[k] read and set as by
+/// SearchRadiusByCover: cells over several slices (a heave range) prove what all of them need, so a
+/// proof far from the boundaries serves the whole block; near a boundary the cells are split slice by
+/// slice and each slice's radius, witness and bracket are its own. Returns each slice's rays.
+std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
+                                    double tolerance_rad, const std::vector<double>& z_m,
+                                    const std::vector<SliceRadius*>& radii);
 int SearchRadiusByRays(RayMarcher& marcher, ConstraintLevel level, double step_rad, double z_m,
                        SliceRadius* radius);
 int SearchRadiusByScan(PoseEvaluator& evaluator, ConstraintLevel level, double step_rad, double z_m,

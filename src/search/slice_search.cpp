@@ -1,9 +1,11 @@
 // SearchSlice: the three radii of one slice, each level searched inside the previous one.
 #include "swz/slice_search.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "search/search_methods.h"
 #include "swz/error.h"
@@ -53,6 +55,24 @@ SliceRadius CentreFailure(const PoseVerdict& centre, const PlatformPose& pose) {
   return r;
 }
 
+/// The slice centre fails S1: every radius 0 (SearchSlice's rule).
+void CentreUnreachable(const PoseEvaluator& evaluator, const PlatformPose& centre_pose, SliceResult* result) {
+  for (SliceRadius* r : {&result->s1, &result->s2, &result->s3}) {
+    *r = SliceRadius{};
+    r->limit = LimitKind::kCentreUnreachable;
+    r->limiting_leg = evaluator.centre_failing_leg();
+    r->limiting_pose = centre_pose;
+  }
+}
+
+/// S2 = 0 at the slice centre: r_S2 = r_S3 = 0.
+void CentreSingular(const PlatformPose& centre_pose, SliceResult* result) {
+  result->s2 = SliceRadius{};
+  result->s2.limit = LimitKind::kCentreSingular;
+  result->s2.limiting_pose = centre_pose;
+  result->s3 = result->s2;
+}
+
 }  // namespace
 
 const char* SearchMethodName(SearchMethod method) {
@@ -95,12 +115,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   result.pose_evaluations = 1;
   result.centre_reachable = evaluator.centre_reachable();
   if (!result.centre_reachable) {
-    for (SliceRadius* r : {&result.s1, &result.s2, &result.s3}) {
-      *r = SliceRadius{};
-      r->limit = LimitKind::kCentreUnreachable;
-      r->limiting_leg = evaluator.centre_failing_leg();
-      r->limiting_pose = centre_pose;
-    }
+    CentreUnreachable(evaluator, centre_pose, &result);
     return result;
   }
   result.s2_at_centre = evaluator.s2_at_centre_m6();
@@ -111,10 +126,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   result.s1.radius_rad = result.s1.upper_rad = options.max_radius_rad;
   result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
   if (result.s2_at_centre == 0) {
-    result.s2 = SliceRadius{};
-    result.s2.limit = LimitKind::kCentreSingular;
-    result.s2.limiting_pose = centre_pose;
-    result.s3 = result.s2;
+    CentreSingular(centre_pose, &result);
   } else {
     // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further: each
     // level starts from the previous one's radius, cap and witness (a pose failing a level fails the
@@ -141,6 +153,103 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   CheckFinite(result.s2, "r_s2", z_m);
   CheckFinite(result.s3, "r_s3", z_m);
   return result;
+}
+
+std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector<double>& z_m,
+                                     const SliceSearchOptions& options) {
+  const size_t n = z_m.size();
+  std::vector<SliceResult> results(n);
+  const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
+  if (options.method != SearchMethod::kCover || cross_check || n <= 1) {
+    for (size_t k = 0; k < n; ++k) results[k] = SearchSlice(evaluator, z_m[k], options);
+    return results;
+  }
+  const long long evaluations_before = evaluator.evaluations();
+  for (size_t k = 0; k < n; ++k) {
+    SliceResult& r = results[k];
+    r.z_m = z_m[k];
+    evaluator.SetSlice(z_m[k]);
+    r.centre_reachable = evaluator.centre_reachable();
+    if (!r.centre_reachable) {
+      CentreUnreachable(evaluator, {0, 0, z_m[k]}, &r);
+      continue;
+    }
+    r.s2_at_centre = evaluator.s2_at_centre_m6();
+    r.s1.radius_rad = r.s1.upper_rad = options.max_radius_rad;
+  }
+  search::RayMarcher marcher(options, &evaluator);
+  // One level over the runs of neighbouring slices that take part (`in[k]`) and share the S2 sign of
+  // their centres (the reference of S2, and of S3's pose by pose test); each radius is then held to the
+  // previous level's (`within`, SearchSlice's rule).
+  auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in,
+                          SliceRadius SliceResult::*radius, int SliceResult::*rays,
+                          SliceRadius SliceResult::*within) {
+    auto sign = [&](size_t k) { return results[k].s2_at_centre > 0; };
+    for (size_t k0 = 0; k0 < n;) {
+      if (!in[k0]) {
+        ++k0;
+        continue;
+      }
+      size_t k1 = k0 + 1;
+      while (k1 < n && in[k1] && (level == ConstraintLevel::kS1 || sign(k1) == sign(k0))) ++k1;
+      std::vector<double> zs(z_m.begin() + static_cast<std::ptrdiff_t>(k0),
+                             z_m.begin() + static_cast<std::ptrdiff_t>(k1));
+      std::vector<SliceRadius*> radii;
+      for (size_t k = k0; k < k1; ++k) radii.push_back(&(results[k].*radius));
+      evaluator.SetSlice(z_m[k0 + (k1 - k0) / 2]);
+      const std::vector<int> used =
+          search::SearchRadiiByCover(marcher, evaluator, level, options.tolerance_rad, zs, radii);
+      for (size_t k = k0; k < k1; ++k) {
+        SliceResult& r = results[k];
+        r.*rays = used[k - k0];
+        if (within != nullptr)
+          (r.*radius).radius_rad = std::min((r.*radius).radius_rad, (r.*within).radius_rad);
+      }
+      k0 = k1;
+    }
+  };
+  std::vector<bool> in(n);
+  for (size_t k = 0; k < n; ++k) in[k] = results[k].centre_reachable;
+  search_level(ConstraintLevel::kS1, in, &SliceResult::s1, &SliceResult::s1_rays, nullptr);
+  // S2 (and S3) inside S1, from its radius, cap and witness (SearchSlice's rules).
+  for (size_t k = 0; k < n; ++k) {
+    SliceResult& r = results[k];
+    if (!r.centre_reachable) continue;
+    if (r.s2_at_centre == 0) {
+      CentreSingular({0, 0, z_m[k]}, &r);
+      in[k] = false;
+    } else {
+      r.s2 = r.s1;
+    }
+  }
+  search_level(ConstraintLevel::kS2, in, &SliceResult::s2, &SliceResult::s2_rays, &SliceResult::s1);
+  if (options.include_s3) {
+    for (size_t k = 0; k < n; ++k) {
+      if (!in[k]) continue;
+      SliceResult& r = results[k];
+      evaluator.SetSlice(z_m[k]);
+      evaluator.SetRadiusBound(0);
+      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+      if (!at_centre.ok) {
+        r.s3 = CentreFailure(at_centre, {0, 0, z_m[k]});
+        in[k] = false;
+      } else {
+        r.s3 = r.s2;
+      }
+    }
+    search_level(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays, &SliceResult::s2);
+  }
+  // The block's evaluations, shared out over its slices (their sum is the block's).
+  const long long total = evaluator.evaluations() - evaluations_before;
+  for (size_t k = 0; k < n; ++k) {
+    SliceResult& r = results[k];
+    r.pose_evaluations = total / static_cast<long long>(n) +
+                         (static_cast<long long>(k) < total % static_cast<long long>(n) ? 1 : 0);
+    CheckFinite(r.s1, "r_s1", r.z_m);
+    CheckFinite(r.s2, "r_s2", r.z_m);
+    CheckFinite(r.s3, "r_s3", r.z_m);
+  }
+  return results;
 }
 
 }  // namespace swz

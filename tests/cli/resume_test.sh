@@ -59,12 +59,15 @@ PY
 check "stop hook exit code 130" '[ $? -eq 130 ]'
 check "stop hook: one line on stderr naming --resume" '[ "$(wc -l < "$tmp/hook.err")" -eq 1 ] && grep -q -- "--resume $tmp/hook" "$tmp/hook.err"'
 check_partial "$tmp/hook" "stop hook"
-# 6 slices timed by the estimate, then 7: exactly 13 on one thread.
-check "stop hook: 13 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 13 ]'
+# Slices are computed in blocks of 3 here (8 mm of heave: swz_run.h), always whole: the estimate's 6
+# timed slices bring their blocks (16 slices: the last block has one), then the stop after 7 more
+# finishes the third block: exactly 16 + 9 = 25 on one thread.
+check "stop hook: 25 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 25 ]'
 # Resume, interrupted again, then to the end: a resumed run can itself be resumed.
 "$swz" run --resume "$tmp/hook" --threads 1 --stop-after-slices 50 > /dev/null 2>&1
 check "second stop exit code 130" '[ $? -eq 130 ]'
-check "second stop: 13 + 6 + 50 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 69 ]'
+# 25, then 6 more timed slices with their blocks (18), then 50 rounded up to whole blocks (51).
+check "second stop: 25 + 18 + 51 slices kept" '[ "$(wc -l < "$tmp/hook/slices.partial.jsonl")" -eq 94 ]'
 check_partial "$tmp/hook" "second stop"
 # A last state line cut short (a kill while it was written) is dropped, not an error.
 head -c -40 "$tmp/hook/slices.partial.jsonl" > "$tmp/cut" && cat "$tmp/cut" > "$tmp/hook/slices.partial.jsonl"

@@ -72,9 +72,9 @@ std::vector<CellCase> Cells(unsigned seed, int random_cells) {
       cells.push_back({{Interval(0, DegToRad(1e-6)), Interval(w, w + 1e-3), Interval(z, z + 1e-4)}, "tiny"});
       cells.push_back({{Interval(DegToRad(20), DegToRad(20.5)), Interval(w), Interval(z)}, "axis"});
       const double t = DegToRad(15);
-      cells.push_back({{Interval(t, std::nextafter(t, 1.0)), Interval(w, std::nextafter(w + 1e-9, 9.0)),
-                        Interval(z)},
-                       "ulp"});
+      cells.push_back(
+          {{Interval(t, std::nextafter(t, 1.0)), Interval(w, std::nextafter(w + 1e-9, 9.0)), Interval(z)},
+           "ulp"});
     }
   }
   return cells;
@@ -108,9 +108,8 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
     for (const CellCase& cc : Cells(seed + 17, 150)) {
       const PoseCell& cell = cc.cell;
       // The reference sign: S2 at the cell's first corner when reachable (either sign is asked somewhere).
-      const PoseSolution first = SolvePose(model, {cell.t.lo * std::cos(cell.w.lo), cell.t.lo * std::sin(cell.w.lo),
-                                                   cell.z.lo},
-                                           mode);
+      const PoseSolution first = SolvePose(
+          model, {cell.t.lo * std::cos(cell.w.lo), cell.t.lo * std::sin(cell.w.lo), cell.z.lo}, mode);
       CellProofRequest request;
       request.s2 = true;
       request.joints = true;
@@ -121,10 +120,10 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
       counts->s2 += proof.s2;
       counts->joints += proof.joints;
       for (const PlatformPose& pose : Samples(cell, &rng)) {
-        SCOPED_TRACE(::testing::Message() << cc.kind << " cell t [" << cell.t.lo << ", " << cell.t.hi << "] w ["
-                                          << cell.w.lo << ", " << cell.w.hi << "] z [" << cell.z.lo << ", "
-                                          << cell.z.hi << "], pose " << pose.alpha_rad << ", " << pose.beta_rad
-                                          << ", " << pose.z_m);
+        SCOPED_TRACE(::testing::Message()
+                     << cc.kind << " cell t [" << cell.t.lo << ", " << cell.t.hi << "] w [" << cell.w.lo
+                     << ", " << cell.w.hi << "] z [" << cell.z.lo << ", " << cell.z.hi << "], pose "
+                     << pose.alpha_rad << ", " << pose.beta_rad << ", " << pose.z_m);
         ++counts->poses;
         ASSERT_TRUE(Encloses(proof.cos_sum, std::cos(pose.alpha_rad) + std::cos(pose.beta_rad), "cos_sum"));
         if (!(proof.cos_sum.lo > 0)) continue;
@@ -161,7 +160,7 @@ TEST(CellEnclosure, ContainsEveryFunctionAtSampledPosesOfRandomAndDegenerateCell
   Counts counts;
   CheckRobot(IzmirFromUrdf(), 1, &counts);
   CheckRobot(LoadRobot(SourcePath("robots/3rrs_iztech.urdf")), 2, &counts);  // with the SRDF's ball cones
-  CheckRobot(IzmirInCode(0.3), 3, &counts);                                    // legs turned, no limits
+  CheckRobot(IzmirInCode(0.3), 3, &counts);                                  // legs turned, no limits
   // The cases reach every branch of the proofs: cells proven and not, at every level.
   EXPECT_GT(counts.s1, counts.cells / 10);
   EXPECT_LT(counts.s1, counts.cells);
@@ -180,7 +179,8 @@ TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
   request.s2_sign = -1;  // S2 at the centre of this robot's working mode out at z = 0.9 m
   for (const double size : {1e-3, 1e-5}) {
     const double t = DegToRad(10), w = 0.7;
-    const CellProof proof = prover.Prove({Interval(t, t + size), Interval(w, w + size), Interval(0.9)}, request);
+    const CellProof proof =
+        prover.Prove({Interval(t, t + size), Interval(w, w + size), Interval(0.9)}, request);
     ASSERT_TRUE(proof.s1);
     ASSERT_TRUE(proof.s2);
     ASSERT_TRUE(proof.joints);
@@ -202,17 +202,18 @@ TEST(CellEnclosure, CellsAcrossABoundaryAreNotProven) {
   for (double t = DegToRad(20); t < DegToRad(60); t += DegToRad(0.01)) {
     const PoseSolution s = SolvePose(model, {t, 0, z}, out);
     const auto joints = JointLimitStates(model, s, BodyPoses(model, s));
-    if (!s.reachable || std::any_of(joints.begin(), joints.end(), [](const auto& j) { return j.margin_rad < 0; })) {
+    if (!s.reachable ||
+        std::any_of(joints.begin(), joints.end(), [](const auto& j) { return j.margin_rad < 0; })) {
       t_fail = t;
       break;
     }
   }
   ASSERT_GT(t_fail, 0);
-  const CellProof across = prover.Prove({Interval(t_fail - 1e-4, t_fail + 1e-4), Interval(-1e-4, 1e-4), Interval(z)},
-                                        request);
+  const CellProof across =
+      prover.Prove({Interval(t_fail - 1e-4, t_fail + 1e-4), Interval(-1e-4, 1e-4), Interval(z)}, request);
   EXPECT_FALSE(across.s1 && across.joints);
-  const CellProof inside = prover.Prove(
-      {Interval(t_fail - 2e-2, t_fail - 1e-2), Interval(-1e-3, 1e-3), Interval(z)}, request);
+  const CellProof inside =
+      prover.Prove({Interval(t_fail - 2e-2, t_fail - 1e-2), Interval(-1e-3, 1e-3), Interval(z)}, request);
   EXPECT_TRUE(inside.s1 && inside.joints);
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "swz/cylinders.h"
@@ -21,6 +22,7 @@
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
 #include "swz/slice_search.h"
+#include "swz/swz_run.h"
 #include "test_robots.h"
 
 namespace swz {
@@ -65,12 +67,11 @@ bool IsCapOrCentre(LimitKind k) {
   return k == LimitKind::kNone || k == LimitKind::kCentreUnreachable || k == LimitKind::kCentreSingular;
 }
 
-/// Audits one slice at every level: `poses` poses per level, half uniform over the disk, half in the
-/// outer ring of one tolerance (where a wrong bound shows first). Returns the poses checked.
-long long AuditSlice(const RobotModel& model, const SliceSearchOptions& options, double z, int poses,
-                     bool with_s3, PointwiseOracle* oracle) {
-  const PlatformSpeedTable speeds(model);
-  const SliceResult slice = SearchSlice(model, z, options, &speeds);
+/// Audits one slice's result at every level: `poses` poses per level, half uniform over the disk, half
+/// in the outer ring of one tolerance (where a wrong bound shows first). Returns the poses checked.
+long long AuditResult(const SliceSearchOptions& options, const SliceResult& slice, int poses, bool with_s3,
+                      PointwiseOracle* oracle) {
+  const double z = slice.z_m;
   if (!slice.centre_reachable) return 0;
   const double sign = slice.s2_at_centre > 0 ? 1 : -1;
   std::mt19937 rng(static_cast<unsigned>(z * 1e4) + 17);
@@ -102,6 +103,13 @@ long long AuditSlice(const RobotModel& model, const SliceSearchOptions& options,
     }
   }
   return checked;
+}
+
+/// Searches slice z on its own (SearchSlice) and audits it.
+long long AuditSlice(const RobotModel& model, const SliceSearchOptions& options, double z, int poses,
+                     bool with_s3, PointwiseOracle* oracle) {
+  const PlatformSpeedTable speeds(model);
+  return AuditResult(options, SearchSlice(model, z, options, &speeds), poses, with_s3, oracle);
 }
 
 SliceSearchOptions AuditOptions(const WorkingMode& mode) {
@@ -147,6 +155,47 @@ TEST(CertifiedAudit, BoxRobotS1S2AtManySlices) {
     }
   }
   EXPECT_GE(audited, kBoxS1S2Poses);
+}
+
+// A run computes its slices in blocks that share cells over ranges of heave (SearchBlock): every slice of
+// a block is audited as above, and its bracket overlaps the bracket of the same slice searched on its own
+// (both contain the true radius), on the box robot (two branches) and the mesh robot; the box robot also
+// with cells shared right up to the goals (shared_gap_rad_per_m = 0), where a heave range left out of a
+// shared cell's proof would show.
+TEST(CertifiedAudit, SlicesSearchedInBlocks) {
+  long long audited = 0;
+  for (const char* urdf :
+       {"robots/3rrs_iztech.urdf", "robots/3rrs_iztech_mesh.urdf", "shared to the goals"}) {
+    const bool no_gap = std::string(urdf) == "shared to the goals";
+    if (no_gap) urdf = "robots/3rrs_iztech.urdf";
+    const RobotModel model = LoadRobot(test::SourcePath(urdf));
+    const PlatformSpeedTable speeds(model);
+    for (const char* branch : {"out", "out,in,out"}) {
+      if (std::string(urdf).find("mesh") != std::string::npos && std::string(branch) != "out") continue;
+      const WorkingMode mode = ParseWorkingMode(branch);
+      PointwiseOracle oracle(model, mode);
+      RunOptions run;
+      run.slice = AuditOptions(mode);
+      if (no_gap) run.slice.shared_gap_rad_per_m = 0;
+      run.z_min_m = 0.5, run.z_max_m = 0.5 + 0.0005 * 40, run.z_step_m = 0.0005;  // 41 slices, 3 blocks
+      run.threads = 2;
+      run.speeds = &speeds;
+      const RunResult result = RunSafeWorkingZone(model, run);
+      ASSERT_TRUE(result.complete);
+      ASSERT_GT(result.slices.size(), 2 * BlockSlices(run.z_step_m));
+      for (const SliceResult& slice : result.slices) {
+        audited += AuditResult(run.slice, slice, 800, true, &oracle);
+        ASSERT_FALSE(HasFailure()) << urdf << " " << branch << " z " << slice.z_m;
+        const SliceResult alone = SearchSlice(model, slice.z_m, run.slice, &speeds);
+        for (ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
+          const SliceRadius &b = RadiusAt(slice, level), &a = RadiusAt(alone, level);
+          EXPECT_LE(b.radius_rad, a.upper_rad + 1e-12) << branch << " z " << slice.z_m;
+          EXPECT_LE(a.radius_rad, b.upper_rad + 1e-12) << branch << " z " << slice.z_m;
+        }
+      }
+    }
+  }
+  EXPECT_GE(audited, 400000);
 }
 
 TEST(CertifiedAudit, MeshRobot) {
