@@ -90,9 +90,8 @@ double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doubl
       continue;
     }
     if ((radially ? g.radial : g.arc) <= floor_rad) radially = !radially;
-    std::vector<search::PolarCell> halves;
-    search::PushHalvesAlong(cell, g, radially, &halves);
-    for (const search::PolarCell& half : halves) stack.push_back({half, hc.z_lo, hc.z_hi});
+    for (const search::PolarCell& half : search::HalvesAlong(cell, g, radially))
+      stack.push_back({half, hc.z_lo, hc.z_hi});
   }
   return proven;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -58,18 +59,22 @@ inline CellGeometry Geometry(const PolarCell& cell, double t1) {
   return g;
 }
 
-/// Pushes the two halves of `cell` (cut at g.t1), in radius when `radially`, else in direction, the
-/// inner or first half last.
-inline void PushHalvesAlong(const PolarCell& cell, const CellGeometry& g, bool radially,
-                            std::vector<PolarCell>* stack) {
+/// The two halves of `cell` (cut at g.t1), in radius when `radially`, else in direction: the outer or
+/// second half first.
+inline std::array<PolarCell, 2> HalvesAlong(const PolarCell& cell, const CellGeometry& g, bool radially) {
   if (radially) {
     const double tm = 0.5 * (cell.t0 + g.t1);
-    stack->push_back({tm, g.t1, cell.w0, cell.w1, cell.u0, cell.u1});
-    stack->push_back({cell.t0, tm, cell.w0, cell.w1, cell.u0, cell.u1});
-  } else {
-    stack->push_back({cell.t0, g.t1, g.wc, cell.w1, g.uc, cell.u1});
-    stack->push_back({cell.t0, g.t1, cell.w0, g.wc, cell.u0, g.uc});
+    return {PolarCell{tm, g.t1, cell.w0, cell.w1, cell.u0, cell.u1},
+            PolarCell{cell.t0, tm, cell.w0, cell.w1, cell.u0, cell.u1}};
   }
+  return {PolarCell{cell.t0, g.t1, g.wc, cell.w1, g.uc, cell.u1},
+          PolarCell{cell.t0, g.t1, cell.w0, g.wc, cell.u0, g.uc}};
+}
+
+/// Pushes the two halves of `cell` (HalvesAlong), the inner or first half last.
+inline void PushHalvesAlong(const PolarCell& cell, const CellGeometry& g, bool radially,
+                            std::vector<PolarCell>* stack) {
+  for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack->push_back(half);
 }
 
 /// Pushes the two halves of `cell` (cut at g.t1) along its longer side.

@@ -1,6 +1,6 @@
 // SearchMethod::kCover, certified: witnesses from rays, then a covering of the disk by polar cells, each
-// proven by the safe disk of its centre pose (pose_margins.h) or, at S1 and S2, by the enclosures of the
-// whole cell (kinematics/cell_enclosure.h), refined only where a boundary is near.
+// proven by the safe disk of its centre pose (pose_margins.h) or as a whole (search/cell_proof.h),
+// refined only where a boundary is near; cells over several slices of a block share the work.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -62,10 +62,6 @@ class Witness {
   SliceRadius* radius_;
   double tolerance_rad_, z_m_;
 };
-
-}  // namespace
-
-namespace {
 
 /// One slice of a block: its witness, where its cells stopped unproven, and its rays.
 struct SliceState {
@@ -182,9 +178,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
         PushHeaveHalves(bc, &stack);
       } else {
         if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
-        std::vector<PolarCell> halves;
-        PushHalvesAlong(cell, g, radially, &halves);
-        for (const PolarCell& half : halves) stack.push_back({half, bc.a, bc.b});
+        for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack.push_back({half, bc.a, bc.b});
       }
       continue;
     }
@@ -229,9 +223,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     }
     // Split where the uncertainty is, unless that side is already at the floor.
     if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
-    std::vector<PolarCell> halves;
-    PushHalvesAlong(cell, g, radially, &halves);
-    for (const PolarCell& half : halves) stack.push_back({half, bc.a, bc.a});
+    for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack.push_back({half, bc.a, bc.a});
   }
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
