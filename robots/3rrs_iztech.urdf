@@ -3,8 +3,11 @@
      (Patel et al. 2017, Sec. 2.1 and 4): a = b = 0.550 m, l = 0.700 m, r = 0.775 m.
      Each leg is an open chain; the ball joints are pairs of frames (leg{i}_ball on the passive link,
      platform_socket{i} on the platform) paired by azimuth; the platform is freed by a floating joint
-     whose origin is for display only (the home pose, z = 0.9 m). Conventions: theta_i = q(leg{i}_active_joint),
-     phi_i - theta_i = q(leg{i}_passive_joint). Limits: active -40 .. 110 deg, passive -30 .. 150 deg.
+     whose origin is the home pose (alpha = beta = 0, z = 0.9 m). Every joint is zero at home, so a URDF
+     viewer shows the robot assembled: the revolute origins are turned by the home angles, and
+     theta_i = 33.715 deg + q(leg{i}_active_joint), phi_i - theta_i = 104.989 deg + q(leg{i}_passive_joint)
+     (swz reads both offsets from the origins). Limits: theta -40 .. 110 deg (q -73.715 .. 76.285 deg),
+     phi - theta -30 .. 150 deg (q -134.989 .. 45.011 deg).
      Ball frames: +Z along the passive link (knee to ball); socket frames: +Z along the passive link at
      the home pose (alpha = beta = 0, z = 0.9 m, branch out), so the ball tilt is 0 there; the tilt
      cone (40 deg) is in 3rrs_iztech.srdf. Collision boxes (each <visual> repeats its <collision>) are
@@ -157,9 +160,9 @@
   <joint name="leg1_active_joint" type="revolute">
     <parent link="base_link"/>
     <child link="leg1_active_link"/>
-    <origin xyz="0.55 0 0" rpy="0 0 0"/>
+    <origin xyz="0.55 0 0" rpy="0 -0.5884345237559726 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg1_active_link">
     <inertial>
@@ -189,9 +192,9 @@
   <joint name="leg1_passive_joint" type="revolute">
     <parent link="leg1_active_link"/>
     <child link="leg1_passive_link"/>
-    <origin xyz="0.7 0 0" rpy="0 0 0"/>
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6"/>
   </joint>
   <link name="leg1_passive_link">
     <inertial>
@@ -219,9 +222,9 @@
   <joint name="leg2_active_joint" type="revolute">
     <parent link="base_link"/>
     <child link="leg2_active_link"/>
-    <origin xyz="-0.275 0.476313972081441 0" rpy="0 0 2.0943951023931953"/>
+    <origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.5884345237559726 2.0943951023931953"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg2_active_link">
     <inertial>
@@ -251,9 +254,9 @@
   <joint name="leg2_passive_joint" type="revolute">
     <parent link="leg2_active_link"/>
     <child link="leg2_passive_link"/>
-    <origin xyz="0.7 0 0" rpy="0 0 0"/>
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6"/>
   </joint>
   <link name="leg2_passive_link">
     <inertial>
@@ -281,9 +284,9 @@
   <joint name="leg3_active_joint" type="revolute">
     <parent link="base_link"/>
     <child link="leg3_active_link"/>
-    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 0 4.1887902047863905"/>
+    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.5884345237559726 4.1887902047863905"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5"/>
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5"/>
   </joint>
   <link name="leg3_active_link">
     <inertial>
@@ -313,9 +316,9 @@
   <joint name="leg3_passive_joint" type="revolute">
     <parent link="leg3_active_link"/>
     <child link="leg3_passive_link"/>
-    <origin xyz="0.7 0 0" rpy="0 0 0"/>
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6"/>
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6"/>
   </joint>
   <link name="leg3_passive_link">
     <inertial>

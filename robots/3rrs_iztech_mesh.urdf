@@ -216,9 +216,9 @@
   <joint name="leg1_active_joint" type="revolute">
     <parent link="base_link" />
     <child link="leg1_active_link" />
-    <origin xyz="0.55 0 0" rpy="0 0 0" />
+    <origin xyz="0.55 0 0" rpy="0 -0.5884345237559726 0" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5" />
   </joint>
   <link name="leg1_active_link">
     <inertial>
@@ -256,9 +256,9 @@
   <joint name="leg1_passive_joint" type="revolute">
     <parent link="leg1_active_link" />
     <child link="leg1_passive_link" />
-    <origin xyz="0.7 0 0" rpy="0 0 0" />
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6" />
   </joint>
   <link name="leg1_passive_link">
     <inertial>
@@ -289,9 +289,9 @@
   <joint name="leg2_active_joint" type="revolute">
     <parent link="base_link" />
     <child link="leg2_active_link" />
-    <origin xyz="-0.275 0.476313972081441 0" rpy="0 0 2.0943951023931953" />
+    <origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.5884345237559726 2.0943951023931953" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5" />
   </joint>
   <link name="leg2_active_link">
     <inertial>
@@ -329,9 +329,9 @@
   <joint name="leg2_passive_joint" type="revolute">
     <parent link="leg2_active_link" />
     <child link="leg2_passive_link" />
-    <origin xyz="0.7 0 0" rpy="0 0 0" />
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6" />
   </joint>
   <link name="leg2_passive_link">
     <inertial>
@@ -362,9 +362,9 @@
   <joint name="leg3_active_joint" type="revolute">
     <parent link="base_link" />
     <child link="leg3_active_link" />
-    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 0 4.1887902047863905" />
+    <origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.5884345237559726 4.1887902047863905" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.6981317007977318" upper="1.9198621771937625" effort="400" velocity="1.5" />
+    <limit lower="-1.2865662245537044" upper="1.3314276534377898" effort="400" velocity="1.5" />
   </joint>
   <link name="leg3_active_link">
     <inertial>
@@ -402,9 +402,9 @@
   <joint name="leg3_passive_joint" type="revolute">
     <parent link="leg3_active_link" />
     <child link="leg3_passive_link" />
-    <origin xyz="0.7 0 0" rpy="0 0 0" />
+    <origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0" />
     <axis xyz="0 -1 0" />
-    <limit lower="-0.5235987755982988" upper="2.6179938779914944" effort="0" velocity="6" />
+    <limit lower="-2.3560097061389733" upper="0.7855829474508198" effort="0" velocity="6" />
   </joint>
   <link name="leg3_passive_link">
     <inertial>

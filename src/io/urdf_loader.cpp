@@ -601,8 +601,11 @@ RobotModel Loader::Load() {
            Q(leg.active.name));
     }
     const Eigen::Vector3d BA = p_BoAi - p_BoBi, AP = p_BoPi - p_BoAi;
-    l[i] = BA.norm();
-    r[i] = AP.norm();
+    // The lengths from the translations in the links' own frames: equal to |BA| and |AP|, but free of
+    // the rounding of the joint origins' rotations (a shipped URDF turns them by its home angles), so
+    // that a slice on a reach boundary (z = r - l at a = b) is decided by the dimensions as written.
+    l[i] = leg.passive.X_ParentJoint.translation().norm();
+    r[i] = leg.X_PassiveBall.translation().norm();
     if (!(l[i] > kLengthTolM)) Fail(pq + ": knee coincides with the active joint (l = " + Num(l[i]) + ")");
     if (!(r[i] > kLengthTolM)) {
       Fail("link " + Q(ball->name) + ": ball centre coincides with the knee (r = " + Num(r[i]) + ")");

@@ -25,6 +25,9 @@ import re, sys
 u = open(sys.argv[1]).read()
 s = open(sys.argv[1].replace(".urdf", ".srdf")).read()
 def w(name, text): open("in/" + name, "w").write(text)
+def rep(text, old, new):  # the first `old` replaced; a shipped file that no longer has it stops the test
+    assert old in text, "bad_input_test: the shipped robot no longer contains " + old
+    return text.replace(old, new, 1)
 w("empty.urdf", "")
 w("not_xml.urdf", "hello, robot\n")
 w("binary.urdf", "\x00\x01\xff\xfe<robot" * 10)
@@ -33,10 +36,12 @@ w("not_robot.urdf", "<?xml version=\"1.0\"?>\n<foo/>\n")
 w("one_link.urdf", "<robot name=\"r\"><link name=\"base_link\"/></robot>\n")
 w("no_leg3_passive.urdf", re.sub(r'  <joint name="leg3_passive_joint".*?</joint>\n', "", u, flags=re.S))
 w("zero_axis.urdf", u.replace('<axis xyz="0 -1 0"/>', '<axis xyz="0 0 0"/>', 1))
-w("nan_origin.urdf", u.replace('<origin xyz="0.55 0 0" rpy="0 0 0"/>', '<origin xyz="nan 0 0" rpy="0 0 0"/>', 1))
-w("limits_swapped.urdf", u.replace('lower="-0.6981317007977318" upper="1.9198621771937625"',
-                                   'lower="1.9198621771937625" upper="-0.6981317007977318"', 1))
-w("unequal_legs.urdf", u.replace('<origin xyz="0.7 0 0" rpy="0 0 0"/>', '<origin xyz="0.8 0 0" rpy="0 0 0"/>', 1))
+w("nan_origin.urdf", rep(u, '<origin xyz="0.55 0 0" rpy="0 -0.5884345237559726 0"/>',
+                         '<origin xyz="nan 0 0" rpy="0 -0.5884345237559726 0"/>'))
+w("limits_swapped.urdf", rep(u, 'lower="-1.2865662245537044" upper="1.3314276534377898"',
+                             'lower="1.3314276534377898" upper="-1.2865662245537044"'))
+w("unequal_legs.urdf", rep(u, '<origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0"/>',
+                           '<origin xyz="0.8 0 0" rpy="0 -1.8324109305406746 0"/>'))
 w("missing_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
                                  '<geometry><mesh filename="no_such_mesh.stl"/></geometry>\n    </collision>', 1))
 w("zero_box.urdf", u.replace('<box size="0.82 0.08 0.08"/></geometry>\n    </collision>',

@@ -178,7 +178,9 @@ TEST(SrdfShipped, DisabledPairsTouchAtHomeAndCheckedPairsAreApart) {
         (X_B_Body[static_cast<int>(BodyId::kPlatform)] * leg.X_PlatformSocket).linear().col(2);
     EXPECT_NEAR((z_ball - z_socket).norm(), 0, 1e-12) << "home tilt of leg " << i + 1;
     EXPECT_NEAR(s.legs[i].theta_rad, 33.714814731007806 * kDeg, 1e-9);
-    EXPECT_NEAR(s.legs[i].q_passive_rad, 104.9894126536205 * kDeg, 1e-9);
+    EXPECT_NEAR(s.legs[i].phi_rad - s.legs[i].theta_rad, 104.9894126536205 * kDeg, 1e-9);
+    EXPECT_NEAR(s.legs[i].q_active_rad, 0, 1e-12) << "the shipped URDF's joints are zero at home";
+    EXPECT_NEAR(s.legs[i].q_passive_rad, 0, 1e-12);
     EXPECT_GT(s.legs[i].q_active_rad, leg.active.lower_rad);
     EXPECT_LT(s.legs[i].q_active_rad, leg.active.upper_rad);
     EXPECT_GT(s.legs[i].q_passive_rad, leg.passive.lower_rad);

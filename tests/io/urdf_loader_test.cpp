@@ -172,13 +172,17 @@ TEST(UrdfLoaderShipped, LegsAndConventions) {
     EXPECT_EQ(leg.socket_link, "platform_socket" + n);
     EXPECT_LT(AngleDiff(leg.azimuth_rad(), 120 * i * kDeg), 1e-12);
     EXPECT_TRUE(leg.p_BoBi_B.isApprox(0.55 * leg.radial_B(), 1e-12));
-    EXPECT_EQ(leg.theta_sign, 1.0);  // theta = q: axis 0 -1 0 in a frame with y = n
+    EXPECT_EQ(leg.theta_sign, 1.0);  // theta = theta_home + q: axis 0 -1 0 in a frame with y = n
     EXPECT_EQ(leg.phi_rel_sign, 1.0);
-    EXPECT_NEAR(leg.theta_at_zero_rad, 0, 1e-12);
-    EXPECT_NEAR(leg.phi_rel_at_zero_rad, 0, 1e-12);
+    // Zero is home (the origins are pitched by the home angles, robots/README.md).
+    EXPECT_NEAR(leg.theta_at_zero_rad, 33.714814731007806 * kDeg, 1e-12);
+    EXPECT_NEAR(leg.phi_rel_at_zero_rad, 104.9894126536205 * kDeg, 1e-12);
     EXPECT_TRUE(leg.active.has_limits);
-    EXPECT_NEAR(leg.active.lower_rad, -40 * kDeg, 1e-12);
-    EXPECT_NEAR(leg.active.upper_rad, 110 * kDeg, 1e-12);
+    // The limits in theta are -40 .. 110 deg, written in joint values.
+    EXPECT_NEAR(leg.theta_at_zero_rad + leg.active.lower_rad, -40 * kDeg, 1e-12);
+    EXPECT_NEAR(leg.theta_at_zero_rad + leg.active.upper_rad, 110 * kDeg, 1e-12);
+    EXPECT_NEAR(leg.phi_rel_at_zero_rad + leg.passive.lower_rad, -30 * kDeg, 1e-12);
+    EXPECT_NEAR(leg.phi_rel_at_zero_rad + leg.passive.upper_rad, 150 * kDeg, 1e-12);
     EXPECT_TRUE(leg.active.axis_J.isApprox(-Eigen::Vector3d::UnitY(), 1e-15));
     EXPECT_TRUE(leg.X_PassiveBall.translation().isApprox(Eigen::Vector3d(0.775, 0, 0), 1e-12));
     EXPECT_NEAR((leg.X_PlatformSocket.translation() - 0.55 * leg.radial_B()).norm(), 0, 1e-12);

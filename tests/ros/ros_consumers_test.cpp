@@ -145,7 +145,8 @@ TEST(RosConsumers, KdlTreeClosesEveryLoopAtTheExportedJointVector) {
 
 TEST(RosConsumers, SrdfHomeIsTheAssembledRobot) {
   // The SRDF's group_state "home" (what MoveIt shows first) is swz pose's joint vector at the floating
-  // joint's origin, level, branch out; in KDL it closes every loop with the platform at that origin.
+  // joint's origin, level, branch out, and all zero; in KDL it closes every loop with the platform at that
+  // origin.
   for (const std::string& robot : kShippedRobots) {
     SCOPED_TRACE(robot);
     const RobotModel model = LoadRobot(test::SourcePath(robot));
@@ -161,6 +162,9 @@ TEST(RosConsumers, SrdfHomeIsTheAssembledRobot) {
       }
     }
     ASSERT_EQ(home.size(), 6u);
+    // The shipped URDFs turn their revolute origins by the home angles: home is the all-zero vector, what
+    // a URDF viewer shows first.
+    for (const auto& [name, value] : home) EXPECT_EQ(value, 0.0) << name;
     const double z_home = model.X_B_PlatformJointOrigin.translation().z();
     const PoseSolution s = SolvePose(model, {0, 0, z_home}, {Branch::kOut, Branch::kOut, Branch::kOut});
     ASSERT_TRUE(s.reachable);
