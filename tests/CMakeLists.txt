@@ -158,6 +158,9 @@ swz_cli_test(output_lock cli/lock_test.sh 300)
 # glTF scenes through the Khronos glTF Validator (Node.js; skipped when the machine has none).
 swz_cli_test(gltf_validate cli/gltf_validate_test.sh 300)
 set_tests_properties(gltf_validate PROPERTIES SKIP_RETURN_CODE 77)
+# What three.js viewers show: urdf-loader, GLTFLoader and OBJLoader in headless Chromium (tools/check_viewers.js).
+swz_cli_test(viewers cli/viewers_test.sh 300)
+set_tests_properties(viewers PROPERTIES SKIP_RETURN_CODE 77)
 
 # Golden slice tables of coarse runs (box robot, mesh robot, a mixed working mode, rays, scan): a
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).

@@ -20,6 +20,7 @@ packages=(
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh)
   clang-tidy cppcheck                    # tools/static_check.sh
   libresource-retriever-dev libkdl-parser-dev liborocos-kdl-dev  # ROS consumers of the URDFs (tests/ros)
+  chromium                               # headless browser of the three.js viewer test (tools/check_viewers.js)
 )
 # Node.js and npm, for the glTF validator of the scene-export test (tests/cli/gltf_validate_test.sh),
 # from Debian when the machine has no npm of its own.
@@ -37,11 +38,17 @@ else
   $SUDO apt-get update -q
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-# The Khronos glTF validator (npm package gltf-validator, a pinned version) into tools/node_modules,
-# for tools/validate_gltf.js; nothing is written outside tools/.
-gltf_validator=gltf-validator@2.0.0-dev.3.10
+# Test tools from npm, pinned, into tools/node_modules (nothing is written outside tools/): the Khronos glTF
+# validator (tools/validate_gltf.js), and three.js, its URDF loader and playwright-core, which drives
+# Debian's chromium, for the viewer test (tools/check_viewers.js). Installed together: npm drops
+# packages of an earlier --no-save install.
+npm_packages=(gltf-validator@2.0.0-dev.3.10 three@0.187.0 urdf-loader@0.13.1 playwright-core@1.66.1)
 tools_dir="$(cd "$(dirname "$0")" && pwd)"
-if command -v npm > /dev/null && [ ! -f "$tools_dir/node_modules/gltf-validator/package.json" ]; then
-  echo "install-deps: npm install $gltf_validator (into tools/node_modules)"
-  npm install --prefix "$tools_dir" --no-save --no-audit --no-fund --no-package-lock "$gltf_validator" > /dev/null
+npm_missing=0
+for p in "${npm_packages[@]}"; do
+  [ -f "$tools_dir/node_modules/${p%@*}/package.json" ] || npm_missing=1
+done
+if command -v npm > /dev/null && [ $npm_missing -eq 1 ]; then
+  echo "install-deps: npm install ${npm_packages[*]} (into tools/node_modules)"
+  npm install --prefix "$tools_dir" --no-save --no-audit --no-fund --no-package-lock "${npm_packages[@]}" > /dev/null
 fi

@@ -109,6 +109,15 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
   const std::string format_id = format;
   const bool gltf = format_id == "gltf2" || format_id == "glb2";
   const bool ply = format_id == "ply";
+  // OBJ has no up axis of its own, and its importers take +Y as up (Blender's default axis_up = Y, three.js,
+  // MeshLab): its vertices are written Y-up, (x, y, z) -> (x, z, -y). STL and PLY keep B's Z-up.
+  const bool y_up_vertices = format_id == "obj";
+  const auto to_file = [y_up_vertices](const Eigen::Vector3d& v_B) {
+    return y_up_vertices ? aiVector3D(static_cast<ai_real>(v_B.x()), static_cast<ai_real>(v_B.z()),
+                                      static_cast<ai_real>(-v_B.y()))
+                         : aiVector3D(static_cast<ai_real>(v_B.x()), static_cast<ai_real>(v_B.y()),
+                                      static_cast<ai_real>(v_B.z()));
+  };
   const auto X_B_Body = BodyPoses(model, solution);
   auto scene = std::make_unique<aiScene>();
   scene->mRootNode = new aiNode("robot");
@@ -170,12 +179,8 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
         normal = normal.norm() > 0 ? normal.normalized() : Eigen::Vector3d::UnitZ();
         for (int v = 0; v < 3; ++v) {
           const unsigned index = static_cast<unsigned>(3 * t + v);
-          mesh->mVertices[index] =
-              aiVector3D(static_cast<ai_real>(p_B[v].x()), static_cast<ai_real>(p_B[v].y()),
-                         static_cast<ai_real>(p_B[v].z()));
-          mesh->mNormals[index] =
-              aiVector3D(static_cast<ai_real>(normal.x()), static_cast<ai_real>(normal.y()),
-                         static_cast<ai_real>(normal.z()));
+          mesh->mVertices[index] = to_file(p_B[v]);
+          mesh->mNormals[index] = to_file(normal);
           face.mIndices[v] = index;
         }
       }

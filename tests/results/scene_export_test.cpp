@@ -80,7 +80,13 @@ TEST(SceneExport, ReimportedMeshesAreTheBoxesAtThePose) {
     ExportScene(model, s, {}, path);
     const auto [triangles, read] = ReadBack(path);
     EXPECT_EQ(triangles, expected_triangles) << name;  // every box, 12 triangles each
-    EXPECT_LT((read.min() - bounds.min()).norm() + (read.max() - bounds.max()).norm(), 1e-5) << name;
+    // OBJ is written Y-up, (x, y, z) -> (x, z, -y); the others keep B (glTF turns it in its root node).
+    const bool y_up = std::string(name) == "robot.obj";
+    const Eigen::Vector3d lo = y_up ? Eigen::Vector3d(bounds.min().x(), bounds.min().z(), -bounds.max().y())
+                                    : Eigen::Vector3d(bounds.min());
+    const Eigen::Vector3d hi = y_up ? Eigen::Vector3d(bounds.max().x(), bounds.max().z(), -bounds.min().y())
+                                    : Eigen::Vector3d(bounds.max());
+    EXPECT_LT((read.min() - lo).norm() + (read.max() - hi).norm(), 1e-5) << name;
   }
   // Nothing but the scene files (and their companions) is left in the folder.
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
