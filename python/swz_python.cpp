@@ -15,9 +15,14 @@
 #include <vector>
 
 #include "cli/inspect/pose_json.h"
+#include "swz/angles.h"
 #include "swz/cylinders.h"
+#include "swz/design_evaluation.h"
+#include "swz/design_variation.h"
 #include "swz/error.h"
+#include "swz/heave_proofs.h"
 #include "swz/kinematics.h"
+#include "swz/path_check.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
@@ -143,10 +148,25 @@ py::object CylinderDict(const std::optional<SwzCylinder>& c) {
   return d;
 }
 
+/// A cylinder of the slices with its radius proven for every heave of its range (as summary.json's).
+py::object ProvenCylinderDict(const std::optional<CertifiedCylinder>& c) {
+  if (!c) return py::none();
+  py::dict d = CylinderDict(c->cylinder);
+  d["slice_radius_rad"] = c->slice_radius_rad;
+  d["proven_for_every_z"] = true;
+  d["heave_intervals_proven"] = c->intervals;
+  d["proof_pose_evaluations"] = c->pose_evaluations;
+  return d;
+}
+
 /// A whole run over a heave range, as NumPy arrays per column (one entry per slice, increasing z).
 py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, double z_step_m,
                     const std::string& mode, double angle_step_rad, double tolerance_rad, bool include_s3,
-                    bool joint_limits, const std::string& collision, int threads) {
+                    bool joint_limits, const std::string& collision, int threads, bool prove_cylinders,
+                    std::optional<double> cylinder_height_m) {
+  if (cylinder_height_m && !(*cylinder_height_m > 0)) {
+    throw InputError("cylinder_height_m: must be positive (m)");
+  }
   RunOptions run;
   run.z_min_m = z_min_m;
   run.z_max_m = z_max_m;
@@ -189,9 +209,189 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
     d[("r_" + std::string(level) + "_upper_rad").c_str()] = array(upper[level]);
     d[(std::string(level) + "_limit").c_str()] = limit[level];
   }
-  d["largest_volume_cylinder"] = CylinderDict(LargestVolumeCylinder(z, radius[include_s3 ? "s3" : "s2"]));
+  const std::vector<double>& under = radius[include_s3 ? "s3" : "s2"];
+  const std::optional<SwzCylinder> largest = LargestVolumeCylinder(z, under);
+  d["largest_volume_cylinder"] = CylinderDict(largest);
+  if (prove_cylinders) {
+    // As swz run's summary: the cylinders found on the slices, proven between them (every heave).
+    const PlatformSpeedTable speeds(model);
+    const ConstraintLevel level = include_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2;
+    const auto prove = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
+      if (!found) return std::nullopt;
+      py::gil_scoped_release release;
+      return CertifyCylinder(model, run.slice, &speeds, level, z, *found, result.threads_used);
+    };
+    py::dict cylinders;
+    cylinders["under"] = include_s3 ? "r_s3" : "r_s2";
+    cylinders["largest_volume"] = ProvenCylinderDict(prove(largest));
+    cylinders["for_height"] =
+        cylinder_height_m ? ProvenCylinderDict(prove(LargestRadiusForHeight(z, under, *cylinder_height_m)))
+                          : py::object(py::none());
+    d["cylinders"] = cylinders;
+  }
   d["pose_evaluations"] = result.pose_evaluations;
   d["wall_time_s"] = result.wall_time_s;
+  return d;
+}
+
+PlatformPose PoseRow(const py::detail::unchecked_reference<double, 2>& x, py::ssize_t k) {
+  return {x(k, 0), x(k, 1), x(k, 2)};
+}
+
+py::tuple PoseTuple(const PlatformPose& x) {
+  return py::make_tuple(x.alpha_rad, x.beta_rad, x.z_m);
+}
+
+/// `swz path` on a chain of poses (rows alpha_rad, beta_rad, z_m): per segment the proof, the dense
+/// check, and (with a run's table: z_m and r_s3_rad, as run_swz returns) whether it lies inside the SWZ.
+py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, const py::object& table,
+                   const std::string& mode, const std::string& collision, double angle_step_rad,
+                   double z_step_m) {
+  const auto x = poses.unchecked<2>();
+  if (x.shape(1) != 3 || x.shape(0) < 2) {
+    throw InputError("poses: expected an N x 3 array (alpha_rad, beta_rad, z_m), N >= 2");
+  }
+  for (py::ssize_t k = 0; k < x.shape(0); ++k) {
+    for (py::ssize_t c = 0; c < 3; ++c) {
+      if (!std::isfinite(x(k, c))) throw InputError("poses: row " + std::to_string(k) + " is not finite");
+    }
+  }
+  if (!(angle_step_rad > 0) || !(z_step_m > 0)) throw InputError("angle_step_rad/z_step_m: must be positive");
+  std::optional<SwzTable> swz_table;
+  if (!table.is_none()) {
+    swz_table.emplace();
+    swz_table->z_m = table["z_m"].cast<std::vector<double>>();
+    swz_table->radius_rad = table["r_s3_rad"].cast<std::vector<double>>();
+    if (swz_table->z_m.size() != swz_table->radius_rad.size() || swz_table->z_m.size() < 2) {
+      throw InputError("table: z_m and r_s3_rad must be of the same length, at least 2");
+    }
+  }
+  PoseCheckOptions check;
+  check.mode = ParseWorkingMode(mode, "mode");
+  check.collision = ParseCollisionBackend(collision, "collision");
+  check.angle_step_rad = angle_step_rad;
+  std::vector<SegmentProof> proofs;
+  std::vector<DenseVerdict> dense;
+  std::vector<TableVerdict> inside;
+  {
+    py::gil_scoped_release release;
+    const PlatformSpeedTable speeds(model);
+    PoseEvaluator evaluator(model, check, &speeds);
+    for (py::ssize_t k = 0; k + 1 < x.shape(0); ++k) {
+      const PlatformPose from = PoseRow(x, k), to = PoseRow(x, k + 1);
+      proofs.push_back(ProveSegment(evaluator, ConstraintLevel::kS3, from, to));
+      dense.push_back(
+          CheckSegmentDensely(model, check.mode, check.collision, from, to, angle_step_rad, z_step_m));
+      if (swz_table) inside.push_back(SegmentInsideTable(*swz_table, from, to));
+    }
+  }
+  py::list segments;
+  for (size_t k = 0; k < proofs.size(); ++k) {
+    const SegmentProof& proof = proofs[k];
+    py::dict s;
+    s["from"] = PoseTuple(PoseRow(x, static_cast<py::ssize_t>(k)));
+    s["to"] = PoseTuple(PoseRow(x, static_cast<py::ssize_t>(k + 1)));
+    s["proof"] = SegmentOutcomeName(proof.outcome);
+    s["proof_verdicts"] = proof.verdicts;
+    if (proof.outcome != SegmentProof::Outcome::kProvenSafe) {
+      s["proof_pose"] = PoseTuple(proof.pose);
+      s["proof_limit"] = LimitKindName(proof.limit);
+      s["proof_element"] = proof.element;
+    }
+    s["verified_safe"] = dense[k].safe;
+    s["poses_checked"] = dense[k].samples;
+    if (!dense[k].safe) {
+      s["first_failure"] = PoseTuple(dense[k].first_failure);
+      s["failure"] = LimitKindName(dense[k].limit);
+      s["failure_element"] = dense[k].element;
+    }
+    s["inside_swz_table"] = swz_table ? py::object(py::bool_(inside[k].inside)) : py::object(py::none());
+    if (swz_table && !inside[k].inside) s["first_outside_table"] = PoseTuple(inside[k].first_outside);
+    segments.append(s);
+  }
+  return segments;
+}
+
+/// One design of a sweep: `base` varied by the given parameters (None keeps the base's) and its SWZ
+/// reduced as swz sweep reduces it (its curves.csv rows and designs.csv figures).
+py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, double z_min_m,
+                            std::optional<double> z_max_m, double z_step_m, const std::string& mode,
+                            double angle_step_rad, double tolerance_rad, bool include_s3,
+                            const std::string& collision, std::optional<double> cylinder_height_m,
+                            const std::string& cone_axis, int threads) {
+  DesignParameters params;
+  std::map<std::string, std::optional<double>*> fields = {{"a_m", &params.platform_radius_m},
+                                                          {"b_m", &params.base_radius_m},
+                                                          {"l_m", &params.active_length_m},
+                                                          {"r_m", &params.passive_length_m},
+                                                          {"ball_max_tilt_rad", &params.ball_max_tilt_rad},
+                                                          {"link_section_scale", &params.link_section_scale},
+                                                          {"active_lower_rad", &params.active_lower_rad},
+                                                          {"active_upper_rad", &params.active_upper_rad},
+                                                          {"passive_lower_rad", &params.passive_lower_rad},
+                                                          {"passive_upper_rad", &params.passive_upper_rad}};
+  for (const auto& [key, value] : parameters) {
+    const std::string name = py::str(key);
+    const auto field = fields.find(name);
+    if (field == fields.end()) {
+      std::string known;
+      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + f.first;
+      throw InputError("parameters: unknown design parameter '" + name + "' (known: " + known + ")");
+    }
+    if (!value.is_none()) *field->second = value.cast<double>();
+  }
+  if (cone_axis != "reaim" && cone_axis != "fixed") {
+    throw InputError("cone_axis: must be \"reaim\" or \"fixed\", got \"" + cone_axis + "\"");
+  }
+  params.cone_axis = cone_axis == "reaim" ? ConeAxis::kReaimAtHome : ConeAxis::kFixed;
+  DesignRunOptions options;
+  options.cone_axis = params.cone_axis;
+  options.run.z_min_m = z_min_m;
+  options.z_max_is_reach = !z_max_m;
+  options.run.z_max_m = z_max_m.value_or(z_min_m);
+  options.run.z_step_m = z_step_m;
+  options.run.threads = threads;
+  options.run.slice.mode = ParseWorkingMode(mode, "mode");
+  options.run.slice.angle_step_rad = angle_step_rad;
+  options.run.slice.tolerance_rad = tolerance_rad;
+  options.run.slice.include_s3 = include_s3;
+  options.run.slice.collision = ParseCollisionBackend(collision, "collision");
+  options.cylinder_height_m = cylinder_height_m;
+  DesignEvaluation e;
+  {
+    py::gil_scoped_release release;
+    e = EvaluateDesign(base, params, options);
+  }
+  py::dict d;
+  d["valid"] = e.valid;
+  d["reason"] = e.reason;
+  const size_t n = e.curve.size();
+  std::vector<double> z(n), r1(n), r2(n), r3(n);
+  std::vector<bool> centre(n);
+  std::vector<std::string> limit(n);
+  for (size_t k = 0; k < n; ++k) {
+    const DesignCurvePoint& p = e.curve[k];
+    z[k] = p.z_m;
+    centre[k] = p.centre_reachable;
+    r1[k] = p.r_s1_rad;
+    r2[k] = p.r_s2_rad;
+    r3[k] = p.r_s3_rad;
+    limit[k] = LimitKindName(p.s3_limit);
+  }
+  const auto array = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
+  d["z_m"] = array(z);
+  d["centre_reachable"] = py::array(py::cast(centre)).attr("astype")("bool");
+  d["r_s1_rad"] = array(r1);
+  d["r_s2_rad"] = array(r2);
+  d["r_s3_rad"] = array(r3);
+  d["s3_limit"] = limit;
+  d["slices_assembled"] = e.slices_assembled;
+  d["swz_volume_rad2_m"] = e.swz_volume_rad2_m;
+  d["max_r_s3_rad"] = e.max_r_s3_rad;
+  d["largest_volume_cylinder"] = CylinderDict(e.largest_volume);
+  d["cylinder_for_height"] = CylinderDict(e.for_height);
+  d["pose_evaluations"] = e.pose_evaluations;
+  d["wall_time_s"] = e.wall_time_s;
   return d;
 }
 
@@ -244,9 +444,30 @@ PYBIND11_MODULE(swz, m) {
         py::arg("z_step_m") = 5e-4, py::arg("mode") = "out", py::arg("angle_step_rad") = kDefaultAngleStepRad,
         py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
         py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 0,
+        py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
         "The safe working zone over a heave range, as swz run's table: NumPy arrays per column (z_m, "
-        "r_s1_rad, r_s1_upper_rad, ...; limits as lists of names) and the largest-volume cylinder on the "
-        "slices. The GIL is released while it runs.");
+        "r_s1_rad, r_s1_upper_rad, ...; limits as lists of names), the largest-volume cylinder on the "
+        "slices, and (prove_cylinders) 'cylinders': the largest-volume one and, with cylinder_height_m, the "
+        "widest of that height, each with its radius proven for every heave of its range, as swz run's "
+        "summary. The GIL is released while it runs.");
+  m.def("check_path", &CheckPath, py::arg("robot"), py::arg("poses"), py::arg("table") = py::none(),
+        py::arg("mode") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
+        py::arg("z_step_m") = 5e-4,
+        "swz path: a chain of straight segments through the rows of an N x 3 array (alpha_rad, beta_rad, "
+        "z_m). Per segment a dict: 'proof' ('proven_safe', 'unsafe' or 'unproven': every pose of it, every "
+        "heave, S1 + S2 + S3), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
+        "with a run's table (run_swz's dict) 'inside_swz_table'. The GIL is released while it runs.");
+  m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
+        py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
+        py::arg("mode") = "out", py::arg("angle_step_rad") = DegToRad(1.0),
+        py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
+        py::arg("collision") = "fcl", py::arg("cylinder_height_m") = py::none(),
+        py::arg("cone_axis") = "reaim", py::arg("threads") = 1,
+        "One design of a sweep, as swz sweep evaluates it: the robot varied by `parameters` (a dict of "
+        "a_m, b_m, l_m, r_m, ball_max_tilt_rad, link_section_scale, active_/passive_lower_rad/upper_rad; "
+        "absent keys keep the robot's), its curves (z_m, r_s1_rad, r_s2_rad, r_s3_rad, s3_limit) up to "
+        "z_max_m (None: the reach l + r), SWZ volume and cylinders. An invalid design gives valid=False "
+        "and the reason.");
   m.def(
       "largest_volume_cylinder",
       [](const std::vector<double>& z_m, const std::vector<double>& radius_rad) {

@@ -3,6 +3,7 @@
 Run: PYTHONPATH=build/python SWZ_CLI=build/src/swz python3 -m pytest -q python/tests   (repository root)
 """
 import csv
+import json
 import math
 import os
 import subprocess
@@ -113,3 +114,93 @@ def test_run_swz_is_swz_runs_table_and_fig5_draws_it(robot, tmp_path):
     subprocess.run([sys.executable, os.path.join(ROOT, "examples", "fig5.py"), "0.05", str(png)], check=True,
                    cwd=ROOT, env={**os.environ, "MPLBACKEND": "Agg"})
     assert png.stat().st_size > 10000
+
+
+def test_run_swz_proves_the_cylinders_as_swz_run_does(robot, tmp_path):
+    # The same range and options through Python and `swz run`: the same proven cylinders (radius proven for
+    # every heave of the range, at most the slices' radius).
+    out = tmp_path / "run"
+    subprocess.run([CLI, "run", ROBOT, "--z-min", "0.8", "--z-max", "1.0", "--z-step", "0.02",
+                    "--cylinder-height", "0.1", "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    with open(out / "summary.json") as f:
+        cli = json.load(f)["cylinders"]
+    table = swz.run_swz(robot, 0.8, 1.0, 0.02, cylinder_height_m=0.1)
+    got = table["cylinders"]
+    for key in ("largest_volume", "for_height"):
+        c, ref = got[key], cli[key]
+        assert c["proven_for_every_z"] and ref["proven_for_every_z"]
+        assert math.degrees(c["radius_rad"]) == pytest.approx(ref["radius_deg"], abs=1e-9)
+        assert math.degrees(c["slice_radius_rad"]) == pytest.approx(ref["slice_radius_deg"], abs=1e-9)
+        assert (c["z_min_m"], c["z_max_m"]) == pytest.approx((ref["z_min_m"], ref["z_max_m"]), abs=1e-12)
+        assert c["heave_intervals_proven"] == ref["heave_intervals_proven"] > 0
+        assert c["radius_rad"] <= c["slice_radius_rad"]
+    assert got["for_height"]["height_m"] >= 0.1 - 1e-12
+    assert swz.run_swz(robot, 0.8, 0.84, 0.02, prove_cylinders=False).get("cylinders") is None
+    with pytest.raises(ValueError, match="cylinder_height_m"):
+        swz.run_swz(robot, 0.8, 0.84, 0.02, cylinder_height_m=-1)
+
+
+def test_check_path_is_swz_paths_verdict(robot, tmp_path):
+    # A chain of three segments: inside the SWZ, out through the ball cones, and back. Python and
+    # `swz path` give the same proof, dense check and table verdict per segment.
+    out = tmp_path / "run"
+    subprocess.run([CLI, "run", ROBOT, "--z-min", "0.85", "--z-max", "0.95", "--z-step", "0.01",
+                    "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    poses_deg = [(0.0, 0.0, 0.88), (6.0, -4.0, 0.92), (40.0, 0.0, 0.90), (0.0, 3.0, 0.87)]
+    csv_path = tmp_path / "poses.csv"
+    csv_path.write_text("alpha_deg,beta_deg,z_m\n" + "".join(f"{a},{b},{z}\n" for a, b, z in poses_deg))
+    cli = json.loads(subprocess.run([CLI, "path", ROBOT, "--poses", str(csv_path), "--results", str(out)],
+                                    check=True, capture_output=True, text=True).stdout)["segments"]
+    table = swz.run_swz(robot, 0.85, 0.95, 0.01, prove_cylinders=False)
+    poses = np.array([(math.radians(a), math.radians(b), z) for a, b, z in poses_deg])
+    got = swz.check_path(robot, poses, table=table)
+    assert len(got) == len(cli) == 3
+    for g, c in zip(got, cli):
+        assert g["proof"] == c["proof"]
+        assert g["verified_safe"] == c["verified_safe"] and g["poses_checked"] == c["poses_checked"]
+        assert g["inside_swz_table"] == c["inside_swz_table"]
+        if not g["verified_safe"]:
+            assert g["failure"] == c["failure"]
+            assert math.degrees(g["first_failure"][0]) == pytest.approx(c["first_failure"]["alpha_deg"], abs=1e-9)
+    assert [g["proof"] for g in got] == ["proven_safe", "unsafe", "unsafe"]
+    assert [g["inside_swz_table"] for g in got] == [True, False, False]
+    assert got[1]["failure"] == "joint_limit" and got[1]["failure_element"].startswith("platform_socket")  # a ball cone
+    assert swz.check_path(robot, poses[:2])[0]["inside_swz_table"] is None  # no table given
+    with pytest.raises(ValueError, match="N >= 2"):
+        swz.check_path(robot, poses[:1])
+    with pytest.raises(ValueError, match="not finite"):
+        swz.check_path(robot, np.array([[0, 0, 0.9], [np.nan, 0, 0.9]]))
+
+
+def test_evaluate_design_is_the_sweeps_row(robot, tmp_path):
+    # A small sweep through `swz sweep`, and each of its designs through evaluate_design: the same curves
+    # and figures (curves.csv and designs.csv write degrees to 6 digits).
+    spec = tmp_path / "spec.json"
+    spec.write_text(json.dumps({
+        "robot": ROBOT, "parameters": {"a_m": {"range": [0.5, 0.6], "count": 2}, "l_m": {"value": 0.65}},
+        "resolution": {"z_min_m": 0.3, "z_step_m": 0.05, "angle_step_deg": 2}, "cylinder_height_m": 0.2}))
+    subprocess.run([CLI, "sweep", str(spec), "--out", str(tmp_path / "sweep")], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(tmp_path / "sweep" / "designs.csv") as f:
+        designs = list(csv.DictReader(f))
+    with open(tmp_path / "sweep" / "curves.csv") as f:
+        curves = list(csv.DictReader(f))
+    assert len(designs) == 2
+    deg = lambda x: f"{math.degrees(x):.6f}"
+    for d in designs:
+        got = swz.evaluate_design(robot, {"a_m": float(d["a_m"]), "l_m": float(d["l_m"])}, z_min_m=0.3,
+                                  z_step_m=0.05, angle_step_rad=math.radians(2), cylinder_height_m=0.2)
+        assert got["valid"] and got["reason"] == ""
+        rows = [c for c in curves if c["design_id"] == d["design_id"]]
+        assert len(rows) == len(got["z_m"]) > 5
+        for k, row in enumerate(rows):
+            assert f"{got['z_m'][k]:.6f}" == row["z_m"]
+            for level in ("s1", "s2", "s3"):
+                assert deg(got[f"r_{level}_rad"][k]) == row[f"r_{level}_deg"]
+            assert got["s3_limit"][k] == row["s3_limit"]
+        assert got["swz_volume_rad2_m"] * (180 / math.pi) ** 2 == pytest.approx(float(d["swz_volume_deg2_m"]), abs=1e-4)
+        assert deg(got["max_r_s3_rad"]) == d["max_r_s3_deg"]
+    bad = swz.evaluate_design(robot, {"l_m": -1.0}, z_step_m=0.1)
+    assert not bad["valid"] and "l" in bad["reason"]
+    with pytest.raises(ValueError, match="unknown design parameter 'height'"):
+        swz.evaluate_design(robot, {"height": 1.0})

@@ -53,6 +53,20 @@ PY
 "$swz" design --sweep "$tmp/ref" --id "$best" --out "$tmp/design_cmd/d.urdf" > /dev/null 2>&1
 check "swz design --sweep --id writes the sweep's best design" \
   '[ $? -eq 0 ] && cmp -s <(tail -n +3 "$tmp/design_cmd/d.urdf") <(tail -n +3 "$tmp/ref/best_design/design_$best.urdf") && cmp -s "$tmp/design_cmd/d.srdf" "$tmp/ref/best_design/design_$best.srdf"'
+# The summary prints the swz design command of the best design, then of every Pareto design; each runs.
+python3 - "$tmp/ref.txt" "$tmp/ref/summary.json" <<'PY' && pass || fail "the printed swz design commands: $(grep -A12 'to write a design' "$tmp/ref.txt")"
+import json, re, sys
+ids = [int(m) for m in re.findall(r"^    swz design --sweep \S+ --id (\d+) --out design_\1\.urdf$", open(sys.argv[1]).read(), re.M)]
+s = json.load(open(sys.argv[2]))
+best, front = s["best_design"]["design_id"], s["pareto_design_ids"]
+assert ids[0] == best and sorted(set(ids)) == sorted(set([best] + front)) and len(ids) == len(set(ids)), (ids, best, front)
+PY
+mkdir -p "$tmp/printed"
+grep '^    swz design --sweep' "$tmp/ref.txt" | while read -r _ rest; do
+  (cd "$tmp/printed" && eval "\"$swz\" $rest" > /dev/null 2>&1) || echo "failed: swz $rest"
+done > "$tmp/printed.txt"
+check "every printed swz design command writes its URDF + SRDF" \
+  '[ ! -s "$tmp/printed.txt" ] && [ "$(ls "$tmp/printed"/design_*.urdf | wc -l)" -eq "$(grep -c "^    swz design --sweep" "$tmp/ref.txt")" ] && [ "$(ls "$tmp/printed"/design_*.srdf | wc -l)" -ge 1 ]'
 python3 - "$tmp/ref" <<'PY' && pass || fail "designs.csv / curves.csv content"
 import csv, sys
 d = list(csv.DictReader(open(sys.argv[1] + "/designs.csv")))

@@ -2,9 +2,12 @@
 // on the ranks of an mpirun / srun job; results journaled as they arrive, tables written at the end.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -78,6 +81,17 @@ std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
     label += buf;
   }
   return label;
+}
+
+/// `word` as one shell word: as it is when it holds only [A-Za-z0-9_./+-], else in single quotes.
+std::string ShellQuoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./+-", c) != nullptr;
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 /// The best design: the largest-volume cylinder (ties: the lower id); -1 when no design has one.
@@ -255,6 +269,22 @@ int Sweep(const SweepArguments& args) {
       WriteRobotUrdf(*best.model, urdf.string());
       std::cout << "  best design's URDF: " << urdf.string() << "\n";
     }
+  }
+  // How to take a design further (its URDF + SRDF, to run at full resolution, view or hand on): the best
+  // and the Pareto designs, as commands to paste.
+  const std::vector<bool> front = SweepParetoFront(sorted);
+  std::vector<int> ids;
+  if (const int b = BestDesign(sorted); b >= 0) ids.push_back(sorted[b].id);
+  for (size_t k = 0; k < sorted.size(); ++k) {
+    if (front[k] && (ids.empty() || ids.front() != sorted[k].id)) ids.push_back(sorted[k].id);
+  }
+  if (!ids.empty()) {
+    std::cout << "  to write a design's URDF + SRDF (best"
+              << (ids.size() > 1 ? ", then the Pareto front" : "") << "):\n";
+  }
+  for (const int id : ids) {
+    std::cout << "    swz design --sweep " << ShellQuoted(out.string()) << " --id " << id << " --out "
+              << ShellQuoted("design_" + std::to_string(id) + ".urdf") << "\n";
   }
   std::cout << "  tables: " << (out / "designs.csv").string() << ", " << (out / "curves.csv").string()
             << "\n";
