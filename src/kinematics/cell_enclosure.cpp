@@ -16,13 +16,29 @@ Affine Dot(const Eigen::Vector3d& u, const Vec3& v) {
   return v[0] * u.x() + v[1] * u.y() + v[2] * u.z();
 }
 
-/// R_BP q = R_Z(gamma) R_X(beta) R_Y(alpha) q for a vector q fixed in the platform (kinematics.cpp).
-Vec3 RotateToBase(const PolarTrig& t, const Affine& cg, const Affine& sg, const Eigen::Vector3d& q) {
-  const Affine m0 = t.ca * q.x() + t.sa * q.z();
-  const Affine m1 = t.sb * t.sa * q.x() + t.cb * q.y() - t.sb * t.ca * q.z();
-  const Affine m2 = -(t.cb * t.sa) * q.x() + t.sb * q.y() + t.cb * t.ca * q.z();
-  return {cg * m0 - sg * m1, sg * m0 + cg * m1, m2};
-}
+/// R_BP = R_Z(gamma) R_X(beta) R_Y(alpha) over a cell (kinematics.cpp), its products of the tilt's
+/// cosines and sines formed once per cell.
+struct BaseRotation {
+  BaseRotation(const PolarTrig& trig, const Affine& cos_gamma, const Affine& sin_gamma)
+      : ca(trig.ca),
+        sa(trig.sa),
+        cb(trig.cb),
+        sb(trig.sb),
+        sb_sa(trig.sb * trig.sa),
+        sb_ca(trig.sb * trig.ca),
+        minus_cb_sa(-(trig.cb * trig.sa)),
+        cb_ca(trig.cb * trig.ca),
+        cg(cos_gamma),
+        sg(sin_gamma) {}
+  /// R_BP q for a vector q fixed in the platform.
+  Vec3 Apply(const Eigen::Vector3d& q) const {
+    const Affine m0 = ca * q.x() + sa * q.z();
+    const Affine m1 = sb_sa * q.x() + cb * q.y() - sb_ca * q.z();
+    const Affine m2 = minus_cb_sa * q.x() + sb * q.y() + cb_ca * q.z();
+    return {cg * m0 - sg * m1, sg * m0 + cg * m1, m2};
+  }
+  Affine ca, sa, cb, sb, sb_sa, sb_ca, minus_cb_sa, cb_ca, cg, sg;
+};
 
 /// cos and sin of a real angle given as a double (exact), as constants with their rounding.
 void CosSin(const Interval& angle, Affine* c, Affine* s) {
@@ -100,8 +116,9 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
   // gamma = atan(tan_gamma), R_BP = R_Z(gamma) R_X(beta) R_Y(alpha) (kinematics.cpp).
   const Affine tan_gamma = -(t.sa * t.sb) / cos_sum;
   const Affine cg = 1 / Sqrt(1 + Sqr(tan_gamma)), sg = tan_gamma * cg;
+  const BaseRotation R_BP(t, cg, sg);
   std::array<Vec3, 3> s;  // socket offsets R_BP q_i, in B
-  for (int i = 0; i < 3; ++i) s[i] = RotateToBase(t, cg, sg, model.legs[i].X_PlatformSocket.translation());
+  for (int i = 0; i < 3; ++i) s[i] = R_BP.Apply(model.legs[i].X_PlatformSocket.translation());
   // Parasitic translation p_xy = -(2/3) sum n_j (n_j . s_j); p_z = z.
   const Interval two_thirds = Interval(2.0) / 3.0;
   Vec3 p{0.0, 0.0, Affine::Of(cell.z)};
@@ -177,7 +194,7 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
       const Eigen::Vector3d& n = model.legs[i].normal_B();
       const Vec3 stud{stud_r * u.x() + Affine(b.stud_n * n.x()), stud_r * u.y() + Affine(b.stud_n * n.y()),
                       stud_z};
-      const Vec3 socket = RotateToBase(t, cg, sg, b.socket_P);
+      const Vec3 socket = R_BP.Apply(b.socket_P);
       const Affine m = Dot(stud, socket) - b.cos_max;
       proof.joint_margin[6 + i] = m.Range();
       joints = tightest.Positive(m) && joints;

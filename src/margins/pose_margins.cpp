@@ -36,6 +36,28 @@ double StepWithin(double margin, double rate, double heave_rate, double heave_ha
   return left > 0 ? StepWithin(left, rate) : 0.0;
 }
 
+/// How fast a pair's shapes can close in on each other about a pose: their tilt speed bound (m/rad) and
+/// how far they travel over the heave half-extent (m; 0 for a single slice, whatever the heave rate).
+struct PairMotion {
+  double speed_m_per_rad = 0;
+  double heave_travel_m = 0;
+  PairMotion(const ShapePair& pair, const MotionRates& rates, const MotionRates& heave_rates,
+             double heave_half_m)
+      : speed_m_per_rad(rates.body_speed_m[pair.body_a] + rates.body_speed_m[pair.body_b]),
+        heave_travel_m(heave_half_m > 0
+                           ? (heave_rates.body_speed_m[pair.body_a] + heave_rates.body_speed_m[pair.body_b]) *
+                                 heave_half_m
+                           : 0.0) {}
+  /// The clearance (m) a tilt of radius_rad needs.
+  double NeededM(double radius_rad) const { return speed_m_per_rad * radius_rad + heave_travel_m; }
+  /// The tilt radius (rad) a pair with `clearance_m` (> heave_travel_m) stays free for, at most tau_rad
+  /// (the rates hold within tau of the pose): (clearance - heave travel) / speed.
+  double FreeForRad(double clearance_m, double tau_rad) const {
+    const double left = clearance_m - heave_travel_m;
+    return speed_m_per_rad > 0 ? std::min(left / speed_m_per_rad, tau_rad) : tau_rad;
+  }
+};
+
 /// The smallest leg distance margin (m) of a solved pose, and which leg and which end of its reach.
 struct LegMargin {
   double margin_m = HUGE_VAL;
@@ -296,11 +318,8 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       known_left_rad = known.radius_rad - std::sqrt(d_sq);
       if (known_left_rad >= point->safe_radius_rad) continue;
     }
-    const double speed = rates.body_speed_m[pairs[k].body_a] + rates.body_speed_m[pairs[k].body_b];
-    const double heave_speed = heave.body_speed_m[pairs[k].body_a] + heave.body_speed_m[pairs[k].body_b];
-    const double heave_travel_m = heave_half_m > 0 ? heave_speed * heave_half_m : 0.0;
-    const double clearance =
-        checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : speed * tau + heave_travel_m);
+    const PairMotion motion(pairs[k], rates, heave, heave_half_m);
+    const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : motion.NeededM(tau));
     const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
     PairVerdict v;
     if (clearance <= 0 || spheres_overlap) {
@@ -328,13 +347,10 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       if (!detail) return;
     }
     if (!detail) pair_free_here_[k] = 0;
-    if (clearance <= heave_travel_m) {
+    if (clearance <= motion.heave_travel_m) {
       point->safe_radius_rad = 0;
     } else {
-      // The rates hold within tau of this pose; there the clearance left after the heave travel survives
-      // (clearance - heave travel) / speed.
-      const double left = clearance - heave_travel_m;
-      const double free_for = std::max(speed > 0 ? std::min(left / speed, tau) : tau, known_left_rad);
+      const double free_for = std::max(motion.FreeForRad(clearance, tau), known_left_rad);
       point->safe_radius_rad = std::min(point->safe_radius_rad, free_for);
       if (!detail) pair_free_here_[k] = free_for;
       if (!spheres_overlap && !detail && free_for > known_left_rad) {
@@ -360,18 +376,12 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
     if (known.radius_rad > 0 && known.CoversHeave(last_pose_.z_m, h) && d + radius_rad <= known.radius_rad) {
       continue;
     }
-    const double speed =
-        last_rates_.body_speed_m[pairs[k].body_a] + last_rates_.body_speed_m[pairs[k].body_b];
-    const double heave_travel_m = h > 0 ? (last_heave_rates_.body_speed_m[pairs[k].body_a] +
-                                           last_heave_rates_.body_speed_m[pairs[k].body_b]) *
-                                              h
-                                        : 0.0;
-    const double needed_m = speed * radius_rad + heave_travel_m;
+    const PairMotion motion(pairs[k], last_rates_, last_heave_rates_, h);
+    const double needed_m = motion.NeededM(radius_rad);
     // The body poses of the last verdict are still set (EvaluateS3).
     const double clearance = checker_->ClearanceLowerBound(k, needed_m);
     if (!(clearance > needed_m)) return false;
-    const double left = clearance - heave_travel_m;
-    const double free_for = speed > 0 ? std::min(left / speed, last_tau_) : last_tau_;
+    const double free_for = motion.FreeForRad(clearance, last_tau_);
     // As in EvaluateS3: with the triangle test, pairs whose spheres overlap are checked at every pose.
     const bool spheres_overlap =
         options_.collision != CollisionBackend::kFcl && checker_->SphereClearance(k) <= 0;
