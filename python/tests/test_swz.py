@@ -204,3 +204,44 @@ def test_evaluate_design_is_the_sweeps_row(robot, tmp_path):
     assert not bad["valid"] and "l" in bad["reason"]
     with pytest.raises(ValueError, match="unknown design parameter 'height'"):
         swz.evaluate_design(robot, {"height": 1.0})
+
+
+def test_runs_release_the_gil_so_threads_give_the_serial_answers(robot):
+    import threading
+    import time
+    # While run_swz computes on another thread, this one keeps running Python: the GIL is released.
+    # Held, this loop would stall for the whole C++ call; released, it waits at most a few switch
+    # intervals (5 ms) at a time.
+    call = {}
+
+    def run():
+        start = time.perf_counter()
+        swz.run_swz(robot, 0.5, 1.0, 0.005, threads=1, prove_cylinders=False)
+        call["s"] = time.perf_counter() - start
+
+    worker = threading.Thread(target=run)
+    longest_stall, last = 0.0, time.perf_counter()  # from before the start: start() may be the stall
+    worker.start()
+    while worker.is_alive():
+        now = time.perf_counter()
+        longest_stall, last = max(longest_stall, now - last), now
+    worker.join()
+    assert call["s"] > 0.05  # long enough to tell
+    assert longest_stall < call["s"] / 2, (longest_stall, call["s"])
+    # Four slices searched on four Python threads at once and one after the other: the same rows.
+    heights = [0.6, 0.75, 0.9, 1.05]
+    serial = [swz.search_slice(robot, z, angle_step_rad=math.radians(0.5)) for z in heights]
+    parallel = [None] * len(heights)
+
+    def work(k):
+        parallel[k] = swz.search_slice(robot, heights[k], angle_step_rad=math.radians(0.5))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(len(heights))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(serial, parallel):
+        for level in ("s1", "s2", "s3"):
+            assert (a[level]["radius_rad"], a[level]["upper_rad"], a[level]["limit"]) == \
+                   (b[level]["radius_rad"], b[level]["upper_rad"], b[level]["limit"])

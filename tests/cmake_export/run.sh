@@ -16,3 +16,17 @@ grep -q "\"file\": \"$work/prefix/share/swz/robots/3rrs_iztech.urdf\"" "$work/el
 (cd "$work/elsewhere" && "$work/prefix/bin/swz" pose robots/3rrs_iztech_mesh.urdf --z 0.9 > pose.json)
 grep -q "$work/prefix/share/swz/meshes/gearbox.stl" "$work/elsewhere/pose.json"
 echo "cmake_export: the installed swz runs from any folder"
+# The installed Python module (when the build made it): imported from PREFIX/lib/python3/dist-packages
+# in a folder without the sources, it loads the installed mesh robot (package://swz/ meshes from
+# share/swz) and solves a slice.
+module=$(find "$work/prefix/lib/python3/dist-packages" -name 'swz*.so' 2> /dev/null | head -n 1)
+if [ -n "$module" ]; then
+  (cd "$work/elsewhere" && PYTHONPATH="$(dirname "$module")" /usr/bin/python3 -c "
+import sys, swz
+assert swz.__file__.startswith(sys.argv[1]), swz.__file__
+robot = swz.load_robot(sys.argv[1] + '/share/swz/robots/3rrs_iztech_mesh.urdf')
+row = swz.search_slice(robot, 0.9, angle_step_rad=0.02)
+assert row['centre_reachable'] and row['s3']['radius_rad'] > 0.3, row
+" "$work/prefix")
+  echo "cmake_export: the installed Python module imports and runs"
+fi
