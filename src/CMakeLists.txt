@@ -30,6 +30,7 @@ add_library(swz
   margins/pose_margins.cpp
   search/slice_search.cpp
   search/ray_march.cpp
+  search/search_boundary.cpp
   search/search_cover.cpp
   search/cell_proof.cpp
   search/heave_proofs.cpp
@@ -86,6 +87,7 @@ add_executable(swz_cli
   cli/io/output_files.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
+  cli/run/cmd_boundary.cpp
   cli/run/cmd_run.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp

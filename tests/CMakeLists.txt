@@ -33,6 +33,7 @@ add_executable(swz_tests
   search/s3_search_test.cpp
   search/certified_audit_test.cpp
   search/readme_numbers_test.cpp
+  search/slice_boundary_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp

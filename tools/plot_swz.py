@@ -374,6 +374,9 @@ def main():
     parser.add_argument("--limiting-poses", action="store_true",
                         help="also draw the run's S1, S2, S3 limiting poses (tools/plot_limiting_poses.py)")
     parser.add_argument("--swz", default="build/src/swz", help="the swz program, for --limiting-poses")
+    parser.add_argument("--polar", metavar="Z,Z,...",
+                        help="also draw polar plots of the safe region per direction at these heights (m) "
+                        "from RESULTS_DIR/boundary.csv of `swz boundary` (tools/plot_boundary.py)")
     args = parser.parse_args()
 
     try:
@@ -398,6 +401,20 @@ def main():
     except InputProblem as e:
         fail(str(e))
     print(f"{prefix}.png\n{prefix}.svg")
+    if args.polar is not None:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import plot_boundary
+        try:
+            heights = [float(t) for t in args.polar.split(",") if t.strip()]
+            if not heights:
+                raise ValueError
+        except ValueError:
+            fail(f"--polar: expected heights in metres, comma-separated, got '{args.polar}'")
+        try:
+            for path in plot_boundary.draw_polar(args.results_dir, heights):
+                print(path)
+        except plot_boundary.InputProblem as e:
+            fail(str(e))
     if args.limiting_poses:
         import subprocess
         script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot_limiting_poses.py")

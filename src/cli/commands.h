@@ -29,5 +29,7 @@ std::function<int()> AddPackCommand(CLI::App& app);
 std::function<int()> AddSweepCommand(CLI::App& app);
 /// Registers `swz design`.
 std::function<int()> AddDesignCommand(CLI::App& app);
+/// Registers `swz boundary`.
+std::function<int()> AddBoundaryCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -25,6 +25,7 @@ int Main(int argc, char** argv) {
   const auto pack = swz::cli::AddPackCommand(app);
   const auto sweep = swz::cli::AddSweepCommand(app);
   const auto design = swz::cli::AddDesignCommand(app);
+  const auto boundary = swz::cli::AddBoundaryCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -46,6 +47,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("pack")) return pack();
     if (app.got_subcommand("design")) return design();
     if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("boundary")) return boundary();
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";
     return 2;

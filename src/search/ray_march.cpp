@@ -24,15 +24,16 @@ RayOutcome Bisect(const Evaluate& evaluate, double t_ok, double t_fail, double t
 }  // namespace
 
 RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel level,
-                             double bisection_tolerance_rad, double rates_bound_rad) {
+                             double bisection_tolerance_rad, double rates_bound_rad, double start_rad) {
   const double tolerance = std::max(options_.bisection_tolerance_rad, bisection_tolerance_rad);
   RayOutcome out;
   if (!(limit_rad > 0)) return out;
   evaluator_->SetRadiusBound(std::max(limit_rad, rates_bound_rad));
   const double cos_omega = std::cos(omega), sin_omega = std::sin(omega);
   auto evaluate = [&](double t) { return evaluator_->Evaluate(t * cos_omega, t * sin_omega, level); };
-  double t = 0;
-  PoseVerdict here = evaluate(0);
+  double t = std::clamp(start_rad, 0.0, limit_rad);
+  PoseVerdict here = evaluate(t);
+  if (!here.ok) return Bisect(evaluate, 0.0, t, tolerance);  // a caller's start beyond a failure
   while (t < limit_rad) {
     const double t_next = std::min(t + std::max(here.safe_radius_rad, options_.angle_step_rad), limit_rad);
     const PoseVerdict next = evaluate(t_next);

@@ -26,8 +26,9 @@ class RayMarcher {
   /// less than the angular step (the stated resolution); the first failing bracket is bisected to
   /// options.bisection_tolerance_rad, or to `bisection_tolerance_rad` when that is larger. The rates are
   /// bounded over the disk of radius max(limit_rad, rates_bound_rad) (SetRadiusBound).
+  /// `start_rad` (default 0): the march begins there, the ray before it being known to hold.
   RayOutcome March(double omega, double limit_rad, ConstraintLevel level, double bisection_tolerance_rad = 0,
-                   double rates_bound_rad = 0);
+                   double rates_bound_rad = 0, double start_rad = 0);
 
   /// A failing pose on ray `omega` near tilt `guess_rad` (a neighbouring slice's witness): steps from the
   /// guess down (when it fails) or up (when it holds) by `step_rad`, growing fourfold, to a bracket

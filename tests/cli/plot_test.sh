@@ -13,6 +13,33 @@ for level in s1 s2 s3; do
   /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['reachable'], d" \
     "$tmp/r/limiting_$level.json" && pass || fail "limiting_$level pose not reachable"
 done
+# swz boundary: the region per direction, and its polar plots beside Fig. 5. The per-slice S3 disk (the
+# polygon's inradius) is the run's r_s3 within the tolerance plus the polygon's 5 deg sectors' sag.
+"$swz" boundary --z-min 0.6 --z-max 1.2 --z-step 0.3 --directions 72 --angle-step 1 --out "$tmp/r" > "$tmp/boundary.txt" \
+  && pass || fail "boundary exit code: $(cat "$tmp/boundary.txt")"
+/usr/bin/python3 - "$tmp/r" <<'PY' && pass || fail "boundary.csv / boundary_slices.csv content"
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/boundary.csv")))
+assert len(rows) == 3 * 72, len(rows)
+assert set(rows[0]) >= {"z_m", "direction_deg", "r_s1_deg", "r_s2_deg", "r_s3_deg", "r_s3_upper_deg", "s3_limit", "s3_element"}
+for r in rows:
+    assert float(r["r_s3_deg"]) <= float(r["r_s2_deg"]) <= float(r["r_s1_deg"]), r
+    assert float(r["r_s3_deg"]) <= float(r["r_s3_upper_deg"]), r
+per = {round(float(r["z_m"]), 6): r for r in csv.DictReader(open(sys.argv[1] + "/boundary_slices.csv"))}
+table = {round(float(r["z_m"]), 6): r for r in csv.DictReader(open(sys.argv[1] + "/slices.csv"))}
+for z in (0.6, 0.9, 1.2):
+    disk, r3 = float(per[z]["s3_disk_deg"]), float(table[z]["r_s3_deg"])
+    assert r3 * math.cos(math.pi / 72) - 0.02 <= disk <= float(table[z]["r_s3_upper_deg"]), (z, disk, r3)
+    assert float(per[z]["s3_area_over_disk"]) > 1.1, per[z]
+PY
+tools/plot_swz.py "$tmp/r" --polar 0.6,0.9,1.2 > "$tmp/polar.txt" && pass || fail "plot --polar exit code"
+head -c 8 "$tmp/r/swz_boundary.png" | od -An -c | grep -q "P   N   G" && pass || fail "swz_boundary.png is not a PNG"
+tools/plot_boundary.py "$tmp/r" --z 0.9 --out "$tmp/one.png" > /dev/null && [ -s "$tmp/one.svg" ] && pass \
+  || fail "plot_boundary.py --z 0.9"
+"$swz" boundary --directions 2 --out "$tmp/b2" > /dev/null 2> "$tmp/err.txt"
+code=$?
+[ "$code" -eq 2 ] && grep -q "^swz: error: --directions: must be in 3..8192, got 2$" "$tmp/err.txt" && [ ! -e "$tmp/b2" ] \
+  && pass || fail "boundary --directions 2: exit $code: $(cat "$tmp/err.txt")"
 mkdir "$tmp/empty"
 tools/plot_swz.py "$tmp/empty" > /dev/null 2> "$tmp/err.txt"
 code=$?

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pointwise_oracle.h"
 #include "swz/cylinders.h"
 #include "swz/heave_bounds.h"
 #include "swz/heave_proofs.h"
@@ -27,37 +28,6 @@
 
 namespace swz {
 namespace {
-
-/// The pointwise oracle: does the pose satisfy `level`, with S2's reference sign `s2_sign`?
-class PointwiseOracle {
- public:
-  PointwiseOracle(const RobotModel& model, const WorkingMode& mode)
-      : model_(model), mode_(mode), checker_(model, CollisionBackend::kFcl) {}
-
-  bool Holds(ConstraintLevel level, const PlatformPose& x, double s2_sign) {
-    const PoseSolution s = SolvePose(model_, x, mode_);
-    if (!s.reachable) return false;
-    if (level == ConstraintLevel::kS1) return true;
-    if (!(s2_sign * GainSingularity(model_, s) > 0)) return false;
-    if (level == ConstraintLevel::kS2) return true;
-    const auto X = BodyPoses(model_, s);
-    for (const JointLimitState& j : JointLimitStates(model_, s, X)) {
-      if (j.margin_rad < 0) return false;
-    }
-    checker_.SetBodyPoses(X);
-    for (int k = 0; k < static_cast<int>(checker_.pairs().size()); ++k) {
-      // Bounding spheres apart by a millimetre cannot interfere; every other pair is tested.
-      if (checker_.SphereClearance(k) > 1e-3) continue;
-      if (checker_.Check(k).interferes) return false;
-    }
-    return true;
-  }
-
- private:
-  const RobotModel& model_;
-  WorkingMode mode_;
-  InterferenceChecker checker_;
-};
 
 const SliceRadius& RadiusAt(const SliceResult& s, ConstraintLevel level) {
   return level == ConstraintLevel::kS1 ? s.s1 : (level == ConstraintLevel::kS2 ? s.s2 : s.s3);

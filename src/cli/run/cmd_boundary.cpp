@@ -1,0 +1,213 @@
+// swz boundary: the safe region of each slice per direction (slice_boundary.h), not only its centred
+// disk: OUT/boundary.csv (one row per slice and direction) and OUT/boundary_slices.csv (per slice: the
+// polygon's centred disk, its farthest vertex and its area against that disk).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/data_folders.h"
+#include "cli/io/output_files.h"
+#include "cli/run/run_arguments.h"
+#include "swz/angles.h"
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/robot_loader.h"
+#include "swz/slice_boundary.h"
+#include "swz/swz_run.h"
+#include "swz/units.h"
+
+namespace swz::cli {
+namespace {
+
+struct BoundaryArguments {
+  bool yes = false;
+  std::string robot = kDefaultRobot;
+  std::string srdf;
+  std::string z_min = "0.3", z_max = "1.3", z_step = "50mm";
+  std::string angle_step = "0.125deg", tolerance = "0.01deg";
+  std::string branch = "out", collision = "fcl";
+  int directions = kDefaultBoundaryDirections;
+  int threads = 0;
+  bool ignore_joint_limits = false;
+  std::string out_dir = "results";
+};
+
+/// The levels of a boundary, with their column prefixes.
+std::vector<std::pair<const char*, const std::vector<SliceRadius>*>> Levels(const SliceBoundary& b) {
+  return {{"s1", &b.s1}, {"s2", &b.s2}, {"s3", &b.s3}};
+}
+
+std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
+  std::ostringstream out;
+  out << "z_m,direction_deg";
+  for (const char* s : {"s1", "s2", "s3"}) {
+    out << ",r_" << s << "_deg,r_" << s << "_upper_deg," << s << "_limit," << s << "_leg," << s << "_element";
+  }
+  out << "\n";
+  char cell[96];
+  for (const SliceBoundary& b : slices) {
+    for (size_t k = 0; k < b.direction_rad.size(); ++k) {
+      std::snprintf(cell, sizeof cell, "%.6f,%.4f", b.z_m, RadToDeg(b.direction_rad[k]));
+      out << cell;
+      for (const auto& [name, level] : Levels(b)) {
+        const SliceRadius& r = (*level)[k];
+        std::snprintf(cell, sizeof cell, ",%.6f,%.6f,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
+        out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << "," << r.limiting_element;
+      }
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+/// Per slice and level: the polygon's centred disk (its inradius), its farthest vertex and direction,
+/// and its area over the disk's.
+std::string BoundarySlicesCsv(const std::vector<SliceBoundary>& slices) {
+  std::ostringstream out;
+  out << "z_m,centre_reachable";
+  for (const char* s : {"s1", "s2", "s3"}) {
+    out << "," << s << "_disk_deg," << s << "_max_deg," << s << "_max_direction_deg," << s
+        << "_area_over_disk";
+  }
+  out << "\n";
+  char cell[128];
+  for (const SliceBoundary& b : slices) {
+    std::snprintf(cell, sizeof cell, "%.6f,%d", b.z_m, b.centre_reachable ? 1 : 0);
+    out << cell;
+    for (const auto& [name, level] : Levels(b)) {
+      const double disk = StarPolygonInradiusRad(*level);
+      size_t widest = 0;
+      for (size_t k = 0; k < level->size(); ++k) {
+        if ((*level)[k].radius_rad > (*level)[widest].radius_rad) widest = k;
+      }
+      const double max_rad = level->empty() ? 0 : (*level)[widest].radius_rad;
+      const double ratio = disk > 0 ? StarPolygonAreaRad2(*level) / (kPi * disk * disk) : 0;
+      std::snprintf(cell, sizeof cell, ",%.6f,%.6f,%.4f,%.4f", RadToDeg(disk), RadToDeg(max_rad),
+                    level->empty() ? 0.0 : RadToDeg(b.direction_rad[widest]), ratio);
+      out << cell;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+int RunBoundary(const BoundaryArguments& args) {
+  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  SliceSearchOptions options;
+  options.mode = ParseWorkingMode(args.branch, "--branch");
+  options.collision = ParseCollisionBackend(args.collision, "--collision");
+  options.joint_limits = !args.ignore_joint_limits;
+  options.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
+  options.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
+  CheckCollisionGeometry(model);
+  std::vector<double> grid;
+  WithRunFlags([&]() {
+    ValidateSliceOptions(options);
+    grid = HeaveGrid(ParseLength(args.z_min, "--z-min"), ParseLength(args.z_max, "--z-max"),
+                     ParseLength(args.z_step, "--z-step"));
+  });
+  if (args.directions < kMinBoundaryDirections || args.directions > kMaxBoundaryDirections) {
+    throw InputError("--directions: must be in " + std::to_string(kMinBoundaryDirections) + ".." +
+                     std::to_string(kMaxBoundaryDirections) + ", got " + std::to_string(args.directions));
+  }
+  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  const int threads = std::max(
+      1, std::min(static_cast<int>(grid.size()),
+                  args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency())));
+  std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
+            << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
+
+  // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
+  // is the same for any thread count.
+  std::vector<SliceBoundary> slices(grid.size());
+  std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
+  const PlatformSpeedTable speeds(model);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> workers;
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t]() {
+      try {
+        PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
+        for (size_t k = next++; k < grid.size(); k = next++) {
+          slices[k] = SearchSliceBoundary(evaluator, grid[k], options, args.directions);
+        }
+      } catch (...) {
+        errors[static_cast<size_t>(t)] = std::current_exception();
+        next = grid.size();
+      }
+    });
+  }
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  long long evaluations = 0;
+  for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
+
+  const std::string boundary = args.out_dir + "/boundary.csv",
+                    per_slice = args.out_dir + "/boundary_slices.csv";
+  WriteFileAtomically(boundary, BoundaryCsv(slices));
+  WriteFileAtomically(per_slice, BoundarySlicesCsv(slices));
+  char line[200];
+  std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
+  std::cout << line;
+  std::cout << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  (deg)\n";
+  for (const SliceBoundary& b : slices) {
+    if (!b.centre_reachable) continue;
+    const double d2 = StarPolygonInradiusRad(b.s2), d3 = StarPolygonInradiusRad(b.s3);
+    double m2 = 0, m3 = 0;
+    for (const SliceRadius& r : b.s2) m2 = std::max(m2, r.radius_rad);
+    for (const SliceRadius& r : b.s3) m3 = std::max(m3, r.radius_rad);
+    std::snprintf(line, sizeof line, "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f\n", b.z_m,
+                  RadToDeg(d2), RadToDeg(m2), d2 > 0 ? StarPolygonAreaRad2(b.s2) / (kPi * d2 * d2) : 0.0,
+                  RadToDeg(d3), RadToDeg(m3), d3 > 0 ? StarPolygonAreaRad2(b.s3) / (kPi * d3 * d3) : 0.0);
+    std::cout << line;
+  }
+  std::cout << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddBoundaryCommand(CLI::App& app) {
+  auto args = std::make_shared<BoundaryArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "boundary",
+      "The safe region of each slice per direction, proven whole (a star polygon per level): "
+      "OUT/boundary.csv and OUT/boundary_slices.csv.");
+  cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
+  cmd->add_option("--srdf", args->srdf,
+                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  cmd->add_option("--z-min", args->z_min, "Lowest slice (m unless suffixed)")->capture_default_str();
+  cmd->add_option("--z-max", args->z_max, "Highest slice")->capture_default_str();
+  cmd->add_option("--z-step", args->z_step, "Heave step")->capture_default_str();
+  cmd->add_option("--directions", args->directions, "Directions per slice")->capture_default_str();
+  cmd->add_option("--angle-step", args->angle_step, "Resolution (deg unless suffixed)")
+      ->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance, "Certified bracket of each vertex")->capture_default_str();
+  cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
+  cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
+      ->capture_default_str();
+  cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
+  return [args]() { return RunBoundary(*args); };
+}
+
+}  // namespace swz::cli

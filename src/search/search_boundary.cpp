@@ -1,0 +1,370 @@
+// SearchSliceBoundary (slice_boundary.h): a star polygon per level, its vertices from one ray per
+// direction, its sectors' triangles proven by polar cells.
+#include "swz/slice_boundary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "search/cell_proof.h"
+#include "search/polar_cells.h"
+#include "search/search_methods.h"
+#include "swz/angles.h"
+#include "swz/error.h"
+
+namespace swz {
+namespace {
+
+using search::CellGeometry;
+using search::PolarCell;
+using search::RayMarcher;
+using search::RayOutcome;
+
+/// As the slice cover (search_cover.cpp): vertices are proven up to r_upper - kGoalFraction tolerance;
+/// witness rays bisect to tolerance / kWitnessBisectionFraction; cells below tolerance / kFloorFraction
+/// stay unproven, below tolerance / kWitnessRayFraction they send a ray along their bisector.
+constexpr double kGoalFraction = 0.95;
+constexpr double kWitnessBisectionFraction = 64;
+constexpr double kFloorFraction = 2048;
+constexpr double kWitnessRayFraction = 32;
+/// A cell whose centre holds with a safe radius of 0 is left unproven once its sides are below
+/// max(kSafeZeroTolerances tolerance, the angular step).
+constexpr double kSafeZeroTolerances = 32;
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// One level's polygon while it is proven: the vertices' goals (what the cells prove) and the rays'
+/// witnesses.
+class StarPolygon {
+ public:
+  StarPolygon(std::vector<SliceRadius>* vertices, double tolerance_rad)
+      : v_(*vertices), tolerance_rad_(tolerance_rad) {
+    const int n = static_cast<int>(v_.size());
+    for (int k = 0; k < n; ++k) {
+      const double w = 2 * kPi * k / n;
+      u_.emplace_back(std::cos(w), std::sin(w));
+    }
+    goal_.resize(v_.size());
+  }
+  int size() const { return static_cast<int>(v_.size()); }
+  const Eigen::Vector2d& u(int k) const { return u_[k]; }
+  /// After the rays: each vertex's goal below its witness (the cap when its ray found no failure).
+  void SetGoalsFromWitnesses() {
+    for (size_t k = 0; k < v_.size(); ++k) {
+      goal_[k] = v_[k].limit == LimitKind::kNone
+                     ? v_[k].upper_rad
+                     : std::max(0.0, v_[k].upper_rad - kGoalFraction * tolerance_rad_);
+    }
+  }
+  double goal(int k) const { return goal_[k]; }
+  /// The tilt at which direction `dir` (unit, in sector k) leaves sector k's triangle: where it meets the
+  /// chord (at a side, the vertex itself).
+  double ChordAt(int k, const Eigen::Vector2d& dir) const {
+    const int j = (k + 1) % size();
+    if (dir == u_[k]) return goal_[k];
+    if (dir == u_[j]) return goal_[j];
+    const Eigen::Vector2d a = goal_[k] * u_[k], b = goal_[j] * u_[j], ab = b - a;
+    const double den = Cross(dir, ab);
+    if (goal_[k] == 0 || goal_[j] == 0 || den == 0) return std::min(goal_[k], goal_[j]);
+    return std::max(0.0, Cross(a, ab) / den);
+  }
+  /// The farthest tilt of the triangle over the cell's directions: at one of its sides (along a line,
+  /// the tilt 1 / cos of the angle to its foot is largest at an end of any interval of directions).
+  double Need(int k, const PolarCell& cell) const {
+    return std::max(ChordAt(k, cell.u0), ChordAt(k, cell.u1));
+  }
+  /// Pulls sector k's chord to at most `target_rad` on direction `dir` (radii only fall, so a cell proven
+  /// stays proven): by lowering one vertex, or both in proportion, whichever keeps the larger triangle.
+  void LowerTo(int k, const Eigen::Vector2d& dir, double target_rad) {
+    const int j = (k + 1) % size();
+    const double now = ChordAt(k, dir);
+    if (!(now > target_rad)) return;
+    const double target = std::max(0.0, target_rad);
+    // On a vertex's own ray only that vertex needs to move.
+    if (dir == u_[k] || dir == u_[j]) {
+      double& r = dir == u_[k] ? goal_[k] : goal_[j];
+      r = std::min(r, target);
+      return;
+    }
+    const double scale = now > 0 ? target / now : 0.0;
+    double best_a = goal_[k] * scale, best_b = goal_[j] * scale;
+    const Eigen::Vector2d t = target * dir;
+    // One vertex moved along its ray, the other kept: the chord through the kept vertex and t.
+    const auto moved = [&](const Eigen::Vector2d& u_move, double r_move, const Eigen::Vector2d& kept) {
+      const Eigen::Vector2d along = t - kept;
+      const double den = Cross(u_move, along);
+      if (den == 0) return -1.0;
+      const double r = Cross(kept, along) / den;  // r u_move = kept + s along, crossed with along
+      return r >= 0 && r <= r_move ? r : -1.0;
+    };
+    // The option that keeps the smaller vertex largest (a spike between two rays is cut at its own
+    // vertex, not by digging into its neighbour), then the larger triangle.
+    const auto better = [&](double a, double b) {
+      const double m = std::min(a, b), best_m = std::min(best_a, best_b);
+      return m > best_m || (m == best_m && a * b > best_a * best_b);
+    };
+    const double a_only = moved(u_[k], goal_[k], goal_[j] * u_[j]);
+    if (a_only >= 0 && better(a_only, goal_[j])) best_a = a_only, best_b = goal_[j];
+    const double b_only = moved(u_[j], goal_[j], goal_[k] * u_[k]);
+    if (b_only >= 0 && better(goal_[k], b_only)) best_a = goal_[k], best_b = b_only;
+    goal_[k] = std::min(goal_[k], best_a);
+    goal_[j] = std::min(goal_[j], best_b);
+    // Rounding may leave the chord a hair above the target: then in proportion, once more.
+    const double after = ChordAt(k, dir);
+    if (after > target && after > 0) {
+      goal_[k] *= target / after;
+      goal_[j] *= target / after;
+    }
+  }
+  /// The proven vertices.
+  void Finish() {
+    for (size_t k = 0; k < v_.size(); ++k) v_[k].radius_rad = goal_[k];
+  }
+  double max_upper() const {
+    double m = 0;
+    for (const SliceRadius& r : v_) m = std::max(m, r.upper_rad);
+    return m;
+  }
+
+ private:
+  std::vector<SliceRadius>& v_;
+  double tolerance_rad_;
+  std::vector<Eigen::Vector2d> u_;
+  std::vector<double> goal_;
+};
+
+/// One level: rays give each vertex a witness (a failing pose on its ray), then the sectors' triangles
+/// are covered by cells. `vertices` hold the caps (and the previous level's witnesses) on entry.
+void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level, double tolerance_rad,
+               double z_m, std::vector<SliceRadius>* vertices) {
+  StarPolygon star(vertices, tolerance_rad);
+  const int n = star.size();
+  const double bisection = tolerance_rad / kWitnessBisectionFraction;
+  std::vector<SliceRadius>& v = *vertices;
+  for (int k = 0; k < n; ++k) {
+    const double w = 2 * kPi * k / n;
+    RayOutcome o;
+    // Next to the previous direction's witness (neighbouring rays fail at nearly the same tilt); a
+    // march from the centre when there is none. The cells find any nearer failure.
+    if (k > 0 && v[k - 1].limit != LimitKind::kNone && v[k].upper_rad > 0) {
+      o = marcher.Bracket(w, v[k - 1].upper_rad, v[k].upper_rad, tolerance_rad, level, bisection, 0);
+    } else {
+      o = marcher.March(w, v[k].upper_rad, level, bisection);
+    }
+    if (o.fail_rad < v[k].upper_rad) {
+      v[k].upper_rad = o.fail_rad;
+      search::RecordLimitingPose(w, o, z_m, &v[k]);
+    }
+  }
+  star.SetGoalsFromWitnesses();
+  const double bound = star.max_upper();
+  const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode);
+  const double floor_size = tolerance_rad / kFloorFraction;
+  const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
+  const double safe_zero_size =
+      std::max(kSafeZeroTolerances * tolerance_rad, evaluator.options().angle_step_rad);
+  struct SectorCell {
+    PolarCell cell;
+    int k;
+  };
+  std::vector<SectorCell> stack;
+  for (int k = n - 1; k >= 0; --k) {
+    const int j = (k + 1) % n;
+    const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
+    stack.push_back({{0, std::max(star.goal(k), star.goal(j)), w0, w1, star.u(k), star.u(j)}, k});
+  }
+  // A failing pose at tilt t on direction `dir` of sector k: the chord is pulled kGoalFraction tolerance
+  // below it (a chord closer to the boundary than that would take cells far below the tolerance).
+  auto lower_below = [&](int k, const Eigen::Vector2d& dir, double t_fail) {
+    star.LowerTo(k, dir, t_fail - kGoalFraction * tolerance_rad);
+  };
+  while (!stack.empty()) {
+    const SectorCell sc = stack.back();
+    stack.pop_back();
+    const PolarCell& cell = sc.cell;
+    const double need = star.Need(sc.k, cell);
+    if (cell.t0 >= need) continue;
+    evaluator.SetRadiusBound(bound);
+    const CellGeometry g = search::Geometry(cell, std::min(cell.t1, need));
+    const double tc = 0.5 * (cell.t0 + g.t1);
+    const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
+    bool radially = g.radial >= g.arc;
+    if (!centre.ok) {
+      // A failing pose in the triangle: the chord is pulled below it and the cell looked at again (a
+      // failure nearer the centre on this ray shows in the cell's inner half then; the vertices' witnesses
+      // come from their own rays).
+      if (tc - kGoalFraction * tolerance_rad < star.ChordAt(sc.k, g.uc)) {
+        lower_below(sc.k, g.uc, tc);
+        stack.push_back(sc);
+        continue;
+      }
+    } else {
+      if (centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;  // proven
+      if (search::ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) continue;
+    }
+    const double size = std::max(g.radial, g.arc);
+    // A safe radius of 0 at a valid pose: a rate bound is infinite about it (tilts near the yaw's branch
+    // cut) or the margin is used up; smaller cells help only so far.
+    const bool stuck = centre.ok && centre.safe_radius_rad <= 0 && size <= safe_zero_size;
+    if (size <= floor_size || stuck) {
+      // Unproven at the floor: the triangle ends before the cell.
+      star.LowerTo(sc.k, cell.u0, cell.t0);
+      star.LowerTo(sc.k, cell.u1, cell.t0);
+      continue;
+    }
+    if (centre.ok && size <= witness_ray_size && 2 * size > witness_ray_size) {
+      // Near a boundary that no vertex explains (the region bends inwards between two rays).
+      const double chord = star.ChordAt(sc.k, g.uc);
+      const RayOutcome o = marcher.March(g.wc, chord + tolerance_rad, level, bisection, bound);
+      if (o.fail_rad - kGoalFraction * tolerance_rad < chord) {
+        lower_below(sc.k, g.uc, o.fail_rad);
+        stack.push_back(sc);
+        continue;
+      }
+    }
+    // Split where the uncertainty is, unless that side is already at the floor.
+    if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
+    for (const PolarCell& half : search::HalvesAlong(cell, g, radially)) stack.push_back({half, sc.k});
+  }
+  star.Finish();
+  // A vertex that its sectors pulled lower than its witness by more than the tolerance: the first failure
+  // on its ray instead (at or beyond the proven vertex), so that r_upper says how far that ray reaches.
+  for (int k = 0; k < n; ++k) {
+    if (!(v[k].upper_rad - v[k].radius_rad > tolerance_rad)) continue;
+    const double w = 2 * kPi * k / n;
+    const RayOutcome o = marcher.March(w, v[k].upper_rad, level, bisection, bound, v[k].radius_rad);
+    if (o.fail_rad < v[k].upper_rad) {
+      v[k].upper_rad = o.fail_rad;
+      search::RecordLimitingPose(w, o, z_m, &v[k]);
+    }
+  }
+}
+
+/// Every vertex of a level at radius 0 for a reason at the centre.
+std::vector<SliceRadius> AtCentre(int n, LimitKind limit, int leg, const std::string& element, double z_m) {
+  SliceRadius r;
+  r.limit = limit;
+  r.limiting_leg = leg;
+  r.limiting_element = element;
+  r.limiting_pose = {0, 0, z_m};
+  return std::vector<SliceRadius>(static_cast<size_t>(n), r);
+}
+
+/// The next level starts from this one: its caps and witnesses (a pose failing a level fails the next).
+std::vector<SliceRadius> Caps(const std::vector<SliceRadius>& previous) {
+  std::vector<SliceRadius> caps = previous;
+  for (SliceRadius& c : caps) c.radius_rad = c.upper_rad;
+  return caps;
+}
+
+/// Holds a level's vertices to the previous level's (its verdict tests the previous level pose by pose
+/// only, or proves it too: either way the smaller polygon lies in both).
+void HoldTo(const std::vector<SliceRadius>& previous, std::vector<SliceRadius>* level) {
+  for (size_t k = 0; k < level->size(); ++k) {
+    (*level)[k].radius_rad = std::min((*level)[k].radius_rad, previous[k].radius_rad);
+  }
+}
+
+}  // namespace
+
+double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return 0;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += vertices[k].radius_rad * vertices[(k + 1) % n].radius_rad;
+  return 0.5 * std::sin(2 * kPi / n) * sum;
+}
+
+double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return 0;
+  double inradius = HUGE_VAL;
+  for (int k = 0; k < n; ++k) {
+    const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
+    const Eigen::Vector2d a = vertices[k].radius_rad * Eigen::Vector2d(std::cos(w0), std::sin(w0));
+    const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Eigen::Vector2d(std::cos(w1), std::sin(w1));
+    const double length = (b - a).norm();
+    // The distance from the centre to segment ab (the chord's foot may lie beyond an end).
+    double d = std::min(a.norm(), b.norm());
+    if (length > 0) {
+      const double s = std::clamp(-a.dot(b - a) / (length * length), 0.0, 1.0);
+      d = std::min(d, (a + s * (b - a)).norm());
+    }
+    inradius = std::min(inradius, d);
+  }
+  return inradius;
+}
+
+bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return false;
+  const Eigen::Vector2d p(alpha_rad, beta_rad);
+  if (p.squaredNorm() == 0) return true;
+  double w = std::atan2(beta_rad, alpha_rad);
+  if (w < 0) w += 2 * kPi;
+  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
+  const Eigen::Vector2d a = vertices[k].radius_rad * Eigen::Vector2d(std::cos(w0), std::sin(w0));
+  const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Eigen::Vector2d(std::cos(w1), std::sin(w1));
+  // Inside the triangle (0, a, b): on the centre's side of the chord, up to rounding (a point on a side
+  // may fall in either sector).
+  return Cross(b - a, p - a) >= -1e-12 * (b - a).norm() * std::max(a.norm(), b.norm());
+}
+
+SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options,
+                                  int directions) {
+  if (options.method != SearchMethod::kCover) {
+    throw InputError("boundary: needs the cover method (the baselines prove nothing between their rays)");
+  }
+  if (directions < kMinBoundaryDirections || directions > kMaxBoundaryDirections) {
+    throw InputError("boundary: the number of directions must be in " +
+                     std::to_string(kMinBoundaryDirections) + ".." + std::to_string(kMaxBoundaryDirections) +
+                     ", got " + std::to_string(directions));
+  }
+  SliceBoundary b;
+  b.z_m = z_m;
+  for (int k = 0; k < directions; ++k) b.direction_rad.push_back(2 * kPi * k / directions);
+  evaluator.SetSlice(z_m);
+  const long long before = evaluator.evaluations();
+  b.centre_reachable = evaluator.centre_reachable();
+  if (!b.centre_reachable) {
+    b.s1 = AtCentre(directions, LimitKind::kCentreUnreachable, evaluator.centre_failing_leg(), "", z_m);
+    b.s2 = b.s1;
+    if (options.include_s3) b.s3 = b.s1;
+    b.pose_evaluations = 1;
+    return b;
+  }
+  RayMarcher marcher(options, &evaluator);
+  SliceRadius cap;
+  cap.radius_rad = cap.upper_rad = options.max_radius_rad;
+  b.s1.assign(static_cast<size_t>(directions), cap);
+  ProveStar(marcher, evaluator, ConstraintLevel::kS1, options.tolerance_rad, z_m, &b.s1);
+  if (evaluator.s2_at_centre_m6() == 0) {
+    b.s2 = AtCentre(directions, LimitKind::kCentreSingular, -1, "", z_m);
+    if (options.include_s3) b.s3 = b.s2;
+  } else {
+    b.s2 = Caps(b.s1);
+    ProveStar(marcher, evaluator, ConstraintLevel::kS2, options.tolerance_rad, z_m, &b.s2);
+    HoldTo(b.s1, &b.s2);
+    if (options.include_s3) {
+      evaluator.SetRadiusBound(0);
+      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+      if (!at_centre.ok) {
+        b.s3 = AtCentre(directions, at_centre.limit, at_centre.leg, at_centre.element, z_m);
+      } else {
+        b.s3 = Caps(b.s2);
+        ProveStar(marcher, evaluator, ConstraintLevel::kS3, options.tolerance_rad, z_m, &b.s3);
+        HoldTo(b.s2, &b.s3);
+      }
+    }
+  }
+  b.pose_evaluations = 1 + evaluator.evaluations() - before;
+  return b;
+}
+
+}  // namespace swz
