@@ -40,6 +40,7 @@ add_library(swz
   results/run_estimate.cpp
   results/cylinders.cpp
   results/path_check.cpp
+  results/region_shapes.cpp
   results/scene_export.cpp
   results/gltf_extras.cpp
   design/design_variation.cpp

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Polar plots of the safe region per direction (`swz boundary`), one panel per chosen slice: the S2 and
 S3 regions (star polygons, proven whole) filled, the S3 boundary coloured by what limits it in each
-direction, and the largest centred disk (the slice table's r_S3) dashed.
+direction, the largest convex polygon inside it (its scaled hull, proven too) dotted, and the largest
+centred disk (the slice table's r_S3) dashed.
 
     build/src/swz boundary --out results && tools/plot_boundary.py results --z 0.6,0.9,1.2
     tools/plot_swz.py results --polar 0.6,0.9,1.2      # the same, beside Fig. 5
@@ -62,7 +63,8 @@ def read_boundary(path):
             raise InputProblem(f"{path}: line {n}: not a number")
         if not all(map(math.isfinite, (z, w, r2, r3))):
             raise InputProblem(f"{path}: line {n}: not finite")
-        slices.setdefault(z, []).append((w, r2, r3, row["s3_limit"], row["s3_element"]))
+        convex = float(row["r_s3_convex_deg"]) if row.get("r_s3_convex_deg") else None
+        slices.setdefault(z, []).append((w, r2, r3, row["s3_limit"], row["s3_element"], convex))
     return slices
 
 
@@ -96,6 +98,9 @@ def draw_polar(results_dir, heights, prefix=None):
             label, colour = cause_of(rows[k][3], rows[k][4])
             ax.plot(w[k:k + 2], r3[k:k + 2], color=colour, lw=2.2, solid_capstyle="butt")
             shown.setdefault(label, colour)
+        if all(r[5] is not None for r in rows) and max(r[5] for r in rows) > 0:
+            hull = [r[5] for r in rows] + [rows[0][5]]
+            ax.plot(w, hull, color="darkgreen", ls=":", lw=1.4)
         disk = min(r[2] for r in rows)
         circle = [k * 2 * math.pi / 180 for k in range(181)]
         ax.plot(circle, [disk] * len(circle), "k--", lw=0.9)
@@ -106,6 +111,7 @@ def draw_polar(results_dir, heights, prefix=None):
         ax.set_xticklabels(["+alpha", "", "+beta", "", "-alpha", "", "-beta", ""])
     handles = [plt.Line2D([], [], color="tab:orange", lw=6, alpha=0.4, label="S1 + S2 region"),
                plt.Line2D([], [], color="#7fc97f", lw=6, label="S3 region (the SWZ), proven whole"),
+               plt.Line2D([], [], color="darkgreen", ls=":", lw=1.4, label="largest convex polygon (scaled hull)"),
                plt.Line2D([], [], color="black", ls="--", lw=0.9, label="largest centred disk (r_S3)")]
     handles += [plt.Line2D([], [], color=c, lw=2.2, label=f"S3 limited by {l}") for l, c in shown.items()]
     fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8, frameon=False)

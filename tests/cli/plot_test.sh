@@ -25,12 +25,16 @@ assert set(rows[0]) >= {"z_m", "direction_deg", "r_s1_deg", "r_s2_deg", "r_s3_de
 for r in rows:
     assert float(r["r_s3_deg"]) <= float(r["r_s2_deg"]) <= float(r["r_s1_deg"]), r
     assert float(r["r_s3_deg"]) <= float(r["r_s3_upper_deg"]), r
+    assert 0 < float(r["r_s3_convex_deg"]) <= float(r["r_s3_deg"]) + 1e-6, r  # the convex polygon lies inside
 per = {round(float(r["z_m"]), 6): r for r in csv.DictReader(open(sys.argv[1] + "/boundary_slices.csv"))}
 table = {round(float(r["z_m"]), 6): r for r in csv.DictReader(open(sys.argv[1] + "/slices.csv"))}
 for z in (0.6, 0.9, 1.2):
     disk, r3 = float(per[z]["s3_disk_deg"]), float(table[z]["r_s3_deg"])
     assert r3 * math.cos(math.pi / 72) - 0.02 <= disk <= float(table[z]["r_s3_upper_deg"]), (z, disk, r3)
     assert float(per[z]["s3_area_over_disk"]) > 1.1, per[z]
+    assert 1.1 < float(per[z]["s3_hull_area_over_disk"]) <= float(per[z]["s3_area_over_disk"]) + 1e-4, per[z]
+    assert float(per[z]["s3_ellipse_a_deg"]) >= float(per[z]["s3_ellipse_b_deg"]) >= disk - 1e-4, per[z]
+    assert float(per[z]["s3_offcentre_radius_deg"]) >= disk - 1e-4, per[z]
 PY
 tools/plot_swz.py "$tmp/r" --polar 0.6,0.9,1.2 > "$tmp/polar.txt" && pass || fail "plot --polar exit code"
 head -c 8 "$tmp/r/swz_boundary.png" | od -An -c | grep -q "P   N   G" && pass || fail "swz_boundary.png is not a PNG"

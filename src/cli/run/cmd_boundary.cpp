@@ -23,6 +23,7 @@
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/interference.h"
+#include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
 #include "swz/slice_boundary.h"
 #include "swz/swz_run.h"
@@ -55,9 +56,11 @@ std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
   for (const char* s : {"s1", "s2", "s3"}) {
     out << ",r_" << s << "_deg,r_" << s << "_upper_deg," << s << "_limit," << s << "_leg," << s << "_element";
   }
-  out << "\n";
+  // The convex polygon inside the SWZ (S3's region scaled hull, region_shapes.h), on the same directions.
+  out << ",r_s3_convex_deg\n";
   char cell[96];
   for (const SliceBoundary& b : slices) {
+    const std::vector<SliceRadius> hull = LargestScaledHull(b.s3);
     for (size_t k = 0; k < b.direction_rad.size(); ++k) {
       std::snprintf(cell, sizeof cell, "%.6f,%.4f", b.z_m, RadToDeg(b.direction_rad[k]));
       out << cell;
@@ -66,7 +69,8 @@ std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
         std::snprintf(cell, sizeof cell, ",%.6f,%.6f,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
         out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << "," << r.limiting_element;
       }
-      out << "\n";
+      std::snprintf(cell, sizeof cell, ",%.6f", hull.empty() ? 0.0 : RadToDeg(hull[k].radius_rad));
+      out << cell << "\n";
     }
   }
   return out.str();
@@ -81,8 +85,12 @@ std::string BoundarySlicesCsv(const std::vector<SliceBoundary>& slices) {
     out << "," << s << "_disk_deg," << s << "_max_deg," << s << "_max_direction_deg," << s
         << "_area_over_disk";
   }
-  out << "\n";
-  char cell[128];
+  // Convex shapes inside the SWZ (S3's region), for planners: the largest centred ellipse and the largest
+  // disk anywhere (region_shapes.h).
+  out << ",s3_convex,s3_hull_scale,s3_hull_area_over_disk,s3_ellipse_a_deg,s3_ellipse_b_deg,s3_ellipse_angle_"
+         "deg,s3_ellipse_area_over_disk,"
+         "s3_offcentre_alpha_deg,s3_offcentre_beta_deg,s3_offcentre_radius_deg\n";
+  char cell[192];
   for (const SliceBoundary& b : slices) {
     std::snprintf(cell, sizeof cell, "%.6f,%d", b.z_m, b.centre_reachable ? 1 : 0);
     out << cell;
@@ -98,7 +106,18 @@ std::string BoundarySlicesCsv(const std::vector<SliceBoundary>& slices) {
                     level->empty() ? 0.0 : RadToDeg(b.direction_rad[widest]), ratio);
       out << cell;
     }
-    out << "\n";
+    const double disk = StarPolygonInradiusRad(b.s3);
+    const CentredEllipse e = LargestCentredEllipse(b.s3);
+    const OffCentreDisk d = LargestDisk(b.s3);
+    double hull_scale = 0;
+    const std::vector<SliceRadius> hull = LargestScaledHull(b.s3, &hull_scale);
+    std::snprintf(cell, sizeof cell, ",%d,%.6f,%.4f,%.6f,%.6f,%.4f,%.4f,%.6f,%.6f,%.6f",
+                  StarPolygonIsConvex(b.s3) ? 1 : 0, hull_scale,
+                  disk > 0 ? StarPolygonAreaRad2(hull) / (kPi * disk * disk) : 0.0, RadToDeg(e.a_rad),
+                  RadToDeg(e.b_rad), RadToDeg(e.angle_rad),
+                  disk > 0 ? e.AreaRad2() / (kPi * disk * disk) : 0.0, RadToDeg(d.alpha_rad),
+                  RadToDeg(d.beta_rad), RadToDeg(d.radius_rad));
+    out << cell << "\n";
   }
   return out.str();
 }
@@ -163,19 +182,27 @@ int RunBoundary(const BoundaryArguments& args) {
                     per_slice = args.out_dir + "/boundary_slices.csv";
   WriteFileAtomically(boundary, BoundaryCsv(slices));
   WriteFileAtomically(per_slice, BoundarySlicesCsv(slices));
-  char line[200];
+  char line[256];
   std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
   std::cout << line;
-  std::cout << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  (deg)\n";
+  std::cout
+      << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  S3 hull area/disk"
+         "   S3 ellipse a x b   S3 off-centre disk at (alpha, beta)   (deg)\n";
   for (const SliceBoundary& b : slices) {
     if (!b.centre_reachable) continue;
     const double d2 = StarPolygonInradiusRad(b.s2), d3 = StarPolygonInradiusRad(b.s3);
     double m2 = 0, m3 = 0;
     for (const SliceRadius& r : b.s2) m2 = std::max(m2, r.radius_rad);
     for (const SliceRadius& r : b.s3) m3 = std::max(m3, r.radius_rad);
-    std::snprintf(line, sizeof line, "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f\n", b.z_m,
-                  RadToDeg(d2), RadToDeg(m2), d2 > 0 ? StarPolygonAreaRad2(b.s2) / (kPi * d2 * d2) : 0.0,
-                  RadToDeg(d3), RadToDeg(m3), d3 > 0 ? StarPolygonAreaRad2(b.s3) / (kPi * d3 * d3) : 0.0);
+    const CentredEllipse e = LargestCentredEllipse(b.s3);
+    const OffCentreDisk d = LargestDisk(b.s3);
+    std::snprintf(
+        line, sizeof line,
+        "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f  %17.3f  %7.3f x %7.3f  %8.4f at (%.3f, %.3f)\n",
+        b.z_m, RadToDeg(d2), RadToDeg(m2), d2 > 0 ? StarPolygonAreaRad2(b.s2) / (kPi * d2 * d2) : 0.0,
+        RadToDeg(d3), RadToDeg(m3), d3 > 0 ? StarPolygonAreaRad2(b.s3) / (kPi * d3 * d3) : 0.0,
+        d3 > 0 ? StarPolygonAreaRad2(LargestScaledHull(b.s3)) / (kPi * d3 * d3) : 0.0, RadToDeg(e.a_rad),
+        RadToDeg(e.b_rad), RadToDeg(d.radius_rad), RadToDeg(d.alpha_rad), RadToDeg(d.beta_rad));
     std::cout << line;
   }
   std::cout << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";

@@ -1,0 +1,55 @@
+// Convex shapes inside a slice's proven safe region (slice_boundary.h), for planners: inside a convex
+// shape every straight segment is safe, as inside the centred disk, but these hold more of the region.
+// The region is proven whole, so any shape inside its star polygon is proven too; these functions only
+// fit shapes, with exact containment tests. Angles in rad, (alpha, beta) in the slice's plane.
+#pragma once
+
+#include <vector>
+
+#include "swz/slice_search.h"
+
+namespace swz {
+
+/// An ellipse centred at alpha = beta = 0: semi-axes a >= b (rad), the a axis at `angle_rad` from +alpha
+/// towards +beta, in [0, pi).
+struct CentredEllipse {
+  double a_rad = 0, b_rad = 0, angle_rad = 0;
+  double AreaRad2() const;
+};
+
+/// A disk anywhere in the slice: centre (alpha, beta) and radius (rad).
+struct OffCentreDisk {
+  double alpha_rad = 0, beta_rad = 0, radius_rad = 0;
+};
+
+/// Whether the star polygon itself is convex (every turn from one edge to the next to the left, up to a
+/// rounding of 1e-12 of its size): then the region's polygon is itself a convex safe shape. A polygon
+/// with a vertex at 0 is not.
+bool StarPolygonIsConvex(const std::vector<SliceRadius>& vertices);
+
+/// A convex polygon inside the star polygon: its convex hull scaled about the centre by the largest
+/// factor that keeps it inside (exact: both are straight within each sector, so the hull's radius at the
+/// N directions decides). Returned as the radii at the same N directions (a star polygon that is
+/// convex), with `scale` set to the factor (1 when the polygon is convex). Empty when the polygon has a
+/// vertex at 0.
+std::vector<SliceRadius> LargestScaledHull(const std::vector<SliceRadius>& vertices, double* scale = nullptr);
+
+/// Whether the ellipse lies inside the star polygon of `vertices` (vertex k at direction 2 pi k / N):
+/// on every sector, the ellipse's arc on the centre's side of the chord (exact up to rounding, with a
+/// relative margin of 1e-12).
+bool EllipseInsideStarPolygon(const std::vector<SliceRadius>& vertices, const CentredEllipse& e);
+/// Whether the disk lies inside the polygon: its centre inside, and at least its radius from every edge.
+bool DiskInsideStarPolygon(const std::vector<SliceRadius>& vertices, const OffCentreDisk& d);
+
+/// The centred ellipse of (nearly) largest area inside the polygon: for each shape (axis ratio and
+/// angle) the largest scale is exact; the shape is searched on a grid of 64 ratios x 90 angles, then
+/// refined by a pattern search to 1e-9. Inside the polygon by EllipseInsideStarPolygon. Zero when the
+/// polygon has a vertex at 0.
+CentredEllipse LargestCentredEllipse(const std::vector<SliceRadius>& vertices);
+
+/// The (nearly) largest disk inside the polygon, anywhere: the centre searched on a 48 x 48 grid over the
+/// polygon's bounding box, then refined by a pattern search; radius the centre's distance to the nearest
+/// edge. Inside the polygon by DiskInsideStarPolygon.
+OffCentreDisk LargestDisk(const std::vector<SliceRadius>& vertices);
+
+}  // namespace swz

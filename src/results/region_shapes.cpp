@@ -1,0 +1,268 @@
+// Convex shapes fitted inside a slice's star polygon (region_shapes.h).
+#include "swz/region_shapes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swz/angles.h"
+#include "swz/slice_boundary.h"
+
+namespace swz {
+namespace {
+
+constexpr double kRelativeMargin = 1e-12;
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// The polygon's vertices as points, and per sector its chord's outward normal and distance.
+struct Polygon {
+  std::vector<Eigen::Vector2d> u, p;  // unit directions, vertices
+  std::vector<Eigen::Vector2d> normal;
+  std::vector<double> distance;
+  explicit Polygon(const std::vector<SliceRadius>& vertices) {
+    const int n = static_cast<int>(vertices.size());
+    for (int k = 0; k < n; ++k) {
+      const double w = 2 * kPi * k / n;
+      u.emplace_back(std::cos(w), std::sin(w));
+      p.push_back(vertices[k].radius_rad * u.back());
+    }
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d edge = p[(k + 1) % n] - p[k];
+      Eigen::Vector2d out(edge.y(), -edge.x());  // the right of the edge: away from the centre (CCW)
+      const double length = out.norm();
+      out = length > 0 ? Eigen::Vector2d(out / length) : Eigen::Vector2d(u[k]);
+      normal.push_back(out);
+      distance.push_back(out.dot(p[k]));
+    }
+  }
+  int size() const { return static_cast<int>(u.size()); }
+  /// Whether direction x lies in sector k (between u_k and u_{k+1}, sectors under pi wide).
+  bool InSector(int k, const Eigen::Vector2d& x) const {
+    return Cross(u[k], x) >= 0 && Cross(x, u[(k + 1) % size()]) >= 0;
+  }
+};
+
+/// The ellipse M v, |v| <= 1, with M = R(angle) diag(a, b).
+Eigen::Matrix2d EllipseMatrix(double a, double b, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  Eigen::Matrix2d m;
+  m << c * a, -s * b, s * a, c * b;
+  return m;
+}
+
+/// The largest scale s of the shape M1 (ellipse M1 v, |v| <= 1) such that s M1's ellipse lies in the
+/// polygon: per sector, its radius on the sector's two rays at most the vertices', and its tangent
+/// point with the chord's direction, when that point lies in the sector, at most the chord's distance.
+double LargestScale(const Polygon& poly, const Eigen::Matrix2d& m1) {
+  const Eigen::Matrix2d inverse = m1.inverse();
+  double scale = HUGE_VAL;
+  const int n = poly.size();
+  for (int k = 0; k < n; ++k) {
+    scale = std::min(scale, poly.p[k].norm() * (inverse * poly.u[k]).norm());
+    const Eigen::Vector2d mt_n = m1.transpose() * poly.normal[k];
+    const Eigen::Vector2d tangent = m1 * mt_n;  // the support point's direction
+    if (poly.InSector(k, tangent)) scale = std::min(scale, std::max(0.0, poly.distance[k]) / mt_n.norm());
+  }
+  return scale;
+}
+
+double SegmentDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length_sq = ab.squaredNorm();
+  const double t = length_sq > 0 ? std::clamp((c - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).norm();
+}
+
+/// Maximises f over (x, y) from `start` by a pattern search: 8 directions, the step halved when none
+/// improves, down to `floor`. `clamp` keeps a trial point in the domain.
+void PatternSearch(const std::function<double(double, double)>& f, const std::array<double, 2>& step0,
+                   double floor, const std::function<void(double*, double*)>& clamp, double* x, double* y,
+                   double* best) {
+  std::array<double, 2> step = step0;
+  const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (std::max(step[0], step[1]) > floor) {
+    bool moved = false;
+    for (int d = 0; d < 8; ++d) {
+      double tx = *x + dx[d] * step[0], ty = *y + dy[d] * step[1];
+      clamp(&tx, &ty);
+      const double v = f(tx, ty);
+      if (v > *best) {
+        *best = v;
+        *x = tx;
+        *y = ty;
+        moved = true;
+      }
+    }
+    if (!moved) step = {0.5 * step[0], 0.5 * step[1]};
+  }
+}
+
+}  // namespace
+
+double CentredEllipse::AreaRad2() const {
+  return kPi * a_rad * b_rad;
+}
+
+bool StarPolygonIsConvex(const std::vector<SliceRadius>& vertices) {
+  if (vertices.size() < 3) return false;
+  const Polygon poly(vertices);
+  const int n = poly.size();
+  double size = 0;
+  for (const Eigen::Vector2d& p : poly.p) size = std::max(size, p.norm());
+  for (int k = 0; k < n; ++k) {
+    if (!(vertices[k].radius_rad > 0)) return false;
+    const Eigen::Vector2d e0 = poly.p[(k + 1) % n] - poly.p[k],
+                          e1 = poly.p[(k + 2) % n] - poly.p[(k + 1) % n];
+    if (Cross(e0, e1) < -kRelativeMargin * size * size) return false;
+  }
+  return true;
+}
+
+std::vector<SliceRadius> LargestScaledHull(const std::vector<SliceRadius>& vertices, double* scale) {
+  if (scale != nullptr) *scale = 0;
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return {};
+  for (const SliceRadius& r : vertices) {
+    if (!(r.radius_rad > 0)) return {};
+  }
+  const Polygon poly(vertices);
+  // Graham's scan about the centre (the vertices are in angular order about it, and it is inside the
+  // hull), from the farthest vertex, which is on the hull.
+  int first = 0;
+  for (int k = 1; k < n; ++k) {
+    if (vertices[k].radius_rad > vertices[first].radius_rad) first = k;
+  }
+  std::vector<int> hull = {first};
+  for (int step = 1; step <= n; ++step) {
+    const int k = (first + step) % n;
+    while (hull.size() >= 2 && Cross(poly.p[hull[hull.size() - 1]] - poly.p[hull[hull.size() - 2]],
+                                     poly.p[k] - poly.p[hull[hull.size() - 1]]) <= 0) {
+      hull.pop_back();
+    }
+    if (step < n) hull.push_back(k);
+  }
+  // The hull's radius on each direction k: on the hull edge whose directions contain it.
+  std::vector<double> rho(static_cast<size_t>(n));
+  const int h = static_cast<int>(hull.size());
+  for (int e = 0; e < h; ++e) {
+    const int i = hull[e], j = hull[(e + 1) % h];
+    const Eigen::Vector2d a = poly.p[i], ab = poly.p[j] - a;
+    for (int k = i;; k = (k + 1) % n) {
+      const double den = Cross(poly.u[k], ab);
+      rho[k] = k == i ? vertices[i].radius_rad : (den != 0 ? Cross(a, ab) / den : vertices[k].radius_rad);
+      if (k == j) break;
+    }
+  }
+  double factor = 1;
+  for (int k = 0; k < n; ++k) factor = std::min(factor, vertices[k].radius_rad / rho[k]);
+  std::vector<SliceRadius> out(vertices.size());
+  for (int k = 0; k < n; ++k) out[k].radius_rad = factor * rho[k];
+  if (scale != nullptr) *scale = factor;
+  return out;
+}
+
+bool EllipseInsideStarPolygon(const std::vector<SliceRadius>& vertices, const CentredEllipse& e) {
+  if (vertices.size() < 3) return false;
+  if (e.a_rad == 0 || e.b_rad == 0) return true;
+  const Polygon poly(vertices);
+  const Eigen::Matrix2d m = EllipseMatrix(e.a_rad, e.b_rad, e.angle_rad);
+  return LargestScale(poly, m) >= 1 - kRelativeMargin;
+}
+
+bool DiskInsideStarPolygon(const std::vector<SliceRadius>& vertices, const OffCentreDisk& d) {
+  if (vertices.size() < 3 || !InsideStarPolygon(vertices, d.alpha_rad, d.beta_rad)) return false;
+  const Polygon poly(vertices);
+  const Eigen::Vector2d c(d.alpha_rad, d.beta_rad);
+  for (int k = 0; k < poly.size(); ++k) {
+    const double scale = std::max(poly.p[k].norm(), poly.p[(k + 1) % poly.size()].norm());
+    if (SegmentDistance(c, poly.p[k], poly.p[(k + 1) % poly.size()]) <
+        d.radius_rad - kRelativeMargin * scale) {
+      return false;
+    }
+  }
+  return true;
+}
+
+CentredEllipse LargestCentredEllipse(const std::vector<SliceRadius>& vertices) {
+  CentredEllipse best;
+  if (vertices.size() < 3) return best;
+  const Polygon poly(vertices);
+  // Area of the shape (ratio q = b / a in (0, 1], angle) at its largest scale: pi q s^2.
+  const auto area = [&](double q, double angle) {
+    const double s = LargestScale(poly, EllipseMatrix(1, q, angle));
+    return q * s * s;
+  };
+  constexpr int kRatios = 64, kAngles = 90;
+  double q = 1, angle = 0, value = -1;
+  for (int i = 0; i < kRatios; ++i) {
+    for (int j = 0; j < kAngles; ++j) {
+      const double qi = (i + 1.0) / kRatios, aj = kPi * j / kAngles;
+      const double v = area(qi, aj);
+      if (v > value) value = v, q = qi, angle = aj;
+    }
+  }
+  PatternSearch(
+      area, {1.0 / kRatios, kPi / kAngles}, 1e-9,
+      [](double* qq, double* aa) {
+        *qq = std::clamp(*qq, 1e-6, 1.0);
+        *aa = std::fmod(std::fmod(*aa, kPi) + kPi, kPi);
+      },
+      &q, &angle, &value);
+  const double s = LargestScale(poly, EllipseMatrix(1, q, angle));
+  best.a_rad = s;
+  best.b_rad = q * s;
+  best.angle_rad = q == 1 ? 0.0 : angle;
+  // The exact scale can sit a rounding above the polygon: shrink to the containment test's side.
+  for (int tries = 0; tries < 4 && !EllipseInsideStarPolygon(vertices, best); ++tries) {
+    best.a_rad *= 1 - 1e-12;
+    best.b_rad *= 1 - 1e-12;
+  }
+  return best;
+}
+
+OffCentreDisk LargestDisk(const std::vector<SliceRadius>& vertices) {
+  OffCentreDisk best;
+  if (vertices.size() < 3) return best;
+  const Polygon poly(vertices);
+  Eigen::Vector2d lo(HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL);
+  for (const Eigen::Vector2d& p : poly.p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const auto clearance = [&](double x, double y) {
+    if (!InsideStarPolygon(vertices, x, y)) return -1.0;
+    double d = HUGE_VAL;
+    const Eigen::Vector2d c(x, y);
+    for (int k = 0; k < poly.size(); ++k)
+      d = std::min(d, SegmentDistance(c, poly.p[k], poly.p[(k + 1) % poly.size()]));
+    return d;
+  };
+  constexpr int kGrid = 48;
+  double x = 0, y = 0, value = clearance(0, 0);
+  for (int i = 0; i <= kGrid; ++i) {
+    for (int j = 0; j <= kGrid; ++j) {
+      const double xi = lo.x() + (hi.x() - lo.x()) * i / kGrid, yj = lo.y() + (hi.y() - lo.y()) * j / kGrid;
+      const double v = clearance(xi, yj);
+      if (v > value) value = v, x = xi, y = yj;
+    }
+  }
+  const double span = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  PatternSearch(
+      clearance, {span / kGrid, span / kGrid}, 1e-10 * std::max(span, 1e-300), [](double*, double*) {}, &x,
+      &y, &value);
+  best.alpha_rad = x;
+  best.beta_rad = y;
+  best.radius_rad = std::max(0.0, value);
+  for (int tries = 0; tries < 4 && !DiskInsideStarPolygon(vertices, best); ++tries)
+    best.radius_rad *= 1 - 1e-12;
+  return best;
+}
+
+}  // namespace swz
