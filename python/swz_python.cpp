@@ -24,8 +24,10 @@
 #include "swz/kinematics.h"
 #include "swz/path_check.h"
 #include "swz/pose_margins.h"
+#include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
+#include "swz/slice_boundary.h"
 #include "swz/slice_search.h"
 #include "swz/swz_run.h"
 #include "swz/version.h"
@@ -395,6 +397,68 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   return d;
 }
 
+/// One slice's safe region per direction (swz boundary) and the convex shapes inside its S3 region.
+py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& mode,
+                           double angle_step_rad, double tolerance_rad, bool joint_limits,
+                           const std::string& collision) {
+  SliceSearchOptions options;
+  options.mode = ParseWorkingMode(mode, "mode");
+  if (!(angle_step_rad > 0 && angle_step_rad <= kMaxAngleStepRad)) {
+    throw InputError("angle_step_rad: must be in (0, " + std::to_string(kMaxAngleStepRad) + "]");
+  }
+  if (!(tolerance_rad > 0 && tolerance_rad <= kMaxToleranceRad)) {
+    throw InputError("tolerance_rad: must be in (0, " + std::to_string(kMaxToleranceRad) + "]");
+  }
+  options.angle_step_rad = angle_step_rad;
+  options.tolerance_rad = tolerance_rad;
+  options.joint_limits = joint_limits;
+  options.collision = ParseCollisionBackend(collision, "collision");
+  SliceBoundary b;
+  std::vector<SliceRadius> hull;
+  CentredEllipse ellipse;
+  OffCentreDisk disk;
+  {
+    py::gil_scoped_release release;
+    const PlatformSpeedTable speeds(model);
+    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
+    b = SearchSliceBoundary(evaluator, z_m, options, directions);
+    hull = LargestScaledHull(b.s3);
+    ellipse = LargestCentredEllipse(b.s3);
+    disk = LargestDisk(b.s3);
+  }
+  const auto array = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
+  const auto radii = [&](const std::vector<SliceRadius>& level, double SliceRadius::*field) {
+    std::vector<double> v;
+    for (const SliceRadius& r : level) v.push_back(r.*field);
+    return array(v);
+  };
+  py::dict d;
+  d["z_m"] = b.z_m;
+  d["centre_reachable"] = b.centre_reachable;
+  d["direction_rad"] = array(b.direction_rad);
+  for (const auto& [name, level] :
+       {std::pair<const char*, const std::vector<SliceRadius>*>{"s1", &b.s1}, {"s2", &b.s2}, {"s3", &b.s3}}) {
+    const std::string s(name);
+    d[("r_" + s + "_rad").c_str()] = radii(*level, &SliceRadius::radius_rad);
+    d[("r_" + s + "_upper_rad").c_str()] = radii(*level, &SliceRadius::upper_rad);
+    std::vector<std::string> limits;
+    for (const SliceRadius& r : *level) limits.push_back(LimitKindName(r.limit));
+    d[(s + "_limit").c_str()] = limits;
+    d[(s + "_disk_rad").c_str()] = StarPolygonInradiusRad(*level);
+    d[(s + "_area_rad2").c_str()] = StarPolygonAreaRad2(*level);
+  }
+  d["s3_convex_rad"] = radii(hull, &SliceRadius::radius_rad);
+  d["s3_convex_area_rad2"] = StarPolygonAreaRad2(hull);
+  py::dict e;
+  e["a_rad"] = ellipse.a_rad;
+  e["b_rad"] = ellipse.b_rad;
+  e["angle_rad"] = ellipse.angle_rad;
+  d["s3_ellipse"] = e;
+  d["s3_disk_anywhere"] = py::make_tuple(disk.alpha_rad, disk.beta_rad, disk.radius_rad);
+  d["pose_evaluations"] = b.pose_evaluations;
+  return d;
+}
+
 }  // namespace
 }  // namespace swz
 
@@ -457,6 +521,14 @@ PYBIND11_MODULE(swz, m) {
         "z_m). Per segment a dict: 'proof' ('proven_safe', 'unsafe' or 'unproven': every pose of it, every "
         "heave, S1 + S2 + S3), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
         "with a run's table (run_swz's dict) 'inside_swz_table'. The GIL is released while it runs.");
+  m.def("slice_boundary", &SliceBoundaryDict, py::arg("robot"), py::arg("z_m"),
+        py::arg("directions") = kDefaultBoundaryDirections, py::arg("mode") = "out",
+        py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
+        py::arg("joint_limits") = true, py::arg("collision") = "fcl",
+        "swz boundary on one slice: per direction (direction_rad) each level's proven radius r_<s>_rad (the "
+        "vertices of a star polygon proven whole), its witness tilt and limit, the polygon's centred disk "
+        "and area; and inside the SWZ (S3) the largest convex polygon (s3_convex_rad, per direction), "
+        "centred ellipse and disk anywhere (alpha, beta, radius). The GIL is released while it runs.");
   m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
         py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
         py::arg("mode") = "out", py::arg("angle_step_rad") = DegToRad(1.0),

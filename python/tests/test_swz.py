@@ -245,3 +245,30 @@ def test_runs_release_the_gil_so_threads_give_the_serial_answers(robot):
         for level in ("s1", "s2", "s3"):
             assert (a[level]["radius_rad"], a[level]["upper_rad"], a[level]["limit"]) == \
                    (b[level]["radius_rad"], b[level]["upper_rad"], b[level]["limit"])
+
+
+def test_slice_boundary_is_swz_boundarys_rows(robot, tmp_path):
+    # One slice through Python and through `swz boundary`: the same vertices, witnesses, limits and shapes.
+    out = tmp_path / "boundary"
+    subprocess.run([CLI, "boundary", ROBOT, "--z-min", "0.9", "--z-max", "0.9", "--directions", "72",
+                    "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    with open(out / "boundary.csv") as f:
+        rows = list(csv.DictReader(f))
+    with open(out / "boundary_slices.csv") as f:
+        per_slice = next(csv.DictReader(f))
+    got = swz.slice_boundary(robot, 0.9, directions=72)
+    assert got["centre_reachable"] and len(rows) == len(got["direction_rad"]) == 72
+    deg = lambda x: f"{math.degrees(x):.6f}"
+    for k, row in enumerate(rows):
+        for level in ("s1", "s2", "s3"):
+            assert deg(got[f"r_{level}_rad"][k]) == row[f"r_{level}_deg"]
+            assert deg(got[f"r_{level}_upper_rad"][k]) == row[f"r_{level}_upper_deg"]
+            assert got[f"{level}_limit"][k] == row[f"{level}_limit"]
+        assert deg(got["s3_convex_rad"][k]) == row["r_s3_convex_deg"]
+    assert deg(got["s3_disk_rad"]) == per_slice["s3_disk_deg"]
+    assert deg(got["s3_ellipse"]["a_rad"]) == per_slice["s3_ellipse_a_deg"]
+    assert deg(got["s3_disk_anywhere"][2]) == per_slice["s3_offcentre_radius_deg"]
+    assert got["s3_convex_area_rad2"] <= got["s3_area_rad2"] + 1e-12
+    assert np.all(got["r_s3_rad"] <= got["r_s2_rad"]) and np.all(got["r_s2_rad"] <= got["r_s1_rad"])
+    with pytest.raises(ValueError, match="directions"):
+        swz.slice_boundary(robot, 0.9, directions=2)
