@@ -106,9 +106,9 @@ py::dict RadiusDict(const SliceRadius& r) {
   return d;
 }
 
-py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& mode, double angle_step_rad,
-                         double tolerance_rad, bool include_s3, bool joint_limits,
-                         const std::string& collision) {
+/// The slice search's options from the module's arguments, each checked (InputError naming it).
+SliceSearchOptions SliceOptions(const std::string& mode, double angle_step_rad, double tolerance_rad,
+                                bool joint_limits, const std::string& collision) {
   SliceSearchOptions options;
   options.mode = ParseWorkingMode(mode, "mode");
   if (!(angle_step_rad > 0 && angle_step_rad <= kMaxAngleStepRad)) {
@@ -119,9 +119,16 @@ py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string&
   }
   options.angle_step_rad = angle_step_rad;
   options.tolerance_rad = tolerance_rad;
-  options.include_s3 = include_s3;
   options.joint_limits = joint_limits;
   options.collision = ParseCollisionBackend(collision, "collision");
+  return options;
+}
+
+py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& mode, double angle_step_rad,
+                         double tolerance_rad, bool include_s3, bool joint_limits,
+                         const std::string& collision) {
+  SliceSearchOptions options = SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
+  options.include_s3 = include_s3;
   const PlatformSpeedTable speeds(model);
   SliceResult result;
   {
@@ -401,18 +408,8 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
 py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& mode,
                            double angle_step_rad, double tolerance_rad, bool joint_limits,
                            const std::string& collision) {
-  SliceSearchOptions options;
-  options.mode = ParseWorkingMode(mode, "mode");
-  if (!(angle_step_rad > 0 && angle_step_rad <= kMaxAngleStepRad)) {
-    throw InputError("angle_step_rad: must be in (0, " + std::to_string(kMaxAngleStepRad) + "]");
-  }
-  if (!(tolerance_rad > 0 && tolerance_rad <= kMaxToleranceRad)) {
-    throw InputError("tolerance_rad: must be in (0, " + std::to_string(kMaxToleranceRad) + "]");
-  }
-  options.angle_step_rad = angle_step_rad;
-  options.tolerance_rad = tolerance_rad;
-  options.joint_limits = joint_limits;
-  options.collision = ParseCollisionBackend(collision, "collision");
+  const SliceSearchOptions options =
+      SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
   SliceBoundary b;
   std::vector<SliceRadius> hull;
   CentredEllipse ellipse;
