@@ -22,6 +22,16 @@ struct OffCentreDisk {
   double alpha_rad = 0, beta_rad = 0, radius_rad = 0;
 };
 
+/// A star polygon is given by its vertices' radii (SliceRadius::radius_rad), vertex k at direction
+/// w_k = 2 pi k / N about alpha = beta = 0 (slice_boundary.h).
+/// The polygon's area (rad^2): 0.5 sin(2 pi / N) sum_k r_k r_{k+1}.
+double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices);
+/// The radius (rad) of the largest centred disk inside the polygon: min_k of the distance from the
+/// centre to chord k (0 for fewer than 3 vertices).
+double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices);
+/// Whether (alpha, beta) lies in the polygon (closed; w measured from +alpha towards +beta).
+bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad);
+
 /// Whether the star polygon itself is convex (every turn from one edge to the next to the left, up to a
 /// rounding of 1e-12 of its size): then the region's polygon is itself a convex safe shape. A polygon
 /// with a vertex at 0 is not.

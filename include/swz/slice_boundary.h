@@ -10,7 +10,8 @@
 // (pose_margins.h, search/cell_proof.h). A failure found inside a triangle, or a cell left unproven at
 // the floor, pulls the sector's chord below it (both its vertices scaled down): radii only fall, so a
 // cell proven stays proven. The polygon with the smaller of two levels' vertices lies inside both, so
-// r_S3,k <= r_S2,k <= r_S1,k hold per direction as on the slice table.
+// r_S3,k <= r_S2,k <= r_S1,k hold per direction as on the slice table. The polygon's geometry (area,
+// centred disk, containment) and the convex shapes inside it: region_shapes.h.
 #pragma once
 
 #include <vector>
@@ -36,14 +37,6 @@ struct SliceBoundary {
   std::vector<SliceRadius> s1, s2, s3;
   long long pose_evaluations = 0;
 };
-
-/// The polygon's area (rad^2): 0.5 sin(2 pi / N) sum_k r_k r_{k+1}.
-double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices);
-/// The radius (rad) of the largest centred disk inside the polygon: min_k of the distance from the
-/// centre to chord k (0 for fewer than 3 vertices).
-double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices);
-/// Whether (alpha, beta) lies in the polygon (closed; w measured from +alpha towards +beta).
-bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad);
 
 /// The boundary of slice `z_m` in `directions` directions (kMinBoundaryDirections..kMaxBoundaryDirections)
 /// with the evaluator's robot (made with PoseCheckOptionsFor(options)). options.method must be kCover

@@ -10,7 +10,6 @@
 #include <Eigen/Core>
 
 #include "swz/angles.h"
-#include "swz/slice_boundary.h"
 
 namespace swz {
 namespace {
@@ -21,6 +20,19 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+/// The unit direction w_k = 2 pi k / n of a star polygon's vertex k.
+Eigen::Vector2d Direction(int k, int n) {
+  const double w = 2 * kPi * k / n;
+  return {std::cos(w), std::sin(w)};
+}
+
+double SegmentDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length_sq = ab.squaredNorm();
+  const double t = length_sq > 0 ? std::clamp((c - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).norm();
+}
+
 /// The polygon's vertices as points, and per sector its chord's outward normal and distance.
 struct Polygon {
   std::vector<Eigen::Vector2d> u, p;  // unit directions, vertices
@@ -29,8 +41,7 @@ struct Polygon {
   explicit Polygon(const std::vector<SliceRadius>& vertices) {
     const int n = static_cast<int>(vertices.size());
     for (int k = 0; k < n; ++k) {
-      const double w = 2 * kPi * k / n;
-      u.emplace_back(std::cos(w), std::sin(w));
+      u.push_back(Direction(k, n));
       p.push_back(vertices[k].radius_rad * u.back());
     }
     for (int k = 0; k < n; ++k) {
@@ -73,13 +84,6 @@ double LargestScale(const Polygon& poly, const Eigen::Matrix2d& m1) {
   return scale;
 }
 
-double SegmentDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length_sq = ab.squaredNorm();
-  const double t = length_sq > 0 ? std::clamp((c - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
-  return (a + t * ab - c).norm();
-}
-
 /// Maximises f over (x, y) from `start` by a pattern search: 8 directions, the step halved when none
 /// improves, down to `floor`. `clamp` keeps a trial point in the domain.
 void PatternSearch(const std::function<double(double, double)>& f, const std::array<double, 2>& step0,
@@ -105,6 +109,42 @@ void PatternSearch(const std::function<double(double, double)>& f, const std::ar
 }
 
 }  // namespace
+
+double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return 0;
+  double sum = 0;
+  for (int k = 0; k < n; ++k) sum += vertices[k].radius_rad * vertices[(k + 1) % n].radius_rad;
+  return 0.5 * std::sin(2 * kPi / n) * sum;
+}
+
+double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices) {
+  if (vertices.size() < 3) return 0;
+  const Polygon poly(vertices);
+  double inradius = HUGE_VAL;
+  // The distance from the centre to each chord (its foot may lie beyond an end).
+  for (int k = 0; k < poly.size(); ++k) {
+    inradius = std::min(inradius,
+                        SegmentDistance(Eigen::Vector2d::Zero(), poly.p[k], poly.p[(k + 1) % poly.size()]));
+  }
+  return inradius;
+}
+
+bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return false;
+  const Eigen::Vector2d p(alpha_rad, beta_rad);
+  if (p.squaredNorm() == 0) return true;
+  double w = std::atan2(beta_rad, alpha_rad);
+  if (w < 0) w += 2 * kPi;
+  // Only the sector that holds p (no Polygon: this is called in the shapes' searches' inner loops).
+  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const Eigen::Vector2d a = vertices[k].radius_rad * Direction(k, n);
+  const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Direction(k + 1, n);
+  // Inside the triangle (0, a, b): on the centre's side of the chord, up to rounding (a point on a side
+  // may fall in either sector).
+  return Cross(b - a, p - a) >= -1e-12 * (b - a).norm() * std::max(a.norm(), b.norm());
+}
 
 double CentredEllipse::AreaRad2() const {
   return kPi * a_rad * b_rad;

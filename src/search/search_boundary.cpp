@@ -272,50 +272,6 @@ void HoldTo(const std::vector<SliceRadius>& previous, std::vector<SliceRadius>* 
 
 }  // namespace
 
-double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices) {
-  const int n = static_cast<int>(vertices.size());
-  if (n < 3) return 0;
-  double sum = 0;
-  for (int k = 0; k < n; ++k) sum += vertices[k].radius_rad * vertices[(k + 1) % n].radius_rad;
-  return 0.5 * std::sin(2 * kPi / n) * sum;
-}
-
-double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices) {
-  const int n = static_cast<int>(vertices.size());
-  if (n < 3) return 0;
-  double inradius = HUGE_VAL;
-  for (int k = 0; k < n; ++k) {
-    const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
-    const Eigen::Vector2d a = vertices[k].radius_rad * Eigen::Vector2d(std::cos(w0), std::sin(w0));
-    const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Eigen::Vector2d(std::cos(w1), std::sin(w1));
-    const double length = (b - a).norm();
-    // The distance from the centre to segment ab (the chord's foot may lie beyond an end).
-    double d = std::min(a.norm(), b.norm());
-    if (length > 0) {
-      const double s = std::clamp(-a.dot(b - a) / (length * length), 0.0, 1.0);
-      d = std::min(d, (a + s * (b - a)).norm());
-    }
-    inradius = std::min(inradius, d);
-  }
-  return inradius;
-}
-
-bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad) {
-  const int n = static_cast<int>(vertices.size());
-  if (n < 3) return false;
-  const Eigen::Vector2d p(alpha_rad, beta_rad);
-  if (p.squaredNorm() == 0) return true;
-  double w = std::atan2(beta_rad, alpha_rad);
-  if (w < 0) w += 2 * kPi;
-  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
-  const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
-  const Eigen::Vector2d a = vertices[k].radius_rad * Eigen::Vector2d(std::cos(w0), std::sin(w0));
-  const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Eigen::Vector2d(std::cos(w1), std::sin(w1));
-  // Inside the triangle (0, a, b): on the centre's side of the chord, up to rounding (a point on a side
-  // may fall in either sector).
-  return Cross(b - a, p - a) >= -1e-12 * (b - a).norm() * std::max(a.norm(), b.norm());
-}
-
 SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options,
                                   int directions) {
   if (options.method != SearchMethod::kCover) {

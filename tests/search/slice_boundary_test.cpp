@@ -12,6 +12,7 @@
 #include "pointwise_oracle.h"
 #include "swz/angles.h"
 #include "swz/error.h"
+#include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
 #include "swz/slice_search.h"
 #include "test_robots.h"
