@@ -411,18 +411,16 @@ py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, 
   const SliceSearchOptions options =
       SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
   SliceBoundary b;
-  std::vector<SliceRadius> hull;
-  CentredEllipse ellipse;
-  OffCentreDisk disk;
+  RegionShapes shapes;
   {
     py::gil_scoped_release release;
     const PlatformSpeedTable speeds(model);
     PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
     b = SearchSliceBoundary(evaluator, z_m, options, directions);
-    hull = LargestScaledHull(b.s3);
-    ellipse = LargestCentredEllipse(b.s3);
-    disk = LargestDisk(b.s3);
+    shapes = FitRegionShapes(b.s3);
   }
+  const CentredEllipse& ellipse = shapes.ellipse;
+  const OffCentreDisk& disk = shapes.disk;
   const auto array = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
   const auto radii = [&](const std::vector<SliceRadius>& level, double SliceRadius::*field) {
     std::vector<double> v;
@@ -444,8 +442,8 @@ py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, 
     d[(s + "_disk_rad").c_str()] = StarPolygonInradiusRad(*level);
     d[(s + "_area_rad2").c_str()] = StarPolygonAreaRad2(*level);
   }
-  d["s3_convex_rad"] = radii(hull, &SliceRadius::radius_rad);
-  d["s3_convex_area_rad2"] = StarPolygonAreaRad2(hull);
+  d["s3_convex_rad"] = radii(shapes.hull, &SliceRadius::radius_rad);
+  d["s3_convex_area_rad2"] = StarPolygonAreaRad2(shapes.hull);
   py::dict e;
   e["a_rad"] = ellipse.a_rad;
   e["b_rad"] = ellipse.b_rad;

@@ -62,4 +62,13 @@ CentredEllipse LargestCentredEllipse(const std::vector<SliceRadius>& vertices);
 /// edge. Inside the polygon by DiskInsideStarPolygon.
 OffCentreDisk LargestDisk(const std::vector<SliceRadius>& vertices);
 
+/// The convex shapes of one region, each fitted once (what swz boundary and the Python module report).
+struct RegionShapes {
+  std::vector<SliceRadius> hull;  ///< LargestScaledHull; empty when a vertex is at 0.
+  double hull_scale = 0;
+  CentredEllipse ellipse;
+  OffCentreDisk disk;
+};
+RegionShapes FitRegionShapes(const std::vector<SliceRadius>& vertices);
+
 }  // namespace swz

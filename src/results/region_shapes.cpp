@@ -305,4 +305,12 @@ OffCentreDisk LargestDisk(const std::vector<SliceRadius>& vertices) {
   return best;
 }
 
+RegionShapes FitRegionShapes(const std::vector<SliceRadius>& vertices) {
+  RegionShapes shapes;
+  shapes.hull = LargestScaledHull(vertices, &shapes.hull_scale);
+  shapes.ellipse = LargestCentredEllipse(vertices);
+  shapes.disk = LargestDisk(vertices);
+  return shapes;
+}
+
 }  // namespace swz

@@ -2,6 +2,7 @@
 // disk: OUT/boundary.csv (one row per slice and direction) and OUT/boundary_slices.csv (per slice: the
 // polygon's centred disk, its farthest vertex and its area against that disk).
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -50,7 +51,43 @@ std::vector<std::pair<const char*, const std::vector<SliceRadius>*>> Levels(cons
   return {{"s1", &b.s1}, {"s2", &b.s2}, {"s3", &b.s3}};
 }
 
-std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
+/// One level's polygon in figures: its centred disk (inradius), farthest vertex and its direction (rad),
+/// and its area over the disk's.
+struct LevelFigures {
+  double disk_rad = 0, max_rad = 0, max_direction_rad = 0, area_over_disk = 0;
+};
+LevelFigures Figures(const std::vector<SliceRadius>& level, const std::vector<double>& direction_rad) {
+  LevelFigures f;
+  f.disk_rad = StarPolygonInradiusRad(level);
+  for (size_t k = 0; k < level.size(); ++k) {
+    if (k == 0 || level[k].radius_rad > f.max_rad)
+      f.max_rad = level[k].radius_rad, f.max_direction_rad = direction_rad[k];
+  }
+  f.area_over_disk = f.disk_rad > 0 ? StarPolygonAreaRad2(level) / (kPi * f.disk_rad * f.disk_rad) : 0;
+  return f;
+}
+
+/// Everything reported of one slice, each computed once: its boundary, its levels' figures and the convex
+/// shapes inside its S3 region.
+struct SliceReport {
+  const SliceBoundary* boundary;
+  std::array<LevelFigures, 3> levels;  // s1, s2, s3
+  RegionShapes shapes;
+};
+SliceReport Report(const SliceBoundary& b) {
+  SliceReport r{&b, {}, FitRegionShapes(b.s3)};
+  const auto levels = Levels(b);
+  for (size_t i = 0; i < levels.size(); ++i) r.levels[i] = Figures(*levels[i].second, b.direction_rad);
+  return r;
+}
+
+/// A shape's area over the S3 disk's (0 without a disk).
+double OverDisk(double area_rad2, const SliceReport& r) {
+  const double disk = r.levels[2].disk_rad;
+  return disk > 0 ? area_rad2 / (kPi * disk * disk) : 0.0;
+}
+
+std::string BoundaryCsv(const std::vector<SliceReport>& reports) {
   std::ostringstream out;
   out << "z_m,direction_deg";
   for (const char* s : {"s1", "s2", "s3"}) {
@@ -59,8 +96,9 @@ std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
   // The convex polygon inside the SWZ (S3's region scaled hull, region_shapes.h), on the same directions.
   out << ",r_s3_convex_deg\n";
   char cell[96];
-  for (const SliceBoundary& b : slices) {
-    const std::vector<SliceRadius> hull = LargestScaledHull(b.s3);
+  for (const SliceReport& report : reports) {
+    const SliceBoundary& b = *report.boundary;
+    const std::vector<SliceRadius>& hull = report.shapes.hull;
     for (size_t k = 0; k < b.direction_rad.size(); ++k) {
       std::snprintf(cell, sizeof cell, "%.6f,%.4f", b.z_m, RadToDeg(b.direction_rad[k]));
       out << cell;
@@ -76,9 +114,8 @@ std::string BoundaryCsv(const std::vector<SliceBoundary>& slices) {
   return out.str();
 }
 
-/// Per slice and level: the polygon's centred disk (its inradius), its farthest vertex and direction,
-/// and its area over the disk's.
-std::string BoundarySlicesCsv(const std::vector<SliceBoundary>& slices) {
+/// Per slice and level the figures; then the convex shapes inside the SWZ.
+std::string BoundarySlicesCsv(const std::vector<SliceReport>& reports) {
   std::ostringstream out;
   out << "z_m,centre_reachable";
   for (const char* s : {"s1", "s2", "s3"}) {
@@ -91,31 +128,22 @@ std::string BoundarySlicesCsv(const std::vector<SliceBoundary>& slices) {
          "deg,s3_ellipse_area_over_disk,"
          "s3_offcentre_alpha_deg,s3_offcentre_beta_deg,s3_offcentre_radius_deg\n";
   char cell[192];
-  for (const SliceBoundary& b : slices) {
+  for (const SliceReport& report : reports) {
+    const SliceBoundary& b = *report.boundary;
     std::snprintf(cell, sizeof cell, "%.6f,%d", b.z_m, b.centre_reachable ? 1 : 0);
     out << cell;
-    for (const auto& [name, level] : Levels(b)) {
-      const double disk = StarPolygonInradiusRad(*level);
-      size_t widest = 0;
-      for (size_t k = 0; k < level->size(); ++k) {
-        if ((*level)[k].radius_rad > (*level)[widest].radius_rad) widest = k;
-      }
-      const double max_rad = level->empty() ? 0 : (*level)[widest].radius_rad;
-      const double ratio = disk > 0 ? StarPolygonAreaRad2(*level) / (kPi * disk * disk) : 0;
-      std::snprintf(cell, sizeof cell, ",%.6f,%.6f,%.4f,%.4f", RadToDeg(disk), RadToDeg(max_rad),
-                    level->empty() ? 0.0 : RadToDeg(b.direction_rad[widest]), ratio);
+    for (const LevelFigures& f : report.levels) {
+      std::snprintf(cell, sizeof cell, ",%.6f,%.6f,%.4f,%.4f", RadToDeg(f.disk_rad), RadToDeg(f.max_rad),
+                    RadToDeg(f.max_direction_rad), f.area_over_disk);
       out << cell;
     }
-    const double disk = StarPolygonInradiusRad(b.s3);
-    const CentredEllipse e = LargestCentredEllipse(b.s3);
-    const OffCentreDisk d = LargestDisk(b.s3);
-    double hull_scale = 0;
-    const std::vector<SliceRadius> hull = LargestScaledHull(b.s3, &hull_scale);
+    const RegionShapes& shapes = report.shapes;
+    const CentredEllipse& e = shapes.ellipse;
+    const OffCentreDisk& d = shapes.disk;
     std::snprintf(cell, sizeof cell, ",%d,%.6f,%.4f,%.6f,%.6f,%.4f,%.4f,%.6f,%.6f,%.6f",
-                  StarPolygonIsConvex(b.s3) ? 1 : 0, hull_scale,
-                  disk > 0 ? StarPolygonAreaRad2(hull) / (kPi * disk * disk) : 0.0, RadToDeg(e.a_rad),
-                  RadToDeg(e.b_rad), RadToDeg(e.angle_rad),
-                  disk > 0 ? e.AreaRad2() / (kPi * disk * disk) : 0.0, RadToDeg(d.alpha_rad),
+                  StarPolygonIsConvex(b.s3) ? 1 : 0, shapes.hull_scale,
+                  OverDisk(StarPolygonAreaRad2(shapes.hull), report), RadToDeg(e.a_rad), RadToDeg(e.b_rad),
+                  RadToDeg(e.angle_rad), OverDisk(e.AreaRad2(), report), RadToDeg(d.alpha_rad),
                   RadToDeg(d.beta_rad), RadToDeg(d.radius_rad));
     out << cell << "\n";
   }
@@ -178,31 +206,30 @@ int RunBoundary(const BoundaryArguments& args) {
   long long evaluations = 0;
   for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
 
+  std::vector<SliceReport> reports;
+  for (const SliceBoundary& b : slices) reports.push_back(Report(b));
   const std::string boundary = args.out_dir + "/boundary.csv",
                     per_slice = args.out_dir + "/boundary_slices.csv";
-  WriteFileAtomically(boundary, BoundaryCsv(slices));
-  WriteFileAtomically(per_slice, BoundarySlicesCsv(slices));
+  WriteFileAtomically(boundary, BoundaryCsv(reports));
+  WriteFileAtomically(per_slice, BoundarySlicesCsv(reports));
   char line[256];
   std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
   std::cout << line;
   std::cout
       << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  S3 hull area/disk"
          "   S3 ellipse a x b   S3 off-centre disk at (alpha, beta)   (deg)\n";
-  for (const SliceBoundary& b : slices) {
-    if (!b.centre_reachable) continue;
-    const double d2 = StarPolygonInradiusRad(b.s2), d3 = StarPolygonInradiusRad(b.s3);
-    double m2 = 0, m3 = 0;
-    for (const SliceRadius& r : b.s2) m2 = std::max(m2, r.radius_rad);
-    for (const SliceRadius& r : b.s3) m3 = std::max(m3, r.radius_rad);
-    const CentredEllipse e = LargestCentredEllipse(b.s3);
-    const OffCentreDisk d = LargestDisk(b.s3);
+  for (const SliceReport& r : reports) {
+    if (!r.boundary->centre_reachable) continue;
+    const LevelFigures &s2 = r.levels[1], &s3 = r.levels[2];
+    const CentredEllipse& e = r.shapes.ellipse;
+    const OffCentreDisk& d = r.shapes.disk;
     std::snprintf(
         line, sizeof line,
         "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f  %17.3f  %7.3f x %7.3f  %8.4f at (%.3f, %.3f)\n",
-        b.z_m, RadToDeg(d2), RadToDeg(m2), d2 > 0 ? StarPolygonAreaRad2(b.s2) / (kPi * d2 * d2) : 0.0,
-        RadToDeg(d3), RadToDeg(m3), d3 > 0 ? StarPolygonAreaRad2(b.s3) / (kPi * d3 * d3) : 0.0,
-        d3 > 0 ? StarPolygonAreaRad2(LargestScaledHull(b.s3)) / (kPi * d3 * d3) : 0.0, RadToDeg(e.a_rad),
-        RadToDeg(e.b_rad), RadToDeg(d.radius_rad), RadToDeg(d.alpha_rad), RadToDeg(d.beta_rad));
+        r.boundary->z_m, RadToDeg(s2.disk_rad), RadToDeg(s2.max_rad), s2.area_over_disk,
+        RadToDeg(s3.disk_rad), RadToDeg(s3.max_rad), s3.area_over_disk,
+        OverDisk(StarPolygonAreaRad2(r.shapes.hull), r), RadToDeg(e.a_rad), RadToDeg(e.b_rad),
+        RadToDeg(d.radius_rad), RadToDeg(d.alpha_rad), RadToDeg(d.beta_rad));
     std::cout << line;
   }
   std::cout << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";
