@@ -13,9 +13,10 @@ const box = (object) => {
   return { min: b.min.toArray(), max: b.max.toArray() };
 };
 
-// A URDF at all-zero joints (what a URDF viewer shows first), turned +Z up to +Y up as urdf-loader's
-// examples do (robot.rotation.x = -pi / 2). Visuals are named link#k: the k-th visual of the link.
-window.checkUrdf = async (url) => {
+// A URDF as urdf-loader reads it, with every mesh loaded (package://NAME/ served from /packages/NAME/),
+// at all-zero joints and turned +Z up to +Y up as urdf-loader's examples do (robot.rotation.x = -pi / 2),
+// in a scene of its own; `errors` lists what could not be loaded.
+async function loadUrdf(url) {
   const manager = new THREE.LoadingManager();
   const loader = new URDFLoader(manager);
   loader.packages = (name) => `${location.origin}/packages/${name}`;
@@ -24,10 +25,16 @@ window.checkUrdf = async (url) => {
   manager.onError = (item) => errors.push(`cannot load ${item}`);
   const robot = await new Promise((resolve, reject) => loader.load(url, resolve, undefined, reject));
   await loaded;
-  const scene = new THREE.Scene();
   robot.rotation.x = -Math.PI / 2;
+  const scene = new THREE.Scene();
   scene.add(robot);
   scene.updateMatrixWorld(true);
+  return { robot, scene, errors };
+}
+
+// What a URDF viewer shows first. Visuals are named link#k: the k-th visual of the link.
+window.checkUrdf = async (url) => {
+  const { robot, errors } = await loadUrdf(url);
   const joints = {};
   for (const [name, joint] of Object.entries(robot.joints)) {
     joints[name] = { type: joint.jointType, value: Array.from(joint.jointValue) };
@@ -70,16 +77,8 @@ window.checkObj = async (url) => sceneParts(await new OBJLoader().loadAsync(url)
 
 // A picture of a URDF as a viewer shows it at all-zero joints (WebGL, Chromium's software renderer).
 window.renderUrdf = async (url, width, height) => {
-  const manager = new THREE.LoadingManager();
-  const loader = new URDFLoader(manager);
-  loader.packages = (name) => `${location.origin}/packages/${name}`;
-  const loaded = new Promise((resolve) => { manager.onLoad = resolve; });
-  const robot = await new Promise((resolve, reject) => loader.load(url, resolve, undefined, reject));
-  await loaded;
-  robot.rotation.x = -Math.PI / 2;
-  const scene = new THREE.Scene();
+  const { scene } = await loadUrdf(url);
   scene.background = new THREE.Color(0xffffff);
-  scene.add(robot);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x444444, 2.5));
   const sun = new THREE.DirectionalLight(0xffffff, 2);
   sun.position.set(2, 4, 3);
