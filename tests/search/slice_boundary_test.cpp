@@ -51,6 +51,27 @@ int Audit(const RobotModel& model, const SliceBoundary& b, double s2_sign, int p
                       .radius_rad);
       }
     }
+    // Degenerate poses: the level centre, every vertex pulled in by a billionth (the claim's boundary,
+    // where a margin is all but used up), and the tilt axes alpha = 0 and beta = 0 (the legs' mirror
+    // symmetry: boxes aligned) at half and nearly all of their polygon radius.
+    EXPECT_TRUE(oracle.Holds(level, {0, 0, b.z_m}, s2_sign)) << "centre";
+    for (int k = 0; k < n; ++k, ++checked) {
+      const double t = v[k].radius_rad * (1 - 1e-9);
+      EXPECT_TRUE(oracle.Holds(
+          level, {t * std::cos(b.direction_rad[k]), t * std::sin(b.direction_rad[k]), b.z_m}, s2_sign))
+          << "vertex " << k << " at " << t << " rad";
+    }
+    if (n % 4 == 0) {
+      for (int k = 0; k < n; k += n / 4) {
+        for (double f : {0.5, 1 - 1e-9}) {
+          const double t = f * v[k].radius_rad;
+          const double a = k == n / 4 || k == 3 * n / 4 ? 0.0 : (k == 0 ? t : -t);
+          const double be = k == n / 4 ? t : (k == 3 * n / 4 ? -t : 0.0);
+          EXPECT_TRUE(oracle.Holds(level, {a, be, b.z_m}, s2_sign)) << "axis direction " << k << " at " << t;
+          ++checked;
+        }
+      }
+    }
     for (int drawn = 0; drawn < poses;) {
       const double t = r_max * std::sqrt(unit(rng)), w = 2 * kPi * unit(rng);
       const double a = t * std::cos(w), be = t * std::sin(w);
@@ -113,7 +134,7 @@ TEST(SliceBoundary, EveryPoseInsideTheRegionHoldsAndItsDiskIsTheSlicesDisk) {
       EXPECT_LT(ratio, 1.5);
     }
   }
-  EXPECT_EQ(checked, 4 * 3 * 2 * 1500);
+  EXPECT_EQ(checked, 4 * 3 * (2 * 1500 + 360 + 8));
 }
 
 TEST(SliceBoundary, FewDirectionsStillProveTheWholePolygon) {
