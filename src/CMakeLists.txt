@@ -38,10 +38,13 @@ add_library(swz
   search/search_scan.cpp
   results/swz_run.cpp
   results/run_estimate.cpp
+  results/convex_solids.cpp
   results/cylinders.cpp
   results/path_check.cpp
+  results/region_mesh.cpp
   results/region_shapes.cpp
   results/scene_export.cpp
+  results/scene_writer.cpp
   results/gltf_extras.cpp
   design/design_variation.cpp
   design/design_evaluation.cpp
@@ -72,6 +75,7 @@ add_library(swz_cli_io STATIC
   cli/io/checksum.cpp
   cli/io/data_folders.cpp
   cli/io/csv_readers.cpp
+  cli/io/solids_json.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
   cli/inspect/pose_json.cpp

@@ -38,6 +38,7 @@ add_executable(swz_tests
   results/cylinders_test.cpp
   results/path_check_test.cpp
   results/region_shapes_test.cpp
+  results/convex_solids_test.cpp
   results/scene_export_test.cpp
   design/design_variation_test.cpp
   design/design_evaluation_test.cpp
@@ -145,6 +146,8 @@ endif()
 
 # The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).
 swz_cli_test(plot_swz cli/plot_test.sh 120)
+# The SWZ in 3-D: proven convex solids, the closed volume mesh, swz path against the solids.
+swz_cli_test(volume cli/volume_test.sh 300)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)

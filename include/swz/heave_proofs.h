@@ -4,10 +4,14 @@
 // radius holds on a cylinder {tilt distance <= radius} x [z - h, z + h] about the pose.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "swz/convex_solids.h"
 #include "swz/cylinders.h"
 #include "swz/kinematics.h"
 #include "swz/pose_margins.h"
@@ -28,6 +32,29 @@ namespace swz {
 double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
                           double radius_rad, double floor_rad, double heave_floor_m = 0);
 
+/// A shape of tilts for ProveShapeOverHeave, star-shaped about its centre: `max_radius_rad(w0, w1)` is the
+/// largest distance (rad) from the centre to its boundary over the directions w0..w1 (rad, from +alpha
+/// towards +beta, w0 < w1 <= w0 + pi / 32, angles in [0, 2 pi]). The centre (alpha, beta) moves linearly
+/// with heave, from `centre_lo_rad` at the range's bottom to `centre_hi_rad` at its top (a tilted axis).
+struct HeaveShape {
+  std::function<double(double, double)> max_radius_rad;
+  Eigen::Vector2d centre_lo_rad = Eigen::Vector2d::Zero(), centre_hi_rad = Eigen::Vector2d::Zero();
+};
+
+/// The largest scale s in [0, 1] (about the centre) such that every pose centre(z) + t (cos w, sin w)
+/// with t <= s rho(w) and z in [z_lo_m, z_hi_m] is proven to satisfy `level`: as ProveDiskOverHeave, with
+/// cells about the shape's centre that end at the scaled boundary; an unproven cell lowers s until the
+/// shape ends at its inner edge. The enclosures prove cells only when the centre stays at
+/// alpha = beta = 0; elsewhere each cell is proven by its centre's safe radius, which must also cover
+/// the centre's drift over the cell's heave. The S2 reference is the axis at the middle heave (a shape
+/// away from the axis must prove the axis too; see PoseEvaluator::Evaluate). With failure_margin_rad > 0
+/// a failing pose inside the scaled shape lowers s at once until the shape ends that far before it;
+/// with 0 the cells about it are refined to the floors first (as ProveDiskOverHeave). Preconditions:
+/// z_lo_m <= z_hi_m, floor_rad > 0. Uses and resets the evaluator's slice.
+double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
+                           const HeaveShape& shape, double floor_rad, double heave_floor_m = 0,
+                           double failure_margin_rad = 0);
+
 /// A cylinder of the run table whose radius is proven for every heave of its z range.
 struct CertifiedCylinder {
   SwzCylinder cylinder;         ///< Its radius_rad is the proven one (<= slice_radius_rad).
@@ -46,6 +73,26 @@ struct CertifiedCylinder {
 CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
                                   const PlatformSpeedTable* speeds, ConstraintLevel level,
                                   const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads);
+
+/// A convex solid (convex_solids.h) proven between its slices.
+struct CertifiedSolid {
+  ConvexSolid solid;   ///< The proven solid: `fitted` scaled about its axis by `scale`.
+  ConvexSolid fitted;  ///< As fitted on the slices.
+  double scale = 1;    ///< The smallest of interval_scale.
+  /// Per interval [z_m[first + i], z_m[first + i + 1]]: the scale proven there.
+  std::vector<double> interval_scale;
+  long long pose_evaluations = 0;
+};
+
+/// Proves `solid` (fitted on the slices z_m of a boundary with `options`) for every heave of its range:
+/// each interval between its slices by ProveShapeOverHeave at `level` (floor options.tolerance_rad / 64,
+/// heave floor a 1024th of the interval, a failing pose lowering the solid to 0.95 tolerance below it), and
+/// the axis alpha = beta = 0 over it too when the solid's centre leaves the axis (the S2 reference; unproven,
+/// the interval's scale is 0). Scaled down by the smallest interval's scale, the solid is proven whole; being
+/// convex, so is every straight path in it. The same for any thread count. `speeds` may be null.
+CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& options,
+                            const PlatformSpeedTable* speeds, ConstraintLevel level,
+                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads);
 
 /// For a cylinder that must keep its radius (the tallest for a radius asked): the longest run of its
 /// intervals proven at that radius, as a cylinder over those slices; empty when no interval is.

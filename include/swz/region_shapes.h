@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "swz/slice_search.h"
 
 namespace swz {
@@ -15,6 +17,12 @@ namespace swz {
 struct CentredEllipse {
   double a_rad = 0, b_rad = 0, angle_rad = 0;
   double AreaRad2() const;
+  /// The distance (rad) from the centre to the boundary in direction w (rad); 0 when b is 0.
+  double RadiusAtRad(double w_rad) const;
+  /// The largest RadiusAtRad over the directions w0..w1 (w0 <= w1 <= w0 + pi).
+  double MaxRadiusRad(double w0_rad, double w1_rad) const;
+  /// Whether (alpha, beta) lies in the closed ellipse.
+  bool Contains(double alpha_rad, double beta_rad) const;
 };
 
 /// A disk anywhere in the slice: centre (alpha, beta) and radius (rad).
@@ -29,6 +37,11 @@ double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices);
 /// The radius (rad) of the largest centred disk inside the polygon: min_k of the distance from the
 /// centre to chord k (0 for fewer than 3 vertices).
 double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices);
+/// The polygon's radius (rad) in direction w (rad): on the chord of the sector that holds w.
+double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w_rad);
+/// The largest radius of the polygon over the directions w0..w1 (w0 <= w1 <= w0 + pi, any turn): at the
+/// ends or at a vertex between them (along a chord the radius has no interior maximum).
+double StarPolygonMaxRadiusRad(const std::vector<SliceRadius>& vertices, double w0_rad, double w1_rad);
 /// Whether (alpha, beta) lies in the polygon (closed; w measured from +alpha towards +beta).
 bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad);
 
@@ -48,6 +61,18 @@ std::vector<SliceRadius> LargestScaledHull(const std::vector<SliceRadius>& verti
 /// on every sector, the ellipse's arc on the centre's side of the chord (exact up to rounding, with a
 /// relative margin of 1e-12).
 bool EllipseInsideStarPolygon(const std::vector<SliceRadius>& vertices, const CentredEllipse& e);
+/// A star polygon's vertices as points, for repeated clearance queries.
+class StarPolygonPoints {
+ public:
+  explicit StarPolygonPoints(const std::vector<SliceRadius>& vertices);
+  /// The distance (rad) from (alpha, beta) to the nearest edge when the point is inside (closed), else -1.
+  double ClearanceRad(double alpha_rad, double beta_rad) const;
+
+ private:
+  std::vector<SliceRadius> vertices_;
+  std::vector<Eigen::Vector2d> points_;
+};
+
 /// Whether the disk lies inside the polygon: its centre inside, and at least its radius from every edge.
 bool DiskInsideStarPolygon(const std::vector<SliceRadius>& vertices, const OffCentreDisk& d);
 

@@ -150,6 +150,54 @@ double CentredEllipse::AreaRad2() const {
   return kPi * a_rad * b_rad;
 }
 
+double CentredEllipse::RadiusAtRad(double w_rad) const {
+  if (!(a_rad > 0) || !(b_rad > 0)) return 0;
+  const double c = std::cos(w_rad - angle_rad), s = std::sin(w_rad - angle_rad);
+  return 1 / std::sqrt(c * c / (a_rad * a_rad) + s * s / (b_rad * b_rad));
+}
+
+double CentredEllipse::MaxRadiusRad(double w0_rad, double w1_rad) const {
+  // The radius falls from the a axis (w = angle + m pi) to the b axis and rises again: over an interval,
+  // a when it holds an a axis, else the larger end.
+  const double first_axis = angle_rad + kPi * std::ceil((w0_rad - angle_rad) / kPi);
+  if (first_axis <= w1_rad) return a_rad;
+  return std::max(RadiusAtRad(w0_rad), RadiusAtRad(w1_rad));
+}
+
+bool CentredEllipse::Contains(double alpha_rad, double beta_rad) const {
+  if (!(a_rad > 0) || !(b_rad > 0)) return alpha_rad == 0 && beta_rad == 0;
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  const double x = c * alpha_rad + s * beta_rad, y = -s * alpha_rad + c * beta_rad;
+  return (x / a_rad) * (x / a_rad) + (y / b_rad) * (y / b_rad) <= 1;
+}
+
+double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w_rad) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return 0;
+  double w = std::fmod(w_rad, 2 * kPi);
+  if (w < 0) w += 2 * kPi;
+  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const Eigen::Vector2d a = vertices[k].radius_rad * Direction(k, n);
+  const Eigen::Vector2d ab = vertices[(k + 1) % n].radius_rad * Direction(k + 1, n) - a;
+  const Eigen::Vector2d u(std::cos(w), std::sin(w));
+  const double den = Cross(u, ab);
+  if (vertices[k].radius_rad == 0 || vertices[(k + 1) % n].radius_rad == 0 || den == 0) {
+    return std::min(vertices[k].radius_rad, vertices[(k + 1) % n].radius_rad);
+  }
+  return std::max(0.0, Cross(a, ab) / den);
+}
+
+double StarPolygonMaxRadiusRad(const std::vector<SliceRadius>& vertices, double w0_rad, double w1_rad) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return 0;
+  double r = std::max(StarPolygonRadiusAtRad(vertices, w0_rad), StarPolygonRadiusAtRad(vertices, w1_rad));
+  const double step = 2 * kPi / n;
+  for (int k = static_cast<int>(std::ceil(w0_rad / step)); k * step <= w1_rad; ++k) {
+    r = std::max(r, vertices[static_cast<size_t>(((k % n) + n) % n)].radius_rad);
+  }
+  return r;
+}
+
 bool StarPolygonIsConvex(const std::vector<SliceRadius>& vertices) {
   if (vertices.size() < 3) return false;
   const Polygon poly(vertices);
@@ -230,6 +278,20 @@ bool DiskInsideStarPolygon(const std::vector<SliceRadius>& vertices, const OffCe
   return true;
 }
 
+StarPolygonPoints::StarPolygonPoints(const std::vector<SliceRadius>& vertices) : vertices_(vertices) {
+  const int n = static_cast<int>(vertices.size());
+  for (int k = 0; k < n; ++k) points_.push_back(vertices[k].radius_rad * Direction(k, n));
+}
+
+double StarPolygonPoints::ClearanceRad(double alpha_rad, double beta_rad) const {
+  if (!InsideStarPolygon(vertices_, alpha_rad, beta_rad)) return -1.0;
+  double d = HUGE_VAL;
+  const Eigen::Vector2d c(alpha_rad, beta_rad);
+  const size_t n = points_.size();
+  for (size_t k = 0; k < n; ++k) d = std::min(d, SegmentDistance(c, points_[k], points_[(k + 1) % n]));
+  return d;
+}
+
 CentredEllipse LargestCentredEllipse(const std::vector<SliceRadius>& vertices) {
   CentredEllipse best;
   if (vertices.size() < 3) return best;
@@ -276,14 +338,8 @@ OffCentreDisk LargestDisk(const std::vector<SliceRadius>& vertices) {
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const auto clearance = [&](double x, double y) {
-    if (!InsideStarPolygon(vertices, x, y)) return -1.0;
-    double d = HUGE_VAL;
-    const Eigen::Vector2d c(x, y);
-    for (int k = 0; k < poly.size(); ++k)
-      d = std::min(d, SegmentDistance(c, poly.p[k], poly.p[(k + 1) % poly.size()]));
-    return d;
-  };
+  const StarPolygonPoints points(vertices);
+  const auto clearance = [&](double x, double y) { return points.ClearanceRad(x, y); };
   constexpr int kGrid = 48;
   double x = 0, y = 0, value = clearance(0, 0);
   for (int i = 0; i <= kGrid; ++i) {

@@ -6,15 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <map>
 #include <memory>
 
 #include <Eigen/Geometry>
 
-#include "io/file_extension.h"
-#include "results/gltf_extras.h"
+#include "results/scene_writer.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/link_poses.h"
@@ -91,21 +88,11 @@ aiColor4D BodyColour(int body, bool interfering) {
   return {0.95f, 0.6f, 0.25f, 1.0f};
 }
 
-const char* FormatId(const std::string& path) {
-  const std::string ext = LowercaseExtension(path);
-  if (ext == ".gltf") return "gltf2";
-  if (ext == ".glb") return "glb2";
-  if (ext == ".obj") return "obj";
-  if (ext == ".stl") return "stl";
-  if (ext == ".ply") return "ply";
-  throw InputError(path + ": unknown scene format '" + ext + "' (expected .gltf, .glb, .obj, .stl or .ply)");
-}
-
 }  // namespace
 
 void ExportScene(const RobotModel& model, const PoseSolution& solution,
                  const std::vector<std::vector<bool>>& interfering, const std::string& path) {
-  const char* format = FormatId(path);
+  const char* format = SceneFormatId(path);
   const std::string format_id = format;
   const bool gltf = format_id == "gltf2" || format_id == "glb2";
   const bool ply = format_id == "ply";
@@ -211,36 +198,7 @@ void ExportScene(const RobotModel& model, const PoseSolution& solution,
   scene->mRootNode->mChildren = new aiNode*[nodes.size()];
   std::copy(nodes.begin(), nodes.end(), scene->mRootNode->mChildren);
 
-  // Written into a fresh folder beside the target (with the target's name, so that companion files such as
-  // .bin and .mtl are named and referenced right), then moved: an interrupted export leaves no half file.
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::error_code ec;
-  fs::path temp_dir;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    temp_dir = folder / (".swz_scene_" + std::to_string(attempt));
-    if (fs::create_directory(temp_dir, ec)) break;
-    temp_dir.clear();
-  }
-  if (temp_dir.empty()) throw InputError(path + ": cannot create a temporary folder beside it");
-  Assimp::Exporter exporter;
-  const std::string written = (temp_dir / target.filename()).string();
-  bool ok = exporter.Export(scene.get(), format, written) == AI_SUCCESS;
-  if (ok && gltf) {
-    try {
-      AddGltfNodeExtras(written, extras);
-    } catch (const InputError&) {
-      fs::remove_all(temp_dir, ec);
-      throw;
-    }
-  }
-  if (ok) {
-    for (const auto& entry : fs::directory_iterator(temp_dir))
-      fs::rename(entry.path(), folder / entry.path().filename(), ec);
-  }
-  fs::remove_all(temp_dir, ec);
-  if (!ok) throw InputError(path + ": cannot export scene: " + exporter.GetErrorString());
+  WriteSceneAtomically(scene.get(), format, path, gltf ? &extras : nullptr);
 }
 
 }  // namespace swz

@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
+#include <functional>
 #include <utility>
 #include <vector>
 
+#include "common/parallel_for.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
 
@@ -21,6 +22,12 @@ constexpr int kSectors = 64;
 constexpr double kHeaveSplits = 64;
 /// Intervals between slices proven at once by CertifyCylinder.
 constexpr int kBlockIntervals = 32;
+/// A convex solid's heave range is halved at most until it is 1 / kSolidHeaveSplits of an interval between
+/// slices (the slices of a boundary are far apart: 50 mm by default).
+constexpr double kSolidHeaveSplits = 1024;
+/// A failing pose inside a solid lowers it at once to this many tolerances below the pose (as the slice
+/// boundary's vertices sit below their witnesses).
+constexpr double kFailureMargin = 0.95;
 
 PlatformPose Lerp(const PlatformPose& a, const PlatformPose& b, double s) {
   return {a.alpha_rad + s * (b.alpha_rad - a.alpha_rad), a.beta_rad + s * (b.beta_rad - a.beta_rad),
@@ -34,39 +41,79 @@ bool IsCentreFailure(LimitKind k) {
 
 }  // namespace
 
-double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
-                          double radius_rad, double floor_rad, double heave_floor_m) {
+double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
+                           const HeaveShape& shape, double floor_rad, double heave_floor_m,
+                           double failure_margin_rad) {
+  const double height = z_hi_m - z_lo_m;
+  // The centre's drift per metre of heave, and whether the cells are polar about alpha = beta = 0 (then
+  // the enclosures of search/cell_proof.h apply).
+  const Eigen::Vector2d drift = height > 0
+                                    ? Eigen::Vector2d((shape.centre_hi_rad - shape.centre_lo_rad) / height)
+                                    : Eigen::Vector2d::Zero();
+  const bool about_axis = shape.centre_lo_rad.isZero(0) && shape.centre_hi_rad.isZero(0);
+  const auto centre_at = [&](double z) -> Eigen::Vector2d {
+    return shape.centre_lo_rad + (z - z_lo_m) * drift;
+  };
+  std::vector<search::PolarCell> first = search::FirstSectors(kSectors, 0);
+  double reach = 0;
+  for (search::PolarCell& c : first) {
+    c.t1 = shape.max_radius_rad(c.w0, c.w1);
+    reach = std::max(reach, c.t1);
+  }
   evaluator.SetSlice(0.5 * (z_lo_m + z_hi_m));  // the S2 reference: the middle heave's centre
-  evaluator.SetRadiusBound(radius_rad);
+  evaluator.SetRadiusBound(reach + std::max(shape.centre_lo_rad.norm(), shape.centre_hi_rad.norm()));
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode);
-  // Cells in (tilt, direction, heave): a polar cell over a heave range [z_lo, z_hi].
+  // Cells in (tilt, direction, heave) about the shape's centre: a polar cell over a heave range.
   struct HeaveCell {
     search::PolarCell cell;
     double z_lo, z_hi;
   };
   std::vector<HeaveCell> stack;
-  for (const search::PolarCell& c : search::FirstSectors(kSectors, radius_rad))
-    stack.push_back({c, z_lo_m, z_hi_m});
-  if (!(heave_floor_m > 0)) heave_floor_m = (z_hi_m - z_lo_m) / kHeaveSplits;
-  // Every cell left unproven has its inner edge at or beyond `proven`, so the closed disk of that radius
-  // lies in proven cells over the whole heave range (a cell's inner edge is the outer edge of cells proven
-  // or split further; a heave split keeps the polar cell).
-  double proven = radius_rad;
+  for (const search::PolarCell& c : first) stack.push_back({c, z_lo_m, z_hi_m});
+  if (!(heave_floor_m > 0)) heave_floor_m = height / kHeaveSplits;
+  // Every cell left unproven lies at or beyond `scale` times the shape (its inner edge is beyond the
+  // scaled boundary on all its directions), so the scaled shape lies in proven cells over the whole heave
+  // range (a cell's inner edge is the outer edge of cells proven or split further; a heave split keeps
+  // the polar cell).
+  double scale = 1;
+  const auto lower_to = [&](const search::PolarCell& cell) {
+    const double outer = shape.max_radius_rad(cell.w0, cell.w1);
+    double s = outer > 0 ? cell.t0 / outer : 0.0;
+    if (s * outer > cell.t0) s = std::nextafter(s, 0.0);  // so that the cell is beyond the scaled shape
+    scale = std::min(scale, s);
+  };
   while (!stack.empty()) {
     const HeaveCell hc = stack.back();
     stack.pop_back();
     const search::PolarCell& cell = hc.cell;
-    if (cell.t0 >= proven) continue;
-    const search::CellGeometry g = search::Geometry(cell, std::min(cell.t1, proven));
+    const double need = scale * shape.max_radius_rad(cell.w0, cell.w1);
+    if (cell.t0 >= need) continue;
+    const search::CellGeometry g = search::Geometry(cell, std::min(cell.t1, need));
     const double z_mid = 0.5 * (hc.z_lo + hc.z_hi), h = 0.5 * (hc.z_hi - hc.z_lo);
+    // The cell's poses lie within its circumradius of the centre pose plus the centre's drift over h.
+    const double shift = drift.norm() * h;
+    const double reach_sq = shift > 0 ? std::pow(std::sqrt(g.circumradius_sq) + shift, 2) : g.circumradius_sq;
+    const Eigen::Vector2d pose = centre_at(z_mid) + g.centre;
     evaluator.SetHeave(z_mid);
-    const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level, h);
-    if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;
+    const PoseVerdict centre = evaluator.Evaluate(pose.x(), pose.y(), level, h);
+    if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= reach_sq) continue;
     bool radially = g.radial >= g.arc;
-    if (centre.ok && search::ProveCellWhole(prover, evaluator, level, cell, g, h, &radially)) continue;
-    if (IsCentreFailure(centre.limit)) {
-      proven = std::min(proven, cell.t0);
+    if (centre.ok && about_axis && search::ProveCellWhole(prover, evaluator, level, cell, g, h, &radially)) {
       continue;
+    }
+    if (IsCentreFailure(centre.limit)) {
+      lower_to(cell);
+      continue;
+    }
+    if (!centre.ok && failure_margin_rad > 0) {
+      // A failing pose inside the scaled shape: the shape ends failure_margin_rad before it, and the cell
+      // is looked at again (the scale falls by at least failure_margin_rad / rho each time).
+      const double tc = 0.5 * (cell.t0 + g.t1), rho = shape.max_radius_rad(g.wc, g.wc);
+      if (rho > 0 && tc <= scale * rho) {
+        scale = std::min(scale, std::max(0.0, tc - failure_margin_rad) / rho);
+        stack.push_back(hc);
+        continue;
+      }
     }
     const bool at_floor = std::max(g.radial, g.arc) <= floor_rad;
     // Split the heave range when the heave is what is missing: the cell is at the tilt floor, or the
@@ -76,8 +123,15 @@ double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doubl
       if (at_floor) {
         split_heave = true;
       } else {
-        const PoseVerdict flat = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-        split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+        const PoseVerdict flat = evaluator.Evaluate(pose.x(), pose.y(), level);
+        if (failure_margin_rad > 0) {
+          // Cells the fewest in (tilt, heave): split what uses more of the safe radius, the heave range
+          // (the radius lost to it, and the centre's drift over it) or the cell's own size.
+          split_heave =
+              flat.ok && flat.safe_radius_rad - centre.safe_radius_rad + shift > std::sqrt(g.circumradius_sq);
+        } else {
+          split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+        }
       }
     }
     if (split_heave) {
@@ -86,14 +140,22 @@ double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doubl
       continue;
     }
     if (at_floor) {
-      proven = std::min(proven, cell.t0);
+      lower_to(cell);
       continue;
     }
     if ((radially ? g.radial : g.arc) <= floor_rad) radially = !radially;
     for (const search::PolarCell& half : search::HalvesAlong(cell, g, radially))
       stack.push_back({half, hc.z_lo, hc.z_hi});
   }
-  return proven;
+  return scale;
+}
+
+double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
+                          double radius_rad, double floor_rad, double heave_floor_m) {
+  HeaveShape disk;
+  disk.max_radius_rad = [radius_rad](double, double) { return radius_rad; };
+  const double scale = ProveShapeOverHeave(evaluator, level, z_lo_m, z_hi_m, disk, floor_rad, heave_floor_m);
+  return scale >= 1 ? radius_rad : scale * radius_rad;
 }
 
 CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
@@ -106,42 +168,73 @@ CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOpti
   out.intervals = intervals;
   if (intervals == 0) return out;
   std::vector<double> proven(static_cast<size_t>(intervals), cylinder.radius_rad);
-  std::vector<long long> evaluations(static_cast<size_t>(std::max(1, threads)), 0);
+  std::atomic<long long> evaluations{0};
   // Blocks of kBlockIntervals intervals, each proven at once (cells in tilt, direction and heave: far
   // from the boundary one cell covers many slices); a block that falls short is proven interval by
   // interval, so that each interval's own radius is known. The blocks start at the cylinder's first
   // slice: the same for any thread count.
   const int blocks = (intervals + kBlockIntervals - 1) / kBlockIntervals;
   const double floor_rad = options.tolerance_rad / 64;
-  std::atomic<int> next{0};
-  auto work = [&](int worker) {
-    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), speeds);
-    for (int b = next++; b < blocks; b = next++) {
-      const int i0 = b * kBlockIntervals, i1 = std::min(intervals, i0 + kBlockIntervals);
-      const size_t first = static_cast<size_t>(cylinder.first);
-      const size_t k0 = first + static_cast<size_t>(i0), k1 = first + static_cast<size_t>(i1);
-      // The heave floor of one interval's proof, so that a block reaches what its intervals would.
-      const double heave_floor_m = (z_m[k0 + 1] - z_m[k0]) / kHeaveSplits;
-      const double block = ProveDiskOverHeave(evaluator, level, z_m[k0], z_m[k1], cylinder.radius_rad,
-                                              floor_rad, heave_floor_m);
-      for (int i = i0; i < i1; ++i) {
-        const size_t k = first + static_cast<size_t>(i);
-        proven[static_cast<size_t>(i)] =
-            block >= cylinder.radius_rad || i1 - i0 == 1
-                ? block
-                : ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1], cylinder.radius_rad, floor_rad);
-      }
-    }
-    evaluations[static_cast<size_t>(worker)] = evaluator.evaluations();
-  };
-  const int n = std::clamp(threads, 1, blocks);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& t : pool) t.join();
+  ParallelFor(
+      blocks, threads, [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
+      [&](PoseEvaluator& evaluator, int b) {
+        const long long before = evaluator.evaluations();
+        const int i0 = b * kBlockIntervals, i1 = std::min(intervals, i0 + kBlockIntervals);
+        const size_t first = static_cast<size_t>(cylinder.first);
+        const size_t k0 = first + static_cast<size_t>(i0), k1 = first + static_cast<size_t>(i1);
+        // The heave floor of one interval's proof, so that a block reaches what its intervals would.
+        const double heave_floor_m = (z_m[k0 + 1] - z_m[k0]) / kHeaveSplits;
+        const double block = ProveDiskOverHeave(evaluator, level, z_m[k0], z_m[k1], cylinder.radius_rad,
+                                                floor_rad, heave_floor_m);
+        for (int i = i0; i < i1; ++i) {
+          const size_t k = first + static_cast<size_t>(i);
+          proven[static_cast<size_t>(i)] =
+              block >= cylinder.radius_rad || i1 - i0 == 1
+                  ? block
+                  : ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1], cylinder.radius_rad, floor_rad);
+        }
+        evaluations += evaluator.evaluations() - before;
+      });
   out.cylinder.radius_rad = *std::min_element(proven.begin(), proven.end());
   out.interval_radius_rad = std::move(proven);
-  for (long long e : evaluations) out.pose_evaluations += e;
+  out.pose_evaluations = evaluations;
+  return out;
+}
+
+CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& options,
+                            const PlatformSpeedTable* speeds, ConstraintLevel level,
+                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads) {
+  CertifiedSolid out;
+  out.fitted = solid;
+  const int intervals = std::max(0, solid.last - solid.first);
+  out.interval_scale.assign(static_cast<size_t>(intervals), 1.0);
+  std::atomic<long long> evaluations{0};
+  const double floor_rad = options.tolerance_rad / 64;
+  // A cross-section away from the axis: the axis is proven too (the S2 reference; see Evaluate).
+  const bool prove_axis =
+      !solid.CentreAt(solid.z_min_m).isZero(0) || !solid.CentreAt(solid.z_max_m).isZero(0);
+  ParallelFor(
+      intervals, threads, [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
+      [&](PoseEvaluator& evaluator, int i) {
+        const long long before = evaluator.evaluations();
+        const size_t k = static_cast<size_t>(solid.first + i);
+        HeaveShape shape;
+        shape.max_radius_rad = [&solid](double w0, double w1) { return solid.MaxRadiusRad(w0, w1); };
+        shape.centre_lo_rad = solid.CentreAt(z_m[k]);
+        shape.centre_hi_rad = solid.CentreAt(z_m[k + 1]);
+        double scale = ProveShapeOverHeave(evaluator, level, z_m[k], z_m[k + 1], shape, floor_rad,
+                                           (z_m[k + 1] - z_m[k]) / kSolidHeaveSplits,
+                                           kFailureMargin * options.tolerance_rad);
+        if (prove_axis &&
+            ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1], floor_rad, floor_rad) < floor_rad) {
+          scale = 0;
+        }
+        out.interval_scale[static_cast<size_t>(i)] = scale;
+        evaluations += evaluator.evaluations() - before;
+      });
+  out.scale = intervals > 0 ? *std::min_element(out.interval_scale.begin(), out.interval_scale.end()) : 1.0;
+  out.solid = solid.Scaled(out.scale);
+  out.pose_evaluations = evaluations;
   return out;
 }
 

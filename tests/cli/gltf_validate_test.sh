@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # glTF scenes pass the Khronos glTF Validator (tools/validate_gltf.js; npm package gltf-validator, which
 # tools/install-deps.sh installs): the box robot and the mesh robot, .gltf and .glb, at a tilted pose and
-# with an interfering pose, 0 errors and 0 warnings each.
+# with an interfering pose, and swz boundary's SWZ volume: 0 errors and 0 warnings each.
 # Usage: tests/cli/gltf_validate_test.sh PATH/TO/swz   (from the repository root)
 set -o pipefail
 source "$(dirname "$0")/cli_common.sh"
@@ -28,6 +28,10 @@ done
 check "interfering.glb written, of a pose with interfering pairs" \
   '[ -s "$tmp/interfering.glb" ] && grep -q "\"collide\": true" "$tmp/interfering.json"'
 files+=("$tmp/interfering.glb")
+# The SWZ volume of swz boundary: one closed mesh with vertex colours.
+"$swz" boundary --z-min 0.8 --z-max 1.0 --z-step 0.1 --directions 24 --angle-step 1 --out "$tmp/b" > /dev/null
+check "swz_volume.glb written" '[ $? -eq 0 ] && [ -s "$tmp/b/swz_volume.glb" ]'
+files+=("$tmp/b/swz_volume.glb")
 node tools/validate_gltf.js "${files[@]}" > "$tmp/report.txt" 2>&1
 status=$?
 cat "$tmp/report.txt"

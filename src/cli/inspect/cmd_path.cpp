@@ -1,5 +1,7 @@
 // swz path: is a straight path (or a chain of them) safe? Proven pose by pose (heave_proofs.h), and
-// checked against a run's SWZ table and densely.
+// checked against a run's SWZ table, against the convex solids proven inside the SWZ (swz boundary), and
+// densely.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -10,7 +12,9 @@
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/solids_json.h"
 #include "swz/angles.h"
+#include "swz/convex_solids.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 #include "swz/path_check.h"
@@ -31,6 +35,7 @@ struct PathArguments {
   std::string collision = "fcl";
   std::string angle_step = "0.125deg";
   std::string z_step = "0.5mm";
+  std::string solids;  ///< --solids: a boundary_summary.json; default RESULTS/boundary_summary.json if any
 };
 
 nlohmann::json PoseJson(const PlatformPose& x) {
@@ -55,6 +60,14 @@ int RunPath(const PathArguments& args) {
   const double z_step = ParseLength(args.z_step, "--z-step");
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   const SwzTable table = ReadSliceTable(args.results);
+  // The convex solids proven inside the SWZ (swz boundary): a segment with both ends in one lies in it.
+  std::string solids_path = args.solids;
+  if (solids_path.empty() && std::filesystem::exists(args.results + "/boundary_summary.json")) {
+    solids_path = args.results + "/boundary_summary.json";
+  }
+  const std::vector<ConvexSolid> solids =
+      solids_path.empty() ? std::vector<ConvexSolid>()
+                          : ReadProvenSolids(solids_path, model.name, WorkingModeName(mode));
 
   PoseCheckOptions check;
   check.mode = mode;
@@ -63,7 +76,7 @@ int RunPath(const PathArguments& args) {
   const PlatformSpeedTable speeds(model);
   PoseEvaluator evaluator(model, check, &speeds);
   nlohmann::json segments = nlohmann::json::array();
-  bool all_inside = true, all_safe = true, all_proven = true;
+  bool all_inside = true, all_safe = true, all_proven = true, all_admitted = true;
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
     const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1]);
@@ -83,6 +96,15 @@ int RunPath(const PathArguments& args) {
       if (!proof.element.empty()) s["proof_element"] = proof.element;
     }
     if (!in_table.inside) s["first_outside_table"] = PoseJson(in_table.first_outside);
+    if (!solids_path.empty()) {
+      nlohmann::json admitted = nlohmann::json::array();
+      for (const ConvexSolid& solid : solids) {
+        if (solid.Contains(poses[k]) && solid.Contains(poses[k + 1]))
+          admitted.push_back(SolidKindName(solid.kind));
+      }
+      all_admitted = all_admitted && !admitted.empty();
+      s["admitted_by"] = admitted;
+    }
     if (!dense.safe) {
       s["first_failure"] = PoseJson(dense.first_failure);
       s["failure"] = LimitKindName(dense.limit);
@@ -93,13 +115,17 @@ int RunPath(const PathArguments& args) {
     all_safe = all_safe && dense.safe;
     all_proven = all_proven && proof.outcome == SegmentProof::Outcome::kProvenSafe;
   }
-  const nlohmann::json report = {{"robot", model.source_path},
-                                 {"results", args.results + "/slices.csv"},
-                                 {"branch", WorkingModeName(mode)},
-                                 {"proven_safe", all_proven},
-                                 {"inside_swz_table", all_inside},
-                                 {"verified_safe", all_safe},
-                                 {"segments", segments}};
+  nlohmann::json report = {{"robot", model.source_path},
+                           {"results", args.results + "/slices.csv"},
+                           {"branch", WorkingModeName(mode)},
+                           {"proven_safe", all_proven},
+                           {"inside_swz_table", all_inside},
+                           {"verified_safe", all_safe},
+                           {"segments", segments}};
+  if (!solids_path.empty()) {
+    report["solids"] = solids_path;
+    report["admitted_by_a_solid"] = all_admitted;
+  }
   std::cout << report.dump(2) << "\n";
   return 0;
 }
@@ -119,6 +145,9 @@ std::function<int()> AddPathCommand(CLI::App& app) {
   cmd->add_option("--poses", args->poses_csv, "CSV with header alpha_deg,beta_deg,z_m: a chain of segments");
   cmd->add_option("--results", args->results, "Folder of the run whose slices.csv is the SWZ")
       ->capture_default_str();
+  cmd->add_option("--solids", args->solids,
+                  "Proven convex solids (swz boundary's boundary_summary.json): which admit each segment "
+                  "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones [default: the URDF's path with .srdf]");

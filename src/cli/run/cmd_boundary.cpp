@@ -3,11 +3,9 @@
 // polygon's centred disk, its farthest vertex and its area against that disk).
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -16,14 +14,20 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/solids_json.h"
 #include "cli/run/run_arguments.h"
+#include "common/parallel_for.h"
 #include "swz/angles.h"
+#include "swz/convex_solids.h"
 #include "swz/error.h"
+#include "swz/heave_proofs.h"
 #include "swz/interference.h"
+#include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
 #include "swz/slice_boundary.h"
@@ -150,6 +154,122 @@ std::string BoundarySlicesCsv(const std::vector<SliceReport>& reports) {
   return out.str();
 }
 
+/// rad^2 -> deg^2.
+double Deg2(double rad2) {
+  return rad2 * (180 / kPi) * (180 / kPi);
+}
+
+/// The region's volume (rad^2 m) with each direction's radius linear in z between slices: the area is then
+/// quadratic in z, so Simpson's rule with the polygon of averaged radii is exact on each interval.
+double RegionVolumeRad2M(const std::vector<double>& z_m,
+                         const std::vector<std::vector<SliceRadius>>& regions) {
+  double v = 0;
+  for (size_t i = 0; i + 1 < z_m.size(); ++i) {
+    std::vector<SliceRadius> mid = regions[i];
+    for (size_t k = 0; k < mid.size(); ++k) {
+      mid[k].radius_rad = 0.5 * (regions[i][k].radius_rad + regions[i + 1][k].radius_rad);
+    }
+    v += (StarPolygonAreaRad2(regions[i]) + 4 * StarPolygonAreaRad2(mid) +
+          StarPolygonAreaRad2(regions[i + 1])) *
+         (z_m[i + 1] - z_m[i]) / 6;
+  }
+  return v;
+}
+
+/// The proven centred cylinder's volume (rad^2 m), 0 when there is none.
+double CentredVolume(const std::vector<CertifiedSolid>& solids) {
+  for (const CertifiedSolid& c : solids) {
+    if (c.solid.kind == SolidKind::kCentredCylinder) return c.solid.VolumeRad2M();
+  }
+  return 0;
+}
+
+nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& options,
+                           const BoundaryArguments& args, const std::vector<double>& z_m,
+                           const std::vector<std::vector<SliceRadius>>& regions,
+                           const std::vector<CertifiedSolid>& solids, const RegionMesh& mesh, double wall_s,
+                           double fit_s, double solids_s, long long evaluations) {
+  const double centred = CentredVolume(solids);
+  nlohmann::json list = nlohmann::json::array();
+  const CertifiedSolid* best = nullptr;
+  for (const CertifiedSolid& c : solids) {
+    nlohmann::json j = SolidJson(c.solid);
+    j["kind"] = SolidKindName(c.solid.kind);
+    j["proven_scale"] = c.scale;
+    j["volume_over_centred_cylinder"] = centred > 0 ? c.solid.VolumeRad2M() / centred : 0.0;
+    j["fitted"] = SolidJson(c.fitted);
+    j["pose_evaluations"] = c.pose_evaluations;
+    list.push_back(j);
+    if (best == nullptr || c.solid.VolumeRad2M() > best->solid.VolumeRad2M()) best = &c;
+  }
+  nlohmann::json volume = {{"slices_integral_deg2_m", Deg2(RegionVolumeRad2M(z_m, regions))}};
+  if (!mesh.triangles.empty()) {
+    volume["mesh_volume_deg2_m"] = Deg2(MeshVolume(mesh));
+    volume["mesh_z_min_m"] = z_m[static_cast<size_t>(mesh.first_slice)];
+    volume["mesh_z_max_m"] = z_m[static_cast<size_t>(mesh.last_slice)];
+    volume["mesh_files"] = {"swz_volume.glb", "swz_volume.ply"};
+    volume["mesh_frame"] = "Y-up: x = alpha (rad), y = z (m), z = -beta (rad)";
+  }
+  return {
+      {"robot", model.name},
+      {"working_mode", WorkingModeName(options.mode)},
+      {"z_min_m", z_m.front()},
+      {"z_max_m", z_m.back()},
+      {"slices", z_m.size()},
+      {"directions", args.directions},
+      {"tolerance_deg", RadToDeg(options.tolerance_rad)},
+      {"slices_wall_s", wall_s},
+      {"slices_pose_evaluations", evaluations},
+      {"solids_fit_wall_s", fit_s},
+      {"solids_proof_wall_s", solids_s},
+      {"solids", list},
+      {"best_solid", best != nullptr ? nlohmann::json(SolidKindName(best->solid.kind)) : nlohmann::json()},
+      {"region", volume}};
+}
+
+/// The solids on the terminal: proven size and volume against the centred cylinder.
+std::string SolidsText(const std::vector<CertifiedSolid>& solids, double fit_s, double proof_s) {
+  std::ostringstream out;
+  char line[320];
+  std::snprintf(
+      line, sizeof line,
+      "  convex solids inside the SWZ, proven for every z of their range (fitted in %.2f s, proven in "
+      "%.2f s):\n"
+      "    %-18s %8s %8s %14s %11s  %s\n",
+      fit_s, proof_s, "solid", "z_min_m", "z_max_m", "volume_deg2_m", "/ centred", "cross-section (deg)");
+  out << line;
+  const double centred = CentredVolume(solids);
+  for (const CertifiedSolid& c : solids) {
+    const ConvexSolid& s = c.solid;
+    std::string shape;
+    char buffer[160];
+    switch (s.kind) {
+      case SolidKind::kCentredCylinder:
+        std::snprintf(buffer, sizeof buffer, "disk r %.4f", RadToDeg(s.radius_rad));
+        break;
+      case SolidKind::kTiltedCylinder:
+        std::snprintf(buffer, sizeof buffer, "disk r %.4f, axis (%.3f, %.3f) -> (%.3f, %.3f)",
+                      RadToDeg(s.radius_rad), RadToDeg(s.axis_lo_rad.x()), RadToDeg(s.axis_lo_rad.y()),
+                      RadToDeg(s.axis_hi_rad.x()), RadToDeg(s.axis_hi_rad.y()));
+        break;
+      case SolidKind::kEllipticCylinder:
+        std::snprintf(buffer, sizeof buffer, "ellipse %.4f x %.4f at %.2f", RadToDeg(s.ellipse.a_rad),
+                      RadToDeg(s.ellipse.b_rad), RadToDeg(s.ellipse.angle_rad));
+        break;
+      case SolidKind::kConvexPrism:
+        std::snprintf(buffer, sizeof buffer, "convex polygon of %zu vertices, area %.2f deg^2",
+                      s.polygon.size(), Deg2(s.AreaRad2()));
+        break;
+    }
+    shape = buffer;
+    std::snprintf(line, sizeof line, "    %-18s %8.4f %8.4f %14.6g %11.4f  %s (proven scale %.6f)\n",
+                  SolidKindName(s.kind), s.z_min_m, s.z_max_m, Deg2(s.VolumeRad2M()),
+                  centred > 0 ? s.VolumeRad2M() / centred : 0.0, shape.c_str(), c.scale);
+    out << line;
+  }
+  return out.str();
+}
+
 int RunBoundary(const BoundaryArguments& args) {
   const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   SliceSearchOptions options;
@@ -180,28 +300,15 @@ int RunBoundary(const BoundaryArguments& args) {
   // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
   // is the same for any thread count.
   std::vector<SliceBoundary> slices(grid.size());
-  std::atomic<size_t> next{0};
-  std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
   const PlatformSpeedTable speeds(model);
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::thread> workers;
-  for (int t = 0; t < threads; ++t) {
-    workers.emplace_back([&, t]() {
-      try {
-        PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
-        for (size_t k = next++; k < grid.size(); k = next++) {
-          slices[k] = SearchSliceBoundary(evaluator, grid[k], options, args.directions);
-        }
-      } catch (...) {
-        errors[static_cast<size_t>(t)] = std::current_exception();
-        next = grid.size();
-      }
-    });
-  }
-  for (std::thread& w : workers) w.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  ParallelFor(
+      static_cast<int>(grid.size()), threads,
+      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), &speeds); },
+      [&](PoseEvaluator& evaluator, int k) {
+        slices[static_cast<size_t>(k)] =
+            SearchSliceBoundary(evaluator, grid[static_cast<size_t>(k)], options, args.directions);
+      });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long evaluations = 0;
   for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
@@ -233,6 +340,39 @@ int RunBoundary(const BoundaryArguments& args) {
     std::cout << line;
   }
   std::cout << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";
+
+  // The SWZ in 3-D: the convex solids inside it, proven between the slices, and its closed mesh.
+  std::vector<std::vector<SliceRadius>> regions;
+  for (const SliceBoundary& b : slices) regions.push_back(b.s3);
+  const auto solids_start = std::chrono::steady_clock::now();
+  const std::vector<ConvexSolid> fitted_solids = FitConvexSolids(grid, regions);
+  const double fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count();
+  std::vector<CertifiedSolid> solids;
+  for (const ConvexSolid& fitted : fitted_solids) {
+    solids.push_back(CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads));
+  }
+  const double solids_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count() - fit_s;
+  const RegionMesh mesh = BuildRegionMesh(grid, regions);
+  const std::string volume_glb = args.out_dir + "/swz_volume.glb",
+                    volume_ply = args.out_dir + "/swz_volume.ply",
+                    summary = args.out_dir + "/boundary_summary.json";
+  if (!mesh.triangles.empty()) {
+    WriteRegionMesh(mesh, volume_glb);
+    WriteRegionMesh(mesh, volume_ply);
+  }
+  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh, wall_s, fit_s,
+                                           solids_s, evaluations)
+                                       .dump(2) +
+                                   "\n");
+  std::cout << SolidsText(solids, fit_s, solids_s);
+  if (!mesh.triangles.empty()) {
+    std::snprintf(line, sizeof line,
+                  "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ", Deg2(MeshVolume(mesh)),
+                  grid[static_cast<size_t>(mesh.first_slice)], grid[static_cast<size_t>(mesh.last_slice)]);
+    std::cout << line << volume_glb << ", " << volume_ply << "\n";
+  }
+  std::cout << "  summary: " << summary << "\n";
   return 0;
 }
 

@@ -1,0 +1,129 @@
+#include "cli/io/solids_json.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+
+namespace swz::cli {
+namespace {
+
+double Deg2(double rad2) {
+  return rad2 * (180 / kPi) * (180 / kPi);
+}
+
+nlohmann::json Vector2Deg(const Eigen::Vector2d& v_rad) {
+  return nlohmann::json::array({RadToDeg(v_rad.x()), RadToDeg(v_rad.y())});
+}
+
+/// Field `key` of `j` as a finite number.
+double Number(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) {
+    throw InputError(where + ": '" + key + "' must be a finite number");
+  }
+  return j[key].get<double>();
+}
+
+Eigen::Vector2d PairDeg(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() != 2 || !j[key][0].is_number() ||
+      !j[key][1].is_number()) {
+    throw InputError(where + ": '" + key + "' must be [alpha_deg, beta_deg]");
+  }
+  return {DegToRad(j[key][0].get<double>()), DegToRad(j[key][1].get<double>())};
+}
+
+}  // namespace
+
+nlohmann::json SolidJson(const ConvexSolid& s) {
+  nlohmann::json j = {{"z_min_m", s.z_min_m},
+                      {"z_max_m", s.z_max_m},
+                      {"height_m", s.height_m()},
+                      {"area_deg2", Deg2(s.AreaRad2())},
+                      {"volume_deg2_m", Deg2(s.VolumeRad2M())}};
+  switch (s.kind) {
+    case SolidKind::kCentredCylinder: j["radius_deg"] = RadToDeg(s.radius_rad); break;
+    case SolidKind::kTiltedCylinder:
+      j["radius_deg"] = RadToDeg(s.radius_rad);
+      j["axis_at_z_min_deg"] = Vector2Deg(s.axis_lo_rad);  // (alpha, beta)
+      j["axis_at_z_max_deg"] = Vector2Deg(s.axis_hi_rad);
+      break;
+    case SolidKind::kEllipticCylinder:
+      j["a_deg"] = RadToDeg(s.ellipse.a_rad);
+      j["b_deg"] = RadToDeg(s.ellipse.b_rad);
+      j["angle_deg"] = RadToDeg(s.ellipse.angle_rad);
+      break;
+    case SolidKind::kConvexPrism: {
+      nlohmann::json radii = nlohmann::json::array();
+      for (const SliceRadius& r : s.polygon) radii.push_back(RadToDeg(r.radius_rad));
+      j["directions"] = s.polygon.size();
+      j["vertex_radius_deg"] = radii;  // vertex k at direction 360 k / directions deg
+      break;
+    }
+  }
+  return j;
+}
+
+std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const std::string& robot_name,
+                                          const std::string& working_mode) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open (run swz boundary first)");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("solids") || !j["solids"].is_array()) {
+    throw InputError(path + ": no 'solids' list (a boundary_summary.json of swz boundary)");
+  }
+  if (j.value("robot", std::string()) != robot_name) {
+    throw InputError(path + ": its solids are of robot '" + j.value("robot", std::string()) + "', not '" +
+                     robot_name + "'");
+  }
+  if (j.value("working_mode", std::string()) != working_mode) {
+    throw InputError(path + ": its solids are of working mode '" + j.value("working_mode", std::string()) +
+                     "', not '" + working_mode + "'");
+  }
+  std::vector<ConvexSolid> out;
+  for (size_t i = 0; i < j["solids"].size(); ++i) {
+    const nlohmann::json& e = j["solids"][i];
+    const std::string where = path + ": solids[" + std::to_string(i) + "]";
+    const std::string kind = e.is_object() ? e.value("kind", std::string()) : std::string();
+    ConvexSolid s;
+    s.z_min_m = Number(e, "z_min_m", where);
+    s.z_max_m = Number(e, "z_max_m", where);
+    if (kind == "centred_cylinder" || kind == "tilted_cylinder") {
+      s.kind = kind == "centred_cylinder" ? SolidKind::kCentredCylinder : SolidKind::kTiltedCylinder;
+      s.radius_rad = DegToRad(Number(e, "radius_deg", where));
+      if (s.kind == SolidKind::kTiltedCylinder) {
+        s.axis_lo_rad = PairDeg(e, "axis_at_z_min_deg", where);
+        s.axis_hi_rad = PairDeg(e, "axis_at_z_max_deg", where);
+      }
+    } else if (kind == "elliptic_cylinder") {
+      s.kind = SolidKind::kEllipticCylinder;
+      s.ellipse = {DegToRad(Number(e, "a_deg", where)), DegToRad(Number(e, "b_deg", where)),
+                   DegToRad(Number(e, "angle_deg", where))};
+    } else if (kind == "convex_prism") {
+      s.kind = SolidKind::kConvexPrism;
+      if (!e.contains("vertex_radius_deg") || !e["vertex_radius_deg"].is_array() ||
+          e["vertex_radius_deg"].size() < 3) {
+        throw InputError(where + ": 'vertex_radius_deg' must list at least 3 radii");
+      }
+      for (const nlohmann::json& r : e["vertex_radius_deg"]) {
+        if (!r.is_number() || !std::isfinite(r.get<double>()) || r.get<double>() < 0) {
+          throw InputError(where + ": 'vertex_radius_deg' must hold finite radii >= 0");
+        }
+        SliceRadius v;
+        v.radius_rad = DegToRad(r.get<double>());
+        s.polygon.push_back(v);
+      }
+    } else {
+      throw InputError(where + ": unknown kind '" + kind + "'");
+    }
+    out.push_back(s.Scaled(1 - 1e-12));
+  }
+  return out;
+}
+
+}  // namespace swz::cli

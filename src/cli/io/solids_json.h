@@ -1,0 +1,25 @@
+// Convex solids (convex_solids.h) in JSON, as `swz boundary` writes them to boundary_summary.json and
+// `swz path` reads them back: angles in deg, heave in m.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "swz/convex_solids.h"
+
+namespace swz::cli {
+
+/// The solid's own fields: z range, area and volume, and its kind's shape (radius_deg, axis_at_z_min_deg,
+/// a_deg, vertex_radius_deg, ...).
+nlohmann::json SolidJson(const ConvexSolid& solid);
+
+/// The proven solids of a boundary_summary.json, each shrunk by a relative 1e-12 (so that the degrees'
+/// rounding cannot widen a proven solid). Checks that they belong to `robot_name` and `working_mode`.
+/// @throws InputError naming the file and the field for a missing file, bad JSON, a missing or
+/// non-finite field, or another robot or working mode.
+std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const std::string& robot_name,
+                                          const std::string& working_mode);
+
+}  // namespace swz::cli

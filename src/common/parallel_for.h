@@ -1,0 +1,41 @@
+// A fixed pool of threads over independent items (private header of the swz library): what the heave
+// proofs and `swz boundary` share out. Results go by item index, so they do not depend on the thread count.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace swz {
+
+/// Calls body(state, i) for every i in [0, count) on min(threads, count) threads (at least one; the calling
+/// thread is one of them), each with its own state = make_state() (an evaluator, say) made on that thread.
+/// Items are handed out in increasing order. The first exception stops the items not yet started and is
+/// rethrown here once every thread has finished.
+template <class MakeState, class Body>
+void ParallelFor(int count, int threads, const MakeState& make_state, const Body& body) {
+  if (count <= 0) return;
+  const int n = std::clamp(threads, 1, count);
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(n));
+  auto work = [&](int worker) {
+    try {
+      auto state = make_state();
+      for (int i = next++; i < count; i = next++) body(state, i);
+    } catch (...) {
+      errors[static_cast<size_t>(worker)] = std::current_exception();
+      next = count;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+}  // namespace swz
