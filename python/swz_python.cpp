@@ -24,6 +24,7 @@
 #include "swz/kinematics.h"
 #include "swz/path_check.h"
 #include "swz/pose_margins.h"
+#include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
 #include "swz/singularity.h"
@@ -454,6 +455,75 @@ py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, 
   return d;
 }
 
+/// One proven solid as a dict (rad, m).
+py::dict SolidDict(const CertifiedSolid& c, double centred_volume) {
+  const ConvexSolid& s = c.solid;
+  py::dict d;
+  d["kind"] = SolidKindName(s.kind);
+  d["z_min_m"] = s.z_min_m;
+  d["z_max_m"] = s.z_max_m;
+  d["area_rad2"] = s.AreaRad2();
+  d["volume_rad2_m"] = s.VolumeRad2M();
+  d["volume_over_centred_cylinder"] = centred_volume > 0 ? s.VolumeRad2M() / centred_volume : 0.0;
+  d["proven_scale"] = c.scale;
+  d["fitted_volume_rad2_m"] = c.fitted.VolumeRad2M();
+  d["pose_evaluations"] = c.pose_evaluations;
+  switch (s.kind) {
+    case SolidKind::kCentredCylinder: d["radius_rad"] = s.radius_rad; break;
+    case SolidKind::kTiltedCylinder:
+      d["radius_rad"] = s.radius_rad;
+      d["axis_at_z_min_rad"] = py::make_tuple(s.axis_lo_rad.x(), s.axis_lo_rad.y());
+      d["axis_at_z_max_rad"] = py::make_tuple(s.axis_hi_rad.x(), s.axis_hi_rad.y());
+      break;
+    case SolidKind::kEllipticCylinder:
+      d["a_rad"] = s.ellipse.a_rad;
+      d["b_rad"] = s.ellipse.b_rad;
+      d["angle_rad"] = s.ellipse.angle_rad;
+      break;
+    case SolidKind::kConvexPrism: {
+      std::vector<double> radii;
+      for (const SliceRadius& r : s.polygon) radii.push_back(r.radius_rad);
+      d["vertex_radius_rad"] = py::array_t<double>(radii.size(), radii.data());
+      break;
+    }
+  }
+  return d;
+}
+
+py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_m, int directions,
+                          const std::string& mode, double angle_step_rad, double tolerance_rad,
+                          bool joint_limits, const std::string& collision, int threads) {
+  const SliceSearchOptions options =
+      SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
+  if (z_m.size() < 2) throw InputError("z_m: at least two slices");
+  for (size_t i = 0; i + 1 < z_m.size(); ++i) {
+    if (!(z_m[i + 1] > z_m[i])) throw InputError("z_m: must increase");
+  }
+  if (threads < 1) throw InputError("threads: must be at least 1");
+  std::vector<CertifiedSolid> solids;
+  double region = 0;
+  {
+    py::gil_scoped_release release;
+    const PlatformSpeedTable speeds(model);
+    std::vector<std::vector<SliceRadius>> regions;
+    for (const SliceBoundary& b : SearchSliceBoundaries(model, options, &speeds, z_m, directions, threads))
+      regions.push_back(b.s3);
+    solids = ProveConvexSolids(model, options, &speeds, z_m, regions, threads);
+    const RegionMesh mesh = BuildRegionMesh(z_m, regions);
+    region = mesh.triangles.empty() ? 0.0 : MeshVolume(mesh);
+  }
+  double centred = 0;
+  for (const CertifiedSolid& c : solids) {
+    if (c.solid.kind == SolidKind::kCentredCylinder) centred = c.solid.VolumeRad2M();
+  }
+  py::list list;
+  for (const CertifiedSolid& c : solids) list.append(SolidDict(c, centred));
+  py::dict d;
+  d["solids"] = list;
+  d["swz_volume_rad2_m"] = region;
+  return d;
+}
+
 }  // namespace
 }  // namespace swz
 
@@ -524,6 +594,14 @@ PYBIND11_MODULE(swz, m) {
         "vertices of a star polygon proven whole), its witness tilt and limit, the polygon's centred disk "
         "and area; and inside the SWZ (S3) the largest convex polygon (s3_convex_rad, per direction), "
         "centred ellipse and disk anywhere (alpha, beta, radius). The GIL is released while it runs.");
+  m.def("convex_solids", &ConvexSolidsDict, py::arg("robot"), py::arg("z_m"),
+        py::arg("directions") = kDefaultBoundaryDirections, py::arg("mode") = "out",
+        py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
+        py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 1,
+        "swz boundary's convex solids on the slices z_m (increasing): the centred, tilted and elliptic "
+        "cylinders and the convex prism, each proven for every heave of its range (kind, z range, shape in "
+        "rad, proven_scale, volume_rad2_m and its ratio to the centred cylinder's), and the volume of the "
+        "SWZ's mesh (swz_volume_rad2_m). The GIL is released while it runs.");
   m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
         py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
         py::arg("mode") = "out", py::arg("angle_step_rad") = DegToRad(1.0),

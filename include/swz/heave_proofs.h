@@ -94,6 +94,14 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
                             const PlatformSpeedTable* speeds, ConstraintLevel level,
                             const std::vector<double>& z_m, const ConvexSolid& solid, int threads);
 
+/// The convex solids of FitConvexSolids(z_m, regions) (the slices' S3 regions), each proven by CertifySolid
+/// at S3. In FitConvexSolids' order.
+std::vector<CertifiedSolid> ProveConvexSolids(const RobotModel& model, const SliceSearchOptions& options,
+                                              const PlatformSpeedTable* speeds,
+                                              const std::vector<double>& z_m,
+                                              const std::vector<std::vector<SliceRadius>>& regions,
+                                              int threads);
+
 /// For a cylinder that must keep its radius (the tallest for a radius asked): the longest run of its
 /// intervals proven at that radius, as a cylinder over those slices; empty when no interval is.
 std::optional<SwzCylinder> LongestProvenRun(const CertifiedCylinder& certified,

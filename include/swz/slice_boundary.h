@@ -45,4 +45,11 @@ struct SliceBoundary {
 SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options,
                                   int directions);
 
+/// The boundaries of the slices `z_m`, on `threads` threads (one evaluator each, made with
+/// PoseCheckOptionsFor(options) and `speeds`, which may be null): each slice by SearchSliceBoundary, alone,
+/// so the result is the same for any thread count. @throws as SearchSliceBoundary.
+std::vector<SliceBoundary> SearchSliceBoundaries(const RobotModel& model, const SliceSearchOptions& options,
+                                                 const PlatformSpeedTable* speeds,
+                                                 const std::vector<double>& z_m, int directions, int threads);
+
 }  // namespace swz

@@ -247,6 +247,34 @@ def test_runs_release_the_gil_so_threads_give_the_serial_answers(robot):
                    (b[level]["radius_rad"], b[level]["upper_rad"], b[level]["limit"])
 
 
+def test_convex_solids_are_swz_boundarys(robot, tmp_path):
+    # The proven convex solids through Python and through `swz boundary`: the same kinds, ranges, shapes,
+    # proven scales and volumes; the prism holds more than the centred cylinder.
+    out = tmp_path / "solids"
+    subprocess.run([CLI, "boundary", ROBOT, "--z-min", "0.7", "--z-max", "1.0", "--z-step", "0.1",
+                    "--directions", "72", "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    with open(out / "boundary_summary.json") as f:
+        summary = json.load(f)
+    got = swz.convex_solids(robot, [0.7, 0.8, 0.9, 1.0], directions=72, threads=2)
+    assert [s["kind"] for s in got["solids"]] == [s["kind"] for s in summary["solids"]]
+    close = lambda x: pytest.approx(x, rel=1e-12, abs=1e-12)
+    for mine, cli in zip(got["solids"], summary["solids"]):
+        assert (mine["z_min_m"], mine["z_max_m"]) == (cli["z_min_m"], cli["z_max_m"])
+        assert mine["proven_scale"] == cli["proven_scale"]
+        assert math.degrees(math.degrees(mine["volume_rad2_m"])) == close(cli["volume_deg2_m"])
+        if "radius_rad" in mine:
+            assert math.degrees(mine["radius_rad"]) == close(cli["radius_deg"])
+        if "vertex_radius_rad" in mine:
+            assert np.degrees(mine["vertex_radius_rad"]) == pytest.approx(cli["vertex_radius_deg"], rel=1e-12)
+    prism = got["solids"][-1]
+    assert prism["kind"] == "convex_prism" and prism["volume_over_centred_cylinder"] > 1.05
+    # (the CLI's heaves are 0.7 + k 0.1, a rounding away from these literals)
+    assert math.degrees(math.degrees(got["swz_volume_rad2_m"])) == pytest.approx(
+        summary["region"]["mesh_volume_deg2_m"], rel=1e-9)
+    with pytest.raises(ValueError, match="increase"):
+        swz.convex_solids(robot, [0.9, 0.8])
+
+
 def test_slice_boundary_is_swz_boundarys_rows(robot, tmp_path):
     # One slice through Python and through `swz boundary`: the same vertices, witnesses, limits and shapes.
     out = tmp_path / "boundary"

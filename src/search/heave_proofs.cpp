@@ -238,6 +238,18 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
   return out;
 }
 
+std::vector<CertifiedSolid> ProveConvexSolids(const RobotModel& model, const SliceSearchOptions& options,
+                                              const PlatformSpeedTable* speeds,
+                                              const std::vector<double>& z_m,
+                                              const std::vector<std::vector<SliceRadius>>& regions,
+                                              int threads) {
+  std::vector<CertifiedSolid> out;
+  for (const ConvexSolid& fitted : FitConvexSolids(z_m, regions)) {
+    out.push_back(CertifySolid(model, options, speeds, ConstraintLevel::kS3, z_m, fitted, threads));
+  }
+  return out;
+}
+
 std::optional<SwzCylinder> LongestProvenRun(const CertifiedCylinder& certified,
                                             const std::vector<double>& z_m) {
   const SwzCylinder& c = certified.cylinder;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "common/parallel_for.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
 #include "search/search_methods.h"
@@ -321,6 +322,21 @@ SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const Sl
   }
   b.pose_evaluations = 1 + evaluator.evaluations() - before;
   return b;
+}
+
+std::vector<SliceBoundary> SearchSliceBoundaries(const RobotModel& model, const SliceSearchOptions& options,
+                                                 const PlatformSpeedTable* speeds,
+                                                 const std::vector<double>& z_m, int directions,
+                                                 int threads) {
+  std::vector<SliceBoundary> slices(z_m.size());
+  ParallelFor(
+      static_cast<int>(z_m.size()), threads,
+      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
+      [&](PoseEvaluator& evaluator, int k) {
+        slices[static_cast<size_t>(k)] =
+            SearchSliceBoundary(evaluator, z_m[static_cast<size_t>(k)], options, directions);
+      });
+  return slices;
 }
 
 }  // namespace swz

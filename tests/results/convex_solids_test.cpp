@@ -217,6 +217,17 @@ TEST(ConvexSolids, EveryPoseInsideAProvenSolidHoldsBetweenTheSlices) {
   EXPECT_EQ(checked, 4 * 600 + 4 * 37 * 11);
 }
 
+/// A solid of `kind` over the one interval between the slices z[0] and z[1], its shape still to set.
+ConvexSolid OneInterval(SolidKind kind, const std::vector<double>& z) {
+  ConvexSolid s;
+  s.kind = kind;
+  s.first = 0;
+  s.last = 1;
+  s.z_min_m = z[0];
+  s.z_max_m = z[1];
+  return s;
+}
+
 /// The convex hull of the disk of radius `rho` about alpha = beta = 0 and the point (d, 0), d > rho, as a
 /// star polygon of n vertices on its boundary (so convex, and inside the hull): a teardrop along +alpha.
 std::vector<SliceRadius> Teardrop(int n, double rho, double d) {
@@ -250,12 +261,7 @@ TEST(ConvexSolids, ASolidTheSlicesAllowButTheHeaveBetweenDoesNotIsCutDown) {
   for (double zz : {0.3, 0.5, 0.7})
     ASSERT_GT(SearchSlice(evaluator, zz, options).s2.radius_rad, DegToRad(18));
   ASSERT_LT(SearchSlice(evaluator, 0.4, options).s2.radius_rad, DegToRad(17.7));
-  ConvexSolid prism;
-  prism.kind = SolidKind::kConvexPrism;
-  prism.first = 0;
-  prism.last = 1;
-  prism.z_min_m = z[0];
-  prism.z_max_m = z[1];
+  ConvexSolid prism = OneInterval(SolidKind::kConvexPrism, z);
   prism.polygon = Teardrop(72, DegToRad(4), DegToRad(18));
   ASSERT_TRUE(StarPolygonIsConvex(prism.polygon));
   const CertifiedSolid c = CertifySolid(model, options, nullptr, ConstraintLevel::kS2, z, prism, 1);
@@ -282,12 +288,7 @@ TEST(ConvexSolids, ATiltedAxisThatDriftsFastIsProvenWithItsDrift) {
   SliceSearchOptions options;
   options.tolerance_rad = DegToRad(0.1);
   const std::vector<double> z = {0.8, 1.0};
-  ConvexSolid tilted;
-  tilted.kind = SolidKind::kTiltedCylinder;
-  tilted.first = 0;
-  tilted.last = 1;
-  tilted.z_min_m = z[0];
-  tilted.z_max_m = z[1];
+  ConvexSolid tilted = OneInterval(SolidKind::kTiltedCylinder, z);
   tilted.radius_rad = DegToRad(22);
   tilted.axis_lo_rad = {DegToRad(-10), 0};
   tilted.axis_hi_rad = {DegToRad(10), 0};

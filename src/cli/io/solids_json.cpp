@@ -9,10 +9,6 @@
 namespace swz::cli {
 namespace {
 
-double Deg2(double rad2) {
-  return rad2 * (180 / kPi) * (180 / kPi);
-}
-
 nlohmann::json Vector2Deg(const Eigen::Vector2d& v_rad) {
   return nlohmann::json::array({RadToDeg(v_rad.x()), RadToDeg(v_rad.y())});
 }
@@ -39,8 +35,8 @@ nlohmann::json SolidJson(const ConvexSolid& s) {
   nlohmann::json j = {{"z_min_m", s.z_min_m},
                       {"z_max_m", s.z_max_m},
                       {"height_m", s.height_m()},
-                      {"area_deg2", Deg2(s.AreaRad2())},
-                      {"volume_deg2_m", Deg2(s.VolumeRad2M())}};
+                      {"area_deg2", Rad2ToDeg2(s.AreaRad2())},
+                      {"volume_deg2_m", Rad2ToDeg2(s.VolumeRad2M())}};
   switch (s.kind) {
     case SolidKind::kCentredCylinder: j["radius_deg"] = RadToDeg(s.radius_rad); break;
     case SolidKind::kTiltedCylinder:

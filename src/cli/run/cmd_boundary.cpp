@@ -21,7 +21,6 @@
 #include "cli/io/output_files.h"
 #include "cli/io/solids_json.h"
 #include "cli/run/run_arguments.h"
-#include "common/parallel_for.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
 #include "swz/error.h"
@@ -154,11 +153,6 @@ std::string BoundarySlicesCsv(const std::vector<SliceReport>& reports) {
   return out.str();
 }
 
-/// rad^2 -> deg^2.
-double Deg2(double rad2) {
-  return rad2 * (180 / kPi) * (180 / kPi);
-}
-
 /// The region's volume (rad^2 m) with each direction's radius linear in z between slices: the area is then
 /// quadratic in z, so Simpson's rule with the polygon of averaged radii is exact on each interval.
 double RegionVolumeRad2M(const std::vector<double>& z_m,
@@ -202,9 +196,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
     list.push_back(j);
     if (best == nullptr || c.solid.VolumeRad2M() > best->solid.VolumeRad2M()) best = &c;
   }
-  nlohmann::json volume = {{"slices_integral_deg2_m", Deg2(RegionVolumeRad2M(z_m, regions))}};
+  nlohmann::json volume = {{"slices_integral_deg2_m", Rad2ToDeg2(RegionVolumeRad2M(z_m, regions))}};
   if (!mesh.triangles.empty()) {
-    volume["mesh_volume_deg2_m"] = Deg2(MeshVolume(mesh));
+    volume["mesh_volume_deg2_m"] = Rad2ToDeg2(MeshVolume(mesh));
     volume["mesh_z_min_m"] = z_m[static_cast<size_t>(mesh.first_slice)];
     volume["mesh_z_max_m"] = z_m[static_cast<size_t>(mesh.last_slice)];
     volume["mesh_files"] = {"swz_volume.glb", "swz_volume.ply"};
@@ -258,12 +252,12 @@ std::string SolidsText(const std::vector<CertifiedSolid>& solids, double fit_s, 
         break;
       case SolidKind::kConvexPrism:
         std::snprintf(buffer, sizeof buffer, "convex polygon of %zu vertices, area %.2f deg^2",
-                      s.polygon.size(), Deg2(s.AreaRad2()));
+                      s.polygon.size(), Rad2ToDeg2(s.AreaRad2()));
         break;
     }
     shape = buffer;
     std::snprintf(line, sizeof line, "    %-18s %8.4f %8.4f %14.6g %11.4f  %s (proven scale %.6f)\n",
-                  SolidKindName(s.kind), s.z_min_m, s.z_max_m, Deg2(s.VolumeRad2M()),
+                  SolidKindName(s.kind), s.z_min_m, s.z_max_m, Rad2ToDeg2(s.VolumeRad2M()),
                   centred > 0 ? s.VolumeRad2M() / centred : 0.0, shape.c_str(), c.scale);
     out << line;
   }
@@ -299,16 +293,10 @@ int RunBoundary(const BoundaryArguments& args) {
 
   // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
   // is the same for any thread count.
-  std::vector<SliceBoundary> slices(grid.size());
   const PlatformSpeedTable speeds(model);
   const auto start = std::chrono::steady_clock::now();
-  ParallelFor(
-      static_cast<int>(grid.size()), threads,
-      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), &speeds); },
-      [&](PoseEvaluator& evaluator, int k) {
-        slices[static_cast<size_t>(k)] =
-            SearchSliceBoundary(evaluator, grid[static_cast<size_t>(k)], options, args.directions);
-      });
+  const std::vector<SliceBoundary> slices =
+      SearchSliceBoundaries(model, options, &speeds, grid, args.directions, threads);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long evaluations = 0;
   for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
@@ -367,9 +355,9 @@ int RunBoundary(const BoundaryArguments& args) {
                                    "\n");
   std::cout << SolidsText(solids, fit_s, solids_s);
   if (!mesh.triangles.empty()) {
-    std::snprintf(line, sizeof line,
-                  "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ", Deg2(MeshVolume(mesh)),
-                  grid[static_cast<size_t>(mesh.first_slice)], grid[static_cast<size_t>(mesh.last_slice)]);
+    std::snprintf(line, sizeof line, "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ",
+                  Rad2ToDeg2(MeshVolume(mesh)), grid[static_cast<size_t>(mesh.first_slice)],
+                  grid[static_cast<size_t>(mesh.last_slice)]);
     std::cout << line << volume_glb << ", " << volume_ply << "\n";
   }
   std::cout << "  summary: " << summary << "\n";
