@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include <thread>
 #include <utility>
 
+#include "common/parallel_for.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -97,55 +97,38 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   if (options.speeds == nullptr && !todo.empty()) own_speeds.emplace(model);
   const PlatformSpeedTable* speeds =
       options.speeds != nullptr ? options.speeds : (own_speeds ? &*own_speeds : nullptr);
-  std::atomic<size_t> next{0};
   int done = static_cast<int>(options.finished.size());
   std::mutex progress_mutex;
-  // The first exception of any worker (a callback's, or a bug) stops the others and is rethrown here,
-  // after every thread is joined, instead of reaching std::terminate in a pool thread.
-  std::exception_ptr first_error;
-  std::atomic<bool> failed{false};
-  auto stopped = [&]() { return failed.load() || (options.stop != nullptr && options.stop->load()); };
-  auto work = [&]() {
-    // One evaluator (and so one collision model) per thread, for every block it computes.
-    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options.slice), speeds);
-    for (size_t t = next++; t < todo.size() && !stopped(); t = next++) {
-      const size_t k0 = todo[t], k1 = std::min(grid.size(), k0 + block);
-      const auto block_start = std::chrono::steady_clock::now();
-      std::vector<SliceResult> slices =
-          SearchBlock(evaluator,
-                      std::vector<double>(grid.begin() + static_cast<std::ptrdiff_t>(k0),
-                                          grid.begin() + static_cast<std::ptrdiff_t>(k1)),
-                      options.slice);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      const double per_slice_s = seconds / static_cast<double>(k1 - k0);
-      for (size_t k = k0; k < k1; ++k) {
-        if (result.done[k]) continue;  // finished before: kept as it is
-        result.slices[k] = std::move(slices[k - k0]);
-        result.done[k] = true;
-        result.slice_time_s += per_slice_s;
-        ++result.computed;
-        ++done;
-        if (options.on_slice) options.on_slice(k, result.slices[k]);
-        if (options.progress) options.progress(done, static_cast<int>(grid.size()));
-      }
-    }
-  };
-  auto worker = [&]() {
-    try {
-      work();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      if (!first_error) first_error = std::current_exception();
-      failed = true;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (first_error) std::rethrow_exception(first_error);
+  // The first exception of any worker (a callback's, or a bug) stops the others and is rethrown by
+  // ParallelFor once every thread is joined; a stop request leaves the blocks not yet started.
+  ParallelFor(
+      static_cast<int>(todo.size()), threads,
+      // One evaluator (and so one collision model) per thread, for every block it computes.
+      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options.slice), speeds); },
+      [&](PoseEvaluator& evaluator, int t) {
+        const size_t k0 = todo[static_cast<size_t>(t)], k1 = std::min(grid.size(), k0 + block);
+        const auto block_start = std::chrono::steady_clock::now();
+        std::vector<SliceResult> slices =
+            SearchBlock(evaluator,
+                        std::vector<double>(grid.begin() + static_cast<std::ptrdiff_t>(k0),
+                                            grid.begin() + static_cast<std::ptrdiff_t>(k1)),
+                        options.slice);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        const double per_slice_s = seconds / static_cast<double>(k1 - k0);
+        for (size_t k = k0; k < k1; ++k) {
+          if (result.done[k]) continue;  // finished before: kept as it is
+          result.slices[k] = std::move(slices[k - k0]);
+          result.done[k] = true;
+          result.slice_time_s += per_slice_s;
+          ++result.computed;
+          ++done;
+          if (options.on_slice) options.on_slice(k, result.slices[k]);
+          if (options.progress) options.progress(done, static_cast<int>(grid.size()));
+        }
+      },
+      [&]() { return options.stop != nullptr && options.stop->load(); });
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.complete = std::all_of(result.done.begin(), result.done.end(), [](bool d) { return d; });
   for (size_t k = 0; k < grid.size(); ++k) {
