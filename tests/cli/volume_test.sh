@@ -88,6 +88,13 @@ sed 's/"robot": "3rrs_iztech"/"robot": "other"/' "$out/boundary_summary.json" > 
 code=$?
 [ "$code" -eq 2 ] && grep -q "^swz: error: $tmp/other.json: its solids are of robot 'other', not '3rrs_iztech'$" "$tmp/err.txt" \
   && pass || fail "path --solids of another robot: exit $code: $(cat "$tmp/err.txt")"
+# The same robot, edited (a comment added): its solids no longer apply.
+cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
+echo "<!-- edited -->" >> "$tmp/3rrs_iztech.urdf"
+"$swz" path "$tmp/3rrs_iztech.urdf" --results "$out" --from 0,0,0.7 --to 1,0,0.7 > /dev/null 2> "$tmp/err.txt"
+code=$?
+[ "$code" -eq 2 ] && grep -q "^swz: error: $out/boundary_summary.json: its solids are of another version of $tmp/3rrs_iztech.urdf or its SRDF (their contents differ): run swz boundary again$" "$tmp/err.txt" \
+  && pass || fail "path with an edited robot: exit $code: $(cat "$tmp/err.txt")"
 /usr/bin/python3 -c "
 import json, sys
 j = json.load(open(sys.argv[1])); j['solids'][3]['vertex_radius_deg'][5] = 'x'; json.dump(j, open(sys.argv[2], 'w'))

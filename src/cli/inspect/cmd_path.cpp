@@ -65,9 +65,9 @@ int RunPath(const PathArguments& args) {
   if (solids_path.empty() && std::filesystem::exists(args.results + "/boundary_summary.json")) {
     solids_path = args.results + "/boundary_summary.json";
   }
-  const std::vector<ConvexSolid> solids =
-      solids_path.empty() ? std::vector<ConvexSolid>()
-                          : ReadProvenSolids(solids_path, model.name, WorkingModeName(mode));
+  const std::vector<ConvexSolid> solids = solids_path.empty()
+                                              ? std::vector<ConvexSolid>()
+                                              : ReadProvenSolids(solids_path, model, WorkingModeName(mode));
 
   PoseCheckOptions check;
   check.mode = mode;

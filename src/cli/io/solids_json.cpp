@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "cli/io/checksum.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -60,8 +61,9 @@ nlohmann::json SolidJson(const ConvexSolid& s) {
   return j;
 }
 
-std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const std::string& robot_name,
+std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
                                           const std::string& working_mode) {
+  const std::string& robot_name = robot.name;
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open (run swz boundary first)");
   nlohmann::json j;
@@ -76,6 +78,11 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const std::st
   if (j.value("robot", std::string()) != robot_name) {
     throw InputError(path + ": its solids are of robot '" + j.value("robot", std::string()) + "', not '" +
                      robot_name + "'");
+  }
+  if (j.value("urdf_fnv1a64", std::string()) != FileFingerprint(robot.source_path) ||
+      j.value("srdf_fnv1a64", std::string()) != FileFingerprint(robot.srdf_path)) {
+    throw InputError(path + ": its solids are of another version of " + robot.source_path +
+                     " or its SRDF (their contents differ): run swz boundary again");
   }
   if (j.value("working_mode", std::string()) != working_mode) {
     throw InputError(path + ": its solids are of working mode '" + j.value("working_mode", std::string()) +

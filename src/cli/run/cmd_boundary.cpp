@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/checksum.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/solids_json.h"
@@ -206,6 +207,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
   }
   return {
       {"robot", model.name},
+      {"urdf_fnv1a64", FileFingerprint(model.source_path)},
+      {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
       {"working_mode", WorkingModeName(options.mode)},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
