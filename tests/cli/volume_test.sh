@@ -88,6 +88,12 @@ sed 's/"robot": "3rrs_iztech"/"robot": "other"/' "$out/boundary_summary.json" > 
 code=$?
 [ "$code" -eq 2 ] && grep -q "^swz: error: $tmp/other.json: its solids are of robot 'other', not '3rrs_iztech'$" "$tmp/err.txt" \
   && pass || fail "path --solids of another robot: exit $code: $(cat "$tmp/err.txt")"
+# Solids proven without joint limits do not prove S3.
+sed 's/"joint_limits": true/"joint_limits": false/' "$out/boundary_summary.json" > "$tmp/nolimits.json"
+"$swz" path --results "$out" --solids "$tmp/nolimits.json" --from 0,0,0.7 --to 1,0,0.7 > /dev/null 2> "$tmp/err.txt"
+code=$?
+[ "$code" -eq 2 ] && grep -q "^swz: error: $tmp/nolimits.json: its solids were proven without joint limits" "$tmp/err.txt" \
+  && pass || fail "path --solids without joint limits: exit $code: $(cat "$tmp/err.txt")"
 # The same robot, edited (a comment added): its solids no longer apply.
 cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
 echo "<!-- edited -->" >> "$tmp/3rrs_iztech.urdf"

@@ -84,6 +84,11 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotMo
     throw InputError(path + ": its solids are of another version of " + robot.source_path +
                      " or its SRDF (their contents differ): run swz boundary again");
   }
+  if (!j.value("joint_limits", false)) {
+    throw InputError(path +
+                     ": its solids were proven without joint limits (--ignore-joint-limits): they do "
+                     "not prove S3");
+  }
   if (j.value("working_mode", std::string()) != working_mode) {
     throw InputError(path + ": its solids are of working mode '" + j.value("working_mode", std::string()) +
                      "', not '" + working_mode + "'");

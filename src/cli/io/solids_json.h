@@ -19,8 +19,8 @@ nlohmann::json SolidJson(const ConvexSolid& solid);
 /// The proven solids of a boundary_summary.json, each shrunk by a relative 1e-12 (so that the degrees'
 /// rounding cannot widen a proven solid). Checks that they belong to `robot` (its name, and its URDF's
 /// and SRDF's contents by their FNV-1a fingerprints: an edited robot's solids are refused) and to
-/// `working_mode`. @throws InputError naming the file and the field for a missing file, bad JSON, a
-/// missing or non-finite field, or another robot or working mode.
+/// `working_mode`, with joint limits. @throws InputError naming the file and the field for a missing file,
+/// bad JSON, a missing or non-finite field, another robot or working mode, or solids without joint limits.
 std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
                                           const std::string& working_mode);
 

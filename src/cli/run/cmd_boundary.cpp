@@ -1,11 +1,14 @@
 // swz boundary: the safe region of each slice per direction (slice_boundary.h), not only its centred
 // disk: OUT/boundary.csv (one row per slice and direction) and OUT/boundary_slices.csv (per slice: the
-// polygon's centred disk, its farthest vertex and its area against that disk).
+// polygon's centred disk, its farthest vertex and its area against that disk). Then the SWZ in 3-D: the
+// convex solids fitted under the slices and proven for every heave (convex_solids.h, heave_proofs.h) in
+// OUT/boundary_summary.json, and the closed volume mesh OUT/swz_volume.glb and .ply (region_mesh.h).
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -210,6 +213,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"urdf_fnv1a64", FileFingerprint(model.source_path)},
       {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
       {"working_mode", WorkingModeName(options.mode)},
+      {"joint_limits", options.joint_limits},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
@@ -351,6 +355,11 @@ int RunBoundary(const BoundaryArguments& args) {
   if (!mesh.triangles.empty()) {
     WriteRegionMesh(mesh, volume_glb);
     WriteRegionMesh(mesh, volume_ply);
+  } else {
+    // No two slices with a region: no mesh, and none left from an earlier run to be taken for this one's.
+    std::error_code ec;
+    std::filesystem::remove(volume_glb, ec);
+    std::filesystem::remove(volume_ply, ec);
   }
   WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh, wall_s, fit_s,
                                            solids_s, evaluations)
