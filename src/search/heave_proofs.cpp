@@ -217,7 +217,7 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
       intervals, threads, [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
       [&](PoseEvaluator& evaluator, int i) {
         const long long before = evaluator.evaluations();
-        const size_t k = static_cast<size_t>(solid.first + i);
+        const size_t k = static_cast<size_t>(solid.first) + static_cast<size_t>(i);
         HeaveShape shape;
         shape.max_radius_rad = [&solid](double w0, double w1) { return solid.MaxRadiusRad(w0, w1); };
         shape.centre_lo_rad = solid.CentreAt(z_m[k]);
