@@ -6,12 +6,14 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "swz/slice_search.h"
+#include "swz/triangle_mesh.h"
 
 namespace swz {
 
@@ -31,12 +33,9 @@ struct RegionMesh {
 RegionMesh BuildRegionMesh(const std::vector<double>& z_m,
                            const std::vector<std::vector<SliceRadius>>& regions);
 
-/// The mesh's enclosed volume by the divergence theorem (positive for outward-facing triangles).
-double MeshVolume(const RegionMesh& mesh);
-
-/// Whether every edge is shared by exactly two triangles that run it in opposite directions (a closed,
-/// consistently oriented surface).
-bool MeshIsClosed(const RegionMesh& mesh);
+/// The mesh as the project's TriangleMesh (triangle_mesh.h), for its checks: closed() and orientation
+/// (+1: outward), and MeshVolume_m3 (here in rad^2 m). Precondition: the mesh is not empty.
+std::shared_ptr<const TriangleMesh> RegionTriangleMesh(const RegionMesh& mesh);
 
 /// The RGB colour (0..1) of a limiting cause, as tools/plot_boundary.py draws it: ball cone red, revolute
 /// joint limit purple, interference dark grey, S2 orange, S1 blue, anything else grey.

@@ -74,27 +74,8 @@ RegionMesh BuildRegionMesh(const std::vector<double>& z_m,
   return mesh;
 }
 
-double MeshVolume(const RegionMesh& mesh) {
-  double six_v = 0;
-  for (const auto& t : mesh.triangles) {
-    six_v += mesh.vertices[static_cast<size_t>(t[0])].dot(
-        mesh.vertices[static_cast<size_t>(t[1])].cross(mesh.vertices[static_cast<size_t>(t[2])]));
-  }
-  return six_v / 6;
-}
-
-bool MeshIsClosed(const RegionMesh& mesh) {
-  if (mesh.triangles.empty()) return false;
-  std::map<std::pair<int, int>, int> directed;  // edge (from, to) -> times used
-  for (const auto& t : mesh.triangles) {
-    for (int e = 0; e < 3; ++e) ++directed[{t[static_cast<size_t>(e)], t[static_cast<size_t>((e + 1) % 3)]}];
-  }
-  for (const auto& [edge, count] : directed) {
-    if (count != 1) return false;
-    const auto back = directed.find({edge.second, edge.first});
-    if (back == directed.end() || back->second != 1) return false;
-  }
-  return true;
+std::shared_ptr<const TriangleMesh> RegionTriangleMesh(const RegionMesh& mesh) {
+  return MakeTriangleMesh(mesh.vertices, mesh.triangles, "swz_volume");
 }
 
 Eigen::Vector3f LimitColour(LimitKind limit, const std::string& element) {

@@ -329,7 +329,10 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
   EXPECT_EQ(mesh.last_slice, 6);
   EXPECT_EQ(mesh.vertices.size(), static_cast<size_t>(6 * n + 2));
   EXPECT_EQ(mesh.triangles.size(), static_cast<size_t>(2 * 5 * n + 2 * n));
-  EXPECT_TRUE(MeshIsClosed(mesh));
+  // The project's closed-mesh checks (triangle_mesh.h, as for a URDF's meshes): closed, facing outwards.
+  const auto closed = RegionTriangleMesh(mesh);
+  EXPECT_TRUE(closed->closed()) << closed->closed_defect;
+  EXPECT_EQ(closed->orientation, 1);
   // The exact volume of the triangulated solid: each interval is a prismatoid (all its vertices in the
   // two slices' planes), h / 6 (A_lo + 4 A_mid + A_hi) with the mid-section through the midpoints of its
   // side edges and of the quads' diagonals.
@@ -354,7 +357,7 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
     }
     exact += 0.1 / 6 * (StarPolygonAreaRad2(lo) + 4 * a_mid + StarPolygonAreaRad2(hi));
   }
-  EXPECT_NEAR(MeshVolume(mesh), exact, 1e-12);
+  EXPECT_NEAR(MeshVolume_m3(*closed), exact, 1e-12);
   // With each direction's radius linear in z the area is quadratic: Simpson's rule is exact per interval
   // for that solid, which the triangulation follows up to its quads' diagonals (a few 1e-3 here, where the
   // radii jump at random; 6e-10 on the robot's smooth regions).
@@ -370,8 +373,7 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
                 (StarPolygonAreaRad2(regions[static_cast<size_t>(i)]) + 4 * StarPolygonAreaRad2(mid) +
                  StarPolygonAreaRad2(regions[static_cast<size_t>(i + 1)]));
   }
-  EXPECT_NEAR(MeshVolume(mesh), integral, 3e-3 * integral);
-  EXPECT_GT(MeshVolume(mesh), 0);  // outward
+  EXPECT_NEAR(MeshVolume_m3(*closed), integral, 3e-3 * integral);
   // Y-up: the heave is the second coordinate, beta the third with its sign turned.
   EXPECT_DOUBLE_EQ(mesh.vertices[0].y(), z[1]);
   EXPECT_DOUBLE_EQ(mesh.vertices[static_cast<size_t>(n / 4)].z(),
@@ -379,10 +381,10 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
   // A triangle dropped or turned: not closed.
   RegionMesh open = mesh;
   open.triangles.pop_back();
-  EXPECT_FALSE(MeshIsClosed(open));
+  EXPECT_FALSE(RegionTriangleMesh(open)->closed());
   RegionMesh turned = mesh;
   std::swap(turned.triangles[5][0], turned.triangles[5][1]);
-  EXPECT_FALSE(MeshIsClosed(turned));
+  EXPECT_FALSE(RegionTriangleMesh(turned)->closed());
   // No two slices with a region: empty.
   EXPECT_TRUE(BuildRegionMesh({z[0], z[1]}, {regions[0], regions[1]}).triangles.empty());
 }

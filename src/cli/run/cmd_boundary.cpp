@@ -185,8 +185,9 @@ double CentredVolume(const std::vector<CertifiedSolid>& solids) {
 nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& options,
                            const BoundaryArguments& args, const std::vector<double>& z_m,
                            const std::vector<std::vector<SliceRadius>>& regions,
-                           const std::vector<CertifiedSolid>& solids, const RegionMesh& mesh, double wall_s,
-                           double fit_s, double solids_s, long long evaluations) {
+                           const std::vector<CertifiedSolid>& solids, const RegionMesh& mesh,
+                           double mesh_volume_rad2_m, double wall_s, double fit_s, double solids_s,
+                           long long evaluations) {
   const double centred = CentredVolume(solids);
   nlohmann::json list = nlohmann::json::array();
   const CertifiedSolid* best = nullptr;
@@ -202,7 +203,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
   }
   nlohmann::json volume = {{"slices_integral_deg2_m", Rad2ToDeg2(RegionVolumeRad2M(z_m, regions))}};
   if (!mesh.triangles.empty()) {
-    volume["mesh_volume_deg2_m"] = Rad2ToDeg2(MeshVolume(mesh));
+    volume["mesh_volume_deg2_m"] = Rad2ToDeg2(mesh_volume_rad2_m);
     volume["mesh_z_min_m"] = z_m[static_cast<size_t>(mesh.first_slice)];
     volume["mesh_z_max_m"] = z_m[static_cast<size_t>(mesh.last_slice)];
     volume["mesh_files"] = {"swz_volume.glb", "swz_volume.ply"};
@@ -349,6 +350,7 @@ int RunBoundary(const BoundaryArguments& args) {
   const double solids_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count() - fit_s;
   const RegionMesh mesh = BuildRegionMesh(grid, regions);
+  const double mesh_volume_rad2_m = mesh.triangles.empty() ? 0.0 : MeshVolume_m3(*RegionTriangleMesh(mesh));
   const std::string volume_glb = args.out_dir + "/swz_volume.glb",
                     volume_ply = args.out_dir + "/swz_volume.ply",
                     summary = args.out_dir + "/boundary_summary.json";
@@ -361,14 +363,14 @@ int RunBoundary(const BoundaryArguments& args) {
     std::filesystem::remove(volume_glb, ec);
     std::filesystem::remove(volume_ply, ec);
   }
-  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh, wall_s, fit_s,
-                                           solids_s, evaluations)
+  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh,
+                                           mesh_volume_rad2_m, wall_s, fit_s, solids_s, evaluations)
                                        .dump(2) +
                                    "\n");
   std::cout << SolidsText(solids, fit_s, solids_s);
   if (!mesh.triangles.empty()) {
     std::snprintf(line, sizeof line, "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ",
-                  Rad2ToDeg2(MeshVolume(mesh)), grid[static_cast<size_t>(mesh.first_slice)],
+                  Rad2ToDeg2(mesh_volume_rad2_m), grid[static_cast<size_t>(mesh.first_slice)],
                   grid[static_cast<size_t>(mesh.last_slice)]);
     std::cout << line << volume_glb << ", " << volume_ply << "\n";
   }
