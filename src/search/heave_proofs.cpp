@@ -124,14 +124,7 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
         split_heave = true;
       } else {
         const PoseVerdict flat = evaluator.Evaluate(pose.x(), pose.y(), level);
-        if (failure_margin_rad > 0) {
-          // Cells the fewest in (tilt, heave): split what uses more of the safe radius, the heave range
-          // (the radius lost to it, and the centre's drift over it) or the cell's own size.
-          split_heave =
-              flat.ok && flat.safe_radius_rad - centre.safe_radius_rad + shift > std::sqrt(g.circumradius_sq);
-        } else {
-          split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
-        }
+        split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
       }
     }
     if (split_heave) {
