@@ -24,6 +24,13 @@ ConvexSolid Over(SolidKind kind, const std::vector<double>& z_m, int first, int 
   return s;
 }
 
+/// Per direction, `minimum` takes `region`'s vertex where that is smaller.
+void LowerTo(const std::vector<SliceRadius>& region, std::vector<SliceRadius>* minimum) {
+  for (size_t k = 0; k < minimum->size(); ++k) {
+    if (region[k].radius_rad < (*minimum)[k].radius_rad) (*minimum)[k] = region[k];
+  }
+}
+
 /// A range of slices with an upper bound on the volume a kind can have over it.
 struct Candidate {
   double bound;
@@ -148,12 +155,7 @@ ConvexSolid ConvexSolid::Scaled(double scale) const {
 std::vector<SliceRadius> RangeMinimum(const std::vector<std::vector<SliceRadius>>& regions, int first,
                                       int last) {
   std::vector<SliceRadius> out = regions[static_cast<size_t>(first)];
-  for (int i = first + 1; i <= last; ++i) {
-    const std::vector<SliceRadius>& r = regions[static_cast<size_t>(i)];
-    for (size_t k = 0; k < out.size(); ++k) {
-      if (r[k].radius_rad < out[k].radius_rad) out[k] = r[k];
-    }
-  }
+  for (int i = first + 1; i <= last; ++i) LowerTo(regions[static_cast<size_t>(i)], &out);
   return out;
 }
 
@@ -226,10 +228,7 @@ std::vector<ConvexSolid> FitConvexSolids(const std::vector<double>& z_m,
     for (int a = 0; a < n; ++a) {
       std::vector<SliceRadius> minimum = regions[static_cast<size_t>(a)];
       for (int b = a + 1; b < n; ++b) {
-        const std::vector<SliceRadius>& r = regions[static_cast<size_t>(b)];
-        for (size_t k = 0; k < minimum.size(); ++k) {
-          if (r[k].radius_rad < minimum[k].radius_rad) minimum[k] = r[k];
-        }
+        LowerTo(regions[static_cast<size_t>(b)], &minimum);
         std::vector<SliceRadius> hull = LargestScaledHull(minimum);
         if (hull.empty()) break;  // a vertex at 0: so is every longer range's
         const double volume =
