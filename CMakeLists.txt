@@ -67,10 +67,18 @@ if(SWZ_WERROR)
 endif()
 
 if(SWZ_SANITIZE)
-  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ under the sanitizers.
+  # Compiled at -O1 with line tables only (-g1: the reports' stack traces keep file and line), whatever the
+  # build type: the same checks, in about half the compile time of -O2 -g (README.md, "Checked builds").
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-                      -Wno-maybe-uninitialized)
+                      -O1 -g1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ under the sanitizers.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
+  # SWZ_SANITIZED: for the tests that run a smaller case there (with GCC or clang alike, which
+  # __SANITIZE_ADDRESS__ is not: clang does not define it).
+  add_compile_definitions(SWZ_SANITIZED)
 endif()
 if(SWZ_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

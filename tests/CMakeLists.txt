@@ -67,7 +67,10 @@ if(SWZ_KDL_PARSER_INCLUDE AND SWZ_RESOURCE_RETRIEVER_INCLUDE AND SWZ_KDL_PARSER_
   target_link_libraries(swz_ros_tests PRIVATE swz swz_cli_io tinyxml2::tinyxml2 ${SWZ_KDL_PARSER_LIBRARY}
                         ${SWZ_OROCOS_KDL_LIBRARY} ${SWZ_RESOURCE_RETRIEVER_LIBRARY} GTest::gtest GTest::gtest_main)
   target_compile_definitions(swz_ros_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(swz_ros_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Third-party consumers of the URDFs, left out of the sanitizer suite (below): there KDL's solvers and a
+  # full pose report per pose take 230 s, and the reports' code runs under the sanitizers in cli too.
+  gtest_discover_tests(swz_ros_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS release_suite_only)
 else()
   message(STATUS "swz: ROS consumer tests off (libkdl-parser-dev, liborocos-kdl-dev, libresource-retriever-dev)")
 endif()

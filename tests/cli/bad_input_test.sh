@@ -199,6 +199,7 @@ bad "run options" "--collision unknown" run --collision magic
 bad "run options" "--method unknown" run --method dfs
 bad "run options" "--cylinder-height negative" run --cylinder-height -1
 bad "run options" "--cylinder-radius 0" run --cylinder-radius 0
+bad "run options" "--no-cylinders with --cylinder-height" run --no-cylinders --cylinder-height 0.3
 bad "run options" "--out empty" run --out ""
 bad "run options" "unknown option" run --frobnicate
 bad "run options" "no subcommand" --z-step 1

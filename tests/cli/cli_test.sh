@@ -51,6 +51,7 @@ python3 - "$tmp/cyl/summary.json" "$tmp/cyl/slices.csv" <<'PY' && pass || fail "
 import csv, json, sys
 c = json.load(open(sys.argv[1]))["cylinders"]
 rows = list(csv.DictReader(open(sys.argv[2])))
+assert c["computed"] is True, c
 for key in ("largest_volume", "for_height", "for_radius"):
     cyl = c[key]
     assert cyl is not None, key

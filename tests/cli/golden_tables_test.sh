@@ -2,6 +2,7 @@
 # Golden slice tables: coarse runs (the box robot, the mesh robot, a mixed working mode, interference
 # alone with both collision methods, the rays and scan methods) must give
 # the tables in tests/data/golden/ byte for byte. They guard refactors: a change of behaviour shows here.
+# (Tables only: --no-cylinders; the cylinders are checked by cli_test.sh and the unit tests.)
 # Usage: golden_tables_test.sh PATH/TO/swz [--update]   (run from the repository root; --update rewrites
 # the golden tables after an intended change of results, which the commit message must explain)
 source "$(dirname "$0")/cli_common.sh"
@@ -13,7 +14,7 @@ run_case() {  # NAME ARGS...
   local name=$1
   shift
   local rc=0
-  "$swz" run "$@" --out "$tmp/$name" > "$tmp/$name.stdout" 2> "$tmp/$name.stderr" || rc=$?
+  "$swz" run "$@" --no-cylinders --out "$tmp/$name" > "$tmp/$name.stdout" 2> "$tmp/$name.stderr" || rc=$?
   if [ "$rc" -ne 0 ]; then
     fail "$name: swz run exited $rc: $(head -c 300 "$tmp/$name.stderr")"
     return

@@ -24,7 +24,8 @@ for m in rows:
   && pass || fail "pack of the box robot: exit $code, $(cat "$tmp/err.txt")"
 
 # --- runs with each collision method agree -------------------------------------------------------------
-slices=(--z-min 0.1 --z-max 0.3 --z-step 100mm --angle-step 1 --ignore-joint-limits --threads 2)
+# The tables alone (--no-cylinders): the cylinders' proof with the triangle test would take most of the time.
+slices=(--z-min 0.1 --z-max 0.3 --z-step 100mm --angle-step 1 --ignore-joint-limits --threads 2 --no-cylinders)
 for method in fcl triangle both; do
   "$swz" run "$robot" "${slices[@]}" --collision "$method" --out "$tmp/run_$method" > /dev/null 2>&1 \
     || fail "mesh run --collision $method"
@@ -38,6 +39,8 @@ d = json.load(open(sys.argv[1]))
 c = d['collision']['cross_check']
 assert c['pair_checks'] > 1000 and c['disagreements'] == 0, c
 assert d['s3_constraints'] == 'interference'
+y = d['cylinders']
+assert y['computed'] is False and all(y[k] is None for k in ('largest_volume', 'for_height', 'for_radius')), y
 " "$tmp/run_both/summary.json" && pass || fail "cross-check on the mesh robot: $(grep -A5 cross_check "$tmp/run_both/summary.json")"
 # Interference bounds r_s3 here, and the meshes give at least the boxes' r_s3 (within one angular step).
 "$swz" run robots/3rrs_iztech.urdf "${slices[@]}" --out "$tmp/run_box" > /dev/null 2>&1 || fail "box run"

@@ -169,7 +169,7 @@ TEST(MeshRobot, MeshesAreNeverCloserThanTheirBoxes) {
 // The SWZ with meshes is never smaller than with the boxes that enclose them (interference alone, so
 // that the joint limits, the same for both, do not hide the difference).
 TEST(MeshRobot, SafeWorkingZoneIsNeverSmallerWithMeshes) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SWZ_SANITIZED)
   GTEST_SKIP() << "5 s in Release, ten times that under the sanitizers; the Release suite runs it";
 #endif
   const RobotModel boxes = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));

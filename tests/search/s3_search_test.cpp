@@ -78,7 +78,7 @@ TEST(S3Search, FclAndTriangleTestGiveTheSameRadius) {
   both.collision = CollisionBackend::kBoth;
   SliceSearchOptions triangle = fcl;
   triangle.collision = CollisionBackend::kTriangle;
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SWZ_SANITIZED)
   const std::vector<double> heights_m = {0.6};  // 200 s for three under the sanitizers
 #else
   const std::vector<double> heights_m = {0.45, 0.6, 1.0};

@@ -94,7 +94,7 @@ TEST(SliceSearch, ReportedDisksAreSafeBranchOut) {
 
 TEST(SliceSearch, ReportedDisksAreSafeBranchIn) {
   const RobotModel model = test::IzmirInCode();
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SWZ_SANITIZED)
   const std::vector<double> heights_m = {0.6, 1.2};  // 90 s for four under the sanitizers
 #else
   const std::vector<double> heights_m = {0.3, 0.6, 0.9, 1.2};

@@ -49,6 +49,7 @@ struct RunCylinders {
   double height_m = 0, radius_rad = 0;
   bool height_asked = false, radius_asked = false;
   bool certified = false;
+  bool computed = true;  ///< false with --no-cylinders: none fitted, none proven.
 };
 
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
@@ -61,6 +62,10 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
   }
   RunCylinders c;
   c.certified = options.slice.method == SearchMethod::kCover;
+  if (!plan.cylinders) {
+    c.computed = false;
+    return c;
+  }
   std::optional<PlatformSpeedTable> speeds;
   auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
     if (!found) return std::nullopt;
@@ -112,6 +117,7 @@ nlohmann::json CylinderJson(const std::optional<CertifiedCylinder>& c, bool cert
 
 nlohmann::json CylindersJson(const RunCylinders& c, bool with_s3) {
   nlohmann::json j = {{"under", with_s3 ? "r_s3_deg" : "r_s2_deg"},
+                      {"computed", c.computed},
                       {"largest_volume", CylinderJson(c.largest_volume, c.certified)},
                       {"for_height", nullptr},
                       {"for_radius", nullptr}};
@@ -310,12 +316,16 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
     }
     out << line;
   }
-  out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2")
-      << (cylinders.certified ? ", proven for every z of their range" : "") << ":\n";
-  out << CylinderLine("largest volume", cylinders.largest_volume);
-  if (cylinders.height_asked)
-    out << CylinderLine("largest radius for the height asked", cylinders.for_height);
-  if (cylinders.radius_asked) out << CylinderLine("tallest for the radius asked", cylinders.for_radius);
+  if (!cylinders.computed) {
+    out << "  cylinders: not computed (--no-cylinders)\n";
+  } else {
+    out << "  cylinders under " << (with_s3 ? "r_s3" : "r_s2")
+        << (cylinders.certified ? ", proven for every z of their range" : "") << ":\n";
+    out << CylinderLine("largest volume", cylinders.largest_volume);
+    if (cylinders.height_asked)
+      out << CylinderLine("largest radius for the height asked", cylinders.for_height);
+    if (cylinders.radius_asked) out << CylinderLine("tallest for the radius asked", cylinders.for_radius);
+  }
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
@@ -497,6 +507,9 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--resume", args->resume_dir,
                   "Finish the interrupted run in this folder (its options, kept slices; same table as an "
                   "uninterrupted run)");
+  cmd->add_flag("--no-cylinders", args->no_cylinders,
+                "The table alone: no cylinders fitted or proven (on a mesh robot their proof can cost more "
+                "than the table); summary.json's cylinders are then null");
   cmd->add_flag(
       "--yes", args->yes,
       "Run even when the estimate (from a few timed slices) exceeds an hour, and load meshes estimated "

@@ -79,6 +79,9 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
     plan.cylinder_radius_rad = ParseAngle(args.cylinder_radius, "--cylinder-radius");
     if (!(*plan.cylinder_radius_rad > 0)) throw InputError("--cylinder-radius: must be a positive angle");
   }
+  if (args.no_cylinders && (plan.cylinder_height_m || plan.cylinder_radius_rad))
+    throw InputError("--no-cylinders: not with --cylinder-height or --cylinder-radius");
+  plan.cylinders = !args.no_cylinders;
   if (!(args.max_estimate_s >= 0))
     throw InputError("--max-estimate: must be a non-negative number of seconds");
   if (args.stop_after_slices < 0) throw InputError("--stop-after-slices: must be 0 (never) or positive");

@@ -36,6 +36,7 @@ struct RunArguments {
   std::string cylinder_radius;
   // How this invocation runs; not stored.
   int threads = 0;
+  bool no_cylinders = false;     // the table alone: no cylinders fitted or proven
   bool yes = false;              // run even when the estimate exceeds max_estimate_s
   double max_estimate_s = 3600;  // hidden --max-estimate
   int stop_after_slices = 0;     // hidden --stop-after-slices: 0 = never
@@ -49,6 +50,7 @@ struct RunPlan {
   std::vector<double> grid;                   ///< HeaveGrid of the options.
   std::optional<double> cylinder_height_m;    ///< --cylinder-height, when given.
   std::optional<double> cylinder_radius_rad;  ///< --cylinder-radius, when given.
+  bool cylinders = true;                      ///< Fit and prove the cylinders (false: --no-cylinders).
 };
 /// @throws InputError naming the flag at fault.
 RunPlan PlanRun(const RunArguments& args, const RobotModel& model);
