@@ -53,24 +53,24 @@ gtest_discover_tests(swz_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY
 
 # The shipped robots as ROS tools read them (Debian's ROS packages, installed by tools/install-deps.sh):
 # resource_retriever resolves their mesh URIs, kdl_parser + orocos-kdl close their loops at the joint
-# vector swz pose exports. Built when the three are found.
+# vector swz pose exports. Built when the three are found, but not in a sanitizer build: there KDL's solvers
+# and a full pose report per pose take 230 s, and the reports' code runs under the sanitizers in cli too.
 find_path(SWZ_KDL_PARSER_INCLUDE kdl_parser/kdl_parser.hpp)
 find_path(SWZ_RESOURCE_RETRIEVER_INCLUDE resource_retriever/retriever.h)
 find_library(SWZ_KDL_PARSER_LIBRARY kdl_parser)
 find_library(SWZ_OROCOS_KDL_LIBRARY orocos-kdl)
 find_library(SWZ_RESOURCE_RETRIEVER_LIBRARY resource_retriever)
-if(SWZ_KDL_PARSER_INCLUDE AND SWZ_RESOURCE_RETRIEVER_INCLUDE AND SWZ_KDL_PARSER_LIBRARY AND SWZ_OROCOS_KDL_LIBRARY
-   AND SWZ_RESOURCE_RETRIEVER_LIBRARY)
+if(SWZ_SANITIZE)
+  message(STATUS "swz: ROS consumer tests off in a sanitizer build (the Release suite runs them)")
+elseif(SWZ_KDL_PARSER_INCLUDE AND SWZ_RESOURCE_RETRIEVER_INCLUDE AND SWZ_KDL_PARSER_LIBRARY
+       AND SWZ_OROCOS_KDL_LIBRARY AND SWZ_RESOURCE_RETRIEVER_LIBRARY)
   add_executable(swz_ros_tests ros/ros_consumers_test.cpp)
   target_include_directories(swz_ros_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src
                              ${SWZ_KDL_PARSER_INCLUDE} ${SWZ_RESOURCE_RETRIEVER_INCLUDE})
   target_link_libraries(swz_ros_tests PRIVATE swz swz_cli_io tinyxml2::tinyxml2 ${SWZ_KDL_PARSER_LIBRARY}
                         ${SWZ_OROCOS_KDL_LIBRARY} ${SWZ_RESOURCE_RETRIEVER_LIBRARY} GTest::gtest GTest::gtest_main)
   target_compile_definitions(swz_ros_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # Third-party consumers of the URDFs, left out of the sanitizer suite (below): there KDL's solvers and a
-  # full pose report per pose take 230 s, and the reports' code runs under the sanitizers in cli too.
-  gtest_discover_tests(swz_ros_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS release_suite_only)
+  gtest_discover_tests(swz_ros_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 else()
   message(STATUS "swz: ROS consumer tests off (libkdl-parser-dev, liborocos-kdl-dev, libresource-retriever-dev)")
 endif()

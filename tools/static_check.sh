@@ -3,7 +3,7 @@
 # ones) over every library and command-line source, with the compile flags of a build's
 # compile_commands.json, and cppcheck (warning, performance, portability). Exits 1 on any finding.
 # Usage: tools/static_check.sh [--cppcheck-only] [BUILD_DIR]   (default build-tidy, configured here when
-# missing). clang-tidy takes about 16 min on 2 cores (13-48 s a file: the CLI's CLI11 and JSON headers are
+# missing). clang-tidy takes about 10 min on 2 cores (574 s; 13-48 s a file: the CLI11 and JSON headers are
 # the dearest), past CI's budget, so .ci/run runs cppcheck only (5 s) and clang-tidy runs by hand before
 # each landing (docs/reliability.md).
 # Inline suppressions (NOLINT(check) / cppcheck-suppress) must say why on the same line.
