@@ -54,17 +54,17 @@ struct RunCylinders {
 
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
                           const RunPlan& plan) {
-  const bool with_s3 = options.slice.include_s3;
-  std::vector<double> z, r;
-  for (const SliceResult& s : run.slices) {
-    z.push_back(s.z_m);
-    r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
-  }
   RunCylinders c;
   c.certified = options.slice.method == SearchMethod::kCover;
   if (!plan.cylinders) {
     c.computed = false;
     return c;
+  }
+  const bool with_s3 = options.slice.include_s3;
+  std::vector<double> z, r;
+  for (const SliceResult& s : run.slices) {
+    z.push_back(s.z_m);
+    r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
   }
   std::optional<PlatformSpeedTable> speeds;
   auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
