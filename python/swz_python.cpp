@@ -510,7 +510,7 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
       regions.push_back(b.s3);
     solids = ProveConvexSolids(model, options, &speeds, z_m, regions, threads);
     const RegionMesh mesh = BuildRegionMesh(z_m, regions);
-    region = mesh.triangles.empty() ? 0.0 : MeshVolume_m3(*RegionTriangleMesh(mesh));
+    region = RegionMeshVolumeRad2M(mesh);
   }
   double centred = 0;
   for (const CertifiedSolid& c : solids) {

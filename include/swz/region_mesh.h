@@ -37,6 +37,9 @@ RegionMesh BuildRegionMesh(const std::vector<double>& z_m,
 /// (+1: outward), and MeshVolume_m3 (here in rad^2 m). Precondition: the mesh is not empty.
 std::shared_ptr<const TriangleMesh> RegionTriangleMesh(const RegionMesh& mesh);
 
+/// The volume the mesh encloses (rad^2 m; MeshVolume_m3 of RegionTriangleMesh), 0 for an empty mesh.
+double RegionMeshVolumeRad2M(const RegionMesh& mesh);
+
 /// The RGB colour (0..1) of a limiting cause, as tools/plot_boundary.py draws it: ball cone red, revolute
 /// joint limit purple, interference dark grey, S2 orange, S1 blue, anything else grey.
 Eigen::Vector3f LimitColour(LimitKind limit, const std::string& element);

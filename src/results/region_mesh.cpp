@@ -78,6 +78,10 @@ std::shared_ptr<const TriangleMesh> RegionTriangleMesh(const RegionMesh& mesh) {
   return MakeTriangleMesh(mesh.vertices, mesh.triangles, "swz_volume");
 }
 
+double RegionMeshVolumeRad2M(const RegionMesh& mesh) {
+  return mesh.triangles.empty() ? 0.0 : MeshVolume_m3(*RegionTriangleMesh(mesh));
+}
+
 Eigen::Vector3f LimitColour(LimitKind limit, const std::string& element) {
   switch (limit) {
     case LimitKind::kJointLimit:

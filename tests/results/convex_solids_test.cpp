@@ -358,6 +358,7 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
     exact += 0.1 / 6 * (StarPolygonAreaRad2(lo) + 4 * a_mid + StarPolygonAreaRad2(hi));
   }
   EXPECT_NEAR(MeshVolume_m3(*closed), exact, 1e-12);
+  EXPECT_EQ(RegionMeshVolumeRad2M(mesh), MeshVolume_m3(*closed));
   // With each direction's radius linear in z the area is quadratic: Simpson's rule is exact per interval
   // for that solid, which the triangulation follows up to its quads' diagonals (a few 1e-3 here, where the
   // radii jump at random; 6e-10 on the robot's smooth regions).
@@ -386,7 +387,9 @@ TEST(RegionMesh, ClosedOutwardAndEnclosesTheSlicesIntegral) {
   std::swap(turned.triangles[5][0], turned.triangles[5][1]);
   EXPECT_FALSE(RegionTriangleMesh(turned)->closed());
   // No two slices with a region: empty.
-  EXPECT_TRUE(BuildRegionMesh({z[0], z[1]}, {regions[0], regions[1]}).triangles.empty());
+  const RegionMesh empty = BuildRegionMesh({z[0], z[1]}, {regions[0], regions[1]});
+  EXPECT_TRUE(empty.triangles.empty());
+  EXPECT_EQ(RegionMeshVolumeRad2M(empty), 0.0);
 }
 
 }  // namespace

@@ -350,7 +350,7 @@ int RunBoundary(const BoundaryArguments& args) {
   const double solids_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count() - fit_s;
   const RegionMesh mesh = BuildRegionMesh(grid, regions);
-  const double mesh_volume_rad2_m = mesh.triangles.empty() ? 0.0 : MeshVolume_m3(*RegionTriangleMesh(mesh));
+  const double mesh_volume_rad2_m = RegionMeshVolumeRad2M(mesh);
   const std::string volume_glb = args.out_dir + "/swz_volume.glb",
                     volume_ply = args.out_dir + "/swz_volume.ply",
                     summary = args.out_dir + "/boundary_summary.json";
