@@ -32,6 +32,7 @@ add_library(swz
   search/ray_march.cpp
   search/search_boundary.cpp
   search/search_cover.cpp
+  search/scaled_cells.cpp
   search/cell_proof.cpp
   search/heave_proofs.cpp
   search/search_rays.cpp

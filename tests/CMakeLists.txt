@@ -32,6 +32,8 @@ add_executable(swz_tests
   search/slice_search_test.cpp
   search/s3_search_test.cpp
   search/certified_audit_test.cpp
+  search/cover_tiling_test.cpp
+  search/scaled_cells_test.cpp
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp
   results/swz_run_test.cpp

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The certified run's cost in one session (docs/benchmarks.md, "Cells in heave"): wall time and pose
-# evaluations of
+# The certified run's cost in one session (docs/benchmarks.md, "Cells in heave" and "Cells scaled with
+# heave"): wall time of the slice search (timings.wall_s) and pose evaluations of
 #  (a) the full paper run (swz run: 2951 slices, 0.5 mm, 0.125 deg, S1+S2+S3, 2 threads), alternating
 #      with a baseline binary when one is given (two runs each);
-#  (b) the same at --z-step 0.2, 0.1 and 0.05 mm (the cost against the number of slices);
-#  (c) the same at --tolerance 0.1, 0.01 and 0.001 deg;
+#  (b) the same at --z-step 0.2, 0.1 and 0.05 mm (the cost against the number of slices), for both;
+#  (c) the same at --tolerance 0.1 and 0.001 deg;
 #  (d) the mesh robot against the box robot, --ignore-joint-limits, --z-step 25mm.
+# Every run is --no-cylinders (the baseline must know it: tree 4b4a7ee or later).
 #
 #   tools/bench_heave_cells.sh SWZ_BINARY [BASELINE_SWZ_BINARY]
 #
@@ -27,7 +28,7 @@ cd "$root"
 run() {
   local label="$1" bin="$2"
   shift 2
-  "$bin" run "$@" --yes --out "$tmp/out" > /dev/null
+  "$bin" run "$@" --no-cylinders --yes --out "$tmp/out" > /dev/null
   /usr/bin/python3 - "$tmp/out/summary.json" "$label" "$bin" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -42,7 +43,10 @@ for i in 1 2; do
   if [[ -n "$base" ]]; then run "full run ($i)" "$base"; fi
   run "full run ($i)" "$new"
 done
-for step in 0.2mm 0.1mm 0.05mm; do run "--z-step $step" "$new" --z-step "$step"; done
+for step in 0.2mm 0.1mm 0.05mm; do
+  if [[ -n "$base" ]]; then run "--z-step $step" "$base" --z-step "$step"; fi
+  run "--z-step $step" "$new" --z-step "$step"
+done
 for tol in 0.1deg 0.001deg; do run "--tolerance $tol" "$new" --tolerance "$tol"; done
 for robot in robots/3rrs_iztech.urdf robots/3rrs_iztech_mesh.urdf; do
   run "$(basename "$robot") --ignore-joint-limits --z-step 25mm" "$new" "$robot" --ignore-joint-limits --z-step 25mm

@@ -58,11 +58,6 @@ struct SliceSearchOptions {
   /// see what the collision geometry alone allows, e.g. boxes against meshes).
   bool joint_limits = true;
   CollisionBackend collision = CollisionBackend::kFcl;
-  /// SearchBlock (kCover): a cell over several slices, heave span s, is kept over all of them only
-  /// inside every slice's goal by max(2 tolerances, this * s) (rad per metre of span); closer to a
-  /// boundary the slices are searched one by one. Only the work depends on it (16: the fastest measured
-  /// on the paper's robot), not the proofs; tests set 0 to prove shared cells right up to the goals.
-  double shared_gap_rad_per_m = 16;
 };
 
 /// One radius of one slice, and where it is attained.

@@ -60,6 +60,7 @@ class Tightest {
       score_ = score;
       proof_->tilt_share = std::abs(f.a);
       proof_->direction_share = std::abs(f.b);
+      proof_->heave_share = std::abs(f.h);
       proof_->remainder = f.err;
     }
     return holds;
@@ -108,7 +109,10 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
   const RobotModel& model = model_;
   CellProof proof;
   Tightest tightest(&proof);
-  const PolarTrig t(cell.t, cell.w);
+  const Affine z = Affine::Coordinate(cell.z, 3);
+  Affine tilt = Affine::Coordinate(cell.t, 1);
+  if (cell.scale_per_m != 0) tilt = tilt * (1.0 + (z - cell.z_ref_m) * cell.scale_per_m);
+  const PolarTrig t(tilt, cell.w);
   Affine cos_sum;
   t.YawDefined(&cos_sum);
   proof.cos_sum = cos_sum.Range();
@@ -121,7 +125,7 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
   for (int i = 0; i < 3; ++i) s[i] = R_BP.Apply(model.legs[i].X_PlatformSocket.translation());
   // Parasitic translation p_xy = -(2/3) sum n_j (n_j . s_j); p_z = z.
   const Interval two_thirds = Interval(2.0) / 3.0;
-  Vec3 p{0.0, 0.0, Affine::Of(cell.z)};
+  Vec3 p{0.0, 0.0, z};
   for (int j = 0; j < 3; ++j) {
     const Eigen::Vector3d& n = model.legs[j].normal_B();
     const Affine along = Dot(n, s[j]) * two_thirds;

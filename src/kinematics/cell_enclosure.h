@@ -19,7 +19,8 @@
 //    ball frame's +Z) turned with the passive link in its leg plane from its direction at q = 0, the
 //    socket's +Z turned by R_BP.
 // Every operation is an inclusion (interval.h's contract, outward rounding included), so each enclosure
-// contains the function's value at every pose of the cell. Heave enters as an interval (uncorrelated).
+// contains the function's value at every pose of the cell. Heave is the forms' third coordinate, so a
+// cell may be scaled in tilt with heave (PoseCell::scale_per_m) and follow a boundary that moves with it.
 #pragma once
 
 #include <array>
@@ -30,15 +31,17 @@
 
 namespace swz::kinematics {
 
-/// cos and sin of alpha = t cos(w) and beta = t sin(w) over the polar cell T x W (t the cell's first
-/// coordinate e1, w its second e2).
+/// cos and sin of alpha = t cos(w) and beta = t sin(w) over a polar cell: t a form of the cell (the tilt,
+/// over the first coordinate e1 and maybe the heave e3), w over W (the second coordinate e2).
 struct PolarTrig {
   Affine ca, sa, cb, sb;
-  PolarTrig(const Interval& T, const Interval& W) {
-    const Affine t = Affine::Coordinate(T, 1), w = Affine::Coordinate(W, 2);
+  PolarTrig(const Affine& t, const Interval& W) {
+    const Affine w = Affine::Coordinate(W, 2);
     const Affine alpha = t * Cos(w), beta = t * Sin(w);
     ca = Cos(alpha), sa = Sin(alpha), cb = Cos(beta), sb = Sin(beta);
   }
+  /// Over the polar cell T x W, t the first coordinate.
+  PolarTrig(const Interval& T, const Interval& W) : PolarTrig(Affine::Coordinate(T, 1), W) {}
   /// cos(alpha) + cos(beta) > 0 over the whole cell: gamma is defined there.
   bool YawDefined(Affine* cos_sum) const {
     *cos_sum = ca + cb;
@@ -46,10 +49,14 @@ struct PolarTrig {
   }
 };
 
-/// A cell of poses: tilts t in [t.lo, t.hi] (rad, t.lo >= 0), directions w in [w.lo, w.hi] (rad, at most
-/// pi wide), heaves in [z.lo, z.hi] (m).
+/// A cell of poses: directions w in [w.lo, w.hi] (rad, at most pi wide), heaves z in [z.lo, z.hi] (m) and
+/// at each heave the tilts tau s(z), tau in [t.lo, t.hi] (rad, t.lo >= 0), scaled by
+/// s(z) = 1 + scale_per_m (z - z_ref_m) (real arithmetic; 1 when scale_per_m = 0, the default).
+/// Precondition: s(z) > 0 over [z.lo, z.hi].
 struct PoseCell {
   Interval t, w, z;
+  double scale_per_m = 0;  ///< (1/m)
+  double z_ref_m = 0;      ///< (m)
 };
 
 /// What the cell's enclosures prove, and where the uncertainty of the tightest one comes from.
@@ -62,10 +69,9 @@ struct CellProof {
   /// With S1, every joint (asked) is strictly inside its limits at every pose of the cell.
   bool joints = false;
   /// Of the constraint closest to failing (its margin over its form's radius smallest): the parts of its
-  /// form's radius from the tilt coordinate, the direction coordinate, and the remainder (rounding,
-  /// nonlinearity, heave), in its own units. A caller splits the cell along the larger of the first two,
-  /// or along its longer side when the remainder dominates.
-  double tilt_share = 0, direction_share = 0, remainder = 0;
+  /// form's radius from the tilt coordinate, the direction coordinate, the heave coordinate and the
+  /// remainder (rounding, nonlinearity), in its own units. A caller splits the cell along the largest.
+  double tilt_share = 0, direction_share = 0, heave_share = 0, remainder = 0;
   /// The enclosures (for tests and reports): cos(alpha) + cos(beta); each leg's d_i^2 (m^2, when gamma is
   /// defined); S2 (m^6, when S1 holds and S2 was asked); each joint's cos(q - c) - cos(h) or
   /// stud . socket - cos(max tilt) (joint_limits.h's order, when S1 holds and joints were asked; +inf for

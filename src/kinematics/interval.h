@@ -175,8 +175,9 @@ inline double Times(double p, double q) {
 }
 
 /// A first-order affine form over a cell (affine arithmetic): a quantity q of the cell's points p is
-///   q(p) = c + a e1(p) + b e2(p) + t(p),  |t(p)| <= err,
-/// e1, e2 in [-1, 1] the cell's two normalised coordinates (shared by every form of the cell: Coordinate),
+///   q(p) = c + a e1(p) + b e2(p) + h e3(p) + t(p),  |t(p)| <= err,
+/// e1, e2, e3 in [-1, 1] the cell's three normalised coordinates (shared by every form of the cell:
+/// Coordinate; the pose cells use them for tilt, direction and heave),
 /// t this form's own error (rounding and the remainders of the nonlinear operations). Forms keep the
 /// correlation between quantities that the intervals above lose, so a form's range overestimates the
 /// quantity's range by the square of the cell's size, not linearly.
@@ -188,18 +189,18 @@ inline double Times(double p, double q) {
 /// (Sqrt of a range reaching 0, a reciprocal of one containing 0, Abs of one containing 0) the result is
 /// the interval operation on the range, uncorrelated (Of). Preconditions as for Interval: finite input.
 struct Affine {
-  double c = 0, a = 0, b = 0, err = 0;
+  double c = 0, a = 0, b = 0, h = 0, err = 0;
 
   Affine() = default;
   /// A constant (exact).
   Affine(double v) : c(v) {}  // NOLINT(google-explicit-constructor): a constant is a form
-  /// The cell coordinate x in [lo, hi], x = mid + rad e_which (which = 1 or 2): err covers the rounding
-  /// of mid and rad.
+  /// The cell coordinate x in [lo, hi], x = mid + rad e_which (which = 1, 2 or 3): err covers the
+  /// rounding of mid and rad.
   static Affine Coordinate(const Interval& x, int which) {
     Affine q;
     q.c = 0.5 * (x.lo + x.hi);
     const double rad = 0.5 * (x.hi - x.lo);
-    (which == 1 ? q.a : q.b) = rad;
+    (which == 1 ? q.a : (which == 2 ? q.b : q.h)) = rad;
     q.err = SumUp(RoundingError(q.c) + RoundingError(rad));
     return q;
   }
@@ -214,9 +215,10 @@ struct Affine {
     q.err = Up(std::max(x.hi - q.c, q.c - x.lo));
     return q;
   }
-  /// Upper bound on |q - c| over the cell: |a| + |b| + err (exactly 0 for an exact constant).
+  /// Upper bound on |q - c| over the cell: |a| + |b| + |h| + err (exactly 0 for an exact constant).
   double Radius() const {
-    return a == 0 && b == 0 && err == 0 ? 0.0 : SumUp(std::abs(a) + std::abs(b) + err);
+    return a == 0 && b == 0 && h == 0 && err == 0 ? 0.0
+                                                  : SumUp(std::abs(a) + std::abs(b) + std::abs(h) + err);
   }
   /// An interval containing q over the cell.
   Interval Range() const {
@@ -225,26 +227,28 @@ struct Affine {
   }
 };
 
-/// Sum: coefficients add; their three roundings go into err.
+/// Sum: coefficients add; their four roundings go into err.
 inline Affine operator+(const Affine& x, const Affine& y) {
   Affine z;
-  z.c = x.c + y.c, z.a = x.a + y.a, z.b = x.b + y.b;
-  z.err = SumUp(x.err + y.err + RoundingError(z.c) + RoundingError(z.a) + RoundingError(z.b));
+  z.c = x.c + y.c, z.a = x.a + y.a, z.b = x.b + y.b, z.h = x.h + y.h;
+  z.err = SumUp(x.err + y.err + RoundingError(z.c) + RoundingError(z.a) + RoundingError(z.b) +
+                RoundingError(z.h));
   return z;
 }
 inline Affine operator-(const Affine& x) {
   Affine z = x;
-  z.c = -x.c, z.a = -x.a, z.b = -x.b;  // exact
+  z.c = -x.c, z.a = -x.a, z.b = -x.b, z.h = -x.h;  // exact
   return z;
 }
 inline Affine operator-(const Affine& x, const Affine& y) {
   return x + (-y);
 }
-/// Times an exact k: |k| err plus the three roundings.
+/// Times an exact k: |k| err plus the four roundings.
 inline Affine operator*(const Affine& x, double k) {
   Affine z;
-  z.c = x.c * k, z.a = x.a * k, z.b = x.b * k;
-  z.err = SumUp(Times(std::abs(k), x.err) + RoundingError(z.c) + RoundingError(z.a) + RoundingError(z.b));
+  z.c = x.c * k, z.a = x.a * k, z.b = x.b * k, z.h = x.h * k;
+  z.err = SumUp(Times(std::abs(k), x.err) + RoundingError(z.c) + RoundingError(z.a) + RoundingError(z.b) +
+                RoundingError(z.h));
   return z;
 }
 inline Affine operator*(double k, const Affine& x) {
@@ -255,10 +259,11 @@ inline Affine operator*(double k, const Affine& x) {
 /// |xc| ty + |yc| tx + Rx Ry plus the roundings (two products and a sum per linear coefficient).
 inline Affine operator*(const Affine& x, const Affine& y) {
   Affine z;
-  const double pa = x.c * y.a, qa = y.c * x.a, pb = x.c * y.b, qb = y.c * x.b;
-  z.c = x.c * y.c, z.a = pa + qa, z.b = pb + qb;
+  const double pa = x.c * y.a, qa = y.c * x.a, pb = x.c * y.b, qb = y.c * x.b, ph = x.c * y.h, qh = y.c * x.h;
+  z.c = x.c * y.c, z.a = pa + qa, z.b = pb + qb, z.h = ph + qh;
   const double rounding = RoundingError(z.c) + RoundingError(pa) + RoundingError(qa) + RoundingError(z.a) +
-                          RoundingError(pb) + RoundingError(qb) + RoundingError(z.b);
+                          RoundingError(pb) + RoundingError(qb) + RoundingError(z.b) + RoundingError(ph) +
+                          RoundingError(qh) + RoundingError(z.h);
   z.err = SumUp(Times(std::abs(x.c), y.err) + Times(std::abs(y.c), x.err) + Times(x.Radius(), y.Radius()) +
                 rounding);
   return z;
@@ -273,14 +278,15 @@ namespace detail {
 /// g(x) linearised at c: with x = c + d, |d| <= R (R = x.Radius()), Taylor gives
 /// g(x) = g(c) + g'(c) d + g''(xi) d^2 / 2, xi in x's range. g0 is g(c) within g0_err, alpha is g'(c)
 /// within alpha_err, m2 >= max |g''| over the range. The form g0 + alpha (x's linear part) leaves
-/// |g(c) - g0| + |alpha| tx + |g'(c) - alpha| R + m2 R^2 / 2 and the roundings of alpha a, alpha b.
+/// |g(c) - g0| + |alpha| tx + |g'(c) - alpha| R + m2 R^2 / 2 and the roundings of alpha a, alpha b,
+/// alpha h.
 inline Affine Linearised(const Affine& x, double g0, double g0_err, double alpha, double alpha_err,
                          double m2) {
   const double R = x.Radius();
   Affine z;
-  z.c = g0, z.a = alpha * x.a, z.b = alpha * x.b;
+  z.c = g0, z.a = alpha * x.a, z.b = alpha * x.b, z.h = alpha * x.h;
   z.err = SumUp(g0_err + Times(std::abs(alpha), x.err) + Times(alpha_err, R) + Times(0.5 * m2, Times(R, R)) +
-                RoundingError(z.a) + RoundingError(z.b));
+                RoundingError(z.a) + RoundingError(z.b) + RoundingError(z.h));
   return z;
 }
 
@@ -317,9 +323,9 @@ inline Affine Sqrt(const Affine& x) {
 inline Affine Sqr(const Affine& x) {
   const double R = x.Radius();
   Affine z;
-  z.c = x.c * x.c, z.a = 2 * x.c * x.a, z.b = 2 * x.c * x.b;
+  z.c = x.c * x.c, z.a = 2 * x.c * x.a, z.b = 2 * x.c * x.b, z.h = 2 * x.c * x.h;
   z.err = SumUp(Times(2 * std::abs(x.c), x.err) + Times(R, R) + RoundingError(z.c) + RoundingError(z.a) +
-                RoundingError(z.b));
+                RoundingError(z.b) + RoundingError(z.h));
   return z;
 }
 /// 1 / x on a range [lo, hi] without 0: g'' = 2 / x^3, largest at the smallest |x|, m; g(c) is correctly

@@ -1,27 +1,44 @@
 #include "search/cell_proof.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swz::search {
 
-bool ProveCellWhole(const kinematics::CellProver& prover, PoseEvaluator& evaluator, ConstraintLevel level,
-                    const PolarCell& cell, const CellGeometry& g, double heave_half_m, bool* radially) {
-  using kinematics::Interval;
+WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvaluator& evaluator,
+                                ConstraintLevel level, const kinematics::PoseCell& cell,
+                                double disk_radius_rad, bool longer_side_radial) {
   kinematics::CellProofRequest request;
   request.s2 = level == ConstraintLevel::kS2;
   request.s2_sign = evaluator.s2_at_centre_m6() > 0 ? 1.0 : -1.0;
   request.joints = level == ConstraintLevel::kS3 && evaluator.options().joint_limits;
-  const double z = evaluator.z_m();
-  const kinematics::CellProof proof = prover.Prove(
-      {Interval(cell.t0, g.t1), Interval(cell.w0, cell.w1), Interval(z - heave_half_m, z + heave_half_m)},
-      request);
-  const bool proven = proof.s1 && (!request.s2 || proof.s2) && (!request.joints || proof.joints);
-  if (!proven) {
+  const kinematics::CellProof proof = prover.Prove(cell, request);
+  WholeCellOutcome outcome;
+  outcome.enclosures_held = proof.s1 && (!request.s2 || proof.s2) && (!request.joints || proof.joints);
+  if (!outcome.enclosures_held) {
     const double linear = proof.tilt_share + proof.direction_share;
-    *radially = proof.remainder > linear ? g.radial >= g.arc : proof.tilt_share >= proof.direction_share;
-    return false;
+    // The heave counts with the remainder here: a split in tilt or direction does not reduce it.
+    outcome.radially = proof.remainder + proof.heave_share > linear
+                           ? longer_side_radial
+                           : proof.tilt_share >= proof.direction_share;
+    outcome.heave_dominant = proof.heave_share > std::max(proof.tilt_share, proof.direction_share);
+    outcome.remainder_dominant = proof.remainder > linear + proof.heave_share;
+    return outcome;
   }
-  return level != ConstraintLevel::kS3 || evaluator.PairsFreeOnDisk(std::sqrt(g.circumradius_sq));
+  outcome.proven = level != ConstraintLevel::kS3 || evaluator.PairsFreeOnDisk(disk_radius_rad);
+  return outcome;
+}
+
+bool ProveCellWhole(const kinematics::CellProver& prover, PoseEvaluator& evaluator, ConstraintLevel level,
+                    const PolarCell& cell, const CellGeometry& g, double heave_half_m, bool* radially) {
+  using kinematics::Interval;
+  const double z = evaluator.z_m();
+  const WholeCellOutcome outcome = ProveCellWhole(
+      prover, evaluator, level,
+      {Interval(cell.t0, g.t1), Interval(cell.w0, cell.w1), Interval(z - heave_half_m, z + heave_half_m)},
+      std::sqrt(g.circumradius_sq), g.radial >= g.arc);
+  if (!outcome.enclosures_held) *radially = outcome.radially;
+  return outcome.proven;
 }
 
 }  // namespace swz::search

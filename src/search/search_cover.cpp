@@ -1,14 +1,17 @@
 // SearchMethod::kCover, certified: witnesses from rays, then a covering of the disk by polar cells, each
 // proven by the safe disk of its centre pose (pose_margins.h) or as a whole (search/cell_proof.h),
-// refined only where a boundary is near; cells over several slices of a block share the work.
+// refined only where a boundary is near; cells over several slices of a block share the work, scaled in
+// tilt with heave as the block's goals are (so that along a moving boundary they stay shared).
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/scaled_cells.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
 
@@ -29,13 +32,28 @@ constexpr double kGoalFraction = 0.95;
 constexpr double kWitnessBisectionFraction = 64;
 /// Sectors of the first cells.
 constexpr int kCoverSectors = 32;
-/// A cell over the slices a..b of a block (heave span s = z_b - z_a) stays over all of them only inside
-/// every slice's goal by max(kSharedGapTolerances tolerance, SliceSearchOptions::shared_gap_rad_per_m s):
-/// a range of heave costs each margin its heave rate times s / 2, which near a boundary the cell cannot
-/// spare (16 rad/m was the best of 2 to 64 on the paper's robot). Below kSharedFloorRadPerM s of size such
-/// a cell is split into its slices instead of smaller cells.
-constexpr double kSharedGapTolerances = 2;
+/// A cell over the slices a..b of a block (heave span s = z_b - z_a) reaches the largest of their scaled
+/// goals. Unproven, it is split into two slice ranges rather than in tilt or direction: when it fails at
+/// its centre; when its enclosures' heave share is the largest; when their remainder is and its size is
+/// below kSharedFloorRadPerM s; when the side it would split is below tolerance / kSharedMinSideFraction
+/// (so a cell that some slice's boundary crosses is not refined along that boundary); when its pairs fail
+/// and it is below kSharedFloorRadPerM s or the centre's disk at its own heave would hold it; at the floor.
 constexpr double kSharedFloorRadPerM = 16;
+constexpr double kSharedMinSideFraction = 16;
+/// A slice's first witness ray follows its neighbour's limiting pose: the bracket grows from the
+/// neighbour's failing tilt in steps from tolerance / kWarmStepFraction (neighbours differ by less). Then
+/// rays kProbeDeg and more to either side look for a nearer failure as the limiting direction moves with
+/// heave, doubling the offset while they find one (at most kMaxProbes rays).
+constexpr double kWarmStepFraction = 8;
+constexpr double kProbeDeg = 0.2;
+constexpr int kMaxProbes = 6;
+
+thread_local std::vector<CoverCell>* cover_observer = nullptr;
+
+/// Reports `cell` (tilts) at slice z to the observer, if any.
+void Observe(ConstraintLevel level, double z_m, double t0, double t1, const PolarCell& cell, CoverVerdict v) {
+  if (cover_observer != nullptr) cover_observer->push_back({level, z_m, t0, t1, cell.w0, cell.w1, v});
+}
 
 /// The witness search's state: the smallest failing tilt found, and the radius the cells must prove.
 class Witness {
@@ -74,16 +92,20 @@ struct SliceState {
 };
 
 /// A polar cell over the slices a..b of the block (indices; a <= b): over the heave range z_a..z_b.
+/// Over several slices (a < b) its radii are scaled ones (scaled_cells.h): at slice k its tilts are
+/// AtSlice(cell, S_k); over one slice they are tilts.
 struct BlockCell {
   PolarCell cell;
   int a, b;
 };
 
-/// Pushes the two halves of the slice range of `c` (a < b), the lower half last.
-void PushHeaveHalves(const BlockCell& c, std::vector<BlockCell>* stack) {
+/// Pushes the two halves of the slice range of `c` (a < b), the lower half last; a half of one slice
+/// gets its tilts (AtSlice).
+void PushHeaveHalves(const BlockCell& c, const std::vector<double>& scale, std::vector<BlockCell>* stack) {
   const int m = c.a + (c.b - c.a) / 2;
-  stack->push_back({c.cell, m + 1, c.b});
-  stack->push_back({c.cell, c.a, m});
+  for (const auto& [a, b] : {std::pair{m + 1, c.b}, std::pair{c.a, m}}) {
+    stack->push_back({a == b ? AtSlice(c.cell, scale[a]) : c.cell, a, b});
+  }
 }
 
 }  // namespace
@@ -91,7 +113,6 @@ void PushHeaveHalves(const BlockCell& c, std::vector<BlockCell>* stack) {
 std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
                                     double tolerance_rad, const std::vector<double>& z_m,
                                     const std::vector<SliceRadius*>& radii) {
-  const double shared_gap_rad_per_m = marcher.options().shared_gap_rad_per_m;
   const int n = static_cast<int>(z_m.size());
   std::vector<SliceState> slices;
   for (int k = 0; k < n; ++k) slices.push_back({Witness(radii[k], tolerance_rad, z_m[k]), z_m[k]});
@@ -106,9 +127,27 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     const SliceRadius* previous = k > 0 ? radii[k - 1] : nullptr;
     if (previous != nullptr && previous->limit != LimitKind::kNone && s.witness.upper_rad() > 0) {
       ++s.rays;
-      const RayOutcome o = marcher.Bracket(previous->direction_rad, previous->upper_rad,
-                                           s.witness.upper_rad(), tolerance_rad, level, witness_bisection, 0);
-      if (s.witness.Record(previous->direction_rad, o)) continue;
+      const RayOutcome o =
+          marcher.Bracket(previous->direction_rad, previous->upper_rad, s.witness.upper_rad(),
+                          tolerance_rad / kWarmStepFraction, level, witness_bisection, 0);
+      if (s.witness.Record(previous->direction_rad, o)) {
+        double omega = previous->direction_rad, offset = DegToRad(kProbeDeg), side = 1;
+        bool moved = false;
+        for (int probe = 0; probe < kMaxProbes; ++probe, ++s.rays) {
+          const double omega_try = omega + side * offset;
+          const RayOutcome p =
+              marcher.Bracket(omega_try, s.witness.upper_rad(), s.witness.upper_rad(),
+                              tolerance_rad / kWarmStepFraction, level, witness_bisection, 0);
+          if (s.witness.Record(omega_try, p)) {
+            omega = omega_try, offset *= 2, moved = true;
+          } else if (!moved && side > 0) {
+            side = -1;  // the other side
+          } else {
+            break;
+          }
+        }
+        continue;
+      }
     }
     for (int j = 0; j < kCoverFirstRays; ++j, ++s.rays) {
       const double omega = 2 * kPi * j / kCoverFirstRays;
@@ -128,64 +167,126 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     if (lowered) bound = rates_bound();
     return lowered;
   };
+  // The block's tilt scale, from the goals the witnesses set (later failures only lower them: the cover
+  // holds for any scale).
+  std::vector<double> goals;
+  for (const SliceState& s : slices) goals.push_back(s.goal());
+  const BlockScale block_scale = FitScale(z_m, goals, tolerance_rad);
+  std::vector<double> scale;
+  double tau_reach = 0;  // scaled radius whose cell reaches every slice's bound
+  for (int k = 0; k < n; ++k) {
+    scale.push_back(block_scale.At(z_m[k]));
+    tau_reach = std::max(tau_reach, bound / scale[k]);
+  }
   std::vector<BlockCell> stack;
-  for (const PolarCell& c : FirstSectors(kCoverSectors, bound)) stack.push_back({c, 0, n - 1});
+  for (const PolarCell& c : FirstSectors(kCoverSectors, n > 1 ? tau_reach * (1 + 1e-12) : bound)) {
+    stack.push_back({c, 0, n - 1});
+  }
   const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
   const double floor_size = tolerance_rad / kFloorFraction;
   while (!stack.empty()) {
     const BlockCell bc = stack.back();
     stack.pop_back();
     const PolarCell& cell = bc.cell;
-    double goal_max = 0, goal_min = HUGE_VAL;
-    for (int k = bc.a; k <= bc.b; ++k) {
-      goal_max = std::max(goal_max, slices[k].goal());
-      goal_min = std::min(goal_min, slices[k].goal());
-    }
-    if (cell.t0 >= goal_max) continue;
-    evaluator.SetRadiusBound(bound);
     if (bc.a < bc.b) {
-      // A cell over several slices proves what all of them need: it lies inside every slice's goal, by
-      // a margin (near a boundary the slices are searched one by one).
+      // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
+      // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
+      double goal_max = 0;
+      bool needed = false;
+      for (int k = bc.a; k <= bc.b; ++k) {
+        goal_max = std::max(goal_max, slices[k].goal() / scale[k]);
+        needed = needed || cell.t0 * scale[k] < slices[k].goal();
+      }
+      // Reports the cell at each of its slices, in their tilts.
+      auto observe = [&](CoverVerdict v) {
+        for (int k = bc.a; k <= bc.b && cover_observer != nullptr; ++k) {
+          const PolarCell at = AtSlice(cell, scale[k]);
+          Observe(level, slices[k].z_m, at.t0, at.t1, at, v);
+        }
+      };
+      if (!needed) {
+        observe(CoverVerdict::kBeyondGoal);
+        continue;
+      }
+      evaluator.SetRadiusBound(bound);
       const double span_m = slices[bc.b].z_m - slices[bc.a].z_m;
-      const double shared_to =
-          goal_min - std::max(kSharedGapTolerances * tolerance_rad, shared_gap_rad_per_m * span_m);
-      if (cell.t0 >= shared_to) {
-        PushHeaveHalves(bc, &stack);
+      if (cell.t0 >= goal_max) {  // needed by a rounding of goal / S_k only: slice by slice
+        PushHeaveHalves(bc, scale, &stack);
         continue;
       }
-      if (cell.t1 > shared_to) {
-        stack.push_back({{shared_to, cell.t1, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
-        stack.push_back({{cell.t0, shared_to, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
+      if (cell.t1 > goal_max) {
+        stack.push_back({{goal_max, cell.t1, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
+        stack.push_back({{cell.t0, goal_max, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
         continue;
       }
-      const CellGeometry g = Geometry(cell, cell.t1);
+      // Its poses over the block (S_k lies between the scales of the block's ends: S is monotonic).
+      const PolarCell foot =
+          ScaledFootprint(cell, std::min(scale[bc.a], scale[bc.b]), std::max(scale[bc.a], scale[bc.b]));
+      const CellGeometry g = Geometry(foot, foot.t1), own = Geometry(cell, cell.t1);
       const double z_lo = slices[bc.a].z_m, z_hi = slices[bc.b].z_m, z_mid = 0.5 * (z_lo + z_hi);
       const double h = std::max(z_mid - z_lo, z_hi - z_mid) * (1 + 1e-12);  // covers both ends
       evaluator.SetHeave(z_mid);
       const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level, h);
-      if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;
-      bool radially = g.radial >= g.arc;
-      if (centre.ok && ProveCellWhole(prover, evaluator, level, cell, g, h, &radially)) continue;
-      // Split the slices apart when the heave is what is missing (the centre's safe disk at its own heave
-      // would contain the cell), when the centre fails (a failure is looked at slice by slice), or near
-      // the floor; else split in tilt and keep the cell over all its slices.
-      bool split_heave = !centre.ok || std::max(g.radial, g.arc) <= kSharedFloorRadPerM * span_m;
-      if (!split_heave) {
-        const PoseVerdict flat = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-        split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+      if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) {
+        observe(CoverVerdict::kProven);
+        continue;
       }
-      if (split_heave) {
-        PushHeaveHalves(bc, &stack);
+      bool radially = own.radial >= own.arc;
+      bool split_heave = !centre.ok;  // a failure is looked at slice by slice
+      bool decided = split_heave;
+      if (centre.ok) {
+        // The enclosures over the scaled cell at every heave of the block, so at each slice's tilts.
+        const kinematics::PoseCell whole = ScaledPoseCell(cell, block_scale, z_lo, z_hi);
+        const WholeCellOutcome outcome =
+            ProveCellWhole(prover, evaluator, level, whole, std::sqrt(g.circumradius_sq), radially);
+        if (outcome.proven) {
+          observe(CoverVerdict::kProven);
+          continue;
+        }
+        if (!outcome.enclosures_held) {
+          // Split where the enclosures' uncertainty is: the heave when its share is the largest, or when
+          // the remainder is and the cell is small against its heave span (the heave's cross terms).
+          radially = outcome.radially;
+          split_heave =
+              outcome.heave_dominant ||
+              (outcome.remainder_dominant && std::max(own.radial, own.arc) <= kSharedFloorRadPerM * span_m) ||
+              (radially ? own.radial : own.arc) <= tolerance_rad / kSharedMinSideFraction;
+          decided = true;
+        }
+      }
+      const double size = std::max(own.radial, own.arc);
+      if (!decided) {
+        // The pairs failed (or the cell is beyond the enclosures' reach): split the slices apart when the
+        // heave is what is missing (the centre's safe disk at its own heave would contain the cell) or the
+        // cell is small against the heave span; else split in tilt and keep the cell over its slices.
+        split_heave = size <= kSharedFloorRadPerM * span_m;
+        if (!split_heave) {
+          const PoseVerdict flat = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
+          split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+        }
+      }
+      if (split_heave || size <= floor_size) {
+        PushHeaveHalves(bc, scale, &stack);
       } else {
-        if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
-        for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack.push_back({half, bc.a, bc.b});
+        if ((radially ? own.radial : own.arc) <= floor_size) radially = !radially;
+        for (const PolarCell& half : HalvesAlong(cell, own, radially)) stack.push_back({half, bc.a, bc.b});
       }
       continue;
     }
     // One slice.
     SliceState& s = slices[bc.a];
     const double goal = s.goal();
+    if (cell.t0 >= goal) {
+      Observe(level, s.z_m, cell.t0, cell.t1, cell, CoverVerdict::kBeyondGoal);
+      continue;
+    }
+    evaluator.SetRadiusBound(bound);
     const CellGeometry g = Geometry(cell, std::min(cell.t1, goal));
+    // Reports the cell as settled (cut at the goal) and its part beyond the goal.
+    auto settle = [&](CoverVerdict v) {
+      if (v != CoverVerdict::kBeyondGoal) Observe(level, s.z_m, cell.t0, g.t1, cell, v);
+      if (g.t1 < cell.t1) Observe(level, s.z_m, g.t1, cell.t1, cell, CoverVerdict::kBeyondGoal);
+    };
     const double tc = 0.5 * (cell.t0 + g.t1), wc = g.wc;
     evaluator.SetHeave(s.z_m);
     const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
@@ -203,14 +304,18 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
       stack.push_back(bc);
       continue;
     }
-    if (centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;  // proven safe
     bool radially = g.radial >= g.arc;
-    if (ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) continue;
+    if (centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq ||  // proven safe
+        ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) {
+      settle(CoverVerdict::kProven);
+      continue;
+    }
     const double size = std::max(g.radial, g.arc);
     // A safe radius of 0 at a valid pose means a rate bound is infinite there (the disk of the rates
     // reaches gamma's branch cut) or the heave alone uses the margin up: smaller cells cannot help.
     if (size <= floor_size || centre.safe_radius_rad <= 0) {
       s.unproven_from = std::min(s.unproven_from, cell.t0);
+      settle(CoverVerdict::kUnproven);
       continue;
     }
     if (size <= witness_ray_size && 2 * size > witness_ray_size) {
@@ -224,6 +329,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     // Split where the uncertainty is, unless that side is already at the floor.
     if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
     for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack.push_back({half, bc.a, bc.a});
+    settle(CoverVerdict::kBeyondGoal);
   }
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
@@ -231,6 +337,10 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     rays[k] = slices[k].rays;
   }
   return rays;
+}
+
+void SetCoverObserver(std::vector<CoverCell>* cells) {
+  cover_observer = cells;
 }
 
 int SearchRadiusByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,

@@ -58,12 +58,25 @@ int SearchRadiusByCover(RayMarcher& marcher, PoseEvaluator& evaluator, Constrain
                         double tolerance_rad, double z_m, SliceRadius* radius);
 /// The cover method over a block of slices at heaves z_m (increasing; every slice's centre reachable
 /// and of the same nonzero S2 sign, the evaluator's slice one of them), radii[k] read and set as by
-/// SearchRadiusByCover: cells over several slices (a heave range) prove what all of them need, so a
-/// proof far from the boundaries serves the whole block; near a boundary the cells are split slice by
-/// slice and each slice's radius, witness and bracket are its own. Returns each slice's rays.
+/// SearchRadiusByCover: cells over several slices (a heave range; their tilts scaled with heave,
+/// scaled_cells.h) prove what all of them need, so one proof serves many slices, along a boundary that
+/// moves with heave too; where that fails the cells are split into ranges of slices, down to one, and
+/// each slice's radius, witness and bracket are its own. Returns each slice's rays.
 std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
                                     double tolerance_rad, const std::vector<double>& z_m,
                                     const std::vector<SliceRadius*>& radii);
+/// For tests: how the cover settled one cell at one slice, in that slice's tilts (rad) and directions
+/// (rad, in [0, 2 pi]): proven at the level, not needed (beyond the slice's goal), or left unproven at
+/// the floor (the radius then stays below its t0).
+enum class CoverVerdict { kProven, kBeyondGoal, kUnproven };
+struct CoverCell {
+  ConstraintLevel level;
+  double z_m, t0, t1, w0, w1;
+  CoverVerdict verdict;
+};
+/// While set (non-null), the cover methods on this thread append every cell they settle to `cells`.
+void SetCoverObserver(std::vector<CoverCell>* cells);
+
 int SearchRadiusByRays(RayMarcher& marcher, ConstraintLevel level, double step_rad, double z_m,
                        SliceRadius* radius);
 int SearchRadiusByScan(PoseEvaluator& evaluator, ConstraintLevel level, double step_rad, double z_m,

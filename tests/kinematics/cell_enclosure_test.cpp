@@ -3,9 +3,10 @@
 // functions, recomputed at sampled poses (corners, edges, random interior points) by the point code
 // (SolvePose, GainSingularity, JointLimitStates), for all 8 working modes, at random cells and at
 // degenerate ones (cells at the centre, on the axes alpha = 0 and beta = 0, tilts of 1e-6 deg, heave
-// ranges of zero width, cells one ulp wide). A cell proven at S1, S2 or its joints has every sampled pose
-// reachable, of the asked S2 sign and inside its limits. The enclosures are also tight (a small cell's
-// enclosure is small), so that a vacuous [-inf, inf] cannot pass.
+// ranges of zero width, cells one ulp wide), and cells scaled in tilt with heave (PoseCell::scale_per_m,
+// the block cover's cells that follow a moving boundary). A cell proven at S1, S2 or its joints has every
+// sampled pose reachable, of the asked S2 sign and inside its limits. The enclosures are also tight (a small
+// cell's enclosure is small), so that a vacuous [-inf, inf] cannot pass.
 #include "kinematics/cell_enclosure.h"
 
 #include <gtest/gtest.h>
@@ -64,6 +65,13 @@ std::vector<CellCase> Cells(unsigned seed, int random_cells) {
     const double t0 = DegToRad(50) * unit(rng), w0 = 2 * kPi * unit(rng), z0 = 0.15 + 1.3 * unit(rng);
     const double dt = t_sizes[rng() % 5], dw = w_sizes[rng() % 5], dz = z_sizes[rng() % 3];
     cells.push_back({{Interval(t0, t0 + dt), Interval(w0, w0 + dw), Interval(z0, z0 + dz)}, "random"});
+    // The same cell scaled with heave about a reference inside or beside its range (s(z) from 0.8 to
+    // 1.25 over 5 mm at the largest rate).
+    const double scales[] = {-40, -3, 2, 45};
+    const double z_ref = z0 + (n % 3 - 0.5) * dz;
+    cells.push_back(
+        {{Interval(t0, t0 + dt), Interval(w0, w0 + dw), Interval(z0, z0 + dz), scales[n % 4], z_ref},
+         "scaled"});
   }
   for (const double z : {0.3, 0.6, 0.9, 1.2}) {
     for (const double w : {0.0, kPi / 2, kPi, 3 * kPi / 2, kPi / 4}) {
@@ -85,8 +93,9 @@ std::vector<PlatformPose> Samples(const PoseCell& c, std::mt19937* rng) {
   std::uniform_real_distribution<double> unit(0, 1);
   std::vector<PlatformPose> poses;
   auto add = [&](double ft, double fw, double fz) {
-    const double t = c.t.lo + ft * (c.t.hi - c.t.lo), w = c.w.lo + fw * (c.w.hi - c.w.lo);
-    poses.push_back({t * std::cos(w), t * std::sin(w), c.z.lo + fz * (c.z.hi - c.z.lo)});
+    const double w = c.w.lo + fw * (c.w.hi - c.w.lo), z = c.z.lo + fz * (c.z.hi - c.z.lo);
+    const double t = (c.t.lo + ft * (c.t.hi - c.t.lo)) * (1 + c.scale_per_m * (z - c.z_ref_m));
+    poses.push_back({t * std::cos(w), t * std::sin(w), z});
   };
   for (const double ft : {0.0, 0.5, 1.0}) {
     for (const double fw : {0.0, 0.5, 1.0}) {
@@ -108,8 +117,9 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
     for (const CellCase& cc : Cells(seed + 17, 150)) {
       const PoseCell& cell = cc.cell;
       // The reference sign: S2 at the cell's first corner when reachable (either sign is asked somewhere).
-      const PoseSolution first = SolvePose(
-          model, {cell.t.lo * std::cos(cell.w.lo), cell.t.lo * std::sin(cell.w.lo), cell.z.lo}, mode);
+      const double t_first = cell.t.lo * (1 + cell.scale_per_m * (cell.z.lo - cell.z_ref_m));
+      const PoseSolution first =
+          SolvePose(model, {t_first * std::cos(cell.w.lo), t_first * std::sin(cell.w.lo), cell.z.lo}, mode);
       CellProofRequest request;
       request.s2 = true;
       request.joints = true;
@@ -122,8 +132,9 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
       for (const PlatformPose& pose : Samples(cell, &rng)) {
         SCOPED_TRACE(::testing::Message()
                      << cc.kind << " cell t [" << cell.t.lo << ", " << cell.t.hi << "] w [" << cell.w.lo
-                     << ", " << cell.w.hi << "] z [" << cell.z.lo << ", " << cell.z.hi << "], pose "
-                     << pose.alpha_rad << ", " << pose.beta_rad << ", " << pose.z_m);
+                     << ", " << cell.w.hi << "] z [" << cell.z.lo << ", " << cell.z.hi << "] scale "
+                     << cell.scale_per_m << " about " << cell.z_ref_m << ", pose " << pose.alpha_rad << ", "
+                     << pose.beta_rad << ", " << pose.z_m);
         ++counts->poses;
         ASSERT_TRUE(Encloses(proof.cos_sum, std::cos(pose.alpha_rad) + std::cos(pose.beta_rad), "cos_sum"));
         if (!(proof.cos_sum.lo > 0)) continue;
@@ -190,24 +201,33 @@ TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
   }
 }
 
-TEST(CellEnclosure, CellsAcrossABoundaryAreNotProven) {
-  const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
-  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
-  const CellProver prover(model, out);
-  CellProofRequest request;
-  request.joints = true;
-  // Along alpha at z = 0.9 m the ball cone of a socket fails between 24 and 40 deg (r_s3 = 24.87 deg).
-  const double z = 0.9;
-  double t_fail = 0;
-  for (double t = DegToRad(20); t < DegToRad(60); t += DegToRad(0.01)) {
-    const PoseSolution s = SolvePose(model, {t, 0, z}, out);
+/// The first tilt along alpha (beta = 0) at heave z, from 20 deg up by `step_deg`, where some leg is out
+/// of reach or some joint beyond its limit (0 when none below 60 deg).
+double FirstFailureAlongAlpha(const RobotModel& model, const WorkingMode& mode, double z, double step_deg) {
+  for (double t = DegToRad(20); t < DegToRad(60); t += DegToRad(step_deg)) {
+    const PoseSolution s = SolvePose(model, {t, 0, z}, mode);
     const auto joints = JointLimitStates(model, s, BodyPoses(model, s));
     if (!s.reachable ||
         std::any_of(joints.begin(), joints.end(), [](const auto& j) { return j.margin_rad < 0; })) {
-      t_fail = t;
-      break;
+      return t;
     }
   }
+  return 0;
+}
+
+/// The default robot in working mode out, with its joints' proofs asked: its ball cones bound r_s3.
+class BallConeBoundary : public ::testing::Test {
+ protected:
+  BallConeBoundary() { request.joints = true; }
+  const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
+  const CellProver prover{model, out};
+  CellProofRequest request;
+};
+
+TEST_F(BallConeBoundary, CellsAcrossABoundaryAreNotProven) {
+  // Along alpha at z = 0.9 m the ball cone of a socket fails between 24 and 40 deg (r_s3 = 24.87 deg).
+  const double z = 0.9, t_fail = FirstFailureAlongAlpha(model, out, z, 0.01);
   ASSERT_GT(t_fail, 0);
   const CellProof across =
       prover.Prove({Interval(t_fail - 1e-4, t_fail + 1e-4), Interval(-1e-4, 1e-4), Interval(z)}, request);
@@ -215,6 +235,30 @@ TEST(CellEnclosure, CellsAcrossABoundaryAreNotProven) {
   const CellProof inside =
       prover.Prove({Interval(t_fail - 2e-2, t_fail - 1e-2), Interval(-1e-3, 1e-3), Interval(z)}, request);
   EXPECT_TRUE(inside.s1 && inside.joints);
+}
+
+TEST_F(BallConeBoundary, ScaledCellFollowsABoundaryThatMovesWithHeave) {
+  // The ball cone's boundary along alpha moves with heave (about 30 deg/m near z = 0.9 m). A thin cell
+  // just inside it over 4 mm of heave is proven when scaled with the boundary, and not when left
+  // unscaled: the heave coordinate carries the correlation between tilt and heave.
+  const double z0 = 0.9, z1 = 0.904;
+  const double t0 = FirstFailureAlongAlpha(model, out, z0, 1e-4),
+               t1 = FirstFailureAlongAlpha(model, out, z1, 1e-4);
+  ASSERT_GT(t0, 0);
+  ASSERT_GT(std::abs(t1 - t0), DegToRad(0.05));  // the boundary moves by more than the cell is thick
+  // The cell's tilts are referred to the end where the boundary is farther out, so that unscaled the cell
+  // crosses it at the other end.
+  const bool outward = t1 > t0;
+  const double z_ref = outward ? z1 : z0, t_ref = outward ? t1 : t0, z_other = outward ? z0 : z1;
+  const double scale = ((outward ? t0 : t1) / t_ref - 1) / (z_other - z_ref);
+  const Interval tau(t_ref - DegToRad(0.03), t_ref - DegToRad(0.01));
+  const CellProof scaled =
+      prover.Prove({tau, Interval(-1e-4, 1e-4), Interval(z0, z1), scale, z_ref}, request);
+  EXPECT_TRUE(scaled.s1 && scaled.joints);
+  const CellProof unscaled = prover.Prove({tau, Interval(-1e-4, 1e-4), Interval(z0, z1)}, request);
+  EXPECT_FALSE(unscaled.s1 && unscaled.joints);
+  // Where the heave is what the unscaled cell lacks, its tightest constraint says so.
+  EXPECT_GT(unscaled.heave_share, unscaled.tilt_share);
 }
 
 }  // namespace

@@ -152,10 +152,11 @@ Real AtCoordinate(const Interval& x, Real e) {
   return (static_cast<Real>(x.lo) + x.hi) / 2 + (static_cast<Real>(x.hi) - x.lo) / 2 * e;
 }
 
-/// Whether q's affine form holds at the cell point (e1, e2) for the exact value v: |v - (c + a e1 + b e2)|
-/// <= err, and v is in q's range.
-bool Holds(const Affine& q, Real e1, Real e2, Real v) {
-  const Real linear = static_cast<Real>(q.c) + static_cast<Real>(q.a) * e1 + static_cast<Real>(q.b) * e2;
+/// Whether q's affine form holds at the cell point (e1, e2, e3) for the exact value v:
+/// |v - (c + a e1 + b e2 + h e3)| <= err, and v is in q's range.
+bool Holds(const Affine& q, Real e1, Real e2, Real v, Real e3 = 0) {
+  const Real linear = static_cast<Real>(q.c) + static_cast<Real>(q.a) * e1 + static_cast<Real>(q.b) * e2 +
+                      static_cast<Real>(q.h) * e3;
   return std::abs(v - linear) <= static_cast<Real>(q.err) && Encloses(q.Range(), v);
 }
 
@@ -235,6 +236,38 @@ TEST(Affine, BinaryOperationsHoldAtEveryPoint) {
       }
     }
   }
+}
+
+TEST(Affine, ThreeCoordinatesHoldAtEveryPoint) {
+  // The third coordinate (the pose cells' heave) is carried like the other two: sums, products, the
+  // nonlinear operations and a product that cancels (x (1 + k z) - x, whose form keeps only the cross
+  // term), at sampled points of the three-dimensional cell.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double scale = trial % 3 == 0 ? 1e-3 : (trial % 3 == 1 ? 1.0 : 1e2);
+    const Interval X = RandomInterval(&rng, scale, trial % 5 == 0 ? 0.0 : scale);
+    const Interval Y = RandomInterval(&rng, 1.0, trial % 7 == 0 ? 0.0 : 1.0);
+    const Interval Z = RandomInterval(&rng, 1.0, trial % 4 == 0 ? 0.0 : 1e-3 * (trial % 4));
+    const Affine x = Affine::Coordinate(X, 1), y = Affine::Coordinate(Y, 2), z = Affine::Coordinate(Z, 3);
+    const Affine mixed = Sin(x * 0.01 + z) * Cos(y - z) + Sqr(z) * x;
+    const Affine sheared = x * (1.0 + z * 0.5) - x;
+    const Affine quotient = (y + z) / Sqrt(Sqr(z) + 1.0);
+    for (Real e1 : UnitSamples(&rng)) {
+      for (Real e3 : UnitSamples(&rng)) {
+        const Real e2 = e1 * e3;  // a third of the points off the planes of the first two tests
+        const Real a = AtCoordinate(X, e1), b = AtCoordinate(Y, e2), c = AtCoordinate(Z, e3);
+        ASSERT_TRUE(Holds(mixed, e1, e2, std::sin(a * 0.01L + c) * std::cos(b - c) + c * c * a, e3))
+            << a << " " << b << " " << c;
+        ASSERT_TRUE(Holds(sheared, e1, e2, a * (1 + c * 0.5L) - a, e3)) << a << " " << c;
+        ASSERT_TRUE(Holds(quotient, e1, e2, (b + c) / std::sqrt(c * c + 1), e3)) << b << " " << c;
+      }
+    }
+  }
+  // The heave coordinate's coefficient is its radius, and a form of it alone has no other coefficient.
+  const Affine z = Affine::Coordinate({0.5, 0.502}, 3);
+  EXPECT_DOUBLE_EQ(z.h, 0.001);
+  EXPECT_EQ(z.a, 0.0);
+  EXPECT_EQ(z.b, 0.0);
 }
 
 /// A composite of every operation, as the rate code combines them: in long double, and on forms.

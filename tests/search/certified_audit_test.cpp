@@ -127,45 +127,45 @@ TEST(CertifiedAudit, BoxRobotS1S2AtManySlices) {
   EXPECT_GE(audited, kBoxS1S2Poses);
 }
 
-// A run computes its slices in blocks that share cells over ranges of heave (SearchBlock): every slice of
-// a block is audited as above, and its bracket overlaps the bracket of the same slice searched on its own
-// (both contain the true radius), on the box robot (two branches) and the mesh robot; the box robot also
-// with cells shared right up to the goals (shared_gap_rad_per_m = 0), where a heave range left out of a
-// shared cell's proof would show.
+// A run computes its slices in blocks that share cells over ranges of heave, scaled in tilt with heave
+// (SearchBlock): every slice of a block is audited as above, and its bracket overlaps the bracket of the
+// same slice searched on its own (both contain the true radius), on the box robot (two branches) and the
+// mesh robot at z = 0.5 m, and on the box robot at z = 0.28 m, where r_S1 grows by 7 rad/m and its
+// limiting direction turns (the scale and the witnesses' probes at work).
 TEST(CertifiedAudit, SlicesSearchedInBlocks) {
+  struct Case {
+    const char* urdf;
+    const char* branch;
+    double z_min_m;
+  };
   long long audited = 0;
-  for (const char* urdf :
-       {"robots/3rrs_iztech.urdf", "robots/3rrs_iztech_mesh.urdf", "shared to the goals"}) {
-    const bool no_gap = std::string(urdf) == "shared to the goals";
-    if (no_gap) urdf = "robots/3rrs_iztech.urdf";
-    const RobotModel model = LoadRobot(test::SourcePath(urdf));
+  for (const Case& c :
+       {Case{"robots/3rrs_iztech.urdf", "out", 0.5}, Case{"robots/3rrs_iztech.urdf", "out,in,out", 0.5},
+        Case{"robots/3rrs_iztech_mesh.urdf", "out", 0.5}, Case{"robots/3rrs_iztech.urdf", "out", 0.28}}) {
+    const RobotModel model = LoadRobot(test::SourcePath(c.urdf));
     const PlatformSpeedTable speeds(model);
-    for (const char* branch : {"out", "out,in,out"}) {
-      if (std::string(urdf).find("mesh") != std::string::npos && std::string(branch) != "out") continue;
-      const WorkingMode mode = ParseWorkingMode(branch);
-      PointwiseOracle oracle(model, mode);
-      RunOptions run;
-      run.slice = AuditOptions(mode);
-      if (no_gap) run.slice.shared_gap_rad_per_m = 0;
-      run.z_min_m = 0.5, run.z_max_m = 0.5 + 0.0005 * 40, run.z_step_m = 0.0005;  // 41 slices, 3 blocks
-      run.threads = 2;
-      run.speeds = &speeds;
-      const RunResult result = RunSafeWorkingZone(model, run);
-      ASSERT_TRUE(result.complete);
-      ASSERT_GT(result.slices.size(), 2 * BlockSlices(run.z_step_m));
-      for (const SliceResult& slice : result.slices) {
-        audited += AuditResult(run.slice, slice, 800, true, &oracle);
-        ASSERT_FALSE(HasFailure()) << urdf << " " << branch << " z " << slice.z_m;
-        const SliceResult alone = SearchSlice(model, slice.z_m, run.slice, &speeds);
-        for (ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
-          const SliceRadius &b = RadiusAt(slice, level), &a = RadiusAt(alone, level);
-          EXPECT_LE(b.radius_rad, a.upper_rad + 1e-12) << branch << " z " << slice.z_m;
-          EXPECT_LE(a.radius_rad, b.upper_rad + 1e-12) << branch << " z " << slice.z_m;
-        }
+    const WorkingMode mode = ParseWorkingMode(c.branch);
+    PointwiseOracle oracle(model, mode);
+    RunOptions run;
+    run.slice = AuditOptions(mode);
+    run.z_min_m = c.z_min_m, run.z_max_m = c.z_min_m + 0.0005 * 40, run.z_step_m = 0.0005;  // 41 slices
+    run.threads = 2;
+    run.speeds = &speeds;
+    const RunResult result = RunSafeWorkingZone(model, run);
+    ASSERT_TRUE(result.complete);
+    ASSERT_GT(result.slices.size(), 2 * BlockSlices(run.z_step_m));  // 3 blocks or more
+    for (const SliceResult& slice : result.slices) {
+      audited += AuditResult(run.slice, slice, 800, true, &oracle);
+      ASSERT_FALSE(HasFailure()) << c.urdf << " " << c.branch << " z " << slice.z_m;
+      const SliceResult alone = SearchSlice(model, slice.z_m, run.slice, &speeds);
+      for (ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
+        const SliceRadius &b = RadiusAt(slice, level), &a = RadiusAt(alone, level);
+        EXPECT_LE(b.radius_rad, a.upper_rad + 1e-12) << c.branch << " z " << slice.z_m;
+        EXPECT_LE(a.radius_rad, b.upper_rad + 1e-12) << c.branch << " z " << slice.z_m;
       }
     }
   }
-  EXPECT_GE(audited, 400000);
+  EXPECT_GE(audited, 320000);
 }
 
 TEST(CertifiedAudit, MeshRobot) {
