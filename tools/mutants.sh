@@ -171,6 +171,9 @@ echo "mutants.sh: work directory $workdir"
 rm -rf "$src" "$build" "$logs" "$pristine"
 mkdir -p "$src" "$logs" "$pristine"
 git -C "$repo" archive "$rev" | tar -x -m -C "$src"
+# The npm test tools (tools/install-deps.sh) are installed, not tracked: the copy uses the repository's,
+# or the suite's gltf_validate and viewers fail on the unmutated copy.
+if [ -d "$repo/tools/node_modules" ]; then ln -s "$repo/tools/node_modules" "$src/tools/node_modules"; fi
 
 cd "$workdir"
 echo "mutants.sh: configuring and building the unmutated copy (log: $logs/baseline.build.log)"
