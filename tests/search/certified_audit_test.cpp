@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "pointwise_oracle.h"
+#include "slice_levels.h"
 #include "swz/cylinders.h"
 #include "swz/heave_bounds.h"
 #include "swz/heave_proofs.h"
@@ -29,9 +30,7 @@
 namespace swz {
 namespace {
 
-const SliceRadius& RadiusAt(const SliceResult& s, ConstraintLevel level) {
-  return level == ConstraintLevel::kS1 ? s.s1 : (level == ConstraintLevel::kS2 ? s.s2 : s.s3);
-}
+using test::RadiusAt;
 
 bool IsCapOrCentre(LimitKind k) {
   return k == LimitKind::kNone || k == LimitKind::kCentreUnreachable || k == LimitKind::kCentreSingular;

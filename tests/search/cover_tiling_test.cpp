@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "search/search_methods.h"
+#include "slice_levels.h"
 #include "swz/angles.h"
 #include "swz/kinematics.h"
 #include "swz/robot_loader.h"
@@ -26,12 +27,9 @@ namespace {
 
 using search::CoverCell;
 using search::CoverVerdict;
+using test::RadiusAt;
 
 constexpr int kSectors = 32;  // the cover's first sectors: each cell lies in one
-
-const SliceRadius& RadiusAt(const SliceResult& s, ConstraintLevel level) {
-  return level == ConstraintLevel::kS1 ? s.s1 : (level == ConstraintLevel::kS2 ? s.s2 : s.s3);
-}
 
 /// The proven cells of one slice and level, by sector.
 class ProvenCells {

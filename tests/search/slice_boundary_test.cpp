@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pointwise_oracle.h"
+#include "slice_levels.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/region_shapes.h"
@@ -110,8 +111,7 @@ TEST(SliceBoundary, EveryPoseInsideTheRegionHoldsAndItsDiskIsTheSlicesDisk) {
     // the tolerance, and not beyond the failing witness (which lies outside the polygon).
     const double tol = options.tolerance_rad;
     for (ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
-      const SliceRadius& disk =
-          level == ConstraintLevel::kS1 ? slice.s1 : (level == ConstraintLevel::kS2 ? slice.s2 : slice.s3);
+      const SliceRadius& disk = test::RadiusAt(slice, level);
       const double inradius = StarPolygonInradiusRad(Level(b, level));
       EXPECT_GE(inradius, disk.radius_rad - 2 * tol) << "z " << z;
       EXPECT_LE(inradius, disk.upper_rad) << "z " << z;
