@@ -18,11 +18,14 @@ add_library(swz
   kinematics/link_poses.cpp
   kinematics/joint_limits.cpp
   kinematics/motion_bounds.cpp
+  kinematics/cell_kinematics.cpp
   kinematics/cell_enclosure.cpp
+  kinematics/cell_body_poses.cpp
   kinematics/heave_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
   collision/convex_separation.cpp
+  collision/cell_separation.cpp
   collision/gjk_direction.cpp
   collision/interference_checker.cpp
   collision/tri_tri_intersect.cpp
@@ -33,6 +36,7 @@ add_library(swz
   search/search_boundary.cpp
   search/search_cover.cpp
   search/scaled_cells.cpp
+  search/cell_pairs.cpp
   search/cell_proof.cpp
   search/heave_proofs.cpp
   search/search_rays.cpp

@@ -23,6 +23,7 @@ add_executable(swz_tests
   kinematics/motion_bounds_test.cpp
   kinematics/interval_test.cpp
   kinematics/cell_enclosure_test.cpp
+  kinematics/cell_body_poses_test.cpp
   kinematics/numerics_test.cpp
   collision/interference_test.cpp
   collision/mesh_interference_test.cpp
@@ -93,7 +94,8 @@ target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
 # The clearance bounds against CGAL's exact distance of polytopes (Polytope_distance_d, Gmpzf).
-add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision/gjk_direction_test.cpp)
+add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision/gjk_direction_test.cpp
+               collision/cell_separation_test.cpp)
 target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -119,6 +119,15 @@ class InterferenceChecker {
   /// already proves more than `wanted_m`; otherwise it asks GJK as if there were no warm start.
   /// @param wanted_m the clearance (m) that is enough for the caller; HUGE_VAL for the tightest bound.
   double ClearanceLowerBound(int k, double wanted_m);
+  /// Points in body `body`'s frame (m) whose convex hull holds its shape `shape` (BodyModel::shapes'
+  /// order): a mesh's hull vertices, else the corners of the box that holds the shape. For bounds over a
+  /// cell of poses (src/collision/cell_separation.h).
+  const std::vector<Eigen::Vector3d>& HullPoints_Body(int body, int shape) const;
+  /// The direction of pair k's nearest points at the current poses (unit, in B, from shape a towards b),
+  /// by GJK on the shapes' support functions (a mesh as its hull), warm-started as ClearanceLowerBound;
+  /// zero when the solids meet or as good as. Not a bound: a support gap along any direction is one.
+  /// Precondition: SetBodyPoses.
+  Eigen::Vector3d NearestDirection_B(int k);
   /// Drops the warm-start directions: the answers from here on depend only on the poses queried after
   /// this call (e.g. one slice's search, whichever thread computed the slices before).
   void ForgetWarmStarts();

@@ -132,6 +132,16 @@ struct PoseMargins {
   bool interference_free = true;
 };
 
+/// Proves a pair free over a set of poses by other means than one pose's disk of rate bounds (e.g. over a
+/// whole cell of poses: src/search/cell_pairs.h), for PoseEvaluator::PairsFreeOnDisk.
+class PairProofFallback {
+ public:
+  virtual ~PairProofFallback() = default;
+  /// Whether pair k (InterferenceChecker::pairs()) is proven apart by more than kContactTolerance_m at
+  /// every pose of the implementation's set. `checker` has its shapes placed at the last verdict's pose.
+  virtual bool PairFree(InterferenceChecker& checker, int k) = 0;
+};
+
 /// Evaluates poses of one robot. Per-thread scratch (a pose solution, an interference checker and a cache
 /// of pairs proven free on disks of poses); not thread-safe: make one per thread and reuse it across
 /// slices (SetSlice). `model` and `speeds` must outlive it.
@@ -174,7 +184,10 @@ class PoseEvaluator {
   /// (else false): each pair's clearance lower bound exceeds its bodies' speed bounds times the radius
   /// plus their heave speeds times the half-extent, with the rates of that verdict (so the radius must be
   /// within its rates' reach; beyond it, false). For cells whose joints and S1 are proven otherwise.
-  bool PairsFreeOnDisk(double radius_rad);
+  /// With `fallback`, a pair the disk does not prove is handed to it, and the answer is for the poses of
+  /// the disk that the fallback's set covers (a caller proving a cell inside the disk passes a fallback
+  /// over that cell): every pair free on the disk or on the fallback's set.
+  bool PairsFreeOnDisk(double radius_rad, PairProofFallback* fallback = nullptr);
 
   /// Every margin of the pose at S3 (no cache, every pair and joint), and the verdict of Evaluate.
   PoseMargins Inspect(double alpha_rad, double beta_rad);
@@ -223,6 +236,10 @@ class PoseEvaluator {
   /// Per pair, the free radius the last S3 verdict found for it at its pose (rad), -1 when it was not
   /// queried there (a free disk covered it).
   std::vector<double> pair_free_here_;
+  /// PairsFreeOnDisk's scratch: the pairs left to its fallback, and the last one the fallback did not
+  /// prove since SetSlice (-1: none), tried first.
+  std::vector<int> pairs_left_;
+  int fallback_failed_ = -1;
 };
 
 }  // namespace swz

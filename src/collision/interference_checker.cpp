@@ -306,6 +306,7 @@ struct ShapeSlot {
   /// The surface (SurfaceTriangles_S), made on first use: the triangle test and the surfaces' bound.
   std::shared_ptr<const std::vector<collision::Triangle>> triangles_S;
   std::vector<Eigen::Vector3d> shell_points_S;    ///< See ShellPoints_S.
+  std::vector<Eigen::Vector3d> hull_points_Body;  ///< See InterferenceChecker::HullPoints_Body.
   std::unique_ptr<fcl::CollisionObjectd> object;  ///< Made on the first FCL query (Impl::Fcl).
   Eigen::Isometry3d X_B_Shape = Eigen::Isometry3d::Identity();
   Eigen::Vector3d p_B_Centre = Eigen::Vector3d::Zero();  ///< bounding_centre_S in B.
@@ -335,6 +336,7 @@ struct PairScratch {
   /// The last unit direction (in B) of the support-gap stage, from a's nearest point towards b's; zero
   /// when none since ForgetWarmStarts.
   Eigen::Vector3d warm_direction_B = Eigen::Vector3d::Zero();
+  unsigned long long warm_epoch = 0;      ///< SetBodyPoses epoch at which GJK last gave warm_direction_B.
   unsigned long long surfaces_epoch = 0;  ///< Epoch of surfaces_m.
   double surfaces_m = 0;                  ///< SurfaceSeparationBound; -HUGE_VAL when it bounds nothing.
   double surfaces_cap_m = 0;  ///< The cap it was computed with (surfaces_m = min(cap, the bound)).
@@ -432,6 +434,23 @@ collision::SupportShape PlacedSupport(const ShapeSlot& s) {
   return support;
 }
 
+/// Points in the body frame whose hull holds the shape: a mesh's hull vertices, else the corners of the
+/// box that holds it (about centre_S, half extents half_m, along the shape's axes).
+std::vector<Eigen::Vector3d> HoldingPoints_Body(const CollisionShape& shape, const Eigen::Vector3d& centre_S,
+                                                const Eigen::Vector3d& half_m) {
+  std::vector<Eigen::Vector3d> points;
+  if (shape.type == CollisionShape::Type::kMesh) {
+    for (const Eigen::Vector3d& v : shape.mesh->hull_vertices_S) points.push_back(shape.X_BodyShape * v);
+    return points;
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
+                               (corner & 4) ? 1.0 : -1.0);
+    points.push_back(shape.X_BodyShape * (centre_S + sign.cwiseProduct(half_m)));
+  }
+  return points;
+}
+
 }  // namespace
 
 InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBackend backend)
@@ -450,6 +469,7 @@ InterferenceChecker::InterferenceChecker(const RobotModel& model, CollisionBacke
       slot.triangulated = Triangulated(shape);
       slot.shell_points_S = ShellPoints_S(shape);
       if (shape.type == CollisionShape::Type::kMesh) SolidMesh(shape);  // refused now, not at a query
+      slot.hull_points_Body = HoldingPoints_Body(shape, slot.bounding_centre_S, slot.box_half_m);
       reach = std::max(reach, (shape.X_BodyShape * slot.bounding_centre_S).norm() + slot.bounding_radius_m);
       impl_->slots.push_back(std::move(slot));
     }
@@ -467,7 +487,10 @@ void InterferenceChecker::SetBodyPoses(const std::array<Eigen::Isometry3d, kNumB
 }
 
 void InterferenceChecker::ForgetWarmStarts() {
-  for (PairScratch& s : impl_->scratch) s.warm_direction_B = Eigen::Vector3d::Zero();
+  for (PairScratch& s : impl_->scratch) {
+    s.warm_direction_B = Eigen::Vector3d::Zero();
+    s.warm_epoch = 0;
+  }
 }
 
 double InterferenceChecker::SphereClearance(int k) const {
@@ -595,6 +618,26 @@ PairDistances InterferenceChecker::Distances(int k) {
   return d;
 }
 
+const std::vector<Eigen::Vector3d>& InterferenceChecker::HullPoints_Body(int body, int shape) const {
+  return impl_->slots[impl_->first_slot[body] + shape].hull_points_Body;
+}
+
+Eigen::Vector3d InterferenceChecker::NearestDirection_B(int k) {
+  const ShapePair& p = pairs_[k];
+  const ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
+  const ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
+  PairScratch& scratch = impl_->scratch[k];
+  // The support-gap stage's direction at these poses, when it ran (GJK to the same tolerance).
+  if (scratch.warm_epoch == impl_->epoch) return scratch.warm_direction_B;
+  const collision::GjkDirection nearest =
+      collision::NearestDirection(PlacedSupport(a), PlacedSupport(b), scratch.warm_direction_B);
+  if (nearest.n_W != Eigen::Vector3d::Zero()) {
+    scratch.warm_direction_B = nearest.n_W;
+    scratch.warm_epoch = impl_->epoch;
+  }
+  return nearest.n_W;
+}
+
 double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
   const ShapePair& p = pairs_[k];
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
@@ -625,6 +668,7 @@ double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
       collision::NearestDirection(support_a, support_b, scratch.warm_direction_B, target_m);
   if (nearest.n_W != Eigen::Vector3d::Zero()) {
     scratch.warm_direction_B = nearest.n_W;
+    scratch.warm_epoch = impl_->epoch;
     bound_m = std::max(bound_m, collision::SupportGap(support_a, support_b, nearest.n_W));
   }
   if (bound_m > target_m) return bound_m - offset_m;

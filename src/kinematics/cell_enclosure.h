@@ -81,6 +81,8 @@ struct CellProof {
   std::array<Interval, 9> joint_margin{};
 };
 
+struct CellLegs;  // cell_kinematics.h
+
 /// Which constraints a cell proof covers beyond S1.
 struct CellProofRequest {
   bool s2 = false;
@@ -92,8 +94,9 @@ struct CellProofRequest {
 class CellProver {
  public:
   CellProver(const RobotModel& model, const WorkingMode& mode);
-  /// Precondition: finite cell bounds, lo <= hi.
-  CellProof Prove(const PoseCell& cell, const CellProofRequest& request) const;
+  /// Precondition: finite cell bounds, lo <= hi. `legs` (optional) receives the platform's and legs'
+  /// forms it computed (for the cell's body poses: cell_body_poses.h).
+  CellProof Prove(const PoseCell& cell, const CellProofRequest& request, CellLegs* legs = nullptr) const;
 
  private:
   /// A revolute joint's test cos(angle - kappa) > cos(h), the angle theta (active) or phi - theta.

@@ -134,6 +134,7 @@ void PoseEvaluator::SetSlice(double z_m) {
   s2_sign_ = s2_centre_ > 0 ? 1.0 : (s2_centre_ < 0 ? -1.0 : 0.0);
   radius_bound_rad_ = -1;
   ball_speed_m_ = HUGE_VAL;
+  fallback_failed_ = -1;
   if (checker_) {
     pair_free_.assign(checker_->pairs().size(), FreeDisk{});
     checker_->ForgetWarmStarts();  // a slice's answers do not depend on the slices before it
@@ -360,13 +361,32 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   }
 }
 
-bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
+bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallback) {
   if (!last_s3_ok_ || !(radius_rad <= last_tau_)) return false;
   const auto& pairs = checker_->pairs();
+  // The pairs the disk leaves go to the fallback after the disk's own proofs, the pair that failed it
+  // last first (neighbouring cells tend to fail on the same pair); its first failure decides.
+  pairs_left_.clear();
+  bool hint_tried = false;
+  auto by_fallback = [&](int k) {
+    if (!fallback->PairFree(*checker_, k)) {
+      fallback_failed_ = k;
+      return false;
+    }
+    return true;
+  };
   // The pairs the verdict queried have their free radius at this pose already (a query asked for less
   // would stop no later): any of them short decides at once, before a new query.
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
-    if (pair_free_here_[k] >= 0 && pair_free_here_[k] < radius_rad) return false;
+    if (pair_free_here_[k] >= 0 && pair_free_here_[k] < radius_rad) {
+      if (fallback == nullptr) return false;
+      if (k != fallback_failed_) {
+        pairs_left_.push_back(k);
+      } else {
+        if (!by_fallback(k)) return false;
+        hint_tried = true;
+      }
+    }
   }
   const double h = last_heave_half_m_;
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
@@ -380,7 +400,11 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
     const double needed_m = motion.NeededM(radius_rad);
     // The body poses of the last verdict are still set (EvaluateS3).
     const double clearance = checker_->ClearanceLowerBound(k, needed_m);
-    if (!(clearance > needed_m)) return false;
+    if (!(clearance > needed_m)) {
+      if (fallback == nullptr) return false;
+      pairs_left_.push_back(k);
+      continue;
+    }
     const double free_for = motion.FreeForRad(clearance, last_tau_);
     // As in EvaluateS3: with the triangle test, pairs whose spheres overlap are checked at every pose.
     const bool spheres_overlap =
@@ -388,6 +412,13 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad) {
     if (!spheres_overlap && free_for > known.radius_rad - d) {
       known = FreeDisk{last_pose_.alpha_rad, last_pose_.beta_rad, free_for, last_pose_.z_m, h};
     }
+  }
+  if (!hint_tried) {
+    const auto hint = std::find(pairs_left_.begin(), pairs_left_.end(), fallback_failed_);
+    if (hint != pairs_left_.end()) std::iter_swap(pairs_left_.begin(), hint);
+  }
+  for (const int k : pairs_left_) {
+    if (!by_fallback(k)) return false;
   }
   return true;
 }

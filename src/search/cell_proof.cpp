@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kinematics/cell_kinematics.h"
+#include "search/cell_pairs.h"
+
 namespace swz::search {
 
 WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvaluator& evaluator,
@@ -12,7 +15,8 @@ WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvalua
   request.s2 = level == ConstraintLevel::kS2;
   request.s2_sign = evaluator.s2_at_centre_m6() > 0 ? 1.0 : -1.0;
   request.joints = level == ConstraintLevel::kS3 && evaluator.options().joint_limits;
-  const kinematics::CellProof proof = prover.Prove(cell, request);
+  kinematics::CellLegs legs;
+  const kinematics::CellProof proof = prover.Prove(cell, request, &legs);
   WholeCellOutcome outcome;
   outcome.enclosures_held = proof.s1 && (!request.s2 || proof.s2) && (!request.joints || proof.joints);
   if (!outcome.enclosures_held) {
@@ -25,7 +29,13 @@ WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvalua
     outcome.remainder_dominant = proof.remainder > linear + proof.heave_share;
     return outcome;
   }
-  outcome.proven = level != ConstraintLevel::kS3 || evaluator.PairsFreeOnDisk(disk_radius_rad);
+  if (level != ConstraintLevel::kS3) {
+    outcome.proven = true;
+    return outcome;
+  }
+  // The pairs on the disk about the centre, and those it leaves over the cell itself.
+  CellPairProof over_cell(evaluator.model(), evaluator.options().mode, legs);
+  outcome.proven = evaluator.PairsFreeOnDisk(disk_radius_rad, &over_cell);
   return outcome;
 }
 

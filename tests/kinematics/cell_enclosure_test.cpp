@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "pose_cells.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/robot_loader.h"
@@ -26,8 +27,11 @@ namespace swz::kinematics {
 namespace {
 
 using test::AllWorkingModes;
+using test::CellCase;
+using test::Cells;
 using test::IzmirFromUrdf;
 using test::IzmirInCode;
+using test::Samples;
 using test::SourcePath;
 
 /// v lies in x, allowing the point code's own rounding (relative 1e-10 of the larger magnitude).
@@ -46,64 +50,6 @@ double JointFunction(const JointLimitState& j) {
   if (!(j.upper_rad - j.lower_rad < 2 * kPi)) return HUGE_VAL;
   const double c = 0.5 * (j.lower_rad + j.upper_rad), h = 0.5 * (j.upper_rad - j.lower_rad);
   return std::cos(j.value_rad - c) - std::cos(h);
-}
-
-struct CellCase {
-  PoseCell cell;
-  const char* kind;
-};
-
-/// Random cells of sizes from 1e-7 to 0.3 rad and heave ranges up to 5 mm, and degenerate ones.
-std::vector<CellCase> Cells(unsigned seed, int random_cells) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0, 1);
-  const double t_sizes[] = {1e-7, 1e-4, 1e-2, 0.1, 0.3};
-  const double w_sizes[] = {1e-7, 1e-4, 1e-2, 0.1, 0.5};
-  const double z_sizes[] = {0, 1e-4, 5e-3};
-  std::vector<CellCase> cells;
-  for (int n = 0; n < random_cells; ++n) {
-    const double t0 = DegToRad(50) * unit(rng), w0 = 2 * kPi * unit(rng), z0 = 0.15 + 1.3 * unit(rng);
-    const double dt = t_sizes[rng() % 5], dw = w_sizes[rng() % 5], dz = z_sizes[rng() % 3];
-    cells.push_back({{Interval(t0, t0 + dt), Interval(w0, w0 + dw), Interval(z0, z0 + dz)}, "random"});
-    // The same cell scaled with heave about a reference inside or beside its range (s(z) from 0.8 to
-    // 1.25 over 5 mm at the largest rate).
-    const double scales[] = {-40, -3, 2, 45};
-    const double z_ref = z0 + (n % 3 - 0.5) * dz;
-    cells.push_back(
-        {{Interval(t0, t0 + dt), Interval(w0, w0 + dw), Interval(z0, z0 + dz), scales[n % 4], z_ref},
-         "scaled"});
-  }
-  for (const double z : {0.3, 0.6, 0.9, 1.2}) {
-    for (const double w : {0.0, kPi / 2, kPi, 3 * kPi / 2, kPi / 4}) {
-      // At the centre, on the axes and the diagonal, tiny tilts, one-ulp cells.
-      cells.push_back({{Interval(0, DegToRad(1)), Interval(w, w + 0.1), Interval(z)}, "centre"});
-      cells.push_back({{Interval(0, DegToRad(1e-6)), Interval(w, w + 1e-3), Interval(z, z + 1e-4)}, "tiny"});
-      cells.push_back({{Interval(DegToRad(20), DegToRad(20.5)), Interval(w), Interval(z)}, "axis"});
-      const double t = DegToRad(15);
-      cells.push_back(
-          {{Interval(t, std::nextafter(t, 1.0)), Interval(w, std::nextafter(w + 1e-9, 9.0)), Interval(z)},
-           "ulp"});
-    }
-  }
-  return cells;
-}
-
-/// Poses of the cell: its corners, edge midpoints and random interior points.
-std::vector<PlatformPose> Samples(const PoseCell& c, std::mt19937* rng) {
-  std::uniform_real_distribution<double> unit(0, 1);
-  std::vector<PlatformPose> poses;
-  auto add = [&](double ft, double fw, double fz) {
-    const double w = c.w.lo + fw * (c.w.hi - c.w.lo), z = c.z.lo + fz * (c.z.hi - c.z.lo);
-    const double t = (c.t.lo + ft * (c.t.hi - c.t.lo)) * (1 + c.scale_per_m * (z - c.z_ref_m));
-    poses.push_back({t * std::cos(w), t * std::sin(w), z});
-  };
-  for (const double ft : {0.0, 0.5, 1.0}) {
-    for (const double fw : {0.0, 0.5, 1.0}) {
-      for (const double fz : {0.0, 1.0}) add(ft, fw, fz);
-    }
-  }
-  for (int n = 0; n < 12; ++n) add(unit(*rng), unit(*rng), unit(*rng));
-  return poses;
 }
 
 struct Counts {

@@ -179,6 +179,29 @@ TEST(CertifiedAudit, MeshRobot) {
   EXPECT_GE(audited, kMeshPoses);
 }
 
+// Without the joint limits, S3 is interference alone: on the box robot it bounds r_S3 at low heave, and
+// on the mesh robot parts pass close by without touching (an active bar by its own socket housing, a
+// passive link by a motor), where the cover proves those pairs free over whole cells
+// (search/cell_pairs.h). Audited where both happen (z 0.2 to 0.4 m).
+TEST(CertifiedAudit, InterferenceAloneOnTheBoxAndMeshRobots) {
+  long long audited = 0;
+  int by_interference = 0;
+  for (const char* urdf : {"robots/3rrs_iztech.urdf", "robots/3rrs_iztech_mesh.urdf"}) {
+    const RobotModel model = LoadRobot(test::SourcePath(urdf));
+    const WorkingMode mode = ParseWorkingMode("out");
+    PointwiseOracle oracle(model, mode, false);
+    SliceSearchOptions o = AuditOptions(mode);
+    o.joint_limits = false;
+    for (double z : {0.2, 0.3, 0.4}) {
+      by_interference += SearchSlice(model, z, o).s3.limit == LimitKind::kInterference;
+      audited += AuditSlice(model, o, z, 6000, true, &oracle);
+      ASSERT_FALSE(HasFailure()) << urdf << " z " << z;
+    }
+  }
+  EXPECT_GE(by_interference, 2) << "interference should bound r_S3 somewhere";
+  EXPECT_GE(audited, 100000);
+}
+
 TEST(CertifiedAudit, ToolRobotInterferenceBoundsTheDisk) {
   long long audited = 0;
   const RobotModel model = test::RobotWithTool();

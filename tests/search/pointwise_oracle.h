@@ -15,8 +15,9 @@ namespace swz {
 /// The pointwise oracle: does the pose satisfy `level`, with S2's reference sign `s2_sign`?
 class PointwiseOracle {
  public:
-  PointwiseOracle(const RobotModel& model, const WorkingMode& mode)
-      : model_(model), mode_(mode), checker_(model, CollisionBackend::kFcl) {}
+  /// `joint_limits`: whether S3 includes the joint limits (false: interference only).
+  PointwiseOracle(const RobotModel& model, const WorkingMode& mode, bool joint_limits = true)
+      : model_(model), mode_(mode), joint_limits_(joint_limits), checker_(model, CollisionBackend::kFcl) {}
 
   bool Holds(ConstraintLevel level, const PlatformPose& x, double s2_sign) {
     const PoseSolution s = SolvePose(model_, x, mode_);
@@ -26,7 +27,7 @@ class PointwiseOracle {
     if (level == ConstraintLevel::kS2) return true;
     const auto X = BodyPoses(model_, s);
     for (const JointLimitState& j : JointLimitStates(model_, s, X)) {
-      if (j.margin_rad < 0) return false;
+      if (joint_limits_ && j.margin_rad < 0) return false;
     }
     checker_.SetBodyPoses(X);
     for (int k = 0; k < static_cast<int>(checker_.pairs().size()); ++k) {
@@ -40,6 +41,7 @@ class PointwiseOracle {
  private:
   const RobotModel& model_;
   WorkingMode mode_;
+  bool joint_limits_;
   InterferenceChecker checker_;
 };
 

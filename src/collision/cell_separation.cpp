@@ -1,0 +1,91 @@
+// The support gap of a pair over a cell of poses (cell_separation.h).
+#include "collision/cell_separation.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+#include "collision/convex_separation.h"
+
+namespace swz::collision {
+namespace {
+
+using kinematics::Affine;
+using kinematics::AffinePose;
+using kinematics::Vec3;
+
+/// m . u for forms m and an exact u: each coefficient a sum of three products, whose rounding is below
+/// 3 DBL_EPSILON times the sum of their magnitudes (Higham's gamma_3 is 1.5 DBL_EPSILON: a twofold
+/// margin), plus DBL_MIN per product for underflow; m's errors scale by |u_j|.
+Affine DotExact(const Vec3& m, const Eigen::Vector3d& u) {
+  Affine z;
+  double magnitude = 0, err = 0;
+  for (int j = 0; j < 3; ++j) {
+    const double uj = u[j];
+    z.c += m[j].c * uj, z.a += m[j].a * uj, z.b += m[j].b * uj, z.h += m[j].h * uj;
+    magnitude +=
+        std::abs(m[j].c * uj) + std::abs(m[j].a * uj) + std::abs(m[j].b * uj) + std::abs(m[j].h * uj);
+    err += kinematics::Times(std::abs(uj), m[j].err);
+  }
+  z.err = kinematics::SumUp(err + 3 * DBL_EPSILON * magnitude + 12 * DBL_MIN);
+  return z;
+}
+
+/// R^T n: the direction in the body frame, as forms.
+Vec3 InBody(const AffinePose& X, const Eigen::Vector3d& n) {
+  Vec3 m;
+  for (int j = 0; j < 3; ++j) m[j] = X.R[0][j] * n.x() + X.R[1][j] * n.y() + X.R[2][j] * n.z();
+  return m;
+}
+
+/// Of `points`, the form m.u of the point largest at the centre (sign +1) or smallest (-1), and an upper
+/// bound on sign (m.u - m.u*) over the cell for every point u.
+struct Extreme {
+  Affine value;
+  double excess = 0;
+};
+Extreme ExtremeOf(const Vec3& m, const std::vector<Eigen::Vector3d>& points, double sign) {
+  size_t best = 0;
+  double best_value = -HUGE_VAL;
+  thread_local std::vector<Affine> forms;  // scratch, reused
+  forms.resize(points.size());
+  for (size_t v = 0; v < points.size(); ++v) {
+    forms[v] = DotExact(m, points[v]);
+    if (sign * forms[v].c > best_value) best_value = sign * forms[v].c, best = v;
+  }
+  Extreme e;
+  e.value = forms[best];
+  for (size_t v = 0; v < points.size(); ++v) {
+    if (v == best) continue;
+    const Affine difference = (forms[v] - e.value) * sign;
+    e.excess = std::max(e.excess, difference.Range().hi);
+  }
+  return e;
+}
+
+/// The largest |coordinate| a pose's points reach (m), for the rounding allowance.
+double Scale(const AffinePose& X, const std::vector<Eigen::Vector3d>& points) {
+  double reach = 0;
+  for (const Eigen::Vector3d& u : points) reach = std::max(reach, u.cwiseAbs().maxCoeff());
+  double origin = 0;
+  for (const Affine& p : X.p) origin = std::max(origin, p.Range().Mag());
+  return origin + 3 * reach;
+}
+
+}  // namespace
+
+double CellSupportGap(const AffinePose& X_B_a, const std::vector<Eigen::Vector3d>& points_a_Body,
+                      const AffinePose& X_B_b, const std::vector<Eigen::Vector3d>& points_b_Body,
+                      const Eigen::Vector3d& direction_B) {
+  const double length = direction_B.norm();
+  if (!(length > 0) || !std::isfinite(length)) return -HUGE_VAL;
+  const Eigen::Vector3d n_B = direction_B / length;  // unit but for rounding
+  const Extreme a = ExtremeOf(InBody(X_B_a, n_B), points_a_Body, 1.0);
+  const Extreme b = ExtremeOf(InBody(X_B_b, n_B), points_b_Body, -1.0);
+  const Affine gap = (b.value + kinematics::Dot(n_B, X_B_b.p)) - (a.value + kinematics::Dot(n_B, X_B_a.p));
+  const double scale_m = Scale(X_B_a, points_a_Body) + Scale(X_B_b, points_b_Body);
+  return kinematics::Down(kinematics::Down(gap.Range().lo - kinematics::SumUp(a.excess + b.excess)) -
+                          RoundingAllowance_m(scale_m));
+}
+
+}  // namespace swz::collision
