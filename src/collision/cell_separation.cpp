@@ -31,6 +31,19 @@ Affine DotExact(const Vec3& m, const Eigen::Vector3d& u) {
   return z;
 }
 
+/// m . (u - u0) for forms m and exact u, u0: m . d for d = u - u0 rounded, plus m's magnitude times d's
+/// rounding (below RoundingError of each coordinate). The same m's error then scales with |u - u0| only,
+/// not with |u| + |u0| as for the difference of m . u and m . u0: the two share m.
+Affine DotDifference(const Vec3& m, const Eigen::Vector3d& u, const Eigen::Vector3d& u0) {
+  const Eigen::Vector3d d = u - u0;
+  Affine z = DotExact(m, d);
+  double rounding = 0;
+  for (int j = 0; j < 3; ++j)
+    rounding += kinematics::Times(m[j].Range().Mag(), kinematics::RoundingError(d[j]));
+  z.err = kinematics::SumUp(z.err + rounding);
+  return z;
+}
+
 /// R^T n: the direction in the body frame, as forms.
 Vec3 InBody(const AffinePose& X, const Eigen::Vector3d& n) {
   Vec3 m;
@@ -45,19 +58,19 @@ struct Extreme {
   double excess = 0;
 };
 Extreme ExtremeOf(const Vec3& m, const std::vector<Eigen::Vector3d>& points, double sign) {
+  // The extreme point at the centre: by m's centre values (any choice is sound; this one is tight).
   size_t best = 0;
   double best_value = -HUGE_VAL;
-  thread_local std::vector<Affine> forms;  // scratch, reused
-  forms.resize(points.size());
   for (size_t v = 0; v < points.size(); ++v) {
-    forms[v] = DotExact(m, points[v]);
-    if (sign * forms[v].c > best_value) best_value = sign * forms[v].c, best = v;
+    const Eigen::Vector3d& u = points[v];
+    const double value = sign * (m[0].c * u.x() + m[1].c * u.y() + m[2].c * u.z());
+    if (value > best_value) best_value = value, best = v;
   }
   Extreme e;
-  e.value = forms[best];
+  e.value = DotExact(m, points[best]);
   for (size_t v = 0; v < points.size(); ++v) {
     if (v == best) continue;
-    const Affine difference = (forms[v] - e.value) * sign;
+    const Affine difference = DotDifference(m, points[v], points[best]) * sign;
     e.excess = std::max(e.excess, difference.Range().hi);
   }
   return e;

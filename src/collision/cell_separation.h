@@ -6,9 +6,10 @@
 // points placed by their bodies' poses) bounds dist(A, B) from below for any unit n (convex_separation.h).
 // With x_v = R_a u_v + p_a (u_v a's points in its body frame) and m_a = R_a^T n, n.x_v = m_a.u_v + n.p_a.
 // Let v* be the point of a largest at the cell's centre; then max_v n.x_v <= n.x_v* + max_v
-// sup (m_a.u_v - m_a.u_v*), each difference a form (its linear parts cancel where the points are
-// close), and the same for b at its lowest point w*. So, over the whole cell,
-//     gap(n) >= inf (n.y_w* - n.x_v*) - max_v sup (m_a.u_v - m_a.u_v*) - max_w sup (m_b.u_w* - m_b.u_w),
+// sup m_a.(u_v - u_v*), each a form of m_a and the difference of the two points (so that m_a's linear
+// parts and error scale with |u_v - u_v*|, small for points close to the extreme one), and the same for
+// b at its lowest point w*. So, over the whole cell,
+//     gap(n) >= inf (n.y_w* - n.x_v*) - max_v sup m_a.(u_v - u_v*) - max_w sup m_b.(u_w* - u_w),
 // every term from forms that contain their quantity at every pose (interval.h's contract). The body-frame
 // points are the caller's doubles (u_v = X_BodyShape v rounded); their rounding, and n's distance from
 // unit length, are below RoundingAllowance_m of the pair's scale, subtracted once.

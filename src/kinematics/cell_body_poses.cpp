@@ -46,26 +46,15 @@ AffinePose ConstantTimes(const Eigen::Isometry3d& X, const AffinePose& Y) {
   return Z;
 }
 
-/// X Y for poses over the same cell: R = R_X R_Y, p = R_X p_Y + p_X.
-AffinePose Compose(const AffinePose& X, const AffinePose& Y) {
-  AffinePose Z;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      Z.R[i][j] = X.R[i][0] * Y.R[0][j] + X.R[i][1] * Y.R[1][j] + X.R[i][2] * Y.R[2][j];
-    }
-    Z.p[i] = X.R[i][0] * Y.p[0] + X.R[i][1] * Y.p[1] + X.R[i][2] * Y.p[2] + X.p[i];
-  }
-  return Z;
-}
-
-/// cos and sin of k (x - x0) from those of x, for k = +-1 and an exact x0.
-void Shifted(const Affine& cos_x, const Affine& sin_x, double x0, double k, Affine* cos_q, Affine* sin_q) {
-  if (x0 == 0) {
+/// cos and sin of k (x - x0) from those of x, for k = +-1 and x0 in an interval (a point: exact).
+void Shifted(const Affine& cos_x, const Affine& sin_x, const Interval& x0, double k, Affine* cos_q,
+             Affine* sin_q) {
+  if (x0.lo == 0 && x0.hi == 0) {
     *cos_q = cos_x;
     *sin_q = sin_x * k;
     return;
   }
-  const Affine c0 = Affine::Of(Cos(Interval(x0))), s0 = Affine::Of(Sin(Interval(x0)));
+  const Affine c0 = Affine::Of(Cos(x0)), s0 = Affine::Of(Sin(x0));
   *cos_q = cos_x * c0 + sin_x * s0;
   *sin_q = (sin_x * c0 - cos_x * s0) * k;
 }
@@ -123,7 +112,7 @@ const AffinePose* CellBodyPoses::Body(int body) {
 void CellBodyPoses::MakeLeg(int i) {
   const LegModel& leg = model_.legs[i];
   const CellKnee knee = KneeOverCell(model_, legs_, i, mode_[i]);
-  Affine cos_q, sin_q;
+  Affine cos_q, sin_q;  // of q_a
   Shifted(knee.cos_theta, knee.sin_theta, leg.theta_at_zero_rad, leg.theta_sign, &cos_q, &sin_q);
   const int active = static_cast<int>(ActiveBody(i)), passive = static_cast<int>(PassiveBody(i));
   X_B_Body_[active] = ConstantTimes(leg.active.X_ParentJoint, Rotation(leg.active.axis_J, cos_q, sin_q));
@@ -132,9 +121,50 @@ void CellBodyPoses::MakeLeg(int i) {
   const Affine cos_phi = knee.v_r * inv_r, sin_phi = knee.v_z * inv_r;
   const Affine cos_rel = cos_phi * knee.cos_theta + sin_phi * knee.sin_theta;
   const Affine sin_rel = sin_phi * knee.cos_theta - cos_phi * knee.sin_theta;
-  Shifted(cos_rel, sin_rel, leg.phi_rel_at_zero_rad, leg.phi_rel_sign, &cos_q, &sin_q);
-  X_B_Body_[passive] = Compose(X_B_Body_[active], ConstantTimes(leg.passive.X_ParentJoint,
-                                                                Rotation(leg.passive.axis_J, cos_q, sin_q)));
+  // The passive body: R_PJa Rot(a_a, q_a) R_PJp Rot(a_p, q_p) = M Rot(b, q_a) Rot(a_p, q_p) with
+  // M = R_PJa R_PJp and b = R_PJp^T a_a, parallel to a_p (sigma = +-1) to the loader's tolerance: so
+  // M Rot(a_p, q_p + sigma q_a) but for Rot(b, q_a) - Rot(sigma a_p, q_a), whose entries are at most
+  // 5 |b - sigma a_p| (Rodrigues: |sin| |b - c| + |1 - cos| |b b^T - c c^T|), so at most 15 |b - sigma a_p|
+  // for every entry of the product (its Frobenius norm, the other factors orthogonal); 1e-13 more covers
+  // the doubles' rounding (b, and M's, R's orthogonality). The angle q_p + sigma q_a is
+  // phi_rel_sign (phi - theta - phi_rel at zero) + sigma theta_sign (theta - theta at zero): where the
+  // signs agree theta cancels, and it is phi_rel_sign (phi - phi_rel at zero - theta at zero), from phi's
+  // own forms. One rotation of that angle instead of a product of two turning matrices: a far smaller
+  // remainder.
+  const Eigen::Vector3d& a_p = leg.passive.axis_J;
+  const Eigen::Vector3d b = leg.passive.X_ParentJoint.linear().transpose() * leg.active.axis_J;
+  const double sigma = b.dot(a_p) >= 0 ? 1.0 : -1.0;
+  const double tilt_error = SumUp(15 * (b - sigma * a_p).norm() + 1e-13);
+  Affine cos_sum, sin_sum;
+  if (sigma * leg.theta_sign == leg.phi_rel_sign) {
+    Shifted(cos_phi, sin_phi, Interval(leg.phi_rel_at_zero_rad) + Interval(leg.theta_at_zero_rad),
+            leg.phi_rel_sign, &cos_sum, &sin_sum);
+  } else {
+    Affine cos_p, sin_p;
+    Shifted(cos_rel, sin_rel, leg.phi_rel_at_zero_rad, leg.phi_rel_sign, &cos_p, &sin_p);
+    cos_sum = cos_p * cos_q - sin_p * sin_q * sigma;
+    sin_sum = sin_p * cos_q + cos_p * sin_q * sigma;
+  }
+  const Eigen::Matrix3d &R_a = leg.active.X_ParentJoint.linear(), &R_p = leg.passive.X_ParentJoint.linear();
+  const AffinePose turn = Rotation(a_p, cos_sum, sin_sum);
+  AffinePose& X = X_B_Body_[passive];
+  const AffinePose& A = X_B_Body_[active];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      Affine entry = tilt_error == 0 ? Affine(0.0) : Affine::Of(Interval(-tilt_error, tilt_error));
+      for (int k = 0; k < 3; ++k) {
+        // M(r, k) enclosed: a sum of three products of doubles.
+        const Interval m = Interval(R_a(r, 0)) * Interval(R_p(0, k)) +
+                           Interval(R_a(r, 1)) * Interval(R_p(1, k)) +
+                           Interval(R_a(r, 2)) * Interval(R_p(2, k));
+        entry = entry + turn.R[k][c] * m;
+      }
+      X.R[r][c] = entry;
+    }
+    // The passive joint's origin, fixed in the active body.
+    const Eigen::Vector3d& t = leg.passive.X_ParentJoint.translation();
+    X.p[r] = A.R[r][0] * t.x() + A.R[r][1] * t.y() + A.R[r][2] * t.z() + A.p[r];
+  }
   made_[active] = made_[passive] = true;
 }
 

@@ -29,22 +29,31 @@ namespace {
                                        << " outside [" << x.lo << ", " << x.hi << "]";
 }
 
-/// The default robot with every revolute joint frame turned by Q (and its axis by Q^T, so the axis in
-/// the parent frame is unchanged): no axis along a coordinate axis. Leg 1's active axis and leg 2's
-/// passive axis are also reversed, with their joint's sign (the same motion, q counted the other way).
+/// The default robot with every revolute joint's frame turned by Q (its axis by Q^T, and what is fixed in
+/// its body turned back, so the robot moves as before with each body frame turned by Q): no axis along a
+/// coordinate axis. Leg 1's active axis and leg 2's passive axis are also reversed, with their joint's
+/// sign (the same motion, q counted the other way); leg 3's passive sign alone is reversed (not a
+/// consistent robot, but a pose BodyPoses computes all the same: the passive angle's general path), and
+/// leg 1's axes are parallel only to 1e-7 rad.
 RobotModel TurnedJointFrames() {
   RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
-  const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Eigen::Isometry3d Q = Eigen::Isometry3d::Identity();
+  Q.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   for (LegModel& leg : model.legs) {
-    for (RevoluteJointModel* joint : {&leg.active, &leg.passive}) {
-      joint->X_ParentJoint.linear() = joint->X_ParentJoint.linear() * Q;
-      joint->axis_J = Q.transpose() * joint->axis_J;
-    }
+    leg.active.X_ParentJoint = leg.active.X_ParentJoint * Q;
+    leg.active.axis_J = Q.linear().transpose() * leg.active.axis_J;
+    leg.passive.X_ParentJoint = Q.inverse() * leg.passive.X_ParentJoint * Q;
+    leg.passive.axis_J = Q.linear().transpose() * leg.passive.axis_J;
+    leg.X_PassiveBall = Q.inverse() * leg.X_PassiveBall;
   }
   model.legs[0].active.axis_J *= -1;
   model.legs[0].theta_sign *= -1;
   model.legs[1].passive.axis_J *= -1;
   model.legs[1].phi_rel_sign *= -1;
+  model.legs[2].phi_rel_sign *= -1;
+  // Leg 1's axes parallel only to 1e-7 rad (the loader accepts 1e-6): the passive angle's tilt allowance.
+  const Eigen::Vector3d a = model.legs[0].passive.axis_J, across = a.unitOrthogonal();
+  model.legs[0].passive.axis_J = Eigen::AngleAxisd(1e-7, across) * a;
   return model;
 }
 
@@ -107,8 +116,8 @@ TEST(CellBodyPoses, ContainEveryBodyPoseAtSampledPosesOfRandomAndDegenerateCells
   RecordProperty("poses", counts.poses);
 }
 
-TEST(CellBodyPoses, SmallCellsHaveTightPoses) {
-  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+/// Every body's forms over small cells of `model` are within ten times the cell's size.
+void CheckTight(const RobotModel& model) {
   for (const double size : {1e-3, 1e-6}) {
     const double t = DegToRad(10), w = 0.7;
     CellBodyPoses poses(model, {Branch::kOut, Branch::kIn, Branch::kOut},
@@ -122,6 +131,13 @@ TEST(CellBodyPoses, SmallCellsHaveTightPoses) {
         EXPECT_LT(X->p[i].Radius(), 10 * size) << b;
       }
     }
+  }
+}
+
+TEST(CellBodyPoses, SmallCellsHaveTightPoses) {
+  for (const RobotModel& model :
+       {LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf")), TurnedJointFrames()}) {
+    CheckTight(model);
   }
 }
 
