@@ -1,5 +1,6 @@
 // Pairs proven free over a whole cell of poses (private header of the swz library): the fallback of
-// PoseEvaluator::PairsFreeOnDisk for the cells of the slice cover and the heave proofs (cell_proof.h).
+// PoseEvaluator::PairsFreeOnDisk for the cells proven whole (cell_proof.h) by the slice cover, the
+// boundary's sectors and the heave proofs.
 // Near a pair that comes close without touching (a passive link passing a motor, an active bar passing
 // its own socket housing), one pose's clearance over the bodies' speed bounds proves only a small disk,
 // so the cover would cut many small cells along it; the pair's support gap along the centre's nearest
