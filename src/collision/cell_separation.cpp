@@ -51,22 +51,24 @@ Vec3 InBody(const AffinePose& X, const Eigen::Vector3d& n) {
   return m;
 }
 
-/// Of `points`, the form m.u of the point largest at the centre (sign +1) or smallest (-1), and an upper
-/// bound on sign (m.u - m.u*) over the cell for every point u.
+/// Of `points`, the form m.u of the point largest at the centre (sign +1) or smallest (-1), an upper
+/// bound on sign (m.u - m.u*) over the cell for every point u, and the points' largest |coordinate| (m).
 struct Extreme {
   Affine value;
   double excess = 0;
+  double reach_m = 0;
 };
 Extreme ExtremeOf(const Vec3& m, const std::vector<Eigen::Vector3d>& points, double sign) {
   // The extreme point at the centre: by m's centre values (any choice is sound; this one is tight).
+  Extreme e;
   size_t best = 0;
   double best_value = -HUGE_VAL;
   for (size_t v = 0; v < points.size(); ++v) {
     const Eigen::Vector3d& u = points[v];
     const double value = sign * (m[0].c * u.x() + m[1].c * u.y() + m[2].c * u.z());
     if (value > best_value) best_value = value, best = v;
+    e.reach_m = std::max(e.reach_m, u.cwiseAbs().maxCoeff());
   }
-  Extreme e;
   e.value = DotExact(m, points[best]);
   for (size_t v = 0; v < points.size(); ++v) {
     if (v == best) continue;
@@ -76,13 +78,12 @@ Extreme ExtremeOf(const Vec3& m, const std::vector<Eigen::Vector3d>& points, dou
   return e;
 }
 
-/// The largest |coordinate| a pose's points reach (m), for the rounding allowance.
-double Scale(const AffinePose& X, const std::vector<Eigen::Vector3d>& points) {
-  double reach = 0;
-  for (const Eigen::Vector3d& u : points) reach = std::max(reach, u.cwiseAbs().maxCoeff());
+/// The largest |coordinate| (m) that the points of a body at X reach in B, whose own coordinates reach
+/// `reach_m`: for the rounding allowance.
+double Scale(const AffinePose& X, double reach_m) {
   double origin = 0;
   for (const Affine& p : X.p) origin = std::max(origin, p.Range().Mag());
-  return origin + 3 * reach;
+  return origin + 3 * reach_m;
 }
 
 }  // namespace
@@ -96,7 +97,7 @@ double CellSupportGap(const AffinePose& X_B_a, const std::vector<Eigen::Vector3d
   const Extreme a = ExtremeOf(InBody(X_B_a, n_B), points_a_Body, 1.0);
   const Extreme b = ExtremeOf(InBody(X_B_b, n_B), points_b_Body, -1.0);
   const Affine gap = (b.value + kinematics::Dot(n_B, X_B_b.p)) - (a.value + kinematics::Dot(n_B, X_B_a.p));
-  const double scale_m = Scale(X_B_a, points_a_Body) + Scale(X_B_b, points_b_Body);
+  const double scale_m = Scale(X_B_a, a.reach_m) + Scale(X_B_b, b.reach_m);
   return kinematics::Down(kinematics::Down(gap.Range().lo - kinematics::SumUp(a.excess + b.excess)) -
                           RoundingAllowance_m(scale_m));
 }

@@ -61,18 +61,22 @@ void Shifted(const Affine& cos_x, const Affine& sin_x, const Interval& x0, doubl
 
 }  // namespace
 
-CellBodyPoses::CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const PoseCell& cell)
-    : model_(model), mode_(mode), cell_(cell) {}
+namespace {
 
-CellBodyPoses::CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const CellLegs& legs)
-    : model_(model), mode_(mode), legs_(legs), legs_made_(true) {
-  valid_ = legs_.cos_sum.Range().lo > 0 && LegsReach();
+CellLegs LegsOf(const RobotModel& model, const PoseCell& cell) {
+  CellLegs legs;
+  LegsOverCell(model, cell, &legs);  // where it fails, cos_sum is not positive: no poses (below)
+  return legs;
 }
 
-bool CellBodyPoses::MakeLegs() {
-  legs_made_ = true;
-  valid_ = LegsOverCell(model_, cell_, &legs_) && LegsReach();
-  return valid_;
+}  // namespace
+
+CellBodyPoses::CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const PoseCell& cell)
+    : CellBodyPoses(model, mode, LegsOf(model, cell)) {}
+
+CellBodyPoses::CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const CellLegs& legs)
+    : model_(model), mode_(mode), legs_(legs) {
+  valid_ = legs_.cos_sum.Range().lo > 0 && LegsReach();
 }
 
 bool CellBodyPoses::LegsReach() const {
@@ -86,7 +90,6 @@ bool CellBodyPoses::LegsReach() const {
 }
 
 const AffinePose* CellBodyPoses::Body(int body) {
-  if (!legs_made_) MakeLegs();
   if (!valid_) return nullptr;
   if (made_[body]) return &X_B_Body_[body];
   AffinePose& X = X_B_Body_[body];
@@ -116,11 +119,9 @@ void CellBodyPoses::MakeLeg(int i) {
   Shifted(knee.cos_theta, knee.sin_theta, leg.theta_at_zero_rad, leg.theta_sign, &cos_q, &sin_q);
   const int active = static_cast<int>(ActiveBody(i)), passive = static_cast<int>(PassiveBody(i));
   X_B_Body_[active] = ConstantTimes(leg.active.X_ParentJoint, Rotation(leg.active.axis_J, cos_q, sin_q));
-  // phi - theta from phi (the passive link's direction v / r) and theta.
+  // phi, the passive link's direction v / r.
   const Affine inv_r = Affine::Of(Interval(1.0) / Interval(model_.passive_length_m));
   const Affine cos_phi = knee.v_r * inv_r, sin_phi = knee.v_z * inv_r;
-  const Affine cos_rel = cos_phi * knee.cos_theta + sin_phi * knee.sin_theta;
-  const Affine sin_rel = sin_phi * knee.cos_theta - cos_phi * knee.sin_theta;
   // The passive body: R_PJa Rot(a_a, q_a) R_PJp Rot(a_p, q_p) = M Rot(b, q_a) Rot(a_p, q_p) with
   // M = R_PJa R_PJp and b = R_PJp^T a_a, parallel to a_p (sigma = +-1) to the loader's tolerance: so
   // M Rot(a_p, q_p + sigma q_a) but for Rot(b, q_a) - Rot(sigma a_p, q_a), whose entries are at most
@@ -140,6 +141,8 @@ void CellBodyPoses::MakeLeg(int i) {
     Shifted(cos_phi, sin_phi, Interval(leg.phi_rel_at_zero_rad) + Interval(leg.theta_at_zero_rad),
             leg.phi_rel_sign, &cos_sum, &sin_sum);
   } else {
+    const Affine cos_rel = cos_phi * knee.cos_theta + sin_phi * knee.sin_theta;
+    const Affine sin_rel = sin_phi * knee.cos_theta - cos_phi * knee.sin_theta;
     Affine cos_p, sin_p;
     Shifted(cos_rel, sin_rel, leg.phi_rel_at_zero_rad, leg.phi_rel_sign, &cos_p, &sin_p);
     cos_sum = cos_p * cos_q - sin_p * sin_q * sigma;

@@ -29,22 +29,20 @@ struct AffinePose {
   Vec3 p;  ///< m.
 };
 
-/// X_B_Body over one cell on one working mode, each body's made on first use (nothing before): each entry's
-/// form contains BodyPoses' value (in real arithmetic) at every pose of the cell.
+/// X_B_Body over one cell on one working mode, each body's made on first use: each entry's form contains
+/// BodyPoses' value (in real arithmetic) at every pose of the cell.
 class CellBodyPoses {
  public:
   /// `model` must outlive this.
   CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const PoseCell& cell);
-  /// With the platform's and legs' forms over the cell already computed (CellProver::Prove's).
+  /// With the platform's and legs' forms over the cell already computed (LegsOverCell's, or
+  /// CellProver::Prove's).
   CellBodyPoses(const RobotModel& model, const WorkingMode& mode, const CellLegs& legs);
   /// The pose of `body` (a BodyId's value) over the cell; null when S1 is not proven over the cell (gamma
   /// or some knee may not exist there).
   const AffinePose* Body(int body);
 
  private:
-  /// The platform and the legs' distances (on the first Body call, unless given); whether S1 holds over
-  /// the cell.
-  bool MakeLegs();
   /// Whether every leg's d^2 lies strictly inside the reach over the cell (S1, gamma being defined).
   bool LegsReach() const;
   /// Leg i's active and passive bodies.
@@ -52,9 +50,8 @@ class CellBodyPoses {
 
   const RobotModel& model_;
   WorkingMode mode_;
-  PoseCell cell_;
   CellLegs legs_;
-  bool legs_made_ = false, valid_ = false;
+  bool valid_ = false;  ///< S1 holds over the cell: the poses exist.
   std::array<bool, kNumBodies> made_{};
   std::array<AffinePose, kNumBodies> X_B_Body_{};
 };
