@@ -21,8 +21,10 @@ struct RunOptions {
   /// Called from the worker threads, serialised, after each finished slice: (done, total), counting the
   /// slices in `finished`.
   std::function<void(int, int)> progress;
-  /// Called from the worker threads, serialised, after each slice computed by this call: (grid index,
-  /// result). Not called for the slices in `finished`.
+  /// Called from the worker threads after each slice computed by this call, before it counts as done
+  /// (and before its progress call): (grid index, result). Not called for the slices in `finished`.
+  /// Calls from different threads may run at the same time: the callee serialises what they share (a
+  /// file, say), so that its slow part (encoding a slice) need not hold up the other threads.
   std::function<void(size_t, const SliceResult&)> on_slice;
   /// When set and true, workers take no new slice (the one in progress is finished): the run stops early
   /// with RunResult::complete false. Safe to set from a signal handler (lock-free atomic).

@@ -71,6 +71,7 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
     result.slices[k] = slice;
     result.done[k] = true;
   }
+  const std::vector<bool> finished = result.done;  // read-only while the workers run
   std::vector<bool> wanted(grid.size(), options.only_indices.empty());
   for (const size_t k : options.only_indices) {
     if (k >= grid.size()) throw InputError("slice " + std::to_string(k) + " is off the heave grid");
@@ -83,7 +84,7 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   std::vector<size_t> todo;  // first slices of the blocks to compute
   for (size_t k0 = 0; k0 < grid.size(); k0 += block) {
     for (size_t k = k0; k < std::min(grid.size(), k0 + block); ++k) {
-      if (wanted[k] && !result.done[k]) {
+      if (wanted[k] && !finished[k]) {
         todo.push_back(k0);
         break;
       }
@@ -115,16 +116,20 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
                         options.slice);
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
+        if (options.on_slice) {
+          for (size_t k = k0; k < k1; ++k) {
+            if (!finished[k]) options.on_slice(k, slices[k - k0]);
+          }
+        }
         std::lock_guard<std::mutex> lock(progress_mutex);
         const double per_slice_s = seconds / static_cast<double>(k1 - k0);
         for (size_t k = k0; k < k1; ++k) {
-          if (result.done[k]) continue;  // finished before: kept as it is
+          if (finished[k]) continue;  // finished before: kept as it is
           result.slices[k] = std::move(slices[k - k0]);
           result.done[k] = true;
           result.slice_time_s += per_slice_s;
           ++result.computed;
           ++done;
-          if (options.on_slice) options.on_slice(k, result.slices[k]);
           if (options.progress) options.progress(done, static_cast<int>(grid.size()));
         }
       },

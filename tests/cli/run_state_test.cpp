@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -64,7 +65,10 @@ std::string Resigned(const std::string& line, const std::string& run_id = kRunId
 }
 
 bool SameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
+  std::uint64_t bits_a = 0, bits_b = 0;
+  std::memcpy(&bits_a, &a, sizeof a);
+  std::memcpy(&bits_b, &b, sizeof b);
+  return bits_a == bits_b;
 }
 
 TEST(RunState, ASliceReadsBackBitForBit) {
@@ -101,7 +105,11 @@ std::string Edited(const std::string& from, const std::string& to) {
 
 TEST(RunState, RefusesALineWhoseChecksumDoesNotVerify) {
   const std::string good = SliceStateLine(7, Awkward(), kRunId);
-  EXPECT_EQ(Resigned(good), good);  // the test's resigning is the writer's checksum
+  // The test's resigning is the writer's checksum (the writer puts "check" last; the members' order
+  // does not matter to a JSON object).
+  EXPECT_EQ(nlohmann::json::parse(Resigned(good)), nlohmann::json::parse(good));
+  EXPECT_EQ(good.substr(good.size() - 27),
+            "\"check\":\"" + nlohmann::json::parse(good)["check"].get<std::string>() + "\"}");
   // A value that parses, changed by an editor or a flipped bit: refused, also as the last line.
   const std::string edited =
       Edited("\"s2_at_centre\":-0.3358792899398809", "\"s2_at_centre\":-0.3358792899398808");

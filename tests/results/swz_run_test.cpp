@@ -45,7 +45,7 @@ TEST(RunStopAndResume, FinishedSlicesAreKeptAsGivenAndTheRestEqualsAFullRun) {
   SliceResult marked = full.slices[4];
   marked.s1_rays = -7;
   options.finished = {{4, marked}, {11, full.slices[11]}};
-  int callbacks = 0;
+  std::atomic<int> callbacks{0};  // the calls may overlap (RunOptions::on_slice)
   options.on_slice = [&callbacks](size_t index, const SliceResult&) {
     EXPECT_NE(index, 4u);
     EXPECT_NE(index, 11u);
@@ -54,7 +54,7 @@ TEST(RunStopAndResume, FinishedSlicesAreKeptAsGivenAndTheRestEqualsAFullRun) {
   const RunResult resumed = RunSafeWorkingZone(model, options);
   ASSERT_TRUE(resumed.complete);
   EXPECT_EQ(resumed.computed, 17);
-  EXPECT_EQ(callbacks, 17);
+  EXPECT_EQ(callbacks.load(), 17);
   EXPECT_EQ(resumed.slices[4].s1_rays, -7);
   for (size_t k = 0; k < full.slices.size(); ++k) {
     if (k == 4) continue;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "swz/error.h"
 
@@ -14,21 +15,32 @@ std::string CompactJson(const nlohmann::json& j) {
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-std::string Check(const nlohmann::json& record, const std::string& identity) {
-  return Fnv1a64Hex(identity + "\n" + CompactJson(record));
+/// 64-bit FNV-1a of `bytes`, continued from `h`.
+std::uint64_t Fnv1a64(std::uint64_t h, const std::string& bytes) {
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+
+std::string Hex(std::uint64_t h) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+/// The check of a record whose compact JSON (without "check") is `body`.
+std::string CheckOfBody(const std::string& identity, const std::string& body) {
+  return Hex(Fnv1a64(Fnv1a64(Fnv1a64(kFnvOffsetBasis, identity), "\n"), body));
 }
 
 }  // namespace
 
 std::string Fnv1a64Hex(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return Hex(Fnv1a64(kFnvOffsetBasis, bytes));
 }
 
 std::string FileFingerprint(const std::string& path) {
@@ -41,10 +53,15 @@ std::string FileFingerprint(const std::string& path) {
 }
 
 std::string SignedJsonLine(nlohmann::json record, const std::string& identity) {
+  if (!record.is_object()) throw std::invalid_argument("SignedJsonLine: the record is no JSON object");
   record.erase("check");
-  const std::string check = Check(record, identity);
-  record["check"] = check;
-  return CompactJson(record);
+  // One dump: the check goes last, after the content it signs.
+  std::string line = CompactJson(record);
+  const std::string check = CheckOfBody(identity, line);
+  line.pop_back();  // the closing brace
+  if (!record.empty()) line += ',';
+  line += "\"check\":\"" + check + "\"}";
+  return line;
 }
 
 LineCheck VerifyAndStripCheck(nlohmann::json* record, const std::string& identity) {
@@ -53,7 +70,7 @@ LineCheck VerifyAndStripCheck(nlohmann::json* record, const std::string& identit
   if (check == record->end() || !check->is_string()) return LineCheck::kMissing;
   const std::string stored = check->get<std::string>();
   record->erase("check");
-  return stored == Check(*record, identity) ? LineCheck::kVerified : LineCheck::kMismatch;
+  return stored == CheckOfBody(identity, CompactJson(*record)) ? LineCheck::kVerified : LineCheck::kMismatch;
 }
 
 }  // namespace swz::cli

@@ -15,9 +15,10 @@ std::string Fnv1a64Hex(const std::string& bytes);
 /// Fnv1a64Hex of the file's contents; "" for an empty path. @throws InputError when it cannot be read.
 std::string FileFingerprint(const std::string& path);
 
-/// `record` (a JSON object) as one line of JSON, no newline, with "check" added:
+/// `record` (a JSON object) as one line of JSON, no newline, with "check" added as its last member:
 /// Fnv1a64Hex(identity + "\n" + the compact JSON of `record` without "check"). JSON objects dump with
-/// sorted keys and doubles in their shortest round-trip form, so a line read back re-dumps identically.
+/// sorted keys and doubles in their shortest round-trip form, so a line read back and stripped of its
+/// check re-dumps to the text that was signed. @throws std::invalid_argument when `record` is no object.
 std::string SignedJsonLine(nlohmann::json record, const std::string& identity);
 
 enum class LineCheck { kVerified, kMissing, kMismatch };

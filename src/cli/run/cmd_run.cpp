@@ -4,6 +4,7 @@
 #include <csignal>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -409,7 +410,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
   StopSignals signals;
   options.stop = &signals.flag();
-  int computed = 0;
+  std::atomic<int> computed{0};
   options.on_slice = [&](size_t index, const SliceResult& slice) {
     checkpoint.Append(index, slice);
     if (args.stop_after_slices > 0 && ++computed >= args.stop_after_slices) signals.Request(SIGINT);

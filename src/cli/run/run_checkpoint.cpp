@@ -41,7 +41,9 @@ RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resum
 }
 
 void RunCheckpoint::Append(size_t index, const SliceResult& slice) {
-  state_ << SliceStateLine(index, slice, run_id_) << '\n';
+  const std::string line = SliceStateLine(index, slice, run_id_) + '\n';
+  const std::lock_guard<std::mutex> lock(state_mutex_);
+  state_ << line;
   state_.flush();
   if (!state_) throw InputError(state_path_ + ": write failed (disk full?)");
 }

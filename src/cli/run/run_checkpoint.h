@@ -8,6 +8,7 @@
 
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ class RunCheckpoint {
   RunCheckpoint(const std::string& dir, const nlohmann::json& resume, size_t total_slices,
                 const std::map<size_t, SliceResult>& finished, const std::vector<std::string>& stale);
 
-  /// Appends one finished slice and flushes. Callers serialise (RunOptions::on_slice is).
+  /// Appends one finished slice and flushes. Safe to call from several threads at once (as
+  /// RunOptions::on_slice is): the line is made before the file is locked.
   void Append(size_t index, const SliceResult& slice);
   /// After a stop: DIR/slices.partial.csv (the done slices) and summary.json with the count done.
   /// Returns the partial table's path.
@@ -38,6 +40,7 @@ class RunCheckpoint {
   std::string dir_, state_path_, table_path_, summary_path_;
   std::string run_id_;  ///< RunIdentity(resume): what each state line's checksum covers.
   nlohmann::json summary_;
+  std::mutex state_mutex_;  ///< Guards state_.
   std::ofstream state_;
 };
 

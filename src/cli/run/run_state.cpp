@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "io/input_limits.h"
 #include "swz/error.h"
@@ -25,11 +26,18 @@ json PoseJson(const PlatformPose& x) {
   return json::array({x.alpha_rad, x.beta_rad, x.z_m});
 }
 
+// The records are built member by member: a braced initializer list copies every value (a slice record
+// is written for every slice of a run, so that cost shows).
 json RadiusJson(const SliceRadius& r) {
-  return {{"radius_rad", r.radius_rad},       {"upper_rad", r.upper_rad},
-          {"direction_rad", r.direction_rad}, {"pose", PoseJson(r.limiting_pose)},
-          {"limit", LimitKindName(r.limit)},  {"leg", r.limiting_leg},
-          {"element", r.limiting_element}};
+  json j;
+  j["radius_rad"] = r.radius_rad;
+  j["upper_rad"] = r.upper_rad;
+  j["direction_rad"] = r.direction_rad;
+  j["pose"] = PoseJson(r.limiting_pose);
+  j["limit"] = LimitKindName(r.limit);
+  j["leg"] = r.limiting_leg;
+  j["element"] = r.limiting_element;
+  return j;
 }
 
 /// j[key] as a finite number (null, a NaN written as null, or a string is refused).
@@ -151,30 +159,34 @@ std::string RunIdentity(const nlohmann::json& resume_info) {
 std::string SliceStateLine(size_t index, const SliceResult& s, const std::string& run_id) {
   json disagreements = json::array();
   for (const CrossCheckDisagreement& d : s.cross_check.disagreements) {
-    disagreements.push_back({{"pose", PoseJson(d.pose)},
-                             {"pair", d.pair},
-                             {"fcl_signed_distance_m", d.fcl_signed_distance_m},
-                             {"fcl_interferes", d.fcl_interferes},
-                             {"triangle_interferes", d.triangle_interferes},
-                             {"contained", d.contained}});
+    json x;
+    x["pose"] = PoseJson(d.pose);
+    x["pair"] = d.pair;
+    x["fcl_signed_distance_m"] = d.fcl_signed_distance_m;
+    x["fcl_interferes"] = d.fcl_interferes;
+    x["triangle_interferes"] = d.triangle_interferes;
+    x["contained"] = d.contained;
+    disagreements.push_back(std::move(x));
   }
-  const json j = {{"index", index},
-                  {"z_m", s.z_m},
-                  {"centre_reachable", s.centre_reachable},
-                  {"s2_at_centre", s.s2_at_centre},
-                  {"s1", RadiusJson(s.s1)},
-                  {"s2", RadiusJson(s.s2)},
-                  {"s3", RadiusJson(s.s3)},
-                  {"s1_rays", s.s1_rays},
-                  {"s2_rays", s.s2_rays},
-                  {"s3_rays", s.s3_rays},
-                  {"pose_evaluations", s.pose_evaluations},
-                  {"cross_check",
-                   {{"poses", s.cross_check.poses},
-                    {"pair_checks", s.cross_check.pair_checks},
-                    {"agreements", s.cross_check.agreements},
-                    {"disagreements", disagreements}}}};
-  return SignedJsonLine(j, run_id);
+  json check;
+  check["poses"] = s.cross_check.poses;
+  check["pair_checks"] = s.cross_check.pair_checks;
+  check["agreements"] = s.cross_check.agreements;
+  check["disagreements"] = std::move(disagreements);
+  json j;
+  j["index"] = index;
+  j["z_m"] = s.z_m;
+  j["centre_reachable"] = s.centre_reachable;
+  j["s2_at_centre"] = s.s2_at_centre;
+  j["s1"] = RadiusJson(s.s1);
+  j["s2"] = RadiusJson(s.s2);
+  j["s3"] = RadiusJson(s.s3);
+  j["s1_rays"] = s.s1_rays;
+  j["s2_rays"] = s.s2_rays;
+  j["s3_rays"] = s.s3_rays;
+  j["pose_evaluations"] = s.pose_evaluations;
+  j["cross_check"] = std::move(check);
+  return SignedJsonLine(std::move(j), run_id);
 }
 
 std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::string& source,
