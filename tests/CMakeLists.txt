@@ -37,6 +37,7 @@ add_executable(swz_tests
   search/scaled_cells_test.cpp
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp
+  search/ray_march_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp

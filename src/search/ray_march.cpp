@@ -1,23 +1,31 @@
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "search/search_methods.h"
 
 namespace swz::search {
 namespace {
 
-/// Bisects the bracket [t_ok, t_fail] (the first holds, the second fails) to `tolerance`: the outcome
-/// with the failing end's verdict.
+/// Bisects the bracket [t_ok, t_fail] (the first holds, the second fails with verdict `failure`) to
+/// `tolerance`: the outcome with the failing end's verdict.
 template <class Evaluate>
-RayOutcome Bisect(const Evaluate& evaluate, double t_ok, double t_fail, double tolerance) {
+RayOutcome Bisect(const Evaluate& evaluate, double t_ok, double t_fail, PoseVerdict failure,
+                  double tolerance) {
   while (t_fail - t_ok > tolerance) {
     const double mid = 0.5 * (t_ok + t_fail);
-    (evaluate(mid).ok ? t_ok : t_fail) = mid;
+    PoseVerdict at_mid = evaluate(mid);
+    if (at_mid.ok) {
+      t_ok = mid;
+    } else {
+      t_fail = mid;
+      failure = std::move(at_mid);
+    }
   }
   RayOutcome out;
   out.safe_rad = t_ok;
   out.fail_rad = t_fail;
-  out.failure = evaluate(t_fail);
+  out.failure = std::move(failure);
   return out;
 }
 
@@ -33,11 +41,11 @@ RayOutcome RayMarcher::March(double omega, double limit_rad, ConstraintLevel lev
   auto evaluate = [&](double t) { return evaluator_->Evaluate(t * cos_omega, t * sin_omega, level); };
   double t = std::clamp(start_rad, 0.0, limit_rad);
   PoseVerdict here = evaluate(t);
-  if (!here.ok) return Bisect(evaluate, 0.0, t, tolerance);  // a caller's start beyond a failure
+  if (!here.ok) return Bisect(evaluate, 0.0, t, here, tolerance);  // a caller's start beyond a failure
   while (t < limit_rad) {
     const double t_next = std::min(t + std::max(here.safe_radius_rad, options_.angle_step_rad), limit_rad);
     const PoseVerdict next = evaluate(t_next);
-    if (!next.ok) return Bisect(evaluate, t, t_next, tolerance);
+    if (!next.ok) return Bisect(evaluate, t, t_next, next, tolerance);
     t = t_next;
     here = next;
   }
@@ -55,16 +63,20 @@ RayOutcome RayMarcher::Bracket(double omega, double guess_rad, double limit_rad,
   double t_ok = 0, t_fail = HUGE_VAL;
   const double t = std::min(std::max(guess_rad, 0.0), limit_rad);
   double step = step_rad;
-  if (!evaluate(t).ok) {
+  PoseVerdict failure = evaluate(t);
+  if (!failure.ok) {
     // Down to a pose that holds (the centre does).
     t_fail = t;
     while (true) {
       const double t_try = std::max(0.0, t_fail - step);
-      if (t_try == 0 || evaluate(t_try).ok) {
+      if (t_try == 0) break;
+      PoseVerdict below = evaluate(t_try);
+      if (below.ok) {
         t_ok = t_try;
         break;
       }
       t_fail = t_try;
+      failure = std::move(below);
       step *= 4;
     }
   } else {
@@ -72,8 +84,10 @@ RayOutcome RayMarcher::Bracket(double omega, double guess_rad, double limit_rad,
     t_ok = t;
     while (t_ok < limit_rad) {
       const double t_try = std::min(limit_rad, t_ok + step);
-      if (!evaluate(t_try).ok) {
+      PoseVerdict above = evaluate(t_try);
+      if (!above.ok) {
         t_fail = t_try;
+        failure = std::move(above);
         break;
       }
       t_ok = t_try;
@@ -81,7 +95,8 @@ RayOutcome RayMarcher::Bracket(double omega, double guess_rad, double limit_rad,
     }
     if (!(t_fail < HUGE_VAL)) return out;
   }
-  return Bisect(evaluate, t_ok, t_fail, std::max(options_.bisection_tolerance_rad, bisection_tolerance_rad));
+  return Bisect(evaluate, t_ok, t_fail, std::move(failure),
+                std::max(options_.bisection_tolerance_rad, bisection_tolerance_rad));
 }
 
 void RecordLimitingPose(double omega, const RayOutcome& o, double z_m, SliceRadius* r) {

@@ -35,18 +35,26 @@ constexpr int kCoverSectors = 32;
 /// A cell over the slices a..b of a block (heave span s = z_b - z_a) reaches the largest of their scaled
 /// goals. Unproven, it is split into two slice ranges rather than in tilt or direction: when it fails at
 /// its centre; when its enclosures' heave share is the largest; when their remainder is and its size is
-/// below kSharedFloorRadPerM s; when the side it would split is below tolerance / kSharedMinSideFraction
-/// (so a cell that some slice's boundary crosses is not refined along that boundary); when its pairs fail
-/// and it is below kSharedFloorRadPerM s or the centre's disk at its own heave would hold it; at the floor.
+/// below kSharedRemainderRadPerM s (the remainder shrinks with the tilt sides too: a larger factor split
+/// the heave of cells that smaller tilt cells prove, 1.6x the paper run's time at 16); when the side it
+/// would split is below tolerance / kSharedMinSideFraction (so a cell that some slice's boundary crosses is
+/// not refined along that boundary); when its pairs fail and it is below kSharedFloorRadPerM s or the
+/// centre's disk at its own heave would hold it; at the floor.
+constexpr double kSharedRemainderRadPerM = 2;
 constexpr double kSharedFloorRadPerM = 16;
 constexpr double kSharedMinSideFraction = 16;
-/// A slice's first witness ray follows its neighbour's limiting pose: the bracket grows from the
-/// neighbour's failing tilt in steps from tolerance / kWarmStepFraction (neighbours differ by less). Then
+/// A slice's first witness ray follows its neighbour's limiting pose: the bracket grows from the tilt that
+/// the two slices before extrapolate to along that direction (or the neighbour's failing tilt), in steps
+/// from the witness bisection's tolerance (where the boundary moves smoothly, two poses bracket it). Then
 /// rays kProbeDeg and more to either side look for a nearer failure as the limiting direction moves with
-/// heave, doubling the offset while they find one (at most kMaxProbes rays).
+/// heave, doubling the offset while they find one (at most kMaxProbes rays), each bracket growing in
+/// steps from tolerance / kWarmStepFraction. The probes run when the slice before moved its witness, and
+/// otherwise once every kProbeHeaveM of heave (where the limiting direction stays put, each slice's
+/// probes find nothing: 0.05 mm slices pay 8% fewer evaluations).
 constexpr double kWarmStepFraction = 8;
 constexpr double kProbeDeg = 0.2;
 constexpr int kMaxProbes = 6;
+constexpr double kProbeHeaveM = 2e-4;
 
 thread_local std::vector<CoverCell>* cover_observer = nullptr;
 
@@ -99,6 +107,18 @@ struct BlockCell {
   int a, b;
 };
 
+/// The largest of x[0..count) (count >= 1), in four independent chains: the block cover scans a range of
+/// slices' goals for every cell over several slices.
+double LargestOf(const double* x, int count) {
+  double m[4] = {x[0], x[0], x[0], x[0]};
+  int k = 0;
+  for (; k + 4 <= count; k += 4) {
+    for (int j = 0; j < 4; ++j) m[j] = std::max(m[j], x[k + j]);
+  }
+  for (; k < count; ++k) m[0] = std::max(m[0], x[k]);
+  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
 /// Pushes the two halves of the slice range of `c` (a < b), the lower half last; a half of one slice
 /// gets its tilts (AtSlice).
 void PushHeaveHalves(const BlockCell& c, const std::vector<double>& scale, std::vector<BlockCell>* stack) {
@@ -119,18 +139,30 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode);
   // A witness's tilt needs to be known to a small part of the bracket only.
   const double witness_bisection = tolerance_rad / kWitnessBisectionFraction;
+  double probed_z_m = -HUGE_VAL;  // the heave of the last slice whose probes ran
+  bool probe_next = true;         // the slice before did not follow its neighbour, or its probes moved
   for (int k = 0; k < n; ++k) {
     SliceState& s = slices[k];
+    const bool probe_now = probe_next;
+    probe_next = true;
     evaluator.SetHeave(s.z_m);
     // From the second slice on, the first witness is looked for next to the previous slice's (a warm
     // start: neighbouring slices fail at nearly the same pose); the cells find any nearer failure.
     const SliceRadius* previous = k > 0 ? radii[k - 1] : nullptr;
     if (previous != nullptr && previous->limit != LimitKind::kNone && s.witness.upper_rad() > 0) {
       ++s.rays;
-      const RayOutcome o =
-          marcher.Bracket(previous->direction_rad, previous->upper_rad, s.witness.upper_rad(),
-                          tolerance_rad / kWarmStepFraction, level, witness_bisection, 0);
+      const SliceRadius* before = k > 1 ? radii[k - 2] : nullptr;
+      const bool trend = before != nullptr && before->limit != LimitKind::kNone &&
+                         before->direction_rad == previous->direction_rad;
+      const double guess = previous->upper_rad + (trend ? previous->upper_rad - before->upper_rad : 0.0);
+      const RayOutcome o = marcher.Bracket(previous->direction_rad, guess, s.witness.upper_rad(),
+                                           witness_bisection, level, witness_bisection, 0);
       if (s.witness.Record(previous->direction_rad, o)) {
+        if (!probe_now && s.z_m - probed_z_m < kProbeHeaveM) {
+          probe_next = false;
+          continue;
+        }
+        probed_z_m = s.z_m;
         double omega = previous->direction_rad, offset = DegToRad(kProbeDeg), side = 1;
         bool moved = false;
         for (int probe = 0; probe < kMaxProbes; ++probe, ++s.rays) {
@@ -146,8 +178,12 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
             break;
           }
         }
+        probe_next = moved;
         continue;
       }
+      // The ray fails, but not inside the witness this level inherited (the previous level's): that one
+      // stands, and the cells find any nearer failure.
+      if (o.fail_rad < HUGE_VAL) continue;
     }
     for (int j = 0; j < kCoverFirstRays; ++j, ++s.rays) {
       const double omega = 2 * kPi * j / kCoverFirstRays;
@@ -162,11 +198,6 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     return bound;
   };
   double bound = rates_bound();
-  auto record = [&](SliceState& s, double omega, const RayOutcome& o) {
-    const bool lowered = s.witness.Record(omega, o);
-    if (lowered) bound = rates_bound();
-    return lowered;
-  };
   // The block's tilt scale, from the goals the witnesses set (later failures only lower them: the cover
   // holds for any scale).
   std::vector<double> goals;
@@ -178,6 +209,22 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     scale.push_back(block_scale.At(z_m[k]));
     tau_reach = std::max(tau_reach, bound / scale[k]);
   }
+  // Each slice's goal (`goals`) and its goal over its scale (what a cell over several slices must reach),
+  // kept as the witnesses and unproven cells lower them, in arrays: the cells over many slices scan them.
+  std::vector<double> scaled_goals(static_cast<size_t>(n));
+  auto refresh = [&](int k) {
+    goals[k] = slices[k].goal();
+    scaled_goals[k] = goals[k] / scale[k];
+  };
+  for (int k = 0; k < n; ++k) refresh(k);
+  auto record = [&](SliceState& s, double omega, const RayOutcome& o) {
+    const bool lowered = s.witness.Record(omega, o);
+    if (lowered) {
+      bound = rates_bound();
+      refresh(static_cast<int>(&s - slices.data()));
+    }
+    return lowered;
+  };
   std::vector<BlockCell> stack;
   for (const PolarCell& c : FirstSectors(kCoverSectors, n > 1 ? tau_reach * (1 + 1e-12) : bound)) {
     stack.push_back({c, 0, n - 1});
@@ -191,12 +238,11 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     if (bc.a < bc.b) {
       // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
       // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
-      double goal_max = 0;
-      bool needed = false;
-      for (int k = bc.a; k <= bc.b; ++k) {
-        goal_max = std::max(goal_max, slices[k].goal() / scale[k]);
-        needed = needed || cell.t0 * scale[k] < slices[k].goal();
-      }
+      const double goal_max = LargestOf(scaled_goals.data() + bc.a, bc.b - bc.a + 1);
+      // Below the largest scaled goal by more than the rounding of t0 S_k and of g_k / S_k, a cell is
+      // needed by that slice; else each slice is asked exactly.
+      bool needed = cell.t0 < goal_max * (1 - 1e-12);
+      for (int k = bc.a; k <= bc.b && !needed; ++k) needed = cell.t0 * scale[k] < goals[k];
       // Reports the cell at each of its slices, in their tilts.
       auto observe = [&](CoverVerdict v) {
         for (int k = bc.a; k <= bc.b && cover_observer != nullptr; ++k) {
@@ -247,10 +293,10 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
           // Split where the enclosures' uncertainty is: the heave when its share is the largest, or when
           // the remainder is and the cell is small against its heave span (the heave's cross terms).
           radially = outcome.radially;
-          split_heave =
-              outcome.heave_dominant ||
-              (outcome.remainder_dominant && std::max(own.radial, own.arc) <= kSharedFloorRadPerM * span_m) ||
-              (radially ? own.radial : own.arc) <= tolerance_rad / kSharedMinSideFraction;
+          split_heave = outcome.heave_dominant ||
+                        (outcome.remainder_dominant &&
+                         std::max(own.radial, own.arc) <= kSharedRemainderRadPerM * span_m) ||
+                        (radially ? own.radial : own.arc) <= tolerance_rad / kSharedMinSideFraction;
           decided = true;
         }
       }
@@ -315,6 +361,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     // reaches gamma's branch cut) or the heave alone uses the margin up: smaller cells cannot help.
     if (size <= floor_size || centre.safe_radius_rad <= 0) {
       s.unproven_from = std::min(s.unproven_from, cell.t0);
+      refresh(bc.a);
       settle(CoverVerdict::kUnproven);
       continue;
     }

@@ -178,12 +178,9 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
     r.s1.radius_rad = r.s1.upper_rad = options.max_radius_rad;
   }
   search::RayMarcher marcher(options, &evaluator);
-  // One level over the runs of neighbouring slices that take part (`in[k]`) and share the S2 sign of
-  // their centres (the reference of S2, and of S3's pose by pose test); each radius is then held to the
-  // previous level's (`within`, SearchSlice's rule).
-  auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in,
-                          SliceRadius SliceResult::*radius, int SliceResult::*rays,
-                          SliceRadius SliceResult::*within) {
+  // Calls run(k0, k1) for each run [k0, k1) of neighbouring slices that take part (`in[k]`) and, unless
+  // at S1, share the S2 sign of their centres (the reference of S2, and of S3's pose by pose test).
+  auto for_each_run = [&](ConstraintLevel level, const std::vector<bool>& in, const auto& run) {
     auto sign = [&](size_t k) { return results[k].s2_at_centre > 0; };
     for (size_t k0 = 0; k0 < n;) {
       if (!in[k0]) {
@@ -192,6 +189,16 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
       }
       size_t k1 = k0 + 1;
       while (k1 < n && in[k1] && (level == ConstraintLevel::kS1 || sign(k1) == sign(k0))) ++k1;
+      run(k0, k1);
+      k0 = k1;
+    }
+  };
+  // One level over its runs; each radius is then held to the previous level's (`within`, SearchSlice's
+  // rule).
+  auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in,
+                          SliceRadius SliceResult::*radius, int SliceResult::*rays,
+                          SliceRadius SliceResult::*within) {
+    for_each_run(level, in, [&](size_t k0, size_t k1) {
       std::vector<double> zs(z_m.begin() + static_cast<std::ptrdiff_t>(k0),
                              z_m.begin() + static_cast<std::ptrdiff_t>(k1));
       std::vector<SliceRadius*> radii;
@@ -205,8 +212,7 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
         if (within != nullptr)
           (r.*radius).radius_rad = std::min((r.*radius).radius_rad, (r.*within).radius_rad);
       }
-      k0 = k1;
-    }
+    });
   };
   std::vector<bool> in(n);
   for (size_t k = 0; k < n; ++k) in[k] = results[k].centre_reachable;
@@ -224,19 +230,34 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
   }
   search_level(ConstraintLevel::kS2, in, &SliceResult::s2, &SliceResult::s2_rays, &SliceResult::s1);
   if (options.include_s3) {
-    for (size_t k = 0; k < n; ++k) {
-      if (!in[k]) continue;
-      SliceResult& r = results[k];
-      evaluator.SetSlice(z_m[k]);
-      evaluator.SetRadiusBound(0);
-      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
-      if (!at_centre.ok) {
-        r.s3 = CentreFailure(at_centre, {0, 0, z_m[k]});
-        in[k] = false;
-      } else {
-        r.s3 = r.s2;
+    // S3 at the slices' centres: proven for a whole run at once where the safe radius of one centre pose
+    // over the run's heave range is positive (the axis then holds at every heave of it), else slice by
+    // slice (a failing centre gives r_S3 = 0).
+    for_each_run(ConstraintLevel::kS3, in, [&](size_t k0, size_t k1) {
+      if (k1 - k0 > 1) {
+        const double z_ref = z_m[k0 + (k1 - k0) / 2];
+        evaluator.SetSlice(z_ref);
+        evaluator.SetRadiusBound(0);
+        const double h = std::max(z_ref - z_m[k0], z_m[k1 - 1] - z_ref) * (1 + 1e-12);
+        const PoseVerdict axis = evaluator.Evaluate(0, 0, ConstraintLevel::kS3, h);
+        if (axis.ok && axis.safe_radius_rad > 0) {
+          for (size_t k = k0; k < k1; ++k) results[k].s3 = results[k].s2;
+          return;
+        }
       }
-    }
+      for (size_t k = k0; k < k1; ++k) {
+        SliceResult& r = results[k];
+        evaluator.SetSlice(z_m[k]);
+        evaluator.SetRadiusBound(0);
+        const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+        if (!at_centre.ok) {
+          r.s3 = CentreFailure(at_centre, {0, 0, z_m[k]});
+          in[k] = false;
+        } else {
+          r.s3 = r.s2;
+        }
+      }
+    });
     search_level(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays, &SliceResult::s2);
   }
   // The block's evaluations, shared out over its slices (their sum is the block's).

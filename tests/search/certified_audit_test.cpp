@@ -127,10 +127,14 @@ TEST(CertifiedAudit, BoxRobotS1S2AtManySlices) {
 }
 
 // A run computes its slices in blocks that share cells over ranges of heave, scaled in tilt with heave
-// (SearchBlock): every slice of a block is audited as above, and its bracket overlaps the bracket of the
-// same slice searched on its own (both contain the true radius), on the box robot (two branches) and the
-// mesh robot at z = 0.5 m, and on the box robot at z = 0.28 m, where r_S1 grows by 7 rad/m and its
-// limiting direction turns (the scale and the witnesses' probes at work).
+// (SearchBlock): every slice of a block is audited as above, its bracket overlaps the bracket of the
+// same slice searched on its own (both contain the true radius), and each witness's limit, leg and
+// element are what a fresh evaluator reports at its pose (the rays keep the verdict of the failing end
+// of their bracket rather than evaluate it again). On the box robot (two branches) and the mesh robot
+// at z = 0.5 m; on the box robot at z = 0.28 m, where r_S1 grows by 7 rad/m and its limiting direction
+// turns (the scale and the witnesses' probes at work); and at z = 0.3875-0.4075 m, where the joint limits
+// stop failing at the slice centre between z 0.3885 and 0.389 m, inside the first block's first half
+// (its S3 centres are proven at once, from its middle slice's centre, only where all of them hold).
 TEST(CertifiedAudit, SlicesSearchedInBlocks) {
   struct Case {
     const char* urdf;
@@ -140,7 +144,8 @@ TEST(CertifiedAudit, SlicesSearchedInBlocks) {
   long long audited = 0;
   for (const Case& c :
        {Case{"robots/3rrs_iztech.urdf", "out", 0.5}, Case{"robots/3rrs_iztech.urdf", "out,in,out", 0.5},
-        Case{"robots/3rrs_iztech_mesh.urdf", "out", 0.5}, Case{"robots/3rrs_iztech.urdf", "out", 0.28}}) {
+        Case{"robots/3rrs_iztech_mesh.urdf", "out", 0.5}, Case{"robots/3rrs_iztech.urdf", "out", 0.28},
+        Case{"robots/3rrs_iztech.urdf", "out", 0.3875}}) {
     const RobotModel model = LoadRobot(test::SourcePath(c.urdf));
     const PlatformSpeedTable speeds(model);
     const WorkingMode mode = ParseWorkingMode(c.branch);
@@ -153,6 +158,7 @@ TEST(CertifiedAudit, SlicesSearchedInBlocks) {
     const RunResult result = RunSafeWorkingZone(model, run);
     ASSERT_TRUE(result.complete);
     ASSERT_GT(result.slices.size(), 2 * BlockSlices(run.z_step_m));  // 3 blocks or more
+    PoseEvaluator fresh(model, PoseCheckOptionsFor(run.slice), &speeds);
     for (const SliceResult& slice : result.slices) {
       audited += AuditResult(run.slice, slice, 800, true, &oracle);
       ASSERT_FALSE(HasFailure()) << c.urdf << " " << c.branch << " z " << slice.z_m;
@@ -161,6 +167,18 @@ TEST(CertifiedAudit, SlicesSearchedInBlocks) {
         const SliceRadius &b = RadiusAt(slice, level), &a = RadiusAt(alone, level);
         EXPECT_LE(b.radius_rad, a.upper_rad + 1e-12) << c.branch << " z " << slice.z_m;
         EXPECT_LE(a.radius_rad, b.upper_rad + 1e-12) << c.branch << " z " << slice.z_m;
+        if (a.upper_rad == 0) {  // the centre fails: it is the witness, in the block too
+          EXPECT_EQ(b.upper_rad, 0) << c.branch << " z " << slice.z_m << " level " << static_cast<int>(level);
+          EXPECT_EQ(b.limiting_pose.alpha_rad, 0) << c.branch << " z " << slice.z_m;
+          EXPECT_EQ(b.limiting_pose.beta_rad, 0) << c.branch << " z " << slice.z_m;
+        }
+        if (IsCapOrCentre(b.limit)) continue;
+        fresh.SetSlice(slice.z_m);
+        const PoseVerdict v = fresh.Evaluate(b.limiting_pose.alpha_rad, b.limiting_pose.beta_rad, level);
+        EXPECT_FALSE(v.ok) << c.branch << " z " << slice.z_m;
+        EXPECT_EQ(v.limit, b.limit) << c.branch << " z " << slice.z_m << " level " << static_cast<int>(level);
+        EXPECT_EQ(v.leg, b.limiting_leg) << c.branch << " z " << slice.z_m;
+        EXPECT_EQ(v.element, b.limiting_element) << c.branch << " z " << slice.z_m;
       }
     }
   }
