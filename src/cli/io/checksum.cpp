@@ -25,6 +25,8 @@ std::uint64_t Fnv1a64(std::uint64_t h, const std::string& bytes) {
 }
 
 constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+/// What precedes the check's hex digits at the end of a signed line.
+constexpr char kCheckKey[] = "\"check\":\"";
 
 std::string Hex(std::uint64_t h) {
   char hex[17];
@@ -52,24 +54,38 @@ std::string FileFingerprint(const std::string& path) {
   return Fnv1a64Hex(text.str());
 }
 
+std::string SignedLine(std::string body, const std::string& identity) {
+  if (body.empty() || body.back() != '}')
+    throw std::invalid_argument("SignedLine: the body is no JSON object");
+  const std::string check = CheckOfBody(identity, body);
+  body.pop_back();  // the closing brace: the check goes last, after the content it signs
+  if (body != "{") body += ',';
+  body += kCheckKey;
+  body += check;
+  body += "\"}";
+  return body;
+}
+
 std::string SignedJsonLine(nlohmann::json record, const std::string& identity) {
   if (!record.is_object()) throw std::invalid_argument("SignedJsonLine: the record is no JSON object");
   record.erase("check");
-  // One dump: the check goes last, after the content it signs.
-  std::string line = CompactJson(record);
-  const std::string check = CheckOfBody(identity, line);
-  line.pop_back();  // the closing brace
-  if (!record.empty()) line += ',';
-  line += "\"check\":\"" + check + "\"}";
-  return line;
+  return SignedLine(CompactJson(record), identity);
 }
 
-LineCheck VerifyAndStripCheck(nlohmann::json* record, const std::string& identity) {
+LineCheck VerifyAndStripCheck(const std::string& line, nlohmann::json* record, const std::string& identity) {
   if (!record->is_object()) return LineCheck::kMissing;
   const auto check = record->find("check");
   if (check == record->end() || !check->is_string()) return LineCheck::kMissing;
   const std::string stored = check->get<std::string>();
   record->erase("check");
+  // As SignedLine writes it: ...,"check":"<16 hex digits>"} signs the text before it.
+  const size_t suffix = sizeof kCheckKey - 1 + 16 + 2;
+  if (line.size() > suffix && line.compare(line.size() - suffix, sizeof kCheckKey - 1, kCheckKey) == 0 &&
+      line[line.size() - suffix - 1] == ',' && line.compare(line.size() - 2, 2, "\"}") == 0 &&
+      line.compare(line.size() - 18, 16, stored) == 0 &&
+      CheckOfBody(identity, line.substr(0, line.size() - suffix - 1) + "}") == stored) {
+    return LineCheck::kVerified;
+  }
   return stored == CheckOfBody(identity, CompactJson(*record)) ? LineCheck::kVerified : LineCheck::kMismatch;
 }
 

@@ -15,15 +15,22 @@ std::string Fnv1a64Hex(const std::string& bytes);
 /// Fnv1a64Hex of the file's contents; "" for an empty path. @throws InputError when it cannot be read.
 std::string FileFingerprint(const std::string& path);
 
-/// `record` (a JSON object) as one line of JSON, no newline, with "check" added as its last member:
-/// Fnv1a64Hex(identity + "\n" + the compact JSON of `record` without "check"). JSON objects dump with
-/// sorted keys and doubles in their shortest round-trip form, so a line read back and stripped of its
-/// check re-dumps to the text that was signed. @throws std::invalid_argument when `record` is no object.
+/// The text of a JSON object (`body`: one line, ending in '}', without "check") with "check" added as its
+/// last member: Fnv1a64Hex(identity + "\n" + body), the checksum of the text as written.
+/// @throws std::invalid_argument when `body` does not end in '}'.
+std::string SignedLine(std::string body, const std::string& identity);
+/// `record` (a JSON object, "check" dropped) as SignedLine of its compact JSON. JSON objects dump with
+/// sorted keys and doubles in their shortest round-trip form, so that check also signs the compact JSON
+/// of the record read back (how lines were checked before SignedLine).
+/// @throws std::invalid_argument when `record` is no object.
 std::string SignedJsonLine(nlohmann::json record, const std::string& identity);
 
 enum class LineCheck { kVerified, kMissing, kMismatch };
-/// Checks and removes the "check" of a parsed line. kMissing: `record` is no object or has no string
-/// "check"; kMismatch: the content or identity differs from what was signed.
-LineCheck VerifyAndStripCheck(nlohmann::json* record, const std::string& identity);
+/// Checks and removes the "check" of `record`, parsed from `line`: verified when the line ends with the
+/// check as SignedLine appends it and that check signs the text before it, or when the check signs the
+/// record's compact JSON without "check" (a line whose check sits among its other members). kMissing:
+/// `record` is no object or has no string "check"; kMismatch: the content or identity differs from what
+/// was signed.
+LineCheck VerifyAndStripCheck(const std::string& line, nlohmann::json* record, const std::string& identity);
 
 }  // namespace swz::cli

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "cli/io/json_text.h"
 #include "io/input_limits.h"
 #include "swz/error.h"
 
@@ -22,22 +23,21 @@ constexpr LimitKind kAllLimitKinds[] = {
     LimitKind::kLegFolded,      LimitKind::kParasitic,         LimitKind::kGainSign,
     LimitKind::kCentreSingular, LimitKind::kInterference,      LimitKind::kJointLimit};
 
-json PoseJson(const PlatformPose& x) {
-  return json::array({x.alpha_rad, x.beta_rad, x.z_m});
+void PoseText(const PlatformPose& x, JsonText* t) {
+  t->BeginArray().Number(x.alpha_rad).Number(x.beta_rad).Number(x.z_m).EndArray();
 }
 
-// The records are built member by member: a braced initializer list copies every value (a slice record
-// is written for every slice of a run, so that cost shows).
-json RadiusJson(const SliceRadius& r) {
-  json j;
-  j["radius_rad"] = r.radius_rad;
-  j["upper_rad"] = r.upper_rad;
-  j["direction_rad"] = r.direction_rad;
-  j["pose"] = PoseJson(r.limiting_pose);
-  j["limit"] = LimitKindName(r.limit);
-  j["leg"] = r.limiting_leg;
-  j["element"] = r.limiting_element;
-  return j;
+void RadiusText(const char* key, const SliceRadius& r, JsonText* t) {
+  t->Key(key).BeginObject();
+  t->Key("direction_rad").Number(r.direction_rad);
+  t->Key("element").String(r.limiting_element);
+  t->Key("leg").Integer(r.limiting_leg);
+  t->Key("limit").String(LimitKindName(r.limit));
+  t->Key("pose");
+  PoseText(r.limiting_pose, t);
+  t->Key("radius_rad").Number(r.radius_rad);
+  t->Key("upper_rad").Number(r.upper_rad);
+  t->EndObject();
 }
 
 /// j[key] as a finite number (null, a NaN written as null, or a string is refused).
@@ -157,36 +157,40 @@ std::string RunIdentity(const nlohmann::json& resume_info) {
 }
 
 std::string SliceStateLine(size_t index, const SliceResult& s, const std::string& run_id) {
-  json disagreements = json::array();
+  // The members in sorted order, as nlohmann-json writes an object (the check signs the text itself).
+  JsonText t;
+  t.BeginObject();
+  t.Key("centre_reachable").Bool(s.centre_reachable);
+  t.Key("cross_check").BeginObject();
+  t.Key("agreements").Integer(s.cross_check.agreements);
+  t.Key("disagreements").BeginArray();
   for (const CrossCheckDisagreement& d : s.cross_check.disagreements) {
-    json x;
-    x["pose"] = PoseJson(d.pose);
-    x["pair"] = d.pair;
-    x["fcl_signed_distance_m"] = d.fcl_signed_distance_m;
-    x["fcl_interferes"] = d.fcl_interferes;
-    x["triangle_interferes"] = d.triangle_interferes;
-    x["contained"] = d.contained;
-    disagreements.push_back(std::move(x));
+    t.BeginObject();
+    t.Key("contained").Bool(d.contained);
+    t.Key("fcl_interferes").Bool(d.fcl_interferes);
+    t.Key("fcl_signed_distance_m").Number(d.fcl_signed_distance_m);
+    t.Key("pair").String(d.pair);
+    t.Key("pose");
+    PoseText(d.pose, &t);
+    t.Key("triangle_interferes").Bool(d.triangle_interferes);
+    t.EndObject();
   }
-  json check;
-  check["poses"] = s.cross_check.poses;
-  check["pair_checks"] = s.cross_check.pair_checks;
-  check["agreements"] = s.cross_check.agreements;
-  check["disagreements"] = std::move(disagreements);
-  json j;
-  j["index"] = index;
-  j["z_m"] = s.z_m;
-  j["centre_reachable"] = s.centre_reachable;
-  j["s2_at_centre"] = s.s2_at_centre;
-  j["s1"] = RadiusJson(s.s1);
-  j["s2"] = RadiusJson(s.s2);
-  j["s3"] = RadiusJson(s.s3);
-  j["s1_rays"] = s.s1_rays;
-  j["s2_rays"] = s.s2_rays;
-  j["s3_rays"] = s.s3_rays;
-  j["pose_evaluations"] = s.pose_evaluations;
-  j["cross_check"] = std::move(check);
-  return SignedJsonLine(std::move(j), run_id);
+  t.EndArray();
+  t.Key("pair_checks").Integer(s.cross_check.pair_checks);
+  t.Key("poses").Integer(s.cross_check.poses);
+  t.EndObject();
+  t.Key("index").Unsigned(index);
+  t.Key("pose_evaluations").Integer(s.pose_evaluations);
+  RadiusText("s1", s.s1, &t);
+  t.Key("s1_rays").Integer(s.s1_rays);
+  RadiusText("s2", s.s2, &t);
+  t.Key("s2_at_centre").Number(s.s2_at_centre);
+  t.Key("s2_rays").Integer(s.s2_rays);
+  RadiusText("s3", s.s3, &t);
+  t.Key("s3_rays").Integer(s.s3_rays);
+  t.Key("z_m").Number(s.z_m);
+  t.EndObject();
+  return SignedLine(t.Take(), run_id);
 }
 
 std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::string& source,
@@ -208,7 +212,7 @@ std::map<size_t, SliceResult> ParseSliceStates(std::istream& in, const std::stri
         throw InputError(where + ": not a JSON slice record");
       }
       try {
-        const LineCheck verdict = VerifyAndStripCheck(&j, rules.run_id);
+        const LineCheck verdict = VerifyAndStripCheck(line, &j, rules.run_id);
         if (verdict == LineCheck::kMissing) throw InputError(where + ": no checksum (\"check\")");
         if (verdict == LineCheck::kMismatch) {
           throw InputError(where +

@@ -48,7 +48,7 @@ SweepJournal::SweepJournal(const std::string& path, const std::string& fingerpri
       const std::string where = path + ":" + std::to_string(line_number) + ": ";
       CheckJsonLimits(line, path + ":" + std::to_string(line_number), kJsonLimits);
       nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      const LineCheck verdict = VerifyAndStripCheck(&j, header);
+      const LineCheck verdict = VerifyAndStripCheck(line, &j, header);
       if (verdict == LineCheck::kMissing) throw InputError(where + "not a checksummed design record");
       if (verdict == LineCheck::kMismatch) {
         throw InputError(where +
