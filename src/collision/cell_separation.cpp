@@ -70,9 +70,27 @@ Extreme ExtremeOf(const Vec3& m, const std::vector<Eigen::Vector3d>& points, dou
     e.reach_m = std::max(e.reach_m, u.cwiseAbs().maxCoeff());
   }
   e.value = DotExact(m, points[best]);
+  // A point's excess is at most sign m.c . d + sum_j (|a_j| + |b_j| + |h_j| + err_j) |d_j| (d = u - u*),
+  // plus the forms' roundings, far below 1e-12 of sum_j (|c_j| + that) |d_j| (a few dozen DBL_EPSILON of
+  // it, and some DBL_MIN). A point this bound keeps at or below the largest excess so far cannot raise
+  // it: its form is not made (most of a hull lies well behind its extreme point).
+  double wide[3], whole[3];
+  for (int j = 0; j < 3; ++j) {
+    wide[j] = std::abs(m[j].a) + std::abs(m[j].b) + std::abs(m[j].h) + m[j].err;
+    whole[j] = std::abs(m[j].c) + wide[j];
+  }
+  const Eigen::Vector3d& extreme = points[best];
   for (size_t v = 0; v < points.size(); ++v) {
     if (v == best) continue;
-    const Affine difference = DotDifference(m, points[v], points[best]) * sign;
+    const Eigen::Vector3d d = points[v] - extreme;
+    double centre = 0, spread = 0, size = 0;
+    for (int j = 0; j < 3; ++j) {
+      centre += m[j].c * d[j];
+      spread += wide[j] * std::abs(d[j]);
+      size += whole[j] * std::abs(d[j]);
+    }
+    if (sign * centre + spread + 1e-12 * size + 1e-290 <= e.excess) continue;
+    const Affine difference = DotDifference(m, points[v], extreme) * sign;
     e.excess = std::max(e.excess, difference.Range().hi);
   }
   return e;
