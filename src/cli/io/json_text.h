@@ -1,5 +1,5 @@
-// JSON text written value by value, for records written often (a run's state: one line a slice): about a
-// third of the cost of building an nlohmann::json and dumping it. Strings are escaped by nlohmann.
+// JSON text written value by value, for records written often (a run's state: one line a slice): about
+// half the cost of building an nlohmann::json and dumping it. Strings are escaped by nlohmann.
 #pragma once
 
 #include <charconv>

@@ -23,10 +23,12 @@ constexpr LimitKind kAllLimitKinds[] = {
     LimitKind::kLegFolded,      LimitKind::kParasitic,         LimitKind::kGainSign,
     LimitKind::kCentreSingular, LimitKind::kInterference,      LimitKind::kJointLimit};
 
+/// x as [alpha, beta, z] (rad, rad, m).
 void PoseText(const PlatformPose& x, JsonText* t) {
   t->BeginArray().Number(x.alpha_rad).Number(x.beta_rad).Number(x.z_m).EndArray();
 }
 
+/// r as the member `key` of the slice record, its members sorted (RadiusFrom reads it back).
 void RadiusText(const char* key, const SliceRadius& r, JsonText* t) {
   t->Key(key).BeginObject();
   t->Key("direction_rad").Number(r.direction_rad);
