@@ -99,6 +99,8 @@ TEST(SignedLine, IsVerifiedByItsOwnTextAndRefusedWhenEdited) {
   json record = json::parse(line);
   EXPECT_EQ(VerifyAndStripCheck(line, &record, id), LineCheck::kVerified);
   EXPECT_FALSE(record.contains("check"));
+  json copied = json::parse(line + "\r");  // a CR that a copy added
+  EXPECT_EQ(VerifyAndStripCheck(line + "\r", &copied, id), LineCheck::kVerified);
   // A line signed as before, over the compact JSON, its check among the other members: verified too.
   json old = json::parse(R"({"a":1.0,"z":[0.1]})");
   old["check"] = Fnv1a64Hex(id + "\n" + old.dump());

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "swz/error.h"
 
@@ -78,12 +79,17 @@ LineCheck VerifyAndStripCheck(const std::string& line, nlohmann::json* record, c
   if (check == record->end() || !check->is_string()) return LineCheck::kMissing;
   const std::string stored = check->get<std::string>();
   record->erase("check");
-  // As SignedLine writes it: ...,"check":"<16 hex digits>"} signs the text before it.
+  // As SignedLine writes it: ...,"check":"<16 hex digits>"} signs the text before it (trailing white
+  // space, as a CR a copy may add, is not part of it).
+  std::string_view text = line;
+  while (!text.empty() && (text.back() == '\r' || text.back() == ' ' || text.back() == '\t')) {
+    text.remove_suffix(1);
+  }
   const size_t suffix = sizeof kCheckKey - 1 + 16 + 2;
-  if (line.size() > suffix && line.compare(line.size() - suffix, sizeof kCheckKey - 1, kCheckKey) == 0 &&
-      line[line.size() - suffix - 1] == ',' && line.compare(line.size() - 2, 2, "\"}") == 0 &&
-      line.compare(line.size() - 18, 16, stored) == 0 &&
-      CheckOfBody(identity, line.substr(0, line.size() - suffix - 1) + "}") == stored) {
+  if (text.size() > suffix && text.compare(text.size() - suffix, sizeof kCheckKey - 1, kCheckKey) == 0 &&
+      text[text.size() - suffix - 1] == ',' && text.compare(text.size() - 2, 2, "\"}") == 0 &&
+      text.compare(text.size() - 18, 16, stored) == 0 &&
+      CheckOfBody(identity, std::string(text.substr(0, text.size() - suffix - 1)) + "}") == stored) {
     return LineCheck::kVerified;
   }
   return stored == CheckOfBody(identity, CompactJson(*record)) ? LineCheck::kVerified : LineCheck::kMismatch;
