@@ -119,9 +119,7 @@ void CellBodyPoses::MakeLeg(int i) {
   Shifted(knee.cos_theta, knee.sin_theta, leg.theta_at_zero_rad, leg.theta_sign, &cos_q, &sin_q);
   const int active = static_cast<int>(ActiveBody(i)), passive = static_cast<int>(PassiveBody(i));
   X_B_Body_[active] = ConstantTimes(leg.active.X_ParentJoint, Rotation(leg.active.axis_J, cos_q, sin_q));
-  // phi, the passive link's direction v / r.
-  const Affine inv_r = Affine::Of(Interval(1.0) / Interval(model_.passive_length_m));
-  const Affine cos_phi = knee.v_r * inv_r, sin_phi = knee.v_z * inv_r;
+  const CellAngle phi = KneePhi(model_, knee);
   // The passive body: R_PJa Rot(a_a, q_a) R_PJp Rot(a_p, q_p) = M Rot(b, q_a) Rot(a_p, q_p) with
   // M = R_PJa R_PJp and b = R_PJp^T a_a, parallel to a_p (sigma = +-1) to the loader's tolerance: so
   // M Rot(a_p, q_p + sigma q_a) but for Rot(b, q_a) - Rot(sigma a_p, q_a), whose entries are at most
@@ -138,13 +136,12 @@ void CellBodyPoses::MakeLeg(int i) {
   const double tilt_error = SumUp(15 * (b - sigma * a_p).norm() + 1e-13);
   Affine cos_sum, sin_sum;
   if (sigma * leg.theta_sign == leg.phi_rel_sign) {
-    Shifted(cos_phi, sin_phi, Interval(leg.phi_rel_at_zero_rad) + Interval(leg.theta_at_zero_rad),
+    Shifted(phi.cos, phi.sin, Interval(leg.phi_rel_at_zero_rad) + Interval(leg.theta_at_zero_rad),
             leg.phi_rel_sign, &cos_sum, &sin_sum);
   } else {
-    const Affine cos_rel = cos_phi * knee.cos_theta + sin_phi * knee.sin_theta;
-    const Affine sin_rel = sin_phi * knee.cos_theta - cos_phi * knee.sin_theta;
+    const CellAngle rel = KneeRelative(knee, phi);
     Affine cos_p, sin_p;
-    Shifted(cos_rel, sin_rel, leg.phi_rel_at_zero_rad, leg.phi_rel_sign, &cos_p, &sin_p);
+    Shifted(rel.cos, rel.sin, leg.phi_rel_at_zero_rad, leg.phi_rel_sign, &cos_p, &sin_p);
     cos_sum = cos_p * cos_q - sin_p * sin_q * sigma;
     sin_sum = sin_p * cos_q + cos_p * sin_q * sigma;
   }

@@ -96,7 +96,6 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
 
   // Knees by the law of cosines on each working mode's branch (KneeOverCell); w_i = Perp(v) =
   // -v_z u_i + v_r e_z.
-  const Affine inv_r = Affine::Of(Interval(1.0) / Interval(r));
   std::array<Vec3, 3> w;
   bool joints = true;
   for (int i = 0; i < 3; ++i) {
@@ -105,7 +104,7 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
     const Eigen::Vector3d& u = model.legs[i].radial_B();
     w[i] = {-(v_z * u.x()), -(v_z * u.y()), v_r};  // u_i is horizontal (robot_model.h)
     if (!request.joints) continue;
-    const Affine cos_phi = v_r * inv_r, sin_phi = v_z * inv_r;
+    const CellAngle phi = KneePhi(model, knee);
     const RevoluteTest& a = active_[i];
     if (a.limited) {
       const Affine m = cos_theta * a.cos_kappa + sin_theta * a.sin_kappa - a.cos_h;
@@ -116,9 +115,8 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
     }
     const RevoluteTest& q = passive_[i];
     if (q.limited) {
-      const Affine cos_rel = cos_phi * cos_theta + sin_phi * sin_theta;
-      const Affine sin_rel = sin_phi * cos_theta - cos_phi * sin_theta;
-      const Affine m = cos_rel * q.cos_kappa + sin_rel * q.sin_kappa - q.cos_h;
+      const CellAngle rel = KneeRelative(knee, phi);
+      const Affine m = rel.cos * q.cos_kappa + rel.sin * q.sin_kappa - q.cos_h;
       proof.joint_margin[3 + i] = m.Range();
       joints = tightest.Positive(m) && joints;
     } else {
@@ -127,8 +125,8 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
     const BallTest& b = ball_[i];
     if (b.limited) {
       // The stud turned in the leg plane by phi - phi_ref (its normal part unchanged), against the socket.
-      const Affine cos_turn = cos_phi * b.cos_ref + sin_phi * b.sin_ref;
-      const Affine sin_turn = sin_phi * b.cos_ref - cos_phi * b.sin_ref;
+      const Affine cos_turn = phi.cos * b.cos_ref + phi.sin * b.sin_ref;
+      const Affine sin_turn = phi.sin * b.cos_ref - phi.cos * b.sin_ref;
       const Affine stud_r = cos_turn * b.stud_r - sin_turn * b.stud_z;
       const Affine stud_z = sin_turn * b.stud_r + cos_turn * b.stud_z;
       const Eigen::Vector3d& n = model.legs[i].normal_B();

@@ -55,4 +55,14 @@ CellKnee KneeOverCell(const RobotModel& model, const CellLegs& legs, int leg, Br
   return knee;
 }
 
+CellAngle KneePhi(const RobotModel& model, const CellKnee& knee) {
+  const Affine inv_r = Affine::Of(Interval(1.0) / Interval(model.passive_length_m));
+  return {knee.v_r * inv_r, knee.v_z * inv_r};
+}
+
+CellAngle KneeRelative(const CellKnee& knee, const CellAngle& phi) {
+  return {phi.cos * knee.cos_theta + phi.sin * knee.sin_theta,
+          phi.sin * knee.cos_theta - phi.cos * knee.sin_theta};
+}
+
 }  // namespace swz::kinematics

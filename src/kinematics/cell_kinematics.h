@@ -73,4 +73,16 @@ struct CellKnee {
 /// unbounded, never wrong.
 CellKnee KneeOverCell(const RobotModel& model, const CellLegs& legs, int leg, Branch branch);
 
+/// An angle over a cell, as the forms of its cosine and sine.
+struct CellAngle {
+  Affine cos, sin;
+};
+
+/// phi, the passive link's direction in the leg plane: (v_r, v_z) / r.
+CellAngle KneePhi(const RobotModel& model, const CellKnee& knee);
+
+/// phi - theta: the passive link's direction relative to the active link's (the passive joint's angle
+/// before its zero and sign).
+CellAngle KneeRelative(const CellKnee& knee, const CellAngle& phi);
+
 }  // namespace swz::kinematics
