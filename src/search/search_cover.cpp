@@ -107,18 +107,6 @@ struct BlockCell {
   int a, b;
 };
 
-/// The largest of x[0..count) (count >= 1), in four independent chains: the block cover scans a range of
-/// slices' goals for every cell over several slices.
-double LargestOf(const double* x, int count) {
-  double m[4] = {x[0], x[0], x[0], x[0]};
-  int k = 0;
-  for (; k + 4 <= count; k += 4) {
-    for (int j = 0; j < 4; ++j) m[j] = std::max(m[j], x[k + j]);
-  }
-  for (; k < count; ++k) m[0] = std::max(m[0], x[k]);
-  return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
-}
-
 /// Pushes the two halves of the slice range of `c` (a < b), the lower half last; a half of one slice
 /// gets its tilts (AtSlice).
 void PushHeaveHalves(const BlockCell& c, const std::vector<double>& scale, std::vector<BlockCell>* stack) {
@@ -238,7 +226,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     if (bc.a < bc.b) {
       // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
       // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
-      const double goal_max = LargestOf(scaled_goals.data() + bc.a, bc.b - bc.a + 1);
+      const double goal_max = *std::max_element(scaled_goals.begin() + bc.a, scaled_goals.begin() + bc.b + 1);
       // Below the largest scaled goal by more than the rounding of t0 S_k and of g_k / S_k, a cell is
       // needed by that slice; else each slice is asked exactly.
       bool needed = cell.t0 < goal_max * (1 - 1e-12);
