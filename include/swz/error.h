@@ -1,6 +1,7 @@
 // Errors raised for bad user input (files, options). Internal logic errors use assert.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -10,7 +11,17 @@ namespace swz {
 /// what() is one line that names the file, element or option at fault. The CLI exits with code 2.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  /// A NUL in `message` (a name or path read from a file) is kept as the text \x00: what() is a C string,
+  /// which would end there.
+  explicit InputError(const std::string& message) : std::runtime_error(WithoutNul(message)) {}
+
+ private:
+  static std::string WithoutNul(std::string text) {
+    for (std::size_t at = text.find('\0'); at != std::string::npos; at = text.find('\0', at)) {
+      text.replace(at, 1, "\\x00");
+    }
+    return text;
+  }
 };
 
 /// Bad input in an option of the library (RunOptions, SliceSearchOptions): the message names the

@@ -9,6 +9,10 @@
 
 namespace swz {
 
+/// The shortest dimension (b, l, r, a) the loader accepts, in metres: shorter ones coincide with the
+/// point they start from within the loader's length tolerance.
+inline constexpr double kMinDimensionM = 1e-6;
+
 struct RobotLoadOptions {
   /// Load meshes estimated above kMaxMeshTrianglesUnasked triangles (the command line's --yes).
   bool allow_large_meshes = false;

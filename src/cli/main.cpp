@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/terminal_text.h"
 #include "swz/error.h"
 #include "swz/version.h"
 
@@ -35,7 +36,7 @@ int Main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swz: error: " << e.what() << " (see swz --help)\n";
+    std::cerr << "swz: error: " << swz::cli::TerminalText(e.what()) << " (see swz --help)\n";
     return 2;
   }
   try {
@@ -49,10 +50,10 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("boundary")) return boundary();
   } catch (const swz::InputError& e) {
-    std::cerr << "swz: error: " << e.what() << "\n";
+    std::cerr << "swz: error: " << swz::cli::TerminalText(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "swz: internal error: " << e.what() << "\n";
+    std::cerr << "swz: internal error: " << swz::cli::TerminalText(e.what()) << "\n";
     return 1;
   }
   return 2;
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   try {
     return Main(argc, argv);
   } catch (const std::exception& e) {
-    std::cerr << "swz: internal error: " << e.what() << "\n";
+    std::cerr << "swz: internal error: " << swz::cli::TerminalText(e.what()) << "\n";
   } catch (...) {
     std::cerr << "swz: internal error: unknown exception\n";
   }

@@ -12,6 +12,7 @@
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/triangle_mesh.h"
+#include "swz/urdf_loader.h"
 
 namespace swz {
 namespace {
@@ -208,6 +209,16 @@ bool CheckPositive(const char* name, const std::optional<double>& v, DesignError
   return true;
 }
 
+/// A dimension the loader will read back: finite and above kMinDimensionM.
+bool CheckDimension(const char* name, const std::optional<double>& v, DesignError* error) {
+  if (v && !(std::isfinite(*v) && *v > kMinDimensionM)) {
+    error->reason = std::string(name) + " = " + Num(*v) + " m must be finite and above " +
+                    Num(kMinDimensionM) + " m (the loader's length tolerance)";
+    return false;
+  }
+  return true;
+}
+
 bool SetLimits(const char* what, const std::optional<double>& lower, const std::optional<double>& upper,
                RevoluteJointModel* joint, DesignError* error) {
   if (!lower && !upper) return true;
@@ -279,8 +290,9 @@ std::optional<double> HomeHeight(const RobotModel& model, const WorkingMode& mod
 VariedDesign VaryDesign(const RobotModel& base, const DesignParameters& p, const WorkingMode& mode) {
   VariedDesign out;
   DesignError& error = out.error;
-  if (!CheckPositive("a_m", p.platform_radius_m, &error) || !CheckPositive("b_m", p.base_radius_m, &error) ||
-      !CheckPositive("l_m", p.active_length_m, &error) || !CheckPositive("r_m", p.passive_length_m, &error) ||
+  if (!CheckDimension("a_m", p.platform_radius_m, &error) ||
+      !CheckDimension("b_m", p.base_radius_m, &error) || !CheckDimension("l_m", p.active_length_m, &error) ||
+      !CheckDimension("r_m", p.passive_length_m, &error) ||
       !CheckPositive("link_section_scale", p.link_section_scale, &error)) {
     return out;
   }

@@ -43,10 +43,25 @@ std::size_t Past(std::string_view text, std::size_t from, std::string_view end) 
   return at == std::string_view::npos ? at : at + end.size();
 }
 
+/// Whether the text starts as UTF-16 or UTF-32 would: a byte-order mark, or '<' beside a NUL.
+bool LooksWide(std::string_view text) {
+  const auto starts = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
+  return starts("\xFF\xFE") || starts("\xFE\xFF") || starts(std::string_view("<\0", 2)) ||
+         starts(std::string_view("\0<", 2)) || starts(std::string_view("\0\0", 2));
+}
+
 }  // namespace
 
 void CheckXmlLimits(std::string_view xml, const std::string& source, const TextLimits& limits) {
   CheckSize(xml.size(), source, limits);
+  if (LooksWide(xml)) {
+    throw InputError(source + ": UTF-16 or UTF-32 text; a " + std::string(limits.what) +
+                     " file must be UTF-8 (convert it, e.g. with iconv -f UTF-16 -t UTF-8)");
+  }
+  if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos) {
+    throw InputError(source + ":" + std::to_string(LineAt(xml, nul)) + ": a NUL byte (offset " +
+                     std::to_string(nul) + "); a " + limits.what + " file is text");
+  }
   int depth = 0;
   std::size_t elements = 0;
   std::size_t i = xml.find('<');
@@ -63,7 +78,11 @@ void CheckXmlLimits(std::string_view xml, const std::string& source, const TextL
       int brackets = 0;
       next = std::string_view::npos;
       for (std::size_t k = i + 2; k < xml.size(); ++k) {
-        if (xml[k] == '[') ++brackets;
+        if (xml[k] == '[' && limits.refuse_internal_subset) {
+          throw InputError(source + ":" + std::to_string(LineAt(xml, i)) +
+                           ": a DOCTYPE with an internal subset ([...], entity declarations), which the XML "
+                           "parser cannot read; remove it (and expand any entities it declares)");
+        }
         if (xml[k] == ']') --brackets;
         if (xml[k] == '>' && brackets <= 0) {
           next = k + 1;
@@ -71,8 +90,9 @@ void CheckXmlLimits(std::string_view xml, const std::string& source, const TextL
         }
       }
     } else {
-      // A tag: find its '>' outside quoted attribute values.
+      // A tag: find its '>' outside quoted attribute values; each '=' outside them is an attribute.
       char quote = 0;
+      std::size_t attributes = 0;
       next = std::string_view::npos;
       for (std::size_t k = i + 1; k < xml.size(); ++k) {
         const char c = xml[k];
@@ -80,6 +100,12 @@ void CheckXmlLimits(std::string_view xml, const std::string& source, const TextL
           if (c == quote) quote = 0;
         } else if (c == '"' || c == '\'') {
           quote = c;
+        } else if (c == '=') {
+          if (++attributes > limits.max_attributes) {
+            throw InputError(source + ":" + std::to_string(LineAt(xml, i)) + ": an element with more than " +
+                             std::to_string(limits.max_attributes) + " attributes, the limit for a " +
+                             limits.what + " file (docs/bad_input.md); refused before parsing");
+          }
         } else if (c == '>') {
           next = k + 1;
           break;
@@ -100,6 +126,32 @@ void CheckXmlLimits(std::string_view xml, const std::string& source, const TextL
     if (next == std::string_view::npos) return;  // unterminated: the parser reports it
     i = xml.find('<', next);
   }
+}
+
+std::string BlankProcessingInstructions(std::string_view xml) {
+  std::string out(xml);
+  std::size_t i = out.find('<');
+  while (i != std::string::npos) {
+    std::size_t next = i + 1;
+    if (out.compare(i, 4, "<!--") == 0) {
+      next = Past(out, i + 4, "-->");
+    } else if (out.compare(i, 9, "<![CDATA[") == 0) {
+      next = Past(out, i + 9, "]]>");
+    } else if (out.compare(i, 2, "<?") == 0) {
+      next = Past(out, i + 2, "?>");
+      const bool leading =
+          out.compare(i, 6, "<?xml ") == 0 && (i == 0 || (i == 3 && out.compare(0, 3, "\xEF\xBB\xBF") == 0));
+      if (!leading) {
+        const std::size_t end = next == std::string::npos ? out.size() : next;
+        for (std::size_t k = i; k < end; ++k) {
+          if (out[k] != '\n') out[k] = ' ';
+        }
+      }
+    }
+    if (next == std::string::npos) break;
+    i = out.find('<', next);
+  }
+  return out;
 }
 
 void CheckJsonLimits(std::string_view json, const std::string& source, const TextLimits& limits) {

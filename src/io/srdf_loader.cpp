@@ -9,7 +9,9 @@
 // stand in for the joint names.
 #include "swz/srdf_loader.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -47,6 +49,27 @@ std::string OneLine(std::string s) {
   return s;
 }
 
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// Levenshtein distance of `a` and `b` (insertions, deletions, substitutions; a swap counts 2).
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 bool ReadFile(const std::string& path, std::string* text) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return false;
@@ -79,7 +102,8 @@ std::map<std::string, BallEnd> BallEndNames(const RobotModel& model, std::set<st
   tinyxml2::XMLDocument urdf;
   const tinyxml2::XMLElement* robot = nullptr;
   if (!model.source_path.empty() && ReadFile(model.source_path, &text) &&
-      urdf.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS) {
+      (text = BlankProcessingInstructions(text),
+       urdf.Parse(text.data(), text.size()) == tinyxml2::XML_SUCCESS)) {
     robot = urdf.RootElement();
   }
   *have_urdf = robot != nullptr;
@@ -114,7 +138,8 @@ class SrdfReader {
  public:
   SrdfReader(const std::string& source, RobotModel* model) : source_(source), model_(model) {}
 
-  void Read(const std::string& xml) {
+  void Read(const std::string& srdf_xml) {
+    const std::string xml = BlankProcessingInstructions(srdf_xml);
     tinyxml2::XMLDocument doc;
     if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
       const int line = doc.ErrorLineNum();
@@ -144,7 +169,10 @@ class SrdfReader {
         disabled.push_back({link1, link2, reason ? reason : ""});
       } else if (name == "joint_property") {
         const char* property = e->Attribute("property_name");
-        if (!property || std::string(property) != kTiltProperty) continue;  // not ours
+        if (!property || std::string(property) != kTiltProperty) {
+          CheckForeignProperty(e, property);
+          continue;  // not ours
+        }
         const BallEnd end = Joint(e);
         const double value = Tilt(e);
         if (tilt_line[end.leg] != 0 && std::abs(value - tilt[end.leg]) > kTiltAgreementRad) {
@@ -177,6 +205,21 @@ class SrdfReader {
       Fail(e, std::string(attribute) + " " + Q(link) + " is not a link of robot " + Q(model_->name));
     }
     return link;
+  }
+
+  /// A <joint_property> that is not ball_max_tilt passes (MoveIt's own properties, another tool's) unless
+  /// it looks meant for swz: it names a ball joint end, or its name has "tilt" in it or is within a few
+  /// typing slips of ball_max_tilt. Either way the cone it was meant to state would silently be missing.
+  void CheckForeignProperty(const tinyxml2::XMLElement* e, const char* property) const {
+    const std::string name = property ? property : "";
+    const char* joint = e->Attribute("joint_name");
+    if (joint && ends_.count(joint) != 0) {
+      Fail(e, "property " + Q(name) + " on ball joint end " + Q(joint) +
+                  " is not one swz reads (a ball joint takes only " + kTiltProperty + ")");
+    }
+    if (EditDistance(Lower(name), kTiltProperty) <= 3 || Lower(name).find("tilt") != std::string::npos) {
+      Fail(e, "unknown property " + Q(name) + "; did you mean " + kTiltProperty + "?");
+    }
   }
 
   /// The ball joint end named by joint_name of a ball_max_tilt <joint_property>.

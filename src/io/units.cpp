@@ -31,7 +31,9 @@ std::pair<double, std::string> SplitNumber(const std::string& text, const std::s
   }
   std::string suffix(end);
   while (!suffix.empty() && suffix.front() == ' ') suffix.erase(suffix.begin());
-  if (!std::isfinite(value) || errno == ERANGE) {
+  // ERANGE is overflow (the value is +-HUGE_VAL: not finite) or underflow (1e-320: a tiny number, kept
+  // as strtod rounds it, for the option's own range check to judge).
+  if (!std::isfinite(value) || (errno == ERANGE && std::abs(value) == HUGE_VAL)) {
     throw InputError(option + ": '" + text + "' is not a finite " + kind);
   }
   return {value, suffix};

@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "io/input_limits.h"
+#include "io/urdf_schema.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/triangle_mesh.h"
@@ -27,8 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kLengthTolM = 1e-6;   ///< Equal lengths, in-plane distances.
-constexpr double kAngleTolRad = 1e-6;  ///< Equal azimuths, parallel axes.
+constexpr double kLengthTolM = kMinDimensionM;  ///< Equal lengths, in-plane distances.
+constexpr double kAngleTolRad = 1e-6;           ///< Equal azimuths, parallel axes.
 constexpr double kZeroAxisNorm = 1e-12;
 
 // ---------------------------------------------------------------------------------------------------
@@ -95,13 +97,13 @@ double Wrap2Pi(double a) {
 // ---------------------------------------------------------------------------------------------------
 // urdfdom parsing with console_bridge silenced.
 
-/// Collects console_bridge's error messages instead of printing them. One static instance: console_bridge
-/// keeps a pointer to the last-but-one handler, which therefore must outlive every load.
+/// Collects console_bridge's warnings and errors instead of printing them. One static instance:
+/// console_bridge keeps a pointer to the last-but-one handler, which therefore must outlive every load.
 class CapturingOutputHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
            int /*line*/) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors.push_back(text);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) errors.push_back(text);
   }
   std::vector<std::string> errors;
 };
@@ -112,7 +114,7 @@ class ScopedOutputHandler {
   explicit ScopedOutputHandler(CapturingOutputHandler* handler)
       : previous_level_(console_bridge::getLogLevel()) {
     console_bridge::useOutputHandler(handler);
-    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
   }
   ~ScopedOutputHandler() {
     console_bridge::setLogLevel(previous_level_);
@@ -149,7 +151,10 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& xml, const std::strin
       model.reset();
     }
   }
-  if (!model) {
+  // urdfdom logs an error and goes on where it drops a malformed element (a <collision> whose box size
+  // does not parse empties its link's collision list): a model with anything logged is refused, since
+  // what was dropped would make the robot smaller and its zone larger.
+  if (!model || !handler->errors.empty()) {
     std::string reason;
     for (const std::string& e : handler->errors) reason += (reason.empty() ? "" : "; ") + OneLine(e);
     if (reason.empty()) reason = "urdfdom gave no reason";
@@ -170,11 +175,12 @@ using LinkPoses = std::map<std::string, Eigen::Isometry3d>;
 class Loader {
  public:
   Loader(urdf::ModelInterfaceSharedPtr model, std::string source, fs::path base_dir,
-         const RobotLoadOptions& options)
+         const RobotLoadOptions& options, UrdfShapeCounts xml_counts)
       : model_(std::move(model)),
         source_(std::move(source)),
         base_dir_(std::move(base_dir)),
-        options_(options) {}
+        options_(options),
+        xml_counts_(std::move(xml_counts)) {}
 
   RobotModel Load();
 
@@ -210,6 +216,7 @@ class Loader {
   std::string source_;
   fs::path base_dir_;
   RobotLoadOptions options_;
+  UrdfShapeCounts xml_counts_;  ///< <collision> and <visual> elements per link, as the XML has them.
 };
 
 void Loader::CheckSingleParents() const {
@@ -238,8 +245,17 @@ Eigen::Isometry3d Loader::ToIsometry(const urdf::Pose& pose, const std::string& 
 Eigen::Vector3d Loader::UnitAxis(const urdf::Joint& joint) const {
   const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
   if (!axis.allFinite()) Fail("joint " + Q(joint.name) + ": axis is not finite");
-  if (axis.norm() < kZeroAxisNorm) Fail("joint " + Q(joint.name) + ": axis is zero");
-  return axis.normalized();
+  // Scaled by its largest component first: the norm of (0, -1e200, 0) overflows, and Eigen's
+  // normalized() would then return (0, 0, 0). After the scaling the norm is in [1, sqrt 3].
+  const double largest = axis.cwiseAbs().maxCoeff();
+  if (!(largest > 0)) Fail("joint " + Q(joint.name) + ": axis is zero");
+  const Eigen::Vector3d scaled = axis / largest;
+  if (largest * scaled.norm() < kZeroAxisNorm) Fail("joint " + Q(joint.name) + ": axis is zero");
+  const Eigen::Vector3d unit = scaled / scaled.norm();
+  if (!unit.allFinite() || std::abs(unit.norm() - 1) > 1e-12) {
+    Fail("joint " + Q(joint.name) + ": axis " + Vec(axis) + " does not normalise");
+  }
+  return unit;
 }
 
 void Loader::CheckFinite(const Eigen::Vector3d& v, const std::string& what) const {
@@ -310,6 +326,20 @@ void Loader::FoldFixed(const LinkPtr& link, const Eigen::Isometry3d& X_BodyLink,
 }
 
 void Loader::AddShapes(const urdf::Link& link, const Eigen::Isometry3d& X_BodyLink, BodyModel* body) const {
+  // Every shape the XML has, or none of the robot: urdfdom drops elements it cannot read.
+  const auto count = [](const std::map<std::string, int>& counts, const std::string& name) {
+    const auto it = counts.find(name);
+    return it == counts.end() ? 0 : it->second;
+  };
+  for (const auto& [kind, counts, read] :
+       {std::make_tuple("collision", &xml_counts_.collisions, link.collision_array.size()),
+        std::make_tuple("visual", &xml_counts_.visuals, link.visual_array.size())}) {
+    const int in_xml = count(*counts, link.name);
+    if (static_cast<size_t>(in_xml) != read) {
+      Fail("link " + Q(link.name) + ": urdfdom read " + std::to_string(read) + " of its " +
+           std::to_string(in_xml) + " <" + kind + "> elements");
+    }
+  }
   for (size_t k = 0; k < link.collision_array.size(); ++k) {
     const urdf::CollisionSharedPtr& c = link.collision_array[k];
     const std::string element = "link " + Q(link.name) + " collision " + std::to_string(k);
@@ -428,8 +458,13 @@ std::string Loader::ResolveMesh(const std::string& filename, const std::string& 
   }
   path = path.lexically_normal();
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    Fail(element + ": mesh file " + Q(path.string()) + " (from " + Q(filename) + ") does not exist");
+  const fs::file_status status = fs::status(path, ec);
+  const std::string named = element + ": mesh file " + Q(path.string()) + " (from " + Q(filename) + ")";
+  if (status.type() == fs::file_type::not_found) Fail(named + " does not exist");
+  if (ec) Fail(named + " cannot be read: " + ec.message());
+  if (status.type() == fs::file_type::directory) Fail(named + " is a folder, not a mesh file");
+  if (status.type() != fs::file_type::regular) {
+    Fail(named + " is not a regular file (a device, FIFO or socket); a mesh must be a file");
   }
   return path.string();
 }
@@ -683,7 +718,10 @@ RobotModel Loader::Load() {
 RobotModel LoadRobotModelFromString(const std::string& urdf_xml, const std::string& source_name,
                                     const std::string& base_dir, const RobotLoadOptions& options) {
   CheckXmlLimits(urdf_xml, source_name, kRobotXmlLimits);  // before TinyXML recurses into it
-  Loader loader(ParseUrdf(urdf_xml, source_name), source_name, base_dir.empty() ? "." : base_dir, options);
+  urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, source_name);
+  UrdfShapeCounts xml_counts = CheckUrdfSchema(urdf_xml, source_name);
+  Loader loader(std::move(model), source_name, base_dir.empty() ? "." : base_dir, options,
+                std::move(xml_counts));
   return loader.Load();
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "swz/urdf_loader.h"
+
 #include <random>
 
 #include "swz/design_evaluation.h"
@@ -376,6 +378,18 @@ TEST(DesignVariation, InvalidDesignsGiveAReason) {
   DesignParameters p;
   p.active_length_m = -0.1;
   EXPECT_NE(reason(p).find("l_m"), std::string::npos);
+  // Issue 37: a dimension the loader would refuse is refused here, not written (design --l 1e-9).
+  for (double tiny : {1e-9, kMinDimensionM}) {
+    p = {};
+    p.active_length_m = tiny;
+    EXPECT_NE(reason(p).find("l_m = " + std::string(tiny == 1e-9 ? "1e-09" : "1e-06") +
+                             " m must be finite and above 1e-06 m"),
+              std::string::npos)
+        << reason(p);
+    p = {};
+    p.platform_radius_m = tiny;
+    EXPECT_NE(reason(p).find("a_m"), std::string::npos);
+  }
   p = {};
   p.link_section_scale = 0;
   EXPECT_NE(reason(p).find("link_section_scale"), std::string::npos);

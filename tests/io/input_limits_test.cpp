@@ -97,11 +97,12 @@ TEST(InputLimits, TheIssuesFileNested50000DeepIsRefusedBeforeTinyXmlRecurses) {
 TEST(InputLimits, TheShippedRobotNestedToTheLimitStillLoads) {
   const std::string urdf = ReadText(std::string(SWZ_SOURCE_DIR) + "/robots/3rrs_iztech.urdf");
   // The deepest element of the shipped URDF is at level 5 (robot/link/collision/geometry/box); an
-  // unknown element nested below a link to level 64 is allowed, to 65 refused.
+  // extension element (a prefixed name: an unknown one is refused) nested below a link to level 64 is
+  // allowed, to 65 refused.
   const size_t at = urdf.find("</link>");
   ASSERT_NE(at, std::string::npos);
-  const std::string at_limit = std::string(urdf).insert(at, Nested("<extra>", "</extra>", 62));
-  const std::string beyond = std::string(urdf).insert(at, Nested("<extra>", "</extra>", 63));
+  const std::string at_limit = std::string(urdf).insert(at, Nested("<x:extra>", "</x:extra>", 62));
+  const std::string beyond = std::string(urdf).insert(at, Nested("<x:extra>", "</x:extra>", 63));
   const std::string dir = std::string(SWZ_SOURCE_DIR) + "/robots";
   EXPECT_NO_THROW(LoadRobotModelFromString(at_limit, "at_limit.urdf", dir));
   EXPECT_TRUE(test::ThrowsInputError([&] { LoadRobotModelFromString(beyond, "beyond.urdf", dir); },

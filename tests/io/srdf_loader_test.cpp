@@ -314,6 +314,28 @@ TEST(SrdfRefusals, TiltOnAJointThatIsNotABallEnd) {
                        R"(^inline\.srdf:2: <joint_property>: missing attribute joint_name$)"));
 }
 
+TEST(SrdfRefusals, MisspeltOrMisplacedPropertyIsNotADroppedCone) {
+  // Issue 37: a misspelt ball_max_tilt on a ball joint dropped that ball's cone (r_s3 +0.59 deg).
+  const auto property = [](const std::string& joint, const std::string& name) {
+    return "  <joint_property joint_name=\"" + joint + "\" property_name=\"" + name + "\" value=\"0.6\"/>\n";
+  };
+  EXPECT_TRUE(ThrowsInputError(
+      Applying(Srdf(property("platform_socket1_joint", "ball_max_tlit"))),
+      R"(^inline\.srdf:2: <joint_property>: property 'ball_max_tlit' on ball joint end 'platform_socket1_joint' )"
+      R"(is not one swz reads \(a ball joint takes only ball_max_tilt\)$)"));
+  EXPECT_TRUE(
+      ThrowsInputError(Applying(Srdf(property("leg2_ball_joint", "friction"))),
+                       R"(property 'friction' on ball joint end 'leg2_ball_joint' is not one swz reads)"));
+  for (const char* near : {"ball_max_tlit", "Ball_Max_Tilt", "ball_maxtilt", "ball_max_tilt_deg"}) {
+    EXPECT_TRUE(ThrowsInputError(Applying(Srdf(property("no_such_joint", near))),
+                                 R"(<joint_property>: unknown property '.*'; did you mean ball_max_tilt\?$)"))
+        << near;
+  }
+  // Another tool's property on another joint passes (MoveIt's own, say).
+  const RobotModel m = Apply(Srdf(property("leg1_active_joint", "angular_distance_weight")));
+  for (const LegModel& leg : m.legs) EXPECT_EQ(leg.ball_max_tilt_rad, HUGE_VAL);
+}
+
 TEST(SrdfRefusals, TiltValueOutOfRange) {
   const std::string range =
       R"(^inline\.srdf:2: <joint_property>: ball_max_tilt '.*' rad must be in \(0, pi\]$)";

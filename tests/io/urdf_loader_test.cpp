@@ -662,5 +662,108 @@ TEST(UrdfLoaderErrors, InvertedLimits) {
       ThrowsInputError(Loading(t), "joint 'leg1_active_joint': lower limit 1 rad > upper limit -1 rad"));
 }
 
+// ---------------------------------------------------------------------------------------------------
+// Issue 37: malformed input that urdfdom passes over in silence must never make the robot smaller.
+
+TEST(UrdfLoaderHostile, MalformedCollisionElementIsAnErrorNotADroppedShape) {
+  // Each of these made urdfdom log an error and empty the link's collision list (exit 0 before).
+  const char* bodies[] = {
+      R"(<collision><geometry><box size="0.7 nan 0.05"/></geometry></collision>)",
+      R"(<collision><geometry><box size="0.7 inf 0.05"/></geometry></collision>)",
+      R"(<collision><geometry><box size="0.7 0.05"/></geometry></collision>)",
+      R"(<collision><geometry><box size="0.7 0.05 0.05 0.05"/></geometry></collision>)",
+      R"(<collision><geometry><box size="0,7 0.05 0.05"/></geometry></collision>)",
+      R"(<collision><geometry><box/></geometry></collision>)",
+      R"(<collision><geometry><cylinder length="0.3"/></geometry></collision>)",
+      R"(<collision><geometry><mesh/></geometry></collision>)",
+      R"(<collision><origin xyz="inf 0 0"/><geometry><box size="0.7 0.05 0.05"/></geometry></collision>)",
+  };
+  for (const char* body : bodies) {
+    TestRobot t;
+    t.active_link_body[0] =
+        std::string(R"(<collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision>)") + body;
+    EXPECT_TRUE(ThrowsInputError(Loading(t), "^inline\\.urdf: not valid URDF: .*leg1_active_link")) << body;
+  }
+}
+
+TEST(UrdfLoaderHostile, ElementsUrdfdomWouldIgnoreOrDropAreErrors) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"(<colision><geometry><box size="0.1 0.1 0.1"/></geometry></colision>)",
+       R"(^inline\.urdf:\d+: <colision>: unknown element inside <link>)"},
+      {R"(<collision><geometry><box size="0.1 0.1 0.1"/></geometry><geometry><box size="1 1 1"/></geometry></collision>)",
+       R"(<geometry>: a second <geometry> inside <collision>; urdfdom would drop it)"},
+      {R"(<collision><origin xzy="1 0 0"/><geometry><box size="0.1 0.1 0.1"/></geometry></collision>)",
+       R"(<origin>: unknown attribute 'xzy' \(the URDF defines xyz, rpy\))"},
+      {R"(<collision><geometry><box size="0.1 0.1 0.1"/><box size="1 1 1"/></geometry></collision>)",
+       R"(<geometry>: holds 2 shapes; it must hold exactly one)"},
+      {R"(<collision><geometry><box size="0.1 0.1 0.1" sise="1 1 1"/></geometry></collision>)",
+       R"(<box>: unknown attribute 'sise')"},
+      {R"(<collision><geometry><capsule radius="0.1" length="1"/></geometry></collision>)",
+       R"(Unknown geometry type 'capsule')"},
+      {R"(<collision name="c"/>)", R"(Could not parse collision element for Link \[leg1_active_link\])"},
+  };
+  for (const auto& [body, pattern] : cases) {
+    TestRobot t;
+    t.active_link_body[0] = body;
+    EXPECT_TRUE(ThrowsInputError(Loading(t), pattern)) << body;
+  }
+  TestRobot limit;
+  limit.limit = R"(<limit lowr="-0.5" upper="2.6" effort="1" velocity="1"/>)";
+  EXPECT_TRUE(ThrowsInputError(Loading(limit), R"(<limit>: unknown attribute 'lowr')"));
+  // Extensions (a namespace prefix) and elements swz does not read pass.
+  TestRobot ok;
+  ok.active_link_body[0] =
+      R"(<drake:proximity_properties/><visual><geometry><box size="0.1 0.1 0.1"/></geometry>)"
+      R"(<material name="m"><color rgba="1 0 0 1"/></material></visual>)";
+  ok.extra = R"(<gazebo reference="base_link"><foo/></gazebo><transmission name="t"/>)";
+  EXPECT_EQ(Load(ok).bodies[static_cast<int>(ActiveBody(0))].visuals.size(), 1u);
+}
+
+TEST(UrdfLoaderHostile, XmlThatTinyXmlReadsButIsNotXmlIsRefused) {
+  // urdfdom's TinyXML takes </b> for the end of <a>; TinyXML-2 does not.
+  TestRobot t;
+  t.active_link_body[0] = R"(<collision><geometry><box size="0.1 0.1 0.1"/></geometry></colision>)";
+  EXPECT_THROW(Load(t), InputError);
+}
+
+TEST(UrdfLoaderHostile, HugeAxisNormalisesAsTheUnitAxis) {
+  TestRobot t;
+  t.active_axis = {"0 -1e200 0", "0 -1e300 0", "0 -1.7e308 0"};
+  t.passive_axis[1] = "0 -1e-200 0";  // tiny: refused as zero, as before
+  EXPECT_TRUE(ThrowsInputError(Loading(t), "joint 'leg2_passive_joint': axis is zero"));
+  t.passive_axis[1] = "0 -1 0";
+  const RobotModel m = Load(t);
+  for (const LegModel& leg : m.legs) {
+    EXPECT_EQ(leg.active.axis_J, Eigen::Vector3d(0, -1, 0));
+  }
+  const RobotModel reference = Load(TestRobot{});
+  EXPECT_EQ(m.legs[0].theta_sign, reference.legs[0].theta_sign);
+}
+
+TEST(UrdfLoaderHostile, TextTheXmlParsersCannotReadIsNamed) {
+  const std::string xml = TestRobot{}.Xml();
+  std::string utf16 = "\xFF\xFE";
+  for (const char c : xml) utf16 += std::string{c, '\0'};
+  EXPECT_TRUE(ThrowsInputError([&] { LoadRobotModelFromString(utf16, "wide.urdf"); },
+                               "^wide\\.urdf: UTF-16 or UTF-32 text; a URDF/SRDF file must be UTF-8"));
+  EXPECT_TRUE(ThrowsInputError(
+      [&] { LoadRobotModelFromString("<!DOCTYPE robot [<!ENTITY e \"x\">]>\n" + xml, "dtd.urdf"); },
+      "^dtd\\.urdf:1: a DOCTYPE with an internal subset"));
+  std::string nul = xml;
+  nul.insert(nul.find("base_link") + 4, std::string(1, '\0'));
+  EXPECT_TRUE(ThrowsInputError([&] { LoadRobotModelFromString(nul, "nul.urdf"); },
+                               R"(^nul\.urdf:2: a NUL byte \(offset \d+\); a URDF/SRDF file is text$)"));
+  std::string attributes = xml;
+  std::string many;
+  for (int k = 0; k < 257; ++k) many += " x" + std::to_string(k) + "=\"1\"";
+  attributes.insert(attributes.find("<link name=\"base_link\"") + 6, many.substr(1) + " ");
+  EXPECT_TRUE(ThrowsInputError([&] { LoadRobotModelFromString(attributes, "attrs.urdf"); },
+                               "^attrs\\.urdf:2: an element with more than 256 attributes"));
+  // A processing instruction is valid XML: read past, by both parsers.
+  std::string pi = xml;
+  pi.insert(pi.find("<link"), "<?swz note?>\n");
+  EXPECT_EQ(LoadRobotModelFromString(pi, "pi.urdf").name, "test_3rrs");
+}
+
 }  // namespace
 }  // namespace swz

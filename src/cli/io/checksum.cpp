@@ -3,11 +3,13 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 
 #include "swz/error.h"
+#include "swz/robot_model.h"
 
 namespace swz::cli {
 namespace {
@@ -53,6 +55,19 @@ std::string FileFingerprint(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return Fnv1a64Hex(text.str());
+}
+
+std::string MeshesFingerprint(const RobotModel& model) {
+  std::map<std::string, std::string> meshes;  // URDF filename -> resolved path
+  for (const BodyModel& body : model.bodies) {
+    for (const CollisionShape& shape : body.shapes) {
+      if (shape.type == CollisionShape::Type::kMesh) meshes[shape.mesh_uri] = shape.mesh_path;
+    }
+  }
+  if (meshes.empty()) return "";
+  std::string listing;
+  for (const auto& [uri, path] : meshes) listing += uri + "\n" + FileFingerprint(path) + "\n";
+  return Fnv1a64Hex(listing);
 }
 
 std::string SignedLine(std::string body, const std::string& identity) {

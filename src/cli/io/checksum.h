@@ -8,12 +8,22 @@
 
 #include <nlohmann/json.hpp>
 
+namespace swz {
+struct RobotModel;
+}
+
 namespace swz::cli {
 
 /// 64-bit FNV-1a of `bytes`, as 16 hex digits.
 std::string Fnv1a64Hex(const std::string& bytes);
 /// Fnv1a64Hex of the file's contents; "" for an empty path. @throws InputError when it cannot be read.
 std::string FileFingerprint(const std::string& path);
+
+/// Fnv1a64Hex over the collision meshes the robot read (each URDF filename with its file's
+/// fingerprint, sorted by filename): a run's, sweep's or solid's results depend on them as much as on the
+/// URDF. "" when the robot has no collision mesh, as for state written before meshes were fingerprinted.
+/// @throws InputError when a mesh can no longer be read.
+std::string MeshesFingerprint(const RobotModel& model);
 
 /// The text of a JSON object (`body`: one line, ending in '}', without "check") with "check" added as its
 /// last member: Fnv1a64Hex(identity + "\n" + body), the checksum of the text as written.

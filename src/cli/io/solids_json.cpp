@@ -80,9 +80,10 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotMo
                      robot_name + "'");
   }
   if (j.value("urdf_fnv1a64", std::string()) != FileFingerprint(robot.source_path) ||
-      j.value("srdf_fnv1a64", std::string()) != FileFingerprint(robot.srdf_path)) {
+      j.value("srdf_fnv1a64", std::string()) != FileFingerprint(robot.srdf_path) ||
+      j.value("meshes_fnv1a64", std::string()) != MeshesFingerprint(robot)) {
     throw InputError(path + ": its solids are of another version of " + robot.source_path +
-                     " or its SRDF (their contents differ): run swz boundary again");
+                     ", its SRDF or its collision meshes (their contents differ): run swz boundary again");
   }
   if (!j.value("joint_limits", false)) {
     throw InputError(path +

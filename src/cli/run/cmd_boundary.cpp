@@ -213,6 +213,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"robot", model.name},
       {"urdf_fnv1a64", FileFingerprint(model.source_path)},
       {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
+      {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
       {"z_min_m", z_m.front()},

@@ -51,6 +51,10 @@ void CheckSameRobot(const ResumeState& resume, const std::string& urdf_path, Rob
     throw InputError("--resume: the SRDF (" + srdf + ") changed since the run in " + resume.summary_path +
                      " started; start a new run instead");
   }
+  if (MeshesFingerprint(*model) != StoredText(resume.info, "meshes_fnv1a64")) {
+    throw InputError("--resume: a collision mesh of " + urdf_path + " changed since the run in " +
+                     resume.summary_path + " started; start a new run instead");
+  }
   model->source_path = StoredText(resume.info, "robot_file");
   model->srdf_path = StoredText(resume.info, "srdf_file");
 }
@@ -62,7 +66,8 @@ nlohmann::json NewResumeInfo(const RunArguments& args, const RobotModel& model) 
           {"robot_file", model.source_path},
           {"srdf_file", model.srdf_path},
           {"urdf_fnv1a64", FileFingerprint(args.robot)},
-          {"srdf_fnv1a64", FileFingerprint(model.srdf_path)}};
+          {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
+          {"meshes_fnv1a64", MeshesFingerprint(model)}};
 }
 
 }  // namespace swz::cli

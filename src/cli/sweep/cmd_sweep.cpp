@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/checksum.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/sweep/sweep_journal.h"
@@ -63,6 +64,11 @@ SweepSetup Prepare(const SweepArguments& args) {
   SweepSetup s;
   s.spec = LoadSweepSpec(args.spec);
   s.base = LoadRobot(s.spec.robot_path, s.spec.srdf_path, {args.yes});
+  // The journal's designs depend on the robot's collision meshes too (the spec's fingerprint has the
+  // URDF and SRDF): an edited mesh makes a journal of another sweep.
+  if (const std::string meshes = MeshesFingerprint(s.base); !meshes.empty()) {
+    s.spec.fingerprint = Fnv1a64Hex(s.spec.fingerprint + " meshes " + meshes);
+  }
   const RunOptions& run = s.spec.design.run;
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
