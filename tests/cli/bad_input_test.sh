@@ -112,6 +112,46 @@ w("huge_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 os.makedirs("in/deep_summary", exist_ok=True)
 open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
+# Issue 37, loader: malformed elements urdfdom dropped or ignored (a smaller robot, a larger zone, exit 0
+# before), text the XML parsers cannot read, meshes that are not files.
+python3 - "$urdf" <<'PY' || fail "issue 37 loader cases: set-up"
+import os, sys
+u = open(sys.argv[1]).read()
+s = open(sys.argv[1].replace(".urdf", ".srdf")).read()
+def w(name, text, mode="w"): open("in/" + name, mode).write(text)
+def rep(text, old, new):
+    assert old in text, "bad_input_test: the shipped robot no longer contains " + old
+    return text.replace(old, new, 1)
+box = '<box size="0.16 0.15 0.16"/></geometry>\n    </collision>'
+w("box_nan.urdf", rep(u, box, box.replace("0.15", "nan")))
+w("box_two.urdf", rep(u, box, box.replace("0.16 0.15 0.16", "0.16 0.15")))
+w("box_comma.urdf", rep(u, box, box.replace("0.15", "0,15")))
+w("geometry_unknown.urdf", rep(u, box, '<cone radius="1"/></geometry>\n    </collision>'))
+w("mesh_no_file.urdf", rep(u, box, '<mesh/></geometry>\n    </collision>'))
+w("misspelt_collision.urdf", rep(rep(u, '<collision name="leg1_plate">', '<colision name="leg1_plate">'),
+                                 '</collision>\n    <visual name="leg1_pedestal">',
+                                 '</colision>\n    <visual name="leg1_pedestal">'))
+w("misspelt_origin.urdf", rep(u, '<origin xyz="0.55 0 0" rpy="0 -0.5884345237559726 0"/>',
+                              '<origin xzy="0.55 0 0" rpy="0 -0.5884345237559726 0"/>'))
+w("two_geometries.urdf", rep(u, box, box.replace("</geometry>", "</geometry><geometry><box size=\"1 1 1\"/></geometry>")))
+w("not_well_formed.urdf", rep(u, box, box.replace("</collision>", "</colision>")))
+w("tilt_misspelt.srdf", rep(s, 'property_name="ball_max_tilt"', 'property_name="ball_max_tlit"'))
+w("utf16.urdf", u.encode("utf-16"), "wb")
+w("doctype_subset.urdf", rep(u, "<robot", '<!DOCTYPE robot [<!ENTITY m "0.55">]>\n<robot'))
+w("nul.urdf", rep(u, 'name="base_link"', 'name="base\0link"'))
+many = " ".join('x%d="1"' % k for k in range(80000))
+w("attributes.urdf", rep(u, '<link name="base_link"', '<link ' + many + ' name="base_link"'))
+w("attributes.srdf", rep(s, "<disable_collisions ", "<disable_collisions " + many + " "))
+for name, target in (("mesh_dir.urdf", "mesh_folder"), ("mesh_dev.urdf", "/dev/zero"),
+                     ("mesh_fifo.urdf", "mesh.fifo"), ("mesh_loop.urdf", "loop.stl")):
+    w(name, rep(u, box, '<mesh filename="%s"/></geometry>\n    </collision>' % target))
+os.makedirs("in/mesh_folder", exist_ok=True)
+os.mkfifo("in/mesh.fifo")
+os.symlink("loop.stl", "in/loop.stl")
+w("nul_spec.json", '{"robot": "../robots/3rrs\\u0000iztech.urdf", "parameters": {"a_m": {"value": 0.5}}, "resolution": {"z_step_m": 0.02, "angle_step_deg": 1.0}}\n')
+w("escape.urdf", rep(u, '<robot name="3rrs_iztech"', '<robot name="3rrs_\x1b[31mred"'))
+w("escape.srdf", rep(s, 'link2="leg1_active_link"', 'link2="no_such_link"'))
+PY
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
 python3 -c "
@@ -243,6 +283,31 @@ bad "resume folder (run --resume)" "summary.json nested 100,000 deep" run --resu
 bad "resume folder (run --resume)" "a state line nested 100,000 deep" run --resume in/deep_state
 bad "sweep spec" "nested 100,000 deep" sweep in/deep_spec.json --out in/sweep_out
 bad "sweep spec" "a number that overflows a double (fuzz finding)" sweep in/overflow_spec.json --out in/sweep_out
+
+# issue 37, loader
+bad "URDF (collision)" "box size nan (urdfdom dropped the link's 15 shapes)" run in/box_nan.urdf
+bad "URDF (collision)" "box size with two values" run in/box_two.urdf
+bad "URDF (collision)" "box size with a decimal comma" run in/box_comma.urdf
+bad "URDF (collision)" "unknown geometry" run in/geometry_unknown.urdf
+bad "URDF (collision)" "mesh without filename" run in/mesh_no_file.urdf
+bad "URDF (collision)" "a misspelt <colision> (ignored by urdfdom)" run in/misspelt_collision.urdf
+bad "URDF (collision)" "a misspelt origin attribute (ignored by urdfdom)" run in/misspelt_origin.urdf
+bad "URDF (collision)" "two <geometry> (urdfdom kept the first)" run in/two_geometries.urdf
+bad "URDF (collision)" "an end tag that closes another element" run in/not_well_formed.urdf
+bad "URDF (mesh)" "mesh is a folder" run in/mesh_dir.urdf
+bad "URDF (mesh)" "mesh is a device" run in/mesh_dev.urdf
+bad "URDF (mesh)" "mesh is a FIFO" run in/mesh_fifo.urdf
+bad "URDF (mesh)" "mesh is a symlink loop" run in/mesh_loop.urdf
+bad URDF "UTF-16 text" run in/utf16.urdf
+bad URDF "DOCTYPE with an internal subset" run in/doctype_subset.urdf
+bad URDF "a NUL byte in a name" run in/nul.urdf
+bad URDF "80,000 attributes on one element (80 s to parse)" run in/attributes.urdf
+bad URDF "ANSI escapes in the robot name, shown escaped" run in/escape.urdf
+bad SRDF "a misspelt ball_max_tilt (the cone dropped)" run --srdf in/tilt_misspelt.srdf
+bad SRDF "80,000 attributes on one element" run --srdf in/attributes.srdf
+bad "compare options" "--max-tilt -1e-320 (a subnormal: negative, not 'not finite')" compare --samples 10 --max-tilt -1e-320
+bad "sweep spec" "a NUL in the robot path, kept in the message" sweep in/nul_spec.json --out in/sweep_out
+bad "design options" "--l 1e-9 (a URDF that run refuses)" design --l 1e-9 --out in/design.urdf
 
 # --- the document --------------------------------------------------------------------------------------
 doc="$tmp/bad_input.md"

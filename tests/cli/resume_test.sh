@@ -165,6 +165,26 @@ sed -i '2s/.*/{"index": 1, "z_m": "x"}/' "$tmp/p/slices.partial.jsonl"
 refuse "resume a line without checksum" "slices.partial.jsonl:2: no checksum" run --resume "$tmp/p"
 check "refused resumes leave the folder's table unwritten" '[ ! -e "$tmp/p/slices.csv" ]'
 
+# --- a collision mesh edited between stop and resume (issue 37) ------------------------------------------
+# The mesh robot's meshes resolve as package://swz/meshes/...: a copy in a folder named swz, so that the
+# test may edit one.
+mkdir -p "$tmp/swz/robots"
+cp robots/3rrs_iztech_mesh.urdf robots/3rrs_iztech_mesh.srdf "$tmp/swz/robots/"
+cp -r meshes "$tmp/swz/"
+"$swz" run "$tmp/swz/robots/3rrs_iztech_mesh.urdf" --z-min 0.1 --z-max 0.4 --z-step 1mm --no-cylinders \
+  --threads 1 --stop-after-slices 3 --out "$tmp/mesh_run" > /dev/null 2>&1
+check "mesh robot stop exit code 130" '[ $? -eq 130 ]'
+python3 - "$tmp/swz/meshes/gearbox.stl" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+scaled = re.sub(r"vertex\s+(\S+)\s+(\S+)\s+(\S+)",
+                lambda m: "vertex %.9g %.9g %.9g" % tuple(1.6 * float(v) for v in m.groups()), text)
+assert scaled != text, "gearbox.stl is no ASCII STL any more"
+open(sys.argv[1], "w").write(scaled)
+PY
+refuse "resume after a collision mesh changed" "a collision mesh of .* changed since the run" run --resume "$tmp/mesh_run"
+check "the refused mesh resume writes no table" '[ ! -e "$tmp/mesh_run/slices.csv" ]'
+
 # --- long-run guard ------------------------------------------------------------------------------------
 refuse "estimate above the limit" "give --yes to run it anyway" run "$robot" "${grid[@]}" --max-estimate 1e-9 --out "$tmp/guard"
 check "estimate refusal writes nothing" '[ ! -e "$tmp/guard" ]'
