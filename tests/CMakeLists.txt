@@ -199,7 +199,7 @@ swz_cli_test(bad_input cli/bad_input_test.sh 600)
 # compiling, and their seeds pass, in every build (the fuzzing itself is tools/run_fuzzers.sh).
 foreach(target robot_loader csv_readers mesh_reader sweep_spec)
   add_executable(fuzz_${target}_replay fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
-  target_link_libraries(fuzz_${target}_replay PRIVATE swz swz_cli_io)
+  target_link_libraries(fuzz_${target}_replay PRIVATE swz swz_cli_io tinyxml2::tinyxml2)
   target_compile_options(fuzz_${target}_replay PRIVATE ${SWZ_WARNINGS})
   target_compile_definitions(fuzz_${target}_replay PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME fuzz_seeds.${target}

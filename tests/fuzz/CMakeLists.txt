@@ -1,6 +1,6 @@
 # libFuzzer targets (-DSWZ_FUZZ=ON, clang only): run them with tools/run_fuzzers.sh.
 add_executable(fuzz_robot_loader fuzz_robot_loader.cpp)
-target_link_libraries(fuzz_robot_loader PRIVATE swz)
+target_link_libraries(fuzz_robot_loader PRIVATE swz tinyxml2::tinyxml2)
 add_executable(fuzz_csv_readers fuzz_csv_readers.cpp)
 target_link_libraries(fuzz_csv_readers PRIVATE swz_cli_io)
 add_executable(fuzz_mesh_reader fuzz_mesh_reader.cpp)

@@ -3,10 +3,15 @@
 //
 // Input: URDF text, optionally followed by kSrdfSeparator and SRDF text. Expected outcomes: a model, or
 // swz::InputError. Findings: a crash, a sanitizer report, any other exception, a non-finite value in the
-// model or in a reachable pose's solution.
+// model or in a reachable pose's solution, and a model smaller than its text (issue 37): fewer collision
+// shapes than the URDF has <collision> elements in its links, or a ball joint without a cone where the SRDF
+// has a property on one of its ends.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+
+#include <tinyxml2.h>
 
 #include "fuzz_checks.h"
 #include "swz/error.h"
@@ -45,15 +50,69 @@ void CheckPoses(const swz::RobotModel& m) {
   }
 }
 
+/// The <collision> elements of the URDF's links, counted by TinyXML-2 apart from the loader; -1 when it
+/// cannot read the text (the loader read it some other way: a processing instruction, say).
+int CollisionElements(const std::string& urdf) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(urdf.data(), urdf.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return -1;
+  int count = 0;
+  for (const tinyxml2::XMLElement* link = doc.RootElement()->FirstChildElement("link"); link;
+       link = link->NextSiblingElement("link")) {
+    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c;
+         c = c->NextSiblingElement("collision")) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+/// Per leg, whether a <joint_property> of the SRDF (any property: a misspelt one included) names one of
+/// the leg's ball joint ends, by link name as a URDF that is not a file needs (TinyXML-2 apart from the
+/// reader; none when it cannot read the text).
+std::array<bool, 3> LegsWithAProperty(const swz::RobotModel& m, const std::string& srdf) {
+  std::array<bool, 3> named{false, false, false};
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(srdf.data(), srdf.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return named;
+  for (const tinyxml2::XMLElement* p = doc.RootElement()->FirstChildElement("joint_property"); p;
+       p = p->NextSiblingElement("joint_property")) {
+    const char* joint = p->Attribute("joint_name");
+    for (int i = 0; i < 3 && joint; ++i) {
+      named[i] = named[i] || joint == m.legs[i].ball_link || joint == m.legs[i].socket_link;
+    }
+  }
+  return named;
+}
+
+void CheckNoShapeDropped(const swz::RobotModel& m, const std::string& urdf) {
+  size_t shapes = 0;
+  for (const swz::BodyModel& body : m.bodies) shapes += body.shapes.size();
+  const int in_xml = CollisionElements(urdf);
+  Require(in_xml < 0 || shapes == static_cast<size_t>(in_xml), "collision shapes dropped or added");
+}
+
+/// A property on a ball joint end is ball_max_tilt (a cone) or refused, never dropped.
+void CheckNoConeDropped(const swz::RobotModel& m, const std::string& srdf) {
+  const std::array<bool, 3> named = LegsWithAProperty(m, srdf);
+  for (int i = 0; i < 3; ++i) {
+    Require(!named[i] || std::isfinite(m.legs[i].ball_max_tilt_rad),
+            "a property on a ball joint end was read as no cone");
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
   const size_t cut = input.find(kSrdfSeparator);
   try {
-    swz::RobotModel model = swz::LoadRobotModelFromString(input.substr(0, cut), "fuzz.urdf", "/nonexistent");
+    const std::string urdf = input.substr(0, cut);
+    // The URDF is not a file here: the SRDF names the ball joint ends by their links (srdf_loader.h).
+    swz::RobotModel model = swz::LoadRobotModelFromString(urdf, "fuzz.urdf", "/nonexistent");
+    CheckNoShapeDropped(model, urdf);
     if (cut != std::string::npos) {
-      swz::ApplySrdfFromString(input.substr(cut + std::string(kSrdfSeparator).size()), "fuzz.srdf", &model);
+      const std::string srdf = input.substr(cut + std::string(kSrdfSeparator).size());
+      swz::ApplySrdfFromString(srdf, "fuzz.srdf", &model);
+      CheckNoConeDropped(model, srdf);
     }
     CheckModel(model);
     CheckPoses(model);
