@@ -107,6 +107,9 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
 }
 
 SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options) {
+  // Bad input, not a bug: a NaN heave from a library caller (Python's search_slice) used to end in the
+  // internal error below, "z = -nan m".
+  if (!std::isfinite(z_m)) throw OptionValueError("heave z", "must be finite, got " + std::to_string(z_m));
   SliceResult result;
   result.z_m = z_m;
   const PlatformPose centre_pose{0, 0, z_m};

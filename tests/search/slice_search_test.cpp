@@ -85,6 +85,19 @@ void ExpectDisksAreSafe(const RobotModel& model, double z, Branch branch, double
               slice.s2.upper_rad, 1e-12);
 }
 
+TEST(SliceSearch, NonFiniteHeaveIsBadInputNotABug) {
+  // Issue 37: a NaN heave (Python's search_slice) ended in "internal error: ... z = -nan m".
+  const RobotModel model = test::IzmirInCode();
+  for (double z : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    try {
+      SearchSlice(model, z, Options(Branch::kOut, 0.5));
+      ADD_FAILURE() << "no error for z = " << z;
+    } catch (const OptionValueError& e) {
+      EXPECT_EQ(e.quantity(), "heave z");
+    }
+  }
+}
+
 TEST(SliceSearch, ReportedDisksAreSafeBranchOut) {
   const RobotModel model = test::IzmirInCode();
   for (SearchMethod method : {SearchMethod::kCover, SearchMethod::kRays}) {
