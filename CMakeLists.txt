@@ -94,9 +94,16 @@ if(SWZ_WITH_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The suite needs GoogleTest, which only the test tools install (tools/install-deps.sh without --run):
+# without it the library and the CLI still build, and the configure step says so.
 if(SWZ_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "swz tests: not built (GoogleTest not found; tools/install-deps.sh installs it)")
+  endif()
 endif()
 if(SWZ_FUZZ)
   add_subdirectory(tests/fuzz)
