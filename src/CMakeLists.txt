@@ -79,6 +79,7 @@ set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(swz_cli_io STATIC
   cli/io/checksum.cpp
   cli/io/data_folders.cpp
+  cli/io/folder_results.cpp
   cli/io/csv_readers.cpp
   cli/io/solids_json.cpp
   cli/run/run_state.cpp

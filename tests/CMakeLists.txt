@@ -169,6 +169,10 @@ swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 swz_cli_test(resume cli/resume_test.sh 900)
 # One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
 swz_cli_test(output_lock cli/lock_test.sh 300)
+# Writers that keep what is not theirs (issue 37): FIFOs, devices and links written into or through, a
+# full standard output, a finished run kept until the new one completes, quoted CSV names, the resume
+# command quoted. Uses mkfifo and mknod (the device case is skipped where mknod is refused).
+swz_cli_test(output_targets cli/output_targets_test.sh 300)
 # glTF scenes through the Khronos glTF Validator (Node.js; skipped when the machine has none).
 swz_cli_test(gltf_validate cli/gltf_validate_test.sh 300)
 set_tests_properties(gltf_validate PROPERTIES SKIP_RETURN_CODE 77)

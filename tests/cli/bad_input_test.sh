@@ -112,6 +112,13 @@ w("huge_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 os.makedirs("in/deep_summary", exist_ok=True)
 open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
+# Issue 37, writers: a sweep's folder (its journal is enough to tell), a good sweep spec.
+mkdir -p in/sweep_dir
+echo '{}' > in/sweep_dir/journal.jsonl
+cat > in/good_spec.json << EOF_SPEC
+{"robot": "$work/robots/3rrs_iztech.urdf", "samples": 2, "seed": 1, "parameters": {"a_m": {"range": [0.5, 0.6]}},
+ "resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 2}}
+EOF_SPEC
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
 python3 -c "
@@ -243,6 +250,10 @@ bad "resume folder (run --resume)" "summary.json nested 100,000 deep" run --resu
 bad "resume folder (run --resume)" "a state line nested 100,000 deep" run --resume in/deep_state
 bad "sweep spec" "nested 100,000 deep" sweep in/deep_spec.json --out in/sweep_out
 bad "sweep spec" "a number that overflows a double (fuzz finding)" sweep in/overflow_spec.json --out in/sweep_out
+
+# issue 37, writers
+bad "output target" "a run into a sweep's folder" run --out in/sweep_dir
+bad "output target" "a sweep into a run's folder" sweep in/good_spec.json --out in/run
 
 # --- the document --------------------------------------------------------------------------------------
 doc="$tmp/bad_input.md"

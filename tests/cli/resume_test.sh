@@ -19,15 +19,15 @@ slices=$(($(wc -l < "$tmp/reference/slices.csv") - 1))
 check "reference has 301 slices" '[ "$slices" -eq 301 ]'
 
 # The partial marking of folder $1 after a stop: no slices.csv, a partial table whose rows are rows of the
-# reference table, summary.json with complete false and as many slices done as the table has rows.
+# reference table, summary.partial.json with complete false and as many slices done as the table has rows.
 check_partial() {
   local dir="$1" what="$2"
   check "$what: no slices.csv" '[ ! -e "$dir/slices.csv" ]'
   check "$what: partial table and state" '[ -s "$dir/slices.partial.csv" ] && [ -s "$dir/slices.partial.jsonl" ]'
-  python3 - "$dir" "$tmp/reference/slices.csv" <<'PY' && pass || fail "$what: partial table / summary.json"
+  python3 - "$dir" "$tmp/reference/slices.csv" <<'PY' && pass || fail "$what: partial table / summary.partial.json"
 import json, sys
 d = sys.argv[1]
-s = json.load(open(d + "/summary.json"))
+s = json.load(open(d + "/summary.partial.json"))
 rows = open(d + "/slices.partial.csv").read().splitlines()
 ref = open(sys.argv[2]).read().splitlines()
 assert s["complete"] is False and s["slices_total"] == 301, s
@@ -43,7 +43,8 @@ check_resumed() {
   local rc=$?  # before the message's $(cat ...), which would reset $?
   check "$what: resume exit code 0, got $rc ($(cat "$tmp/resume.err"))" '[ "$rc" -eq 0 ]'
   check "$what: resumed table identical to the uninterrupted one" 'cmp -s "$dir/slices.csv" "$tmp/reference/slices.csv"'
-  check "$what: partial files removed" '[ ! -e "$dir/slices.partial.csv" ] && [ ! -e "$dir/slices.partial.jsonl" ]'
+  check "$what: partial files removed" \
+    '[ ! -e "$dir/slices.partial.csv" ] && [ ! -e "$dir/slices.partial.jsonl" ] && [ ! -e "$dir/summary.partial.json" ]'
   python3 - "$dir/summary.json" "$tmp/reference/summary.json" <<'PY' && pass || fail "$what: summary.json differs beyond timings"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
@@ -141,7 +142,7 @@ def fnv1a64(text):
     for byte in text.encode():
         h = ((h ^ byte) * 1099511628211) % 2**64
     return "%016x" % h
-run_id = fnv1a64(compact(json.load(open(sys.argv[1] + "/summary.json"))["resume"]))
+run_id = fnv1a64(compact(json.load(open(sys.argv[1] + "/summary.partial.json"))["resume"]))
 path = sys.argv[1] + "/slices.partial.jsonl"
 lines = open(path).read().splitlines()
 record = json.loads(lines[1])

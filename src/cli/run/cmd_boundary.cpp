@@ -23,6 +23,7 @@
 #include "cli/io/checksum.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_lock.h"
 #include "cli/io/solids_json.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
@@ -296,6 +297,9 @@ int RunBoundary(const BoundaryArguments& args) {
   const int threads = std::max(
       1, std::min(static_cast<int>(grid.size()),
                   args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency())));
+  // One run per output folder, as for swz run (output_lock.h).
+  OutputFolderLock lock(args.out_dir, "swz boundary", &std::cerr);
+  lock.WriteHolder();
   std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
             << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
 

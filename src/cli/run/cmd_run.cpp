@@ -18,6 +18,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/stop_signals.h"
@@ -348,8 +349,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   if (!args.resume_dir.empty()) {
     for (const CLI::Option* option : table_options) {
       if (option->count() > 0) {
-        throw InputError("--resume: the run's options come from " + args.resume_dir + "/summary.json; " +
-                         option->get_name() + " cannot be given with it");
+        throw InputError("--resume: the run's options come from " + ResumeSummaryPath(args.resume_dir) +
+                         "; " + option->get_name() + " cannot be given with it");
       }
     }
     resume = ApplyResume(&args);
@@ -369,6 +370,11 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   std::error_code no_folder;
   if (std::filesystem::is_directory(args.out_dir, no_folder))
     lock.emplace(args.out_dir, lock_holder, &std::cerr);
+  // A sweep's folder is not a run's: both write summary.json (asked once the folder is ours).
+  if (const std::string sweep = SweepResultsIn(args.out_dir); !sweep.empty()) {
+    throw InputError("--out: " + args.out_dir + " holds " + sweep +
+                     ", whose summary.json a run would replace; choose another folder");
+  }
   if (resume) {
     // The bracket each method leaves between a radius and its witness (slice_search.h).
     const double max_bracket_rad = options.slice.method == SearchMethod::kCover
@@ -403,11 +409,9 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
 
   // From here on the run can be interrupted and resumed.
   const nlohmann::json resume_info = resume ? resume->info : NewResumeInfo(args, model);
-  std::vector<std::string> stale = {(out_dir / "cross_check_disagreements.csv").string()};
-  if (!csv_to_stdout) stale.push_back(table_path);
   if (!lock) lock.emplace(args.out_dir, lock_holder, &std::cerr);
   lock->WriteHolder();
-  RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished, stale);
+  RunCheckpoint checkpoint(args.out_dir, resume_info, grid.size(), options.finished);
   StopSignals signals;
   options.stop = &signals.flag();
   std::atomic<int> computed{0};
@@ -439,7 +443,14 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   } else {
     WriteFileAtomically(table_path, table);
   }
-  if (cross_check) WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
+  // The folder's earlier result stays until here: replaced now, complete (an earlier cross-check's
+  // table goes with it).
+  std::error_code no_table;
+  if (cross_check) {
+    WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
+  } else {
+    std::filesystem::remove(out_dir / "cross_check_disagreements.csv", no_table);
+  }
   WriteFileAtomically(
       summary_path,
       SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");

@@ -20,12 +20,11 @@ std::string InDir(const std::string& dir, const char* file) {
 }  // namespace
 
 RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resume, size_t total_slices,
-                             const std::map<size_t, SliceResult>& finished,
-                             const std::vector<std::string>& stale)
+                             const std::map<size_t, SliceResult>& finished)
     : dir_(dir),
       state_path_(InDir(dir, kPartialStateFile)),
       table_path_(InDir(dir, kPartialTableFile)),
-      summary_path_(InDir(dir, "summary.json")),
+      summary_path_(InDir(dir, kPartialSummaryFile)),
       run_id_(RunIdentity(resume)) {
   summary_ = {{"complete", false},    {"slices_total", total_slices}, {"slices_done", finished.size()},
               {"state", state_path_}, {"partial_table", nullptr},     {"resume", resume}};
@@ -34,7 +33,6 @@ RunCheckpoint::RunCheckpoint(const std::string& dir, const nlohmann::json& resum
   WriteFileAtomically(state_path_, state);
   WriteFileAtomically(summary_path_, summary_.dump(2) + "\n");
   std::error_code ec;
-  for (const std::string& path : stale) fs::remove(path, ec);
   fs::remove(table_path_, ec);
   state_.open(state_path_, std::ios::app | std::ios::binary);
   if (!state_) throw InputError(state_path_ + ": cannot append to file");
@@ -66,10 +64,17 @@ void RunCheckpoint::Finish() {
   std::error_code ec;
   fs::remove(state_path_, ec);
   fs::remove(table_path_, ec);
+  fs::remove(summary_path_, ec);
+}
+
+std::string ResumeSummaryPath(const std::string& dir) {
+  const std::string partial = InDir(dir, kPartialSummaryFile);
+  std::error_code ec;
+  return fs::exists(partial, ec) ? partial : InDir(dir, "summary.json");
 }
 
 nlohmann::json ReadResumeInfo(const std::string& dir) {
-  const std::string path = InDir(dir, "summary.json");
+  const std::string path = ResumeSummaryPath(dir);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(dir + ": no resumable run (" + path + " cannot be read)");
   CheckFileSize(path, kJsonLimits);
@@ -85,7 +90,8 @@ nlohmann::json ReadResumeInfo(const std::string& dir) {
   const bool incomplete = summary.is_object() && summary.contains("complete") &&
                           summary["complete"].is_boolean() && !summary["complete"].get<bool>();
   if (!incomplete) {
-    throw InputError(dir + ": no resumable run (summary.json does not describe an interrupted run)");
+    throw InputError(dir + ": no resumable run (" + fs::path(path).filename().string() +
+                     " does not describe an interrupted run)");
   }
   const auto resume = summary.find("resume");
   if (resume == summary.end() || !resume->is_object()) throw InputError(path + ": no \"resume\" object");

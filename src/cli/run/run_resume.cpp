@@ -25,7 +25,7 @@ std::string StoredText(const nlohmann::json& info, const char* key) {
 
 ResumeState ApplyResume(RunArguments* args) {
   ResumeState state;
-  state.summary_path = (std::filesystem::path(args->resume_dir) / "summary.json").string();
+  state.summary_path = ResumeSummaryPath(args->resume_dir);
   state.info = ReadResumeInfo(args->resume_dir);
   const auto where = state.info.find("working_directory");
   if (where == state.info.end() || !where->is_string() || !state.info.contains("arguments")) {

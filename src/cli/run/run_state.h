@@ -20,6 +20,7 @@ namespace swz::cli {
 
 inline constexpr const char* kPartialStateFile = "slices.partial.jsonl";
 inline constexpr const char* kPartialTableFile = "slices.partial.csv";
+inline constexpr const char* kPartialSummaryFile = "summary.partial.json";
 
 /// The identity of a run: Fnv1a64Hex of its "resume" object (options, robot fingerprints). Every state
 /// line's checksum covers it, so a line copied from another run's folder does not verify.

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/sweep/sweep_journal.h"
@@ -192,6 +193,11 @@ int Sweep(const SweepArguments& args) {
   const fs::path out(args.out_dir);
   const int n = static_cast<int>(setup.designs.size());
   OutputFolderLock lock(args.out_dir, "swz sweep", &std::cerr);
+  // A run's folder is not a sweep's: both write summary.json (asked once the folder is ours).
+  if (const std::string held = RunResultsIn(args.out_dir); !held.empty()) {
+    throw InputError("--out: " + args.out_dir + " holds " + held +
+                     ", whose summary.json a sweep would replace; choose another folder");
+  }
   lock.WriteHolder();
   SweepJournal journal(
       (out / "journal.jsonl").string(), spec.fingerprint, n,
