@@ -81,6 +81,7 @@ add_library(swz_cli_io STATIC
   cli/io/data_folders.cpp
   cli/io/folder_results.cpp
   cli/io/csv_readers.cpp
+  cli/io/output_target.cpp
   cli/io/solids_json.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
@@ -102,6 +103,7 @@ add_executable(swz_cli
   cli/run/cmd_run.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp
+  cli/run/run_outputs.cpp
   cli/run/run_resume.cpp
   cli/sweep/cmd_sweep.cpp
   cli/sweep/sweep_records.cpp

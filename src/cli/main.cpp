@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/output_files.h"
 #include "swz/error.h"
 #include "swz/version.h"
 
@@ -38,7 +39,7 @@ int Main(int argc, char** argv) {
     std::cerr << "swz: error: " << e.what() << " (see swz --help)\n";
     return 2;
   }
-  try {
+  const auto command = [&]() -> int {
     if (app.got_subcommand("run")) return run();
     if (app.got_subcommand("pose")) return pose();
     if (app.got_subcommand("collision-list")) return collision_list();
@@ -48,6 +49,13 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("design")) return design();
     if (app.got_subcommand("sweep")) return sweep();
     if (app.got_subcommand("boundary")) return boundary();
+    return 2;
+  };
+  try {
+    const int code = command();
+    // What a command printed may still sit in the buffer: a full disk or a closed file is an error too.
+    swz::cli::CheckStandardOutput();
+    return code;
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << e.what() << "\n";
     return 2;
@@ -55,7 +63,6 @@ int Main(int argc, char** argv) {
     std::cerr << "swz: internal error: " << e.what() << "\n";
     return 1;
   }
-  return 2;
 }
 
 }  // namespace

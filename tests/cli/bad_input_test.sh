@@ -112,8 +112,10 @@ w("huge_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 os.makedirs("in/deep_summary", exist_ok=True)
 open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
-# Issue 37, writers: a sweep's folder (its journal is enough to tell), a good sweep spec.
-mkdir -p in/sweep_dir
+# Issue 37, writers: a link with a scene's name to the URDF, a folder with a scene's name, a sweep's
+# folder (its journal is enough to tell), a good sweep spec.
+ln -s ../robots/3rrs_iztech.urdf in/urdf_link.stl
+mkdir -p in/folder.glb in/sweep_dir
 echo '{}' > in/sweep_dir/journal.jsonl
 cat > in/good_spec.json << EOF_SPEC
 {"robot": "$work/robots/3rrs_iztech.urdf", "samples": 2, "seed": 1, "parameters": {"a_m": {"range": [0.5, 0.6]}},
@@ -252,6 +254,18 @@ bad "sweep spec" "nested 100,000 deep" sweep in/deep_spec.json --out in/sweep_ou
 bad "sweep spec" "a number that overflows a double (fuzz finding)" sweep in/overflow_spec.json --out in/sweep_out
 
 # issue 37, writers
+bad "output target" "--csv is the URDF" run --csv robots/3rrs_iztech.urdf
+bad "output target" "--csv is the SRDF" run --csv robots/3rrs_iztech.srdf
+bad "output target" "--csv is a folder" run --csv in/empty_dir
+bad "output target" "--csv is the run's own summary.json" run --out in/run --csv in/run/summary.json
+bad "output target" "--csv is the run's own state file" run --out in/deep_state --csv in/deep_state/slices.partial.jsonl
+bad "output target" "--out is a file" run --out robots/3rrs_iztech.urdf
+bad "output target" "compare --csv is the SRDF" compare --samples 5 --csv robots/3rrs_iztech.srdf
+bad "output target" "pack --json is the URDF" pack --json robots/3rrs_iztech.urdf
+bad "output target" "pose --scene is a link to the URDF" pose --z 0.9 --scene in/urdf_link.stl
+bad "output target" "pose --scene is a folder" pose --z 0.9 --scene in/folder.glb
+bad "output target" "design --out is the base URDF" design --a 0.5 --out robots/3rrs_iztech.urdf
+bad "output target" "design --out whose SRDF is the base SRDF" design --a 0.5 --out robots/3rrs_iztech.xml
 bad "output target" "a run into a sweep's folder" run --out in/sweep_dir
 bad "output target" "a sweep into a run's folder" sweep in/good_spec.json --out in/run
 

@@ -13,6 +13,57 @@ small=(--z-min 0.6 --z-max 0.9 --z-step 0.1 --angle-step 1)         # 4 slices, 
 longer=(--z-min 0.3 --z-max 1.2 --angle-step 1 --threads 1)  # with --z-step 30mm: 31 slices, enough to stop
 cd "$tmp" || exit 1
 
+# --- item 5: FIFOs, devices and links are written into or through -----------------------------------
+mkfifo fifo
+timeout 30 cat fifo > fifo.read &
+reader=$!
+"$swz" run "$robot" "${small[@]}" --out r_fifo --csv fifo > /dev/null 2> fifo.err
+code=$?
+wait "$reader"
+check "run --csv FIFO: exit 0 (got $code: $(head -c 200 fifo.err))" '[ "$code" -eq 0 ]'
+check "run --csv FIFO: still a FIFO" '[ -p fifo ]'
+check "run --csv FIFO: the reader got the table" 'head -1 fifo.read | grep -q "^z_m,centre_reachable,"'
+if mknod null_device c 1 3 2> /dev/null; then
+  "$swz" run "$robot" "${small[@]}" --out r_dev --csv null_device > /dev/null 2>&1
+  check "run --csv a character device: exit 0" '[ $? -eq 0 ]'
+  check "run --csv a character device: still the device" '[ -c null_device ]'
+  timeout 30 cat fifo > fifo.read &
+  reader=$!
+  "$swz" compare "$robot" --samples 5 --csv fifo > /dev/null 2>&1
+  code=$?
+  wait "$reader"
+  check "compare --csv FIFO: exit 0, still a FIFO, the header read" \
+    '[ "$code" -eq 0 ] && [ -p fifo ] && grep -q "^z_m,alpha_deg," fifo.read'
+else
+  echo "output_targets: no mknod here (not root?); the device case is skipped"
+fi
+echo old > real.csv
+ln -s real.csv link.csv
+"$swz" run "$robot" "${small[@]}" --out r_link --csv link.csv > /dev/null 2>&1
+check "run --csv a link: the link stays, the file it names gets the table" \
+  '[ -L link.csv ] && [ "$(readlink link.csv)" = real.csv ] && head -1 real.csv | grep -q "^z_m,"'
+ln -s scene_real.stl scene_link.stl
+"$swz" pose "$robot" --z 0.9 --scene scene_link.stl > /dev/null 2>&1
+check "pose --scene a link: the link stays, its file is the scene" '[ -L scene_link.stl ] && [ -s scene_real.stl ]'
+
+# --- item 7: standard output that cannot be written -------------------------------------------------
+full_output() {  # WHAT ARGS...: exit 2, one line, standard output's failure named
+  local what=$1
+  shift
+  "$swz" "$@" > /dev/full 2> full.err
+  local code=$?
+  check "$what > /dev/full: exit 2 (got $code)" '[ "$code" -eq 2 ]'
+  check "$what > /dev/full: one line ($(head -c 200 full.err))" \
+    '[ "$(wc -l < full.err)" -eq 1 ] && grep -q "^swz: error: standard output: write failed: No space left on device$" full.err'
+}
+full_output "run --csv -" run "$robot" "${small[@]}" --out r_full --csv -
+check "run --csv - > /dev/full: no summary saying complete" '! grep -qs "\"complete\": true" r_full/summary.json'
+full_output "pose" pose "$robot" --z 0.9
+full_output "compare" compare "$robot" --samples 5
+"$swz" run "$robot" "${small[@]}" --out r_path > /dev/null 2>&1
+full_output "path" path --from 0,0,0.7 --to 1,1,0.8 --results r_path
+full_output "collision-list" collision-list "$robot"
+
 # --- item 8: a new run keeps the finished one until it completes; one owner per folder --------------
 "$swz" run "$robot" "${longer[@]}" --z-step 30mm --out r_keep > /dev/null 2>&1
 cp r_keep/slices.csv old_slices.csv

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_target.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -39,6 +40,10 @@ int RunCompare(const CompareArguments& args) {
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");
   if (!(max_tilt >= 0 && max_tilt <= DegToRad(180))) throw InputError("--max-tilt: must be in [0, 180] deg");
+  if (!args.csv.empty()) {
+    CheckOutputTarget("--csv", args.csv);
+    RefuseSameFile("--csv", args.csv, RobotFiles(model));
+  }
   InterferenceChecker checker(model, CollisionBackend::kBoth);
   const auto poses = SampleReachablePoses(model, mode, args.samples, args.seed, max_tilt);
   long long checks = 0, agreements = 0, both_collide = 0, fcl_only = 0, triangle_only = 0, contained = 0;
@@ -76,7 +81,7 @@ int RunCompare(const CompareArguments& args) {
                                  {"triangle_only", triangle_only},
                                  {"contained", contained},
                                  {"disagreements_table", args.csv}};
-  std::cout << report.dump(2) << "\n";
+  WriteStandardOutput(report.dump(2) + "\n");
   return 0;
 }
 

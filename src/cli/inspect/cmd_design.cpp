@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/output_target.h"
 #include "cli/sweep/sweep_spec.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
@@ -78,9 +79,16 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
       throw InputError("--cone-axis: must be reaim or fixed, not '" + args.cone_axis + "'");
     }
   }
+  // The URDF, its SRDF beside it: files of their own, never the base robot's.
+  if (CheckOutputTarget("--out", args.out) == OutputKind::kWriteInto)
+    throw InputError("--out: " + args.out + " is not a regular file (a design is written as files)");
+  const std::string srdf = std::filesystem::path(FollowLinks(args.out)).replace_extension(".srdf").string();
+  CheckOutputTarget("--out", srdf);
+  RefuseSameFile("--out", args.out, RobotFiles(base));
+  RefuseSameFile("--out", srdf, RobotFiles(base));
   const VariedDesign design = VaryDesign(base, params, mode);
   if (!design.model) throw InputError("the design cannot be built: " + design.error.reason);
-  WriteRobotUrdf(*design.model, args.out);
+  WriteRobotUrdf(*design.model, FollowLinks(args.out));
   std::cout << "swz design: " << args.out << " (its SRDF beside it"
             << (std::filesystem::exists(std::filesystem::path(args.out).parent_path() / "meshes")
                     ? ", meshes/"

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/packing.h"
@@ -48,6 +49,10 @@ nlohmann::json PackingJson(const RobotModel& model, const std::vector<MeshPackin
 
 int RunPack(const PackArguments& args) {
   const RobotModel model = LoadRobotModel(FindDataFile(args.robot), {args.yes});
+  if (!args.json.empty()) {
+    CheckOutputTarget("--json", args.json);
+    RefuseSameFile("--json", args.json, RobotFiles(model));
+  }
   const std::vector<MeshPacking> rows = MeshPackingOf(model);  // throws on an open mesh
   if (rows.empty()) throw InputError(args.robot + ": no <collision> element is a mesh; nothing to pack");
   if (!args.json.empty()) WriteFileAtomically(args.json, PackingJson(model, rows).dump(2) + "\n");

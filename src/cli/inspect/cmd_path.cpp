@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/output_files.h"
 #include "cli/io/solids_json.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -126,7 +127,7 @@ int RunPath(const PathArguments& args) {
     report["solids"] = solids_path;
     report["admitted_by_a_solid"] = all_admitted;
   }
-  std::cout << report.dump(2) << "\n";
+  WriteStandardOutput(report.dump(2) + "\n");
   return 0;
 }
 

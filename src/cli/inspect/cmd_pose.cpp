@@ -9,6 +9,8 @@
 #include "cli/commands.h"
 #include "cli/inspect/pose_json.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/output_files.h"
+#include "cli/io/output_target.h"
 #include "swz/error.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
@@ -28,11 +30,20 @@ struct PoseArguments {
   std::string scene;
 };
 
+/// A scene is written as files beside each other (a .gltf and its .bin): --scene must name a file, not a
+/// device or folder, and not one of the robot's own files.
+void CheckSceneTarget(const std::string& scene, const RobotModel& model) {
+  if (CheckOutputTarget("--scene", scene) == OutputKind::kWriteInto)
+    throw InputError("--scene: " + scene + " is not a regular file (a scene is written as files)");
+  RefuseSameFile("--scene", scene, RobotFiles(model));
+}
+
 int RunPose(const PoseArguments& args) {
   const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
                           ParseLength(args.z, "--z")};
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
+  if (!args.scene.empty()) CheckSceneTarget(args.scene, model);
   const PoseSolution solution = SolvePose(model, pose, mode);
   PoseCheckOptions check;
   check.mode = mode;
@@ -48,9 +59,9 @@ int RunPose(const PoseArguments& args) {
       if (!p.verdict.interferes) continue;
       red[p.shapes.body_a][p.shapes.shape_a] = red[p.shapes.body_b][p.shapes.shape_b] = true;
     }
-    ExportScene(model, solution, red, args.scene);
+    ExportScene(model, solution, red, FollowLinks(args.scene));
   }
-  std::cout << report.dump(2) << "\n";
+  WriteStandardOutput(report.dump(2) + "\n");
   return 0;
 }
 

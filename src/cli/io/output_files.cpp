@@ -1,6 +1,11 @@
 #include "cli/io/output_files.h"
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
 
 #include <cstdio>
 #include <filesystem>
@@ -8,14 +13,42 @@
 #include <sstream>
 #include <vector>
 
+#include "cli/io/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
 namespace swz::cli {
 
+namespace {
+
+/// Writes `content` into the device or FIFO at `path` (opened, never replaced), checking every write and
+/// the close.
+void WriteInto(const std::string& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open for writing: " + std::strerror(errno));
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw InputError(path + ": write failed: " + std::strerror(error));
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0) throw InputError(path + ": write failed: " + std::strerror(errno));
+}
+
+}  // namespace
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
+  if (CheckOutputTarget("", path) == OutputKind::kWriteInto) {
+    WriteInto(path, content);
+    return;
+  }
+  const fs::path target(FollowLinks(path));  // a link stays; the file it names is replaced
   std::error_code ec;
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
@@ -27,9 +60,8 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write file");
     out << content;
-    out.flush();
+    out.close();
     if (!out) {
-      out.close();
       fs::remove(temp, ec);
       throw InputError(path + ": write failed");
     }
@@ -39,6 +71,30 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     fs::remove(temp, ec);
     throw InputError(path + ": cannot replace file: " + ec.message());
   }
+}
+
+namespace {
+
+/// Throws the standard output's failure, if any: `error` is errno just after the failed write.
+void ThrowIfFailed(bool failed, int error) {
+  if (!failed) return;
+  throw InputError(std::string("standard output: write failed: ") +
+                   (error != 0 ? std::strerror(error) : "I/O error"));
+}
+
+}  // namespace
+
+void WriteStandardOutput(const std::string& text) {
+  errno = 0;
+  std::cout << text << std::flush;
+  ThrowIfFailed(!std::cout, errno);
+}
+
+void CheckStandardOutput() {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  ThrowIfFailed(failed, errno);
 }
 
 std::string LegLabel(int leg) {

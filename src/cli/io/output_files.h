@@ -10,8 +10,16 @@
 namespace swz::cli {
 
 /// Writes `content` to a temporary file beside `path`, then renames it over `path`, so a reader never sees
-/// a half-written file. Creates missing parent folders. @throws InputError naming the path on failure.
+/// a half-written file; a symbolic link is followed (the file it names is replaced), and a device or FIFO
+/// is written into instead (output_target.h). Creates missing parent folders.
+/// @throws InputError naming the path on failure, or when `path` is a folder.
 void WriteFileAtomically(const std::string& path, const std::string& content);
+
+/// Writes `text` on standard output and flushes it. @throws InputError "standard output: write failed:
+/// REASON" when it could not be written (a full disk, a closed pipe).
+void WriteStandardOutput(const std::string& text);
+/// Flushes standard output. @throws InputError as WriteStandardOutput when anything written failed.
+void CheckStandardOutput();
 
 /// The slice table: one row per slice, every column name carries its unit (_m, _deg).
 std::string SliceTableCsv(const RunResult& run, bool with_s3);

@@ -24,6 +24,7 @@
 #include "cli/io/stop_signals.h"
 #include "cli/run/run_arguments.h"
 #include "cli/run/run_checkpoint.h"
+#include "cli/run/run_outputs.h"
 #include "cli/run/run_resume.h"
 #include "cli/run/run_state.h"
 #include "swz/angles.h"
@@ -358,6 +359,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     args.robot = FindDataFile(args.robot);  // the default robot from any folder
   }
   RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  CheckRunOutputs(args, RobotFiles(model));  // before CheckSameRobot renames the robot's files
   if (resume) CheckSameRobot(*resume, args.robot, &model);
   RunPlan plan = PlanRun(args, model);
   RunOptions& options = plan.options;
@@ -439,7 +441,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   const RunCylinders cylinders = FitCylinders(model, options, run, plan);
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
   if (csv_to_stdout) {
-    std::cout << table << std::flush;
+    WriteStandardOutput(table);  // a failed write stops here: no summary saying complete
   } else {
     WriteFileAtomically(table_path, table);
   }
