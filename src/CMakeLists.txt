@@ -80,6 +80,7 @@ add_library(swz_cli_io STATIC
   cli/io/checksum.cpp
   cli/io/data_folders.cpp
   cli/io/folder_results.cpp
+  cli/io/csv_fields.cpp
   cli/io/csv_readers.cpp
   cli/io/output_target.cpp
   cli/io/solids_json.cpp

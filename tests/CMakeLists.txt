@@ -48,6 +48,7 @@ add_executable(swz_tests
   design/design_evaluation_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
+  cli/csv_fields_test.cpp
   cli/output_target_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -95,4 +95,21 @@ check "the refused boundary wrote nothing" '[ ! -e r_held/boundary.csv ] && [ ! 
 kill -KILL "$holder"
 wait "$holder" 2> /dev/null
 
+# --- item 9: names with commas, quotes and line breaks in the tables --------------------------------
+mkdir odd
+awkward='platform, "socket"
+1'   # a comma, quotes and a line break; in the XML: platform, &quot;socket&quot;&#10;1
+sed 's/platform_socket1/platform, \&quot;socket\&quot;\&#10;1/g' "$robot" > odd/odd.urdf
+sed 's/platform_socket1/platform, \&quot;socket\&quot;\&#10;1/g' "${robot%.urdf}.srdf" > odd/odd.srdf
+"$swz" run odd/odd.urdf "${small[@]}" --out r_odd > /dev/null 2> odd.err
+check "a run of a robot whose joint name holds a comma, quotes and a line break ($(head -c 200 odd.err))" '[ $? -eq 0 ]'
+python3 - r_odd/slices.csv "$awkward" << 'PY' && pass || fail "slices.csv: every row has the header's columns, the name read back"
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline="")))
+assert all(len(r) == len(rows[0]) for r in rows), [len(r) for r in rows]
+assert sys.argv[2] in {c for r in rows for c in r}, rows[1]
+PY
+"$swz" path --from 0,0,0.7 --to 1,1,0.8 --results r_odd > /dev/null 2> odd_path.err
+check "swz path reads swz's own table with a quoted name ($(head -c 200 odd_path.err))" '[ $? -eq 0 ]'
+
 report output_targets

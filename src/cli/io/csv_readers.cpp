@@ -5,25 +5,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/io/csv_fields.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/units.h"
 
 namespace swz::cli {
 
-std::vector<std::string> SplitCommas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string part; std::getline(in, part, ',');) {
-    while (!part.empty() && part.front() == ' ') part.erase(part.begin());
-    while (!part.empty() && (part.back() == ' ' || part.back() == '\r')) part.pop_back();
-    parts.push_back(part);
-  }
-  return parts;
-}
-
 PlatformPose ParsePose(const std::string& text, const std::string& where) {
-  const auto parts = SplitCommas(text);
+  const auto parts = SplitCsvRecord(text);
   if (parts.size() != 3) throw InputError(where + ": '" + text + "' is not alpha,beta,z");
   return {ParseAngle(parts[0], where), ParseAngle(parts[1], where), ParseLength(parts[2], where)};
 }
@@ -45,8 +35,9 @@ double CellNumber(const std::string& cell, const std::string& where) {
 
 SwzTable ParseSliceTable(std::istream& in, const std::string& source) {
   std::string line;
-  if (!std::getline(in, line)) throw InputError(source + ": empty file");
-  const auto header = SplitCommas(line);
+  int lines = 0;
+  if (!ReadCsvRecord(in, &line, &lines)) throw InputError(source + ": empty file");
+  const auto header = SplitCsvRecord(line);
   int z_col = -1, r_col = -1;
   for (int c = 0; c < static_cast<int>(header.size()); ++c) {
     if (header[c] == "z_m") z_col = c;
@@ -54,9 +45,9 @@ SwzTable ParseSliceTable(std::istream& in, const std::string& source) {
   }
   if (z_col < 0 || r_col < 0) throw InputError(source + ": no z_m or r_s3_deg / r_s2_deg column");
   SwzTable table;
-  for (int row = 2; std::getline(in, line); ++row) {
+  for (int row = lines + 1; ReadCsvRecord(in, &line, &lines); row = lines + 1) {
     const std::string where = source + ":" + std::to_string(row);
-    const auto cells = SplitCommas(line);
+    const auto cells = SplitCsvRecord(line);
     if (static_cast<int>(cells.size()) <= std::max(z_col, r_col))
       throw InputError(where + ": too few columns");
     const double z_m = CellNumber(cells[z_col], where);
@@ -78,16 +69,17 @@ SwzTable ReadSliceTable(const std::string& folder) {
 
 std::vector<PlatformPose> ParsePosesCsv(std::istream& in, const std::string& source) {
   std::string line;
-  if (!std::getline(in, line)) throw InputError(source + ": empty file");
-  const auto header = SplitCommas(line);
+  int lines = 0;
+  if (!ReadCsvRecord(in, &line, &lines)) throw InputError(source + ": empty file");
+  const auto header = SplitCsvRecord(line);
   if (header != std::vector<std::string>{"alpha_deg", "beta_deg", "z_m"}) {
     throw InputError(source + ":1: the header must be alpha_deg,beta_deg,z_m");
   }
   std::vector<PlatformPose> poses;
-  for (int row = 2; std::getline(in, line); ++row) {
+  for (int row = lines + 1; ReadCsvRecord(in, &line, &lines); row = lines + 1) {
     if (line.empty() || line == "\r") continue;
     const std::string where = source + ":" + std::to_string(row);
-    if (SplitCommas(line).size() != 3) throw InputError(where + ": expected 3 values");
+    if (SplitCsvRecord(line).size() != 3) throw InputError(where + ": expected 3 values");
     poses.push_back(ParsePose(line, where));
   }
   if (poses.size() < 2) throw InputError(source + ": a path needs at least 2 poses");

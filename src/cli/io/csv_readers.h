@@ -1,6 +1,6 @@
 // The CSV files swz reads: a run's slice table (slices.csv, for swz path) and a chain of poses (swz path
 // --poses). Parsers take the text and a source name for messages, so the fuzzer (tests/fuzz/) can call
-// them without files; the file wrappers only open the file.
+// them without files; the file wrappers only open the file. Fields may be quoted (csv_fields.h).
 #pragma once
 
 #include <istream>
@@ -11,9 +11,6 @@
 #include "swz/path_check.h"
 
 namespace swz::cli {
-
-/// Splits a CSV line at commas; trims leading spaces and trailing spaces / '\r' of each cell.
-std::vector<std::string> SplitCommas(const std::string& text);
 
 /// "alpha,beta,z": angles in deg unless suffixed, z in m unless suffixed.
 /// @throws InputError naming `where` for anything else.

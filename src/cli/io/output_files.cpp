@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "cli/io/csv_fields.h"
 #include "cli/io/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -108,7 +109,7 @@ void AppendRadius(std::ostringstream& out, const SliceRadius& r) {
   std::snprintf(buffer, sizeof buffer, ",%.6f,%.6f,%.4f,%.6f,%.6f,%s,%s,", RadToDeg(r.radius_rad),
                 RadToDeg(r.upper_rad), RadToDeg(r.direction_rad), RadToDeg(r.limiting_pose.alpha_rad),
                 RadToDeg(r.limiting_pose.beta_rad), LimitKindName(r.limit), LegLabel(r.limiting_leg).c_str());
-  out << buffer << r.limiting_element;
+  out << buffer << CsvField(r.limiting_element);
 }
 
 }  // namespace
@@ -143,11 +144,12 @@ const char* DisagreementCsvHeader() {
 }
 
 std::string DisagreementCsvRow(const CrossCheckDisagreement& d) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%.6f,%.9f,%.9f,%s,%.12g,%d,%d,%d\n", d.pose.z_m,
-                RadToDeg(d.pose.alpha_rad), RadToDeg(d.pose.beta_rad), d.pair.c_str(),
-                d.fcl_signed_distance_m, d.fcl_interferes, d.triangle_interferes, d.contained);
-  return line;
+  char pose[128], verdicts[96];
+  std::snprintf(pose, sizeof pose, "%.6f,%.9f,%.9f,", d.pose.z_m, RadToDeg(d.pose.alpha_rad),
+                RadToDeg(d.pose.beta_rad));
+  std::snprintf(verdicts, sizeof verdicts, ",%.12g,%d,%d,%d\n", d.fcl_signed_distance_m, d.fcl_interferes,
+                d.triangle_interferes, d.contained);
+  return pose + CsvField(d.pair) + verdicts;
 }
 
 std::string DisagreementsCsv(const RunResult& run) {

@@ -21,6 +21,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/checksum.h"
+#include "cli/io/csv_fields.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
@@ -113,7 +114,8 @@ std::string BoundaryCsv(const std::vector<SliceReport>& reports) {
       for (const auto& [name, level] : Levels(b)) {
         const SliceRadius& r = (*level)[k];
         std::snprintf(cell, sizeof cell, ",%.6f,%.6f,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
-        out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << "," << r.limiting_element;
+        out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << ","
+            << CsvField(r.limiting_element);
       }
       std::snprintf(cell, sizeof cell, ",%.6f", hull.empty() ? 0.0 : RadToDeg(hull[k].radius_rad));
       out << cell << "\n";

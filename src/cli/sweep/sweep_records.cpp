@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/io/csv_fields.h"
 #include "swz/angles.h"
 
 namespace swz::cli {
@@ -38,14 +39,6 @@ LimitKind ParseLimit(const std::string& name) {
     if (name == LimitKindName(static_cast<LimitKind>(k))) return static_cast<LimitKind>(k);
   }
   throw std::runtime_error("unknown limit '" + name + "'");
-}
-
-/// A CSV field: quoted when it holds a comma, quote or line break.
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' || c == '\r' ? ' ' : c);
-  return out + "\"";
 }
 
 std::string Fixed(double v, int decimals) {
