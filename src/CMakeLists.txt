@@ -83,6 +83,7 @@ add_library(swz_cli_io STATIC
   cli/io/csv_fields.cpp
   cli/io/csv_readers.cpp
   cli/io/output_target.cpp
+  cli/io/shell_words.cpp
   cli/io/solids_json.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli/io/shell_words.h"
 #include "swz/error.h"
 
 namespace swz::cli {
@@ -77,6 +78,13 @@ TEST_F(OutputTargets, AnInputIsRefusedHoweverItIsSpelled) {
   EXPECT_TRUE(SameFile(In("summary.json"), (dir_ / "sub" / ".." / "summary.json").string()));
   EXPECT_FALSE(SameFile(In("summary.json"), In("slices.csv")));
   EXPECT_NO_THROW(RefuseSameFile("--csv", In("table.csv"), inputs));
+}
+
+TEST(ShellWords, EveryWordPastesAsItself) {
+  EXPECT_EQ(ShellQuoted("results/run_1"), "results/run_1");
+  EXPECT_EQ(ShellQuoted("r $(touch X)"), "'r $(touch X)'");
+  EXPECT_EQ(ShellQuoted("it's"), "'it'\\''s'");
+  EXPECT_EQ(ShellQuoted(""), "''");
 }
 
 }  // namespace

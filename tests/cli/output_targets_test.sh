@@ -112,4 +112,15 @@ PY
 "$swz" path --from 0,0,0.7 --to 1,1,0.8 --results r_odd > /dev/null 2> odd_path.err
 check "swz path reads swz's own table with a quoted name ($(head -c 200 odd_path.err))" '[ $? -eq 0 ]'
 
+# --- item 10: the resume command pastes as itself ---------------------------------------------------
+out='r $(touch PWNED) it'"'"'s'
+"$swz" run "$robot" "${longer[@]}" --z-step 30mm --out "$out" --stop-after-slices 3 > /dev/null 2> quoted.err
+check "a run into an awkward folder name, stopped: exit 130" '[ $? -eq 130 ]'
+pasted=$(sed -n 's/.*; finish with: //p' quoted.err)
+stored=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["resume"]["command"])' "$out/summary.partial.json")
+check "the printed and the stored resume commands agree ($pasted | $stored)" '[ -n "$pasted" ] && [ "$pasted" = "$stored" ]'
+bash -c "swz() { \"$swz\" \"\$@\"; }; $pasted" > /dev/null 2>&1
+check "the pasted command resumes the run" '[ $? -eq 0 ] && grep -q "\"complete\": true" "$out/summary.json"'
+check "the pasted command ran nothing else" '[ ! -e PWNED ]'
+
 report output_targets

@@ -21,6 +21,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/run_arguments.h"
 #include "cli/run/run_checkpoint.h"
@@ -434,7 +435,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     const long done = std::count(run.done.begin(), run.done.end(), true);
     std::cerr << "swz: interrupted by " << (signal_number == SIGTERM ? "SIGTERM" : "SIGINT") << ": " << done
               << " of " << grid.size() << " slices kept in " << partial << "; finish with: swz run --resume "
-              << args.out_dir << "\n";
+              << ShellQuoted(args.out_dir) << "\n";
     return 128 + signal_number;
   }
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "cli/io/shell_words.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_state.h"
 #include "swz/error.h"
@@ -56,7 +57,7 @@ void CheckSameRobot(const ResumeState& resume, const std::string& urdf_path, Rob
 }
 
 nlohmann::json NewResumeInfo(const RunArguments& args, const RobotModel& model) {
-  return {{"command", "swz run --resume " + args.out_dir},
+  return {{"command", "swz run --resume " + ShellQuoted(args.out_dir)},
           {"arguments", RunArgumentsJson(args)},
           {"working_directory", std::filesystem::current_path().string()},
           {"robot_file", model.source_path},

@@ -21,6 +21,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/shell_words.h"
 #include "cli/sweep/sweep_journal.h"
 #include "cli/sweep/sweep_records.h"
 #include "cli/sweep/sweep_runner.h"
@@ -82,17 +83,6 @@ std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
     label += buf;
   }
   return label;
-}
-
-/// `word` as one shell word: as it is when it holds only [A-Za-z0-9_./+-], else in single quotes.
-std::string ShellQuoted(const std::string& word) {
-  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./+-", c) != nullptr;
-  });
-  if (plain) return word;
-  std::string quoted = "'";
-  for (const char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 /// The best design: the largest-volume cylinder (ties: the lower id); -1 when no design has one.
