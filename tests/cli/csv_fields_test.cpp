@@ -45,8 +45,8 @@ TEST(CsvFields, UnquotedFieldsAreTrimmedAsBefore) {
 
 TEST(CsvFields, ASliceTableWithAQuotedNameReadsBackEveryRow) {
   // Two rows whose element names hold a comma and a line break: each is still one row.
-  const std::string table = "z_m,r_s3_deg,s3_element\n0.6,10.5," + CsvField("joint,with comma") + "\n0.7,11.5," +
-                            CsvField("joint\nwith \"break\"") + "\n0.8,12.5,plain\n";
+  const std::string table = "z_m,r_s3_deg,s3_element\n0.6,10.5," + CsvField("joint,with comma") +
+                            "\n0.7,11.5," + CsvField("joint\nwith \"break\"") + "\n0.8,12.5,plain\n";
   std::istringstream in(table);
   const SwzTable read = ParseSliceTable(in, "slices.csv");
   ASSERT_EQ(read.z_m.size(), 3u);

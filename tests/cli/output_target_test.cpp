@@ -66,7 +66,8 @@ TEST_F(OutputTargets, AnInputIsRefusedHoweverItIsSpelled) {
   std::ofstream(In("robot.urdf")) << "<robot/>\n";
   fs::create_symlink("robot.urdf", In("alias.urdf"));
   const std::vector<NamedFile> inputs = {{In("robot.urdf"), "the URDF"}};
-  for (const std::string& spelling : {In("robot.urdf"), In("alias.urdf"), (dir_ / "." / "robot.urdf").string()}) {
+  for (const std::string& spelling :
+       {In("robot.urdf"), In("alias.urdf"), (dir_ / "." / "robot.urdf").string()}) {
     try {
       RefuseSameFile("--csv", spelling, inputs);
       FAIL() << spelling << " was accepted";

@@ -53,7 +53,8 @@ bool SameFile(const std::string& a, const std::string& b) {
   return !real_a.empty() && real_a == real_b;
 }
 
-void RefuseSameFile(const std::string& option, const std::string& path, const std::vector<NamedFile>& others) {
+void RefuseSameFile(const std::string& option, const std::string& path,
+                    const std::vector<NamedFile>& others) {
   for (const NamedFile& other : others) {
     if (SameFile(path, other.path)) {
       throw InputError((option.empty() ? "" : option + ": ") + path + " is " + other.what +

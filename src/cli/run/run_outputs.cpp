@@ -24,8 +24,8 @@ void CheckRunOutputs(const RunArguments& args, const std::vector<NamedFile>& inp
     throw InputError("--out: " + args.out_dir + " is a file, not a folder");
   if (args.csv == "-") return;
   const std::string option = args.csv.empty() ? "--out" : "--csv";
-  const std::string table = args.csv.empty() ? (std::filesystem::path(args.out_dir) / "slices.csv").string()
-                                             : args.csv;
+  const std::string table =
+      args.csv.empty() ? (std::filesystem::path(args.out_dir) / "slices.csv").string() : args.csv;
   CheckOutputTarget(option, table);
   RefuseSameFile(option, table, inputs);
   RefuseSameFile(option, table, RunFolderFiles(args.out_dir));
