@@ -42,6 +42,19 @@ ln -s real.csv link.csv
 "$swz" run "$robot" "${small[@]}" --out r_link --csv link.csv > /dev/null 2>&1
 check "run --csv a link: the link stays, the file it names gets the table" \
   '[ -L link.csv ] && [ "$(readlink link.csv)" = real.csv ] && head -1 real.csv | grep -q "^z_m,"'
+mkfifo fifo_pack
+timeout 30 cat fifo_pack > fifo_pack.read &
+reader=$!
+"$swz" pack "${robot%.urdf}_mesh.urdf" --json fifo_pack > /dev/null 2>&1
+code=$?
+wait "$reader"
+check "pack --json FIFO: exit 0, still a FIFO, the JSON read" \
+  '[ "$code" -eq 0 ] && [ -p fifo_pack ] && python3 -c "import json,sys; json.load(open(sys.argv[1]))" fifo_pack.read'
+mkdir designs
+ln -s designs/real_design.urdf design_link.urdf
+"$swz" design "$robot" --a 0.5 --out design_link.urdf > /dev/null 2>&1
+check "design --out a link: the link stays, its file and the SRDF beside it are the design" \
+  '[ -L design_link.urdf ] && grep -q "<robot" designs/real_design.urdf && [ -s designs/real_design.srdf ]'
 ln -s scene_real.stl scene_link.stl
 "$swz" pose "$robot" --z 0.9 --scene scene_link.stl > /dev/null 2>&1
 check "pose --scene a link: the link stays, its file is the scene" '[ -L scene_link.stl ] && [ -s scene_real.stl ]'
