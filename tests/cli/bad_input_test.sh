@@ -152,6 +152,15 @@ w("nul_spec.json", '{"robot": "../robots/3rrs\\u0000iztech.urdf", "parameters": 
 w("escape.urdf", rep(u, '<robot name="3rrs_iztech"', '<robot name="3rrs_\x1b[31mred"'))
 w("escape.srdf", rep(s, 'link2="leg1_active_link"', 'link2="no_such_link"'))
 PY
+# Issue 37, writers: a link with a scene's name to the URDF, a folder with a scene's name, a sweep's
+# folder (its journal is enough to tell), a good sweep spec.
+ln -s ../robots/3rrs_iztech.urdf in/urdf_link.stl
+mkdir -p in/folder.glb in/sweep_dir
+echo '{}' > in/sweep_dir/journal.jsonl
+cat > in/good_spec.json << EOF_SPEC
+{"robot": "$work/robots/3rrs_iztech.urdf", "samples": 2, "seed": 1, "parameters": {"a_m": {"range": [0.5, 0.6]}},
+ "resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 2}}
+EOF_SPEC
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
 python3 -c "
@@ -308,6 +317,21 @@ bad SRDF "80,000 attributes on one element" run --srdf in/attributes.srdf
 bad "compare options" "--max-tilt -1e-320 (a subnormal: negative, not 'not finite')" compare --samples 10 --max-tilt -1e-320
 bad "sweep spec" "a NUL in the robot path, kept in the message" sweep in/nul_spec.json --out in/sweep_out
 bad "design options" "--l 1e-9 (a URDF that run refuses)" design --l 1e-9 --out in/design.urdf
+# issue 37, writers
+bad "output target" "--csv is the URDF" run --csv robots/3rrs_iztech.urdf
+bad "output target" "--csv is the SRDF" run --csv robots/3rrs_iztech.srdf
+bad "output target" "--csv is a folder" run --csv in/empty_dir
+bad "output target" "--csv is the run's own summary.json" run --out in/run --csv in/run/summary.json
+bad "output target" "--csv is the run's own state file" run --out in/deep_state --csv in/deep_state/slices.partial.jsonl
+bad "output target" "--out is a file" run --out robots/3rrs_iztech.urdf
+bad "output target" "compare --csv is the SRDF" compare --samples 5 --csv robots/3rrs_iztech.srdf
+bad "output target" "pack --json is the URDF" pack --json robots/3rrs_iztech.urdf
+bad "output target" "pose --scene is a link to the URDF" pose --z 0.9 --scene in/urdf_link.stl
+bad "output target" "pose --scene is a folder" pose --z 0.9 --scene in/folder.glb
+bad "output target" "design --out is the base URDF" design --a 0.5 --out robots/3rrs_iztech.urdf
+bad "output target" "design --out whose SRDF is the base SRDF" design --a 0.5 --out robots/3rrs_iztech.xml
+bad "output target" "a run into a sweep's folder" run --out in/sweep_dir
+bad "output target" "a sweep into a run's folder" sweep in/good_spec.json --out in/run
 
 # --- the document --------------------------------------------------------------------------------------
 doc="$tmp/bad_input.md"

@@ -205,7 +205,7 @@ python3 - "$tmp/inv/designs.csv" <<'PY' && pass || fail "invalid-design rows"
 import csv, sys
 d = list(csv.DictReader(open(sys.argv[1])))
 assert [r["status"] for r in d] == ["invalid", "ok", "invalid", "invalid"], [r["status"] for r in d]
-assert "l_m" in d[0]["reason"] and "positive" in d[0]["reason"], d[0]["reason"]
+assert "l_m" in d[0]["reason"] and "must be finite and above 1e-06 m" in d[0]["reason"], d[0]["reason"]
 assert "cannot be assembled" in d[3]["reason"], d[3]["reason"]
 assert d[1]["reason"] == "" and float(d[1]["max_r_s3_deg"]) > 0 and d[0]["pareto"] == "0"
 PY

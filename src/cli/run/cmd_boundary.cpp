@@ -21,8 +21,10 @@
 
 #include "cli/commands.h"
 #include "cli/io/checksum.h"
+#include "cli/io/csv_fields.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/output_lock.h"
 #include "cli/io/solids_json.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
@@ -112,7 +114,8 @@ std::string BoundaryCsv(const std::vector<SliceReport>& reports) {
       for (const auto& [name, level] : Levels(b)) {
         const SliceRadius& r = (*level)[k];
         std::snprintf(cell, sizeof cell, ",%.6f,%.6f,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
-        out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << "," << r.limiting_element;
+        out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << ","
+            << CsvField(r.limiting_element);
       }
       std::snprintf(cell, sizeof cell, ",%.6f", hull.empty() ? 0.0 : RadToDeg(hull[k].radius_rad));
       out << cell << "\n";
@@ -297,6 +300,9 @@ int RunBoundary(const BoundaryArguments& args) {
   const int threads = std::max(
       1, std::min(static_cast<int>(grid.size()),
                   args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency())));
+  // One run per output folder, as for swz run (output_lock.h).
+  OutputFolderLock lock(args.out_dir, "swz boundary", &std::cerr);
+  lock.WriteHolder();
   std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
             << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "cli/io/shell_words.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_state.h"
 #include "swz/error.h"
@@ -25,7 +26,7 @@ std::string StoredText(const nlohmann::json& info, const char* key) {
 
 ResumeState ApplyResume(RunArguments* args) {
   ResumeState state;
-  state.summary_path = (std::filesystem::path(args->resume_dir) / "summary.json").string();
+  state.summary_path = ResumeSummaryPath(args->resume_dir);
   state.info = ReadResumeInfo(args->resume_dir);
   const auto where = state.info.find("working_directory");
   if (where == state.info.end() || !where->is_string() || !state.info.contains("arguments")) {
@@ -60,7 +61,7 @@ void CheckSameRobot(const ResumeState& resume, const std::string& urdf_path, Rob
 }
 
 nlohmann::json NewResumeInfo(const RunArguments& args, const RobotModel& model) {
-  return {{"command", "swz run --resume " + args.out_dir},
+  return {{"command", "swz run --resume " + ShellQuoted(args.out_dir)},
           {"arguments", RunArgumentsJson(args)},
           {"working_directory", std::filesystem::current_path().string()},
           {"robot_file", model.source_path},
