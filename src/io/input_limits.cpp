@@ -52,11 +52,49 @@ bool LooksWide(std::string_view text) {
 
 }  // namespace
 
+std::size_t FirstInvalidUtf8(std::string_view text) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  std::size_t k = 0;
+  while (k < text.size()) {
+    const unsigned char lead = byte(k);
+    std::size_t length;
+    unsigned char low = 0x80, high = 0xBF;  // the allowed range of the second byte
+    if (lead < 0x80) {
+      ++k;
+      continue;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) low = 0xA0;   // overlong
+      if (lead == 0xED) high = 0x9F;  // surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) low = 0x90;   // overlong
+      if (lead == 0xF4) high = 0x8F;  // above U+10FFFF
+    } else {
+      return k;
+    }
+    if (k + length > text.size()) return k;
+    if (byte(k + 1) < low || byte(k + 1) > high) return k;
+    for (std::size_t c = 2; c < length; ++c) {
+      if ((byte(k + c) & 0xC0) != 0x80) return k;
+    }
+    k += length;
+  }
+  return std::string_view::npos;
+}
+
 void CheckXmlLimits(std::string_view xml, const std::string& source, const TextLimits& limits) {
   CheckSize(xml.size(), source, limits);
   if (LooksWide(xml)) {
     throw InputError(source + ": UTF-16 or UTF-32 text; a " + std::string(limits.what) +
                      " file must be UTF-8 (convert it, e.g. with iconv -f UTF-16 -t UTF-8)");
+  }
+  if (const std::size_t bad = limits.require_utf8 ? FirstInvalidUtf8(xml) : std::string_view::npos;
+      bad != std::string_view::npos) {
+    throw InputError(source + ":" + std::to_string(LineAt(xml, bad)) + ": not valid UTF-8 (byte " +
+                     std::to_string(bad) + "); a " + limits.what + " file must be UTF-8");
   }
   if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos) {
     throw InputError(source + ":" + std::to_string(LineAt(xml, nul)) + ": a NUL byte (offset " +

@@ -22,10 +22,14 @@ struct TextLimits {
   /// Whether a DOCTYPE with an internal subset is refused: TinyXML, urdfdom's parser, skips none of it
   /// and then finds no root element.
   bool refuse_internal_subset = false;
+  /// Whether the text must be valid UTF-8: urdfdom's TinyXML skips a multi-byte sequence by its lead
+  /// byte's length, past the end of a text cut inside one (a heap over-read, fuzz finding), and the
+  /// names it reads reach JSON and CSV.
+  bool require_utf8 = false;
 };
 
 /// URDF and SRDF files: 32 MiB, 64 levels (a URDF needs 6), a million elements.
-inline constexpr TextLimits kRobotXmlLimits{"URDF/SRDF", std::size_t{32} << 20, 64, 1000000, 256, true};
+inline constexpr TextLimits kRobotXmlLimits{"URDF/SRDF", std::size_t{32} << 20, 64, 1000000, 256, true, true};
 /// COLLADA (.dae) meshes: 2 GiB (the triangle limit of meshes applies too), 256 levels of nodes,
 /// 50 million elements.
 inline constexpr TextLimits kColladaLimits{"COLLADA mesh", std::size_t{2} << 30, 256, 50000000};
@@ -34,10 +38,15 @@ inline constexpr TextLimits kJsonLimits{"JSON", std::size_t{256} << 20, 64, 0};
 
 /// Refuses (InputError "SOURCE:LINE: ...") XML text that is larger, nested deeper, has more elements or
 /// more attributes on one element than `limits`; text in UTF-16 or UTF-32 (TinyXML reads only UTF-8)
-/// or with a NUL byte; and, where `limits` says so, a DOCTYPE with an internal subset.
+/// or with a NUL byte; and, where `limits` says so, a DOCTYPE with an internal subset or text that is not
+/// valid UTF-8.
 /// Comments, CDATA and processing instructions are skipped; the text need not be well-formed (the
 /// parser says what else is wrong).
 void CheckXmlLimits(std::string_view xml, const std::string& source, const TextLimits& limits);
+
+/// The offset of the first byte of `text` that does not start or continue a valid UTF-8 sequence
+/// (overlong forms, surrogates and code points above U+10FFFF are invalid), or npos.
+std::size_t FirstInvalidUtf8(std::string_view text);
 
 /// `xml` with every processing instruction (<?target ...?>) but a leading XML declaration turned into
 /// spaces (line breaks kept, so line numbers hold). They are valid XML that swz has no use for, and

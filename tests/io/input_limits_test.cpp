@@ -116,5 +116,29 @@ TEST(InputLimits, TheShippedRobotNestedToTheLimitStillLoads) {
       "deep.srdf: XML elements nested deeper than 64 levels"));
 }
 
+TEST(InputLimits, Utf8IsValidatedBeforeTinyXmlSkipsPastTheEnd) {
+  // Fuzz finding: urdfdom's TinyXML read past the end of a text cut inside a 4-byte sequence.
+  const std::size_t npos = std::string_view::npos;
+  EXPECT_EQ(FirstInvalidUtf8("plain <robot/>"), npos);
+  EXPECT_EQ(FirstInvalidUtf8("\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80 \xEF\xBB\xBF"), npos);  // é € 😀 BOM
+  EXPECT_EQ(FirstInvalidUtf8("\xF4\x8F\xBF\xBF"), npos);                                     // U+10FFFF
+  EXPECT_EQ(FirstInvalidUtf8("ab\xF3"), 2u);              // cut inside a sequence
+  EXPECT_EQ(FirstInvalidUtf8("ab\xF3\xF3\xF3\xF3"), 2u);  // lead bytes, no continuation
+  EXPECT_EQ(FirstInvalidUtf8("\x80"), 0u);                // a stray continuation byte
+  EXPECT_EQ(FirstInvalidUtf8("x\xC0\xAF"), 1u);           // overlong '/'
+  EXPECT_EQ(FirstInvalidUtf8("\xE0\x80\xAF"), 0u);        // overlong, 3 bytes
+  EXPECT_EQ(FirstInvalidUtf8("\xED\xA0\x80"), 0u);        // a surrogate
+  EXPECT_EQ(FirstInvalidUtf8("\xF4\x90\x80\x80"), 0u);    // above U+10FFFF
+  EXPECT_EQ(FirstInvalidUtf8("\xE2\x82"), 0u);            // cut, 3 bytes
+  EXPECT_EQ(FirstInvalidUtf8("\xFF"), 0u);
+  const std::string finding =
+      "<?xml versizon=0 0&//t>\n  <robot name=\"r\"><link name=\" \xF3\xF3\xF3\xF3\xF3";
+  EXPECT_TRUE(
+      test::ThrowsInputError([&] { CheckXmlLimits(finding, "f.urdf", kRobotXmlLimits); },
+                             R"(^f\.urdf:2: not valid UTF-8 \(byte 55\); a URDF/SRDF file must be UTF-8$)"));
+  // COLLADA is not held to it (assimp reads its own way).
+  EXPECT_NO_THROW(CheckXmlLimits("<a>\xFF</a>", "m.dae", kColladaLimits));
+}
+
 }  // namespace
 }  // namespace swz
