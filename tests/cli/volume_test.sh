@@ -99,7 +99,7 @@ cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
 echo "<!-- edited -->" >> "$tmp/3rrs_iztech.urdf"
 "$swz" path "$tmp/3rrs_iztech.urdf" --results "$out" --from 0,0,0.7 --to 1,0,0.7 > /dev/null 2> "$tmp/err.txt"
 code=$?
-[ "$code" -eq 2 ] && grep -q "^swz: error: $out/boundary_summary.json: its solids are of another version of $tmp/3rrs_iztech.urdf or its SRDF (their contents differ): run swz boundary again$" "$tmp/err.txt" \
+[ "$code" -eq 2 ] && grep -q "^swz: error: $out/boundary_summary.json: its solids are of another version of $tmp/3rrs_iztech.urdf, its SRDF or its collision meshes (their contents differ): run swz boundary again$" "$tmp/err.txt" \
   && pass || fail "path with an edited robot: exit $code: $(cat "$tmp/err.txt")"
 /usr/bin/python3 -c "
 import json, sys

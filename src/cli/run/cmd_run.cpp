@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -235,6 +236,10 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
     collision = {{"method", CollisionBackendName(options.slice.collision)},
                  {"srdf", model.srdf_path},
                  {"shape_pairs_checked", CollisionShapePairs(model).size()},
+                 {"disabled_link_pairs", model.disabled_collisions.size()},
+                 {"ball_cones",
+                  std::count_if(model.legs.begin(), model.legs.end(),
+                                [](const LegModel& leg) { return std::isfinite(leg.ball_max_tilt_rad); })},
                  {"touching_counts_as_interference", true},
                  {"contact_tolerance_m", kContactTolerance_m}};
     if (options.slice.collision == CollisionBackend::kBoth) {
