@@ -127,6 +127,13 @@ else()
   target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi_none.cpp)
 endif()
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
+# The git revision of the sources (swz --version, summary.json), refreshed at every build.
+add_custom_target(swz_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/swz/git_revision.h -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/git_revision.h
+  COMMENT "swz: git revision")
+add_dependencies(swz_cli swz_git_revision)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_cli PRIVATE swz swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})

@@ -7,6 +7,7 @@
 #include "cli/io/output_files.h"
 #include "cli/io/terminal_text.h"
 #include "swz/error.h"
+#include "swz/git_revision.h"
 #include "swz/version.h"
 
 namespace {
@@ -17,7 +18,7 @@ int Main(int argc, char** argv) {
                "limits) of a 3-RRS parallel "
                "manipulator described in URDF.\nLengths in metres and angles in degrees unless a unit "
                "suffix is given (0.5mm, 1.2m, 0.125deg, 0.002rad)."};
-  app.set_version_flag("--version", SWZ_VERSION_STRING);
+  app.set_version_flag("--version", "swz " SWZ_VERSION_STRING " (git " SWZ_GIT_REVISION ")");
   app.require_subcommand(1);
   const auto run = swz::cli::AddRunCommand(app);
   const auto pose = swz::cli::AddPoseCommand(app);

@@ -12,6 +12,10 @@ for opt in --z-min --z-max --z-step --angle-step --branch --out --csv --threads 
 done
 grep -q "0.5mm" "$tmp/run_help.txt" && grep -q "0.125deg" "$tmp/run_help.txt" && pass || fail "run --help defaults"
 
+# --- the version, with the sources' git revision ("unknown" outside a checkout) ----------------------
+"$swz" --version | grep -Eq '^swz [0-9]+\.[0-9]+\.[0-9]+ \(git ([0-9a-f]{12}(-dirty)?|unknown)\)$' && pass \
+  || fail "--version: $("$swz" --version)"
+
 # --- a small run --------------------------------------------------------------------------------------
 small=(--z-min 0.3 --z-max 1.2 --z-step 0.3 --angle-step 0.5)
 "$swz" run "${small[@]}" --out "$tmp/out" > "$tmp/stdout.txt" 2> "$tmp/stderr.txt" || fail "small run exit code"
@@ -21,6 +25,7 @@ head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_
   && pass || fail "CSV header"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert abs(d['robot']['dimensions_m']['l']-0.7)<1e-12; \
 assert d['slices']==4; assert d['branch']=='out'; assert d['software']['version']; \
+assert d['software']['git_revision']; \
 c=d['collision']; assert c['ball_cones']==3 and c['disabled_link_pairs']>0, c" "$tmp/out/summary.json" \
   && pass || fail "summary.json content"
 # Four slices are all the long-run guard's sample: their time and threads still count.

@@ -33,6 +33,7 @@
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
 #include "swz/error.h"
+#include "swz/git_revision.h"
 #include "swz/heave_proofs.h"
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
@@ -248,7 +249,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
   }
   return {
       {"complete", true},
-      {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
+      {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}, {"git_revision", SWZ_GIT_REVISION}}},
       {"robot",
        {{"file", model.source_path},
         {"name", model.name},
