@@ -125,3 +125,4 @@ install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/robots)
 # package://swz/meshes/... the mesh robot uses.
 install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/meshes)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/swz)
+include(cmake/packaging.cmake)

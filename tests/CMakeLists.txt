@@ -153,6 +153,12 @@ add_test(NAME cmake_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
 set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
+# The Debian package (cpack -G DEB): unpacked into an empty root, its CLI, Python module, pkg-config file
+# and CMake package work from there. Release only: a sanitizer build would package instrumented binaries.
+add_test(NAME deb_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/deb_package_work)
+set_tests_properties(deb_package PROPERTIES TIMEOUT 600 LABELS release_suite_only)
 endif()
 
 # The Fig. 5 plot from a small run (Debian's python3 with matplotlib, installed by tools/install-deps.sh).

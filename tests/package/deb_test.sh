@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# The Debian package (cmake/packaging.cmake), end to end: cpack builds it from BUILD_DIR, dpkg-deb unpacks
+# it into an empty root, and from a folder without the sources the unpacked swz runs the default robot
+# and the mesh robot, the Python module imports and solves a slice, the pkg-config file names the
+# unpacked prefix, and a C++ consumer of the CMake package builds against it.
+# Usage: deb_test.sh BUILD_DIR WORK_DIR
+set -euo pipefail
+build="$(cd "$1" && pwd)"; work="$2"; here="$(cd "$(dirname "$0")" && pwd)"
+rm -rf "$work"; mkdir -p "$work/root" "$work/elsewhere"
+(cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" > cpack.log 2>&1) || { cat "$work/cpack.log"; exit 1; }
+debs=("$work"/swz_*.deb)
+deb="${debs[0]}"
+[ -f "$deb" ] || { echo "deb_test: no package made"; exit 1; }
+# (Output captured first: grep -q closing the pipe early would fail the writer under pipefail.)
+info=$(dpkg-deb -I "$deb")
+grep -q "^ Package: swz$" <<< "$info"
+grep -Eq "^ Depends: .*liburdfdom-model" <<< "$info"
+dpkg-deb -x "$deb" "$work/root"
+usr="$work/root/usr"
+for f in bin/swz lib/libswz.a lib/cmake/swz/swzConfig.cmake lib/pkgconfig/swz.pc include/swz/robot_model.h \
+         include/swz/version.h include/swz/git_revision.h share/swz/robots/3rrs_iztech.urdf \
+         share/swz/meshes/gearbox.stl share/swz/package.xml share/doc/swz/README.md; do
+  [ -e "$usr/$f" ] || { echo "deb_test: $f missing from the package"; exit 1; }
+done
+# The CLI finds its default robot and the mesh robot's package://swz/meshes in the unpacked share/swz.
+(cd "$work/elsewhere" && "$usr/bin/swz" run --z-min 0.9 --z-max 0.9 --no-cylinders --out out > /dev/null)
+grep -q "\"file\": \"$usr/share/swz/robots/3rrs_iztech.urdf\"" "$work/elsewhere/out/summary.json"
+(cd "$work/elsewhere" && "$usr/bin/swz" pose robots/3rrs_iztech_mesh.urdf --z 0.9 > pose.json)
+grep -q "$usr/share/swz/meshes/gearbox.stl" "$work/elsewhere/pose.json"
+version=$("$usr/bin/swz" --version)
+grep -q "^swz " <<< "$version"
+# pkg-config: the unpacked prefix, from the .pc file's own folder, and a program built and linked by it.
+[ "$(PKG_CONFIG_PATH="$usr/lib/pkgconfig" pkg-config --variable=includedir swz)" -ef "$usr/include" ]
+read -r -a flags <<< "$(PKG_CONFIG_PATH="$usr/lib/pkgconfig" pkg-config --cflags --libs --static swz)"
+c++ -std=c++17 "$here/pkg_config_consumer.cpp" -o "$work/pkg_config_consumer" "${flags[@]}"
+[ "$("$work/pkg_config_consumer" "$usr/share/swz/robots/3rrs_iztech.urdf")" = "3rrs_iztech l = 0.7" ]
+# The Python module, when the build made one.
+module=$(find "$usr/lib/python3/dist-packages" -name 'swz*.so' 2> /dev/null | head -n 1)
+if [ -n "$module" ]; then
+  (cd "$work/elsewhere" && PYTHONPATH="$usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import sys, swz
+assert swz.__file__.startswith(sys.argv[1]), swz.__file__
+robot = swz.load_robot(sys.argv[1] + '/share/swz/robots/3rrs_iztech.urdf')
+row = swz.search_slice(robot, 0.9, angle_step_rad=0.02)
+assert row['centre_reachable'] and row['s3']['radius_rad'] > 0.3, row
+" "$usr")
+  echo "deb_test: the unpacked Python module solves a slice"
+fi
+# A consumer of the CMake package, against the unpacked prefix.
+cmake -S "$here/../cmake_export/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$usr" > "$work/consumer.log"
+cmake --build "$work/consumer" > "$work/consumer-build.log"
+"$work/consumer/swz_consumer" "$usr/share/swz/robots/3rrs_iztech.urdf" > /dev/null
+echo "deb_test: the unpacked package runs, imports and builds its consumer"
