@@ -94,6 +94,14 @@ if(SWZ_WITH_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The API reference (Doxygen over include/swz): cmake --build build --target doc, build/doc/html.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/Doxyfile
+                    WORKING_DIRECTORY ${PROJECT_BINARY_DIR} COMMENT "swz: API reference (build/doc/html)")
+endif()
+
 # The suite needs GoogleTest, which only the test tools install (tools/install-deps.sh without --run):
 # without it the library and the CLI still build, and the configure step says so.
 if(SWZ_BUILD_TESTS)
@@ -126,3 +134,4 @@ install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/robots)
 install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/meshes)
 install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/swz)
 include(cmake/packaging.cmake)
+

@@ -153,6 +153,11 @@ add_test(NAME cmake_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
 set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
+# The API reference builds without a Doxygen warning (WARN_AS_ERROR in docs/Doxyfile.in).
+if(DOXYGEN_FOUND)
+  add_test(NAME doxygen COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/Doxyfile WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
+
 # The Debian package (cpack -G DEB): unpacked into an empty root, its CLI, Python module, pkg-config file
 # and CMake package work from there. Release only: a sanitizer build would package instrumented binaries.
 add_test(NAME deb_package

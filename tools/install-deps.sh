@@ -26,6 +26,7 @@ test_packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh), the sanitizer build
   clang-tidy cppcheck                    # tools/static_check.sh
+  doxygen                                # the API reference (cmake --build build --target doc; ctest doxygen)
   libresource-retriever-dev libkdl-parser-dev liborocos-kdl-dev  # ROS consumers of the URDFs (tests/ros)
   chromium                               # headless browser of the three.js viewer test (tools/check_viewers.js)
 )

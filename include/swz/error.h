@@ -11,7 +11,7 @@ namespace swz {
 /// what() is one line that names the file, element or option at fault. The CLI exits with code 2.
 class InputError : public std::runtime_error {
  public:
-  /// A NUL in `message` (a name or path read from a file) is kept as the text \x00: what() is a C string,
+  /// A NUL in `message` (a name or path read from a file) is kept as the text `\x00`: what() is a C string,
   /// which would end there.
   explicit InputError(const std::string& message) : std::runtime_error(WithoutNul(message)) {}
 

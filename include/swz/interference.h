@@ -117,6 +117,7 @@ class InterferenceChecker {
   /// A pair that reaches the support-gap stage first tries the direction that stage found for it at an
   /// earlier pose (a warm start: neighbouring poses have nearly the same one) and ends there when that
   /// already proves more than `wanted_m`; otherwise it asks GJK as if there were no warm start.
+  /// @param k the pair's index in the checker's pair list.
   /// @param wanted_m the clearance (m) that is enough for the caller; HUGE_VAL for the tightest bound.
   double ClearanceLowerBound(int k, double wanted_m);
   /// Points in body `body`'s frame (m) whose convex hull holds its shape `shape` (BodyModel::shapes'

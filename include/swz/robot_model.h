@@ -24,7 +24,7 @@ struct CollisionShape {
   enum class Type { kBox, kCylinder, kSphere, kMesh };
   Type type = Type::kBox;
   std::string link_name;  ///< URDF link that declared it (may be fixed to the body).
-  int index_in_link = 0;  ///< Position among that link's <collision> elements.
+  int index_in_link = 0;  ///< Position among that link's `<collision>` elements.
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();  ///< Full edge lengths (kBox), m.
   double radius_m = 0;                                   ///< kCylinder, kSphere, m.
   double length_m = 0;                                   ///< kCylinder (along its local Z), m.
@@ -58,14 +58,14 @@ inline BodyId PassiveBody(int leg) {
 struct BodyModel {
   std::string name;                     ///< The URDF link that defines the body frame.
   std::vector<std::string> link_names;  ///< That link and every link fixed to it.
-  std::vector<CollisionShape> shapes;   ///< Every <collision> of those links, in the body frame.
-  std::vector<CollisionShape> visuals;  ///< Every <visual> of those links (for pictures; never checked).
+  std::vector<CollisionShape> shapes;   ///< Every `<collision>` of those links, in the body frame.
+  std::vector<CollisionShape> visuals;  ///< Every `<visual>` of those links (for pictures; never checked).
 };
 
 /// A revolute joint as written in URDF.
 struct RevoluteJointModel {
   std::string name;
-  Eigen::Isometry3d X_ParentJoint = Eigen::Isometry3d::Identity();  ///< <origin>, in the parent link frame.
+  Eigen::Isometry3d X_ParentJoint = Eigen::Isometry3d::Identity();  ///< `<origin>`, in the parent link frame.
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< Unit axis, in the joint (= child) frame.
   bool has_limits = false;                            ///< false for URDF "continuous".
   double lower_rad = 0, upper_rad = 0;
@@ -103,14 +103,17 @@ struct LegModel {
   Eigen::Vector3d normal_B_ = Eigen::Vector3d::UnitY();
 };
 
-/// A pair of URDF links excluded from interference checks (SRDF <disable_collisions>).
+/// A pair of URDF links excluded from interference checks (SRDF `<disable_collisions>`).
 struct DisabledCollision {
   std::string link1, link2;
   std::string reason;  ///< SRDF reason, e.g. "Adjacent".
 };
 
+/// The robot as the loader derives it from the URDF and SRDF: its dimensions (a, b, l, r), legs and bodies
+/// in the base frame B (metres, radians), its collision list and cones. Immutable during a run; the
+/// per-evaluation scratch lives elsewhere (PoseEvaluator).
 struct RobotModel {
-  std::string name;                   ///< <robot name=...>.
+  std::string name;                   ///< `<robot name=...>`.
   std::string source_path;            ///< URDF it was read from; empty when built in code.
   double base_radius_m = 0;           ///< b: circumradius of the active joint centres.
   double platform_radius_m = 0;       ///< a: circumradius of the ball centres in P.
@@ -121,7 +124,7 @@ struct RobotModel {
   std::array<LegModel, 3> legs;
   std::array<BodyModel, kNumBodies> bodies;
   std::string platform_joint;  ///< The URDF floating joint that frees the platform.
-  /// Its <origin>: where URDF consumers (KDL, Pinocchio, urdf-loader) put the platform frame P at a
+  /// Its `<origin>`: where URDF consumers (KDL, Pinocchio, urdf-loader) put the platform frame P at a
   /// floating joint value q as X_B_P = X_B_PlatformJointOrigin * X(q). swz ignores it (the pose solves P).
   Eigen::Isometry3d X_B_PlatformJointOrigin = Eigen::Isometry3d::Identity();
   std::string srdf_path;  ///< SRDF applied (collision list, ball cones); empty when none.
