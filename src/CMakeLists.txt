@@ -31,6 +31,7 @@ add_library(swz
   collision/interference_checker.cpp
   collision/tri_tri_intersect.cpp
   collision/packing.cpp
+  margins/sigma_min_bound.cpp
   margins/pose_margins.cpp
   search/slice_search.cpp
   search/ray_march.cpp

@@ -30,6 +30,7 @@ add_executable(swz_tests
   collision/contact_policy_test.cpp
   collision/packing_test.cpp
   margins/pose_margins_test.cpp
+  margins/sigma_min_bound_test.cpp
   search/slice_search_test.cpp
   search/s3_search_test.cpp
   search/certified_audit_test.cpp

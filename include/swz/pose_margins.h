@@ -15,7 +15,8 @@
 //   - leg distance m_d: m_d / V, V the ball-centre speed bound;
 //   - S2: sigma_min / L, L = 2 sqrt(6) |d| (|Omega| r + V / s_knee) bounds |d J / dt|_F (|d| the distance
 //     between ball centres, fixed on the rigid platform; sigma_min is 1-Lipschitz in the spectral norm);
-//     sigma_min is floored by 2 |det| / |J|_F^2;
+//     sigma_min is bounded below, with the rounding accounted for, by |det| / |adj J|_F and
+//     2 |det| / |J|_F^2 (src/margins/sigma_min_bound.h);
 //   - joint: margin / (theta rate, theta + phi rate, or phi rate + angular speed for a ball);
 //   - pair: clearance / (speed_a + speed_b), the bodies' point-speed bounds.
 // Heave: at fixed (alpha, beta) the platform translates along Z at unit speed (gamma and the parasitic

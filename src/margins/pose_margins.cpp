@@ -4,8 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include <Eigen/Eigenvalues>
-
+#include "margins/sigma_min_bound.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/heave_bounds.h"
@@ -74,17 +73,6 @@ LegMargin SmallestLegMargin(const RobotModel& model, const PoseSolution& s) {
     if (to_folded < m.margin_m) m = {to_folded, LimitKind::kLegFolded, i};
   }
   return m;
-}
-
-/// A lower bound on sigma_min(J) (m^2): from the eigenvalues of J^T J (closed form for 3 x 3), slightly
-/// lowered, and floored by 2 |det| / |J|_F^2. Rule: a zero Jacobian (only where det = 0) would make the
-/// floor 0/0; it counts as 0.
-double SigmaMinLowerBound(const Eigen::Matrix3d& J, double det) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(J.transpose() * J, Eigen::EigenvaluesOnly);
-  const double j_norm_sq = J.squaredNorm();
-  return std::max(j_norm_sq > 0 ? 2 * std::abs(det) / j_norm_sq : 0.0,
-                  0.999 * std::sqrt(std::max(0.0, eigen.eigenvalues()[0])));
 }
 
 }  // namespace
@@ -232,7 +220,7 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
     return point;
   }
   if (level == ConstraintLevel::kS2) {
-    const double sigma_min = SigmaMinLowerBound(J, det);
+    const double sigma_min = margins::SigmaMinLowerBound(J);
     // |dJ/dt|_F: each of J's six non-zero entries is 2 d.w with d = p_j - p_i (rigid: |d| fixed, d' =
     // Omega x d) and w = the passive link vector turned in its leg plane (|w| = r, |w'| = r |phi'| <=
     // V / s_knee), so |d(2 d.w)/dt| <= 2 |d| (|Omega| r + V / s_knee).
@@ -432,7 +420,7 @@ PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   if (!scratch_.reachable) return m;
   const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
   m.s2_m6 = J.determinant();
-  m.s2_sigma_min_m2 = SigmaMinLowerBound(J, m.s2_m6);
+  m.s2_sigma_min_m2 = margins::SigmaMinLowerBound(J);
   // Every joint and pair, with the verdict's rules (the reach of the proofs does not matter here).
   PoseVerdict all = m.verdict;
   all.ok = true;
