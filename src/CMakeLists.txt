@@ -41,6 +41,7 @@ add_library(swz
   search/heave_proofs.cpp
   search/search_rays.cpp
   search/search_scan.cpp
+  common/thread_limits.cpp
   results/swz_run.cpp
   results/run_estimate.cpp
   results/convex_solids.cpp

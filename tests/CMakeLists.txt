@@ -10,6 +10,7 @@ include(GoogleTest)
 
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
+  common/parallel_for_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp
   io/urdf_loader_test.cpp

@@ -9,6 +9,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/start_threads.h"
+
 namespace swz {
 
 /// Never stop early (ParallelFor's default).
@@ -19,7 +21,8 @@ struct NeverStop {
 /// Calls body(state, i) for every i in [0, count) on min(threads, count) threads (at least one; the calling
 /// thread is one of them), each with its own state = make_state() (an evaluator, say) made on that thread.
 /// Items are handed out in increasing order; none is started once stop() is true (a Ctrl-C, say). The
-/// first exception stops the items not yet started and is rethrown here once every thread has finished.
+/// first exception stops the items not yet started and is rethrown here once every thread has finished. A
+/// thread that cannot be started stops the items not yet started too: ThreadStartError (StartThreads).
 template <class MakeState, class Body, class Stop = NeverStop>
 void ParallelFor(int count, int threads, const MakeState& make_state, const Body& body,
                  const Stop& stop = Stop()) {
@@ -37,7 +40,7 @@ void ParallelFor(int count, int threads, const MakeState& make_state, const Body
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(work, t);
+  StartThreads(pool, 1, n, work, [&]() { next = count; });
   work(0);
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& e : errors) {

@@ -4,6 +4,8 @@
 #include <thread>
 #include <vector>
 
+#include "swz/thread_limits.h"
+
 namespace swz {
 
 RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int samples) {
@@ -25,7 +27,7 @@ RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int 
       sample_options.only_indices.end());
   RunEstimate estimate;
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  estimate.threads = options.threads > 0 ? options.threads : hardware;
+  estimate.threads = ResolveThreadCount(options.threads);
   if (open.empty()) return estimate;
   const RunResult run = RunSafeWorkingZone(model, sample_options);
   estimate.sample_wall_time_s = run.wall_time_s;

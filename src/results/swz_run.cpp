@@ -14,6 +14,7 @@
 #include "common/parallel_for.h"
 #include "swz/angles.h"
 #include "swz/error.h"
+#include "swz/thread_limits.h"
 
 namespace swz {
 
@@ -90,8 +91,9 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
       }
     }
   }
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(todo.size())));
+  CheckThreadCount(options.threads, "threads");
+  const int threads =
+      std::min(ResolveThreadCount(options.threads), std::max(1, static_cast<int>(todo.size())));
   result.threads_used = threads;
   const auto start = std::chrono::steady_clock::now();
   std::optional<PlatformSpeedTable> own_speeds;

@@ -35,6 +35,7 @@
 #include "swz/robot_loader.h"
 #include "swz/slice_boundary.h"
 #include "swz/swz_run.h"
+#include "swz/thread_limits.h"
 #include "swz/units.h"
 
 namespace swz::cli {
@@ -291,11 +292,9 @@ int RunBoundary(const BoundaryArguments& args) {
     throw InputError("--directions: must be in " + std::to_string(kMinBoundaryDirections) + ".." +
                      std::to_string(kMaxBoundaryDirections) + ", got " + std::to_string(args.directions));
   }
-  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  CheckThreadCount(args.threads, "--threads");
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  const int threads = std::max(
-      1, std::min(static_cast<int>(grid.size()),
-                  args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency())));
+  const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
   std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
             << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
 

@@ -6,6 +6,7 @@
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/slice_search.h"
+#include "swz/thread_limits.h"
 #include "swz/units.h"
 
 namespace swz::cli {
@@ -64,7 +65,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
   options.slice.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
-  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  CheckThreadCount(args.threads, "--threads");
   options.threads = args.threads;
   WithRunFlags([&]() {
     ValidateSliceOptions(options.slice);

@@ -29,6 +29,7 @@
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
 #include "swz/srdf_loader.h"
+#include "swz/thread_limits.h"
 #include "swz/urdf_writer.h"
 #include "swz/version.h"
 
@@ -67,7 +68,7 @@ SweepSetup Prepare(const SweepArguments& args) {
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  if (args.threads < -1) throw InputError("--threads: must be 0 (all cores) or positive");
+  if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
   if (args.max_designs < 0) throw InputError("--max-designs: must be 0 (no limit) or positive");
   if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
   return s;
@@ -201,10 +202,8 @@ int Sweep(const SweepArguments& args) {
   for (int id = 0; id < n; ++id) {
     if (!records.count(id)) pending.push_back(id);
   }
-  const int threads = args.threads > 0 ? args.threads
-                      : (args.threads == -1 && mpi.size() > 1)
-                          ? 1
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
             << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
             << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;

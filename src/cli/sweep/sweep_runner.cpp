@@ -1,5 +1,7 @@
 #include "cli/sweep/sweep_runner.h"
 
+#include "common/start_threads.h"
+
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -44,19 +46,20 @@ void RunDesigns(DesignDispenser& dispenser, const EvaluateFn& evaluate, const Re
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) {
-    pool.emplace_back([&]() {
-      for (std::optional<int> id = dispenser.Next(); id; id = dispenser.Next()) {
-        std::string line = evaluate(*id);
+  StartThreads(
+      pool, 0, threads,
+      [&](int) {
+        for (std::optional<int> id = dispenser.Next(); id; id = dispenser.Next()) {
+          std::string line = evaluate(*id);
+          std::lock_guard<std::mutex> lock(mutex);
+          results.emplace_back(*id, std::move(line));
+          arrived.notify_one();
+        }
         std::lock_guard<std::mutex> lock(mutex);
-        results.emplace_back(*id, std::move(line));
+        --running;
         arrived.notify_one();
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      --running;
-      arrived.notify_one();
-    });
-  }
+      },
+      [&]() { dispenser.Stop(); });
   while (true) {
     std::deque<std::pair<int, std::string>> ready;
     bool local_done = false;
