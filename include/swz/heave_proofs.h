@@ -4,6 +4,7 @@
 // radius holds on a cylinder {tilt distance <= radius} x [z - h, z + h] about the pose.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -63,6 +64,7 @@ struct CertifiedCylinder {
   /// The radius proven on each interval [z_m[first + i], z_m[first + i + 1]] (rad).
   std::vector<double> interval_radius_rad;
   long long pose_evaluations = 0;
+  bool stopped = false;  ///< `stop` was set before every block was proven: the radius proves nothing.
 };
 
 /// Proves `cylinder` (found on the slices z_m[first..last] of a run with `options`) between its slices:
@@ -70,9 +72,11 @@ struct CertifiedCylinder {
 /// (floor options.tolerance_rad / 64, heave floor a 64th of an interval) at `level`, a block that falls
 /// short interval by interval, and the radius becomes the smallest result. The same for any thread count
 /// (the blocks are fixed by the cylinder's first slice and proven independently). `speeds` may be null.
+/// Once `stop` (when given) is true no block is started: the result is `stopped` (a Ctrl-C, say).
 CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
                                   const PlatformSpeedTable* speeds, ConstraintLevel level,
-                                  const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads);
+                                  const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads,
+                                  const std::atomic<bool>* stop = nullptr);
 
 /// A convex solid (convex_solids.h) proven between its slices.
 struct CertifiedSolid {

@@ -39,4 +39,10 @@ DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mod
                                  const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
                                  double z_step_m);
 
+/// The poses CheckSegmentDensely tests on the segment (pieces + 1), as a double: it may be huge.
+double DenseSamples(const PlatformPose& from, const PlatformPose& to, double angle_step_rad, double z_step_m);
+
+/// The most poses `swz path` checks densely over all its segments: 10^7 (about a minute).
+inline constexpr double kMaxDenseSamples = 1e7;
+
 }  // namespace swz

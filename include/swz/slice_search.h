@@ -40,9 +40,18 @@ SearchMethod ParseSearchMethod(const std::string& text, const std::string& optio
 /// The angular resolution when none is asked (the paper's grid), and the largest accepted.
 inline constexpr double kDefaultAngleStepRad = kDefaultPoseCheckAngleStepRad;
 inline constexpr double kMaxAngleStepRad = 10 * kPi / 180;
+/// The finest angular resolution accepted: 0.001 deg. The cover method's radii are proven to the
+/// tolerance whatever the step, which only caps its safe steps at 64 steps (one slice: 0.1 s at the
+/// default, 17 s at 0.001 deg); the baselines are accurate to one step and scan tests pi (r / step)^2
+/// poses a slice (3 h at 0.001 deg). Finer steps buy nothing but time.
+inline constexpr double kMinAngleStepRad = 0.001 * kPi / 180;
 /// The certified bracket r_upper - r asked when none is (rad): 0.01 deg; and the largest accepted.
 inline constexpr double kDefaultToleranceRad = 0.01 * kPi / 180;
 inline constexpr double kMaxToleranceRad = 1.0 * kPi / 180;
+/// The finest bracket accepted (rad): 1e-9 rad (5.7e-8 deg). The cells go down to 1/2048 of the
+/// tolerance, 4.9e-13 rad here, about 1100 ulps of pi; a tenth of it, the margins near the boundary are
+/// at rounding (1e-9 m is contact, docs/collision.md) and one slice takes 100 times longer.
+inline constexpr double kMinToleranceRad = 1e-9;
 
 struct SliceSearchOptions {
   SearchMethod method = SearchMethod::kCover;

@@ -78,7 +78,8 @@ size_t BlockSlices(double z_step_m);
 ///         rethrows the first exception of a worker (e.g. from on_slice) once all workers have stopped.
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);
 
-/// Checks the slice options: angle step in (0, kMaxAngleStepRad], search cap in (0, 180 deg].
+/// Checks the slice options: angle step in [kMinAngleStepRad, kMaxAngleStepRad], search cap in
+/// (0, 180 deg], tolerance in [kMinToleranceRad, kMaxToleranceRad].
 /// @throws OptionValueError.
 void ValidateSliceOptions(const SliceSearchOptions& options);
 

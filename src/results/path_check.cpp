@@ -52,13 +52,17 @@ TableVerdict SegmentInsideTable(const SwzTable& table, const PlatformPose& from,
   return verdict;
 }
 
+double DenseSamples(const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
+                    double z_step_m) {
+  const double angle = std::hypot(to.alpha_rad - from.alpha_rad, to.beta_rad - from.beta_rad);
+  return 1 + std::max(1.0, std::ceil(std::max(angle / (0.25 * angle_step_rad),
+                                              std::abs(to.z_m - from.z_m) / (0.25 * z_step_m))));
+}
+
 DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mode, CollisionBackend collision,
                                  const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
                                  double z_step_m) {
-  const double angle = std::hypot(to.alpha_rad - from.alpha_rad, to.beta_rad - from.beta_rad);
-  const int pieces =
-      std::max(1, static_cast<int>(std::ceil(std::max(angle / (0.25 * angle_step_rad),
-                                                      std::abs(to.z_m - from.z_m) / (0.25 * z_step_m)))));
+  const int pieces = static_cast<int>(DenseSamples(from, to, angle_step_rad, z_step_m)) - 1;
   PoseCheckOptions options;
   options.mode = mode;
   options.collision = collision;

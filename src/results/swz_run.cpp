@@ -48,11 +48,19 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
                                std::to_string(static_cast<int>(std::lround(RadToDeg(kMaxAngleStepRad)))) +
                                " deg");
   }
+  if (options.angle_step_rad < kMinAngleStepRad) {
+    throw OptionValueError(kQuantityAngleStep, "must be at least 0.001 deg: finer steps only cost time");
+  }
   if (!(options.max_radius_rad > 0 && options.max_radius_rad <= kPi)) {
     throw OptionValueError(kQuantityMaxRadius, "must be in (0, 180] deg");
   }
   if (!(options.tolerance_rad > 0 && options.tolerance_rad <= kMaxToleranceRad)) {
     throw OptionValueError(kQuantityTolerance, "must be in (0, 1] deg");
+  }
+  if (options.tolerance_rad < kMinToleranceRad) {
+    throw OptionValueError(kQuantityTolerance,
+                           "must be at least 1e-9 rad (5.7e-8 deg): finer brackets are "
+                           "below what the margins resolve");
   }
 }
 

@@ -153,7 +153,8 @@ double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doubl
 
 CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOptions& options,
                                   const PlatformSpeedTable* speeds, ConstraintLevel level,
-                                  const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads) {
+                                  const std::vector<double>& z_m, const SwzCylinder& cylinder, int threads,
+                                  const std::atomic<bool>* stop) {
   CertifiedCylinder out;
   out.cylinder = cylinder;
   out.slice_radius_rad = cylinder.radius_rad;
@@ -168,9 +169,11 @@ CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOpti
   // slice: the same for any thread count.
   const int blocks = (intervals + kBlockIntervals - 1) / kBlockIntervals;
   const double floor_rad = options.tolerance_rad / 64;
+  std::atomic<int> proven_blocks{0};
   ParallelFor(
       blocks, threads, [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
       [&](PoseEvaluator& evaluator, int b) {
+        ++proven_blocks;
         const long long before = evaluator.evaluations();
         const int i0 = b * kBlockIntervals, i1 = std::min(intervals, i0 + kBlockIntervals);
         const size_t first = static_cast<size_t>(cylinder.first);
@@ -187,7 +190,9 @@ CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOpti
                   : ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1], cylinder.radius_rad, floor_rad);
         }
         evaluations += evaluator.evaluations() - before;
-      });
+      },
+      [stop]() { return stop != nullptr && stop->load(); });
+  out.stopped = proven_blocks < blocks;
   out.cylinder.radius_rad = *std::min_element(proven.begin(), proven.end());
   out.interval_radius_rad = std::move(proven);
   out.pose_evaluations = evaluations;

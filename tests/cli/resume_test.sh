@@ -73,6 +73,14 @@ check_partial "$tmp/hook" "second stop"
 head -c -40 "$tmp/hook/slices.partial.jsonl" > "$tmp/cut" && cat "$tmp/cut" > "$tmp/hook/slices.partial.jsonl"
 check_resumed "$tmp/hook" "stop hook"
 
+# --- a stop during the cylinders' proof (issue 37): every slice kept as a partial run, exit 130 ---------
+# The estimate keeps 16 slices; the stop comes with the last of the other 285, so the run itself is done.
+"$swz" run "$robot" "${grid[@]}" --threads 1 --stop-after-slices 285 --out "$tmp/cyl" > /dev/null 2> "$tmp/cyl.err"
+check "stop in the cylinder proof: exit code 130" '[ $? -eq 130 ]'
+check "stop in the cylinder proof: no slices.csv, 301 slices kept" \
+  '[ ! -e "$tmp/cyl/slices.csv" ] && [ "$(wc -l < "$tmp/cyl/slices.partial.jsonl")" -eq 301 ]'
+check_resumed "$tmp/cyl" "stop in the cylinder proof"
+
 # --- real signals, sent while the run is in progress ----------------------------------------------------
 for sig in INT TERM; do
   dir="$tmp/sig$sig"

@@ -179,21 +179,25 @@ echo "sweep_test: killed with $(records "$tmp/kill") of 8 designs journaled"
 [ "$code" -eq 137 ] && pass || fail "kill -9: exit $code, expected 137"
 "$swz" sweep "$spec" --out "$tmp/kill" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/kill" && unique_ids "$tmp/kill" 8 \
   && pass || fail "resume after kill -9"
-# SIGINT midway: the designs in flight are journaled, exit 130, then resume. (A background job of a
-# script starts with SIGINT ignored, which swz keeps; env gives it the default disposition, as in a
-# terminal.)
-env --default-signal=INT "$swz" sweep "$spec" --out "$tmp/int" --threads 1 > "$tmp/int.txt" 2>&1 &
-pid=$!
-pause_midway "$pid" "$tmp/int" && pass || fail "SIGINT: the sweep was not caught midway ($(records "$tmp/int") of 8)"
-kill -INT "$pid" 2> /dev/null
-kill -CONT "$pid" 2> /dev/null
-wait "$pid"
-code=$?
-echo "sweep_test: SIGINT gave exit $code with $(records "$tmp/int") of 8 designs journaled"
-[ $code -eq 130 ] && grep -q "run the same command again" "$tmp/int.txt" && [ "$(records "$tmp/int")" -lt 8 ] \
-  && pass || fail "SIGINT: exit $code: $(cat "$tmp/int.txt")"
-"$swz" sweep "$spec" --out "$tmp/int" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/int" && unique_ids "$tmp/int" 8 \
-  && pass || fail "resume after SIGINT"
+# SIGINT, and SIGTERM (issue 37: it used to kill the sweep at once), midway: the designs in flight are
+# journaled, exit 130 / 143, then resume. (A background job of a script starts with SIGINT ignored, which
+# swz keeps; env gives it the default disposition, as in a terminal.)
+for sig in INT TERM; do
+  dir="$tmp/sig$sig"
+  expected=$([ "$sig" = INT ] && echo 130 || echo 143)
+  env --default-signal=INT "$swz" sweep "$spec" --out "$dir" --threads 1 > "$dir.txt" 2>&1 &
+  pid=$!
+  pause_midway "$pid" "$dir" && pass || fail "SIG$sig: the sweep was not caught midway ($(records "$dir") of 8)"
+  kill -"$sig" "$pid" 2> /dev/null
+  kill -CONT "$pid" 2> /dev/null
+  wait "$pid"
+  code=$?
+  echo "sweep_test: SIG$sig gave exit $code with $(records "$dir") of 8 designs journaled"
+  [ $code -eq "$expected" ] && grep -q "run the same command again" "$dir.txt" && [ "$(records "$dir")" -lt 8 ] \
+    && pass || fail "SIG$sig: exit $code, expected $expected: $(cat "$dir.txt")"
+  "$swz" sweep "$spec" --out "$dir" > /dev/null 2>&1 && same_tables "$tmp/ref" "$dir" && unique_ids "$dir" 8 \
+    && pass || fail "resume after SIG$sig"
+done
 
 # --- invalid designs are rows ------------------------------------------------------------------------
 cat > "$tmp/invalid.json" <<EOF

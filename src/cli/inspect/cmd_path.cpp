@@ -1,6 +1,7 @@
 // swz path: is a straight path (or a chain of them) safe? Proven pose by pose (heave_proofs.h), and
 // checked against a run's SWZ table, against the convex solids proven inside the SWZ (swz boundary), and
 // densely.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "swz/heave_proofs.h"
 #include "swz/path_check.h"
 #include "swz/robot_loader.h"
+#include "swz/slice_search.h"
 #include "swz/srdf_loader.h"
 #include "swz/units.h"
 
@@ -59,6 +61,18 @@ int RunPath(const PathArguments& args) {
   const double angle_step = ParseAngle(args.angle_step, "--angle-step");
   const double z_step = ParseLength(args.z_step, "--z-step");
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
+  if (angle_step < kMinAngleStepRad) throw InputError("--angle-step: must be at least 0.001 deg");
+  double samples = 0;
+  for (size_t k = 0; k + 1 < poses.size(); ++k)
+    samples += DenseSamples(poses[k], poses[k + 1], angle_step, z_step);
+  if (!(samples <= kMaxDenseSamples)) {
+    char message[200];
+    std::snprintf(
+        message, sizeof message,
+        "--angle-step/--z-step: the dense check would test %.3g poses, above 10^7; give coarser steps",
+        samples);
+    throw InputError(message);
+  }
   const SwzTable table = ReadSliceTable(args.results);
   // The convex solids proven inside the SWZ (swz boundary): a segment with both ends in one lies in it.
   std::string solids_path = args.solids;

@@ -51,6 +51,7 @@ struct RunCylinders {
   bool height_asked = false, radius_asked = false;
   bool certified = false;
   bool computed = true;  ///< false with --no-cylinders: none fitted, none proven.
+  bool stopped = false;  ///< A stop signal came during a proof: nothing here holds.
 };
 
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
@@ -72,9 +73,11 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
     if (!found) return std::nullopt;
     if (!c.certified) return CertifiedCylinder{*found, found->radius_rad, 0, {}, 0};
     if (!speeds) speeds.emplace(model);
-    return CertifyCylinder(model, options.slice, &*speeds,
-                           with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2, z, *found,
-                           options.threads > 0 ? options.threads : run.threads_used);
+    CertifiedCylinder proven =
+        CertifyCylinder(model, options.slice, &*speeds, with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2,
+                        z, *found, options.threads > 0 ? options.threads : run.threads_used, options.stop);
+    c.stopped = c.stopped || proven.stopped;
+    return proven;
   };
   c.largest_volume = certify(LargestVolumeCylinder(z, r));
   if (plan.cylinder_height_m) {
@@ -422,7 +425,10 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   // The estimate's sample is part of this run: its time counts (a short run is all sample).
   run.wall_time_s += estimate.sample_wall_time_s;
   if (run.computed == 0) run.threads_used = std::max(1, estimate.sample_threads_used);
-  if (!run.complete) {
+  // The cylinders' proof honours the stop flag too; stopped there, the run is kept as a partial one whose
+  // every slice is done: --resume proves the cylinders and writes the table.
+  const RunCylinders cylinders = run.complete ? FitCylinders(model, options, run, plan) : RunCylinders{};
+  if (!run.complete || cylinders.stopped) {
     const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
     const int signal_number = signals.signal_number();
     const long done = std::count(run.done.begin(), run.done.end(), true);
@@ -431,8 +437,6 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
               << args.out_dir << "\n";
     return 128 + signal_number;
   }
-
-  const RunCylinders cylinders = FitCylinders(model, options, run, plan);
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
   if (csv_to_stdout) {
     std::cout << table << std::flush;

@@ -47,10 +47,12 @@ struct SweepArguments {
 };
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void OnInterrupt(int) {
+extern "C" void OnInterrupt(int signal_number) {
+  g_signal = signal_number;
   g_interrupted = true;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
+  std::signal(signal_number, SIG_DFL);  // a second Ctrl-C (or SIGTERM) stops at once
 }
 
 /// Everything every rank needs, checked before anything is written.
@@ -213,10 +215,12 @@ int Sweep(const SweepArguments& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // Ctrl-C: finish the designs in flight, then stop (a SIGINT ignored by the caller, as nohup does, stays
-  // so).
+  // Ctrl-C or SIGTERM: finish the designs in flight, then stop (a signal ignored by the caller, as nohup
+  // ignores SIGINT, stays so).
   const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
   if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
+  const bool sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
+  if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
   DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   int computed = 0;
@@ -235,13 +239,14 @@ int Sweep(const SweepArguments& args) {
   };
   RunDesigns(dispenser, evaluate, record, threads, mpi.remote());
   std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
+  std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (static_cast<int>(records.size()) < n) {
     std::cout << "swz sweep: stopped after " << computed << " new designs (" << records.size() << " of " << n
               << " in " << journal.path() << "); run the same command again to resume\n";
-    return g_interrupted ? 130 : 3;
+    return g_interrupted ? 128 + g_signal : 3;
   }
   std::vector<DesignRecord> sorted;
   for (auto& [id, r] : records) sorted.push_back(r);
