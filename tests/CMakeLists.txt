@@ -13,6 +13,7 @@ add_executable(swz_tests
   common/parallel_for_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp
+  io/mesh_face_count_test.cpp
   io/urdf_loader_test.cpp
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
@@ -30,6 +31,7 @@ add_executable(swz_tests
   collision/mesh_interference_test.cpp
   collision/contact_policy_test.cpp
   collision/packing_test.cpp
+  collision/collision_limits_test.cpp
   margins/pose_margins_test.cpp
   search/slice_search_test.cpp
   search/s3_search_test.cpp

@@ -8,6 +8,13 @@
 
 namespace swz {
 
+/// The most collision elements a robot may have (all links together): 1000 (the shipped robots have 32).
+/// Refused by the URDF loader, before any mesh is read.
+inline constexpr int kMaxCollisionShapes = 1000;
+/// The most checked pairs of collision shapes: 100,000 (the shipped robots have about 350). Each costs a
+/// few hundred bytes and a distance query at every pose.
+inline constexpr long long kMaxShapePairs = 100000;
+
 /// One checked pair of collision shapes: body index (BodyId) and index into BodyModel::shapes.
 struct ShapePair {
   int body_a = 0, shape_a = 0;
@@ -17,7 +24,15 @@ struct ShapePair {
 /// Every pair of shapes on different bodies whose URDF links are not a disabled pair
 /// (RobotModel::disabled_collisions, from the SRDF). Shapes on one body never move relative to each
 /// other and are never paired. Deterministic order: by body, then shape.
+/// @throws InputError when there would be more than kMaxShapePairs (counted before any is made).
 std::vector<ShapePair> CollisionShapePairs(const RobotModel& model);
+
+/// How many pairs CollisionShapePairs makes, counted link pair by link pair (no pair is made).
+long long CountCollisionShapePairs(const RobotModel& model);
+
+/// Refuses (InputError "SOURCE: N pairs of collision shapes to check, above the limit ...") a model with
+/// more than kMaxShapePairs pairs; returns the count.
+long long CheckShapePairCount(const RobotModel& model);
 
 /// The distinct URDF link pairs behind CollisionShapePairs, as "link_a link_b" in the same order.
 std::vector<std::pair<std::string, std::string>> CollisionLinkPairs(const RobotModel& model);

@@ -56,8 +56,9 @@ const char* CollisionBackendName(CollisionBackend backend);
 CollisionBackend ParseCollisionBackend(const std::string& text,
                                        const std::string& option = "collision method");
 
-/// Checks that every collision shape is one the checker accepts (a mesh must be loaded and closed),
-/// without building the collision model. @throws InputError naming the mesh file and link.
+/// Checks that every collision shape is one the checker accepts (a mesh must be loaded and closed) and
+/// that the pairs are within kMaxShapePairs, without building the collision model. @throws InputError
+/// naming the mesh file and link, or giving the pair count.
 void CheckCollisionGeometry(const RobotModel& model);
 
 /// The contact policy's tolerance (m): apart by at most this counts as touching, and touching interferes.

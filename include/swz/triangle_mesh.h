@@ -60,9 +60,10 @@ inline constexpr std::size_t kMaxMeshTrianglesUnasked = 2000000;
 /// Bytes of memory a loaded triangle costs, about (measured: 0.7 kB convex, more through FCL's BVH).
 inline constexpr double kMeshBytesPerTriangle = 1000;
 
-/// The triangle count of a mesh file, from its header where the format has one (binary STL, PLY: exact)
-/// and from its size otherwise (ASCII STL about 200 bytes a triangle, OBJ 50, COLLADA and others 40),
-/// without reading the data. 0 when the file cannot be read (the reader says why).
+/// The triangle count of a mesh file, from its header where the format has one (binary STL, PLY: exact),
+/// counted from its face lines for OBJ and ASCII STL (a scan in constant memory, io/mesh_face_count.h),
+/// and from its size otherwise (COLLADA and others: 40 bytes a triangle). 0 when the file cannot be read
+/// (the reader says why).
 std::size_t EstimateMeshTriangles(const std::string& path);
 
 /// Refuses (InputError "PATH: about N triangles, about M GB to load ...; give --yes") a mesh estimated

@@ -1,7 +1,10 @@
 #include "swz/collision_pairs.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
+
+#include "swz/error.h"
 
 namespace swz {
 namespace {
@@ -21,10 +24,43 @@ std::string ShapeName(const RobotModel& model, int body, int shape) {
   return shapes_on_link > 1 ? s.link_name + "#" + std::to_string(s.index_in_link) : s.link_name;
 }
 
+/// Shapes per link name on `body`.
+std::map<std::string, long long> ShapesPerLink(const BodyModel& body) {
+  std::map<std::string, long long> counts;
+  for (const CollisionShape& s : body.shapes) ++counts[s.link_name];
+  return counts;
+}
+
 }  // namespace
 
+long long CountCollisionShapePairs(const RobotModel& model) {
+  long long pairs = 0;
+  for (int a = 0; a < kNumBodies; ++a) {
+    for (int b = a + 1; b < kNumBodies; ++b) {
+      for (const auto& [link_a, n_a] : ShapesPerLink(model.bodies[a])) {
+        for (const auto& [link_b, n_b] : ShapesPerLink(model.bodies[b])) {
+          if (!Disabled(model, link_a, link_b)) pairs += n_a * n_b;
+        }
+      }
+    }
+  }
+  return pairs;
+}
+
+long long CheckShapePairCount(const RobotModel& model) {
+  const long long count = CountCollisionShapePairs(model);
+  if (count > kMaxShapePairs) {
+    throw InputError((model.source_path.empty() ? std::string("robot") : model.source_path) + ": " +
+                     std::to_string(count) + " pairs of collision shapes to check, above the limit of " +
+                     std::to_string(kMaxShapePairs) + "; merge shapes or disable link pairs in the SRDF");
+  }
+  return count;
+}
+
 std::vector<ShapePair> CollisionShapePairs(const RobotModel& model) {
+  const long long count = CheckShapePairCount(model);
   std::vector<ShapePair> pairs;
+  pairs.reserve(static_cast<size_t>(count));
   for (int a = 0; a < kNumBodies; ++a) {
     for (int b = a + 1; b < kNumBodies; ++b) {
       const auto& shapes_a = model.bodies[a].shapes;

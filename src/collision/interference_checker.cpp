@@ -10,6 +10,7 @@
 #include "collision/convex_separation.h"
 #include "collision/gjk_direction.h"
 #include "collision/tri_tri_intersect.h"
+#include "swz/collision_pairs.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/triangle_mesh.h"
@@ -284,6 +285,7 @@ bool SolidContains(const CollisionShape& s, const Eigen::Vector3d& p_S) {
 }  // namespace
 
 void CheckCollisionGeometry(const RobotModel& model) {
+  CheckShapePairCount(model);
   for (const BodyModel& body : model.bodies) {
     for (const CollisionShape& shape : body.shapes) {
       if (shape.type == CollisionShape::Type::kMesh) SolidMesh(shape);

@@ -25,6 +25,7 @@
 #include "io/file_extension.h"
 #include "io/input_limits.h"
 #include "io/isolated_read.h"
+#include "io/mesh_face_count.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -505,8 +506,11 @@ std::size_t EstimateMeshTriangles(const std::string& path) {
     std::uint32_t count = 0;
     std::memcpy(&count, header + 80, sizeof count);
     if (in && bytes == 84 + 50 * static_cast<std::uintmax_t>(count)) return count;  // binary: exact
-    return static_cast<std::size_t>(bytes / 200);
+    in.clear();
+    in.seekg(0);
+    return CountAsciiStlFacets(in);
   }
+  if (extension == ".obj") return CountObjTriangles(in);
   if (extension == ".ply") {  // the header names the face count: "element face N"
     std::string line;
     for (int k = 0; k < 200 && std::getline(in, line); ++k) {
@@ -516,7 +520,7 @@ std::size_t EstimateMeshTriangles(const std::string& path) {
     }
     return static_cast<std::size_t>(bytes / 25);
   }
-  return static_cast<std::size_t>(bytes / (extension == ".obj" ? 50 : 40));
+  return static_cast<std::size_t>(bytes / 40);
 }
 
 void CheckMeshLoadEstimate(const std::string& path) {

@@ -19,6 +19,7 @@
 
 #include "io/input_limits.h"
 #include "swz/angles.h"
+#include "swz/collision_pairs.h"
 #include "swz/error.h"
 #include "swz/triangle_mesh.h"
 
@@ -462,6 +463,15 @@ LinkPtr Loader::BallLink(const LinkPtr& passive_link) const {
 
 RobotModel Loader::Load() {
   CheckSingleParents();
+  // The number of shapes, before any mesh is read.
+  std::size_t shapes = 0;
+  for (const auto& [name, link] : model_->links_) {
+    if (link) shapes += link->collision_array.size();
+  }
+  if (shapes > static_cast<std::size_t>(kMaxCollisionShapes)) {
+    Fail(std::to_string(shapes) + " collision elements, above the limit of " +
+         std::to_string(kMaxCollisionShapes));
+  }
   RobotModel robot;
   robot.name = model_->getName();
   robot.source_path = source_;

@@ -208,4 +208,17 @@ check "swz pose with the default robot from another folder" '[ $? -eq 0 ] && gre
   "$tmp/far.json" && pass || fail "unreachable pose"
 "$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"
 
+# --- issue 37: memory -----------------------------------------------------------------------------------
+# compare --samples 10^7 (the documented maximum) streams its poses: under 1 GB of address space it is
+# still computing after 5 s (it used to keep every pose: 7 GB, std::bad_alloc within a second). Not
+# under AddressSanitizer, whose shadow memory needs more address space than that.
+if nm "$swz" 2> /dev/null | grep -q __asan_init; then
+  pass
+else
+  (ulimit -v 1000000; timeout 5 "$swz" compare --samples 10000000 > /dev/null 2> "$tmp/compare_big.err")
+  code=$?
+  check "compare --samples 10^7 in 1 GB: still running after 5 s (exit $code: $(head -c 200 "$tmp/compare_big.err"))" \
+    '[ "$code" -eq 124 ]'
+fi
+
 report cli

@@ -40,6 +40,10 @@ int RunCollisionList(const CollisionListArguments& args) {
   const double max_tilt_rad = ParseAngle(args.max_tilt, "--max-tilt");
   if (!(max_tilt_rad >= 0 && max_tilt_rad <= DegToRad(180)))
     throw InputError("--max-tilt: must be in [0, 180] deg");
+  // Sampling checks every pair, disabled or not: within the limit too.
+  RobotModel full = model;
+  full.disabled_collisions.clear();
+  if (args.samples > 0) CheckShapePairCount(full);
   const auto link_pairs = CollisionLinkPairs(model);
   std::cout << "# " << model.name << ": " << link_pairs.size() << " link pairs ("
             << CollisionShapePairs(model).size()
@@ -49,27 +53,26 @@ int RunCollisionList(const CollisionListArguments& args) {
   if (args.samples <= 0) return 0;
 
   // Sampling over the full list (no pair disabled), counting poses in contact per link pair.
-  RobotModel full = model;
-  full.disabled_collisions.clear();
   InterferenceChecker checker(full, CollisionBackend::kFcl);
-  const auto poses = SampleReachablePoses(full, mode, args.samples, args.seed, max_tilt_rad);
   std::map<std::pair<std::string, std::string>, int> contacts;
   for (const auto& pair : CollisionLinkPairs(full)) contacts[pair] = 0;
-  for (const PoseSolution& pose : poses) {
-    checker.SetBodyPoses(BodyPoses(full, pose));
-    std::map<std::pair<std::string, std::string>, bool> in_contact;
-    for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
-      const ShapePair& p = checker.pairs()[k];
-      const auto key = std::make_pair(full.bodies[p.body_a].shapes[p.shape_a].link_name,
-                                      full.bodies[p.body_b].shapes[p.shape_b].link_name);
-      if (!in_contact[key] && checker.Check(k).interferes) in_contact[key] = true;
-    }
-    for (const auto& [key, touching] : in_contact) contacts[key] += touching;
-  }
+  // The poses one at a time: none is kept.
+  const int poses =
+      ForEachReachablePose(full, mode, args.samples, args.seed, max_tilt_rad, [&](const PoseSolution& pose) {
+        checker.SetBodyPoses(BodyPoses(full, pose));
+        std::map<std::pair<std::string, std::string>, bool> in_contact;
+        for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
+          const ShapePair& p = checker.pairs()[k];
+          const auto key = std::make_pair(full.bodies[p.body_a].shapes[p.shape_a].link_name,
+                                          full.bodies[p.body_b].shapes[p.shape_b].link_name);
+          if (!in_contact[key] && checker.Check(k).interferes) in_contact[key] = true;
+        }
+        for (const auto& [key, touching] : in_contact) contacts[key] += touching;
+      });
   std::printf("\n# contact over %zu sampled poses (branch %s, tilt up to %s): link1 link2 poses_in_contact\n",
-              poses.size(), args.branch.c_str(), args.max_tilt.c_str());
+              static_cast<size_t>(poses), args.branch.c_str(), args.max_tilt.c_str());
   for (const auto& [key, count] : contacts) {
-    const bool always = count == static_cast<int>(poses.size()) && !poses.empty();
+    const bool always = count == poses && poses > 0;
     std::printf("%s %s %d%s\n", key.first.c_str(), key.second.c_str(), count,
                 always ? "  always: candidate for <disable_collisions reason=\"Adjacent\"/>" : "");
   }

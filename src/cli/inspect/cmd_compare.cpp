@@ -40,32 +40,33 @@ int RunCompare(const CompareArguments& args) {
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");
   if (!(max_tilt >= 0 && max_tilt <= DegToRad(180))) throw InputError("--max-tilt: must be in [0, 180] deg");
   InterferenceChecker checker(model, CollisionBackend::kBoth);
-  const auto poses = SampleReachablePoses(model, mode, args.samples, args.seed, max_tilt);
   long long checks = 0, agreements = 0, both_collide = 0, fcl_only = 0, triangle_only = 0, contained = 0;
   std::string rows = DisagreementCsvHeader();
-  for (const PoseSolution& pose : poses) {
-    checker.SetBodyPoses(BodyPoses(model, pose));
-    for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
-      const PairVerdict v = checker.Check(k);
-      if (!(v.fcl_checked && v.triangle_checked)) continue;
-      ++checks;
-      contained += v.contained;
-      if (!v.disagree()) {
-        ++agreements;
-        both_collide += v.fcl_interferes;
-        continue;
-      }
-      (v.fcl_interferes ? fcl_only : triangle_only) += 1;
-      rows += DisagreementCsvRow({pose.pose, ShapePairName(model, checker.pairs()[k]),
-                                  checker.FclSignedDistance(k), v.fcl_interferes, v.triangle_interferes,
-                                  v.contained});
-    }
-  }
+  // The poses one at a time (10^7 kept would be 7 GB).
+  const int poses =
+      ForEachReachablePose(model, mode, args.samples, args.seed, max_tilt, [&](const PoseSolution& pose) {
+        checker.SetBodyPoses(BodyPoses(model, pose));
+        for (int k = 0; k < static_cast<int>(checker.pairs().size()); ++k) {
+          const PairVerdict v = checker.Check(k);
+          if (!(v.fcl_checked && v.triangle_checked)) continue;
+          ++checks;
+          contained += v.contained;
+          if (!v.disagree()) {
+            ++agreements;
+            both_collide += v.fcl_interferes;
+            continue;
+          }
+          (v.fcl_interferes ? fcl_only : triangle_only) += 1;
+          rows += DisagreementCsvRow({pose.pose, ShapePairName(model, checker.pairs()[k]),
+                                      checker.FclSignedDistance(k), v.fcl_interferes, v.triangle_interferes,
+                                      v.contained});
+        }
+      });
   if (!args.csv.empty()) WriteFileAtomically(args.csv, rows);
   const nlohmann::json report = {{"robot", model.source_path},
                                  {"srdf", model.srdf_path},
                                  {"branch", WorkingModeName(mode)},
-                                 {"poses", poses.size()},
+                                 {"poses", poses},
                                  {"max_tilt_deg", RadToDeg(max_tilt)},
                                  {"seed", args.seed},
                                  {"pair_checks", checks},
