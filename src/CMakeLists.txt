@@ -5,6 +5,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h 
 add_library(swz
   io/units.cpp
   io/input_limits.cpp
+  io/utf8_text.cpp
   io/mesh_face_count.cpp
   io/urdf_loader.cpp
   io/srdf_loader.cpp

@@ -13,6 +13,7 @@ add_executable(swz_tests
   common/parallel_for_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp
+  io/utf8_text_test.cpp
   io/mesh_face_count_test.cpp
   io/urdf_loader_test.cpp
   io/srdf_loader_test.cpp

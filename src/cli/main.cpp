@@ -1,9 +1,11 @@
 // swz: safe working zones of 3-RRS parallel manipulators. See README.md.
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "io/utf8_text.h"
 #include "swz/error.h"
 #include "swz/version.h"
 
@@ -26,6 +28,16 @@ int Main(int argc, char** argv) {
   const auto sweep = swz::cli::AddSweepCommand(app);
   const auto design = swz::cli::AddDesignCommand(app);
   const auto boundary = swz::cli::AddBoundaryCommand(app);
+  // Paths and names given here end up in JSON, which holds only UTF-8: refused before anything is read.
+  for (int i = 1; i < argc; ++i) {
+    const bool after_option = i > 1 && argv[i - 1][0] == '-' && argv[i][0] != '-';
+    try {
+      swz::CheckUtf8(argv[i], after_option ? argv[i - 1] : "argument " + std::to_string(i));
+    } catch (const swz::InputError& e) {
+      std::cerr << "swz: error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -18,6 +18,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "io/input_limits.h"
+#include "io/utf8_text.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -373,6 +374,7 @@ CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& orig
       if (!s.mesh_scale.allFinite() || (s.mesh_scale.array() == 0).any()) {
         Fail(element + ": mesh scale must be finite and non-zero, got " + Vec(s.mesh_scale));
       }
+      CheckUtf8(mesh.filename, source_ + ": " + element + ": mesh filename");
       s.mesh_uri = mesh.filename;
       s.mesh_path = ResolveMesh(mesh.filename, element);
       // A file used by several elements (say <visual> and <collision>) at one scale is read once.
@@ -463,11 +465,15 @@ LinkPtr Loader::BallLink(const LinkPtr& passive_link) const {
 
 RobotModel Loader::Load() {
   CheckSingleParents();
-  // The number of shapes, before any mesh is read.
+  // Names end up in JSON (summary.json, state lines), which holds only UTF-8: refused here, not after the
+  // computation. And the number of shapes, before any mesh is read.
+  CheckUtf8(model_->getName(), source_ + ": robot name");
   std::size_t shapes = 0;
   for (const auto& [name, link] : model_->links_) {
+    CheckUtf8(name, source_ + ": link name");
     if (link) shapes += link->collision_array.size();
   }
+  for (const auto& [name, joint] : model_->joints_) CheckUtf8(name, source_ + ": joint name");
   if (shapes > static_cast<std::size_t>(kMaxCollisionShapes)) {
     Fail(std::to_string(shapes) + " collision elements, above the limit of " +
          std::to_string(kMaxCollisionShapes));

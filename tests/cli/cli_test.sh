@@ -208,7 +208,7 @@ check "swz pose with the default robot from another folder" '[ $? -eq 0 ] && gre
   "$tmp/far.json" && pass || fail "unreachable pose"
 "$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"
 
-# --- issue 37: memory -----------------------------------------------------------------------------------
+# --- issue 37: memory and bytes ------------------------------------------------------------------------
 # compare --samples 10^7 (the documented maximum) streams its poses: under 1 GB of address space it is
 # still computing after 5 s (it used to keep every pose: 7 GB, std::bad_alloc within a second). Not
 # under AddressSanitizer, whose shadow memory needs more address space than that.
@@ -220,5 +220,17 @@ else
   check "compare --samples 10^7 in 1 GB: still running after 5 s (exit $code: $(head -c 200 "$tmp/compare_big.err"))" \
     '[ "$code" -eq 124 ]'
 fi
+# A path that is not UTF-8 (it would end in JSON) is refused before anything is written, naming the option.
+bad_dir="$tmp/res"$'\xff'
+"$swz" run "${small[@]}" --out "$bad_dir" > /dev/null 2> "$tmp/utf8.err"
+code=$?
+check "--out not UTF-8: exit 2, one line naming --out and the byte, nothing written ($code: $(cat "$tmp/utf8.err"))" \
+  '[ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/utf8.err")" -eq 1 ] && grep -q -- "--out .*not valid UTF-8 at byte" "$tmp/utf8.err" && [ ! -e "$bad_dir" ]'
+# And so is a working directory that is not (summary.json records it, to resume from anywhere).
+mkdir -p "$bad_dir"
+(cd "$bad_dir" && "$swz" run "${small[@]}" --out out > /dev/null 2> "$tmp/utf8_cwd.err")
+code=$?
+check "working directory not UTF-8: exit 2, one line, nothing written ($code: $(cat "$tmp/utf8_cwd.err"))" \
+  '[ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/utf8_cwd.err")" -eq 1 ] && grep -q "working directory" "$tmp/utf8_cwd.err" && [ ! -e "$bad_dir/out" ]'
 
 report cli

@@ -1,8 +1,10 @@
 #include "cli/run/run_arguments.h"
 
+#include <filesystem>
 #include <utility>
 #include <vector>
 
+#include "io/utf8_text.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/slice_search.h"
@@ -49,6 +51,8 @@ void WithRunFlags(const std::function<void()>& check) {
 }
 
 RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
+  // summary.json records the working directory (to resume from anywhere): JSON holds only UTF-8.
+  CheckUtf8(std::filesystem::current_path().string(), "the working directory");
   RunPlan plan;
   RunOptions& options = plan.options;
   options.slice.include_s3 = !args.skip_s3;
