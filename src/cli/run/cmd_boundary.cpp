@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -24,6 +25,7 @@
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/solids_json.h"
+#include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -52,6 +54,7 @@ struct BoundaryArguments {
   int threads = 0;
   bool ignore_joint_limits = false;
   std::string out_dir = "results";
+  double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
 };
 
 /// The levels of a boundary, with their column prefixes.
@@ -273,6 +276,45 @@ std::string SolidsText(const std::vector<CertifiedSolid>& solids, double fit_s, 
   return out.str();
 }
 
+/// The boundaries of every slice of `grid`, behind the long-run guard: the first, middle and last slices
+/// are computed first and timed (and kept), the rest is estimated from them and refused above
+/// --max-estimate unless --yes; `started` is called once the guard has let the run go on.
+std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, const SliceSearchOptions& options,
+                                                   const PlatformSpeedTable* speeds,
+                                                   const std::vector<double>& grid, int directions,
+                                                   int threads, const BoundaryArguments& args,
+                                                   const std::function<void()>& started) {
+  std::vector<size_t> sample = {0, grid.size() / 2, grid.size() - 1};
+  sample.erase(std::unique(sample.begin(), sample.end()), sample.end());
+  std::vector<double> sample_z, rest_z;
+  for (const size_t k : sample) sample_z.push_back(grid[k]);
+  for (size_t k = 0; k < grid.size(); ++k) {
+    if (std::find(sample.begin(), sample.end(), k) == sample.end()) rest_z.push_back(grid[k]);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<SliceBoundary> sampled =
+      SearchSliceBoundaries(model, options, speeds, sample_z, directions, threads);
+  const double sample_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // More threads than cores do not run faster.
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = std::max(1, std::min(threads, hardware));
+  const double per_slice_s =
+      sample_s * std::min(cores, static_cast<int>(sample.size())) / static_cast<double>(sample.size());
+  const int remaining = static_cast<int>(rest_z.size());
+  CheckLongRun("boundary",
+               {per_slice_s * remaining / cores, remaining, cores, static_cast<int>(sample.size())},
+               args.max_estimate_s, args.yes);
+  started();
+  std::vector<SliceBoundary> rest =
+      SearchSliceBoundaries(model, options, speeds, rest_z, directions, threads);
+  std::vector<SliceBoundary> slices;
+  for (size_t k = 0, s = 0, r = 0; k < grid.size(); ++k) {
+    const bool in_sample = s < sample.size() && sample[s] == k;
+    slices.push_back(std::move(in_sample ? sampled[s++] : rest[r++]));
+  }
+  return slices;
+}
+
 int RunBoundary(const BoundaryArguments& args) {
   const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   SliceSearchOptions options;
@@ -294,16 +336,19 @@ int RunBoundary(const BoundaryArguments& args) {
   }
   CheckThreadCount(args.threads, "--threads");
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  if (!(args.max_estimate_s >= 0))
+    throw InputError("--max-estimate: must be a non-negative number of seconds");
   const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
-  std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
-            << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
 
   // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
   // is the same for any thread count.
   const PlatformSpeedTable speeds(model);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<SliceBoundary> slices =
-      SearchSliceBoundaries(model, options, &speeds, grid, args.directions, threads);
+      SearchBoundariesGuarded(model, options, &speeds, grid, args.directions, threads, args, [&]() {
+        std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
+                  << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
+      });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long evaluations = 0;
   for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
@@ -386,7 +431,10 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
       "The safe region of each slice per direction, proven whole (a star polygon per level): "
       "OUT/boundary.csv and OUT/boundary_slices.csv.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
-  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
+  cmd->add_flag(
+      "--yes", args->yes,
+      "Load meshes estimated above 2 million triangles (about 2 GB); run a boundary estimated above an "
+      "hour");
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones [default: the URDF's path with .srdf]");
   cmd->add_option("--z-min", args->z_min, "Lowest slice (m unless suffixed)")->capture_default_str();
@@ -402,6 +450,8 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
+      ->group("");
   return [args]() { return RunBoundary(*args); };
 }
 

@@ -21,6 +21,7 @@
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/stop_signals.h"
+#include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_resume.h"
@@ -333,18 +334,6 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
-std::string Duration(double seconds) {
-  char text[64];
-  if (seconds < 120) {
-    std::snprintf(text, sizeof text, "%.0f s", seconds);
-  } else if (seconds < 7200) {
-    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
-  } else {
-    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
-  }
-  return text;
-}
-
 int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options) {
   // Validate everything before anything is written.
   std::optional<ResumeState> resume;
@@ -385,15 +374,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   const PlatformSpeedTable speeds(model);
   options.speeds = &speeds;
   const RunEstimate estimate = EstimateRun(model, options);
-  if (estimate.seconds > args.max_estimate_s && !args.yes) {
-    char line[320];
-    std::snprintf(line, sizeof line,
-                  "run: estimated %s for %d more slices on %d threads (from %d timed slices), above %s; give "
-                  "--yes to run it anyway, or a coarser --z-step / --angle-step",
-                  Duration(estimate.seconds).c_str(), estimate.remaining, estimate.threads, estimate.sampled,
-                  Duration(args.max_estimate_s).c_str());
-    throw InputError(line);
-  }
+  CheckLongRun("run", {estimate.seconds, estimate.remaining, estimate.threads, estimate.sampled},
+               args.max_estimate_s, args.yes);
   options.finished.insert(estimate.sample.begin(), estimate.sample.end());
 
   const std::filesystem::path out_dir(args.out_dir);
