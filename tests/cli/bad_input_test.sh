@@ -112,6 +112,31 @@ w("huge_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>
 os.makedirs("in/deep_summary", exist_ok=True)
 open("in/deep_summary/summary.json", "w").write('{"complete": false, "resume": ' + nested("[", "]", 100000) + "}\n")
 PY
+# Issue 37, limits: robots over the shape and pair limits, an OBJ of tiny faces, names that are not UTF-8,
+# sweep specs with too many threads or too fine a step.
+python3 - "$urdf" <<'PY'
+import sys
+u = open(sys.argv[1]).read()
+def w(name, text): open("in/" + name, "wb").write(text if isinstance(text, bytes) else text.encode())
+def rep(text, old, new):
+    assert old in text, "bad_input_test: the shipped robot no longer contains " + old
+    return text.replace(old, new, 1)
+def boxes(n): return '<collision><geometry><box size="0.001 0.001 0.001"/></geometry></collision>' * n
+w("many_boxes.urdf", rep(rep(u, '<link name="leg1_active_link">', '<link name="leg1_active_link">' + boxes(10000)),
+                         '<link name="leg2_active_link">', '<link name="leg2_active_link">' + boxes(10000)))
+w("many_pairs.urdf", rep(rep(u, '<link name="base_link">', '<link name="base_link">' + boxes(500)),
+                         '<link name="platform_link">', '<link name="platform_link">' + boxes(400)))
+w("tiny_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n" + "f 1 2 3\n" * 2100000)
+w("tiny_faces_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                                    '<geometry><mesh filename="tiny_faces.obj"/></geometry>\n    </collision>', 1))
+w("latin1_name.urdf", rep(u, '<robot name="', '<robot name="caf\xe9_').encode("latin-1"))
+w("overlong_link.urdf", u.replace("platform_socket3", "platform_socket\xc0\xaf").encode("latin-1"))  # "/" overlong
+w("latin1_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
+                                '<geometry><mesh filename="m\xe9sh.stl"/></geometry>\n    </collision>', 1).encode("latin-1"))
+spec = '{"robot": "../robots/3rrs_iztech.urdf", "parameters": {"a_m": {"range": [0.5, 0.6], "count": 2}}, '
+w("small_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
+w("fine_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 1e-6}}\n')
+PY
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
 python3 -c "
@@ -243,6 +268,26 @@ bad "resume folder (run --resume)" "summary.json nested 100,000 deep" run --resu
 bad "resume folder (run --resume)" "a state line nested 100,000 deep" run --resume in/deep_state
 bad "sweep spec" "nested 100,000 deep" sweep in/deep_spec.json --out in/sweep_out
 bad "sweep spec" "a number that overflows a double (fuzz finding)" sweep in/overflow_spec.json --out in/sweep_out
+
+# issue 37, limits
+bad "run options" "--threads above 256" run --threads 50000
+bad "run options" "--tolerance below 1e-9 rad" run --tolerance 1e-10deg
+bad "run options" "--angle-step below 0.001 deg" run --angle-step 1e-6deg
+bad "boundary options" "--threads above 256" boundary --threads 300
+bad "boundary options" "--tolerance below 1e-9 rad" boundary --tolerance 1e-9deg
+bad "boundary options" "--angle-step below 0.001 deg" boundary --angle-step 1e-6deg
+bad "boundary options" "estimated above the limit without --yes" boundary --max-estimate 1e-9 --threads 2
+bad "path options" "--angle-step below 0.001 deg" path --from 0,0,0.7 --to 10,5,0.9 --angle-step 1e-6deg --results in/run
+bad "path options" "a dense check of over 10^7 poses" path --from 0,0,0.7 --to 10,5,0.9 --z-step 1e-9 --results in/run
+bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 --out in/sweep_out
+bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
+bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf
+bad URDF "200,000 pairs of collision shapes" collision-list in/many_pairs.urdf
+bad URDF "the same pairs for swz run" run in/many_pairs.urdf
+bad "URDF (mesh)" "an OBJ of 2.1 million 8-byte faces without --yes" run in/tiny_faces_mesh.urdf
+bad URDF "robot name not UTF-8" run in/latin1_name.urdf
+bad URDF "link name not UTF-8 (an overlong form)" run in/overlong_link.urdf
+bad URDF "mesh file name not UTF-8" run in/latin1_mesh.urdf
 
 # --- the document --------------------------------------------------------------------------------------
 doc="$tmp/bad_input.md"
