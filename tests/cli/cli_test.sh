@@ -232,5 +232,26 @@ mkdir -p "$bad_dir"
 code=$?
 check "working directory not UTF-8: exit 2, one line, nothing written ($code: $(cat "$tmp/utf8_cwd.err"))" \
   '[ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/utf8_cwd.err")" -eq 1 ] && grep -q "working directory" "$tmp/utf8_cwd.err" && [ ! -e "$bad_dir/out" ]'
+# Under a process limit, a thread that cannot start is one line and exit 2 (it was std::terminate, exit
+# 134). RLIMIT_NPROC does not bind root, so the commands run as nobody (setpriv), where that works.
+np=$(mktemp -d)
+chmod 755 "$np" && mkdir -m 777 "$np/w" && cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$np/w/" && chmod 644 "$np/w/"*
+printf '%s' '{"robot": "3rrs_iztech.urdf", "parameters": {"a_m": {"range": [0.5, 0.6], "count": 8}},
+ "resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}' > "$np/w/spec.json"
+chmod 644 "$np/w/spec.json"
+if [ "$(id -u)" -eq 0 ] && setpriv --reuid=65534 --regid=65534 --clear-groups true 2> /dev/null; then
+  for command in "run --z-min 0.6 --z-max 1.2 --z-step 0.01 --angle-step 1" "boundary --z-min 0.6 --z-max 1.2 --z-step 0.05" \
+                 "sweep spec.json"; do
+    setpriv --reuid=65534 --regid=65534 --clear-groups bash -c \
+      "ulimit -u 10; cd '$np/w' && '$swz' $command --threads 16 --out out_${command%% *} > /dev/null 2> err_${command%% *}"
+    code=$?
+    err="$np/w/err_${command%% *}"
+    check "swz ${command%% *} under ulimit -u 10: exit 2, one line 'cannot start thread' ($code: $(cat "$err"))" \
+      '[ "$code" -eq 2 ] && [ "$(wc -l < "$err")" -eq 1 ] && grep -q "^swz: error: cannot start thread [0-9]* of [0-9]*: " "$err"'
+  done
+else
+  pass
+fi
+rm -rf "$np"
 
 report cli

@@ -111,9 +111,7 @@ TEST_F(MeshFiles, TriangleCountsAreEstimatedBeforeReading) {
   ExportCube(0.25, "stl", Path("cube.stl"));
   EXPECT_EQ(EstimateMeshTriangles(Path("cube_binary.stl")), 12u);  // binary STL: the header's count
   EXPECT_EQ(EstimateMeshTriangles(Path("cube.ply")), 12u);         // PLY: "element face 12"
-  const size_t ascii = EstimateMeshTriangles(Path("cube.stl"));    // ASCII STL: from the size
-  EXPECT_GE(ascii, 4u);                                            // within a factor of 3
-  EXPECT_LE(ascii, 36u);
+  EXPECT_EQ(EstimateMeshTriangles(Path("cube.stl")), 12u);         // ASCII STL: its facets counted
   EXPECT_EQ(EstimateMeshTriangles(Path("none.stl")), 0u);
   // A binary STL of exactly the limit loads unasked, one triangle more is refused (sparse files: the
   // estimate reads the header and the size only).
