@@ -50,6 +50,7 @@ add_executable(swz_tests
   results/scene_export_test.cpp
   design/design_variation_test.cpp
   design/design_evaluation_test.cpp
+  design/design_stop_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
 )

@@ -30,6 +30,8 @@ struct DesignCurvePoint {
 
 struct DesignEvaluation {
   bool valid = false;
+  /// options.run.stop was set before every slice was computed: nothing here holds (not to be recorded).
+  bool stopped = false;
   std::string reason;  ///< Why !valid: a bad parameter, a shape, or no assembled slice.
   std::vector<DesignCurvePoint> curve;
   int slices_assembled = 0;  ///< Slices whose centre pose is assembled.
@@ -44,7 +46,8 @@ struct DesignEvaluation {
 };
 
 /// Varies `base` by `params` and computes its SWZ. Never throws for a bad design (the reason is
-/// returned); throws InputError only for bad options (as RunSafeWorkingZone).
+/// returned); throws InputError only for bad options (as RunSafeWorkingZone). Stops, `stopped`, at the
+/// next block of slices once options.run.stop is set (a Ctrl-C).
 DesignEvaluation EvaluateDesign(const RobotModel& base, const DesignParameters& params,
                                 const DesignRunOptions& options);
 

@@ -56,6 +56,10 @@ DesignEvaluation EvaluateDesign(const RobotModel& base, const DesignParameters& 
     out.reason = e.what();
     return out;
   }
+  if (!result.complete) {
+    out.stopped = true;
+    return out;
+  }
   std::vector<double> z, r3;
   for (const SliceResult& s : result.slices) {
     DesignCurvePoint p;

@@ -179,8 +179,8 @@ echo "sweep_test: killed with $(records "$tmp/kill") of 8 designs journaled"
 [ "$code" -eq 137 ] && pass || fail "kill -9: exit $code, expected 137"
 "$swz" sweep "$spec" --out "$tmp/kill" > /dev/null 2>&1 && same_tables "$tmp/ref" "$tmp/kill" && unique_ids "$tmp/kill" 8 \
   && pass || fail "resume after kill -9"
-# SIGINT, and SIGTERM (issue 37: it used to kill the sweep at once), midway: the designs in flight are
-# journaled, exit 130 / 143, then resume. (A background job of a script starts with SIGINT ignored, which
+# SIGINT, and SIGTERM (issue 37: it used to kill the sweep at once), midway: the designs in flight stop
+# unjournaled, exit 130 / 143, then resume. (A background job of a script starts with SIGINT ignored, which
 # swz keeps; env gives it the default disposition, as in a terminal.)
 for sig in INT TERM; do
   dir="$tmp/sig$sig"

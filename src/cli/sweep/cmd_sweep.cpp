@@ -178,13 +178,15 @@ int Sweep(const SweepArguments& args) {
     if (mpi.rank() != 0) return 2;  // rank 0 says why
     throw;
   }
+  // A stop ends the designs in flight at their next block of slices (RunOptions::stop).
+  setup.spec.design.run.stop = &g_interrupted;
   const SweepSpec& spec = setup.spec;
   const EvaluateFn evaluate = [&](int id) {
     DesignRecord r;
     r.id = id;
     r.rank = mpi.rank();
     r.evaluation = EvaluateDesign(setup.base, ToDesignParameters(spec, setup.designs[id]), spec.design);
-    return RecordJson(r);
+    return r.evaluation.stopped ? std::string() : RecordJson(r);  // a stopped design is not a record
   };
   if (mpi.rank() != 0) {
     mpi.Work(evaluate);
@@ -215,8 +217,9 @@ int Sweep(const SweepArguments& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // Ctrl-C or SIGTERM: finish the designs in flight, then stop (a signal ignored by the caller, as nohup
-  // ignores SIGINT, stays so).
+  // Ctrl-C or SIGTERM: the designs in flight stop at their next block of slices and are not journaled,
+  // no design is started, and the sweep stops (a signal ignored by the caller, as nohup ignores SIGINT,
+  // stays so).
   const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
   if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
   const bool sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
@@ -225,6 +228,7 @@ int Sweep(const SweepArguments& args) {
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   int computed = 0;
   const RecordFn record = [&](int id, const std::string& line) {
+    if (line.empty()) return;  // stopped before it was done: computed again on resume
     DesignRecord r = ParseRecord(line);
     if (r.id != id)
       throw std::runtime_error("design record for " + std::to_string(r.id) + " sent as " +
