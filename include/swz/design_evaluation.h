@@ -47,7 +47,7 @@ struct DesignEvaluation {
 
 /// Varies `base` by `params` and computes its SWZ. Never throws for a bad design (the reason is
 /// returned); throws InputError only for bad options (as RunSafeWorkingZone). Stops, `stopped`, at the
-/// next block of slices once options.run.stop is set (a Ctrl-C).
+/// next pose once options.run.stop is set (a Ctrl-C).
 DesignEvaluation EvaluateDesign(const RobotModel& base, const DesignParameters& params,
                                 const DesignRunOptions& options);
 

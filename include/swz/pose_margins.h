@@ -26,7 +26,9 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,6 +96,14 @@ struct PoseCheckOptions {
   /// The resolution of the caller (rad, > 0): the safe radius reaches at most 64 of these and 8 deg, and
   /// the disk the rates are bounded over is the caller's radius bound plus one of these.
   double angle_step_rad = kDefaultPoseCheckAngleStepRad;
+  /// When set and true, PoseEvaluator::Evaluate throws SearchStopped: every search on the evaluator ends
+  /// at its next pose (a Ctrl-C). Safe to set from a signal handler (lock-free atomic).
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// Thrown by PoseEvaluator::Evaluate once PoseCheckOptions::stop is set: the search in hand is abandoned.
+struct SearchStopped : std::exception {
+  const char* what() const noexcept override { return "search stopped"; }
 };
 
 /// The verdict on one pose at one level.

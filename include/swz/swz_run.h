@@ -26,8 +26,9 @@ struct RunOptions {
   /// Calls from different threads may run at the same time: the callee serialises what they share (a
   /// file, say), so that its slow part (encoding a slice) need not hold up the other threads.
   std::function<void(size_t, const SliceResult&)> on_slice;
-  /// When set and true, workers take no new slice (the one in progress is finished): the run stops early
-  /// with RunResult::complete false. Safe to set from a signal handler (lock-free atomic).
+  /// When set and true, workers take no new block of slices and abandon the blocks in progress at their
+  /// next pose (PoseCheckOptions::stop): the run stops early with RunResult::complete false, keeping the
+  /// blocks finished. Safe to set from a signal handler (lock-free atomic).
   const std::atomic<bool>* stop = nullptr;
   /// Slices already computed for this grid and these options (grid index -> result), e.g. by an
   /// interrupted run or by EstimateRun's sample: kept as they are, not recomputed.

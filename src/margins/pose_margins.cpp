@@ -155,6 +155,7 @@ void PoseEvaluator::SetRadiusBound(double radius_rad) {
 
 PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level,
                                     double heave_half_m) {
+  if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) throw SearchStopped();
   const double h = std::max(heave_half_m, 0.0);
   ++evaluations_;
   last_s3_ok_ = false;

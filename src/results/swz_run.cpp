@@ -111,39 +111,47 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   int done = static_cast<int>(options.finished.size());
   std::mutex progress_mutex;
   // The first exception of any worker (a callback's, or a bug) stops the others and is rethrown by
-  // ParallelFor once every thread is joined; a stop request leaves the blocks not yet started.
-  ParallelFor(
-      static_cast<int>(todo.size()), threads,
-      // One evaluator (and so one collision model) per thread, for every block it computes.
-      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options.slice), speeds); },
-      [&](PoseEvaluator& evaluator, int t) {
-        const size_t k0 = todo[static_cast<size_t>(t)], k1 = std::min(grid.size(), k0 + block);
-        const auto block_start = std::chrono::steady_clock::now();
-        std::vector<SliceResult> slices =
-            SearchBlock(evaluator,
-                        std::vector<double>(grid.begin() + static_cast<std::ptrdiff_t>(k0),
-                                            grid.begin() + static_cast<std::ptrdiff_t>(k1)),
-                        options.slice);
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
-        if (options.on_slice) {
-          for (size_t k = k0; k < k1; ++k) {
-            if (!finished[k]) options.on_slice(k, slices[k - k0]);
+  // ParallelFor once every thread is joined. A stop request leaves the blocks not yet started, and the
+  // evaluators abandon the blocks in hand at their next pose (SearchStopped): those are computed again
+  // on resume.
+  PoseCheckOptions check = PoseCheckOptionsFor(options.slice);
+  check.stop = options.stop;
+  try {
+    ParallelFor(
+        static_cast<int>(todo.size()), threads,
+        // One evaluator (and so one collision model) per thread, for every block it computes.
+        [&]() { return PoseEvaluator(model, check, speeds); },
+        [&](PoseEvaluator& evaluator, int t) {
+          const size_t k0 = todo[static_cast<size_t>(t)], k1 = std::min(grid.size(), k0 + block);
+          const auto block_start = std::chrono::steady_clock::now();
+          std::vector<SliceResult> slices =
+              SearchBlock(evaluator,
+                          std::vector<double>(grid.begin() + static_cast<std::ptrdiff_t>(k0),
+                                              grid.begin() + static_cast<std::ptrdiff_t>(k1)),
+                          options.slice);
+          const double seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - block_start).count();
+          if (options.on_slice) {
+            for (size_t k = k0; k < k1; ++k) {
+              if (!finished[k]) options.on_slice(k, slices[k - k0]);
+            }
           }
-        }
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        const double per_slice_s = seconds / static_cast<double>(k1 - k0);
-        for (size_t k = k0; k < k1; ++k) {
-          if (finished[k]) continue;  // finished before: kept as it is
-          result.slices[k] = std::move(slices[k - k0]);
-          result.done[k] = true;
-          result.slice_time_s += per_slice_s;
-          ++result.computed;
-          ++done;
-          if (options.progress) options.progress(done, static_cast<int>(grid.size()));
-        }
-      },
-      [&]() { return options.stop != nullptr && options.stop->load(); });
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          const double per_slice_s = seconds / static_cast<double>(k1 - k0);
+          for (size_t k = k0; k < k1; ++k) {
+            if (finished[k]) continue;  // finished before: kept as it is
+            result.slices[k] = std::move(slices[k - k0]);
+            result.done[k] = true;
+            result.slice_time_s += per_slice_s;
+            ++result.computed;
+            ++done;
+            if (options.progress) options.progress(done, static_cast<int>(grid.size()));
+          }
+        },
+        [&]() { return options.stop != nullptr && options.stop->load(); });
+  } catch (const SearchStopped&) {
+    // Stopped: the blocks finished are kept (result.done), the others are not.
+  }
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.complete = std::all_of(result.done.begin(), result.done.end(), [](bool d) { return d; });
   for (size_t k = 0; k < grid.size(); ++k) {

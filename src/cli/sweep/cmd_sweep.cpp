@@ -178,7 +178,7 @@ int Sweep(const SweepArguments& args) {
     if (mpi.rank() != 0) return 2;  // rank 0 says why
     throw;
   }
-  // A stop ends the designs in flight at their next block of slices (RunOptions::stop).
+  // A stop ends the designs in flight at their next pose (RunOptions::stop).
   setup.spec.design.run.stop = &g_interrupted;
   const SweepSpec& spec = setup.spec;
   const EvaluateFn evaluate = [&](int id) {
@@ -217,7 +217,7 @@ int Sweep(const SweepArguments& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // Ctrl-C or SIGTERM: the designs in flight stop at their next block of slices and are not journaled,
+  // Ctrl-C or SIGTERM: the designs in flight stop at their next pose and are not journaled,
   // no design is started, and the sweep stops (a signal ignored by the caller, as nohup ignores SIGINT,
   // stays so).
   const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
