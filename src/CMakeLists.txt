@@ -6,6 +6,8 @@ add_library(swz
   io/units.cpp
   io/input_limits.cpp
   io/urdf_schema.cpp
+  io/utf8_text.cpp
+  io/mesh_face_count.cpp
   io/urdf_loader.cpp
   io/srdf_loader.cpp
   io/robot_loader.cpp
@@ -43,6 +45,7 @@ add_library(swz
   search/heave_proofs.cpp
   search/search_rays.cpp
   search/search_scan.cpp
+  common/thread_limits.cpp
   results/swz_run.cpp
   results/run_estimate.cpp
   results/convex_solids.cpp
@@ -105,6 +108,7 @@ add_executable(swz_cli
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp
   cli/run/cmd_run.cpp
+  cli/run/long_run_guard.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp
   cli/run/run_outputs.cpp

@@ -10,8 +10,11 @@ include(GoogleTest)
 
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
+  common/parallel_for_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp
+  io/utf8_text_test.cpp
+  io/mesh_face_count_test.cpp
   io/urdf_loader_test.cpp
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
@@ -29,6 +32,7 @@ add_executable(swz_tests
   collision/mesh_interference_test.cpp
   collision/contact_policy_test.cpp
   collision/packing_test.cpp
+  collision/collision_limits_test.cpp
   margins/pose_margins_test.cpp
   margins/sigma_min_bound_test.cpp
   search/slice_search_test.cpp
@@ -39,6 +43,7 @@ add_executable(swz_tests
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp
   search/ray_march_test.cpp
+  search/search_stop_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp
@@ -47,6 +52,7 @@ add_executable(swz_tests
   results/scene_export_test.cpp
   design/design_variation_test.cpp
   design/design_evaluation_test.cpp
+  design/design_stop_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
   cli/csv_fields_test.cpp

@@ -44,10 +44,6 @@ inline constexpr TextLimits kJsonLimits{"JSON", std::size_t{256} << 20, 64, 0};
 /// parser says what else is wrong).
 void CheckXmlLimits(std::string_view xml, const std::string& source, const TextLimits& limits);
 
-/// The offset of the first byte of `text` that does not start or continue a valid UTF-8 sequence
-/// (overlong forms, surrogates and code points above U+10FFFF are invalid), or npos.
-std::size_t FirstInvalidUtf8(std::string_view text);
-
 /// `xml` with every processing instruction (<?target ...?>) but a leading XML declaration turned into
 /// spaces (line breaks kept, so line numbers hold). They are valid XML that swz has no use for, and
 /// TinyXML-2 refuses them after the declaration. Comments and CDATA are left as they are.

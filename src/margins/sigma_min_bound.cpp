@@ -11,9 +11,9 @@ double SigmaMinLowerBound(const Eigen::Matrix3d& J) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
   constexpr double kRelative = 1e-12;
   // Cofactor (i, j): the 2 x 2 minor of the rows and columns other than i and j, signed.
-  double adj_sq_hi = 0;     // sum of (|cofactor| + its rounding bound)^2
-  double det_row0 = 0;      // cofactor expansion along row 0
-  double permanent = 0;     // sum of |J_0j| (|ad| + |bc|): the permanent of |J|
+  double adj_sq_hi = 0;  // sum of (|cofactor| + its rounding bound)^2
+  double det_row0 = 0;   // cofactor expansion along row 0
+  double permanent = 0;  // sum of |J_0j| (|ad| + |bc|): the permanent of |J|
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       const int r0 = (i + 1) % 3, r1 = (i + 2) % 3, c0 = (j + 1) % 3, c1 = (j + 2) % 3;

@@ -7,10 +7,10 @@
 #include <limits>
 #include <random>
 
+#include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
-#include <gtest/gtest.h>
 
 namespace swz::margins {
 namespace {
@@ -50,7 +50,8 @@ TEST(SigmaMinBound, NeverAboveTheLongDoubleSvdAndTightNearASingularity) {
     const long double svd_error = 64 * std::numeric_limits<long double>::epsilon() * s1;
     const double bound = SigmaMinLowerBound(J);
     ASSERT_LE(static_cast<long double>(bound), exact + svd_error)
-        << "trial " << trial << " cond " << cond << ": bound " << bound << " above sigma_min " << static_cast<double>(exact);
+        << "trial " << trial << " cond " << cond << ": bound " << bound << " above sigma_min "
+        << static_cast<double>(exact);
     if (exact > 1e3 * svd_error && cond <= 1e10) {
       // Within sqrt(3) of sigma_min (|adj J|_F <= sqrt(3) s1 s2), and near a singularity within
       // 1 - 1 / sqrt(1 + s3^2/s2^2 + s3^2/s1^2) <= (s3/s2)^2 of it, plus the determinant's rounding bound

@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -26,6 +28,7 @@
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/solids_json.h"
+#include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -37,6 +40,7 @@
 #include "swz/robot_loader.h"
 #include "swz/slice_boundary.h"
 #include "swz/swz_run.h"
+#include "swz/thread_limits.h"
 #include "swz/units.h"
 
 namespace swz::cli {
@@ -53,6 +57,7 @@ struct BoundaryArguments {
   int threads = 0;
   bool ignore_joint_limits = false;
   std::string out_dir = "results";
+  double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
 };
 
 /// The levels of a boundary, with their column prefixes.
@@ -276,6 +281,45 @@ std::string SolidsText(const std::vector<CertifiedSolid>& solids, double fit_s, 
   return out.str();
 }
 
+/// The boundaries of every slice of `grid`, behind the long-run guard: the first, middle and last slices
+/// are computed first and timed (and kept), the rest is estimated from them and refused above
+/// --max-estimate unless --yes; `started` is called once the guard has let the run go on.
+std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, const SliceSearchOptions& options,
+                                                   const PlatformSpeedTable* speeds,
+                                                   const std::vector<double>& grid, int directions,
+                                                   int threads, const BoundaryArguments& args,
+                                                   const std::function<void()>& started) {
+  std::vector<size_t> sample = {0, grid.size() / 2, grid.size() - 1};
+  sample.erase(std::unique(sample.begin(), sample.end()), sample.end());
+  std::vector<double> sample_z, rest_z;
+  for (const size_t k : sample) sample_z.push_back(grid[k]);
+  for (size_t k = 0; k < grid.size(); ++k) {
+    if (std::find(sample.begin(), sample.end(), k) == sample.end()) rest_z.push_back(grid[k]);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<SliceBoundary> sampled =
+      SearchSliceBoundaries(model, options, speeds, sample_z, directions, threads);
+  const double sample_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // More threads than cores do not run faster.
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = std::max(1, std::min(threads, hardware));
+  const double per_slice_s =
+      sample_s * std::min(cores, static_cast<int>(sample.size())) / static_cast<double>(sample.size());
+  const int remaining = static_cast<int>(rest_z.size());
+  CheckLongRun("boundary",
+               {per_slice_s * remaining / cores, remaining, cores, static_cast<int>(sample.size())},
+               args.max_estimate_s, args.yes);
+  started();
+  std::vector<SliceBoundary> rest =
+      SearchSliceBoundaries(model, options, speeds, rest_z, directions, threads);
+  std::vector<SliceBoundary> slices;
+  for (size_t k = 0, s = 0, r = 0; k < grid.size(); ++k) {
+    const bool in_sample = s < sample.size() && sample[s] == k;
+    slices.push_back(std::move(in_sample ? sampled[s++] : rest[r++]));
+  }
+  return slices;
+}
+
 int RunBoundary(const BoundaryArguments& args) {
   const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
   SliceSearchOptions options;
@@ -295,23 +339,26 @@ int RunBoundary(const BoundaryArguments& args) {
     throw InputError("--directions: must be in " + std::to_string(kMinBoundaryDirections) + ".." +
                      std::to_string(kMaxBoundaryDirections) + ", got " + std::to_string(args.directions));
   }
-  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  CheckThreadCount(args.threads, "--threads");
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  const int threads = std::max(
-      1, std::min(static_cast<int>(grid.size()),
-                  args.threads > 0 ? args.threads : static_cast<int>(std::thread::hardware_concurrency())));
-  // One run per output folder, as for swz run (output_lock.h).
-  OutputFolderLock lock(args.out_dir, "swz boundary", &std::cerr);
-  lock.WriteHolder();
-  std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
-            << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
+  if (!(args.max_estimate_s >= 0))
+    throw InputError("--max-estimate: must be a non-negative number of seconds");
+  const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
+  // One run per output folder, as for swz run (output_lock.h): taken once the long-run guard passed, so
+  // that a refused estimate writes nothing.
+  std::optional<OutputFolderLock> lock;
 
   // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
   // is the same for any thread count.
   const PlatformSpeedTable speeds(model);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<SliceBoundary> slices =
-      SearchSliceBoundaries(model, options, &speeds, grid, args.directions, threads);
+      SearchBoundariesGuarded(model, options, &speeds, grid, args.directions, threads, args, [&]() {
+        lock.emplace(args.out_dir, "swz boundary", &std::cerr);
+        lock->WriteHolder();
+        std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
+                  << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
+      });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long evaluations = 0;
   for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
@@ -394,7 +441,10 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
       "The safe region of each slice per direction, proven whole (a star polygon per level): "
       "OUT/boundary.csv and OUT/boundary_slices.csv.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
-  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
+  cmd->add_flag(
+      "--yes", args->yes,
+      "Load meshes estimated above 2 million triangles (about 2 GB); run a boundary estimated above an "
+      "hour");
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones [default: the URDF's path with .srdf]");
   cmd->add_option("--z-min", args->z_min, "Lowest slice (m unless suffixed)")->capture_default_str();
@@ -410,6 +460,8 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
+      ->group("");
   return [args]() { return RunBoundary(*args); };
 }
 

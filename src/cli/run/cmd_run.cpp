@@ -24,6 +24,7 @@
 #include "cli/io/output_lock.h"
 #include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
+#include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_outputs.h"
@@ -56,6 +57,7 @@ struct RunCylinders {
   bool height_asked = false, radius_asked = false;
   bool certified = false;
   bool computed = true;  ///< false with --no-cylinders: none fitted, none proven.
+  bool stopped = false;  ///< A stop signal came during a proof: nothing here holds.
 };
 
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
@@ -77,9 +79,11 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
     if (!found) return std::nullopt;
     if (!c.certified) return CertifiedCylinder{*found, found->radius_rad, 0, {}, 0};
     if (!speeds) speeds.emplace(model);
-    return CertifyCylinder(model, options.slice, &*speeds,
-                           with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2, z, *found,
-                           options.threads > 0 ? options.threads : run.threads_used);
+    CertifiedCylinder proven =
+        CertifyCylinder(model, options.slice, &*speeds, with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2,
+                        z, *found, options.threads > 0 ? options.threads : run.threads_used, options.stop);
+    c.stopped = c.stopped || proven.stopped;
+    return proven;
   };
   c.largest_volume = certify(LargestVolumeCylinder(z, r));
   if (plan.cylinder_height_m) {
@@ -339,18 +343,6 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   out << "  table:   " << table_path << "\n  summary: " << summary_path << "\n";
 }
 
-std::string Duration(double seconds) {
-  char text[64];
-  if (seconds < 120) {
-    std::snprintf(text, sizeof text, "%.0f s", seconds);
-  } else if (seconds < 7200) {
-    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
-  } else {
-    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
-  }
-  return text;
-}
-
 int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options) {
   // Validate everything before anything is written.
   std::optional<ResumeState> resume;
@@ -397,15 +389,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   const PlatformSpeedTable speeds(model);
   options.speeds = &speeds;
   const RunEstimate estimate = EstimateRun(model, options);
-  if (estimate.seconds > args.max_estimate_s && !args.yes) {
-    char line[320];
-    std::snprintf(line, sizeof line,
-                  "run: estimated %s for %d more slices on %d threads (from %d timed slices), above %s; give "
-                  "--yes to run it anyway, or a coarser --z-step / --angle-step",
-                  Duration(estimate.seconds).c_str(), estimate.remaining, estimate.threads, estimate.sampled,
-                  Duration(args.max_estimate_s).c_str());
-    throw InputError(line);
-  }
+  CheckLongRun("run", {estimate.seconds, estimate.remaining, estimate.threads, estimate.sampled},
+               args.max_estimate_s, args.yes);
   options.finished.insert(estimate.sample.begin(), estimate.sample.end());
 
   const std::filesystem::path out_dir(args.out_dir);
@@ -435,7 +420,10 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   // The estimate's sample is part of this run: its time counts (a short run is all sample).
   run.wall_time_s += estimate.sample_wall_time_s;
   if (run.computed == 0) run.threads_used = std::max(1, estimate.sample_threads_used);
-  if (!run.complete) {
+  // The cylinders' proof honours the stop flag too; stopped there, the run is kept as a partial one whose
+  // every slice is done: --resume proves the cylinders and writes the table.
+  const RunCylinders cylinders = run.complete ? FitCylinders(model, options, run, plan) : RunCylinders{};
+  if (!run.complete || cylinders.stopped) {
     const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
     const int signal_number = signals.signal_number();
     const long done = std::count(run.done.begin(), run.done.end(), true);
@@ -444,8 +432,6 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
               << ShellQuoted(args.out_dir) << "\n";
     return 128 + signal_number;
   }
-
-  const RunCylinders cylinders = FitCylinders(model, options, run, plan);
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
   if (csv_to_stdout) {
     WriteStandardOutput(table);  // a failed write stops here: no summary saying complete

@@ -1,11 +1,14 @@
 #include "cli/run/run_arguments.h"
 
+#include <filesystem>
 #include <utility>
 #include <vector>
 
+#include "io/utf8_text.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/slice_search.h"
+#include "swz/thread_limits.h"
 #include "swz/units.h"
 
 namespace swz::cli {
@@ -48,6 +51,8 @@ void WithRunFlags(const std::function<void()>& check) {
 }
 
 RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
+  // summary.json records the working directory (to resume from anywhere): JSON holds only UTF-8.
+  CheckUtf8(std::filesystem::current_path().string(), "the working directory");
   RunPlan plan;
   RunOptions& options = plan.options;
   options.slice.include_s3 = !args.skip_s3;
@@ -64,7 +69,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
   options.slice.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
-  if (args.threads < 0) throw InputError("--threads: must be 0 (all cores) or positive");
+  CheckThreadCount(args.threads, "--threads");
   options.threads = args.threads;
   WithRunFlags([&]() {
     ValidateSliceOptions(options.slice);

@@ -32,6 +32,7 @@
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
 #include "swz/srdf_loader.h"
+#include "swz/thread_limits.h"
 #include "swz/urdf_writer.h"
 #include "swz/version.h"
 
@@ -49,10 +50,12 @@ struct SweepArguments {
 };
 
 std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
 
-extern "C" void OnInterrupt(int) {
+extern "C" void OnInterrupt(int signal_number) {
+  g_signal = signal_number;
   g_interrupted = true;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
+  std::signal(signal_number, SIG_DFL);  // a second Ctrl-C (or SIGTERM) stops at once
 }
 
 /// Everything every rank needs, checked before anything is written.
@@ -75,7 +78,7 @@ SweepSetup Prepare(const SweepArguments& args) {
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  if (args.threads < -1) throw InputError("--threads: must be 0 (all cores) or positive");
+  if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
   if (args.max_designs < 0) throw InputError("--max-designs: must be 0 (no limit) or positive");
   if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
   return s;
@@ -172,13 +175,15 @@ int Sweep(const SweepArguments& args) {
     if (mpi.rank() != 0) return 2;  // rank 0 says why
     throw;
   }
+  // A stop ends the designs in flight at their next pose (RunOptions::stop).
+  setup.spec.design.run.stop = &g_interrupted;
   const SweepSpec& spec = setup.spec;
   const EvaluateFn evaluate = [&](int id) {
     DesignRecord r;
     r.id = id;
     r.rank = mpi.rank();
     r.evaluation = EvaluateDesign(setup.base, ToDesignParameters(spec, setup.designs[id]), spec.design);
-    return RecordJson(r);
+    return r.evaluation.stopped ? std::string() : RecordJson(r);  // a stopped design is not a record
   };
   if (mpi.rank() != 0) {
     mpi.Work(evaluate);
@@ -203,10 +208,8 @@ int Sweep(const SweepArguments& args) {
   for (int id = 0; id < n; ++id) {
     if (!records.count(id)) pending.push_back(id);
   }
-  const int threads = args.threads > 0 ? args.threads
-                      : (args.threads == -1 && mpi.size() > 1)
-                          ? 1
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
             << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
             << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;
@@ -216,14 +219,18 @@ int Sweep(const SweepArguments& args) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  // Ctrl-C: finish the designs in flight, then stop (a SIGINT ignored by the caller, as nohup does, stays
-  // so).
+  // Ctrl-C or SIGTERM: the designs in flight stop at their next pose and are not journaled,
+  // no design is started, and the sweep stops (a signal ignored by the caller, as nohup ignores SIGINT,
+  // stays so).
   const bool sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
   if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
+  const bool sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
+  if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
   DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   int computed = 0;
   const RecordFn record = [&](int id, const std::string& line) {
+    if (line.empty()) return;  // stopped before it was done: computed again on resume
     DesignRecord r = ParseRecord(line);
     if (r.id != id)
       throw std::runtime_error("design record for " + std::to_string(r.id) + " sent as " +
@@ -238,13 +245,14 @@ int Sweep(const SweepArguments& args) {
   };
   RunDesigns(dispenser, evaluate, record, threads, mpi.remote());
   std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
+  std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
   if (tty) std::fprintf(stderr, "\n");
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (static_cast<int>(records.size()) < n) {
     std::cout << "swz sweep: stopped after " << computed << " new designs (" << records.size() << " of " << n
               << " in " << journal.path() << "); run the same command again to resume\n";
-    return g_interrupted ? 130 : 3;
+    return g_interrupted ? 128 + g_signal : 3;
   }
   std::vector<DesignRecord> sorted;
   for (auto& [id, r] : records) sorted.push_back(r);
