@@ -25,6 +25,7 @@ add_library(swz
   kinematics/heave_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
+  collision/convex_hull.cpp
   collision/convex_separation.cpp
   collision/cell_separation.cpp
   collision/gjk_direction.cpp
@@ -63,9 +64,10 @@ target_include_directories(swz
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 fcl assimp::assimp
                                   nlohmann_json::nlohmann_json)
-# The exact predicates and convex hulls (CGAL) in an object library of their own: CGAL's compile flags (-frounding-math)
-# reach only that file, its libraries (GMP, MPFR) the link.
-add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp collision/convex_hull.cpp)
+# The exact predicates (CGAL's kernel, LGPL-3.0+: docs/licences.md) in an object library of their own: CGAL's
+# compile flags (-frounding-math) reach only that file, its libraries (GMP, MPFR) the link. Nothing else of CGAL
+# is in the library (its GPL packages, convex_hull_3 among them, are test oracles only).
+add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp)
 target_include_directories(swz_exact_predicates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_exact_predicates PRIVATE Eigen3::Eigen CGAL::CGAL)
 target_compile_options(swz_exact_predicates PRIVATE ${SWZ_WARNINGS})

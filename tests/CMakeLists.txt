@@ -95,6 +95,14 @@ target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTe
 target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
+# Our convex hull against CGAL's convex_hull_3: a test-only oracle (GPL-3.0+; docs/licences.md).
+add_executable(swz_convex_hull_tests collision/convex_hull_test.cpp)
+target_include_directories(swz_convex_hull_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swz_convex_hull_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_compile_definitions(swz_convex_hull_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(swz_convex_hull_tests PRIVATE ${SWZ_WARNINGS})
+gtest_discover_tests(swz_convex_hull_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
 # The clearance bounds against CGAL's exact distance of polytopes (Polytope_distance_d, Gmpzf).
 add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision/gjk_direction_test.cpp
                collision/cell_separation_test.cpp)

@@ -1,5 +1,8 @@
-// Convex hulls of point sets in 3-D (private header of the swz library). CGAL's convex_hull_3 with exact
-// predicates: the hull's combinatorics never depend on rounding; its vertices are input points, unchanged.
+// Convex hulls of point sets in 3-D (private header of the swz library). Our own incremental hull
+// (quickhull's order, conflict lists) in which every decision is the sign of an exact orient3d
+// (exact_predicates.h): the hull's combinatorics never depend on rounding, its vertices are input points,
+// unchanged, and exactly the extreme ones. CGAL's convex_hull_3 (GPL-3.0+) is its test oracle only
+// (tests/collision/convex_hull_test.cpp, docs/licences.md).
 #pragma once
 
 #include <array>
@@ -17,7 +20,15 @@ struct ConvexHull3 {
   std::vector<std::array<int, 3>> triangles;
 };
 
-/// The hull of `points`; empty (no vertices) when they span less than three dimensions (all on a plane).
+/// The hull of `points` (finite coordinates; std::invalid_argument otherwise); empty (no vertices) when
+/// they span less than three dimensions (all on a plane).
+///
+/// The vertices are exactly the extreme points of the input (no point on a face or an edge of the hull,
+/// no duplicate), in increasing input index; of equal input points, the first. Every input point lies
+/// inside or on the plane of every triangle (exact orient3d <= 0), the triangles close the surface (each
+/// edge in two triangles, in opposite directions), and coplanar extreme points are triangulated in some
+/// order (the triangles, not the vertices, may differ from another hull program's).
+/// Expected time O(n log n) on random and spherical inputs (quickhull's order).
 ConvexHull3 ComputeConvexHull3(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace swz::collision
