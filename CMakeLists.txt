@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.22)
 project(swz VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Safe working zones of 3-RRS parallel manipulators")

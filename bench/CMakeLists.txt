@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Google Benchmark programs (off by default: cmake -DSWZ_BUILD_BENCHMARKS=ON).
 #   cmake -S . -B build-bench -DSWZ_BUILD_BENCHMARKS=ON && cmake --build build-bench -j2
 #   build-bench/bench/swz_bench --benchmark_min_time=0.2

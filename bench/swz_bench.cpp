@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Per-piece costs of a safe-working-zone run on the shipped robot (robots/3rrs_iztech.urdf + .srdf):
 // one pose of kinematics and singularities, the joint angles and joint limits, the collision list by FCL
 // and by the triangle test, and one whole slice by each search method.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python module `swz` (pybind11), built into build/python/; tests/python runs its pytest suite.
 pybind11_add_module(swz_python MODULE swz_python.cpp)
 set_target_properties(swz_python PROPERTIES OUTPUT_NAME swz)

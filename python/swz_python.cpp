@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Python bindings (pybind11): the robot loader, the kinematics, the pose report of `swz pose` and the
 // certified slice search, for scripts and notebooks. SI units and radians, as the library; NumPy arrays
 // for vectors and matrices. swz::InputError becomes ValueError with the same one-line message.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h @ONLY)
 
 # The library, one folder per stage of the pipeline (docs/architecture.md):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 
 # A command-line test script: bash SCRIPT PATH/TO/swz [ARGS...], run from the repository root.
@@ -145,6 +146,9 @@ set_tests_properties(check_urdf.relabelled PROPERTIES TIMEOUT 20)
 find_program(SWZ_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME meshes_up_to_date COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_meshes.py --check)
 set_tests_properties(meshes_up_to_date PROPERTIES TIMEOUT 60)
+# Every source, header, script and CMake file starts with its licence's SPDX line (LICENSE).
+add_test(NAME spdx_headers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_spdx.sh)
+set_tests_properties(spdx_headers PROPERTIES TIMEOUT 60)
 
 # The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
 swz_cli_test(cli cli/cli_test.sh 300)

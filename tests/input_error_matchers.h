@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Assertions on user-input errors, shared by the loader tests.
 #pragma once
 

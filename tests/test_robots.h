@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Robots and pose samplers shared by the tests.
 #pragma once
 

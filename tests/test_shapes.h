@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Collision shapes for the interference tests: boxes, meshes, an L-shaped prism, and a robot holding
 // one shape on the base and one on the platform.
 #pragma once

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Times full safe-working-zone runs on this machine, in one go, and compares them with the paper's scan.
 #
 #   tools/bench_full_run.sh [SWZ_BINARY]      (default: build/src/swz; run from anywhere)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The certified run's cost in one session (docs/benchmarks.md, "Cells in heave" and "Cells scaled with
 # heave"): wall time of the slice search (timings.wall_s) and pose evaluations of
 #  (a) the full paper run (swz run: 2951 slices, 0.5 mm, 0.125 deg, S1+S2+S3, 2 threads), alternating

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Large meshes (issue 16): what a part of N triangles costs to load and check. Writes a closed mesh of
 # about N triangles as binary STL (float32, as CAD exports are): `sphere` (convex: GJK on its hull),
 # `ellipsoid` (convex to within float32 rounding), `torus` (not convex: FCL's BVH and the triangle

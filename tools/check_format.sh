@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Every tracked C++ file is clean under the project's .clang-format (clang-format 14, Debian's
 # clang-format package). Exits 1 and names the files that are not; `tools/check_format.sh --fix` formats
 # them in place.

@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: BSD-3-Clause
 // Opens swz's files in three.js viewers, in headless Chromium (playwright-core driving Debian's
 // /usr/bin/chromium; three, urdf-loader and playwright-core are npm packages that tools/install-deps.sh
 // puts in tools/node_modules), and checks what a user would see:

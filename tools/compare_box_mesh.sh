@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # What the boxes cost: runs swz on the box robot and on the mesh robot (same kinematics, same limits,
 # meshes inside the boxes) over the full heave range, with the joint limits (the SWZ) and with
 # interference alone (what the collision geometry allows), and prints the r_s3 table side by side with

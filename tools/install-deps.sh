@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages swz needs to build, test and plot. Run as root (or with sudo).
 # Every package is one of Debian 12's; see README.md ("Dependencies") for why each is there.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Generates the mesh robot from the box robot, so the two stay consistent.
 
 Reads robots/3rrs_iztech.urdf and writes:

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Mutation testing of the swz sources: does the test suite notice small, realistic bugs?
 #
 # Each mutant in MUTANTS_FILE (default tools/mutants.txt; format described there by example: blocks of

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Polar plots of the safe region per direction (`swz boundary`), one panel per chosen slice: the S2 and
 S3 regions (star polygons, proven whole) filled, the S3 boundary coloured by what limits it in each
 direction, the largest convex polygon inside it (its scaled hull, proven too) dotted, and the largest

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Pictures of a run's limiting poses: for each of S1, S2, S3, the pose on the limiting ray at the
 radius found, in the slice where that radius is largest (the loss-type singular pose, the gain-type
 singular pose, and the first interference or joint limit of Fig. 2 / Sec. 3). Uses `swz pose` for the

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Draws one pose of a 3-RRS from the JSON that `swz pose` prints: its collision boxes (translucent,
 coloured by link), the legs b_i - a_i - p_i and the platform triangle p_1 p_2 p_3, in the base frame B,
 with axes in metres.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Draws the paper's Fig. 5 from a results folder of `swz run`: the radii r_s1, r_s2 and r_s3 of the
 disks centred at alpha = beta = 0 against the heave z, the area under r_s3 (the safe working zone) shaded,
 and the cylinders of summary.json (if any) as dotted rectangles.

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Draws the SWZ in 3-D from `swz boundary`'s output folder: the closed mesh OUT/swz_volume.ply (the S3
 region of every slice, coloured by what limits it) and, from OUT/boundary_summary.json, the outline of the
 largest proven convex solid beside the paper's centred cylinder. Writes OUT/swz_volume.png and .svg.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer targets (tests/fuzz) with clang, AddressSanitizer and UndefinedBehaviorSanitizer in
 # build-fuzz/, then runs each for SECONDS (default 600), two at a time (one per core), niced, and prints each target's
 # executions and findings. Seeds come from tests/fuzz/corpus/<target>/ (copied: the seed folders are never

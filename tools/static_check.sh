@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Static analysis of src/: clang-tidy (checks in .clang-tidy: bugprone-*, performance-*, a few readability
 # ones) over every library and command-line source, with the compile flags of a build's
 # compile_commands.json, and cppcheck (warning, performance, portability). Exits 1 on any finding.

@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// SPDX-License-Identifier: BSD-3-Clause
 // Validates glTF 2.0 files (.gltf with its .bin, or .glb) with the Khronos glTF Validator (the npm package
 // gltf-validator, which tools/install-deps.sh installs into tools/node_modules when npm is present).
 // Prints one line per file: errors, warnings, infos, hints, and each error or warning's code and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What three.js viewers make of swz's files, run in headless Chromium by tools/check_viewers.js: a URDF
 // through urdf-loader (the loader of three.js URDF viewers), a glTF/GLB scene through three's GLTFLoader
 // and an OBJ scene through three's OBJLoader, each at its defaults, as a new user opens them. Each check

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Angle constants and conversions. Internally every angle is in radians.
 #pragma once
 

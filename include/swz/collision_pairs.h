@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The collision list: which pairs of collision shapes are checked for interference.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex solids in (alpha, beta, z) inside the safe working zone, fitted on a stack of slices' safe regions
 // (slice_boundary.h): inside a convex solid every straight path is safe, so a planner needs no checks. The
 // paper's centred cylinder (a disk about alpha = beta = 0 over a heave range) and three that hold more of

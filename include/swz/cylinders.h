@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cylinders inside the SWZ (Patel et al. 2017, Sec. 4, Fig. 5): z intervals over which every slice's SWZ
 // disk has at least a given radius. Inside such a cylinder every straight segment between two poses is
 // safe, so path planning is trivial.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One design of a sweep, evaluated: the varied model's slice table reduced to its curves and summary
 // figures (SWZ volume, the largest-volume cylinder, the largest radius for a height). Deterministic: the
 // same design and options give the same result on any machine, thread or rank.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Design variation: a new RobotModel from a base model (loaded from URDF + SRDF) and new values of its
 // design parameters, consistent in kinematics and collision geometry, for design sweeps (docs/sweeps.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors raised for bad user input (files, options). Internal logic errors use assert.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Proven bounds on how fast the manipulator moves per metre of heave at fixed roll/pitch (alpha, beta):
 // the companion of motion_bounds.h (per radian of tilt travel), for proofs that cover a range of z.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Proofs that cover a range of heave, not only the computed slices: a disk of tilts held over a z
 // interval (the summary's cylinders) and a straight path in (alpha, beta, z) (`swz path`). Both are made
 // of pose verdicts asked for a heave half-extent (PoseEvaluator::Evaluate, pose_margins.h), whose safe

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Link interference (Patel et al. 2017, Sec. 3.3) over the collision list, by FCL or by the paper's
 // triangle test (Devillers & Guigue), or both as a cross-check. FCL stays out of this header.
 //

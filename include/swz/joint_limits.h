@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Joint limits, which the paper folds into S3: the revolute joints' URDF <limit> ranges and the ball
 // joints' tilt cones (RobotModel::legs[i].ball_max_tilt_rad, from the SRDF).
 #pragma once

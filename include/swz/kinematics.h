@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Inverse kinematics of the 3-RRS (Patel et al. 2017, Sec. 2): from the pose x = (alpha, beta, z) to the
 // parasitic motions (p_x, p_y, gamma), the active angles theta and the passive angles phi.
 // All angles in radians, lengths in metres, vectors in the base frame B unless the name says otherwise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Poses of the manipulator's bodies and collision shapes at a solved pose.
 #pragma once
 

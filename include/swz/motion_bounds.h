@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Proven bounds on how fast the manipulator moves when the pose moves at unit speed in (alpha, beta)
 // (1 rad of roll/pitch travel) within a heave slice. They turn a margin at one pose (a leg distance, a
 // clearance, a joint-limit margin) into a step along which the margin provably stays positive.

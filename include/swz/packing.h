@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Packing efficiency of collision meshes (Patel et al. 2017, Sec. 3.3.1): the volume of a link's mesh over
 // the volume of its tight bounding cuboid or cylinder, both with an axis along the link axis. The paper
 // finds 0.541 (cuboid) and 0.311 (cylinder) for the I-section passive link, and so chose cuboids.

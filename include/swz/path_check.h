@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Is a straight path in (alpha, beta, z) safe? Two independent answers: from a run's SWZ table, and by
 // evaluating S1, S2 and S3 densely along the path.
 #pragma once

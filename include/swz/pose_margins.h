@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pose verdict: is a pose (alpha, beta, z) safe, by how much, and on how large a disk about it in
 // (alpha, beta) is it provably safe? This module is the only place that decides; the slice search, `swz
 // path`, `swz pose` and the design sweeps all call it (docs/architecture.md).

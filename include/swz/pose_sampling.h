@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Random poses inside the workspace, for the collision-list assistant and the FCL / triangle comparison.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The safe working zone as a closed triangle mesh, for any 3-D viewer: each slice's S3 region (a star
 // polygon about alpha = beta = 0, slice_boundary.h) joined to the next slice's by quads split in two,
 // closed by a fan at the lowest and the highest slice. Coordinates are Y-up like the scenes

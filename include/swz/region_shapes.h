@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex shapes inside a slice's proven safe region (slice_boundary.h), for planners: inside a convex
 // shape every straight segment is safe, as inside the centred disk, but these hold more of the region.
 // The region is proven whole, so any shape inside its star polygon is proven too; these functions only

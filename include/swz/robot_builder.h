@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Builds a kinematic RobotModel from dimensions, with the joint conventions of robots/3rrs_iztech.urdf
 // (theta = q_active, phi - theta = q_passive) and no collision geometry. For tests and design sweeps.
 #pragma once

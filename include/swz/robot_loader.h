@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Loading a robot: the URDF (urdf_loader.h) and the SRDF beside it (srdf_loader.h), as every command does.
 #pragma once
 

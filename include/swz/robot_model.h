@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The immutable model of a 3-RRS parallel manipulator: dimensions, leg layout, joint conventions and
 // collision geometry. Built once (from URDF, see urdf_loader.h, or from dimensions, see robot_builder.h)
 // and never changed during a run; per-pose scratch data lives in kinematics.h.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How long a run will take, from a few timed slices, before committing to it (issue 7: a resolution that
 // would run for days says so first).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The robot at a pose as a 3-D scene file (glTF 2, OBJ, STL, PLY: by the file's extension, any case),
 // through assimp, for any viewer: one node and mesh per collision shape, named "link#index", with flat
 // per-face normals, coloured by body (PLY: vertex colours), interfering shapes red. glTF is +Y up: its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The boundary functions of the singularities (Patel et al. 2017, Sec. 3.1-3.2), written by hand.
 #pragma once
 

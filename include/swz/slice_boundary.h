@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The safe region of one heave slice seen from its centre, not only its largest centred disk: for each
 // of N directions w_k = 2 pi k / N the proven radius of every level (S1, S2, S3), as the vertices of a
 // star polygon that is proven whole.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The safe working zone of one heave slice (Patel et al. 2017, Sec. 4): the radii of the largest disks
 // centred at alpha = beta = 0 inside which (S1) the inverse kinematics of the chosen working mode exists
 // everywhere, (S2) in addition S2 keeps the sign it has at the centre, and (S3) in addition no listed

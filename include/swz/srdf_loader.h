@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The semantic description beside the URDF, in MoveIt's SRDF convention: which link pairs are not checked
 // for interference, and the ball joints' largest tilt.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A whole safe-working-zone computation: every heave slice of a range, on several threads; a run can be
 // stopped between slices and continued from the slices it finished.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Triangle meshes for collision geometry: loading (assimp: STL, OBJ, DAE, PLY, ...), the closed-solid
 // check, enclosed volume and point containment. A mesh is read once, when the URDF is loaded, and then
 // shared read-only by every checker (see CollisionShape::mesh).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Quantities on the command line: bare numbers are metres and degrees; unit suffixes are accepted.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads a 3-RRS from URDF with urdfdom and derives a, b, l, r and the leg layout from the joint origins
 // and axes. The representation (each leg an open chain, the platform freed by a floating joint, the
 // ball joints as pairs of named frames) is documented in robots/README.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A robot model written back as URDF + SRDF, e.g. a design of a sweep (design_variation.h), so that it can
 // be run at full resolution, viewed, or handed to CAD/ROS tools.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The Python bindings against the command line and against themselves (ctest python_bindings).
 
 Run: PYTHONPATH=build/python SWZ_CLI=build/src/swz python3 -m pytest -q python/tests   (repository root)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The swz subcommands. Each registers its options on the CLI11 app and returns the callback that runs it.
 #pragma once
 

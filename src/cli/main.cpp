@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz: safe working zones of 3-RRS parallel manipulators. See README.md.
 #include <iostream>
 

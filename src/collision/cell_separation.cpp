@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The support gap of a pair over a cell of poses (cell_separation.h).
 #include "collision/cell_separation.h"
 

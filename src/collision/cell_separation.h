@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A pair's separation over a whole cell of poses (private header of the swz library): the support gap
 // (convex_separation.h) along one fixed direction, bounded at every pose of the cell at once from the
 // affine forms of the two bodies' poses (kinematics/cell_body_poses.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "collision/convex_hull.h"
 #include "collision/exact_predicates.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex hulls of point sets in 3-D (private header of the swz library). Our own incremental hull
 // (quickhull's order, conflict lists) in which every decision is the sign of an exact orient3d
 // (exact_predicates.h): the hull's combinatorics never depend on rounding, its vertices are input points,

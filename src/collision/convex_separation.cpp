@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "collision/convex_separation.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Proven lower bounds on the distance between solids, from support functions: the one routine that
 // replaces FCL's distance wherever the distance has to be a bound (FCL 0.7's libccd GJK overstates the
 // box-box distance of aligned boxes by centimetres, FCL issue #508). Private header of the swz library.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Exact orientation predicates for the triangle test (private header of the swz library).
 //
 // Contract: for every finite double input, the returned sign is the sign of the exact real determinant

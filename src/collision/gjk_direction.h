@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The direction of two convex solids' nearest points, by GJK (Gilbert, Johnson & Keerthi 1988) on their
 // support functions: the direction along which the support gap (convex_separation.h) is tightest.
 // Private header of the swz library.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A hash of 3-D positions by their doubles' bits (private header of the swz library), for the
 // unordered maps that merge or look up mesh vertices (millions of them in a CAD export). Positions that
 // compare equal must hash equal: callers turn -0.0 into +0.0 before hashing when they merge by value.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Devillers & Guigue triangle-triangle test, written from the paper's description; every branch of the
 // 2-D trees is re-derived below (the comments give the argument), because the printed trees carry an
 // error in the vertex-region case (see kVertexQ1InWedgeCwOfP2; reported in llnl/axom issue #152).

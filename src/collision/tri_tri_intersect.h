@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Triangle-triangle intersection (Devillers & Guigue, "Faster triangle-triangle intersection tests",
 // INRIA RR-4488, 2002) and, built on it, the box-box interference test of the SWZ paper (Sec. 3.3.2).
 // Private header of the swz library (not installed).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A fixed pool of threads over independent items (private header of the swz library): what a run's
 // blocks, the heave proofs and `swz boundary`'s slices share out. Results go by item index, so they do not
 // depend on the thread count.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Design variation: the rules are stated in include/swz/design_variation.h and docs/sweeps.md; keep the
 // three in step.
 #include "swz/design_variation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A file's extension in lower case (private header of the swz library): mesh and scene formats are
 // chosen by extension, in any case (".STL", ".Glb").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Limits every file input meets before it reaches a parser: its size, how deep its elements nest, and
 // (XML) how many elements it has. urdfdom's XML parser (TinyXML) and assimp's COLLADA reader recurse
 // once per nesting level, so a hostile or broken file nested tens of thousands deep would crash them

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "io/isolated_read.h"
 
 #include <poll.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Running a third-party file reader in a child process (private header of the swz library).
 //
 // assimp 5.2 has crashed (SIGSEGV, a bad free), aborted (ai_assert) and hung on broken mesh files

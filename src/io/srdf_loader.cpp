@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads the SRDF beside a 3-RRS URDF (MoveIt's convention, tinyxml2): the disabled collision pairs and
 // the ball joints' tilt limits. The convention is documented in include/swz/srdf_loader.h and
 // robots/README.md; keep the three in step.

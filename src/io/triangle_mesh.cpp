@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "swz/triangle_mesh.h"
 
 #include <assimp/postprocess.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reads a 3-RRS from URDF (urdfdom) and derives the RobotModel. The accepted representation and every
 // rule checked here are documented in robots/README.md; keep the two in step.
 #include "swz/urdf_loader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The parts of a URDF that decide the robot's geometry, checked against the URDF schema before urdfdom
 // reads them. urdfdom passes over much in silence: a misspelt <colision> or `xzy=` is ignored, a second
 // <geometry> or <origin> is dropped, and a malformed <collision> empties its link's collision list with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The bodies' poses over a cell of poses in affine forms (cell_body_poses.h).
 #include "kinematics/cell_body_poses.h"
 

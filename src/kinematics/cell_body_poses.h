@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The poses of the manipulator's bodies over a whole cell of poses (private header of the swz library):
 // X_B_Body of link_poses.h's BodyPoses, entry by entry in affine forms over a PoseCell
 // (cell_enclosure.h), so that a pair's separation can be bounded over the cell at once

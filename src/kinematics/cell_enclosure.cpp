@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Affine enclosures of S1, S2 and the joint limits over a cell of poses (cell_enclosure.h).
 #include "kinematics/cell_enclosure.h"
 

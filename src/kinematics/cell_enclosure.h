@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Enclosures of the S1 and S2 functions over a whole cell of poses (private header of the swz library):
 // affine arithmetic (kinematics/interval.h) over a polar cell of tilts, at a range of heave. A cell whose
 // enclosures keep every leg inside its reach and S2 off zero is proven at that level as a whole, without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The platform and knees over a cell of poses in affine forms (cell_kinematics.h).
 #include "kinematics/cell_kinematics.h"
 

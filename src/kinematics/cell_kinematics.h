@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The kinematics of a cell of poses in affine forms (private header of the swz library): the platform
 // and each leg's knee over a PoseCell (cell_enclosure.h), as SolvePose (kinematics.cpp) computes them at
 // one pose, in real arithmetic. Shared by the cell's enclosures (cell_enclosure.cpp) and its body poses

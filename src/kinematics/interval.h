@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A small closed interval type with outward rounding (private header of the swz library), for the
 // enclosures behind the proven rate tables of motion_bounds.cpp.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex solids fitted on a stack of slices' safe regions (convex_solids.h).
 #include "swz/convex_solids.h"
 

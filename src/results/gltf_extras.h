@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Node extras for the glTF files of a scene export (private header of the swz library): assimp 5.2's
 // glTF 2 exporter drops a node's metadata, so what a viewer should show of each node (its body, its
 // link) is added to the written file's JSON afterwards.

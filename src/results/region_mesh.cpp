@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The SWZ volume as a closed mesh (region_mesh.h).
 #include "swz/region_mesh.h"
 

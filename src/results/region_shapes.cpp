@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex shapes fitted inside a slice's star polygon (region_shapes.h).
 #include "swz/region_shapes.h"
 

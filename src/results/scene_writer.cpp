@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "results/scene_writer.h"
 
 #include <assimp/scene.h>

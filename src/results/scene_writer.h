@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writing an assimp scene to a file (private header of the swz library): the robot's scenes
 // (scene_export.cpp) and the SWZ volume (region_mesh.cpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pairs proven free over a whole cell of poses (cell_pairs.h).
 #include "search/cell_pairs.h"
 

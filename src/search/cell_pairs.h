@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pairs proven free over a whole cell of poses (private header of the swz library): the fallback of
 // PoseEvaluator::PairsFreeOnDisk for the cells proven whole (cell_proof.h) by the slice cover, the
 // boundary's sectors and the heave proofs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A polar cell proven as a whole (private header of the swz library): by the enclosures of S1, S2 and
 // the joint limits over the cell (kinematics/cell_enclosure.h) and, at S3, the pairs on the disk about
 // the centre pose just evaluated (PoseEvaluator::PairsFreeOnDisk). Used where the centre's safe disk

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Disks and paths proven over a range of heave (heave_proofs.h).
 #include "swz/heave_proofs.h"
 

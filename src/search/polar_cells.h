@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Polar cells over a disk about alpha = beta = 0, shared by the certified slice cover (search_cover.cpp)
 // and the proofs over a heave range (heave_proofs.cpp). Private header of the swz library.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Polar cells scaled in tilt with heave (scaled_cells.h).
 #include "search/scaled_cells.h"
 

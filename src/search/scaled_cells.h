@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Polar cells over several slices of a block, scaled in tilt with heave (private header of the swz
 // library; search_cover.cpp). A block cell of scaled radii [t0, t1] x [w0, w1] is, at the slice of heave
 // z_k and scale S_k, the polar cell of tilts [t0 S_k, t1 S_k] (AtSlice): the same double products on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SearchSliceBoundary (slice_boundary.h): a star polygon per level, its vertices from one ray per
 // direction, its sectors' triangles proven by polar cells.
 #include "swz/slice_boundary.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SearchMethod::kCover, certified: witnesses from rays, then a covering of the disk by polar cells, each
 // proven by the safe disk of its centre pose (pose_margins.h) or as a whole (search/cell_proof.h),
 // refined only where a boundary is near; cells over several slices of a block share the work, scaled in

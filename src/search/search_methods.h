@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The slice search's pieces (private to src/search/): marching one ray, and the three ways of finding a
 // radius (cover, rays, scan), each in a file of its own. SearchSlice (slice_search.cpp) drives them.
 #pragma once

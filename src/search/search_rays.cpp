@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SearchMethod::kRays: rays with arc spacing at most the angular step at the radius found.
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SearchMethod::kScan, the paper's method as the baseline: rings t_k = k step (k = 1, 2, ...) of
 // ceil(2 pi k) points each; the first ring with a failing point ends the disk at t_{k-1}.
 #include <algorithm>

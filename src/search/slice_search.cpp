@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SearchSlice: the three radii of one slice, each level searched inside the previous one.
 #include "swz/slice_search.h"
 

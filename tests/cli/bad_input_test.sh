@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Every input path of swz against bad input (issue 7): each case must exit 2 with exactly one line on
 # standard error ("swz: error: ..."), write nothing (the working folder is unchanged, nothing on standard
 # output), and finish within 60 s. The cases and what each gets are the table in docs/bad_input.md, which

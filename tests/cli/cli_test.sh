@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests of the swz command line: outputs, units, exit codes, nothing half-written on bad input.
 # Usage: cli_test.sh PATH/TO/swz   (run from the repository root)
 source "$(dirname "$0")/cli_common.sh"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # glTF scenes pass the Khronos glTF Validator (tools/validate_gltf.js; npm package gltf-validator, which
 # tools/install-deps.sh installs): the box robot and the mesh robot, .gltf and .glb, at a tilted pose and
 # with an interfering pose, and swz boundary's SWZ volume: 0 errors and 0 warnings each.

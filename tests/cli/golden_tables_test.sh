@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Golden slice tables: coarse runs (the box robot, the mesh robot, a mixed working mode, interference
 # alone with both collision methods, the rays and scan methods) must give
 # the tables in tests/data/golden/ byte for byte. They guard refactors: a change of behaviour shows here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // JsonText (src/cli/io/json_text.h) and the signed lines (src/cli/io/checksum.h): what JsonText writes
 // parses back to the same values bit for bit, doubles as doubles (-0.0 and the subnormals included);
 // strings that need escaping are escaped; and a signed line is verified by the text it carries, however

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests of meshes on the command line: the mesh robot runs with every collision method and
 # they agree, swz pack gives the paper's packing efficiencies, and bad meshes are refused in one line.
 # Usage: mesh_cli_test.sh PATH/TO/swz   (run from the repository root)

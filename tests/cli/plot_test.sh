@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # tools/plot_swz.py turns a run's table into a PNG and an SVG, and refuses a folder without a table.
 # Usage: plot_test.sh PATH/TO/swz   (run from the repository root)
 source "$(dirname "$0")/cli_common.sh"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Interrupt and resume of `swz run` (issue 7), end to end: a run stopped by SIGINT, SIGTERM or the
 # deterministic --stop-after-slices hook keeps its finished slices in a table marked partial (never a
 # slices.csv), exits 130 / 143, and `swz run --resume DIR` then produces a slices.csv byte-identical to an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The resume state (src/cli/run_state.h): a slice written by SliceStateLine reads back bit for bit, and
 // ParseSliceStates refuses what is not a slice of the grid, a line whose checksum does not verify, and a
 // slice that breaks the run's invariants (the fuzzer's findings stay fixed here).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Soak test (issue 16): random 3-RRS designs, valid and broken, written as URDF files (with STL meshes for
 some), each run through `swz run` on a coarse grid. Every design must either compute (exit 0: a complete
 slices.csv and summary.json, no partial file, no lock left) or be refused in one line (exit 2: one

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # swz sweep end to end: identical tables on threads, mpirun -n 1 and -n 3; resume after a stop, a kill
 # and a truncated journal line without recomputing finished designs; invalid-design rows; bad specs.
 # Usage: sweep_test.sh PATH/TO/swz WITH_MPI(0|1)   (run from the repository root)

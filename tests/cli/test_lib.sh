@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Shared by the command-line test scripts (source it): a temporary folder removed on exit, and counters.
 #   fail WHAT / pass          count one check
 #   check WHAT CONDITION      evaluates CONDITION (a shell expression) and counts it

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # What a new user's three.js viewers show (tools/check_viewers.js, in headless Chromium): both shipped
 # URDFs through urdf-loader at all-zero joints, assembled and upright; the home pose's GLB and OBJ scenes
 # through GLTFLoader and OBJLoader, one part per collision shape named link#index, each where urdf-loader

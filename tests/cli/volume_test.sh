@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The SWZ in 3-D (issue 18): swz boundary's convex solids, proven between the slices, in
 # boundary_summary.json; its closed volume mesh (swz_volume.ply / .glb: closed, outward, enclosing the
 # slices' integral); swz path naming the solids that admit a segment; tools/plot_volume.py's picture.

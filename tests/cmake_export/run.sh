@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the built swz into a scratch prefix, then builds and runs a separate project that uses
 # find_package(swz) and calls the engine. Usage: run.sh BUILD_DIR WORK_DIR
 set -euo pipefail

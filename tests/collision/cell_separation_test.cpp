@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pair separation over a cell of poses (src/collision/cell_separation.h) against an exact oracle
 // (CGAL's exact distance of the hulls, exact_distance_oracle.h): at every sampled pose of a cell the
 // bound is at most the exact distance of the two point sets as placed there, for boxes translating and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The clearance bounds against an exact oracle (CGAL): ClearanceLowerBound and the routines behind it
 // (src/collision/convex_separation.h) never exceed the exact distance of the shapes as the checker holds
 // them, at random poses and at degenerate ones (aligned boxes, touching faces, parallel edges, a box

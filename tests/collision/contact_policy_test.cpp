@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The contact policy (kContactTolerance_m): touching interferes, whatever the sign of a rounding error,
 // identically for FCL and the triangle test; so symmetric legs get symmetric verdicts. At the level
 // platform z = 0.10 m each socket housing lies face to face on base plates: every such pair interferes,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Our convex hull (src/collision/convex_hull.h) against CGAL's convex_hull_3, a test-only oracle (GPL-3.0+,
 // never linked into the library: docs/licences.md). The vertex sets must be equal (CGAL returns the
 // extreme points only); the triangulation of coplanar points may differ. And the hull's own properties:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact oracle of the clearance tests (swz_clearance_tests): CGAL::Polytope_distance_d with an exact
 // number type (Gmpzf) on point sets placed in doubles, the exact distance of their convex hulls; and the
 // poses those tests place shapes at.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The GJK direction finder and the convex hulls behind the support-gap bound (src/collision/
 // gjk_direction.h, convex_hull.h), against exact oracles (CGAL): along NearestDirection the support gap
 // is the exact distance of two convex solids to 1e-9 m (it can never exceed it: SupportGap is a bound

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The interference layer: FCL 0.7's known traps, each pinned down, and the contract on clearances.
 #include "swz/interference.h"
 

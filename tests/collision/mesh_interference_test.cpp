@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Interference with meshes: a mesh of a box behaves as the box; FCL and the triangle test agree on
 // meshes; a solid inside another is found by both; the shipped mesh robot is never worse than the boxes
 // that enclose its meshes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Packing efficiency: exact bounding volumes on shapes with known answers, and the paper's two numbers
 // for the shipped I-section passive link.
 #include "swz/packing.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Devillers-Guigue triangle test against an exact oracle (CGAL), and the box interference test of
 // the paper (Sec. 3.3.2) against separating-axis tests written here.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A design's evaluation: its curves are the varied model's slice table, its figures follow from them.
 #include "swz/design_evaluation.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Design variation: a varied model closes its loops, equals a URDF edited by hand to the same
 // dimensions, leaves the base untouched when nothing changes, and its stretched shapes enclose the
 // stretched originals.

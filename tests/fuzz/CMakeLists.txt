@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets (-DSWZ_FUZZ=ON, clang only): run them with tools/run_fuzzers.sh.
 add_executable(fuzz_robot_loader fuzz_robot_loader.cpp)
 target_link_libraries(fuzz_robot_loader PRIVATE swz tinyxml2::tinyxml2)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the fuzzers count as a finding besides a crash or a sanitizer report: a non-finite value that a
 // reader let through. InputError is the expected outcome for bad input; any other exception escapes to
 // libFuzzer, which reports it ("deadly signal" after std::terminate).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the command line's text readers. The first byte picks the reader, the rest is its
 // input: 't' a run's slice table (slices.csv, swz path --results), 'p' a pose chain (swz path --poses),
 // 'x' one pose "alpha,beta,z" (--from/--to) with unit suffixes, 's' an interrupted run's state

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the mesh reader (assimp through swz::LoadTriangleMesh, then the project's own
 // processing: vertex merging, closedness, orientation, convex hull, volume, winding number). The first
 // byte picks the format: 's' STL, 'o' OBJ, 'p' PLY, 'd' COLLADA (.dae); any other byte: STL. The rest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the URDF loader and the SRDF reader (collision list, ball cones), then the inverse
 // kinematics, body poses and joint limits at a few poses of whatever robot loaded.
 //

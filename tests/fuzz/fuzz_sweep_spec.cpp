@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the sweep specification (swz sweep SPEC, docs/sweeps.md): LoadSweepSpec, the designs
 // it defines (SweepDesigns), and the first designs varied from the shipped robot (VaryDesign). The input
 // is the spec's bytes, written to a scratch folder that holds a copy of the shipped robot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A main() for the fuzz targets without libFuzzer: feeds each file named on the command line (or every
 // file of a named folder) to LLVMFuzzerTestOneInput once. The test suite builds the targets with it, with
 // any compiler, and replays the seed corpora (and findings, when debugging one) in every build.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The shipped URDFs' <inertial> elements (written by tools/make_meshes.py: 2700 kg/m^3 times the
 // collision geometry) against an independent computation from the geometry swz loads: boxes in closed
 // form, meshes by the divergence theorem over swz's own triangles.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Input limits (src/io/input_limits.h): files at each limit pass, one step beyond is refused in one line
 // naming the file and line, before any parser sees them; and the shipped robot, nested to the limit,
 // still loads (the limits do not refuse real files).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mesh reader's child process: whatever the reader does (returns, throws, crashes, hangs, exits),
 // the caller gets the triangles bit for bit or one InputError naming the file, and swz goes on.
 #include "io/isolated_read.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the SRDF loader: the shipped collision list and ball cones, one inline SRDF (Drake style) per
 // refusal with the one-line message matched by regex, the default SRDF path, and LoadRobot.
 #include "swz/srdf_loader.h"

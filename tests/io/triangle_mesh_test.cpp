@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Meshes: reading (every format the robots may use), closedness, volume, containment, convexity, and
 // the shipped meshes of the Izmir robot.
 #include "swz/triangle_mesh.h"

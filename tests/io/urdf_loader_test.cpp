@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the URDF loader: the shipped İzmir robot, the same robot relabelled with other joint
 // conventions, and one inline URDF (Drake style) per refusal, the message matched by regex.
 #include "swz/urdf_loader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A model written by WriteRobotUrdf reads back as the same robot: the shipped box and mesh robots and a
 // varied design of a sweep, compared field by field and by the certified radii of slices.
 #include "swz/urdf_writer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The bodies' poses over a cell (kinematics/cell_body_poses.h) contain BodyPoses' value at every pose of
 // the cell: each rotation entry and origin coordinate of the 8 bodies, recomputed at sampled poses by the
 // point code (SolvePose, BodyPoses), for all 8 working modes, at the random, scaled and degenerate cells

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The cell enclosures behind the whole-cell proofs (kinematics/cell_enclosure.h) contain the functions'
 // values at every pose of the cell: cos(alpha) + cos(beta), each leg's d^2, S2 and the joints' limit
 // functions, recomputed at sampled poses (corners, edges, random interior points) by the point code

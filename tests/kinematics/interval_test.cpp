@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The interval type behind the proven rate tables: every enclosure contains the exact value at sampled
 // points of its arguments (checked in long double, whose 64-bit significand resolves the doubles' rounding),
 // at random and at the awkward places (extrema of sin and cos, zero in a factor or a divisor); and every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Inverse kinematics: the loop-closure equations of Patel et al. (2017) vanish at every solved pose.
 #include "swz/kinematics.h"
 

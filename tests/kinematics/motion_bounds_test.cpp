@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rate bounds behind every safe step really bound the motion, from the side that matters (bound >=
 // true rate): the yaw-rate table against the closed-form gradient (itself checked against central
 // differences of ParasiticYaw), the platform speed table against the largest singular value of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The numerics rules of the kinematics (kinematics.h, SolvePose and ParasiticYaw; motion_bounds.h,
 // KneeSine; joint_limits.h, BallTilt; slice_search.cpp): poses exactly at and within 1e-15 of the leg
 // reach boundaries, at the branch cut of the parasitic yaw, and non-finite inputs. Nothing may be NaN.

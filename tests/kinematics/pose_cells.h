@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cells of poses for the tests of the whole-cell enclosures (cell_enclosure_test, cell_body_poses_test):
 // random cells of many sizes, the same cells scaled in tilt with heave, and degenerate ones (at the
 // centre, on the axes and the diagonal, tilts of 1e-6 deg, heave ranges of zero width, one-ulp cells);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // S1 and S2: the hand-written Jacobians against finite differences, and their zeros.
 #include "swz/singularity.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pose verdict is decided in one place (swz/pose_margins.h): its callers agree with it and with an
 // independent oracle written here from the kinematics and the collision checker alone.
 #include "swz/pose_margins.h"

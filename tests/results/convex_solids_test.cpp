@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex solids inside the SWZ (convex_solids.h) and their proofs between slices (heave_proofs.h's
 // CertifySolid): the shapes' radius functions against dense sampling, known answers on synthetic regions,
 // every cross-section inside every spanned slice's polygon, and on the robot every pose drawn inside a

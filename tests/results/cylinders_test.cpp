@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cylinders under the SWZ curve, against brute force over every z interval.
 #include "swz/cylinders.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz path's two answers agree: segments inside the fitted cylinder are inside the table and verified
 // safe pose by pose; a segment leaving the SWZ is caught by both.
 #include "swz/path_check.h"

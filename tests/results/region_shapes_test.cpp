@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shapes inside a slice's proven region (region_shapes.h): exact on polygons whose answers are known
 // (a square, a rhombus), inside every polygon by an independent check (boundary points against
 // InsideStarPolygon), no smaller than a brute-force search finds on a coarse grid, and on the robot's

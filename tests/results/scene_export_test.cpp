@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scene export: what assimp reads back is the collision geometry at the pose.
 #include "swz/scene_export.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RunSafeWorkingZone's stop flag and kept slices, and EstimateRun: what interrupt, resume and the
 // long-run guard rely on (the command line end to end: tests/resume_test.sh).
 #include <gtest/gtest.h>

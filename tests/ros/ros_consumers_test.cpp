@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz's robots as ROS tools read them (Debian's ROS packages): resource_retriever (what RViz uses to load
 // meshes) resolves every mesh URI of every shipped URDF to the file swz loads, and kdl_parser +
 // orocos-kdl build each URDF's tree, in which the joint vector `swz pose` exports (urdf_joint_positions)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The certified SWZ, audited from outside: poses drawn inside the reported disks (and densely at their
 // rims) are checked one by one by a plain pointwise oracle that shares nothing with the bounds or the
 // search (the inverse kinematics, S2's sign, the joint states and each pair's interference test), over

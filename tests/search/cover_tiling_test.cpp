@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The cover's cells tile every slice's disk: a block's slices searched together (SearchBlock), with cells
 // shared over ranges of heave and scaled in tilt with it, settle cells that at each slice and level are
 // proven, beyond the goal or unproven (search_methods.h, SetCoverObserver). Every pose of tilt up to the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A pointwise oracle for the certified searches' audits (tests only): does one pose satisfy a level,
 // checked by the plain inverse kinematics, S2's sign, the joint states and each listed pair's
 // interference test, sharing nothing with the bounds or the searches.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RayMarcher (search/search_methods.h): the outcome of a ray is a bracket [safe_rad, fail_rad] no wider
 // than the bisection's tolerance whose ends hold and fail, and its verdict is the failing end's own: the
 // limit, leg and element that a fresh evaluator reports at that pose. The rays keep the verdict of the

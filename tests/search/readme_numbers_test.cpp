@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The README's published radii (branch out, "Results for the İzmir robot") pinned by a derivation that
 // does not call the search: S1 and S2 by marching many rays at a small fixed step and bisecting the
 // first failure; S3 by the same march with every joint and pair checked pose by pose. The search's

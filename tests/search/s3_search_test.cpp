@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // r_S3: the reported disk is free of interference and joint-limit violations (checked independently,
 // pair by pair, at random poses inside it), its limit really fails, and both collision methods agree.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cells scaled in tilt with heave (search/scaled_cells.h): the fitted scale makes steadily moving goals
 // one scaled radius; the footprint holds the cell at every scale between its ends; the pose cell given to
 // the enclosures holds every slice's own tilts against the exact scale, at random and degenerate cells

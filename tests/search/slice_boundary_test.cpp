@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The safe region per direction (slice_boundary.h): every pose drawn inside each level's star polygon
 // holds by the pointwise oracle, every witness fails, the polygon's centred disk is the slice table's, and
 // the polygon's area against the disk's is what issue 18 measured (about 1.4x at z = 0.6 m for S2).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A slice's radius at one constraint level, shared by the search tests.
 #pragma once
 

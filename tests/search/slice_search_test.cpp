@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The SWZ of a slice: the disks it reports are really free, their limits really fail, and the answer
 // does not depend on how the legs are labelled.
 #include "swz/slice_search.h"

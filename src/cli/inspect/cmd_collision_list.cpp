@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz collision-list: the pairs that will be checked, and (with --samples) which link pairs are in
 // contact at every sampled pose, like MoveIt's setup assistant, to help write the SRDF.
 #include <cstdio>

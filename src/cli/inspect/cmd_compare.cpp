@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz compare: FCL against the paper's triangle test on random poses in the workspace.
 #include <cstdio>
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz design: one design as a robot of its own (URDF + SRDF + meshes, swz/urdf_writer.h), given by its
 // parameters on a base robot or by its id in a sweep's folder, mapped exactly as the sweep maps it.
 #include <filesystem>

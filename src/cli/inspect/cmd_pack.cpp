@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz pack: packing efficiency of each mesh collision element (Patel et al. 2017, Sec. 3.3.1): the mesh's
 // volume over its tight bounding cuboid's and cylinder's, both along the link axis. Table on standard
 // output; --json FILE for the same as JSON.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz path: is a straight path (or a chain of them) safe? Proven pose by pose (heave_proofs.h), and
 // checked against a run's SWZ table, against the convex solids proven inside the SWZ (swz boundary), and
 // densely.

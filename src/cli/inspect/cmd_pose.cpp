@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz pose: everything about one pose, as JSON on standard output.
 #include <cmath>
 #include <iostream>

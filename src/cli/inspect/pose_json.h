@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The JSON description of one solved pose: parasitic motion, joint angles, S1, S2, collision shapes.
 #pragma once
 

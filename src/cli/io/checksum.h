@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Checksums for the files a stopped run resumes from (slices.partial.jsonl, a sweep's journal.jsonl): each
 // JSON line carries "check", a 64-bit FNV-1a of the run's identity and of the line's own content, so that
 // an edited, corrupted or foreign line is refused instead of resumed. Detects accidents (a disk error, a

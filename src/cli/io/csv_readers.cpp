@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "cli/io/csv_readers.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CSV files swz reads: a run's slice table (slices.csv, for swz path) and a chain of poses (swz path
 // --poses). Parsers take the text and a source name for messages, so the fuzzer (tests/fuzz/) can call
 // them without files; the file wrappers only open the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where swz finds its own robots when the working directory does not have them (so that `swz run` works
 // from any folder, before and after `cmake --install`).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // JSON text written value by value, for records written often (a run's state: one line a slice): about
 // half the cost of building an nlohmann::json and dumping it. Strings are escaped by nlohmann.
 #pragma once

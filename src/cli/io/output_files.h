@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a run leaves on disk: the slice table (CSV) and the summary (JSON), written atomically.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One run per output folder: `swz run` and `swz sweep` hold an advisory lock (flock) on the folder itself
 // for the whole run, and once they start writing, DIR/.swz.lock names the holder (pid, host, command,
 // start time). A second run into the same folder is refused with one line naming the holder. The kernel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "cli/io/solids_json.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Convex solids (convex_solids.h) in JSON, as `swz boundary` writes them to boundary_summary.json and
 // `swz path` reads them back: angles in deg, heave in m.
 #pragma once

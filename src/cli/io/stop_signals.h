@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SIGINT and SIGTERM during `swz run`: the handler only sets a lock-free atomic flag (async-signal-safe);
 // the run's workers check it between slices. A second signal of the same kind gets the default action
 // (SA_RESETHAND), so a stuck process can still be killed with a second Ctrl-C.

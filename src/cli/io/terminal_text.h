@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Text from files (robot, link and joint names, paths) on its way to a terminal.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz boundary: the safe region of each slice per direction (slice_boundary.h), not only its centred
 // disk: OUT/boundary.csv (one row per slice and direction) and OUT/boundary_slices.csv (per slice: the
 // polygon's centred disk, its farthest vertex and its area against that disk). Then the SWZ in 3-D: the

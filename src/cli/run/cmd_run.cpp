@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz run: the safe working zone (r_s1, r_s2, r_s3) of every heave slice, as a CSV table and a JSON summary.
 #include <unistd.h>
 

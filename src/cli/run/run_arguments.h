@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The options of `swz run` as given on the command line (text, units unparsed), and their JSON form in an
 // interrupted run's summary.json, from which `swz run --resume DIR` takes them back.
 #pragma once

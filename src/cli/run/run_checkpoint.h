@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The files of a `swz run` that has not finished, in its output folder DIR (docs/reliability.md):
 //   summary.json          from the start: {"complete": false, "resume": {the options, the robot's
 //                         fingerprints, ...}}; replaced by the full summary when the run completes

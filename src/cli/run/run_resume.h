@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `swz run --resume DIR`: what an interrupted run stored about itself in DIR/summary.json ("resume"), how
 // it is read back, and the check that the robot did not change. The slices themselves: run_checkpoint.h.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What an interrupted `swz run` keeps so that `swz run --resume DIR` can finish it: every finished slice,
 // exactly (doubles as JSON numbers, which round-trip), one JSON object a line in DIR/slices.partial.jsonl,
 // appended as each slice finishes. Each line carries a checksum of its content and of the run's identity,

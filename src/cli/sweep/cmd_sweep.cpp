@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // swz sweep SPEC.json: the SWZ of every design of a spec (docs/sweeps.md), on the threads of one machine or
 // on the ranks of an mpirun / srun job; results journaled as they arrive, tables written at the end.
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sweep's append-only journal (OUT/journal.jsonl): a header line naming the spec's fingerprint and
 // design count, then one line per finished design (a DesignRecord), flushed to disk as it arrives, with a
 // checksum of its content and of the header (cli/io/checksum.h). A stopped sweep resumes from it; a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The only source file that includes MPI: the session of `swz sweep` under mpirun or srun. Rank 0 answers
 // each request or result of a worker rank with the next design id (or a stop); a worker rank computes
 // one design at a time. Built when SWZ_MPI is on; sweep_mpi_none.cpp stands in otherwise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MPI session of `swz sweep` in a build without MPI: always a single rank.
 #include "cli/sweep/sweep_runner.h"
 

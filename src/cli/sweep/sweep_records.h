@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A sweep's results: one record per design (a journal line, also what an MPI worker sends to rank 0),
 // and the final tables designs.csv and curves.csv built from the records, sorted by design id.
 #pragma once

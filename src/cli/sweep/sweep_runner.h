@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Running a sweep's designs: rank 0 (the only process without MPI) hands design ids out one at a time,
 // to its own worker threads and, under mpirun, to the other ranks; every result is recorded on rank 0's
 // main thread as it arrives. MPI itself is confined to sweep_mpi.cpp (sweep_mpi_none.cpp without it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "cli/sweep/sweep_spec.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sweep specification (JSON, docs/sweeps.md): the base robot, the parameters varied and how (a grid
 // or a Latin hypercube), the run's resolution, branch and collision backend; and the list of designs it
 // defines, deterministic for a given spec.

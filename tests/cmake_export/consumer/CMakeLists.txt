@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.22)
 project(swz_consumer LANGUAGES CXX)
 find_package(swz REQUIRED)

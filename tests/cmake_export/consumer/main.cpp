@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A program outside the swz tree: loads the installed robot, computes one slice, checks it is sane.
 #include <cstdio>
 
