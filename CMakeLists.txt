@@ -2,6 +2,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(swz VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Safe working zones of 3-RRS parallel manipulators")
+# The licence (LICENSE; every dependency's in docs/licences.md), as an SPDX expression: the package config
+# exports it as swz_LICENSE.
+set(SWZ_LICENSE "BSD-3-Clause")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,7 +29,7 @@ find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(assimp REQUIRED)
-find_package(CGAL REQUIRED)  # exact predicates of the triangle test (header-only; GMP, MPFR)
+find_package(CGAL REQUIRED)  # exact predicates (the kernel, LGPL-3.0+; header-only; GMP, MPFR)
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -118,4 +121,6 @@ install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/robots)
 # The meshes and the package manifest beside them: share/swz is the ROS package "swz" whose URIs
 # package://swz/meshes/... the mesh robot uses.
 install(DIRECTORY meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/swz/meshes)
-install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/swz)
+install(FILES package.xml LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/swz)
+# The licence and the dependencies' licences, with the package's documentation (share/doc/swz).
+install(FILES LICENSE docs/licences.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -10,8 +10,7 @@
     ships: robots/*.urdf (with SRDF collision lists) and their meshes in meshes/.
   </description>
   <maintainer email="swz@example.org">swz developers</maintainer>
-  <!-- The project has not chosen its licence yet; this says so rather than guess one. -->
-  <license>unspecified</license>
+  <license file="LICENSE">BSD-3-Clause</license>
   <buildtool_depend>cmake</buildtool_depend>
   <export>
     <build_type>cmake</build_type>

@@ -6,6 +6,11 @@ set -euo pipefail
 build="$1"; work="$2"; here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"; mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+# The licence is installed with the documentation and beside the ROS manifest that names it.
+cmp "$here/../../LICENSE" "$work/prefix/share/doc/swz/LICENSE"
+cmp "$here/../../LICENSE" "$work/prefix/share/swz/LICENSE"
+test -s "$work/prefix/share/doc/swz/licences.md"
+grep -q '<license file="LICENSE">BSD-3-Clause</license>' "$work/prefix/share/swz/package.xml"
 cmake -S "$here/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
 cmake --build "$work/consumer-build" > "$work/build.log"
 "$work/consumer-build/swz_consumer" "$work/prefix/share/swz/robots/3rrs_iztech.urdf"
