@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <stdexcept>
 #include <string>
 
@@ -69,7 +70,10 @@ class HullBuilder {
   const std::vector<Eigen::Vector3d>& p_;
   std::vector<Face> faces_;
   std::vector<int> free_faces_;
-  std::vector<int> with_conflicts_;  ///< Faces whose conflict list may be non-empty (a stack).
+  /// Faces whose conflict list may be non-empty, first in first out: the hull is refined everywhere in
+  /// turn. (Last in first out refines one region to the end first, and on points on two circles, a
+  /// cylinder's rims, every insertion on the sparse rim then rebuilds a fan over the dense one: quadratic.)
+  std::deque<int> with_conflicts_;
   std::vector<int> horizon_start_, horizon_end_, horizon_step_;  ///< Per input index, for Insert.
   int step_ = 0;
 };
@@ -290,8 +294,8 @@ std::vector<std::array<int, 3>> HullBuilder::Build(const std::vector<int>& candi
   step_ = 0;
   if (candidates.size() < 4 || !StartSimplex(candidates)) return {};
   while (!with_conflicts_.empty()) {
-    const int f = with_conflicts_.back();
-    with_conflicts_.pop_back();
+    const int f = with_conflicts_.front();
+    with_conflicts_.pop_front();
     if (faces_[f].alive && !faces_[f].conflicts.empty()) Insert(f);
   }
   std::vector<std::array<int, 3>> triangles;

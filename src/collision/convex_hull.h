@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Convex hulls of point sets in 3-D (private header of the swz library). Our own incremental hull
-// (quickhull's order, conflict lists) in which every decision is the sign of an exact orient3d
-// (exact_predicates.h): the hull's combinatorics never depend on rounding, its vertices are input points,
-// unchanged, and exactly the extreme ones. CGAL's convex_hull_3 (GPL-3.0+) is its test oracle only
-// (tests/collision/convex_hull_test.cpp, docs/licences.md).
+// (conflict lists, each face's farthest point next, as in quickhull) in which every decision is the sign
+// of an exact orient3d (exact_predicates.h): the hull's combinatorics never depend on rounding, its
+// vertices are input points, unchanged, and exactly the extreme ones. CGAL's convex_hull_3 (GPL-3.0+) is
+// its test oracle only (tests/collision/convex_hull_test.cpp, docs/licences.md).
 #pragma once
 
 #include <array>
@@ -29,7 +29,7 @@ struct ConvexHull3 {
 /// inside or on the plane of every triangle (exact orient3d <= 0), the triangles close the surface (each
 /// edge in two triangles, in opposite directions), and coplanar extreme points are triangulated in some
 /// order (the triangles, not the vertices, may differ from another hull program's).
-/// Expected time O(n log n) on random and spherical inputs (quickhull's order).
+/// About n log n on random, spherical and cylindrical inputs (200k points: 0.02-1 s, docs/benchmarks.md).
 ConvexHull3 ComputeConvexHull3(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace swz::collision

@@ -225,6 +225,14 @@ TEST(ConvexHullTest, GridSphereAndScales) {
   std::vector<Vector3d> sphere;
   for (int i = 0; i < 3000; ++i) sphere.push_back(Vector3d(g(rng), g(rng), g(rng)).normalized());
   ExpectMatchesCgal(sphere, "points on a sphere");
+  // A cylinder's rims: every point extreme, four by four on circles in two planes.
+  std::vector<Vector3d> rims;
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2 * M_PI * i / 400;
+    rims.emplace_back(0.05 * std::cos(t), 0.05 * std::sin(t), -0.1);
+    rims.emplace_back(0.05 * std::cos(t), 0.05 * std::sin(t), 0.1);
+  }
+  ExpectMatchesCgal(rims, "cylinder rims");
   // At the extreme scales every predicate falls back to exact arithmetic (the filter's range and
   // underflow slack), ours and CGAL's: smaller sets.
   const std::vector<Vector3d> small_sphere(sphere.begin(), sphere.begin() + 300);
@@ -345,6 +353,21 @@ TEST(ConvexHullTest, DISABLED_SpeedAgainstCgal) {
   ellipsoid.emplace_back(0, 0, 0.08f);
   ellipsoid.emplace_back(0, 0, -0.08f);
   inputs.emplace_back("200k on an ellipsoid (float32)", ellipsoid);
+  // Degenerate for a hull: a cylinder's two rims (all points cocircular in pairs of planes), and a cube's
+  // faces sampled on a grid (all but the corners on a face's plane). 20k each: CGAL's time grows about
+  // quadratically on the rims (ours did too, refining depth first: 17.8 s for 200k).
+  std::vector<Vector3d> rims;
+  for (int i = 0; i < 10000; ++i) {
+    const double t = 2 * M_PI * i / 10000;
+    rims.emplace_back(0.05 * std::cos(t), 0.05 * std::sin(t), -0.1);
+    rims.emplace_back(0.05 * std::cos(t), 0.05 * std::sin(t), 0.1);
+  }
+  inputs.emplace_back("20k on a cylinder's rims", rims);
+  std::vector<Vector3d> cube_faces;
+  for (const Vector3d& p : CubeGrid(59)) {
+    if (p.cwiseAbs().maxCoeff() == 1) cube_faces.push_back(p);
+  }
+  inputs.emplace_back("20k on a cube's faces (grid)", cube_faces);
   std::printf(
       "| input | points | hull vertices | ours (ms) | CGAL (ms) | CGAL / ours |\n| --- | ---: | ---: | ---: "
       "| ---: | ---: |\n");
@@ -362,6 +385,7 @@ TEST(ConvexHullTest, DISABLED_SpeedAgainstCgal) {
     total_ours += ours, total_cgal += cgal;
     std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f |\n", name.c_str(), points.size(), vertices,
                 1e3 * ours, 1e3 * cgal, cgal / ours);
+    std::fflush(stdout);
   }
   std::printf("| all | | | %.2f | %.2f | %.2f |\n", 1e3 * total_ours, 1e3 * total_cgal,
               total_cgal / total_ours);
