@@ -5,8 +5,8 @@
 // every input point inside or on every triangle's plane (exact orient3d <= 0), a closed surface (each
 // edge in two triangles, in opposite directions), V - E + F = 2, vertices the input's doubles in
 // increasing input index (the first of equal points). On random clouds and on degenerate input: points on
-// faces and edges, duplicates, a sphere, a grid, coplanar and collinear sets, 1e-300 and 1e300 scales,
-// points within 1 ulp of a plane.
+// faces and edges, duplicates, lattice clouds, a sphere, a grid, cylinder rims, coplanar and collinear
+// sets, 1e-300 and 1e300 scales, points within 1 ulp of a plane.
 #include "collision/convex_hull.h"
 
 #include <gtest/gtest.h>
@@ -165,6 +165,19 @@ TEST(ConvexHullTest, RandomCloudsMatchCgal) {
     for (int trial = 0; trial < (n < 1000 ? 20 : 2); ++trial) {
       ExpectMatchesCgal(RandomCloud(rng, n, 0.3), "random cloud of " + std::to_string(n));
     }
+  }
+}
+
+/// Small clouds on a 4 x 4 x 4 integer lattice: coplanar, collinear and repeated points everywhere.
+TEST(ConvexHullTest, LatticeCloudsMatchCgal) {
+  std::mt19937 rng(37);
+  std::uniform_int_distribution<int> coordinate(0, 3), count(4, 40);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<Vector3d> points;
+    for (int i = count(rng); i > 0; --i)
+      points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+    ExpectMatchesCgal(points, "lattice cloud, trial " + std::to_string(trial));
+    if (HasFailure()) break;
   }
 }
 
