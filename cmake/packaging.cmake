@@ -6,7 +6,7 @@
 file(RELATIVE_PATH SWZ_PC_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/swz.pc.in ${PROJECT_BINARY_DIR}/swz.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/swz.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
-foreach(document README.md CHANGELOG.md CITATION.cff LICENSE)
+foreach(document README.md CHANGELOG.md CITATION.cff)  # LICENSE: CMakeLists.txt
   if(EXISTS ${PROJECT_SOURCE_DIR}/${document})
     install(FILES ${PROJECT_SOURCE_DIR}/${document} DESTINATION ${CMAKE_INSTALL_DOCDIR})
   endif()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 
 # A command-line test script: bash SCRIPT PATH/TO/swz [ARGS...], run from the repository root.
@@ -104,6 +105,14 @@ target_link_libraries(swz_triangle_tests PRIVATE swz CGAL::CGAL GTest::gtest GTe
 target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
+# Our convex hull against CGAL's convex_hull_3: a test-only oracle (GPL-3.0+; docs/licences.md).
+add_executable(swz_convex_hull_tests collision/convex_hull_test.cpp)
+target_include_directories(swz_convex_hull_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(swz_convex_hull_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_compile_definitions(swz_convex_hull_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(swz_convex_hull_tests PRIVATE ${SWZ_WARNINGS})
+gtest_discover_tests(swz_convex_hull_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
 # The clearance bounds against CGAL's exact distance of polytopes (Polytope_distance_d, Gmpzf).
 add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision/gjk_direction_test.cpp
                collision/cell_separation_test.cpp)
@@ -146,6 +155,9 @@ set_tests_properties(check_urdf.relabelled PROPERTIES TIMEOUT 20)
 find_program(SWZ_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME meshes_up_to_date COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_meshes.py --check)
 set_tests_properties(meshes_up_to_date PROPERTIES TIMEOUT 60)
+# Every source, header, script and CMake file starts with its licence's SPDX line (LICENSE).
+add_test(NAME spdx_headers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_spdx.sh)
+set_tests_properties(spdx_headers PROPERTIES TIMEOUT 60)
 
 # The command line, end to end: outputs, units, exit codes, nothing half-written on bad input.
 swz_cli_test(cli cli/cli_test.sh 300)

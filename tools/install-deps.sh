@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages swz needs to build, test and plot. Run as root (or with sudo).
 # tools/install-deps.sh --run: only what building, running and plotting need (README, first command);
 # without it, the test tools too (README, second command; .ci/run).

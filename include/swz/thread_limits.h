@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How many threads swz starts, and what it says when the system will not start one.
 #pragma once
 

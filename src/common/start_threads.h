@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Starting the threads of a pool (private header of the swz library): a thread the system will not start
 // stops and joins the ones already started, then is one ThreadStartError instead of std::terminate.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Counting the triangles of a text mesh without reading it into memory: what the mesh load estimate
 // (CheckMeshLoadEstimate) needs to be true for any file, since an OBJ face "f 1 2 3" is 8 bytes and a
 // size-based guess would let a small file load gigabytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Names and paths as UTF-8: every JSON file swz writes (nlohmann-json) holds only valid UTF-8, so bytes
 // that are not are refused where they come in (a robot, link or joint name, a mesh file name, a path on
 // the command line), before anything is computed or written.

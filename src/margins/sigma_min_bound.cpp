@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "margins/sigma_min_bound.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A proven lower bound on the smallest singular value of a 3 x 3 matrix (private header of the swz
 // library): the S2 verdict's distance from a gain-type singularity (pose_margins.cpp).
 #pragma once

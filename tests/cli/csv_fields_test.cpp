@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CSV fields (src/cli/io/csv_fields.h) and the readers built on them (csv_readers.h): a name with a
 // comma, a quote, CR or LF is written as one RFC 4180 field and read back as it was, so that a table
 // swz wrote with such a name is read back by swz path (issue 37, item 9).

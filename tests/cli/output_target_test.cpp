@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Output targets (src/cli/io/output_target.h): a folder is refused, a device or FIFO is written into, a
 // link is followed, and a path that names an input is refused however it is spelled (issue 37).
 #include "cli/io/output_target.h"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Writers that keep what is not theirs (issue 37, items 5 to 10; docs/reliability.md, "Output targets"):
 # a FIFO, a device or a symbolic link given as an output is written into or through, never replaced; a
 # failed write on standard output is exit 2 and one line, never a summary saying complete; a new run into

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Collision shapes and pairs within stated limits, refused before any pair is made (issue 37, item 14).
 #include <gtest/gtest.h>
 

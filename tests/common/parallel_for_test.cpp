@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A thread pool that cannot start all its threads stops, joins and says so (issue 37, item 11).
 #include "common/parallel_for.h"
 

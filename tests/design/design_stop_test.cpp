@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A design of a sweep stops with its run when the stop flag is set, and is then no result (issue 37,
 // item 13: a sweep at a fine step ignored Ctrl-C until its designs in flight were done).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mesh load estimate counts OBJ and ASCII STL faces instead of guessing from the size (issue 37,
 // item 14): an OBJ face "f 1 2 3" is 8 bytes, not 50.
 #include "io/mesh_face_count.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Names and paths that are not UTF-8 are refused where they come in (issue 37, item 15).
 #include "io/utf8_text.h"
 

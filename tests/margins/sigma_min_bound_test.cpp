@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The proven lower bound on sigma_min of a 3 x 3 matrix against a long-double SVD of the same doubles,
 // at random matrices and nearly singular ones (condition 1e2 .. 1e14), where the eigenvalues of J^T J in
 // double precision (the bound used before) are noise: issue 31.

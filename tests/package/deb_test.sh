@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian package (cmake/packaging.cmake), end to end: cpack builds it from BUILD_DIR, dpkg-deb unpacks
 # it into an empty root, and from a folder without the sources the unpacked swz runs the default robot
 # and the mesh robot, the Python module imports and solves a slice, the pkg-config file names the

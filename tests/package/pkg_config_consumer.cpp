@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A consumer of the installed library through pkg-config (tests/package/deb_test.sh): loads a robot
 // and prints its name and active link length.
 #include <iostream>

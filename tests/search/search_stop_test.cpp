@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A stop flag set while a slice is searched ends the search at its next pose (issue 37, item 13: one
 // slice at a fine tolerance or step ran for minutes past a Ctrl-C).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CSV fields as RFC 4180 has them: a field holding a comma, a double quote, CR or LF is written between
 // double quotes, a quote inside doubled. swz writes every text field (joint, link and pair names,
 // reasons) with CsvField, and its readers (csv_readers.h) read such fields back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Whose results an output folder holds: `swz run` and `swz sweep` both write OUT/summary.json, so
 // neither writes into a folder that holds the other's (docs/reliability.md, "Output targets").
 #pragma once

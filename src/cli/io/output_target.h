@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where a command writes, checked before it computes anything (docs/reliability.md, "Output targets").
 // A regular file, or a name that does not exist yet, is replaced atomically (output_files.h); a symbolic
 // link is followed, so the link stays and the file it names is replaced. A character device, FIFO or

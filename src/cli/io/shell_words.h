@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Commands that swz prints or stores for people to paste into a POSIX shell.
 #pragma once
 

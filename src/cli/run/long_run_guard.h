@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The long-run guard of swz run and swz boundary: a computation estimated (from a few timed slices)
 // above --max-estimate seconds (default an hour) is refused unless --yes is given.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The files of a `swz run` that has not finished, in its output folder DIR (docs/reliability.md):
 //   summary.partial.json  from the start: {"complete": false, "resume": {the options, the robot's
 //                         fingerprints, ...}}; removed once the full summary.json is written

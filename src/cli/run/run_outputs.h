@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The files `swz run` writes, checked before it computes (output_target.h): the table (--csv, or
 // OUT/slices.csv) must not be a folder, one of the robot's files, or another file the run writes in OUT.
 #pragma once
