@@ -38,6 +38,7 @@ add_executable(swz_tests
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp
   search/ray_march_test.cpp
+  search/design_space_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp

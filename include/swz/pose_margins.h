@@ -53,9 +53,25 @@ enum class LimitKind {
   kCentreSingular,     ///< S2 = 0 at the slice centre.
   kInterference,       ///< Two listed shapes interfere (touching counts).
   kJointLimit,         ///< A revolute joint leaves its URDF range or a ball joint its cone.
+  /// As a radius's limit only (never a pose's): the cover's proofs stopped more than the tolerance below
+  /// the witness (cells left unproven: the rate bounds are unbounded where their disk reaches the branch
+  /// cut of the parasitic yaw, cos(alpha) + cos(beta) = 0, or cells at the floor size); the witness is
+  /// the nearest failing pose found (slice_search.h, MarkProofCaps).
+  kProofCap,
 };
-/// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap").
+/// Every LimitKind, for the readers of saved state (CSV, resume state, sweep journal).
+inline constexpr LimitKind kAllLimitKinds[] = {LimitKind::kNone,           LimitKind::kCentreUnreachable,
+                                               LimitKind::kLegStretched,   LimitKind::kLegFolded,
+                                               LimitKind::kParasitic,      LimitKind::kGainSign,
+                                               LimitKind::kCentreSingular, LimitKind::kInterference,
+                                               LimitKind::kJointLimit,     LimitKind::kProofCap};
+/// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap", kProofCap
+/// "proof_cap").
 const char* LimitKindName(LimitKind kind);
+/// Whether a radius with this limit is capped: its bracket [radius, upper] is not bound by the tolerance
+/// contract (search_cap: the search's --max-radius; centre_unreachable; proof_cap). The one predicate of
+/// the writers and of every reader of saved state (the resume check, the sweeps).
+bool IsCappedLimit(LimitKind kind);
 
 /// A bound on how fast a joint's limit margin (rad) changes per rad of platform travel in
 /// (alpha, beta), from motion rates proven on the disk travelled: an active joint moves at theta's rate,

@@ -66,7 +66,10 @@ struct SliceRadius {
   /// radius verified on their rays or rings.
   double radius_rad = 0;
   /// The tilt of the witness `limiting_pose` (a pose that fails the level), >= radius_rad; with kCover
-  /// at most radius_rad + tolerance. When nothing failed (limit kNone, the search cap): the cap.
+  /// at most radius_rad + tolerance unless capped (IsCappedLimit: then `limit` says which cap). When
+  /// nothing failed (limit kNone, the search cap): the cap. With a cap above the parametrisation
+  /// boundary's nearest point (tilt pi / sqrt(2) at alpha = beta = 90 deg), S1 starts from the failing
+  /// pose just beyond that point, so no bracket ends above it.
   double upper_rad = 0;
   double direction_rad = 0;    ///< Direction w of the limiting ray.
   PlatformPose limiting_pose;  ///< The witness: a failing pose just beyond radius_rad.
@@ -109,5 +112,10 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
 /// and CollisionBackend::kBoth (whose cross-check is counted per slice) search slice by slice.
 std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector<double>& z_m,
                                      const SliceSearchOptions& options);
+
+/// kCover: names the cap of every radius whose bracket exceeds the tolerance and is not capped already
+/// (the cover's proofs stopped below the witness): limit kProofCap, the witness kept. SearchSlice and
+/// SearchBlock apply it to every result, so a row either meets the tolerance or IsCappedLimit says so.
+void MarkProofCaps(const SliceSearchOptions& options, SliceResult* result);
 
 }  // namespace swz

@@ -109,8 +109,13 @@ const char* LimitKindName(LimitKind kind) {
     case LimitKind::kCentreSingular: return "centre_singular";
     case LimitKind::kInterference: return "interference";
     case LimitKind::kJointLimit: return "joint_limit";
+    case LimitKind::kProofCap: return "proof_cap";
   }
   return "unknown";
+}
+
+bool IsCappedLimit(LimitKind kind) {
+  return kind == LimitKind::kNone || kind == LimitKind::kCentreUnreachable || kind == LimitKind::kProofCap;
 }
 
 PoseEvaluator::PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,

@@ -346,8 +346,10 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     }
     const double size = std::max(g.radial, g.arc);
     // A safe radius of 0 at a valid pose means a rate bound is infinite there (the disk of the rates
-    // reaches gamma's branch cut) or the heave alone uses the margin up: smaller cells cannot help.
-    if (size <= floor_size || centre.safe_radius_rad <= 0) {
+    // reaches gamma's branch cut) or the heave alone uses the margin up. The rates are bounded over the
+    // tilts a step from the pose reaches and the cell's enclosures need no rates, so smaller cells may
+    // still be proven: such a cell is split as any other, down to the floor.
+    if (size <= floor_size) {
       s.unproven_from = std::min(s.unproven_from, cell.t0);
       refresh(bc.a);
       settle(CoverVerdict::kUnproven);

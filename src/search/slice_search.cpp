@@ -43,6 +43,27 @@ int SearchRadius(search::RayMarcher& marcher, PoseEvaluator& evaluator, Constrai
   return rays;
 }
 
+/// The start of the S1 search at a slice (the evaluator's): the cap, or, when the cap lies beyond the
+/// parametrisation boundary cos(alpha) + cos(beta) = 0, the failing pose just beyond its nearest point
+/// alpha = beta = 90 deg (tilt pi / sqrt(2); every pose of smaller tilt has |alpha| + |beta| < pi, so
+/// cos(alpha) + cos(beta) > 0). Every slice whose region reaches the boundary then has the same witness,
+/// whatever the rays and the other slices of its block find.
+void StartS1(PoseEvaluator& evaluator, const SliceSearchOptions& options, double z_m, SliceRadius* r) {
+  r->radius_rad = r->upper_rad = options.max_radius_rad;
+  const double a = std::nextafter(0.5 * kPi, 2.0);
+  const double t = std::hypot(a, a);
+  if (!(t < options.max_radius_rad)) return;
+  evaluator.SetRadiusBound(t);
+  const PoseVerdict v = evaluator.Evaluate(a, a, ConstraintLevel::kS1);
+  if (v.ok) return;  // never expected: the pose is beyond the boundary
+  r->upper_rad = t;
+  r->direction_rad = 0.25 * kPi;
+  r->limiting_pose = PlatformPose{a, a, z_m};
+  r->limit = v.limit;
+  r->limiting_leg = v.leg;
+  r->limiting_element = v.element;
+}
+
 /// A radius of 0 because the centre itself fails.
 SliceRadius CentreFailure(const PoseVerdict& centre, const PlatformPose& pose) {
   SliceRadius r;
@@ -74,6 +95,15 @@ void CentreSingular(const PlatformPose& centre_pose, SliceResult* result) {
 }
 
 }  // namespace
+
+void MarkProofCaps(const SliceSearchOptions& options, SliceResult* result) {
+  if (options.method != SearchMethod::kCover) return;
+  for (SliceRadius* r : {&result->s1, &result->s2, &result->s3}) {
+    if (!IsCappedLimit(r->limit) && r->upper_rad - r->radius_rad > options.tolerance_rad) {
+      r->limit = LimitKind::kProofCap;
+    }
+  }
+}
 
 const char* SearchMethodName(SearchMethod method) {
   switch (method) {
@@ -126,7 +156,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   evaluator.SetCrossCheck(cross_check ? &result.cross_check : nullptr);
   search::RayMarcher marcher(options, &evaluator);
 
-  result.s1.radius_rad = result.s1.upper_rad = options.max_radius_rad;
+  StartS1(evaluator, options, z_m, &result.s1);
   result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
   if (result.s2_at_centre == 0) {
     CentreSingular(centre_pose, &result);
@@ -152,6 +182,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   }
   evaluator.SetCrossCheck(nullptr);
   result.pose_evaluations += evaluator.evaluations() - evaluations_before;
+  MarkProofCaps(options, &result);
   CheckFinite(result.s1, "r_s1", z_m);
   CheckFinite(result.s2, "r_s2", z_m);
   CheckFinite(result.s3, "r_s3", z_m);
@@ -178,7 +209,7 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
       continue;
     }
     r.s2_at_centre = evaluator.s2_at_centre_m6();
-    r.s1.radius_rad = r.s1.upper_rad = options.max_radius_rad;
+    StartS1(evaluator, options, z_m[k], &r.s1);
   }
   search::RayMarcher marcher(options, &evaluator);
   // Calls run(k0, k1) for each run [k0, k1) of neighbouring slices that take part (`in[k]`) and, unless
@@ -269,6 +300,7 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
     SliceResult& r = results[k];
     r.pose_evaluations = total / static_cast<long long>(n) +
                          (static_cast<long long>(k) < total % static_cast<long long>(n) ? 1 : 0);
+    MarkProofCaps(options, &r);
     CheckFinite(r.s1, "r_s1", r.z_m);
     CheckFinite(r.s2, "r_s2", r.z_m);
     CheckFinite(r.s3, "r_s3", r.z_m);

@@ -146,6 +146,19 @@ TEST(RunState, RefusesASliceThatBreaksTheInvariants) {
   EXPECT_THROW(Parse(SliceStateLine(7, s, kRunId) + "\n"), InputError);
   s.s1.limit = LimitKind::kNone;  // a capped radius has no bracket to keep
   EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u);
+  // Every cap the search writes (IsCappedLimit), as the writer marks it (issue 38: a wide proof_cap
+  // bracket was refused by resume); a wide bracket under any other limit is refused.
+  for (const LimitKind kind : kAllLimitKinds) {
+    s.s1.limit = kind;
+    s.s1.upper_rad = s.s1.radius_rad + 0.6;
+    if (IsCappedLimit(kind)) {
+      EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u) << LimitKindName(kind);
+    } else {
+      EXPECT_THROW(Parse(SliceStateLine(7, s, kRunId) + "\n"), InputError) << LimitKindName(kind);
+    }
+  }
+  s.s1.limit = LimitKind::kProofCap;
+  EXPECT_EQ(Parse(SliceStateLine(7, s, kRunId) + "\n").size(), 1u);
 }
 
 TEST(RunState, RefusesWhatIsNotASliceOfTheGrid) {

@@ -18,11 +18,6 @@ struct BadRecord : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr LimitKind kAllLimitKinds[] = {
-    LimitKind::kNone,           LimitKind::kCentreUnreachable, LimitKind::kLegStretched,
-    LimitKind::kLegFolded,      LimitKind::kParasitic,         LimitKind::kGainSign,
-    LimitKind::kCentreSingular, LimitKind::kInterference,      LimitKind::kJointLimit};
-
 /// x as [alpha, beta, z] (rad, rad, m).
 void PoseText(const PlatformPose& x, JsonText* t) {
   t->BeginArray().Number(x.alpha_rad).Number(x.beta_rad).Number(x.z_m).EndArray();
@@ -145,8 +140,7 @@ void CheckInvariants(const SliceResult& s, double max_bracket_rad) {
   const SliceRadius* radii[] = {&s.s1, &s.s2, &s.s3};
   for (int k = 0; k < 3; ++k) {
     const SliceRadius& r = *radii[k];
-    const bool capped = r.limit == LimitKind::kNone || r.limit == LimitKind::kCentreUnreachable;
-    if (!capped && r.upper_rad - r.radius_rad > max_bracket_rad + 1e-12) {
+    if (!IsCappedLimit(r.limit) && r.upper_rad - r.radius_rad > max_bracket_rad + 1e-12) {
       throw BadRecord(std::string(names[k]) + " bracket upper_rad - radius_rad exceeds the run's");
     }
   }

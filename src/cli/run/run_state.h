@@ -34,8 +34,8 @@ std::string SliceStateLine(size_t index, const SliceResult& slice, const std::st
 struct SliceStateRules {
   std::vector<double> grid;  ///< The run's heave grid (m): an index is on it, its z_m equals grid[index].
   std::string run_id;        ///< RunIdentity of the run: the checksum must match with it.
-  /// The largest bracket upper_rad - radius_rad of a radius that is not capped (limit search_cap or
-  /// centre_unreachable): the run's tolerance (cover) or angle step (scan, rays); rad.
+  /// The largest bracket upper_rad - radius_rad of a radius that is not capped (IsCappedLimit: search_cap,
+  /// centre_unreachable, proof_cap): the run's tolerance (cover) or angle step (scan, rays); rad.
   double max_bracket_rad = 0;
 };
 

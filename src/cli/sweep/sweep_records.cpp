@@ -35,8 +35,8 @@ std::optional<SwzCylinder> ParseCylinder(const json& j) {
 }
 
 LimitKind ParseLimit(const std::string& name) {
-  for (int k = 0; k <= static_cast<int>(LimitKind::kJointLimit); ++k) {
-    if (name == LimitKindName(static_cast<LimitKind>(k))) return static_cast<LimitKind>(k);
+  for (const LimitKind kind : kAllLimitKinds) {
+    if (name == LimitKindName(kind)) return kind;
   }
   throw std::runtime_error("unknown limit '" + name + "'");
 }
