@@ -192,5 +192,17 @@ check "estimate refusal writes nothing" '[ ! -e "$tmp/guard" ]'
 "$swz" run "$robot" --z-min 0.3 --z-max 1.2 --z-step 0.1 --angle-step 0.5 --max-estimate 1e-9 --yes --out "$tmp/guard" > /dev/null 2>&1
 check "--yes runs it" '[ $? -eq 0 ] && [ -s "$tmp/guard/slices.csv" ]'
 
+# --- another design (issue 38): rows at the parametrisation boundary, once refused by their own resume -
+"$swz" design --a 0.25 --out "$tmp/design/d.urdf" > /dev/null 2>&1 || fail "swz design --a 0.25"
+dgrid=(--z-min 0 --z-max 0.3 --z-step 3mm --no-cylinders --threads 1)   # 101 slices, blocks of 3
+"$swz" run "$tmp/design/d.urdf" "${dgrid[@]}" --out "$tmp/design_ref" > /dev/null 2>&1 || fail "design reference run"
+"$swz" run "$tmp/design/d.urdf" "${dgrid[@]}" --stop-after-slices 7 --out "$tmp/design_stop" > /dev/null 2>&1
+check "design: stopped with exit 130" '[ $? -eq 130 ]'
+"$swz" run --resume "$tmp/design_stop" > "$tmp/design_resume.out" 2>&1
+rc=$?
+check "design: resume finishes ($(tail -c 300 "$tmp/design_resume.out"))" '[ $rc -eq 0 ]'
+check "design: resumed table identical to the uninterrupted one" \
+  'cmp -s "$tmp/design_stop/slices.csv" "$tmp/design_ref/slices.csv"'
+
 echo "resume_test: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
