@@ -32,8 +32,10 @@ namespace {
 
 using test::RadiusAt;
 
+/// A radius without a bracket to check: a cap (IsCappedLimit, the writers' and readers' predicate) or a
+/// singular centre (r = r_upper = 0).
 bool IsCapOrCentre(LimitKind k) {
-  return k == LimitKind::kNone || k == LimitKind::kCentreUnreachable || k == LimitKind::kCentreSingular;
+  return IsCappedLimit(k) || k == LimitKind::kCentreSingular;
 }
 
 /// Audits one slice's result at every level: `poses` poses per level, half uniform over the disk, half
