@@ -66,9 +66,7 @@ std::vector<Design> Designs(int random, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<size_t> pick(0, modes.size() - 1);
   std::vector<Design> designs = {{0.25, 0.55, 0.70, 0.775, modes[0]}};
-  auto at = [&](const std::vector<double>& v) {
-    return Design{v[0], v[1], v[2], v[3], modes[pick(rng)]};
-  };
+  auto at = [&](const std::vector<double>& v) { return Design{v[0], v[1], v[2], v[3], modes[pick(rng)]}; };
   std::vector<double> mid;
   for (const Range& r : ranges) mid.push_back(0.5 * (r.lo + r.hi));
   for (size_t p = 0; p < ranges.size(); ++p) {
@@ -127,9 +125,8 @@ void AuditSlice(const SliceSearchOptions& options, const SliceResult& s, Pointwi
       const double t = k % 2 == 0 ? r.radius_rad * std::sqrt(unit(*rng))
                                   : std::max(0.0, r.radius_rad - options.tolerance_rad * unit(*rng));
       const PlatformPose x{t * std::cos(w), t * std::sin(w), s.z_m};
-      EXPECT_TRUE(oracle->Holds(level, x, sign))
-          << "inside the disk and failing: " << at << " alpha " << RadToDeg(x.alpha_rad) << " beta "
-          << RadToDeg(x.beta_rad);
+      EXPECT_TRUE(oracle->Holds(level, x, sign)) << "inside the disk and failing: " << at << " alpha "
+                                                 << RadToDeg(x.alpha_rad) << " beta " << RadToDeg(x.beta_rad);
       if (::testing::Test::HasFailure()) return;
     }
   }
@@ -173,7 +170,8 @@ Tally AuditDesigns(const std::vector<Design>& designs, int slices, int poses, bo
     options.include_s3 = with_s3;
     const double step_m = 5e-4;
     const double span_m = step_m * (slices - 1);
-    const double z0 = interval->first + unit(rng) * std::max(0.0, interval->second - interval->first - span_m);
+    const double z0 =
+        interval->first + unit(rng) * std::max(0.0, interval->second - interval->first - span_m);
     // The heave grid of a run from z0 (so the state reader checks the slices against it).
     const std::vector<double> grid = HeaveGrid(z0, z0 + span_m, step_m);
     const PlatformSpeedTable speeds(model);
@@ -197,8 +195,8 @@ Tally AuditDesigns(const std::vector<Design>& designs, int slices, int poses, bo
     for (int n = 0; std::getline(lines, line); ++n) (n % 2 == 0 ? first : second) += line + "\n";
     for (const std::string* text : {&first, &second}) {
       std::istringstream in(*text);
-      EXPECT_NO_THROW(cli::ParseSliceStates(in, "state.jsonl",
-                                            cli::SliceStateRules{grid, run_id, options.tolerance_rad}))
+      EXPECT_NO_THROW(
+          cli::ParseSliceStates(in, "state.jsonl", cli::SliceStateRules{grid, run_id, options.tolerance_rad}))
           << d.Name();
     }
   }
