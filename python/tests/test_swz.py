@@ -290,9 +290,22 @@ def test_slice_boundary_is_swz_boundarys_rows(robot, tmp_path):
     for k, row in enumerate(rows):
         for level in ("s1", "s2", "s3"):
             assert deg(got[f"r_{level}_rad"][k]) == row[f"r_{level}_deg"]
-            assert deg(got[f"r_{level}_upper_rad"][k]) == row[f"r_{level}_upper_deg"]
+            # The witness in full (%.17g), so that the printed pose is the failing one.
+            assert math.degrees(got[f"r_{level}_upper_rad"][k]) == float(row[f"r_{level}_upper_deg"])
             assert got[f"{level}_limit"][k] == row[f"{level}_limit"]
         assert deg(got["s3_convex_rad"][k]) == row["r_s3_convex_deg"]
+    # Each printed witness (r_upper along the direction) fails at its level as printed: rounded to 6
+    # decimals, the S2 witnesses at 175 and 185 deg held (S2 -1.3e-8 m^6, of the centre's sign; issue 38).
+    for row in rows:
+        w = math.radians(float(row["direction_deg"]))
+        for level in ("s1", "s2", "s3"):
+            t = math.radians(float(row[f"r_{level}_upper_deg"]))
+            report = swz.pose_report(robot, t * math.cos(w), t * math.sin(w), 0.9)
+            verdict = report["verdict"]
+            holds = report["reachable"] and (
+                level == "s1" or (report["S2_m6"] * verdict["s2_centre_m6"] > 0 and
+                                  (level == "s2" or verdict["safe"])))
+            assert not holds, (level, row["direction_deg"], row[f"r_{level}_upper_deg"])
     assert deg(got["s3_disk_rad"]) == per_slice["s3_disk_deg"]
     assert deg(got["s3_ellipse"]["a_rad"]) == per_slice["s3_ellipse_a_deg"]
     assert deg(got["s3_disk_anywhere"][2]) == per_slice["s3_offcentre_radius_deg"]

@@ -109,11 +109,14 @@ std::string BoundaryCsv(const std::vector<SliceReport>& reports) {
     const SliceBoundary& b = *report.boundary;
     const std::vector<SliceRadius>& hull = report.shapes.hull;
     for (size_t k = 0; k < b.direction_rad.size(); ++k) {
-      std::snprintf(cell, sizeof cell, "%.6f,%.4f", b.z_m, RadToDeg(b.direction_rad[k]));
+      // The witness (r_upper along the direction) in full (%.17g: it reads back as the same doubles), so
+      // that the printed pose is the one that fails: rounded to 6 decimals, an S2 witness next to a
+      // tangency held (S2 -1.3e-8 m^6 of the centre's sign at z = 0.9 m, issue 38).
+      std::snprintf(cell, sizeof cell, "%.6f,%.17g", b.z_m, RadToDeg(b.direction_rad[k]));
       out << cell;
       for (const auto& [name, level] : Levels(b)) {
         const SliceRadius& r = (*level)[k];
-        std::snprintf(cell, sizeof cell, ",%.6f,%.6f,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
+        std::snprintf(cell, sizeof cell, ",%.6f,%.17g,", RadToDeg(r.radius_rad), RadToDeg(r.upper_rad));
         out << cell << LimitKindName(r.limit) << "," << LegLabel(r.limiting_leg) << ","
             << CsvField(r.limiting_element);
       }
