@@ -45,6 +45,7 @@ add_executable(swz_tests
   search/slice_boundary_test.cpp
   search/ray_march_test.cpp
   search/search_stop_test.cpp
+  search/design_space_test.cpp
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp

@@ -385,7 +385,10 @@ TEST(ConvexHullTest, DISABLED_SpeedAgainstCgal) {
       "| input | points | hull vertices | ours (ms) | CGAL (ms) | CGAL / ours |\n| --- | ---: | ---: | ---: "
       "| ---: | ---: |\n");
   double total_ours = 0, total_cgal = 0;
-  for (const auto& [name, points] : inputs) {
+  for (const auto& input_named : inputs) {
+    // (Not a structured binding: C++17 lambdas cannot capture those; clang refuses it.)
+    const std::string& name = input_named.first;
+    const std::vector<Vector3d>& points = input_named.second;
     size_t vertices = 0;
     const double ours = BestSeconds(3, [&] { vertices = ComputeConvexHull3(points).vertices.size(); });
     const double cgal = BestSeconds(3, [&] {
