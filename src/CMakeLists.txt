@@ -62,6 +62,8 @@ add_library(swz
   design/design_evaluation.cpp
 )
 add_library(swz::swz ALIAS swz)
+# Consumers of the installed package compile its headers as C++17 too.
+target_compile_features(swz PUBLIC cxx_std_17)
 target_include_directories(swz
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -20,6 +20,13 @@
 // linearly, with much smaller constants. The rate tables use them for every cell; Interval for ranges.
 #pragma once
 
+// The outward rounding above, the sigma_min bound (margins/sigma_min_bound.h) and the exact predicates'
+// filters assume IEEE 754 round-to-nearest arithmetic that the compiler does not reassociate: a
+// -ffast-math build would void every "proven" result (issue 31).
+#ifdef __FAST_MATH__
+#error "swz's proofs need IEEE 754 arithmetic: build without -ffast-math (and -Ofast)"
+#endif
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>

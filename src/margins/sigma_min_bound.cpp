@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "margins/sigma_min_bound.h"
 
+#ifdef __FAST_MATH__
+#error "swz's proofs need IEEE 754 arithmetic: build without -ffast-math (and -Ofast)"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
