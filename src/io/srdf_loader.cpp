@@ -26,6 +26,7 @@
 #include <tinyxml2.h>
 
 #include "io/input_limits.h"
+#include "io/one_line.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/urdf_loader.h"
@@ -41,13 +42,6 @@ constexpr double kTiltAgreementRad = 1e-12;
 
 std::string Q(const std::string& name) {
   return "'" + name + "'";
-}
-
-std::string OneLine(std::string s) {
-  for (char& c : s) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
 }
 
 std::string Lower(std::string s) {

@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include "io/input_limits.h"
+#include "io/one_line.h"
 #include "swz/error.h"
 
 namespace swz {
@@ -163,12 +164,8 @@ UrdfShapeCounts CheckUrdfSchema(std::string_view xml, const std::string& source)
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     // urdfdom's TinyXML reads some text that is not XML (an end tag that closes another element).
     const int line = doc.ErrorLineNum();
-    std::string reason = doc.ErrorStr();
-    for (char& c : reason) {
-      if (c == '\n' || c == '\r') c = ' ';
-    }
     throw InputError(source + (line > 0 ? ":" + std::to_string(line) : std::string()) +
-                     ": not well-formed XML: " + reason);
+                     ": not well-formed XML: " + OneLine(doc.ErrorStr()));
   }
   const tinyxml2::XMLElement* robot = doc.RootElement();
   if (!robot || std::string_view(robot->Name()) != "robot") return {};
