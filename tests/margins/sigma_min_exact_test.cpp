@@ -10,8 +10,8 @@
 #include <vector>
 
 #include <CGAL/Gmpq.h>
-#include <Eigen/Core>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 #include "margins/sigma_min_bound.h"
 #include "swz/kinematics.h"
