@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "collision/exact_predicates.h"
 #include "collision/tri_tri_intersect.h"
+#include "geometry/exact_predicates.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/interference.h"
@@ -136,7 +136,7 @@ void RunCollisionList(benchmark::State& state, CollisionBackend backend, const c
   const int num_pairs = static_cast<int>(checker.pairs().size());
   size_t i = 0;
   long long interfering = 0;
-  const std::uint64_t exact_before = collision::detail::PredicateCountsOfThisThread().exact;
+  const std::uint64_t exact_before = geometry::detail::PredicateCountsOfThisThread().exact;
   for (auto _ : state) {
     checker.SetBodyPoses(c.body_poses[i]);
     for (int k = 0; k < num_pairs; ++k) interfering += query(checker, k);
@@ -151,7 +151,7 @@ void RunCollisionList(benchmark::State& state, CollisionBackend backend, const c
       benchmark::Counter(static_cast<double>(interfering), benchmark::Counter::kAvgIterations);
   // How often the triangle test's orientation predicates needed the exact computation (per pose).
   state.counters["exact_predicates_per_pose"] = benchmark::Counter(
-      static_cast<double>(collision::detail::PredicateCountsOfThisThread().exact - exact_before),
+      static_cast<double>(geometry::detail::PredicateCountsOfThisThread().exact - exact_before),
       benchmark::Counter::kAvgIterations);
 }
 

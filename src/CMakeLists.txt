@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h @ONLY)
 
-# The library, one folder per stage of the pipeline (docs/architecture.md):
-# io -> model -> kinematics -> collision -> margins (the pose verdict) -> search -> results; design on top.
+# The library, one folder per stage of the pipeline (docs/architecture.md; tools/check_stages.py):
+# common -> geometry -> model -> io -> kinematics -> collision -> margins (the pose verdict) -> search ->
+# results -> design.
 add_library(swz
+  geometry/convex_hull.cpp
+  geometry/triangle_mesh.cpp
   io/units.cpp
   io/input_limits.cpp
   io/urdf_schema.cpp
@@ -12,7 +15,7 @@ add_library(swz
   io/urdf_loader.cpp
   io/srdf_loader.cpp
   io/robot_loader.cpp
-  io/triangle_mesh.cpp
+  io/mesh_reader.cpp
   io/isolated_read.cpp
   io/urdf_writer.cpp
   model/robot_model.cpp
@@ -28,7 +31,6 @@ add_library(swz
   kinematics/heave_bounds.cpp
   kinematics/pose_sampling.cpp
   collision/collision_pairs.cpp
-  collision/convex_hull.cpp
   collision/convex_separation.cpp
   collision/cell_separation.cpp
   collision/gjk_direction.cpp
@@ -74,7 +76,7 @@ target_link_libraries(swz PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom:
 # The exact predicates (CGAL's kernel, LGPL-3.0+: docs/licences.md) in an object library of their own: CGAL's
 # compile flags (-frounding-math) reach only that file, its libraries (GMP, MPFR) the link. Nothing else of CGAL
 # is in the library (its GPL packages, convex_hull_3 among them, are test oracles only).
-add_library(swz_exact_predicates OBJECT collision/exact_predicates.cpp)
+add_library(swz_exact_predicates OBJECT geometry/exact_predicates.cpp)
 target_include_directories(swz_exact_predicates PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_exact_predicates PRIVATE Eigen3::Eigen CGAL::CGAL)
 target_compile_options(swz_exact_predicates PRIVATE ${SWZ_WARNINGS})

@@ -12,6 +12,7 @@ include(GoogleTest)
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
   common/parallel_for_test.cpp
+  common/proof_arithmetic_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp
   io/utf8_text_test.cpp
@@ -107,7 +108,7 @@ target_compile_options(swz_triangle_tests PRIVATE ${SWZ_WARNINGS})
 gtest_discover_tests(swz_triangle_tests DISCOVERY_TIMEOUT 60)
 
 # Our convex hull against CGAL's convex_hull_3: a test-only oracle (GPL-3.0+; docs/licences.md).
-add_executable(swz_convex_hull_tests collision/convex_hull_test.cpp)
+add_executable(swz_convex_hull_tests geometry/convex_hull_test.cpp)
 target_include_directories(swz_convex_hull_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(swz_convex_hull_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(swz_convex_hull_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -137,7 +138,7 @@ check_cxx_compiler_flag("-march=native -ffp-contract=fast" SWZ_HAS_MARCH_NATIVE)
 if(SWZ_HAS_MARCH_NATIVE AND NOT SWZ_SANITIZE)
   add_executable(swz_triangle_tests_fma collision/tri_tri_intersect_test.cpp
                  ${PROJECT_SOURCE_DIR}/src/collision/tri_tri_intersect.cpp
-                 ${PROJECT_SOURCE_DIR}/src/collision/exact_predicates.cpp)
+                 ${PROJECT_SOURCE_DIR}/src/geometry/exact_predicates.cpp)
   target_include_directories(swz_triangle_tests_fma PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
   target_compile_options(swz_triangle_tests_fma PRIVATE ${SWZ_WARNINGS} -march=native -ffp-contract=fast)
   target_link_libraries(swz_triangle_tests_fma PRIVATE Eigen3::Eigen CGAL::CGAL GTest::gtest GTest::gtest_main)

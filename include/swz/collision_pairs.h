@@ -9,9 +9,6 @@
 
 namespace swz {
 
-/// The most collision elements a robot may have (all links together): 1000 (the shipped robots have 32).
-/// Refused by the URDF loader, before any mesh is read.
-inline constexpr int kMaxCollisionShapes = 1000;
 /// The most checked pairs of collision shapes: 100,000 (the shipped robots have about 350). Each costs a
 /// few hundred bytes and a distance query at every pose.
 inline constexpr long long kMaxShapePairs = 100000;

@@ -236,8 +236,8 @@ class PoseEvaluator {
   /// free.
   struct FreeDisk {
     double alpha_rad = 0, beta_rad = 0, radius_rad = -1, z_m = 0, heave_half_m = 0;
-    /// [z - h, z + h] lies in the disk's heave range.
-    bool CoversHeave(double z, double h) const { return std::abs(z - z_m) + h <= heave_half_m; }
+    /// [z - h, z + h] surely lies in the disk's heave range (proof_arithmetic.h's allowance).
+    bool CoversHeave(double z, double h) const;
   };
 
   const RobotModel& model_;

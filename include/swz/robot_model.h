@@ -20,6 +20,10 @@
 
 namespace swz {
 
+/// The most collision elements a robot may have (all links together): 1000 (the shipped robots have 32).
+/// Refused by the URDF loader, before any mesh is read.
+inline constexpr int kMaxCollisionShapes = 1000;
+
 /// One collision element, posed in the frame of the body it is attached to.
 struct CollisionShape {
   enum class Type { kBox, kCylinder, kSphere, kMesh };

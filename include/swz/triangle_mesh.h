@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Triangle meshes for collision geometry: loading (assimp: STL, OBJ, DAE, PLY, ...), the closed-solid
-// check, enclosed volume and point containment. A mesh is read once, when the URDF is loaded, and then
-// shared read-only by every checker (see CollisionShape::mesh).
+// Triangle meshes for collision geometry: the closed-solid check, the hull, enclosed volume and point
+// containment. A mesh is read once (swz/mesh_reader.h), when the URDF is loaded, and then shared
+// read-only by every checker (see CollisionShape::mesh).
 #pragma once
 
 #include <array>
-#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,30 +45,6 @@ struct TriangleMesh {
     return {vertices_S[f[0]], vertices_S[f[1]], vertices_S[f[2]]};
   }
 };
-
-/// Reads `path` with assimp (every format it imports; triangulated, identical vertices joined, all
-/// meshes of the file's node tree placed by their node transforms), then scales each coordinate by
-/// `scale` (a negative factor mirrors; the triangle order is then flipped so orientation is kept).
-/// @throws InputError "PATH: ..." when the file cannot be read, holds no triangles, or has a
-///         non-finite coordinate. A mesh that is not closed is returned with closed_defect set.
-std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path,
-                                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
-
-/// Meshes above this many triangles (estimated before reading) are loaded only when asked (--yes): about
-/// 1 kB of memory and 10 us per triangle (docs/meshes.md, "Large meshes").
-inline constexpr std::size_t kMaxMeshTrianglesUnasked = 2000000;
-/// Bytes of memory a loaded triangle costs, about (measured: 0.7 kB convex, more through FCL's BVH).
-inline constexpr double kMeshBytesPerTriangle = 1000;
-
-/// The triangle count of a mesh file, from its header where the format has one (binary STL, PLY: exact),
-/// counted from its face lines for OBJ and ASCII STL (a scan in constant memory, io/mesh_face_count.h),
-/// and from its size otherwise (COLLADA and others: 40 bytes a triangle). 0 when the file cannot be read
-/// (the reader says why).
-std::size_t EstimateMeshTriangles(const std::string& path);
-
-/// Refuses (InputError "PATH: about N triangles, about M GB to load ...; give --yes") a mesh estimated
-/// above kMaxMeshTrianglesUnasked triangles.
-void CheckMeshLoadEstimate(const std::string& path);
 
 /// Builds a mesh from vertices and triangles (computes closed_defect, shells, orientation).
 /// @throws InputError naming `source_name` on an index out of range or a non-finite vertex.

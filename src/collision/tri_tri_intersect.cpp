@@ -15,10 +15,14 @@
 #include <stdexcept>
 #include <utility>
 
-#include "collision/exact_predicates.h"
+#include "geometry/exact_predicates.h"
 
 namespace swz::collision {
 namespace {
+
+using geometry::Orient2DSign;
+using geometry::Orient3DPlane;
+using geometry::Orient3DSign;
 
 using detail::Leaf;
 using Eigen::Vector3d;

@@ -23,9 +23,8 @@
 #include "io/urdf_schema.h"
 #include "io/utf8_text.h"
 #include "swz/angles.h"
-#include "swz/collision_pairs.h"
 #include "swz/error.h"
-#include "swz/triangle_mesh.h"
+#include "swz/mesh_reader.h"
 
 namespace swz {
 namespace {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/proof_arithmetic.h"
 #include "kinematics/cell_enclosure.h"
 #include "kinematics/interval.h"
 #include "swz/angles.h"
@@ -227,10 +228,27 @@ double ParasiticYawRateBound(double radius_rad) {
 
 double KneeSine(const RobotModel& model, double d_m) {
   const double l = model.active_length_m, r = model.passive_length_m;
-  const double c = (l * l + r * r - d_m * d_m) / (2 * l * r);
-  // Rule: |c| >= 1 (a stretched or folded knee) and a NaN c (a non-finite d) give 0, the value that makes
-  // every rate bound built on it unbounded (conservative), never NaN.
-  return c > -1 && c < 1 ? std::sqrt(1 - c * c) : 0.0;
+  // sin of the knee angle of the triangle (l, r, d): 1 - cos^2 = (1 - c)(1 + c), each factor a product of
+  // differences of the sides (Heron's form), so no cancellation near a stretched or folded knee where
+  // sqrt(1 - c^2) loses every digit; each factor is within a few DBL_EPSILON of its exact value and the
+  // result is lowered by the proof's allowance (proof_arithmetic.h): a lower bound at this d.
+  // Rule: d at or beyond |l - r| or l + r (a folded or stretched knee) and a NaN d give 0, the value that
+  // makes every rate bound built on it unbounded (conservative), never NaN.
+  // l + r and l - r rounded lose the digits that d's distance to them keeps: each is carried as a rounded
+  // value plus its exact error (Knuth's TwoSum), and d minus the rounded value is exact (Sterbenz) where
+  // it matters, next to it.
+  auto two_sum = [](double a, double b, double* err) {
+    const double s = a + b, bb = s - a;
+    *err = (a - (s - bb)) + (b - bb);
+    return s;
+  };
+  double sum_err = 0, diff_err = 0;
+  const double sum = two_sum(l, r, &sum_err), diff = two_sum(l, -r, &diff_err);
+  const double stretched = (sum - d_m) + sum_err;
+  const double folded = diff >= 0 ? (d_m - diff) - diff_err : (d_m + diff) + diff_err;
+  if (!(folded > 0 && stretched > 0)) return 0.0;
+  const double product = folded * (d_m + std::abs(diff)) * stretched * (sum + d_m);
+  return std::sqrt(product) / (2 * l * r) * (1 - kProofAllowanceRel);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/proof_arithmetic.h"
 #include "margins/sigma_min_bound.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -20,21 +21,9 @@ namespace {
 constexpr double kMaxStepInAngleSteps = 64;
 constexpr double kMaxStepRad = DegToRad(8.0);
 
-/// The step (rad) that a margin m survives at a rate bound (margin units per rad). Rule: an unbounded
-/// margin (a joint without limits) allows any step, even at an unbounded rate (inf / inf would be NaN);
-/// an unbounded rate with a finite margin allows none.
-double StepWithin(double margin, double rate) {
-  if (margin == HUGE_VAL) return HUGE_VAL;
-  return rate < HUGE_VAL ? margin / rate : 0.0;
-}
-
-/// The step (rad) that a margin m survives at tilt rate v when the heave also moves by up to h at heave
-/// rate w: (m - w h) / v, 0 when nothing is left (StepWithin's rules; h = 0 ignores w, even unbounded).
-double StepWithin(double margin, double rate, double heave_rate, double heave_half_m) {
-  if (margin == HUGE_VAL) return HUGE_VAL;
-  const double left = heave_half_m > 0 ? margin - heave_rate * heave_half_m : margin;
-  return left > 0 ? StepWithin(left, rate) : 0.0;
-}
+/// Tilt coordinates (rad) are at most pi in magnitude, the scale of the rounding of a test of a pose
+/// against a disk of pairs proven free (DiskLeftRad): one constant, no per-pair arithmetic.
+constexpr double kTiltScaleRad = kPi;
 
 /// How fast a pair's shapes can close in on each other about a pose: their tilt speed bound (m/rad) and
 /// how far they travel over the heave half-extent (m; 0 for a single slice, whatever the heave rate).
@@ -48,13 +37,17 @@ struct PairMotion {
                            ? (heave_rates.body_speed_m[pair.body_a] + heave_rates.body_speed_m[pair.body_b]) *
                                  heave_half_m
                            : 0.0) {}
-  /// The clearance (m) a tilt of radius_rad needs.
-  double NeededM(double radius_rad) const { return speed_m_per_rad * radius_rad + heave_travel_m; }
-  /// The tilt radius (rad) a pair with `clearance_m` (> heave_travel_m) stays free for, at most tau_rad
-  /// (the rates hold within tau of the pose): (clearance - heave travel) / speed.
+  /// The clearance (m) a tilt of radius_rad needs, raised by the proof's allowance (proof_arithmetic.h).
+  double NeededM(double radius_rad) const {
+    return (speed_m_per_rad * radius_rad + heave_travel_m) * (1 + kProofAllowanceRel);
+  }
+  /// The tilt radius (rad) a pair with the clearance lower bound `clearance_m` (> heave_travel_m; its
+  /// rounding already subtracted: ClearanceLowerBound) stays free for, at most tau_rad (the rates hold
+  /// within tau of the pose): (clearance - heave travel) / speed, by SafeStepRad's arithmetic.
   double FreeForRad(double clearance_m, double tau_rad) const {
-    const double left = clearance_m - heave_travel_m;
-    return speed_m_per_rad > 0 ? std::min(left / speed_m_per_rad, tau_rad) : tau_rad;
+    if (!(speed_m_per_rad > 0)) return tau_rad;
+    return std::min(SafeStepRad(clearance_m - heave_travel_m * (1 + kProofAllowanceRel), 0, speed_m_per_rad),
+                    tau_rad);
   }
 };
 
@@ -147,6 +140,10 @@ void PoseEvaluator::SetRadiusBound(double radius_rad) {
   ball_speed_m_ = BoundMotionRates(model_, radius_bound_rad_, 1.0, reach_m_, speeds_).ball_speed_m;
 }
 
+inline bool PoseEvaluator::FreeDisk::CoversHeave(double z, double h) const {
+  return CoversHeaveRange(z_m, heave_half_m, z, h);
+}
+
 PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level,
                                     double heave_half_m) {
   if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) throw SearchStopped();
@@ -174,6 +171,8 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   // S1: the legs' distance margins.
   const LegMargin legs = SmallestLegMargin(model_, scratch_);
   const double margin = legs.margin_m;
+  // The legs' distances are computed from coordinates of the robot's size: their margins' scale.
+  const double leg_scale_m = model_.active_length_m + model_.passive_length_m;
   point.limit = legs.limit;
   point.leg = legs.leg;
   point.reachable = scratch_.reachable;
@@ -189,7 +188,7 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
           ? ball_speed_m_
           : BoundMotionRates(model_, local_bound_rad, 1.0, reach_m_, speeds_).ball_speed_m;
   // A leg's distance moves at most V per rad of tilt and 1 per metre of heave.
-  const double s1_step = std::min(step_cap, StepWithin(margin, ball_speed_m, 1.0, h));
+  const double s1_step = std::min(step_cap, SafeStepRad(margin, leg_scale_m, ball_speed_m, 1.0, h));
   point.safe_radius_rad = s1_step;
   point.ok = true;
   if (level == ConstraintLevel::kS1) return point;
@@ -228,6 +227,9 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   }
   if (level == ConstraintLevel::kS2) {
     const double sigma_min = margins::SigmaMinLowerBound(J);
+    // A lower bound for the J computed; J's own rounding moves sigma_min by at most |dJ|_2 (Weyl), a
+    // rounding of J's scale.
+    const double jacobian_scale = J.norm();
     // |dJ/dt|_F: each of J's six non-zero entries is 2 d.w with d = p_j - p_i (rigid: |d| fixed, d' =
     // Omega x d) and w = the passive link vector turned in its leg plane (|w| = r, |w'| = r |phi'| <=
     // V / s_knee), so |d(2 d.w)/dt| <= 2 |d| (|Omega| r + V / s_knee).
@@ -247,8 +249,8 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
       const MotionRates& m =
           fraction == 0.5 ? rates : BoundMotionRates(model_, local_bound_rad, ks, reach_m_, speeds_);
       const MotionRates& w = fraction == 0.5 ? heave : HeaveMotionRates(model_, ks, reach_m_);
-      best = std::max(best,
-                      std::min(step, StepWithin(sigma_min, jacobian_rate(m, ks), jacobian_rate(w, ks), h)));
+      best = std::max(best, std::min(step, SafeStepRad(sigma_min, jacobian_scale, jacobian_rate(m, ks),
+                                                       jacobian_rate(w, ks), h)));
     }
     point.safe_radius_rad = std::min(s1_step, best);
     return point;
@@ -292,8 +294,8 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
         if (!detail) return;
       }
       point->safe_radius_rad =
-          std::min(point->safe_radius_rad, StepWithin(j.margin_rad, JointMarginRate(j.kind, rates),
-                                                      JointMarginRate(j.kind, heave), heave_half_m));
+          std::min(point->safe_radius_rad, SafeStepRad(j.margin_rad, kPi, JointMarginRate(j.kind, rates),
+                                                       JointMarginRate(j.kind, heave), heave_half_m));
     }
   }
   // Interference over the collision list.
@@ -307,12 +309,12 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
     // of that disk would shorten the safe radius: then a fresh query may give a longer one.
     FreeDisk& known = pair_free_[k];
     const double da = pose.alpha_rad - known.alpha_rad, db = pose.beta_rad - known.beta_rad;
-    const double d_sq = da * da + db * db;
     double known_left_rad = 0;
-    if (!detail && known.radius_rad > 0 && known.CoversHeave(pose.z_m, heave_half_m) &&
-        d_sq < known.radius_rad * known.radius_rad) {
-      known_left_rad = known.radius_rad - std::sqrt(d_sq);
-      if (known_left_rad >= point->safe_radius_rad) continue;
+    const double d_sq = da * da + db * db;
+    if (!detail && known.radius_rad > 0 && d_sq < known.radius_rad * known.radius_rad &&
+        known.CoversHeave(pose.z_m, heave_half_m)) {
+      known_left_rad = DiskLeftRad(known.radius_rad, da, db, kTiltScaleRad);
+      if (known_left_rad > 0 && known_left_rad >= point->safe_radius_rad) continue;
     }
     const PairMotion motion(pairs[k], rates, heave, heave_half_m);
     const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : motion.NeededM(tau));
@@ -387,10 +389,13 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallba
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
     if (pair_free_here_[k] >= 0) continue;
     FreeDisk& known = pair_free_[k];
-    const double d = std::hypot(last_pose_.alpha_rad - known.alpha_rad, last_pose_.beta_rad - known.beta_rad);
-    if (known.radius_rad > 0 && known.CoversHeave(last_pose_.z_m, h) && d + radius_rad <= known.radius_rad) {
-      continue;
-    }
+    const double da = last_pose_.alpha_rad - known.alpha_rad, db = last_pose_.beta_rad - known.beta_rad;
+    const double known_left_rad = known.radius_rad > 0 &&
+                                          da * da + db * db < known.radius_rad * known.radius_rad &&
+                                          known.CoversHeave(last_pose_.z_m, h)
+                                      ? DiskLeftRad(known.radius_rad, da, db, kTiltScaleRad)
+                                      : 0.0;
+    if (known_left_rad > 0 && known_left_rad >= radius_rad) continue;
     const PairMotion motion(pairs[k], last_rates_, last_heave_rates_, h);
     const double needed_m = motion.NeededM(radius_rad);
     // The body poses of the last verdict are still set (EvaluateS3).
@@ -404,7 +409,7 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallba
     // As in EvaluateS3: with the triangle test, pairs whose spheres overlap are checked at every pose.
     const bool spheres_overlap =
         options_.collision != CollisionBackend::kFcl && checker_->SphereClearance(k) <= 0;
-    if (!spheres_overlap && free_for > known.radius_rad - d) {
+    if (!spheres_overlap && free_for > known_left_rad) {
       known = FreeDisk{last_pose_.alpha_rad, last_pose_.beta_rad, free_for, last_pose_.z_m, h};
     }
   }

@@ -46,8 +46,10 @@ bool ProveCellWhole(const kinematics::CellProver& prover, PoseEvaluator& evaluat
   const double z = evaluator.z_m();
   const WholeCellOutcome outcome = ProveCellWhole(
       prover, evaluator, level,
-      {Interval(cell.t0, g.t1), Interval(cell.w0, cell.w1), Interval(z - heave_half_m, z + heave_half_m)},
-      std::sqrt(g.circumradius_sq), g.radial >= g.arc);
+      {Interval(cell.t0, g.t1), Interval(cell.w0, cell.w1),
+       heave_half_m > 0 ? Interval(kinematics::Down(z - heave_half_m), kinematics::Up(z + heave_half_m))
+                        : Interval(z, z)},
+      g.ReachUp(), g.radial >= g.arc);
   if (!outcome.enclosures_held) *radially = outcome.radially;
   return outcome.proven;
 }

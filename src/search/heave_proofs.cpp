@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cfloat>
 #include <cmath>
 #include <functional>
 #include <utility>
 #include <vector>
 
 #include "common/parallel_for.h"
+#include "common/proof_arithmetic.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
 
@@ -90,14 +92,14 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
     const double need = scale * shape.max_radius_rad(cell.w0, cell.w1);
     if (cell.t0 >= need) continue;
     const search::CellGeometry g = search::Geometry(cell, std::min(cell.t1, need));
-    const double z_mid = 0.5 * (hc.z_lo + hc.z_hi), h = 0.5 * (hc.z_hi - hc.z_lo);
+    const double z_mid = 0.5 * (hc.z_lo + hc.z_hi), h = CoveringHalfHeave(hc.z_lo, z_mid, hc.z_hi);
     // The cell's poses lie within its circumradius of the centre pose plus the centre's drift over h.
     const double shift = drift.norm() * h;
-    const double reach_sq = shift > 0 ? std::pow(std::sqrt(g.circumradius_sq) + shift, 2) : g.circumradius_sq;
-    const Eigen::Vector2d pose = centre_at(z_mid) + g.centre;
+    const Eigen::Vector2d offset = centre_at(z_mid), pose = offset + g.centre;
+    const double offset_rad = offset.cwiseAbs().maxCoeff();
     evaluator.SetHeave(z_mid);
     const PoseVerdict centre = evaluator.Evaluate(pose.x(), pose.y(), level, h);
-    if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= reach_sq) continue;
+    if (centre.ok && g.HeldBy(centre.safe_radius_rad, shift, offset_rad)) continue;
     bool radially = g.radial >= g.arc;
     if (centre.ok && about_axis && search::ProveCellWhole(prover, evaluator, level, cell, g, h, &radially)) {
       continue;
@@ -125,7 +127,7 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
         split_heave = true;
       } else {
         const PoseVerdict flat = evaluator.Evaluate(pose.x(), pose.y(), level);
-        split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+        split_heave = flat.ok && g.HeldBy(flat.safe_radius_rad, 0, offset_rad);
       }
     }
     if (split_heave) {
@@ -286,6 +288,8 @@ SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const
       std::max(std::hypot(from.alpha_rad, from.beta_rad), std::hypot(to.alpha_rad, to.beta_rad));
   const double angle = std::hypot(to.alpha_rad - from.alpha_rad, to.beta_rad - from.beta_rad);
   const double heave = std::abs(to.z_m - from.z_m);
+  // A piece's middle heave is interpolated: within a few DBL_EPSILON of the heaves' magnitude.
+  const double heave_rounding_m = 8 * DBL_EPSILON * std::max(std::abs(from.z_m), std::abs(to.z_m));
   SegmentProof proof;
   double slice_z = HUGE_VAL;
   std::vector<std::pair<double, double>> stack = {{0.0, 1.0}};  // pieces [s0, s1], nearest the start last
@@ -293,7 +297,11 @@ SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const
     const auto [s0, s1] = stack.back();
     stack.pop_back();
     const PlatformPose mid = Lerp(from, to, 0.5 * (s0 + s1));
-    const double half_angle = 0.5 * (s1 - s0) * angle, half_heave = 0.5 * (s1 - s0) * heave;
+    // The piece lies within half_angle of tilt and half_heave of heave from its computed middle pose
+    // (the heave's rounding raised: proof_arithmetic.h; a level segment keeps its exact heave).
+    const double half_angle = 0.5 * (s1 - s0) * angle;
+    const double half_heave =
+        heave > 0 ? 0.5 * (s1 - s0) * heave * (1 + kProofAllowanceRel) + heave_rounding_m : 0.0;
     if (mid.z_m != slice_z) {
       evaluator.SetSlice(mid.z_m);
       evaluator.SetRadiusBound(tilt_bound);
@@ -301,7 +309,7 @@ SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const
     }
     const PoseVerdict v = evaluator.Evaluate(mid.alpha_rad, mid.beta_rad, level, half_heave);
     ++proof.verdicts;
-    if (v.ok && v.safe_radius_rad >= half_angle) continue;
+    if (v.ok && DiskHolds(v.safe_radius_rad, half_angle, tilt_bound)) continue;
     if (!v.ok || (half_angle <= floor_rad && half_heave <= floor_m)) {
       proof.outcome = !v.ok && !IsCentreFailure(v.limit) ? SegmentProof::Outcome::kUnsafe
                                                          : SegmentProof::Outcome::kUnproven;

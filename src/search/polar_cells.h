@@ -10,13 +10,16 @@
 
 #include <Eigen/Core>
 
+#include "common/proof_arithmetic.h"
 #include "swz/angles.h"
 
 namespace swz::search {
 
 /// A polar cell [t0, t1] x [w0, w1] (radii and directions, rad), with the unit directions (cos w, sin w)
 /// of its two sides: no trigonometry in the loops, a side's bisector being the normalised sum of the
-/// sides' directions (sectors are under pi wide).
+/// sides' directions (sectors are under pi wide). The cell is its angles; the vectors are their directions
+/// rounded (each halving adds a few DBL_EPSILON, far inside the allowance CellGeometry::HeldBy gives), so
+/// a proof over either covers the cell. Neighbours share their side's angle and its vector exactly.
 struct PolarCell {
   double t0, t1, w0, w1;
   Eigen::Vector2d u0, u1;
@@ -28,7 +31,8 @@ inline std::vector<PolarCell> FirstSectors(int sectors, double t1) {
   std::vector<PolarCell> cells;
   for (int j = sectors - 1; j >= 0; --j) {
     const double w0 = 2 * kPi * j / sectors, w1 = 2 * kPi * (j + 1) / sectors;
-    cells.push_back({0, t1, w0, w1, direction(w0), direction(w1)});
+    // The last sector ends where sector 0 starts: the same vector (cos 2 pi, sin 2 pi) is not (1, 0).
+    cells.push_back({0, t1, w0, w1, direction(w0), j + 1 == sectors ? direction(0.0) : direction(w1)});
   }
   return cells;
 }
@@ -41,6 +45,16 @@ struct CellGeometry {
   Eigen::Vector2d centre;      ///< (alpha, beta) of the midpoint of the bisector between t0 and t1.
   double circumradius_sq = 0;  ///< Squared distance from the centre to the farthest point of the cell.
   double radial = 0, arc = 0;  ///< The cell's radial and (outer) arc lengths (rad).
+
+  /// True when a safe disk of radius `safe_rad` about the centre pose holds the whole cell, its reach
+  /// grown by `extra_rad` (a centre's drift over a heave range), the centre moved by `offset_rad` of
+  /// tilt (its magnitude: the rounding's scale). DiskHolds's arithmetic (proof_arithmetic.h): this covers
+  /// the cell as its angles [t0, t1] x [w0, w1] and as its sides' rounded unit vectors alike.
+  bool HeldBy(double safe_rad, double extra_rad = 0, double offset_rad = 0) const {
+    return DiskHolds(safe_rad, std::sqrt(circumradius_sq) + extra_rad, t1 + offset_rad);
+  }
+  /// A radius about the centre that surely holds the cell (what HeldBy compares against).
+  double ReachUp() const { return ReachUpRad(std::sqrt(circumradius_sq), t1); }
 };
 inline CellGeometry Geometry(const PolarCell& cell, double t1) {
   CellGeometry g;

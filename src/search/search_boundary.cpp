@@ -206,7 +206,7 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
         continue;
       }
     } else {
-      if (centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) continue;  // proven
+      if (g.HeldBy(centre.safe_radius_rad)) continue;  // proven
       if (search::ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) continue;
     }
     const double size = std::max(g.radial, g.arc);

@@ -259,10 +259,10 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
           ScaledFootprint(cell, std::min(scale[bc.a], scale[bc.b]), std::max(scale[bc.a], scale[bc.b]));
       const CellGeometry g = Geometry(foot, foot.t1), own = Geometry(cell, cell.t1);
       const double z_lo = slices[bc.a].z_m, z_hi = slices[bc.b].z_m, z_mid = 0.5 * (z_lo + z_hi);
-      const double h = std::max(z_mid - z_lo, z_hi - z_mid) * (1 + 1e-12);  // covers both ends
+      const double h = CoveringHalfHeave(z_lo, z_mid, z_hi);
       evaluator.SetHeave(z_mid);
       const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level, h);
-      if (centre.ok && centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq) {
+      if (centre.ok && g.HeldBy(centre.safe_radius_rad)) {
         observe(CoverVerdict::kProven);
         continue;
       }
@@ -273,7 +273,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
         // The enclosures over the scaled cell at every heave of the block, so at each slice's tilts.
         const kinematics::PoseCell whole = ScaledPoseCell(cell, block_scale, z_lo, z_hi);
         const WholeCellOutcome outcome =
-            ProveCellWhole(prover, evaluator, level, whole, std::sqrt(g.circumradius_sq), radially);
+            ProveCellWhole(prover, evaluator, level, whole, g.ReachUp(), radially);
         if (outcome.proven) {
           observe(CoverVerdict::kProven);
           continue;
@@ -297,7 +297,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
         split_heave = size <= kSharedFloorRadPerM * span_m;
         if (!split_heave) {
           const PoseVerdict flat = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-          split_heave = flat.ok && flat.safe_radius_rad * flat.safe_radius_rad >= g.circumradius_sq;
+          split_heave = flat.ok && g.HeldBy(flat.safe_radius_rad);
         }
       }
       if (split_heave || size <= floor_size) {
@@ -340,7 +340,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
       continue;
     }
     bool radially = g.radial >= g.arc;
-    if (centre.safe_radius_rad * centre.safe_radius_rad >= g.circumradius_sq ||  // proven safe
+    if (g.HeldBy(centre.safe_radius_rad) ||  // proven safe
         ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) {
       settle(CoverVerdict::kProven);
       continue;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/proof_arithmetic.h"
 #include "search/search_methods.h"
 #include "swz/error.h"
 
@@ -273,7 +274,7 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
         const double z_ref = z_m[k0 + (k1 - k0) / 2];
         evaluator.SetSlice(z_ref);
         evaluator.SetRadiusBound(0);
-        const double h = std::max(z_ref - z_m[k0], z_m[k1 - 1] - z_ref) * (1 + 1e-12);
+        const double h = CoveringHalfHeave(z_m[k0], z_ref, z_m[k1 - 1]);
         const PoseVerdict axis = evaluator.Evaluate(0, 0, ConstraintLevel::kS3, h);
         if (axis.ok && axis.safe_radius_rad > 0) {
           for (size_t k = k0; k < k1; ++k) results[k].s3 = results[k].s2;

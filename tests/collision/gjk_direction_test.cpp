@@ -15,12 +15,16 @@
 #include <utility>
 #include <vector>
 
-#include "collision/convex_hull.h"
 #include "collision/exact_distance_oracle.h"
-#include "collision/exact_predicates.h"
+#include "geometry/convex_hull.h"
+#include "geometry/exact_predicates.h"
 
 namespace swz::collision {
 namespace {
+
+using geometry::ComputeConvexHull3;
+using geometry::ConvexHull3;
+using geometry::Orient3DPlane;
 
 using Eigen::Vector3d;
 using test::At;

@@ -10,7 +10,7 @@
 // oracle for proper pairs we use "some edge of one meets the other" with CGAL's segment-triangle test.
 #include "collision/tri_tri_intersect.h"
 
-#include "collision/exact_predicates.h"
+#include "geometry/exact_predicates.h"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +30,9 @@
 
 namespace swz::collision {
 namespace {
+
+using geometry::Orient2DSign;
+using geometry::Orient3DSign;
 
 using detail::Leaf;
 using Eigen::Vector3d;
@@ -750,7 +753,7 @@ TEST(TrianglesIntersectExact, AdversarialFamiliesAgreeWithCgalInEveryOrder) {
     mismatches += t[2];
     pairs += t[0];
   }
-  const detail::PredicateCounts counts = detail::PredicateCountsOfThisThread();
+  const geometry::detail::PredicateCounts counts = geometry::detail::PredicateCountsOfThisThread();
   std::cout << "adversarial: " << pairs << " pairs (one in ten in all 72 orderings), " << mismatches
             << " mismatches; exact fallbacks of the orientation predicates: " << counts.exact << "\n";
   EXPECT_GE(pairs, 100000);

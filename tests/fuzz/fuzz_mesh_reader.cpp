@@ -23,7 +23,7 @@
 
 #include "fuzz_checks.h"
 #include "swz/error.h"
-#include "swz/triangle_mesh.h"
+#include "swz/mesh_reader.h"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)

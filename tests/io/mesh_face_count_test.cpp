@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "swz/triangle_mesh.h"
+#include "swz/mesh_reader.h"
 
 namespace swz {
 namespace {

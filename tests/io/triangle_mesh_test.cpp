@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Meshes: reading (every format the robots may use), closedness, volume, containment, convexity, and
 // the shipped meshes of the Izmir robot.
-#include "swz/triangle_mesh.h"
+#include "swz/mesh_reader.h"
 
 #include <gtest/gtest.h>
 

@@ -168,7 +168,29 @@ TEST(Numerics, KneeSineIsZeroAtAndBeyondTheBoundariesAndNeverNaN) {
   EXPECT_EQ(KneeSine(model, kNaN), 0);
   EXPECT_EQ(KneeSine(model, kInf), 0);
   EXPECT_GT(KneeSine(model, l + r - 1e-15), 0);
-  EXPECT_NEAR(KneeSine(model, std::sqrt(l * l + r * r)), 1, 1e-15);  // a right angle at the knee
+  EXPECT_NEAR(KneeSine(model, std::sqrt(l * l + r * r)), 1, 2e-12);  // a right angle at the knee
+}
+
+/// sin of the knee angle of the triangle (l, r, d) in long double, by Heron's form.
+long double ExactKneeSine(long double l, long double r, long double d) {
+  const long double p = (d - std::fabs(l - r)) * (d + std::fabs(l - r)) * (l + r - d) * (l + r + d);
+  return p > 0 ? std::sqrt(p) / (2 * l * r) : 0.0L;
+}
+
+TEST(Numerics, KneeSineIsALowerBoundNextToStretchedAndFoldedKnees) {
+  // The rate bounds divide by the knee sine: it must not exceed the exact value, there least of all.
+  // sqrt(1 - c^2) with c rounded is off by a relative sqrt(eps / (1 - c)): 1e-5 at 1e-10 from stretched.
+  for (const RobotModel& model : {Izmir(), MakeSymmetricRobot({0.5, 0.5, 0.7, 0.3})}) {
+    const double l = model.active_length_m, r = model.passive_length_m;
+    for (double gap = 1e-14; gap < 0.1; gap *= 1.7) {
+      for (const double d : {l + r - gap, std::abs(l - r) + gap}) {
+        const long double exact = ExactKneeSine(l, r, d);
+        const double bound = KneeSine(model, d);
+        EXPECT_LE(static_cast<long double>(bound), exact) << "d = " << d;
+        EXPECT_GE(static_cast<long double>(bound), exact * (1 - 1e-11L)) << "d = " << d;  // and tight
+      }
+    }
+  }
 }
 
 TEST(Numerics, BallTiltIsDefinedForParallelAndOppositeAxes) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "collision/convex_hull.h"
-#include "collision/exact_predicates.h"
+#include "geometry/convex_hull.h"
+#include "geometry/exact_predicates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <Eigen/Geometry>
 
-namespace swz::collision {
+namespace swz::geometry {
 namespace {
 
 // Why the result is right whatever the rounding: every combinatorial decision below is the sign of an
@@ -378,4 +378,4 @@ ConvexHull3 ComputeConvexHull3(const std::vector<Eigen::Vector3d>& points) {
   return hull;
 }
 
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Exact orientation predicates for the triangle test (private header of the swz library).
+// Exact orientation predicates for the triangle test and the hull (private header of the swz library).
 //
 // Contract: for every finite double input, the returned sign is the sign of the exact real determinant
 // of those doubles; nothing is decided by rounding, by argument order beyond the determinant's own
@@ -16,7 +16,7 @@
 
 #include <Eigen/Core>
 
-namespace swz::collision {
+namespace swz::geometry {
 
 /// Orient3DSign(a, b, c, d) for one plane abc and many points d: the products of the plane's edge vectors
 /// are computed once. Side(d) == Orient3DSign(a, b, c, d), always.
@@ -54,4 +54,4 @@ struct PredicateCounts {
 PredicateCounts PredicateCountsOfThisThread();
 }  // namespace detail
 
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <cstring>
 
-namespace swz::collision {
+namespace swz::geometry {
 
 struct PositionBitsHash {
   std::size_t operator()(const std::array<double, 3>& p) const {
@@ -24,4 +24,4 @@ struct PositionBitsHash {
   }
 };
 
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -7,7 +7,7 @@
 // increasing input index (the first of equal points). On random clouds and on degenerate input: points on
 // faces and edges, duplicates, lattice clouds, a sphere, a grid, cylinder rims, coplanar and collinear
 // sets, 1e-300 and 1e300 scales, points within 1 ulp of a plane.
-#include "collision/convex_hull.h"
+#include "geometry/convex_hull.h"
 
 #include <gtest/gtest.h>
 
@@ -28,10 +28,10 @@
 #include <utility>
 #include <vector>
 
-#include "collision/exact_predicates.h"
-#include "swz/triangle_mesh.h"
+#include "geometry/exact_predicates.h"
+#include "swz/mesh_reader.h"
 
-namespace swz::collision {
+namespace swz::geometry {
 namespace {
 
 using Eigen::Vector3d;
@@ -408,4 +408,4 @@ TEST(ConvexHullTest, DISABLED_SpeedAgainstCgal) {
 }
 
 }  // namespace
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-namespace swz::collision {
+namespace swz::geometry {
 
 /// The convex hull of a point set: its vertices (a subset of the input, the same doubles) and its
 /// triangles, indices into `vertices`, counter-clockwise seen from outside.
@@ -32,4 +32,4 @@ struct ConvexHull3 {
 /// About n log n on random, spherical and cylindrical inputs (200k points: 0.02-1 s, docs/benchmarks.md).
 ConvexHull3 ComputeConvexHull3(const std::vector<Eigen::Vector3d>& points);
 
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "collision/exact_predicates.h"
+#include "geometry/exact_predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cmath>
 
-namespace swz::collision {
+namespace swz::geometry {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -87,4 +87,4 @@ PredicateCounts PredicateCountsOfThisThread() {
 }
 }  // namespace detail
 
-}  // namespace swz::collision
+}  // namespace swz::geometry

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The arithmetic of a proof outside the interval and affine forms (private header of the swz library).
+//
+// A safe radius and the test "this disk holds that cell" are decided from numbers computed in double
+// precision from a pose: a margin at the disk's centre (a leg's distance, sigma_min, a joint's room, a
+// pair's clearance), a rate bound, a cell's reach from its centre, a heave half-extent. Each such number
+// is a chain of at most a few hundred correctly rounded operations (each within DBL_EPSILON / 2 of its
+// exact result) on non-negative terms, or a difference formulated without cancellation (KneeSine), with
+// glibc's sin, cos, atan2 within 1 ulp and sqrt correctly rounded; so it lies within 1e-13 of its exact
+// value relative to its scale (the largest magnitude in its chain). A proof gives that away once, through
+// the functions below, with one stated allowance kProofAllowanceRel = 1e-12 (tenfold over it):
+//   - a safe step is (m - 1e-12 m_scale - w h (1 + 1e-12)) / v, times (1 - 1e-12): margins are lowered
+//     by the allowance of their scale, rates and heave travel raised (SafeStepRad);
+//   - a disk of radius s holds a cell whose computed farthest point is at distance d from its computed
+//     centre when s >= d (1 + 1e-12) + 1e-12 c, c the cell's largest coordinate (DiskHolds): so the cell's
+//     exact points, its sides' angles and the rounded unit vectors of those sides (polar_cells.h) all lie
+//     in the disk;
+//   - a heave range [z_lo, z_hi] is covered from z_mid by the half-extent CoveringHalfHeave, and one heave
+//     range holds another by CoversHeaveRange. Heaves themselves (a slice's z, a midpoint of two) are
+//     exact by definition: the proof is over the heaves the search names. A segment's own heaves are
+//     interpolated, so `swz path` widens its pieces by their rounding (heave_proofs.cpp, ProveSegment).
+// The interval and affine forms (kinematics/interval.h) round outward on their own and need none of this.
+// A -ffast-math build would void every line of it: interval.h refuses to compile under __FAST_MATH__.
+#pragma once
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace swz {
+
+/// The one relative allowance of a proof's arithmetic outside the interval forms (see above).
+inline constexpr double kProofAllowanceRel = 1e-12;
+
+/// The tilt step (rad) that a margin survives. `margin` is its value at the centre pose (its units;
+/// HUGE_VAL for an unbounded one), known to within kProofAllowanceRel * margin_scale; `rate` bounds its
+/// change per rad of tilt, `heave_rate` per metre of heave over the heave half-extent `heave_half_m` (m).
+/// Rules: an unbounded margin allows any step (HUGE_VAL), even at an unbounded rate; an unbounded rate
+/// with a finite margin allows none; h = 0 ignores the heave rate, even unbounded. Never negative or NaN.
+inline double SafeStepRad(double margin, double margin_scale, double rate, double heave_rate = 0,
+                          double heave_half_m = 0) {
+  if (margin == HUGE_VAL) return HUGE_VAL;
+  double left = margin - kProofAllowanceRel * margin_scale;
+  if (heave_half_m > 0) left -= heave_rate * heave_half_m * (1 + kProofAllowanceRel);
+  if (!(left > 0) || !(rate < HUGE_VAL)) return 0.0;
+  return left / rate * (1 - kProofAllowanceRel);
+}
+
+/// True when the disk of radius `safe_rad` about a cell's computed centre holds the whole cell: its
+/// computed farthest point is `reach_rad` from that centre, its coordinates at most `scale_rad` in
+/// magnitude (both rad; the cell's outer radius, plus the centre's offset for a moved disk).
+inline bool DiskHolds(double safe_rad, double reach_rad, double scale_rad) {
+  return safe_rad >= reach_rad * (1 + kProofAllowanceRel) + kProofAllowanceRel * scale_rad;
+}
+
+/// A radius (rad) that surely holds a set whose computed radius about its centre is `reach_rad`, its
+/// coordinates at most `scale_rad` in magnitude: what DiskHolds compares against, for callers that pass a
+/// radius on (a disk of pairs proven free, say).
+inline double ReachUpRad(double reach_rad, double scale_rad) {
+  return reach_rad * (1 + kProofAllowanceRel) + kProofAllowanceRel * scale_rad;
+}
+
+/// What is left (rad) of a disk of radius `radius_rad` about a point (da, db) (rad) away from the disk's
+/// centre, coordinates at most `scale_rad` in magnitude: a disk about the point inside the first; 0 when
+/// the point is not surely inside. The disk's own centre (da = db = 0, nothing computed) keeps all of it.
+inline double DiskLeftRad(double radius_rad, double da, double db, double scale_rad) {
+  if (da == 0 && db == 0) return radius_rad;
+  const double left =
+      radius_rad * (1 - kProofAllowanceRel) - ReachUpRad(std::sqrt(da * da + db * db), scale_rad);
+  return left > 0 ? left : 0.0;
+}
+
+/// The room a heave half-extent gets (relative): so much over one subtraction's rounding that a range's
+/// halves, their rounded midpoints included, fit in it (CoversHeaveRange) down to ranges of a micrometre
+/// at heaves of a few metres; so the proofs over nested heave ranges reuse each other's disks.
+inline constexpr double kHeaveRoomRel = 1e-9;
+
+/// The heave half-extent (m) about `z_mid_m` that covers [z_lo_m, z_hi_m] (z_lo_m <= z_mid_m <= z_hi_m,
+/// heaves the proof takes as exact: slices' heaves and their midpoints): the larger distance to an end,
+/// one correctly rounded subtraction, raised by kHeaveRoomRel.
+inline double CoveringHalfHeave(double z_lo_m, double z_mid_m, double z_hi_m) {
+  return std::max(z_mid_m - z_lo_m, z_hi_m - z_mid_m) * (1 + kHeaveRoomRel);
+}
+
+/// True when [z - h, z + h] surely lies in [z0 - h0, z0 + h0] (m): |z - z0| + h <= h0 with the two
+/// roundings of the left side raised (each within DBL_EPSILON / 2 of its result). A range's halves, cut
+/// by CoveringHalfHeave, pass against it.
+inline bool CoversHeaveRange(double z0_m, double h0_m, double z_m, double h_m) {
+  if (z_m == z0_m && h_m <= h0_m) return true;  // the same heave: nothing computed
+  return (std::abs(z_m - z0_m) + h_m) * (1 + 4 * DBL_EPSILON) <= h0_m;
+}
+
+}  // namespace swz
