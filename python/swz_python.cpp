@@ -6,8 +6,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -39,9 +41,27 @@ namespace py = pybind11;
 namespace swz {
 namespace {
 
+/// The working mode named by `branch` (the CLI's --branch); `mode`, the module's old name for it, still
+/// works with a DeprecationWarning (issue 36: the module speaks the CLI's names).
+WorkingMode BranchArgument(const std::string& branch, const py::object& mode) {
+  if (mode.is_none()) return ParseWorkingMode(branch, "branch");
+  if (PyErr_WarnEx(PyExc_DeprecationWarning, "swz: 'mode' is deprecated; use 'branch' (as swz --branch)", 1) <
+      0)
+    throw py::error_already_set();
+  const std::string old = py::str(mode);
+  if (branch != "out" && branch != old)
+    throw InputError("branch/mode: give one of them (mode is deprecated)");
+  return ParseWorkingMode(old, "mode");
+}
+
+/// "leg1", "leg2", "leg3" as in the CSV tables' <s>_leg columns, or None.
+py::object LegName(int leg) {
+  return leg >= 0 ? py::object(py::str("leg" + std::to_string(leg + 1))) : py::object(py::none());
+}
+
 py::dict SolvePoseDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
-                       const std::string& mode) {
-  const PoseSolution s = SolvePose(model, {alpha_rad, beta_rad, z_m}, ParseWorkingMode(mode, "mode"));
+                       const std::string& branch, const py::object& mode) {
+  const PoseSolution s = SolvePose(model, {alpha_rad, beta_rad, z_m}, BranchArgument(branch, mode));
   py::dict d;
   d["reachable"] = s.reachable;
   d["parasitic_ok"] = s.parasitic_ok;
@@ -63,17 +83,17 @@ py::dict SolvePoseDict(const RobotModel& model, double alpha_rad, double beta_ra
   d["q_passive_rad"] = q_passive;
   d["ball_centres_B_m"] = balls;  // row i: ball centre of leg i + 1 in B
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  d["S1_m6"] = s.reachable ? LossSingularity(model, s) : nan;
-  d["S2_m6"] = s.reachable ? GainSingularity(model, s) : nan;
+  d["s1_det_m6"] = s.reachable ? LossSingularity(model, s) : nan;  // zero: singular (not "safe")
+  d["s2_det_m6"] = s.reachable ? GainSingularity(model, s) : nan;
   return d;
 }
 
 /// S1 and S2 of N poses (rows alpha_rad, beta_rad, z_m): an N x 2 array, NaN where unreachable.
 py::array_t<double> Singularities(const RobotModel& model, const py::array_t<double>& poses,
-                                  const std::string& mode) {
+                                  const std::string& branch, const py::object& mode) {
   const auto x = poses.unchecked<2>();
   if (x.shape(1) != 3) throw InputError("poses: expected an N x 3 array (alpha_rad, beta_rad, z_m)");
-  const WorkingMode working_mode = ParseWorkingMode(mode, "mode");
+  const WorkingMode working_mode = BranchArgument(branch, mode);
   py::array_t<double> out({x.shape(0), py::ssize_t{2}});
   auto o = out.mutable_unchecked<2>();
   PoseSolution s;
@@ -88,12 +108,16 @@ py::array_t<double> Singularities(const RobotModel& model, const py::array_t<dou
 
 /// The JSON report of `swz pose` as a dict.
 py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
-                      const std::string& mode, const std::string& collision, bool joint_limits) {
+                      const std::string& branch, const std::string& collision, bool joint_limits, bool pairs,
+                      const py::object& mode) {
   PoseCheckOptions options;
-  options.mode = ParseWorkingMode(mode, "mode");
+  options.mode = BranchArgument(branch, mode);
   options.collision = ParseCollisionBackend(collision, "collision");
   options.joint_limits = joint_limits;
-  const nlohmann::json report = cli::PoseReport(model, {alpha_rad, beta_rad, z_m}, options);
+  cli::PoseJsonOptions json;
+  json.pairs = pairs;
+  const nlohmann::ordered_json report =
+      cli::PoseReport(model, {alpha_rad, beta_rad, z_m}, options, nullptr, json);
   return py::module_::import("json").attr("loads")(report.dump());
 }
 
@@ -102,17 +126,17 @@ py::dict RadiusDict(const SliceRadius& r) {
   d["radius_rad"] = r.radius_rad;
   d["upper_rad"] = r.upper_rad;
   d["limit"] = LimitKindName(r.limit);
-  d["leg"] = r.limiting_leg >= 0 ? py::object(py::int_(r.limiting_leg + 1)) : py::object(py::none());
+  d["leg"] = LegName(r.limiting_leg);
   d["element"] = r.limiting_element;
   d["witness"] = py::make_tuple(r.limiting_pose.alpha_rad, r.limiting_pose.beta_rad, r.limiting_pose.z_m);
   return d;
 }
 
 /// The slice search's options from the module's arguments, each checked (InputError naming it).
-SliceSearchOptions SliceOptions(const std::string& mode, double angle_step_rad, double tolerance_rad,
+SliceSearchOptions SliceOptions(const WorkingMode& mode, double angle_step_rad, double tolerance_rad,
                                 bool joint_limits, const std::string& collision) {
   SliceSearchOptions options;
-  options.mode = ParseWorkingMode(mode, "mode");
+  options.mode = mode;
   if (!(angle_step_rad > 0 && angle_step_rad <= kMaxAngleStepRad)) {
     throw InputError("angle_step_rad: must be in (0, " + std::to_string(kMaxAngleStepRad) + "]");
   }
@@ -126,10 +150,11 @@ SliceSearchOptions SliceOptions(const std::string& mode, double angle_step_rad, 
   return options;
 }
 
-py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& mode, double angle_step_rad,
-                         double tolerance_rad, bool include_s3, bool joint_limits,
-                         const std::string& collision) {
-  SliceSearchOptions options = SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
+py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& branch,
+                         double angle_step_rad, double tolerance_rad, bool include_s3, bool joint_limits,
+                         const std::string& collision, const py::object& mode) {
+  SliceSearchOptions options =
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision);
   options.include_s3 = include_s3;
   const PlatformSpeedTable speeds(model);
   SliceResult result;
@@ -172,9 +197,9 @@ py::object ProvenCylinderDict(const std::optional<CertifiedCylinder>& c) {
 
 /// A whole run over a heave range, as NumPy arrays per column (one entry per slice, increasing z).
 py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, double z_step_m,
-                    const std::string& mode, double angle_step_rad, double tolerance_rad, bool include_s3,
+                    const std::string& branch, double angle_step_rad, double tolerance_rad, bool include_s3,
                     bool joint_limits, const std::string& collision, int threads, bool prove_cylinders,
-                    std::optional<double> cylinder_height_m) {
+                    std::optional<double> cylinder_height_m, const py::object& mode) {
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
@@ -183,7 +208,7 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
   run.z_max_m = z_max_m;
   run.z_step_m = z_step_m;
   run.threads = threads;
-  run.slice.mode = ParseWorkingMode(mode, "mode");
+  run.slice.mode = BranchArgument(branch, mode);
   run.slice.angle_step_rad = angle_step_rad;
   run.slice.tolerance_rad = tolerance_rad;
   run.slice.include_s3 = include_s3;
@@ -195,18 +220,25 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
     result = RunSafeWorkingZone(model, run);
   }
   const size_t n = result.slices.size();
-  std::vector<double> z(n), centre(n);
-  std::map<std::string, std::vector<double>> radius, upper;
+  std::vector<double> z(n), centre(n), s2_sign(n);
+  std::map<std::string, std::vector<double>> radius, upper, direction, witness_alpha, witness_beta;
   std::map<std::string, std::vector<std::string>> limit;
+  std::map<std::string, py::list> leg, element;
   for (size_t k = 0; k < n; ++k) {
     const SliceResult& r = result.slices[k];
     z[k] = r.z_m;
     centre[k] = r.centre_reachable;
+    s2_sign[k] = (r.s2_at_centre > 0) - (r.s2_at_centre < 0);
     for (const auto& [name, level] :
          {std::pair<const char*, const SliceRadius*>{"s1", &r.s1}, {"s2", &r.s2}, {"s3", &r.s3}}) {
       radius[name].push_back(level->radius_rad);
       upper[name].push_back(level->upper_rad);
+      direction[name].push_back(level->direction_rad);
+      witness_alpha[name].push_back(level->limiting_pose.alpha_rad);
+      witness_beta[name].push_back(level->limiting_pose.beta_rad);
       limit[name].push_back(LimitKindName(level->limit));
+      leg[name].append(LegName(level->limiting_leg));
+      element[name].append(level->limiting_element);
     }
   }
   const auto array = [](const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); };
@@ -216,10 +248,19 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
   const char* levels[] = {"s1", "s2", "s3"};
   for (const char* level : levels) {
     if (std::string(level) == "s3" && !include_s3) continue;
-    d[("r_" + std::string(level) + "_rad").c_str()] = array(radius[level]);
-    d[("r_" + std::string(level) + "_upper_rad").c_str()] = array(upper[level]);
-    d[(std::string(level) + "_limit").c_str()] = limit[level];
+    // The columns of swz run's slices.csv, in radians: radius, bracket, witness (direction and pose),
+    // what fails there, which leg ("leg1", as the CSV; None for none) and which pair or joint.
+    const std::string s(level);
+    d[("r_" + s + "_rad").c_str()] = array(radius[level]);
+    d[("r_" + s + "_upper_rad").c_str()] = array(upper[level]);
+    d[(s + "_direction_rad").c_str()] = array(direction[level]);
+    d[(s + "_alpha_rad").c_str()] = array(witness_alpha[level]);
+    d[(s + "_beta_rad").c_str()] = array(witness_beta[level]);
+    d[(s + "_limit").c_str()] = limit[level];
+    d[(s + "_leg").c_str()] = leg[level];
+    d[(s + "_element").c_str()] = element[level];
   }
+  d["s2_centre_sign"] = array(s2_sign);
   const std::vector<double>& under = radius[include_s3 ? "s3" : "s2"];
   const std::optional<SwzCylinder> largest = LargestVolumeCylinder(z, under);
   d["largest_volume_cylinder"] = CylinderDict(largest);
@@ -256,8 +297,8 @@ py::tuple PoseTuple(const PlatformPose& x) {
 /// `swz path` on a chain of poses (rows alpha_rad, beta_rad, z_m): per segment the proof, the dense
 /// check, and (with a run's table: z_m and r_s3_rad, as run_swz returns) whether it lies inside the SWZ.
 py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, const py::object& table,
-                   const std::string& mode, const std::string& collision, double angle_step_rad,
-                   double z_step_m) {
+                   const std::string& branch, const std::string& collision, double angle_step_rad,
+                   double z_step_m, const py::object& mode) {
   const auto x = poses.unchecked<2>();
   if (x.shape(1) != 3 || x.shape(0) < 2) {
     throw InputError("poses: expected an N x 3 array (alpha_rad, beta_rad, z_m), N >= 2");
@@ -278,7 +319,7 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
     }
   }
   PoseCheckOptions check;
-  check.mode = ParseWorkingMode(mode, "mode");
+  check.mode = BranchArgument(branch, mode);
   check.collision = ParseCollisionBackend(collision, "collision");
   check.angle_step_rad = angle_step_rad;
   std::vector<SegmentProof> proofs;
@@ -305,7 +346,9 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
     s["proof"] = SegmentOutcomeName(proof.outcome);
     s["proof_verdicts"] = proof.verdicts;
     if (proof.outcome != SegmentProof::Outcome::kProvenSafe) {
-      s["proof_pose"] = PoseTuple(proof.pose);
+      // As swz path: the failing pose the proof found, or where it stopped.
+      s[proof.outcome == SegmentProof::Outcome::kUnsafe ? "proof_failure" : "proof_stuck_at"] =
+          PoseTuple(proof.pose);
       s["proof_limit"] = LimitKindName(proof.limit);
       s["proof_element"] = proof.element;
     }
@@ -326,10 +369,10 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
 /// One design of a sweep: `base` varied by the given parameters (None keeps the base's) and its SWZ
 /// reduced as swz sweep reduces it (its curves.csv rows and designs.csv figures).
 py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, double z_min_m,
-                            std::optional<double> z_max_m, double z_step_m, const std::string& mode,
+                            std::optional<double> z_max_m, double z_step_m, const std::string& branch,
                             double angle_step_rad, double tolerance_rad, bool include_s3,
                             const std::string& collision, std::optional<double> cylinder_height_m,
-                            const std::string& cone_axis, int threads) {
+                            const std::string& cone_axis, int threads, const py::object& mode) {
   DesignParameters params;
   std::map<std::string, std::optional<double>*> fields = {{"a_m", &params.platform_radius_m},
                                                           {"b_m", &params.base_radius_m},
@@ -341,15 +384,31 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
                                                           {"active_upper_rad", &params.active_upper_rad},
                                                           {"passive_lower_rad", &params.passive_lower_rad},
                                                           {"passive_upper_rad", &params.passive_upper_rad}};
+  // The sweep spec's names for the angles (ball_max_tilt_deg, active_lower_deg, ...) are taken too, in
+  // degrees, converted to radians; one parameter given both ways is refused.
+  std::map<std::string, std::string> given;  // field -> the key it was given by
   for (const auto& [key, value] : parameters) {
-    const std::string name = py::str(key);
+    std::string name = py::str(key);
+    const std::string asked = name;
+    double scale = 1;
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, "_deg") == 0) {
+      name = name.substr(0, name.size() - 4) + "_rad";
+      scale = DegToRad(1.0);
+    }
     const auto field = fields.find(name);
     if (field == fields.end()) {
       std::string known;
-      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + f.first;
-      throw InputError("parameters: unknown design parameter '" + name + "' (known: " + known + ")");
+      for (const auto& f : fields) {
+        known += (known.empty() ? "" : ", ") + f.first;
+        const size_t rad = f.first.rfind("_rad");
+        if (rad != std::string::npos) known += " (or " + f.first.substr(0, rad) + "_deg)";
+      }
+      throw InputError("parameters: unknown design parameter '" + asked + "' (known: " + known + ")");
     }
-    if (!value.is_none()) *field->second = value.cast<double>();
+    if (!given.emplace(name, asked).second) {
+      throw InputError("parameters: '" + given[name] + "' and '" + asked + "' give the same parameter");
+    }
+    if (!value.is_none()) *field->second = value.cast<double>() * scale;
   }
   if (cone_axis != "reaim" && cone_axis != "fixed") {
     throw InputError("cone_axis: must be \"reaim\" or \"fixed\", got \"" + cone_axis + "\"");
@@ -362,7 +421,7 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   options.run.z_max_m = z_max_m.value_or(z_min_m);
   options.run.z_step_m = z_step_m;
   options.run.threads = threads;
-  options.run.slice.mode = ParseWorkingMode(mode, "mode");
+  options.run.slice.mode = BranchArgument(branch, mode);
   options.run.slice.angle_step_rad = angle_step_rad;
   options.run.slice.tolerance_rad = tolerance_rad;
   options.run.slice.include_s3 = include_s3;
@@ -407,11 +466,11 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
 }
 
 /// One slice's safe region per direction (swz boundary) and the convex shapes inside its S3 region.
-py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& mode,
+py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& branch,
                            double angle_step_rad, double tolerance_rad, bool joint_limits,
-                           const std::string& collision) {
+                           const std::string& collision, const py::object& mode) {
   const SliceSearchOptions options =
-      SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision);
   SliceBoundary b;
   RegionShapes shapes;
   {
@@ -492,10 +551,11 @@ py::dict SolidDict(const CertifiedSolid& c, double centred_volume) {
 }
 
 py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_m, int directions,
-                          const std::string& mode, double angle_step_rad, double tolerance_rad,
-                          bool joint_limits, const std::string& collision, int threads) {
+                          const std::string& branch, double angle_step_rad, double tolerance_rad,
+                          bool joint_limits, const std::string& collision, int threads,
+                          const py::object& mode) {
   const SliceSearchOptions options =
-      SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision);
   if (z_m.size() < 2) throw InputError("z_m: at least two slices");
   for (size_t i = 0; i + 1 < z_m.size(); ++i) {
     if (!(z_m[i + 1] > z_m[i])) throw InputError("z_m: must increase");
@@ -550,68 +610,82 @@ PYBIND11_MODULE(swz, m) {
 
   m.def(
       "load_robot",
-      [](const std::string& urdf, const std::string& srdf, bool allow_large_meshes) {
-        return LoadRobot(urdf, srdf, {allow_large_meshes});
+      [](const std::filesystem::path& urdf, const std::optional<std::filesystem::path>& srdf,
+         bool allow_large_meshes) {
+        // (A default path would reach Python as pathlib.Path(""), that is ".": None is "beside the URDF".)
+        return LoadRobot(urdf.string(), srdf ? srdf->string() : std::string(), {allow_large_meshes});
       },
-      py::arg("urdf"), py::arg("srdf") = "", py::arg("allow_large_meshes") = false,
-      "Loads a robot (the SRDF beside the URDF when srdf is empty). Raises ValueError on bad input.");
+      py::arg("urdf"), py::arg("srdf") = py::none(), py::arg("allow_large_meshes") = false,
+      "Loads a robot from a URDF path (str or pathlib.Path; the SRDF beside it when srdf is None or empty). "
+      "Raises ValueError on bad input.");
   m.def("solve_pose", &SolvePoseDict, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
-        py::arg("z_m"), py::arg("mode") = "out",
-        "Parasitic motion, joint angles, ball centres, S1 and S2 of one pose (mode: 'out', 'in' or one "
-        "branch per leg, 'out,in,out').");
-  m.def("singularities", &Singularities, py::arg("robot"), py::arg("poses"), py::arg("mode") = "out",
+        py::arg("z_m"), py::arg("branch") = "out", py::arg("mode") = py::none(),
+        "Parasitic motion, joint angles, ball centres and the determinants s1_det_m6, s2_det_m6 (zero: "
+        "singular) of one pose (branch: 'out', 'in' or one branch per leg, 'out,in,out', as swz --branch; "
+        "every function takes branch, and mode as its deprecated alias).");
+  m.def("singularities", &Singularities, py::arg("robot"), py::arg("poses"), py::arg("branch") = "out",
+        py::arg("mode") = py::none(),
         "S1 and S2 (m^6) of the N poses of an N x 3 array (alpha_rad, beta_rad, z_m); NaN if unreachable.");
   m.def("pose_report", &PoseReport, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
-        py::arg("z_m"), py::arg("mode") = "out", py::arg("collision") = "fcl", py::arg("joint_limits") = true,
-        "The report of `swz pose` as a dict: verdict, joints and limits, S1, S2, every listed pair, and "
-        "urdf_joint_positions.");
-  m.def("search_slice", &SearchSliceDict, py::arg("robot"), py::arg("z_m"), py::arg("mode") = "out",
+        py::arg("z_m"), py::arg("branch") = "out", py::arg("collision") = "fcl",
+        py::arg("joint_limits") = true, py::arg("pairs") = false, py::arg("mode") = py::none(),
+        "The report of `swz pose` as a dict, the verdict first (safe, s1_safe, s2_safe, s3_safe, limit, "
+        "leg, element): joints and limits, s1_det_m6, s2_det_m6, urdf_joint_positions, and with pairs=True "
+        "(swz pose --pairs) every listed pair.");
+  m.def("search_slice", &SearchSliceDict, py::arg("robot"), py::arg("z_m"), py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
+        py::arg("mode") = py::none(),
         "The certified radii of one heave slice, as one row of `swz run`: s1, s2, s3 each with the proven "
         "radius_rad, the witness's tilt upper_rad, the limit and the witness pose.");
   m.def("run_swz", &RunSwzDict, py::arg("robot"), py::arg("z_min_m"), py::arg("z_max_m"),
-        py::arg("z_step_m") = 5e-4, py::arg("mode") = "out", py::arg("angle_step_rad") = kDefaultAngleStepRad,
-        py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
-        py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 0,
-        py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
-        "The safe working zone over a heave range, as swz run's table: NumPy arrays per column (z_m, "
-        "r_s1_rad, r_s1_upper_rad, ...; limits as lists of names), the largest-volume cylinder on the "
+        py::arg("z_step_m") = 5e-4, py::arg("branch") = "out",
+        py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
+        py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
+        py::arg("threads") = 0, py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
+        py::arg("mode") = py::none(),
+        "The safe working zone over a heave range, as swz run's table: NumPy arrays per column, slices.csv's "
+        "in radians (z_m, r_s1_rad, r_s1_upper_rad, s1_direction_rad, s1_alpha_rad, s1_beta_rad: the "
+        "witness; s1_limit, s1_leg ('leg1'... or None), s1_element as lists; the same for s2, s3; "
+        "s2_centre_sign), the largest-volume cylinder on the "
         "slices, and (prove_cylinders) 'cylinders': the largest-volume one and, with cylinder_height_m, the "
         "widest of that height, each with its radius proven for every heave of its range, as swz run's "
         "summary. The GIL is released while it runs.");
   m.def("check_path", &CheckPath, py::arg("robot"), py::arg("poses"), py::arg("table") = py::none(),
-        py::arg("mode") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
-        py::arg("z_step_m") = 5e-4,
+        py::arg("branch") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
+        py::arg("z_step_m") = 5e-4, py::arg("mode") = py::none(),
         "swz path: a chain of straight segments through the rows of an N x 3 array (alpha_rad, beta_rad, "
         "z_m). Per segment a dict: 'proof' ('proven_safe', 'unsafe' or 'unproven': every pose of it, every "
-        "heave, S1 + S2 + S3), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
+        "heave, S1 + S2 + S3; 'proof_failure': a pose it found failing, 'proof_stuck_at': where an unproven "
+        "one stopped), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
         "with a run's table (run_swz's dict) 'inside_swz_table'. The GIL is released while it runs.");
   m.def("slice_boundary", &SliceBoundaryDict, py::arg("robot"), py::arg("z_m"),
-        py::arg("directions") = kDefaultBoundaryDirections, py::arg("mode") = "out",
+        py::arg("directions") = kDefaultBoundaryDirections, py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
-        py::arg("joint_limits") = true, py::arg("collision") = "fcl",
+        py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("mode") = py::none(),
         "swz boundary on one slice: per direction (direction_rad) each level's proven radius r_<s>_rad (the "
         "vertices of a star polygon proven whole), its witness tilt and limit, the polygon's centred disk "
         "and area; and inside the SWZ (S3) the largest convex polygon (s3_convex_rad, per direction), "
         "centred ellipse and disk anywhere (alpha, beta, radius). The GIL is released while it runs.");
   m.def("convex_solids", &ConvexSolidsDict, py::arg("robot"), py::arg("z_m"),
-        py::arg("directions") = kDefaultBoundaryDirections, py::arg("mode") = "out",
+        py::arg("directions") = kDefaultBoundaryDirections, py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 1,
+        py::arg("mode") = py::none(),
         "swz boundary's convex solids on the slices z_m (increasing): the centred, tilted and elliptic "
         "cylinders and the convex prism, each proven for every heave of its range (kind, z range, shape in "
         "rad, proven_scale, volume_rad2_m and its ratio to the centred cylinder's), and the volume of the "
         "SWZ's mesh (swz_volume_rad2_m). The GIL is released while it runs.");
   m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
         py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
-        py::arg("mode") = "out", py::arg("angle_step_rad") = DegToRad(1.0),
+        py::arg("branch") = "out", py::arg("angle_step_rad") = DegToRad(1.0),
         py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
         py::arg("collision") = "fcl", py::arg("cylinder_height_m") = py::none(),
-        py::arg("cone_axis") = "reaim", py::arg("threads") = 1,
+        py::arg("cone_axis") = "reaim", py::arg("threads") = 1, py::arg("mode") = py::none(),
         "One design of a sweep, as swz sweep evaluates it: the robot varied by `parameters` (a dict of "
-        "a_m, b_m, l_m, r_m, ball_max_tilt_rad, link_section_scale, active_/passive_lower_rad/upper_rad; "
-        "absent keys keep the robot's), its curves (z_m, r_s1_rad, r_s2_rad, r_s3_rad, s3_limit) up to "
+        "a_m, b_m, l_m, r_m, ball_max_tilt_rad, link_section_scale, active_/passive_lower_rad/upper_rad, "
+        "or the sweep spec's names in degrees: ball_max_tilt_deg, active_lower_deg, ...; absent keys keep "
+        "the robot's), its curves (z_m, r_s1_rad, r_s2_rad, r_s3_rad, s3_limit) up to "
         "z_max_m (None: the reach l + r), SWZ volume and cylinders. An invalid design gives valid=False "
         "and the reason.");
   m.def(

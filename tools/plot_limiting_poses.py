@@ -55,7 +55,7 @@ def main():
         if srdf:
             command += ["--srdf", srdf]
         pose = subprocess.run(command, capture_output=True, text=True)
-        if pose.returncode != 0:
+        if pose.returncode not in (0, 4):  # 4: unsafe (S3 fails at the S1 and S2 radii), report written
             fail(args.swz, pose.stderr.strip() or f"exit code {pose.returncode}")
         json_path = os.path.join(args.results_dir, f"limiting_{level}.json")
         png_path = os.path.join(args.results_dir, f"limiting_{level}.png")

@@ -10,6 +10,8 @@ import os
 import subprocess
 import sys
 import tempfile
+import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -32,15 +34,15 @@ def test_the_robot_has_the_papers_dimensions(robot):
     assert robot.srdf_path.endswith("3rrs_iztech.srdf")
 
 
-@pytest.mark.parametrize("mode,z", [("out", 0.9), ("out,in,out", 0.9718), ("in", 1.1)])
-def test_search_slice_is_the_row_of_swz_run(robot, mode, z):
+@pytest.mark.parametrize("branch,z", [("out", 0.9), ("out,in,out", 0.9718), ("in", 1.1)])
+def test_search_slice_is_the_row_of_swz_run(robot, branch, z):
     # One slice through Python and through `swz run`: the same certified radii, limits and witnesses.
     with tempfile.TemporaryDirectory() as out:
-        subprocess.run([CLI, "run", ROBOT, "--branch", mode, "--z-min", str(z), "--z-max", str(z),
+        subprocess.run([CLI, "run", ROBOT, "--branch", branch, "--z-min", str(z), "--z-max", str(z),
                         "--out", out], check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(out, "slices.csv")) as f:
             row = next(csv.DictReader(f))
-    got = swz.search_slice(robot, z, mode=mode)
+    got = swz.search_slice(robot, z, branch=branch)
     assert got["centre_reachable"]
     deg = lambda x: f"{math.degrees(x):.6f}"  # as the table writes degrees
     for level in ("s1", "s2", "s3"):
@@ -50,6 +52,7 @@ def test_search_slice_is_the_row_of_swz_run(robot, mode, z):
         assert deg(r["witness"][0]) == row[f"{level}_alpha_deg"]
         assert deg(r["witness"][1]) == row[f"{level}_beta_deg"]
         assert r["limit"] == row[f"{level}_limit"]
+        assert (r["leg"] or "") == row[f"{level}_leg"] and r["element"] == row[f"{level}_element"]  # "leg1"
         assert r["upper_rad"] - r["radius_rad"] <= math.radians(0.01) + 1e-12  # the default bracket
     assert got["s3"]["radius_rad"] <= got["s2"]["radius_rad"] <= got["s1"]["radius_rad"]
 
@@ -68,10 +71,10 @@ def test_solve_pose_agrees_with_the_pose_report_and_the_vectorised_singularities
         reachable += 1
         R = p["R_BP"]
         assert np.allclose(R.T @ R, np.eye(3), atol=1e-12) and np.linalg.det(R) == pytest.approx(1, abs=1e-12)
-        assert (p["S1_m6"], p["S2_m6"]) == pytest.approx(tuple(s[k]), rel=1e-12, abs=1e-15)
+        assert (p["s1_det_m6"], p["s2_det_m6"]) == pytest.approx(tuple(s[k]), rel=1e-12, abs=1e-15)
         report = swz.pose_report(robot, a, b, z)
-        assert report["S1_m6"] == pytest.approx(p["S1_m6"], rel=1e-12, abs=1e-15)
-        assert report["S2_m6"] == pytest.approx(p["S2_m6"], rel=1e-12, abs=1e-15)
+        assert report["s1_det_m6"] == pytest.approx(p["s1_det_m6"], rel=1e-12, abs=1e-15)
+        assert report["s2_det_m6"] == pytest.approx(p["s2_det_m6"], rel=1e-12, abs=1e-15)
         q = {j["name"]: j["position_rad"] for j in report["urdf_joint_positions"]["revolute"]}
         assert [q[f"leg{i}_active_joint"] for i in (1, 2, 3)] == pytest.approx(list(p["q_active_rad"]), abs=1e-12)
         assert [q[f"leg{i}_passive_joint"] for i in (1, 2, 3)] == pytest.approx(list(p["q_passive_rad"]), abs=1e-12)
@@ -81,8 +84,8 @@ def test_solve_pose_agrees_with_the_pose_report_and_the_vectorised_singularities
 def test_bad_input_is_a_value_error_with_the_message(robot):
     with pytest.raises(ValueError, match=r"nowhere\.urdf: cannot read file"):
         swz.load_robot(os.path.join(ROOT, "nowhere.urdf"))
-    with pytest.raises(ValueError, match="mode"):
-        swz.solve_pose(robot, 0, 0, 0.9, mode="sideways")
+    with pytest.raises(ValueError, match="branch"):
+        swz.solve_pose(robot, 0, 0, 0.9, branch="sideways")
     with pytest.raises(ValueError, match="N x 3"):
         swz.singularities(robot, np.zeros((4, 2)))
     with pytest.raises(ValueError, match="tolerance_rad"):
@@ -101,9 +104,18 @@ def test_run_swz_is_swz_runs_table_and_fig5_draws_it(robot, tmp_path):
     deg = lambda x: f"{math.degrees(x):.6f}"
     for k, row in enumerate(rows):
         assert f"{table['z_m'][k]:.6f}" == row["z_m"]
+        assert int(table["s2_centre_sign"][k]) == int(row["s2_centre_sign"])
         for level in ("s1", "s2", "s3"):
             assert deg(table[f"r_{level}_rad"][k]) == row[f"r_{level}_deg"]
+            assert deg(table[f"r_{level}_upper_rad"][k]) == row[f"r_{level}_upper_deg"]
+            # The witness, what fails there, which leg and which element: slices.csv's columns (issue 36).
+            assert f"{math.degrees(table[f'{level}_direction_rad'][k]):.4f}" == row[f"{level}_direction_deg"]
+            assert deg(table[f"{level}_alpha_rad"][k]) == row[f"{level}_alpha_deg"]
+            assert deg(table[f"{level}_beta_rad"][k]) == row[f"{level}_beta_deg"]
             assert table[f"{level}_limit"][k] == row[f"{level}_limit"]
+            assert (table[f"{level}_leg"][k] or "") == row[f"{level}_leg"]
+            assert table[f"{level}_element"][k] == row[f"{level}_element"]
+    assert any(row["s3_leg"] or row["s3_element"] for row in rows)  # the columns are exercised
     c = table["largest_volume_cylinder"]
     inside = [r for z, r in zip(table["z_m"], table["r_s3_rad"]) if c["z_min_m"] - 1e-12 <= z <= c["z_max_m"] + 1e-12]
     assert c["radius_rad"] == min(inside)  # its radius is the smallest slice radius it spans
@@ -112,9 +124,14 @@ def test_run_swz_is_swz_runs_table_and_fig5_draws_it(robot, tmp_path):
     assert swz.largest_volume_cylinder(list(table["z_m"]), list(table["r_s3_rad"])) == c
     # examples/fig5.py, coarse: it runs and writes the figure.
     png = tmp_path / "fig5.png"
-    subprocess.run([sys.executable, os.path.join(ROOT, "examples", "fig5.py"), "0.05", str(png)], check=True,
-                   cwd=ROOT, env={**os.environ, "MPLBACKEND": "Agg"})
+    drawn = subprocess.run([sys.executable, os.path.join(ROOT, "examples", "fig5.py"), "0.05", str(png)],
+                           check=True, cwd=ROOT, env={**os.environ, "MPLBACKEND": "Agg"}, capture_output=True,
+                           text=True).stdout
     assert png.stat().st_size > 10000
+    # It draws the cylinder proven for every heave (as summary.json's), not the slices' one (issue 36).
+    proven = swz.run_swz(robot, 0.0, 1.475, 0.05)["cylinders"]["largest_volume"]
+    assert drawn.strip() == "largest cylinder, proven for every heave: %.6f deg, z %.6f-%.6f m" % (
+        math.degrees(proven["radius_rad"]), proven["z_min_m"], proven["z_max_m"]), drawn
 
 
 def test_run_swz_proves_the_cylinders_as_swz_run_does(robot, tmp_path):
@@ -150,8 +167,10 @@ def test_check_path_is_swz_paths_verdict(robot, tmp_path):
     poses_deg = [(0.0, 0.0, 0.88), (6.0, -4.0, 0.92), (40.0, 0.0, 0.90), (0.0, 3.0, 0.87)]
     csv_path = tmp_path / "poses.csv"
     csv_path.write_text("alpha_deg,beta_deg,z_m\n" + "".join(f"{a},{b},{z}\n" for a, b, z in poses_deg))
-    cli = json.loads(subprocess.run([CLI, "path", ROBOT, "--poses", str(csv_path), "--results", str(out)],
-                                    check=True, capture_output=True, text=True).stdout)["segments"]
+    run = subprocess.run([CLI, "path", ROBOT, "--poses", str(csv_path), "--results", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 4, run.stderr  # an unsafe verdict's exit code
+    cli = json.loads(run.stdout)["segments"]
     table = swz.run_swz(robot, 0.85, 0.95, 0.01, prove_cylinders=False)
     poses = np.array([(math.radians(a), math.radians(b), z) for a, b, z in poses_deg])
     got = swz.check_path(robot, poses, table=table)
@@ -160,6 +179,8 @@ def test_check_path_is_swz_paths_verdict(robot, tmp_path):
         assert g["proof"] == c["proof"]
         assert g["verified_safe"] == c["verified_safe"] and g["poses_checked"] == c["poses_checked"]
         assert g["inside_swz_table"] == c["inside_swz_table"]
+        if g["proof"] == "unsafe":
+            assert math.degrees(g["proof_failure"][0]) == pytest.approx(c["proof_failure"]["alpha_deg"], abs=1e-9)
         if not g["verified_safe"]:
             assert g["failure"] == c["failure"]
             assert math.degrees(g["first_failure"][0]) == pytest.approx(c["first_failure"]["alpha_deg"], abs=1e-9)
@@ -304,7 +325,7 @@ def test_slice_boundary_is_swz_boundarys_rows(robot, tmp_path):
             report = swz.pose_report(robot, t * math.cos(w), t * math.sin(w), 0.9)
             verdict = report["verdict"]
             holds = report["reachable"] and (
-                level == "s1" or (report["S2_m6"] * verdict["s2_centre_m6"] > 0 and
+                level == "s1" or (report["s2_det_m6"] * verdict["s2_centre_m6"] > 0 and
                                   (level == "s2" or verdict["safe"])))
             assert not holds, (level, row["direction_deg"], row[f"r_{level}_upper_deg"])
     assert deg(got["s3_disk_rad"]) == per_slice["s3_disk_deg"]
@@ -314,3 +335,40 @@ def test_slice_boundary_is_swz_boundarys_rows(robot, tmp_path):
     assert np.all(got["r_s3_rad"] <= got["r_s2_rad"]) and np.all(got["r_s2_rad"] <= got["r_s1_rad"])
     with pytest.raises(ValueError, match="directions"):
         swz.slice_boundary(robot, 0.9, directions=2)
+
+
+def test_the_modules_names_are_the_command_lines(robot, tmp_path):
+    # issue 36: branch (as --branch), not mode; mode still works, with a DeprecationWarning.
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        old = swz.search_slice(robot, 0.9, mode="in", angle_step_rad=math.radians(0.5))
+    assert any(issubclass(w.category, DeprecationWarning) and "branch" in str(w.message) for w in caught)
+    new = swz.search_slice(robot, 0.9, branch="in", angle_step_rad=math.radians(0.5))
+    assert old["s2"]["radius_rad"] == new["s2"]["radius_rad"]
+    with pytest.warns(DeprecationWarning), pytest.raises(ValueError, match="branch/mode"):
+        swz.search_slice(robot, 0.9, branch="in", mode="out")
+    # Paths as pathlib.Path.
+    by_path = swz.load_robot(Path(ROBOT), srdf=Path(ROBOT).with_suffix(".srdf"))
+    assert by_path.srdf_path == robot.srdf_path
+    # The sweep spec's degree keys, converted: the same design as the radian keys.
+    deg = swz.evaluate_design(robot, {"ball_max_tilt_deg": 35.0, "active_upper_deg": 100.0}, z_min_m=0.8,
+                              z_max_m=1.0, z_step_m=0.1)
+    rad = swz.evaluate_design(robot, {"ball_max_tilt_rad": math.radians(35), "active_upper_rad": math.radians(100)},
+                              z_min_m=0.8, z_max_m=1.0, z_step_m=0.1)
+    assert deg["valid"] and list(deg["r_s3_rad"]) == list(rad["r_s3_rad"])
+    with pytest.raises(ValueError, match="same parameter"):
+        swz.evaluate_design(robot, {"ball_max_tilt_deg": 35.0, "ball_max_tilt_rad": 0.6})
+
+
+def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot):
+    # swz pose's report: the verdict first, a boolean per level, the determinants under names that say so.
+    report = swz.pose_report(robot, math.radians(40), 0.0, 0.9)
+    assert list(report)[0] == "verdict"
+    v = report["verdict"]
+    assert not v["safe"] and not v["s3_safe"] and v["s1_safe"] and v["limit"], v
+    assert v["s2_safe"] == (v["limit"] in ("joint_limit", "interference")), v
+    assert v["leg"] in ("leg1", "leg2", "leg3", None)
+    assert "S3" not in report and "S1_m6" not in report and report["s1_det_m6"] != 0
+    assert "collision_pairs" not in report
+    pairs = swz.pose_report(robot, 0.0, 0.0, 0.9, pairs=True)["collision_pairs"]
+    assert len(pairs) > 10 and not any(p["collide"] for p in pairs)

@@ -14,6 +14,13 @@ namespace swz::cli {
 /// Default robot, relative to the working directory (the repository root in the README's commands).
 inline constexpr const char* kDefaultRobot = "robots/3rrs_iztech.urdf";
 
+/// Exit codes, one meaning each across the commands (README.md, "Exit codes"): 0 done (for `swz pose` and
+/// `swz path`: safe, proven), 1 a bug (internal error), 2 bad input or a failed write, 3 `swz sweep`
+/// stopped by --max-designs (resumable), 4 a verdict of unsafe (a failing pose was found), 5 a verdict of
+/// unproven (no failing pose found, but the proof did not close), 130 / 143 SIGINT / SIGTERM.
+inline constexpr int kExitUnsafe = 4;
+inline constexpr int kExitUnproven = 5;
+
 /// Registers `swz run`; the returned function runs it and returns the exit code.
 std::function<int()> AddRunCommand(CLI::App& app);
 /// Registers `swz pose`.

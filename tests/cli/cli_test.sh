@@ -76,13 +76,21 @@ python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['inside_sw
 assert d['proven_safe'] and d['segments'][0]['proof'] == 'proven_safe', d" \
   "$tmp/path.json" && pass || fail "path inside the SWZ"
 printf 'alpha_deg,beta_deg,z_m\n0,0,0.7\n5,0,0.8\n60,0,0.8\n' > "$tmp/poses.csv"
-"$swz" path --results "$tmp/cyl" --poses "$tmp/poses.csv" > "$tmp/path2.json" || fail "path --poses exit code"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert list(d)[0] == 'verdict' and d['verdict'] == 'proven_safe', d" \
+  "$tmp/path.json" && pass || fail "path: the verdict first"
+# An unsafe verdict has an exit code of its own (4), documented; errors keep 2 (issue 36).
+"$swz" path --results "$tmp/cyl" --poses "$tmp/poses.csv" > "$tmp/path2.json"
+code=$?
+[ "$code" -eq 4 ] && pass || fail "path --poses through an unsafe pose: exit code $code, expected 4"
 python3 -c "
 import json,sys; d=json.load(open(sys.argv[1])); s=d['segments']
+assert d['verdict'] == 'unsafe' and list(d)[0] == 'verdict', d
 assert len(s)==2 and s[0]['verified_safe'] and s[0]['inside_swz_table'] and not s[1]['verified_safe'] and not s[1]['inside_swz_table']
 assert 'first_failure' in s[1], d
 assert s[0]['proof'] == 'proven_safe' and s[1]['proof'] == 'unsafe' and 'proof_failure' in s[1] and not d['proven_safe'], d" \
   "$tmp/path2.json" && pass || fail "path --poses verdicts"
+grep -q "Exit code 0 when every segment is proven safe, 4 when" <("$swz" path --help) && pass \
+  || fail "path --help: the exit codes"
 
 # S3 and the cross-check.
 "$swz" run "${small[@]}" --skip-s3 --csv - --out "$tmp/out6" > "$tmp/skip_s3.csv" 2> /dev/null \
@@ -161,19 +169,35 @@ d = json.load(open(sys.argv[1]))
 assert d["reachable"] is True
 assert abs(d["pose"]["alpha_deg"] - 5) < 1e-12 and abs(d["pose"]["beta_deg"] + 3) < 1e-12
 assert len(d["legs"]) == 3 and all("theta_deg" in l and "phi_deg" in l for l in d["legs"])
-assert "S1_m6" in d and "S2_m6" in d and "gamma_deg" in d["parasitic"]
-assert d["S3"] == 0 and d["interference_free"] and d["joints_within_limits"]
+assert "s1_det_m6" in d and "s2_det_m6" in d and "gamma_deg" in d["parasitic"]
+# The verdict first; no key whose 0 means safe beside S1 = 0 / S2 = 0 meaning singular (issue 36).
+assert list(d)[0] == "verdict", list(d)
+v = d["verdict"]
+assert v["safe"] and v["s1_safe"] and v["s2_safe"] and v["s3_safe"] and v["limit"] is None, v
+assert v["interference_free"] and v["joints_within_limits"], v
+assert not {"S1_m6", "S2_m6", "S3", "interference_free", "joints_within_limits"} & set(d), list(d)
 assert len(d["joint_limits"]) == 9 and all(j["within_limits"] for j in d["joint_limits"])
-assert len(d["collision_pairs"]) > 10 and all(p["collide"] is False for p in d["collision_pairs"])
+assert "collision_pairs" not in d, "the per-pair detail is behind --pairs"
 boxes = [s for s in d["collision_shapes"] if s["type"] == "box"]
 assert len(boxes) >= 8
 for b in boxes:
     assert len(b["centre_m"]) == 3 and len(b["rotation"]) == 3 and len(b["half_extents_m"]) == 3
 PY
+"$swz" pose --alpha 5 --beta -3deg --z 0.9 --pairs > "$tmp/pose_pairs.json" || fail "pose --pairs exit code"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); p=d['collision_pairs']
+assert len(p) > 10 and all(x['collide'] is False for x in p), p" "$tmp/pose_pairs.json" \
+  && pass || fail "pose --pairs: every pair listed, none colliding"
+# An unsafe pose exits 4 (its report written all the same), as an unsafe path does.
+"$swz" pose --alpha 40 --z 0.9 > "$tmp/pose_unsafe.json"
+code=$?
+python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['verdict']
+assert not v['safe'] and v['s1_safe'] and v['limit'], v" "$tmp/pose_unsafe.json" && [ "$code" -eq 4 ] \
+  && pass || fail "pose beyond the SWZ: exit code $code, expected 4; $(head -c 300 "$tmp/pose_unsafe.json")"
 # The level platform at z = 0.10 m: each socket housing lies face to face on two base plates. Under the
 # contact policy every such pair interferes by both methods, alike on the three legs; FCL's values are
 # under FCL's name, the proven bound beside them, a box pair's penetration depth from its 15 axes.
-"$swz" pose --z 0.10 > "$tmp/level.json" || fail "pose at the level platform exit code"
+"$swz" pose --z 0.10 --pairs > "$tmp/level.json"
+[ $? -eq 4 ] && pass || fail "pose at the level platform (interfering): exit code 4"
 python3 - "$tmp/level.json" <<'PY' && pass || fail "pose JSON: contact policy and field names"
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -211,8 +235,10 @@ check "swz pose with the default robot from another folder" '[ $? -eq 0 ] && gre
 "$swz" pose --alpha 5 --z 0.9 --scene "$tmp/pose.glb" > /dev/null && [ -s "$tmp/pose.glb" ] && pass || fail "pose --scene"
 "$swz" pose --z 0.9 --scene "$tmp/pose.xyz" > /dev/null 2>&1; [ $? -eq 2 ] && [ ! -e "$tmp/pose.xyz" ] && pass \
   || fail "pose --scene with an unknown format"
-"$swz" pose --z 2 > "$tmp/far.json" && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['reachable'] is False" \
-  "$tmp/far.json" && pass || fail "unreachable pose"
+"$swz" pose --z 2 > "$tmp/far.json"
+[ $? -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['reachable'] is False
+assert not d['verdict']['s1_safe'] and d['verdict']['limit'] in ('leg_stretched', 'centre_unreachable'), d" \
+  "$tmp/far.json" && pass || fail "unreachable pose: exit code 4, S1 fails"
 "$swz" pose --z 0.9 --branch sideways > /dev/null 2>&1; [ $? -eq 2 ] && pass || fail "pose bad branch exit code"
 
 # --- issue 37: memory and bytes ------------------------------------------------------------------------

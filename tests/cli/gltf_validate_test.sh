@@ -25,7 +25,7 @@ for robot in robots/3rrs_iztech.urdf robots/3rrs_iztech_mesh.urdf; do
   done
 done
 # A pose with interfering shapes (red materials): the platform low, tilted into the base.
-"$swz" pose --z 0.10 --alpha 25 --scene "$tmp/interfering.glb" > "$tmp/interfering.json"
+"$swz" pose --z 0.10 --alpha 25 --pairs --scene "$tmp/interfering.glb" > "$tmp/interfering.json"
 check "interfering.glb written, of a pose with interfering pairs" \
   '[ -s "$tmp/interfering.glb" ] && grep -q "\"collide\": true" "$tmp/interfering.json"'
 files+=("$tmp/interfering.glb")

@@ -78,7 +78,7 @@ import json, sys
 seg = json.load(open(sys.argv[1]))['segments'][0]
 assert seg['admitted_by'] == ['centred_cylinder', 'tilted_cylinder', 'elliptic_cylinder', 'convex_prism'], seg
 " "$tmp/near.json" && pass || fail "path: a segment near the axis is admitted by every solid"
-"$swz" path --results "$out" --from 0,0,0.7 --to 40,0,0.7 > "$tmp/out.json" && /usr/bin/python3 -c "
+"$swz" path --results "$out" --from 0,0,0.7 --to 40,0,0.7 > "$tmp/out.json"; [ $? -eq 4 ] && /usr/bin/python3 -c "
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j['segments'][0]['admitted_by'] == [] and not j['admitted_by_a_solid'], j

@@ -97,8 +97,15 @@ TEST(PoseMargins, CallersAgreeWithEachOtherAndWithTheOracleOnRandomPoses) {
       const PoseMargins margins = evaluator.Inspect(x.alpha_rad, x.beta_rad);
       EXPECT_EQ(margins.verdict.ok, v.ok);
       EXPECT_EQ(margins.verdict.limit, v.limit);
-      const nlohmann::json report = cli::PoseJson(model, SolvePose(model, x, mode), margins);
+      const nlohmann::ordered_json report = cli::PoseJson(model, SolvePose(model, x, mode), margins);
       EXPECT_EQ(report["verdict"]["safe"].get<bool>(), v.ok);
+      EXPECT_EQ(report.begin().key(), "verdict");
+      // Each level's boolean is that level's verdict (the levels nest as the table's radii).
+      EXPECT_EQ(report["verdict"]["s1_safe"].get<bool>(),
+                evaluator.Evaluate(x.alpha_rad, x.beta_rad, ConstraintLevel::kS1).ok);
+      EXPECT_EQ(report["verdict"]["s2_safe"].get<bool>(),
+                evaluator.Evaluate(x.alpha_rad, x.beta_rad, ConstraintLevel::kS2).ok);
+      EXPECT_EQ(report["verdict"]["s3_safe"].get<bool>(), v.ok);
       // Inspect lists every pair; the interfering ones are exactly the oracle's.
       if (v.ok) {
         EXPECT_TRUE(margins.interference_free);

@@ -42,7 +42,7 @@ struct PathArguments {
   std::string solids;  ///< --solids: a boundary_summary.json; default RESULTS/boundary_summary.json if any
 };
 
-nlohmann::json PoseJson(const PlatformPose& x) {
+nlohmann::ordered_json PoseJson(const PlatformPose& x) {
   return {{"alpha_deg", RadToDeg(x.alpha_rad)}, {"beta_deg", RadToDeg(x.beta_rad)}, {"z_m", x.z_m}};
 }
 
@@ -91,20 +91,22 @@ int RunPath(const PathArguments& args) {
   check.angle_step_rad = angle_step;
   const PlatformSpeedTable speeds(model);
   PoseEvaluator evaluator(model, check, &speeds);
-  nlohmann::json segments = nlohmann::json::array();
-  bool all_inside = true, all_safe = true, all_proven = true, all_admitted = true;
+  nlohmann::ordered_json segments = nlohmann::ordered_json::array();
+  bool all_inside = true, all_safe = true, all_proven = true, all_admitted = true, any_unsafe = false;
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
     const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1]);
     const DenseVerdict dense =
         CheckSegmentDensely(model, mode, collision, poses[k], poses[k + 1], angle_step, z_step);
-    nlohmann::json s = {{"from", PoseJson(poses[k])},
-                        {"to", PoseJson(poses[k + 1])},
-                        {"proof", SegmentOutcomeName(proof.outcome)},
-                        {"proof_verdicts", proof.verdicts},
-                        {"inside_swz_table", in_table.inside},
-                        {"verified_safe", dense.safe},
-                        {"poses_checked", dense.samples}};
+    // proof_*: the proof's answer (a pose it found failing, or where it stopped); first_failure: the dense
+    // check's first failing pose from `from` (an independent check, pose by pose, of the same segment).
+    nlohmann::ordered_json s = {{"proof", SegmentOutcomeName(proof.outcome)},
+                                {"verified_safe", dense.safe},
+                                {"inside_swz_table", in_table.inside},
+                                {"from", PoseJson(poses[k])},
+                                {"to", PoseJson(poses[k + 1])},
+                                {"proof_verdicts", proof.verdicts},
+                                {"poses_checked", dense.samples}};
     if (proof.outcome != SegmentProof::Outcome::kProvenSafe) {
       s[proof.outcome == SegmentProof::Outcome::kUnsafe ? "proof_failure" : "proof_stuck_at"] =
           PoseJson(proof.pose);
@@ -113,7 +115,7 @@ int RunPath(const PathArguments& args) {
     }
     if (!in_table.inside) s["first_outside_table"] = PoseJson(in_table.first_outside);
     if (!solids_path.empty()) {
-      nlohmann::json admitted = nlohmann::json::array();
+      nlohmann::ordered_json admitted = nlohmann::ordered_json::array();
       for (const ConvexSolid& solid : solids) {
         if (solid.Contains(poses[k]) && solid.Contains(poses[k + 1]))
           admitted.push_back(SolidKindName(solid.kind));
@@ -130,20 +132,22 @@ int RunPath(const PathArguments& args) {
     all_inside = all_inside && in_table.inside;
     all_safe = all_safe && dense.safe;
     all_proven = all_proven && proof.outcome == SegmentProof::Outcome::kProvenSafe;
+    any_unsafe = any_unsafe || proof.outcome == SegmentProof::Outcome::kUnsafe || !dense.safe;
   }
-  nlohmann::json report = {{"robot", model.source_path},
-                           {"results", args.results + "/slices.csv"},
-                           {"branch", WorkingModeName(mode)},
-                           {"proven_safe", all_proven},
-                           {"inside_swz_table", all_inside},
-                           {"verified_safe", all_safe},
-                           {"segments", segments}};
-  if (!solids_path.empty()) {
-    report["solids"] = solids_path;
-    report["admitted_by_a_solid"] = all_admitted;
-  }
+  // The verdict first: the proof's (every pose of every segment, every heave), which the exit code says.
+  const char* verdict = all_proven ? "proven_safe" : (any_unsafe ? "unsafe" : "unproven");
+  nlohmann::ordered_json report = {{"verdict", verdict},
+                                   {"proven_safe", all_proven},
+                                   {"verified_safe", all_safe},
+                                   {"inside_swz_table", all_inside}};
+  if (!solids_path.empty()) report["admitted_by_a_solid"] = all_admitted;
+  report["robot"] = model.source_path;
+  report["results"] = args.results + "/slices.csv";
+  if (!solids_path.empty()) report["solids"] = solids_path;
+  report["branch"] = WorkingModeName(mode);
+  report["segments"] = segments;
   WriteStandardOutput(report.dump(2) + "\n");
-  return 0;
+  return all_proven ? 0 : (any_unsafe ? kExitUnsafe : kExitUnproven);
 }
 
 }  // namespace
@@ -153,7 +157,9 @@ std::function<int()> AddPathCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "path",
       "Is a straight path safe? Proves S1, S2, S3 on every pose of it (every heave included), and checks it "
-      "against a run's SWZ table and densely (JSON).");
+      "against a run's SWZ table and densely (JSON). Exit code 0 when every segment is proven safe, 4 when "
+      "a failing pose was found on one (unsafe), 5 when none was but a proof did not close (unproven), 2 "
+      "on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--from", args->from, "Start pose alpha,beta,z (deg, deg, m unless suffixed)");

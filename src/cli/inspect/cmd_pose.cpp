@@ -29,6 +29,7 @@ struct PoseArguments {
   std::string branch = "out";
   std::string srdf;
   std::string scene;
+  bool pairs = false;  ///< --pairs: every listed pair's verdict and distances
 };
 
 /// A scene is written as files beside each other (a .gltf and its .bin): --scene must name a file, not a
@@ -50,7 +51,9 @@ int RunPose(const PoseArguments& args) {
   check.mode = mode;
   check.collision = CollisionBackend::kBoth;  // the report shows both methods on every pair
   PoseMargins margins;
-  const nlohmann::json report = PoseReport(model, pose, check, &margins);
+  PoseJsonOptions json;
+  json.pairs = args.pairs;
+  const nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.
@@ -63,7 +66,7 @@ int RunPose(const PoseArguments& args) {
     ExportScene(model, solution, red, FollowLinks(args.scene));
   }
   WriteStandardOutput(report.dump(2) + "\n");
-  return 0;
+  return margins.verdict.ok ? 0 : kExitUnsafe;
 }
 
 }  // namespace
@@ -72,8 +75,9 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   auto args = std::make_shared<PoseArguments>();
   CLI::App* cmd = app.add_subcommand(
       "pose",
-      "Solve one pose: parasitic motion, joint angles and limits, S1, S2, S3, every listed pair "
-      "(collide, proven clearance bound, FCL's distance), collision shapes (JSON).");
+      "Solve one pose: the verdict first (safe at S1, S2, S3, or what fails), then parasitic motion, joint "
+      "angles and limits, the determinants S1 and S2, collision shapes (JSON). Exit code 0 when the pose is "
+      "safe, 4 when it is not (unreachable, singular, interfering or beyond a joint limit), 2 on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
@@ -82,6 +86,10 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones [default: the URDF's path with .srdf]");
+  cmd->add_flag(
+      "--pairs", args->pairs,
+      "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "
+      "distance and depth");
   cmd->add_option(
       "--scene", args->scene,
       "Also export the collision shapes at this pose (.gltf, .glb, .obj, .stl, .ply; interfering red)");

@@ -2,6 +2,7 @@
 #include "cli/inspect/pose_json.h"
 
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "swz/angles.h"
@@ -13,11 +14,11 @@
 namespace swz::cli {
 namespace {
 
-nlohmann::json Vec(const Eigen::Vector3d& v) {
+nlohmann::ordered_json Vec(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
 
-nlohmann::json Mat(const Eigen::Matrix3d& m) {
+nlohmann::ordered_json Mat(const Eigen::Matrix3d& m) {
   return {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
 }
 
@@ -40,26 +41,48 @@ const char* ShapeTypeName(CollisionShape::Type type) {
   return "unknown";
 }
 
+/// The first level a failing pose's S3 verdict fails (the verdict checks S1, then S2, then S3): 1, 2 or 3;
+/// 0 when it holds.
+int FirstFailingLevel(const PoseVerdict& verdict) {
+  if (verdict.ok) return 0;
+  switch (verdict.limit) {
+    case LimitKind::kGainSign:
+    case LimitKind::kCentreSingular: return 2;
+    case LimitKind::kInterference:
+    case LimitKind::kJointLimit: return 3;
+    default: return 1;
+  }
+}
+
 }  // namespace
 
-nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const PoseMargins& margins) {
-  nlohmann::json j;
+nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, const PoseMargins& margins,
+                                const PoseJsonOptions& options) {
+  using Json = nlohmann::ordered_json;
+  Json j;
+  // The verdict first (pose_margins.h): safe or not at each level, and why. The levels nest as the slice
+  // table's radii: s2_safe includes S1, s3_safe (= safe) includes S2 and is the SWZ's.
+  const PoseVerdict& verdict = margins.verdict;
+  const int failing = FirstFailingLevel(verdict);
+  j["verdict"] = {{"safe", verdict.ok},
+                  {"s1_safe", failing == 0 || failing > 1},
+                  {"s2_safe", failing == 0 || failing > 2},
+                  {"s3_safe", verdict.ok},
+                  {"limit", verdict.ok ? Json(nullptr) : Json(LimitKindName(verdict.limit))},
+                  {"leg", verdict.leg >= 0 ? Json("leg" + std::to_string(verdict.leg + 1)) : Json(nullptr)},
+                  {"element", verdict.element},
+                  {"interference_free", s.reachable ? Json(margins.interference_free) : Json(nullptr)},
+                  {"joints_within_limits", s.reachable ? Json(margins.joints_within_limits) : Json(nullptr)},
+                  {"leg_margin_m", margins.leg_margin_m},
+                  {"s2_centre_m6", margins.s2_centre_m6},
+                  {"s2_sigma_min_m2", margins.s2_sigma_min_m2}};
   j["pose"] = {{"alpha_deg", RadToDeg(s.pose.alpha_rad)},
                {"beta_deg", RadToDeg(s.pose.beta_rad)},
                {"z_m", s.pose.z_m}};
   j["branch"] = WorkingModeName(s.mode);
+  j["robot"] = model.source_path;
+  j["srdf"] = model.srdf_path;
   j["reachable"] = s.reachable;
-  // The verdict at S3 (pose_margins.h): safe or not, and why.
-  const PoseVerdict& verdict = margins.verdict;
-  j["verdict"] = {
-      {"safe", verdict.ok},
-      {"limit", verdict.ok ? nlohmann::json(nullptr) : nlohmann::json(LimitKindName(verdict.limit))},
-      {"leg", verdict.leg >= 0 ? nlohmann::json(verdict.leg + 1) : nlohmann::json(nullptr)},
-      {"element", verdict.element},
-      {"s2_centre_m6", margins.s2_centre_m6},
-      {"leg_margin_m", margins.leg_margin_m},
-      {"s2_sigma_min_m2", margins.s2_sigma_min_m2}};
-
   if (!s.parasitic_ok) {
     j["reason"] = "cos(alpha) + cos(beta) <= 0: parasitic yaw undefined";
     return j;
@@ -67,13 +90,13 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   j["parasitic"] = {
       {"p_x_m", s.p_BoPo_B.x()}, {"p_y_m", s.p_BoPo_B.y()}, {"gamma_deg", RadToDeg(s.gamma_rad)}};
   j["R_BP"] = Mat(s.R_BP);
-  nlohmann::json legs = nlohmann::json::array();
+  Json legs = Json::array();
   for (int i = 0; i < 3; ++i) {
     const LegSolution& leg = s.legs[i];
-    nlohmann::json lj = {{"leg", i + 1},
-                         {"reach", ReachName(leg.reach)},
-                         {"distance_m", leg.distance_m},
-                         {"ball_centre_m", Vec(leg.p_BoPi_B)}};
+    Json lj = {{"leg", i + 1},
+               {"reach", ReachName(leg.reach)},
+               {"distance_m", leg.distance_m},
+               {"ball_centre_m", Vec(leg.p_BoPi_B)}};
     if (leg.reach == LegReach::kOk) {
       lj["theta_deg"] = RadToDeg(leg.theta_rad);
       lj["phi_deg"] = RadToDeg(leg.phi_rad);
@@ -85,14 +108,15 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   }
   j["legs"] = legs;
   if (!s.reachable) return j;
-  j["S1_m6"] = LossSingularity(model, s);
-  j["S2_m6"] = GainSingularity(model, s);
+  // The determinants themselves: zero (not one) is the singularity.
+  j["s1_det_m6"] = LossSingularity(model, s);
+  j["s2_det_m6"] = GainSingularity(model, s);
   const auto X_B_Body = BodyPoses(model, s);
   // The pose as the URDF's joint vector, for URDF consumers (KDL, Pinocchio, urdf-loader, RViz's joint
   // states): each revolute joint's position, and the floating joint's value relative to its <origin>
   // (X_B_P = X_origin * X(xyz, quaternion)), so that the URDF chains close every loop.
   {
-    nlohmann::json revolute = nlohmann::json::array();
+    Json revolute = Json::array();
     for (int i = 0; i < 3; ++i) {
       revolute.push_back({{"name", model.legs[i].active.name}, {"position_rad", s.legs[i].q_active_rad}});
     }
@@ -108,15 +132,15 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
                                    {"xyz_m", Vec(X_Origin_P.translation())},
                                    {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}}}};
   }
-  nlohmann::json shapes = nlohmann::json::array();
+  Json shapes = Json::array();
   for (int b = 0; b < kNumBodies; ++b) {
     for (const CollisionShape& shape : model.bodies[b].shapes) {
       const Eigen::Isometry3d X_B_Shape = X_B_Body[b] * shape.X_BodyShape;
-      nlohmann::json sj = {{"link", shape.link_name},
-                           {"index", shape.index_in_link},
-                           {"type", ShapeTypeName(shape.type)},
-                           {"centre_m", Vec(X_B_Shape.translation())},
-                           {"rotation", Mat(X_B_Shape.linear())}};
+      Json sj = {{"link", shape.link_name},
+                 {"index", shape.index_in_link},
+                 {"type", ShapeTypeName(shape.type)},
+                 {"centre_m", Vec(X_B_Shape.translation())},
+                 {"rotation", Mat(X_B_Shape.linear())}};
       switch (shape.type) {
         case CollisionShape::Type::kBox: sj["half_extents_m"] = Vec(0.5 * shape.box_size_m); break;
         case CollisionShape::Type::kCylinder:
@@ -128,7 +152,7 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
           sj["mesh"] = shape.mesh_path;
           sj["scale"] = Vec(shape.mesh_scale);
           // The surface at the pose (in B, m), for pictures (tools/plot_pose.py).
-          nlohmann::json vertices = nlohmann::json::array(), triangles = nlohmann::json::array();
+          Json vertices = Json::array(), triangles = Json::array();
           if (shape.mesh) {
             for (const Eigen::Vector3d& v : shape.mesh->vertices_S) vertices.push_back(Vec(X_B_Shape * v));
             for (const auto& f : shape.mesh->triangles) triangles.push_back({f[0], f[1], f[2]});
@@ -144,10 +168,8 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
   j["collision_shapes"] = shapes;
 
   // Joint limits (folded into S3) and every listed pair, as the pose verdict saw them.
-  nlohmann::json joints = nlohmann::json::array();
-  auto degrees_or_null = [](double rad) {
-    return std::isfinite(rad) ? nlohmann::json(RadToDeg(rad)) : nlohmann::json();
-  };
+  Json joints = Json::array();
+  auto degrees_or_null = [](double rad) { return std::isfinite(rad) ? Json(RadToDeg(rad)) : Json(); };
   for (const JointLimitState& state : margins.joints) {
     const char* kind = state.kind == JointKind::kActive
                            ? "active"
@@ -161,17 +183,17 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
                       {"within_limits", state.margin_rad >= 0}});
   }
   j["joint_limits"] = joints;
-  nlohmann::json pairs = nlohmann::json::array();
+  if (!options.pairs) return j;
+  Json pairs = Json::array();
   for (const PairMargin& p : margins.pairs) {
     // The proven bound, FCL's values under FCL's name (not bounds: FCL #508), a box pair's exact depth.
     const double depth_m = p.distances.penetration_depth_m;
-    nlohmann::json pj = {
-        {"pair", p.pair},
-        {"collide", p.verdict.fcl_interferes},
-        {"clearance_lower_bound_m", p.clearance_lower_bound_m},
-        {"fcl_distance_m", p.distances.fcl_distance_m},
-        {"fcl_contact_depth_m", p.distances.fcl_contact_depth_m},
-        {"penetration_depth_m", std::isnan(depth_m) ? nlohmann::json() : nlohmann::json(depth_m)}};
+    Json pj = {{"pair", p.pair},
+               {"collide", p.verdict.fcl_interferes},
+               {"clearance_lower_bound_m", p.clearance_lower_bound_m},
+               {"fcl_distance_m", p.distances.fcl_distance_m},
+               {"fcl_contact_depth_m", p.distances.fcl_contact_depth_m},
+               {"penetration_depth_m", std::isnan(depth_m) ? Json() : Json(depth_m)}};
     if (p.verdict.triangle_checked) {
       pj["triangle_test_collide"] = p.verdict.triangle_interferes;
       pj["contained"] = p.verdict.contained;
@@ -179,20 +201,17 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
     pairs.push_back(pj);
   }
   j["collision_pairs"] = pairs;
-  j["srdf"] = model.srdf_path;
-  j["interference_free"] = margins.interference_free;
-  j["joints_within_limits"] = margins.joints_within_limits;
-  j["S3"] = (margins.interference_free && margins.joints_within_limits) ? 0 : 1;
   return j;
 }
 
-nlohmann::json PoseReport(const RobotModel& model, const PlatformPose& pose, const PoseCheckOptions& options,
-                          PoseMargins* margins) {
+nlohmann::ordered_json PoseReport(const RobotModel& model, const PlatformPose& pose,
+                                  const PoseCheckOptions& options, PoseMargins* margins,
+                                  const PoseJsonOptions& json) {
   PoseEvaluator evaluator(model, options);
   evaluator.SetSlice(pose.z_m);
   evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
   PoseMargins inspected = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
-  nlohmann::json report = PoseJson(model, SolvePose(model, pose, options.mode), inspected);
+  nlohmann::ordered_json report = PoseJson(model, SolvePose(model, pose, options.mode), inspected, json);
   if (margins) *margins = std::move(inspected);
   return report;
 }

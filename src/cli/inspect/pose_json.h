@@ -9,14 +9,22 @@
 
 namespace swz::cli {
 
+/// What a pose report holds beyond the verdict, the kinematics, the joints and the shapes.
+struct PoseJsonOptions {
+  bool pairs = false;  ///< `collision_pairs`: every listed pair's verdict and distances (`swz pose --pairs`).
+};
+
 /// Angles in degrees (keys end in _deg), lengths in metres (_m), vectors in the base frame. `margins` is
 /// PoseEvaluator::Inspect of the same pose: the verdict, the joint limits and every pair come from it.
-nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& solution, const PoseMargins& margins);
+/// Keys in a fixed order, the verdict first (README.md, "swz pose's report", names every key).
+nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& solution,
+                                const PoseMargins& margins, const PoseJsonOptions& json = {});
 
 /// The report of `swz pose` for `pose`: solved on `options.mode`, inspected by a PoseEvaluator with
 /// `options` on the pose's slice (radius bound: the pose's tilt), then PoseJson. `margins`, when given,
 /// receives the inspection (e.g. to colour the interfering shapes).
-nlohmann::json PoseReport(const RobotModel& model, const PlatformPose& pose, const PoseCheckOptions& options,
-                          PoseMargins* margins = nullptr);
+nlohmann::ordered_json PoseReport(const RobotModel& model, const PlatformPose& pose,
+                                  const PoseCheckOptions& options, PoseMargins* margins = nullptr,
+                                  const PoseJsonOptions& json = {});
 
 }  // namespace swz::cli
