@@ -97,6 +97,11 @@ if(SWZ_WITH_PYTHON)
                                         ${PROJECT_SOURCE_DIR}/python/tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 ENVIRONMENT
                        "PYTHONPATH=$<TARGET_FILE_DIR:swz_python>;SWZ_CLI=$<TARGET_FILE:swz_cli>")
+  # The package (pyproject.toml): pip installs it into a fresh venv, without network, and it imports there.
+  add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/python_package_test.sh
+                                       ${Python_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/python_package_work
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_package PROPERTIES TIMEOUT 900)
 endif()
 
 # The paper's triangle test against CGAL's exact kernel.
