@@ -204,6 +204,8 @@ else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
 swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
+# The docs' mpirun commands: README.md's runs as written (as root on CI), none asks for more ranks than cores.
+swz_cli_test(mpi_docs cli/mpi_docs_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
 swz_cli_test(resume cli/resume_test.sh 900)
 # One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
