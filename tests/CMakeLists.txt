@@ -98,6 +98,11 @@ if(SWZ_WITH_PYTHON)
                                         ${PROJECT_SOURCE_DIR}/python/tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_bindings PROPERTIES TIMEOUT 300 ENVIRONMENT
                        "PYTHONPATH=$<TARGET_FILE_DIR:swz_python>;SWZ_CLI=$<TARGET_FILE:swz_cli>")
+  # The package (pyproject.toml): pip installs it into a fresh venv, without network, and it imports there.
+  add_test(NAME python_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/python_package_test.sh
+                                       ${Python_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/python_package_work
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_package PROPERTIES TIMEOUT 900)
 endif()
 
 # The paper's triangle test against CGAL's exact kernel.
@@ -200,6 +205,8 @@ else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
 swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
+# The docs' mpirun commands: README.md's runs as written (as root on CI), none asks for more ranks than cores.
+swz_cli_test(mpi_docs cli/mpi_docs_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
 swz_cli_test(resume cli/resume_test.sh 900)
 # One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
