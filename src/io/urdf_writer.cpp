@@ -19,6 +19,21 @@ namespace swz {
 namespace {
 namespace fs = std::filesystem;
 
+/// `text` for a double-quoted XML attribute (a file name may hold any of & < > ").
+std::string XmlAttribute(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 std::string Num(double x) {
   char text[40];
   std::snprintf(text, sizeof text, "%.17g", x);
@@ -147,9 +162,11 @@ class Writer {
           break;
         case CollisionShape::Type::kSphere: geometry = "<sphere radius=\"" + Num(s.radius_m) + "\"/>"; break;
         case CollisionShape::Type::kMesh: {
-          const fs::path file = fs::path("meshes") / (link + "_" + std::to_string(s.index_in_link) + ".stl");
+          // meshes/<URDF stem>/: two designs in one folder never share (or overwrite) a mesh.
+          const fs::path file = fs::path("meshes") / urdf_path_.stem() /
+                                (link + "_" + std::to_string(s.index_in_link) + ".stl");
           meshes_[urdf_path_.parent_path() / file] = s.mesh.get();
-          geometry = "<mesh filename=\"" + file.string() + "\"/>";
+          geometry = "<mesh filename=\"" + XmlAttribute(file.generic_string()) + "\"/>";
           break;
         }
       }
@@ -209,19 +226,24 @@ void WriteText(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-void WriteRobotUrdf(const RobotModel& model, const std::string& urdf_path) {
+std::vector<std::string> WriteRobotUrdf(const RobotModel& model, const std::string& urdf_path) {
   const fs::path urdf(urdf_path);
   Writer writer(model, urdf);
   const std::string urdf_text = writer.Urdf();
   std::error_code ec;
   if (urdf.has_parent_path()) fs::create_directories(urdf.parent_path(), ec);
-  if (!writer.meshes().empty()) fs::create_directories(urdf.parent_path() / "meshes", ec);
+  std::vector<std::string> written;
   for (const auto& [path, mesh] : writer.meshes()) {
+    fs::create_directories(path.parent_path(), ec);
     if (mesh == nullptr || !WriteStl(*mesh, path))
       throw InputError(path.string() + ": cannot write the mesh");
+    written.push_back(path.string());
   }
-  WriteText(fs::path(urdf).replace_extension(".srdf"), writer.Srdf());
+  const fs::path srdf = fs::path(urdf).replace_extension(".srdf");
+  WriteText(srdf, writer.Srdf());
   WriteText(urdf, urdf_text);
+  written.insert(written.begin(), {urdf.string(), srdf.string()});
+  return written;
 }
 
 }  // namespace swz

@@ -190,8 +190,11 @@ for p in d["collision_pairs"]:
 assert per_socket == {"platform_socket1": 2, "platform_socket2": 2, "platform_socket3": 2}, per_socket
 PY
 # swz design: the base robot with a new platform radius, as a robot of its own that swz runs.
-"$swz" design --a 0.5 --l 750mm --out "$tmp/design/d.urdf" > /dev/null
+"$swz" design --a 0.5 --l 750mm --out "$tmp/design/d.urdf" > "$tmp/design_out.txt"
 check "swz design writes a URDF and SRDF" '[ $? -eq 0 ] && [ -s "$tmp/design/d.urdf" ] && [ -s "$tmp/design/d.srdf" ]'
+# It says what it wrote, and only that: the box robot has no mesh (issue 36).
+check "swz design names the files it wrote, no meshes for the box robot" \
+  '[ "$(cat "$tmp/design_out.txt")" = "swz design: wrote $tmp/design/d.urdf and $tmp/design/d.srdf" ] && [ ! -e "$tmp/design/meshes" ]'
 python3 - "$tmp/design/d.urdf" <<'PY' && pass || fail "swz design: the written robot has a = 0.5 m"
 import math, sys, xml.etree.ElementTree as ET
 for j in ET.parse(sys.argv[1]).getroot().iter("joint"):

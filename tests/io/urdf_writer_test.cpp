@@ -101,5 +101,37 @@ TEST(UrdfWriter, WrittenRobotsReadBackAsTheSameRobot) {
   std::filesystem::remove_all(dir);
 }
 
+// Two designs written into one folder (issue 36): each keeps meshes of its own (meshes/STEM/), so the
+// second never overwrites the first's; each reads back as the same robot as when written alone.
+TEST(UrdfWriter, TwoDesignsInOneFolderKeepTheirOwnMeshes) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "swz_urdf_writer_two_designs";
+  std::filesystem::remove_all(dir);
+  const RobotModel mesh = LoadRobot(test::SourcePath("robots/3rrs_iztech_mesh.urdf"));
+  std::vector<RobotModel> designs;
+  for (const double a_m : {0.5, 0.6}) {
+    DesignParameters params;
+    params.platform_radius_m = a_m;
+    const VariedDesign varied = VaryDesign(mesh, params, {Branch::kOut, Branch::kOut, Branch::kOut});
+    ASSERT_TRUE(varied.model) << varied.error.reason;
+    designs.push_back(*varied.model);
+  }
+  const std::vector<std::string> first = WriteRobotUrdf(designs[0], (dir / "a05.urdf").string());
+  const std::vector<std::string> second = WriteRobotUrdf(designs[1], (dir / "a06.urdf").string());
+  ASSERT_GT(first.size(), 2u);  // URDF, SRDF, meshes
+  EXPECT_EQ(first.size(), second.size());
+  for (size_t k = 2; k < first.size(); ++k) {
+    EXPECT_EQ(std::filesystem::path(first[k]).parent_path(), dir / "meshes" / "a05");
+    EXPECT_EQ(std::filesystem::path(second[k]).parent_path(), dir / "meshes" / "a06");
+  }
+  const RobotModel a05 = LoadRobot((dir / "a05.urdf").string()), a06 = LoadRobot((dir / "a06.urdf").string());
+  ExpectSameRobot(designs[0], a05, 1e-6);
+  ExpectSameRobot(designs[1], a06, 1e-6);
+  // As a fresh single design written alone.
+  WriteRobotUrdf(designs[0], (dir / "alone" / "a05.urdf").string());
+  ExpectSameRobot(LoadRobot((dir / "alone" / "a05.urdf").string()), a05, 1e-15);
+  for (double z : {0.6, 0.95}) ExpectSameRadii(designs[0], a05, z, 1e-4);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace swz

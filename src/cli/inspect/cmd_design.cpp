@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -89,12 +90,14 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
   RefuseSameFile("--out", srdf, RobotFiles(base));
   const VariedDesign design = VaryDesign(base, params, mode);
   if (!design.model) throw InputError("the design cannot be built: " + design.error.reason);
-  WriteRobotUrdf(*design.model, FollowLinks(args.out));
-  std::cout << "swz design: " << args.out << " (its SRDF beside it"
-            << (std::filesystem::exists(std::filesystem::path(args.out).parent_path() / "meshes")
-                    ? ", meshes/"
-                    : "")
-            << ")\n";
+  const std::vector<std::string> written = WriteRobotUrdf(*design.model, FollowLinks(args.out));
+  // What was written, and only that: the URDF, its SRDF, and the meshes (in a folder of this design's).
+  std::cout << "swz design: wrote " << written[0] << " and " << written[1];
+  if (written.size() > 2) {
+    std::cout << ", " << written.size() - 2 << " meshes in "
+              << std::filesystem::path(written[2]).parent_path().string() << "/";
+  }
+  std::cout << "\n";
   return 0;
 }
 
