@@ -9,6 +9,7 @@ add_library(swz
   io/urdf_schema.cpp
   io/utf8_text.cpp
   io/mesh_face_count.cpp
+  io/ros_package.cpp
   io/urdf_loader.cpp
   io/srdf_loader.cpp
   io/robot_loader.cpp

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +21,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "io/input_limits.h"
+#include "io/ros_package.h"
 #include "io/urdf_schema.h"
 #include "io/utf8_text.h"
 #include "swz/angles.h"
@@ -209,6 +211,8 @@ class Loader {
   CollisionShape ReadShape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& link_name,
                            int index, const Eigen::Isometry3d& X_BodyLink, const std::string& element) const;
   std::string ResolveMesh(const std::string& filename, const std::string& element) const;
+  /// The folder of each package a package:// URI named (empty: not found), found once per load.
+  mutable std::map<std::string, fs::path> package_roots_;
 
   /// The moving (non-fixed) child joints of a body's defining link.
   std::vector<JointPtr> MovingChildJoints(const urdf::Link& link) const;
@@ -427,12 +431,12 @@ CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& orig
 }
 
 std::string Loader::ResolveMesh(const std::string& filename, const std::string& element) const {
-  // Rule (robots/README.md): package://NAME/REST resolves against the nearest folder named NAME that
-  // contains the URDF's folder (the folder itself included), else against the parent of the URDF's
-  // folder (the ROS layout NAME/urdf/robot.urdf + NAME/meshes/...); file:///abs and absolute paths are
-  // taken as they are; any other path is relative to the URDF's folder.
+  // Rule (robots/README.md): package://NAME/REST resolves in the package NAME, found as ROS finds it
+  // (FindRosPackage: the package.xml above the URDF, ROS_PACKAGE_PATH, a folder named NAME above it);
+  // file:///abs and absolute paths are taken as they are; any other path is relative to the URDF's folder.
   if (filename.empty()) Fail(element + ": mesh filename is empty");
-  const fs::path base = fs::absolute(base_dir_).lexically_normal();
+  fs::path base = fs::absolute(base_dir_).lexically_normal();
+  if (base.filename().empty()) base = base.parent_path();  // "dir/" and "." name the folder itself
   const std::string kPackage = "package://", kFile = "file://";
   fs::path path;
   if (filename.rfind(kPackage, 0) == 0) {
@@ -442,16 +446,19 @@ std::string Loader::ResolveMesh(const std::string& filename, const std::string& 
       Fail(element + ": mesh " + Q(filename) + " is not of the form package://NAME/PATH");
     }
     const std::string package = rest.substr(0, slash);
-    fs::path root;
-    for (fs::path p = base; !p.empty(); p = p.parent_path()) {
-      if (p.filename() == package) {
-        root = p;
-        break;
-      }
-      if (p == p.parent_path()) break;
+    auto cached = package_roots_.find(package);
+    if (cached == package_roots_.end()) {
+      const char* ros_package_path = std::getenv("ROS_PACKAGE_PATH");
+      cached = package_roots_
+                   .emplace(package, FindRosPackage(package, base, ros_package_path ? ros_package_path : ""))
+                   .first;
     }
-    if (root.empty()) root = base.parent_path();
-    path = root / rest.substr(slash + 1);
+    if (cached->second.empty()) {
+      Fail(element + ": mesh " + Q(filename) + ": package " + Q(package) +
+           " not found (no package.xml named it in the URDF's folder or above, nor in ROS_PACKAGE_PATH, "
+           "and no folder of that name above the URDF)");
+    }
+    path = cached->second / rest.substr(slash + 1);
   } else if (filename.rfind(kFile, 0) == 0) {
     path = filename.substr(kFile.size());
     if (!path.is_absolute()) Fail(element + ": mesh " + Q(filename) + " is not an absolute file:// URI");

@@ -59,9 +59,30 @@ assert any(float(m['r_s3_deg']) > float(b['r_s3_deg']) + 1.0 for b, m in zip(box
 "$swz" pose "$robot" --z 0.9 --alpha 10 --scene "$tmp/pose.glb" > /dev/null 2>&1 && [ -s "$tmp/pose.glb" ] \
   && pass || fail "pose --scene with meshes"
 
+# --- package:// as ROS resolves it (issue 36): a ROS layout pkg/urdf + pkg/meshes + pkg/package.xml, the
+# URDF named from above its folder and from inside it; a package elsewhere through ROS_PACKAGE_PATH.
+mkdir -p "$tmp/ros/pkg/urdf" "$tmp/ros/pkg/meshes" "$tmp/ros/other/urdf"
+cp meshes/*.stl "$tmp/ros/pkg/meshes/"
+cp "$robot" robots/3rrs_iztech_mesh.srdf "$tmp/ros/pkg/urdf/"
+printf '<?xml version="1.0"?>\n<package format="3">\n  <name>swz</name>\n</package>\n' > "$tmp/ros/pkg/package.xml"
+(cd "$tmp/ros/pkg" && "$swz" pose urdf/3rrs_iztech_mesh.urdf --z 0.9 > "$tmp/ros_above.json") \
+  && (cd "$tmp/ros/pkg/urdf" && "$swz" pose 3rrs_iztech_mesh.urdf --z 0.9 > "$tmp/ros_inside.json") \
+  && grep -q '"reachable": true' "$tmp/ros_above.json" && grep -q '"reachable": true' "$tmp/ros_inside.json" \
+  && pass || fail "package:// from urdf/x.urdf and from inside urdf/"
+cp "$robot" robots/3rrs_iztech_mesh.srdf "$tmp/ros/other/urdf/"
+(cd "$tmp/ros/other/urdf" && "$swz" pose 3rrs_iztech_mesh.urdf --z 0.9 > /dev/null 2> "$tmp/ros_err.txt")
+code=$?
+[ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/ros_err.txt")" -eq 1 ] \
+  && grep -q "mesh 'package://swz/meshes/base_plate.stl': package 'swz' not found" "$tmp/ros_err.txt" \
+  && pass || fail "package:// not found: exit $code, $(cat "$tmp/ros_err.txt")"
+(cd "$tmp/ros/other/urdf" && ROS_PACKAGE_PATH="$tmp/ros" "$swz" pose 3rrs_iztech_mesh.urdf --z 0.9 > "$tmp/ros_path.json") \
+  && grep -q '"reachable": true' "$tmp/ros_path.json" && pass || fail "package:// through ROS_PACKAGE_PATH"
+
 # --- bad meshes: exit 2, one line naming the file, nothing written ------------------------------------------
 mkdir -p "$tmp/robot/robots" "$tmp/robot/meshes"
 cp meshes/*.stl "$tmp/robot/meshes/"
+printf '<package format="3"><name>swz</name></package>\n' > "$tmp/robot/package.xml"
+cp robots/3rrs_iztech_mesh.srdf "$tmp/robot/robots/r.srdf"  # the mesh robot's: r.urdf is it, a mesh changed
 bad_mesh() {
   local what="$1" pattern="$2"
   local dir="$tmp/bad_$passes$failures"

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -367,9 +368,8 @@ class MeshTest : public ::testing::Test {
 };
 
 TEST_F(MeshTest, PathsResolve) {
-  for (const std::string& name :
-       {std::string("package://my_robot/meshes/bar.stl"), std::string("package://other_name/meshes/bar.stl"),
-        std::string("../meshes/bar.stl"), Expected(), "file://" + Expected()}) {
+  for (const std::string& name : {std::string("package://my_robot/meshes/bar.stl"),
+                                  std::string("../meshes/bar.stl"), Expected(), "file://" + Expected()}) {
     SCOPED_TRACE(name);
     const RobotModel m = Load(WithMesh(name), UrdfDir());
     ASSERT_EQ(m.body(ActiveBody(0)).shapes.size(), 1u);
@@ -385,6 +385,54 @@ TEST_F(MeshTest, PathsResolve) {
     EXPECT_TRUE(s.mesh->closed()) << s.mesh->closed_defect;
     EXPECT_NEAR(MeshVolume_m3(*s.mesh), 1.0 * 2 * 3 / 6, 1e-12);
   }
+}
+
+// package://NAME as ROS resolves it (issue 36): the package.xml naming NAME above the URDF, however its
+// folder is spelled (before, "urdf" and "urdf/" or "." from inside it found different folders), or a
+// package in ROS_PACKAGE_PATH; a package found nowhere is one line naming the URI.
+TEST_F(MeshTest, PackageUrisResolveAsRosDoes) {
+  // A package whose folder is not named after it, its package.xml above the URDF.
+  fs::rename(root_ / "my_robot", root_ / "checkout");
+  std::ofstream(root_ / "checkout" / "package.xml")
+      << "<?xml version=\"1.0\"?>\n<package format=\"3\">\n  <name> my_robot </name>\n</package>\n";
+  const std::string expected = (root_ / "checkout" / "meshes" / "bar.stl").string();
+  const TestRobot t = WithMesh("package://my_robot/meshes/bar.stl");
+  const fs::path urdf_dir = root_ / "checkout" / "urdf";
+  const fs::path cwd = fs::current_path();
+  fs::current_path(urdf_dir);
+  for (const std::string& spelling : {urdf_dir.string(), urdf_dir.string() + "/", std::string("."),
+                                      std::string("./"), std::string("../urdf")}) {
+    SCOPED_TRACE(spelling);
+    const RobotModel m = Load(t, spelling);
+    EXPECT_EQ(m.body(ActiveBody(0)).shapes.at(0).mesh_path, expected);
+  }
+  fs::current_path(cwd);
+  // Not above the URDF: found in ROS_PACKAGE_PATH, nested as in a workspace (src/NAME), past an ignored
+  // folder that holds another package.xml of the same name.
+  const fs::path workspace = root_ / "ws";
+  fs::create_directories(workspace / "src" / "a_ignored" / "my_robot");
+  std::ofstream(workspace / "src" / "a_ignored" / "CATKIN_IGNORE");
+  std::ofstream(workspace / "src" / "a_ignored" / "my_robot" / "package.xml")
+      << "<package><name>my_robot</name></package>";
+  fs::create_directories(workspace / "src" / "the_robot");
+  fs::rename(root_ / "checkout" / "meshes", workspace / "src" / "the_robot" / "meshes");
+  std::ofstream(workspace / "src" / "the_robot" / "package.xml")
+      << "<package><name>my_robot</name></package>";
+  fs::remove(root_ / "checkout" / "package.xml");
+  const fs::path elsewhere = root_ / "elsewhere" / "urdf";
+  fs::create_directories(elsewhere);
+  EXPECT_TRUE(ThrowsInputError(
+      [&] { Load(t, elsewhere.string()); },
+      "^inline\\.urdf: link 'leg1_active_link' collision 0: mesh "
+      "'package://my_robot/meshes/bar\\.stl': package 'my_robot' not found \\(.*ROS_PACKAGE_PATH"));
+  ::setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + (workspace / "src").string()).c_str(), 1);
+  const RobotModel m = Load(t, elsewhere.string());
+  EXPECT_EQ(m.body(ActiveBody(0)).shapes.at(0).mesh_path,
+            (workspace / "src" / "the_robot" / "meshes" / "bar.stl").string());
+  ::unsetenv("ROS_PACKAGE_PATH");
+  // No package.xml, no folder of that name: the URDF's parent folder is not guessed.
+  EXPECT_TRUE(ThrowsInputError([&] { Load(WithMesh("package://other_name/meshes/bar.stl"), UrdfDir()); },
+                               "package 'other_name' not found"));
 }
 
 TEST_F(MeshTest, VisualMeshesAreReadToo) {
