@@ -537,7 +537,8 @@ PYBIND11_MODULE(swz, m) {
   py::class_<RobotModel>(m, "RobotModel", "A 3-RRS read from URDF (+ SRDF). Immutable.")
       .def_readonly("name", &RobotModel::name)
       .def_readonly("source_path", &RobotModel::source_path)
-      .def_readonly("srdf_path", &RobotModel::srdf_path)
+      .def_readonly("srdf_path", &RobotModel::srdf_path, "The SRDF applied; empty with no_srdf=True")
+      .def_readonly("srdf_robot_name", &RobotModel::srdf_robot_name)
       .def_readonly("base_radius_m", &RobotModel::base_radius_m, "b")
       .def_readonly("platform_radius_m", &RobotModel::platform_radius_m, "a")
       .def_readonly("active_length_m", &RobotModel::active_length_m, "l")
@@ -550,11 +551,23 @@ PYBIND11_MODULE(swz, m) {
 
   m.def(
       "load_robot",
-      [](const std::string& urdf, const std::string& srdf, bool allow_large_meshes) {
-        return LoadRobot(urdf, srdf, {allow_large_meshes});
+      [](const py::object& urdf, const py::object& srdf, bool allow_large_meshes, bool no_srdf) {
+        RobotLoadOptions options;
+        options.allow_large_meshes = allow_large_meshes;
+        options.no_srdf = no_srdf;
+        const std::string srdf_path = srdf.is_none() ? std::string() : py::str(srdf).cast<std::string>();
+        RobotModel model = LoadRobot(py::str(urdf).cast<std::string>(), srdf_path, options);
+        if (const std::string mismatch = SrdfNameMismatch(model); !mismatch.empty()) {
+          py::module_::import("warnings").attr("warn")(mismatch);
+        }
+        return model;
       },
-      py::arg("urdf"), py::arg("srdf") = "", py::arg("allow_large_meshes") = false,
-      "Loads a robot (the SRDF beside the URDF when srdf is empty). Raises ValueError on bad input.");
+      py::arg("urdf"), py::arg("srdf") = py::none(), py::arg("allow_large_meshes") = false,
+      py::arg("no_srdf") = false,
+      "Loads a robot: the URDF and its SRDF (srdf, or the .srdf beside the URDF when srdf is None). A "
+      "missing SRDF raises ValueError unless no_srdf=True (then every pair of links is checked, adjacent "
+      "ones too, and the ball joints have no cones); an SRDF naming another robot warns. Raises ValueError "
+      "on bad input.");
   m.def("solve_pose", &SolvePoseDict, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
         py::arg("z_m"), py::arg("mode") = "out",
         "Parasitic motion, joint angles, ball centres, S1 and S2 of one pose (mode: 'out', 'in' or one "

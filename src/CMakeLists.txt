@@ -110,6 +110,7 @@ set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIO
 add_executable(swz_cli
   cli/main.cpp
   cli/io/output_files.cpp
+  cli/io/robot_input.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp

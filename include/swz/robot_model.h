@@ -129,6 +129,9 @@ struct RobotModel {
   /// floating joint value q as X_B_P = X_B_PlatformJointOrigin * X(q). swz ignores it (the pose solves P).
   Eigen::Isometry3d X_B_PlatformJointOrigin = Eigen::Isometry3d::Identity();
   std::string srdf_path;  ///< SRDF applied (collision list, ball cones); empty when none.
+  /// The applied SRDF's `<robot name=...>`; a name other than `name` may mean the SRDF of another robot
+  /// (SrdfNameMismatch, robot_loader.h).
+  std::string srdf_robot_name;
   std::vector<DisabledCollision> disabled_collisions;
 
   const BodyModel& body(BodyId id) const { return bodies[static_cast<int>(id)]; }

@@ -17,6 +17,10 @@ inline constexpr double kMinDimensionM = 1e-6;
 struct RobotLoadOptions {
   /// Load meshes estimated above kMaxMeshTrianglesUnasked triangles (the command line's --yes).
   bool allow_large_meshes = false;
+  /// LoadRobot: no SRDF at all, on purpose (the command line's --no-srdf): every pair of links on
+  /// different bodies is checked, adjacent ones too, and the ball joints have no cones. Without it a
+  /// missing SRDF is an error, since it changes the answer.
+  bool no_srdf = false;
 };
 
 /// Loads and validates the robot in `urdf_path`.

@@ -185,6 +185,8 @@ class SrdfReader {
 
     model_->disabled_collisions = std::move(disabled);
     for (int i = 0; i < 3; ++i) model_->legs[i].ball_max_tilt_rad = tilt[i];
+    const char* robot_name = root->Attribute("name");
+    model_->srdf_robot_name = robot_name ? robot_name : "";
   }
 
  private:

@@ -48,6 +48,7 @@ w("missing_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geomet
 w("zero_box.urdf", u.replace('<box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
                              '<box size="0 0.08 0.08"/></geometry>\n    </collision>', 1))
 w("malformed.srdf", s[:300])
+w("without_srdf.urdf", u)  # a URDF copied without its SRDF
 w("unknown_link.srdf", s.replace('link2="leg1_active_link"', 'link2="no_such_link"', 1))
 w("tilt_nan.srdf", s.replace('value="0.6981317007977318"', 'value="nan"', 1))
 w("tilt_big.srdf", s.replace('value="0.6981317007977318"', 'value="4"', 1))
@@ -246,6 +247,10 @@ bad "URDF (mesh)" "a mesh of 3 million triangles without --yes" run in/huge_mesh
 bad "URDF (mesh)" "the same mesh for swz pose without --yes" pose in/huge_mesh.urdf --z 0.9
 bad "URDF (swz pose)" "missing file" pose in/nowhere.urdf --z 0.9
 bad SRDF "--srdf file missing" run --srdf in/nowhere.srdf
+bad SRDF "a URDF copied without its SRDF (no --no-srdf)" run in/without_srdf.urdf
+bad SRDF "the same for swz pose" pose in/without_srdf.urdf --z 0.9
+bad SRDF "the same for swz boundary" boundary in/without_srdf.urdf
+bad SRDF "--srdf and --no-srdf together" run --srdf robots/3rrs_iztech.srdf --no-srdf
 bad SRDF "malformed XML" run --srdf in/malformed.srdf
 bad SRDF "nested 50,000 deep" run --srdf in/deep.srdf
 bad SRDF "disable_collisions names an unknown link" run --srdf in/unknown_link.srdf
@@ -371,8 +376,8 @@ bad "path options" "a dense check of over 10^7 poses" path --from 0,0,0.7 --to 1
 bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 --out in/sweep_out
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf
-bad URDF "200,000 pairs of collision shapes" collision-list in/many_pairs.urdf
-bad URDF "the same pairs for swz run" run in/many_pairs.urdf
+bad URDF "200,000 pairs of collision shapes (no SRDF, on purpose)" collision-list in/many_pairs.urdf --no-srdf
+bad URDF "the same pairs for swz run" run in/many_pairs.urdf --no-srdf
 bad "URDF (mesh)" "an OBJ of 2.1 million 8-byte faces without --yes" run in/tiny_faces_mesh.urdf
 bad URDF "robot name not UTF-8" run in/latin1_name.urdf
 bad URDF "link name not UTF-8 (an overlong form)" run in/overlong_link.urdf

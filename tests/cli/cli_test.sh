@@ -36,6 +36,32 @@ assert t['wall_s'] > 1e-3 and t['threads'] >= 1 and t['pose_evaluations'] > 1000
 grep -q "0\.00 s on" "$tmp/stdout.txt" && fail "terminal summary says 0.00 s: $(grep ' s on ' "$tmp/stdout.txt")" || pass
 ls -A "$tmp/out" | grep -q '\.tmp' && fail "temporary files left in the output folder" || pass
 [ ! -s "$tmp/stderr.txt" ] && pass || fail "quiet on stderr when not a terminal: $(cat "$tmp/stderr.txt")"
+# Which SRDF was used, said on the terminal and in the summary (issue 36).
+grep -q "^  SRDF: robots/3rrs_iztech.srdf (12 link pairs disabled, 3 ball cones)$" "$tmp/stdout.txt" \
+  && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['robot']['srdf'] == 'robots/3rrs_iztech.srdf'" \
+       "$tmp/out/summary.json" && pass || fail "the SRDF used, on the terminal and in summary.json"
+
+# --- a URDF without its SRDF (issue 36): refused, unless --no-srdf says so (then said loudly); an SRDF
+# of another robot's name warns.
+mkdir -p "$tmp/lonely"
+cp robots/3rrs_iztech.urdf "$tmp/lonely/"
+"$swz" run "$tmp/lonely/3rrs_iztech.urdf" --z-min 0.9 --z-max 0.9 --angle-step 1 --out "$tmp/lonely/run" \
+  > /dev/null 2> "$tmp/lonely_err.txt"
+code=$?
+[ "$code" -eq 2 ] && grep -q "no SRDF beside it" "$tmp/lonely_err.txt" && [ ! -e "$tmp/lonely/run" ] \
+  && pass || fail "a URDF without its SRDF: exit $code, $(cat "$tmp/lonely_err.txt")"
+"$swz" run "$tmp/lonely/3rrs_iztech.urdf" --no-srdf --z-min 0.9 --z-max 0.9 --angle-step 1 --out "$tmp/lonely/run" \
+  > "$tmp/lonely_out.txt" 2> "$tmp/lonely_err.txt"
+code=$?
+[ "$code" -eq 0 ] && grep -q "^  SRDF: none (--no-srdf)" "$tmp/lonely_out.txt" \
+  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['robot']['srdf'] is None \
+and d['collision']['ball_cones'] == 0 and d['collision']['disabled_link_pairs'] == 0, d" "$tmp/lonely/run/summary.json" \
+  && pass || fail "--no-srdf: exit $code, $(cat "$tmp/lonely_err.txt")"
+sed 's/<robot name="3rrs_iztech"/<robot name="another_robot"/' robots/3rrs_iztech.srdf > "$tmp/lonely/3rrs_iztech.srdf"
+"$swz" pose "$tmp/lonely/3rrs_iztech.urdf" --z 0.9 > /dev/null 2> "$tmp/lonely_err.txt"
+code=$?
+[ "$code" -eq 0 ] && grep -q "^swz: warning: the SRDF .*3rrs_iztech.srdf is for robot 'another_robot', the URDF .* is robot '3rrs_iztech'" \
+  "$tmp/lonely_err.txt" && pass || fail "an SRDF of another robot's name: exit $code, $(cat "$tmp/lonely_err.txt")"
 
 # Units: 300mm is 0.3 m, 30cm is 0.3 m, 0.5deg is 0.5.
 "$swz" run --z-min 300mm --z-max 1.2m --z-step 30cm --angle-step 0.5deg --csv - --out "$tmp/out2" \

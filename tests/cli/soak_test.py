@@ -145,8 +145,9 @@ def run_one(swz, work, index, kind, seed):
     with open(path, "w") as f:
         f.write(urdf(d))
     out = os.path.join(folder, "out")
-    command = [swz, "run", path, "--z-step", "0.2", "--angle-step", "3deg", "--tolerance", "0.5deg", "--threads", "1",
-               "--out", out]
+    # The random designs have no SRDF, on purpose: every pair of links is checked, no ball cones.
+    command = [swz, "run", path, "--no-srdf", "--z-step", "0.2", "--angle-step", "3deg", "--tolerance", "0.5deg",
+               "--threads", "1", "--out", out]
     try:
         p = subprocess.run(command, capture_output=True, text=True, timeout=60)
     except subprocess.TimeoutExpired:

@@ -93,7 +93,9 @@ TEST(ContactPolicy, LevelPlatformSocketsTouchTheBaseAlikeOnEveryLeg) {
 
 // The same robot with other labels and joint conventions (no SRDF: each leg's adjacent links touch).
 TEST(ContactPolicy, LevelPlatformContactsAlikeOnEveryLegWithLegsRelabelled) {
-  ExpectSymmetricContacts(LoadRobot(test::SourcePath("tests/data/3rrs_iztech_relabelled.urdf")));
+  RobotLoadOptions no_srdf;
+  no_srdf.no_srdf = true;  // on purpose: the adjacent links' contacts are what is compared
+  ExpectSymmetricContacts(LoadRobot(test::SourcePath("tests/data/3rrs_iztech_relabelled.urdf"), "", no_srdf));
 }
 
 TEST(ContactPolicy, ToleranceIsPublicAndSmall) {

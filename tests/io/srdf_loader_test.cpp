@@ -408,11 +408,41 @@ class LoadRobotInTempDir : public ::testing::Test {
   std::string urdf_;
 };
 
-TEST_F(LoadRobotInTempDir, NoSrdfMeansNoDisabledPairsAndNoCone) {
-  const RobotModel m = LoadRobot(urdf_);
+// A URDF copied without its SRDF (issue 36) is refused: it would check the adjacent links and drop the
+// cones without a word. On purpose (no_srdf), it loads with no disabled pairs and no cone.
+TEST_F(LoadRobotInTempDir, AMissingSrdfIsAnErrorUnlessNoneIsAskedFor) {
+  const std::string srdf = (dir_ / "robot.srdf").string();
+  EXPECT_TRUE(
+      ThrowsInputError([&] { LoadRobot(urdf_); },
+                       "^.*robot\\.urdf: no SRDF beside it \\(.*robot\\.srdf\\): without one every "
+                       "pair of links is checked, adjacent ones too, and the ball joints have no cones; "
+                       ".*--no-srdf.*$"));
+  RobotLoadOptions none;
+  none.no_srdf = true;
+  const RobotModel m = LoadRobot(urdf_, "", none);
   EXPECT_EQ(m.srdf_path, "");
   EXPECT_TRUE(m.disabled_collisions.empty());
   for (const LegModel& leg : m.legs) EXPECT_EQ(leg.ball_max_tilt_rad, HUGE_VAL);
+  EXPECT_EQ(SrdfUsed(m),
+            "SRDF: none (--no-srdf): every pair of links checked, adjacent ones too; no ball cones");
+  // no_srdf ignores an SRDF beside the URDF, and refuses one given with it.
+  Write("robot.srdf", Srdf(Tilt("leg3_ball_joint", "0.25")));
+  EXPECT_EQ(LoadRobot(urdf_, "", none).legs[2].ball_max_tilt_rad, HUGE_VAL);
+  EXPECT_TRUE(ThrowsInputError([&] { LoadRobot(urdf_, srdf, none); }, "an SRDF given together with no SRDF"));
+}
+
+TEST_F(LoadRobotInTempDir, AnSrdfOfAnotherRobotsNameIsAWarning) {
+  Write("robot.srdf", Srdf(Tilt("leg3_ball_joint", "0.25")));
+  const RobotModel same = LoadRobot(urdf_);
+  EXPECT_EQ(same.srdf_robot_name, same.name);
+  EXPECT_EQ(SrdfNameMismatch(same), "");
+  EXPECT_EQ(SrdfUsed(same), "SRDF: " + same.srdf_path + " (0 link pairs disabled, 1 ball cones)");
+  Write("robot.srdf", "<robot name=\"other_robot\">\n</robot>\n");
+  const RobotModel other = LoadRobot(urdf_);
+  EXPECT_EQ(other.srdf_robot_name, "other_robot");
+  EXPECT_EQ(SrdfNameMismatch(other), "the SRDF " + other.srdf_path +
+                                         " is for robot 'other_robot', the URDF " + urdf_ + " is robot '" +
+                                         other.name + "': is it the SRDF of another robot?");
 }
 
 TEST_F(LoadRobotInTempDir, FindsTheSrdfBesideTheUrdfAndReadsJointNamesFromTheCopy) {

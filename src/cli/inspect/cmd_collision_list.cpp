@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/robot_input.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -24,7 +25,8 @@ namespace swz::cli {
 namespace {
 
 struct CollisionListArguments {
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;      ///< --yes: load large meshes
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string srdf;
   int samples = 0;
@@ -34,7 +36,7 @@ struct CollisionListArguments {
 };
 
 int RunCollisionList(const CollisionListArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   // Every option is checked before anything is printed.
   if (args.samples < 0 || args.samples > 1000000) throw InputError("--samples: must be in 0..10^6 (0: none)");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
@@ -90,7 +92,7 @@ std::function<int()> AddCollisionListCommand(CLI::App& app) {
                          "report which pairs touch at every sampled pose.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
-  cmd->add_option("--srdf", args->srdf, "Collision list [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--samples", args->samples, "Random reachable poses to sample (0: none)")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();

@@ -11,6 +11,7 @@
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_target.h"
+#include "cli/io/robot_input.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -25,7 +26,8 @@ namespace swz::cli {
 namespace {
 
 struct CompareArguments {
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;      ///< --yes: load large meshes
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string srdf;
   int samples = 10000;
@@ -36,7 +38,7 @@ struct CompareArguments {
 };
 
 int RunCompare(const CompareArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   if (args.samples <= 0 || args.samples > 10000000) throw InputError("--samples: must be in 1..10^7");
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
   const double max_tilt = ParseAngle(args.max_tilt, "--max-tilt");
@@ -96,7 +98,7 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
       "Check every listed pair by FCL and by the triangle test at random poses; report agreement (JSON).");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
-  cmd->add_option("--srdf", args->srdf, "Collision list [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--samples", args->samples, "Random reachable poses")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed")->capture_default_str();
   cmd->add_option("--max-tilt", args->max_tilt, "Largest roll/pitch radius sampled (angle)")

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_target.h"
+#include "cli/io/robot_input.h"
 #include "cli/sweep/sweep_spec.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
@@ -34,6 +35,7 @@ struct DesignArguments {
   int id = -1;
   std::string out;
   bool yes = false;
+  bool no_srdf = false;
 };
 
 int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
@@ -64,11 +66,14 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
       throw InputError("--id " + std::to_string(args.id) + ": the sweep has designs 0.." +
                        std::to_string(designs.size() - 1));
     }
-    base = LoadRobot(spec.robot_path, spec.srdf_path, {args.yes});
+    if (cmd.count("--srdf") + cmd.count("--no-srdf") > 0)
+      throw InputError(std::string(cmd.count("--srdf") ? "--srdf" : "--no-srdf") +
+                       ": not with --sweep (the sweep's spec says it)");
+    base = LoadCommandRobot(spec.robot_path, spec.srdf_path, spec.no_srdf, args.yes);
     params = ToDesignParameters(spec, designs[args.id]);
     mode = spec.design.run.slice.mode;
   } else {
-    base = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+    base = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
     if (!args.a.empty()) params.platform_radius_m = ParseLength(args.a, "--a");
     if (!args.b.empty()) params.base_radius_m = ParseLength(args.b, "--b");
     if (!args.l.empty()) params.active_length_m = ParseLength(args.l, "--l");
@@ -111,7 +116,7 @@ std::function<int()> AddDesignCommand(CLI::App& app) {
       "cones "
       "or sections, or design --id of a sweep's folder, mapped as swz sweep maps it (docs/sweeps.md).");
   cmd->add_option("robot", args->robot, "Base robot URDF file")->capture_default_str();
-  cmd->add_option("--srdf", args->srdf, "SRDF file (default: the URDF's name with .srdf, if present)");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--a", args->a, "Platform radius a (m; unit suffixes)");
   cmd->add_option("--b", args->b, "Base radius b (m)");
   cmd->add_option("--l", args->l, "Active link length l (m)");

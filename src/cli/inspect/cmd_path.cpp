@@ -15,6 +15,7 @@
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/robot_input.h"
 #include "cli/io/solids_json.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -30,7 +31,8 @@ namespace swz::cli {
 namespace {
 
 struct PathArguments {
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;      ///< --yes: load large meshes
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string srdf;
   std::string from, to, poses_csv;
@@ -47,7 +49,7 @@ nlohmann::json PoseJson(const PlatformPose& x) {
 }
 
 int RunPath(const PathArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   std::vector<PlatformPose> poses;
   if (!args.poses_csv.empty()) {
     if (!args.from.empty() || !args.to.empty())
@@ -131,13 +133,15 @@ int RunPath(const PathArguments& args) {
     all_safe = all_safe && dense.safe;
     all_proven = all_proven && proof.outcome == SegmentProof::Outcome::kProvenSafe;
   }
-  nlohmann::json report = {{"robot", model.source_path},
-                           {"results", args.results + "/slices.csv"},
-                           {"branch", WorkingModeName(mode)},
-                           {"proven_safe", all_proven},
-                           {"inside_swz_table", all_inside},
-                           {"verified_safe", all_safe},
-                           {"segments", segments}};
+  nlohmann::json report = {
+      {"robot", model.source_path},
+      {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
+      {"results", args.results + "/slices.csv"},
+      {"branch", WorkingModeName(mode)},
+      {"proven_safe", all_proven},
+      {"inside_swz_table", all_inside},
+      {"verified_safe", all_safe},
+      {"segments", segments}};
   if (!solids_path.empty()) {
     report["solids"] = solids_path;
     report["admitted_by_a_solid"] = all_admitted;
@@ -165,8 +169,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
                   "Proven convex solids (swz boundary's boundary_summary.json): which admit each segment "
                   "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
-  cmd->add_option("--srdf", args->srdf,
-                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();
   cmd->add_option("--angle-step", args->angle_step, "Dense check: poses at most a quarter of this apart")

@@ -12,6 +12,7 @@
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_target.h"
+#include "cli/io/robot_input.h"
 #include "swz/error.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
@@ -23,7 +24,8 @@ namespace swz::cli {
 namespace {
 
 struct PoseArguments {
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;      ///< --yes: load large meshes
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string alpha = "0", beta = "0", z;
   std::string branch = "out";
@@ -40,7 +42,7 @@ void CheckSceneTarget(const std::string& scene, const RobotModel& model) {
 }
 
 int RunPose(const PoseArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   const PlatformPose pose{ParseAngle(args.alpha, "--alpha"), ParseAngle(args.beta, "--beta"),
                           ParseLength(args.z, "--z")};
   const WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
@@ -80,8 +82,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--beta", args->beta, "Pitch beta (angle; bare number = deg)")->capture_default_str();
   cmd->add_option("--z", args->z, "Heave z (length; bare number = m)")->required();
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
-  cmd->add_option("--srdf", args->srdf,
-                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option(
       "--scene", args->scene,
       "Also export the collision shapes at this pose (.gltf, .glb, .obj, .stl, .ply; interfering red)");

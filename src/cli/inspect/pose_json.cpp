@@ -179,7 +179,7 @@ nlohmann::json PoseJson(const RobotModel& model, const PoseSolution& s, const Po
     pairs.push_back(pj);
   }
   j["collision_pairs"] = pairs;
-  j["srdf"] = model.srdf_path;
+  j["srdf"] = model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path);
   j["interference_free"] = margins.interference_free;
   j["joints_within_limits"] = margins.joints_within_limits;
   j["S3"] = (margins.interference_free && margins.joints_within_limits) ? 0 : 1;

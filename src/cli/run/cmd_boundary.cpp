@@ -28,6 +28,7 @@
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/robot_input.h"
 #include "cli/io/solids_json.h"
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
@@ -49,6 +50,7 @@ namespace {
 
 struct BoundaryArguments {
   bool yes = false;
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string srdf;
   std::string z_min = "0.3", z_max = "1.3", z_step = "50mm";
@@ -223,6 +225,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
   }
   return {
       {"robot", model.name},
+      {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
       {"urdf_fnv1a64", FileFingerprint(model.source_path)},
       {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
       {"meshes_fnv1a64", MeshesFingerprint(model)},
@@ -325,7 +328,7 @@ std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, cons
 }
 
 int RunBoundary(const BoundaryArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   SliceSearchOptions options;
   options.mode = ParseWorkingMode(args.branch, "--branch");
   options.collision = ParseCollisionBackend(args.collision, "--collision");
@@ -361,7 +364,8 @@ int RunBoundary(const BoundaryArguments& args) {
         lock.emplace(args.out_dir, "swz boundary", &std::cerr);
         lock->WriteHolder();
         std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
-                  << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
+                  << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << "\n  "
+                  << SrdfUsed(model) << std::endl;
       });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   long long evaluations = 0;
@@ -449,8 +453,7 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
       "--yes", args->yes,
       "Load meshes estimated above 2 million triangles (about 2 GB); run a boundary estimated above an "
       "hour");
-  cmd->add_option("--srdf", args->srdf,
-                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--z-min", args->z_min, "Lowest slice (m unless suffixed)")->capture_default_str();
   cmd->add_option("--z-max", args->z_max, "Highest slice")->capture_default_str();
   cmd->add_option("--z-step", args->z_step, "Heave step")->capture_default_str();

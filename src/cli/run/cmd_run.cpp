@@ -23,6 +23,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/robot_input.h"
 #include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
@@ -239,15 +240,16 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
   }
   nlohmann::json collision = nullptr;
   if (with_s3) {
-    collision = {{"method", CollisionBackendName(options.slice.collision)},
-                 {"srdf", model.srdf_path},
-                 {"shape_pairs_checked", CollisionShapePairs(model).size()},
-                 {"disabled_link_pairs", model.disabled_collisions.size()},
-                 {"ball_cones",
-                  std::count_if(model.legs.begin(), model.legs.end(),
-                                [](const LegModel& leg) { return std::isfinite(leg.ball_max_tilt_rad); })},
-                 {"touching_counts_as_interference", true},
-                 {"contact_tolerance_m", kContactTolerance_m}};
+    collision = {
+        {"method", CollisionBackendName(options.slice.collision)},
+        {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
+        {"shape_pairs_checked", CollisionShapePairs(model).size()},
+        {"disabled_link_pairs", model.disabled_collisions.size()},
+        {"ball_cones",
+         std::count_if(model.legs.begin(), model.legs.end(),
+                       [](const LegModel& leg) { return std::isfinite(leg.ball_max_tilt_rad); })},
+        {"touching_counts_as_interference", true},
+        {"contact_tolerance_m", kContactTolerance_m}};
     if (options.slice.collision == CollisionBackend::kBoth) {
       collision["cross_check"] = CrossCheckJson(run, disagreements_path);
     }
@@ -258,6 +260,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"robot",
        {{"file", model.source_path},
         {"name", model.name},
+        {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
         {"dimensions_m",
          {{"a", model.platform_radius_m},
           {"b", model.base_radius_m},
@@ -308,6 +311,7 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
                 model.platform_radius_m, model.base_radius_m, model.active_length_m, model.passive_length_m,
                 WorkingModeName(options.slice.mode).c_str());
   out << line;
+  out << "  " << SrdfUsed(model) << "\n";
   std::snprintf(line, sizeof line,
                 "  %zu slices, z %.4f..%.4f m by %.4g mm, angle step %.4g deg: %.2f s on %d threads\n",
                 run.slices.size(), options.z_min_m, options.z_max_m, options.z_step_m * 1e3,
@@ -358,7 +362,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   } else {
     args.robot = FindDataFile(args.robot);  // the default robot from any folder
   }
-  RobotModel model = LoadRobot(args.robot, args.srdf, {args.yes});
+  RobotModel model = LoadCommandRobot(args.robot, args.srdf, args.no_srdf, args.yes);
   CheckRunOutputs(args, RobotFiles(model));  // before CheckSameRobot renames the robot's files
   if (resume) CheckSameRobot(*resume, args.robot, &model);
   RunPlan plan = PlanRun(args, model);
@@ -488,9 +492,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--csv", args->csv, "Write the slice table to this file instead ('-': standard output)");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
-  cmd->add_option(
-      "--srdf", args->srdf,
-      "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option(
          "--collision", args->collision,
          "Interference test: fcl, triangle (Devillers-Guigue on box and mesh faces) or both (cross-check)")

@@ -99,6 +99,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   for (const auto& [key, member] : TextFields()) j[key] = args.*member;
   j["skip_s3"] = args.skip_s3;
   j["ignore_joint_limits"] = args.ignore_joint_limits;
+  j["no_srdf"] = args.no_srdf;
   return j;
 }
 
@@ -120,6 +121,12 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
       throw InputError(source + ": arguments." + key + " missing or not true/false");
     args.*member = flag->get<bool>();
   }
+  // Absent from runs started before --no-srdf existed (an SRDF was then optional; a run without one has
+  // an empty srdf_file, which CheckSameRobot compares).
+  const auto no_srdf = j.find("no_srdf");
+  if (no_srdf != j.end() && !no_srdf->is_boolean())
+    throw InputError(source + ": arguments.no_srdf not true/false");
+  args.no_srdf = no_srdf != j.end() && no_srdf->get<bool>();
   return args;
 }
 

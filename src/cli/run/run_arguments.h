@@ -29,6 +29,7 @@ struct RunArguments {
   std::string out_dir = "results";
   std::string csv;
   std::string srdf;
+  bool no_srdf = false;  // --no-srdf: no SRDF, on purpose
   std::string collision = "fcl";
   std::string method = "cover";
   bool skip_s3 = false;

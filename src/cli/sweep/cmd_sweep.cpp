@@ -23,6 +23,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/robot_input.h"
 #include "cli/io/shell_words.h"
 #include "cli/sweep/sweep_journal.h"
 #include "cli/sweep/sweep_records.h"
@@ -69,7 +70,7 @@ struct SweepSetup {
 SweepSetup Prepare(const SweepArguments& args) {
   SweepSetup s;
   s.spec = LoadSweepSpec(args.spec);
-  s.base = LoadRobot(s.spec.robot_path, s.spec.srdf_path, {args.yes});
+  s.base = LoadCommandRobot(s.spec.robot_path, s.spec.srdf_path, s.spec.no_srdf, args.yes);
   // The journal's designs depend on the robot's collision meshes too (the spec's fingerprint has the
   // URDF and SRDF): an edited mesh makes a journal of another sweep.
   if (const std::string meshes = MeshesFingerprint(s.base); !meshes.empty()) {
@@ -141,7 +142,7 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
       {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}}},
       {"spec", std::filesystem::absolute(s.spec.spec_path).lexically_normal().string()},
       {"robot", s.spec.robot_path},
-      {"srdf", s.base.srdf_path},
+      {"srdf", s.base.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.base.srdf_path)},
       {"fingerprint", s.spec.fingerprint},
       {"designs", records.size()},
       {"valid_designs", valid},
@@ -213,7 +214,8 @@ int Sweep(const SweepArguments& args) {
       (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
             << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
-            << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;
+            << " design thread" << (threads == 1 ? "" : "s") << " on rank 0\n  " << SrdfUsed(setup.base)
+            << std::endl;
   if (!pending.empty()) {
     std::error_code ec;
     for (const char* stale : {"designs.csv", "curves.csv", "summary.json"}) fs::remove(out / stale, ec);

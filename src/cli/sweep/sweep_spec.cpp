@@ -179,11 +179,13 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   const json root = ReadJsonFile(path);
   const Reader top(path, root, "");
   top.OnlyKeys({"robot", "srdf", "parameters", "samples", "seed", "resolution", "branch", "collision",
-                "method", "skip_s3", "cylinder_height_m", "cone_axis"});
+                "method", "skip_s3", "cylinder_height_m", "cone_axis", "no_srdf"});
   SweepSpec spec;
   spec.spec_path = path;
   spec.robot_path = ResolveBeside(path, top.String("robot"));
   if (top.Has("srdf")) spec.srdf_path = ResolveBeside(path, top.String("srdf"));
+  spec.no_srdf = top.Has("no_srdf") && top.Bool("no_srdf");
+  if (spec.no_srdf && !spec.srdf_path.empty()) top.Fail("no_srdf", "not with 'srdf'");
   if (top.Has("samples")) {
     spec.samples = static_cast<int>(top.Integer("samples", 1, kMaxDesigns));
     spec.seed = top.Has("seed") ? static_cast<std::uint64_t>(top.Integer("seed", 0, (1LL << 53))) : 0;
@@ -262,7 +264,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   }
   h = Fnv1a(ReadFile(spec.robot_path), h);
   const std::string srdf = spec.srdf_path.empty() ? DefaultSrdfPath(spec.robot_path) : spec.srdf_path;
-  if (fs::is_regular_file(srdf, ec)) h = Fnv1a(ReadFile(srdf), h);
+  if (!spec.no_srdf && fs::is_regular_file(srdf, ec)) h = Fnv1a(ReadFile(srdf), h);
   spec.fingerprint = Hex64(h);
   return spec;
 }

@@ -27,6 +27,7 @@ struct SweepSpec {
   std::string spec_path;
   std::string robot_path;                  ///< Resolved against the spec's folder.
   std::string srdf_path;                   ///< Resolved; empty: the URDF's default SRDF.
+  bool no_srdf = false;                    ///< "no_srdf": true: no SRDF, on purpose (LoadRobot).
   std::vector<SweepParameter> parameters;  ///< In the canonical order of SweepParameterKeys().
   int samples = 0;                         ///< > 0: Latin hypercube with `seed`; 0: the grid of the counts.
   std::uint64_t seed = 0;
