@@ -39,8 +39,28 @@ namespace py = pybind11;
 namespace swz {
 namespace {
 
+/// `value` finite, or InputError naming `name` (a pose's coordinate).
+void CheckFinite(double value, const char* name) {
+  if (!std::isfinite(value))
+    throw InputError(std::string(name) + ": must be finite, got " + std::to_string(value));
+}
+
+/// The heaves z_min_m..z_max_m within the robot's reach (CheckHeaveRange), or InputError naming the
+/// argument (`min_name`, `max_name`).
+void CheckHeaves(const RobotModel& model, double z_min_m, double z_max_m, const char* min_name,
+                 const char* max_name) {
+  try {
+    CheckHeaveRange(model, z_min_m, z_max_m);
+  } catch (const OptionValueError& e) {
+    throw InputError(std::string(e.quantity() == kQuantityZMin ? min_name : max_name) + ": " + e.problem());
+  }
+}
+
 py::dict SolvePoseDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                        const std::string& mode) {
+  CheckFinite(alpha_rad, "alpha_rad");
+  CheckFinite(beta_rad, "beta_rad");
+  CheckFinite(z_m, "z_m");
   const PoseSolution s = SolvePose(model, {alpha_rad, beta_rad, z_m}, ParseWorkingMode(mode, "mode"));
   py::dict d;
   d["reachable"] = s.reachable;
@@ -89,6 +109,9 @@ py::array_t<double> Singularities(const RobotModel& model, const py::array_t<dou
 /// The JSON report of `swz pose` as a dict.
 py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                       const std::string& mode, const std::string& collision, bool joint_limits) {
+  CheckFinite(alpha_rad, "alpha_rad");
+  CheckFinite(beta_rad, "beta_rad");
+  CheckFinite(z_m, "z_m");
   PoseCheckOptions options;
   options.mode = ParseWorkingMode(mode, "mode");
   options.collision = ParseCollisionBackend(collision, "collision");
@@ -129,6 +152,7 @@ SliceSearchOptions SliceOptions(const std::string& mode, double angle_step_rad, 
 py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& mode, double angle_step_rad,
                          double tolerance_rad, bool include_s3, bool joint_limits,
                          const std::string& collision) {
+  CheckHeaves(model, z_m, z_m, "z_m", "z_m");
   SliceSearchOptions options = SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
   options.include_s3 = include_s3;
   const PlatformSpeedTable speeds(model);
@@ -178,6 +202,9 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
+  CheckHeaves(model, z_min_m, z_max_m, "z_min_m", "z_max_m");
+  if (!(z_step_m > 0) || !std::isfinite(z_step_m))
+    throw InputError("z_step_m: must be a positive length (m)");
   RunOptions run;
   run.z_min_m = z_min_m;
   run.z_max_m = z_max_m;
@@ -357,6 +384,9 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   params.cone_axis = cone_axis == "reaim" ? ConeAxis::kReaimAtHome : ConeAxis::kFixed;
   DesignRunOptions options;
   options.cone_axis = params.cone_axis;
+  // Finite only: the reach is the varied design's (EvaluateDesign reports a design below z_min_m).
+  CheckFinite(z_min_m, "z_min_m");
+  if (z_max_m) CheckFinite(*z_max_m, "z_max_m");
   options.run.z_min_m = z_min_m;
   options.z_max_is_reach = !z_max_m;
   options.run.z_max_m = z_max_m.value_or(z_min_m);
@@ -410,6 +440,7 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
 py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& mode,
                            double angle_step_rad, double tolerance_rad, bool joint_limits,
                            const std::string& collision) {
+  CheckHeaves(model, z_m, z_m, "z_m", "z_m");
   const SliceSearchOptions options =
       SliceOptions(mode, angle_step_rad, tolerance_rad, joint_limits, collision);
   SliceBoundary b;
@@ -500,6 +531,7 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
   for (size_t i = 0; i + 1 < z_m.size(); ++i) {
     if (!(z_m[i + 1] > z_m[i])) throw InputError("z_m: must increase");
   }
+  CheckHeaves(model, z_m.front(), z_m.back(), "z_m", "z_m");
   if (threads < 1) throw InputError("threads: must be at least 1");
   std::vector<CertifiedSolid> solids;
   double region = 0;

@@ -67,6 +67,27 @@ inline constexpr double kMaxSlices = 1e7;
 ///         grid has more than kMaxSlices slices.
 std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m);
 
+/// The heaves at which a pose of `model` can be reachable, in metres: outside [lowest_m, highest_m] no
+/// roll/pitch is. Every leg's ball centre lies within l + r of its active joint, so it is at most l + r
+/// above or below the joints' plane (Z = base_joint_height_m); and the mean of the three ball centres'
+/// heights is z + (R_BP c).z, c the centroid of the ball centres in P, so some ball is at most |c| below z
+/// and some at most |c| above it. Hence a reachable z lies in
+/// base_joint_height_m +/- (l + r + |c|); for the paper's robot (joints and balls in their planes, c = 0)
+/// that is |z| <= l + r. A necessary bound, not the workspace: most of that range may be unreachable.
+struct HeaveReach {
+  double lowest_m = 0, highest_m = 0;
+};
+HeaveReach ReachableHeaves(const RobotModel& model);
+
+/// The slack of CheckHeaveRange beyond ReachableHeaves, in metres (rounding of l + r).
+inline constexpr double kHeaveReachSlackM = 1e-9;
+
+/// Refuses heaves that leave ReachableHeaves(model) by more than kHeaveReachSlackM (a range given in
+/// millimetres, say) before any work.
+/// @throws OptionValueError for kQuantityZMin (z_min_m) or kQuantityZMax (z_max_m): not finite, or beyond
+///         the reach; the message gives the value, l + r and the reachable range, in m.
+void CheckHeaveRange(const RobotModel& model, double z_min_m, double z_max_m);
+
 /// The slices are computed in blocks of neighbouring slices about kBlockHeaveM of heave long (at most
 /// kMaxBlockSlices), fixed by the grid: BlockSlices(z_step_m) slices each, the first from index 0.
 inline constexpr double kBlockHeaveM = 0.008;

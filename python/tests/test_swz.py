@@ -90,6 +90,31 @@ def test_bad_input_is_a_value_error_with_the_message(robot):
     assert issubclass(swz.InputError, ValueError)
 
 
+@pytest.mark.parametrize("z", [math.nan, math.inf, -math.inf, 300.0, -1.5])
+def test_heaves_that_are_not_finite_or_beyond_reach_are_value_errors(robot, z):
+    # l + r = 1.475 m: no pose is reachable beyond it (a range in millimetres, say); NaN is refused too.
+    with pytest.raises(ValueError, match=r"^z_m: "):
+        swz.search_slice(robot, z)
+    with pytest.raises(ValueError, match=r"^z_m: "):
+        swz.slice_boundary(robot, z)
+    with pytest.raises(ValueError, match=r"^z_min_m: "):
+        swz.run_swz(robot, z, 1.2)
+    with pytest.raises(ValueError, match=r"^z_max_m: "):
+        swz.run_swz(robot, 0.9, z)
+    if not math.isfinite(z):
+        with pytest.raises(ValueError, match=r"^z_m: must be finite"):
+            swz.solve_pose(robot, 0, 0, z)
+        with pytest.raises(ValueError, match=r"^alpha_rad: must be finite"):
+            swz.pose_report(robot, z, 0, 0.9)
+        with pytest.raises(ValueError, match=r"^z_min_m: must be finite"):
+            swz.evaluate_design(robot, {}, z_min_m=z)
+
+
+def test_beyond_reach_names_l_plus_r(robot):
+    with pytest.raises(ValueError, match=r"^z_max_m: 1200 m is beyond the robot's reach \(l \+ r = 1\.475 m"):
+        swz.run_swz(robot, 0.3, 1200)
+
+
 def test_run_swz_is_swz_runs_table_and_fig5_draws_it(robot, tmp_path):
     out = tmp_path / "run"
     subprocess.run([CLI, "run", ROBOT, "--z-min", "0.5", "--z-max", "1.0", "--z-step", "0.1", "--out", str(out)],

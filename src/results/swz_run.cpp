@@ -39,6 +39,29 @@ std::vector<double> HeaveGrid(double z_min_m, double z_max_m, double z_step_m) {
   return grid;
 }
 
+HeaveReach ReachableHeaves(const RobotModel& model) {
+  Eigen::Vector3d centroid_P = Eigen::Vector3d::Zero();
+  for (const LegModel& leg : model.legs) centroid_P += leg.X_PlatformSocket.translation() / 3.0;
+  const double reach_m = model.active_length_m + model.passive_length_m + centroid_P.norm();
+  return {model.base_joint_height_m - reach_m, model.base_joint_height_m + reach_m};
+}
+
+void CheckHeaveRange(const RobotModel& model, double z_min_m, double z_max_m) {
+  const HeaveReach reach = ReachableHeaves(model);
+  auto check = [&](const char* quantity, double z_m) {
+    if (!std::isfinite(z_m)) throw OptionValueError(quantity, "must be finite");
+    // Within a nanometre of the bound: l + r as written (1.475) and as summed (0.7 + 0.775) may differ.
+    if (z_m >= reach.lowest_m - kHeaveReachSlackM && z_m <= reach.highest_m + kHeaveReachSlackM) return;
+    std::ostringstream msg;
+    msg << z_m << " m is beyond the robot's reach (l + r = " << model.active_length_m + model.passive_length_m
+        << " m: no pose is reachable outside z " << reach.lowest_m << ".." << reach.highest_m
+        << " m; a length without a unit is in metres)";
+    throw OptionValueError(quantity, msg.str());
+  };
+  check(kQuantityZMin, z_min_m);
+  check(kQuantityZMax, z_max_m);
+}
+
 void ValidateSliceOptions(const SliceSearchOptions& options) {
   if (!std::isfinite(options.angle_step_rad) || options.angle_step_rad <= 0) {
     throw OptionValueError(kQuantityAngleStep, "must be a positive angle");

@@ -187,6 +187,9 @@ w("latin1_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometr
 spec = '{"robot": "../robots/3rrs_iztech.urdf", "parameters": {"a_m": {"range": [0.5, 0.6], "count": 2}}, '
 w("small_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 w("fine_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 1e-6}}\n')
+w("mm_spec.json", spec + '"resolution": {"z_min_m": 300, "z_max_m": 1200, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
+w("srdf_and_none_spec.json", spec.replace('"parameters"', '"srdf": "../robots/3rrs_iztech.srdf", "no_srdf": true, "parameters"', 1)
+  + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 PY
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
@@ -264,6 +267,8 @@ bad "run options" "--z-min above --z-max" run --z-min 1 --z-max 0.5
 bad "run options" "--z-min NaN" run --z-min nan
 bad "run options" "--z-max infinite" run --z-max inf
 bad "run options" "--z-max 1e400 (overflows)" run --z-max 1e400
+bad "run options" "--z-min/--z-max in millimetres (beyond l + r)" run --z-min 300 --z-max 1200
+bad "run options" "--z-min below -(l + r)" run --z-min -2 --z-max 0.5
 bad "run options" "--angle-step 0" run --angle-step 0
 bad "run options" "--angle-step above 10 deg" run --angle-step 20deg
 bad "run options" "unknown unit" run --angle-step 1furlong
@@ -368,6 +373,7 @@ bad "run options" "--threads above 256" run --threads 50000
 bad "run options" "--tolerance below 1e-9 rad" run --tolerance 1e-10deg
 bad "run options" "--angle-step below 0.001 deg" run --angle-step 1e-6deg
 bad "boundary options" "--threads above 256" boundary --threads 300
+bad "boundary options" "--z-max beyond l + r" boundary --z-max 1500mm
 bad "boundary options" "--tolerance below 1e-9 rad" boundary --tolerance 1e-9deg
 bad "boundary options" "--angle-step below 0.001 deg" boundary --angle-step 1e-6deg
 bad "boundary options" "estimated above the limit without --yes" boundary --max-estimate 1e-9 --threads 2
@@ -375,6 +381,8 @@ bad "path options" "--angle-step below 0.001 deg" path --from 0,0,0.7 --to 10,5,
 bad "path options" "a dense check of over 10^7 poses" path --from 0,0,0.7 --to 10,5,0.9 --z-step 1e-9 --results in/run
 bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 --out in/sweep_out
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
+bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
+bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf
 bad URDF "200,000 pairs of collision shapes (no SRDF, on purpose)" collision-list in/many_pairs.urdf --no-srdf
 bad URDF "the same pairs for swz run" run in/many_pairs.urdf --no-srdf

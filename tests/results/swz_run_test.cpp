@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <random>
 
 #include "swz/error.h"
+#include "swz/kinematics.h"
 #include "swz/robot_builder.h"
 #include "swz/run_estimate.h"
 #include "swz/swz_run.h"
@@ -113,6 +116,61 @@ TEST(RunEstimate, SamplesAreSpreadOverTheOpenSlicesAndAreTheRunsOwnResults) {
   const RunEstimate none = EstimateRun(model, options);
   EXPECT_EQ(none.sampled, 0);
   EXPECT_EQ(none.seconds, 0);
+}
+
+// The heave bound that refuses a range given in millimetres (issue 36): the paper's robot reaches no
+// z beyond +/-(l + r) = 1.475 m, and the bound holds for balls above the platform plane and joints above
+// the base plane, at any tilt and branch.
+TEST(HeaveReach, NoPoseBeyondTheBoundIsReachable) {
+  RobotModel paper = test::IzmirInCode();
+  const HeaveReach reach = ReachableHeaves(paper);
+  EXPECT_DOUBLE_EQ(reach.highest_m, 1.475);
+  EXPECT_DOUBLE_EQ(reach.lowest_m, -1.475);
+  RobotModel raised = paper;  // joints 0.1 m up, balls 0.2 m above the platform frame
+  raised.base_joint_height_m = 0.1;
+  raised.platform_ball_height_m = 0.2;
+  for (LegModel& leg : raised.legs) {
+    leg.p_BoBi_B.z() += 0.1;
+    leg.X_PlatformSocket.translation().z() += 0.2;
+  }
+  EXPECT_NEAR(ReachableHeaves(raised).highest_m, 0.1 + 1.475 + 0.2, 1e-12);
+  std::mt19937 rng(36);
+  std::uniform_real_distribution<double> tilt(-1.5, 1.5);
+  for (const RobotModel* model : {&paper, &raised}) {
+    const HeaveReach r = ReachableHeaves(*model);
+    for (const WorkingMode& mode : test::AllWorkingModes()) {
+      for (int k = 0; k < 2000; ++k) {
+        const double alpha = tilt(rng), beta = tilt(rng);
+        EXPECT_FALSE(SolvePose(*model, {alpha, beta, r.highest_m + 1e-9}, mode).reachable);
+        EXPECT_FALSE(SolvePose(*model, {alpha, beta, r.lowest_m - 1e-9}, mode).reachable);
+      }
+    }
+  }
+}
+
+TEST(HeaveReach, ARangeBeyondItIsRefusedNamingTheQuantityAndLPlusR) {
+  const RobotModel model = test::IzmirInCode();
+  EXPECT_NO_THROW(CheckHeaveRange(model, 0, 1.475));  // l + r as written, whatever 0.7 + 0.775 rounds to
+  EXPECT_NO_THROW(CheckHeaveRange(model, -1.475, 0));
+  EXPECT_NO_THROW(CheckHeaveRange(model, 0, 0.7 + 0.775));
+  EXPECT_NO_THROW(CheckHeaveRange(test::IzmirFromUrdf(), 0, 1.475));
+  EXPECT_THROW(CheckHeaveRange(model, 0, 1.475 + 1e-6), OptionValueError);
+  try {
+    CheckHeaveRange(model, 300, 1200);  // millimetres meant
+    ADD_FAILURE() << "accepted";
+  } catch (const OptionValueError& e) {
+    EXPECT_EQ(e.quantity(), kQuantityZMin);
+    EXPECT_NE(e.problem().find("300 m is beyond the robot's reach (l + r = 1.475 m"), std::string::npos)
+        << e.problem();
+  }
+  try {
+    CheckHeaveRange(model, 0.3, 1.2 + 1);
+    ADD_FAILURE() << "accepted";
+  } catch (const OptionValueError& e) {
+    EXPECT_EQ(e.quantity(), kQuantityZMax);
+  }
+  EXPECT_THROW(CheckHeaveRange(model, std::nan(""), 1), OptionValueError);
+  EXPECT_THROW(CheckHeaveRange(model, 0, HUGE_VAL), OptionValueError);
 }
 
 }  // namespace

@@ -339,8 +339,9 @@ int RunBoundary(const BoundaryArguments& args) {
   std::vector<double> grid;
   WithRunFlags([&]() {
     ValidateSliceOptions(options);
-    grid = HeaveGrid(ParseLength(args.z_min, "--z-min"), ParseLength(args.z_max, "--z-max"),
-                     ParseLength(args.z_step, "--z-step"));
+    const double z_min_m = ParseLength(args.z_min, "--z-min"), z_max_m = ParseLength(args.z_max, "--z-max");
+    CheckHeaveRange(model, z_min_m, z_max_m);
+    grid = HeaveGrid(z_min_m, z_max_m, ParseLength(args.z_step, "--z-step"));
   });
   if (args.directions < kMinBoundaryDirections || args.directions > kMaxBoundaryDirections) {
     throw InputError("--directions: must be in " + std::to_string(kMinBoundaryDirections) + ".." +

@@ -63,7 +63,9 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   // The collision geometry is refused here (an open mesh, ...), before anything is written.
   if (options.slice.include_s3) CheckCollisionGeometry(model);
   options.z_min_m = ParseLength(args.z_min, "--z-min");
-  options.z_max_m = args.z_max.empty() ? model.active_length_m + model.passive_length_m
+  // The default l + r, kept within the reach (below it only for joints under the base plane).
+  options.z_max_m = args.z_max.empty() ? std::min(model.active_length_m + model.passive_length_m,
+                                                  ReachableHeaves(model).highest_m)
                                        : ParseLength(args.z_max, "--z-max");
   options.z_step_m = ParseLength(args.z_step, "--z-step");
   options.slice.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
@@ -74,6 +76,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.threads = args.threads;
   WithRunFlags([&]() {
     ValidateSliceOptions(options.slice);
+    CheckHeaveRange(model, options.z_min_m, options.z_max_m);
     plan.grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
   });
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -67,6 +69,33 @@ struct SweepSetup {
   std::vector<SweepDesign> designs;
 };
 
+/// Refuses a heave range beyond the reach of every design (millimetres given as metres): each design's
+/// reachable heaves (ReachableHeaves) lie within the base's joint height +/- (l + r + a + |ball height|),
+/// the largest l + r and a over the designs; a design's own shortfall is a row of designs.csv.
+void CheckSweepHeaves(const SweepSetup& s) {
+  double reach_m = 0;
+  for (const SweepDesign& d : s.designs) {
+    const DesignParameters p = ToDesignParameters(s.spec, d);
+    reach_m = std::max(reach_m, p.active_length_m.value_or(s.base.active_length_m) +
+                                    p.passive_length_m.value_or(s.base.passive_length_m) +
+                                    std::abs(p.platform_radius_m.value_or(s.base.platform_radius_m)) +
+                                    std::abs(s.base.platform_ball_height_m));
+  }
+  const double lowest_m = s.base.base_joint_height_m - reach_m,
+               highest_m = s.base.base_joint_height_m + reach_m;
+  const RunOptions& run = s.spec.design.run;
+  auto check = [&](const char* key, double z_m) {
+    if (z_m >= lowest_m && z_m <= highest_m) return;
+    std::ostringstream msg;
+    msg << s.spec.spec_path << ": key '" << key << "': " << z_m
+        << " m is beyond the reach of every design (l + r + a at most " << reach_m
+        << " m: no pose is reachable outside z " << lowest_m << ".." << highest_m << " m; lengths are in m)";
+    throw InputError(msg.str());
+  };
+  check("resolution.z_min_m", run.z_min_m);
+  if (!s.spec.design.z_max_is_reach) check("resolution.z_max_m", run.z_max_m);
+}
+
 SweepSetup Prepare(const SweepArguments& args) {
   SweepSetup s;
   s.spec = LoadSweepSpec(args.spec);
@@ -79,6 +108,7 @@ SweepSetup Prepare(const SweepArguments& args) {
   const RunOptions& run = s.spec.design.run;
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
+  CheckSweepHeaves(s);
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
   if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
   if (args.max_designs < 0) throw InputError("--max-designs: must be 0 (no limit) or positive");
