@@ -59,8 +59,28 @@ py::object LegName(int leg) {
   return leg >= 0 ? py::object(py::str("leg" + std::to_string(leg + 1))) : py::object(py::none());
 }
 
+/// `value` finite, or InputError naming `name` (a pose's coordinate).
+void CheckFinite(double value, const char* name) {
+  if (!std::isfinite(value))
+    throw InputError(std::string(name) + ": must be finite, got " + std::to_string(value));
+}
+
+/// The heaves z_min_m..z_max_m within the robot's reach (CheckHeaveRange), or InputError naming the
+/// argument (`min_name`, `max_name`).
+void CheckHeaves(const RobotModel& model, double z_min_m, double z_max_m, const char* min_name,
+                 const char* max_name) {
+  try {
+    CheckHeaveRange(model, z_min_m, z_max_m);
+  } catch (const OptionValueError& e) {
+    throw InputError(std::string(e.quantity() == kQuantityZMin ? min_name : max_name) + ": " + e.problem());
+  }
+}
+
 py::dict SolvePoseDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                        const std::string& branch, const py::object& mode) {
+  CheckFinite(alpha_rad, "alpha_rad");
+  CheckFinite(beta_rad, "beta_rad");
+  CheckFinite(z_m, "z_m");
   const PoseSolution s = SolvePose(model, {alpha_rad, beta_rad, z_m}, BranchArgument(branch, mode));
   py::dict d;
   d["reachable"] = s.reachable;
@@ -110,6 +130,9 @@ py::array_t<double> Singularities(const RobotModel& model, const py::array_t<dou
 py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                       const std::string& branch, const std::string& collision, bool joint_limits, bool pairs,
                       const py::object& mode) {
+  CheckFinite(alpha_rad, "alpha_rad");
+  CheckFinite(beta_rad, "beta_rad");
+  CheckFinite(z_m, "z_m");
   PoseCheckOptions options;
   options.mode = BranchArgument(branch, mode);
   options.collision = ParseCollisionBackend(collision, "collision");
@@ -153,6 +176,7 @@ SliceSearchOptions SliceOptions(const WorkingMode& mode, double angle_step_rad, 
 py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& branch,
                          double angle_step_rad, double tolerance_rad, bool include_s3, bool joint_limits,
                          const std::string& collision, const py::object& mode) {
+  CheckHeaves(model, z_m, z_m, "z_m", "z_m");
   SliceSearchOptions options =
       SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision);
   options.include_s3 = include_s3;
@@ -203,6 +227,9 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
+  CheckHeaves(model, z_min_m, z_max_m, "z_min_m", "z_max_m");
+  if (!(z_step_m > 0) || !std::isfinite(z_step_m))
+    throw InputError("z_step_m: must be a positive length (m)");
   RunOptions run;
   run.z_min_m = z_min_m;
   run.z_max_m = z_max_m;
@@ -416,6 +443,9 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   params.cone_axis = cone_axis == "reaim" ? ConeAxis::kReaimAtHome : ConeAxis::kFixed;
   DesignRunOptions options;
   options.cone_axis = params.cone_axis;
+  // Finite only: the reach is the varied design's (EvaluateDesign reports a design below z_min_m).
+  CheckFinite(z_min_m, "z_min_m");
+  if (z_max_m) CheckFinite(*z_max_m, "z_max_m");
   options.run.z_min_m = z_min_m;
   options.z_max_is_reach = !z_max_m;
   options.run.z_max_m = z_max_m.value_or(z_min_m);
@@ -469,6 +499,7 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
 py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& branch,
                            double angle_step_rad, double tolerance_rad, bool joint_limits,
                            const std::string& collision, const py::object& mode) {
+  CheckHeaves(model, z_m, z_m, "z_m", "z_m");
   const SliceSearchOptions options =
       SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision);
   SliceBoundary b;
@@ -560,6 +591,7 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
   for (size_t i = 0; i + 1 < z_m.size(); ++i) {
     if (!(z_m[i + 1] > z_m[i])) throw InputError("z_m: must increase");
   }
+  CheckHeaves(model, z_m.front(), z_m.back(), "z_m", "z_m");
   if (threads < 1) throw InputError("threads: must be at least 1");
   std::vector<CertifiedSolid> solids;
   double region = 0;
@@ -597,7 +629,8 @@ PYBIND11_MODULE(swz, m) {
   py::class_<RobotModel>(m, "RobotModel", "A 3-RRS read from URDF (+ SRDF). Immutable.")
       .def_readonly("name", &RobotModel::name)
       .def_readonly("source_path", &RobotModel::source_path)
-      .def_readonly("srdf_path", &RobotModel::srdf_path)
+      .def_readonly("srdf_path", &RobotModel::srdf_path, "The SRDF applied; empty with no_srdf=True")
+      .def_readonly("srdf_robot_name", &RobotModel::srdf_robot_name)
       .def_readonly("base_radius_m", &RobotModel::base_radius_m, "b")
       .def_readonly("platform_radius_m", &RobotModel::platform_radius_m, "a")
       .def_readonly("active_length_m", &RobotModel::active_length_m, "l")
@@ -610,14 +643,23 @@ PYBIND11_MODULE(swz, m) {
 
   m.def(
       "load_robot",
-      [](const std::filesystem::path& urdf, const std::optional<std::filesystem::path>& srdf,
-         bool allow_large_meshes) {
-        // (A default path would reach Python as pathlib.Path(""), that is ".": None is "beside the URDF".)
-        return LoadRobot(urdf.string(), srdf ? srdf->string() : std::string(), {allow_large_meshes});
+      [](const py::object& urdf, const py::object& srdf, bool allow_large_meshes, bool no_srdf) {
+        RobotLoadOptions options;
+        options.allow_large_meshes = allow_large_meshes;
+        options.no_srdf = no_srdf;
+        const std::string srdf_path = srdf.is_none() ? std::string() : py::str(srdf).cast<std::string>();
+        RobotModel model = LoadRobot(py::str(urdf).cast<std::string>(), srdf_path, options);
+        if (const std::string mismatch = SrdfNameMismatch(model); !mismatch.empty()) {
+          py::module_::import("warnings").attr("warn")(mismatch);
+        }
+        return model;
       },
       py::arg("urdf"), py::arg("srdf") = py::none(), py::arg("allow_large_meshes") = false,
-      "Loads a robot from a URDF path (str or pathlib.Path; the SRDF beside it when srdf is None or empty). "
-      "Raises ValueError on bad input.");
+      py::arg("no_srdf") = false,
+      "Loads a robot: the URDF and its SRDF (srdf, or the .srdf beside the URDF when srdf is None). A "
+      "missing SRDF raises ValueError unless no_srdf=True (then every pair of links is checked, adjacent "
+      "ones too, and the ball joints have no cones); an SRDF naming another robot warns. Raises ValueError "
+      "on bad input.");
   m.def("solve_pose", &SolvePoseDict, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
         py::arg("z_m"), py::arg("branch") = "out", py::arg("mode") = py::none(),
         "Parasitic motion, joint angles, ball centres and the determinants s1_det_m6, s2_det_m6 (zero: "

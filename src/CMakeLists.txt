@@ -12,6 +12,7 @@ add_library(swz
   io/urdf_schema.cpp
   io/utf8_text.cpp
   io/mesh_face_count.cpp
+  io/ros_package.cpp
   io/urdf_loader.cpp
   io/srdf_loader.cpp
   io/robot_loader.cpp
@@ -111,6 +112,7 @@ set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIO
 add_executable(swz_cli
   cli/main.cpp
   cli/io/output_files.cpp
+  cli/io/robot_input.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp

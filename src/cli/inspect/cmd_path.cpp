@@ -15,6 +15,7 @@
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/robot_input.h"
 #include "cli/io/solids_json.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -30,7 +31,8 @@ namespace swz::cli {
 namespace {
 
 struct PathArguments {
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;      ///< --yes: load large meshes
+  bool no_srdf = false;  ///< --no-srdf: no SRDF, on purpose
   std::string robot = kDefaultRobot;
   std::string srdf;
   std::string from, to, poses_csv;
@@ -47,7 +49,7 @@ nlohmann::ordered_json PoseJson(const PlatformPose& x) {
 }
 
 int RunPath(const PathArguments& args) {
-  const RobotModel model = LoadRobot(FindDataFile(args.robot), args.srdf, {args.yes});
+  const RobotModel model = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
   std::vector<PlatformPose> poses;
   if (!args.poses_csv.empty()) {
     if (!args.from.empty() || !args.to.empty())
@@ -142,6 +144,7 @@ int RunPath(const PathArguments& args) {
                                    {"inside_swz_table", all_inside}};
   if (!solids_path.empty()) report["admitted_by_a_solid"] = all_admitted;
   report["robot"] = model.source_path;
+  report["srdf"] = model.srdf_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.srdf_path);
   report["results"] = args.results + "/slices.csv";
   if (!solids_path.empty()) report["solids"] = solids_path;
   report["branch"] = WorkingModeName(mode);
@@ -171,8 +174,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
                   "Proven convex solids (swz boundary's boundary_summary.json): which admit each segment "
                   "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
-  cmd->add_option("--srdf", args->srdf,
-                  "Collision list and ball cones [default: the URDF's path with .srdf]");
+  AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();
   cmd->add_option("--angle-step", args->angle_step, "Dense check: poses at most a quarter of this apart")

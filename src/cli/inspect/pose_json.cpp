@@ -81,7 +81,7 @@ nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, 
                {"z_m", s.pose.z_m}};
   j["branch"] = WorkingModeName(s.mode);
   j["robot"] = model.source_path;
-  j["srdf"] = model.srdf_path;
+  j["srdf"] = model.srdf_path.empty() ? Json(nullptr) : Json(model.srdf_path);
   j["reachable"] = s.reachable;
   if (!s.parasitic_ok) {
     j["reason"] = "cos(alpha) + cos(beta) <= 0: parasitic yaw undefined";
