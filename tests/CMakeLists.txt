@@ -57,6 +57,7 @@ add_executable(swz_tests
   design/design_stop_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
+  cli/run_folder_unit_test.cpp
   cli/csv_fields_test.cpp
   cli/output_target_test.cpp
 )

@@ -6,11 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/command_line.h"
 #include "cli/io/output_files.h"
 #include "cli/io/terminal_text.h"
 #include "io/utf8_text.h"
 #include "swz/error.h"
-#include "swz/git_revision.h"
 #include "swz/version.h"
 
 namespace {
@@ -21,7 +21,8 @@ int Main(int argc, char** argv) {
                "limits) of a 3-RRS parallel "
                "manipulator described in URDF.\nLengths in metres and angles in degrees unless a unit "
                "suffix is given (0.5mm, 1.2m, 0.125deg, 0.002rad)."};
-  app.set_version_flag("--version", "swz " SWZ_VERSION_STRING " (git " SWZ_GIT_REVISION ")");
+  app.set_version_flag("--version", swz::cli::SwzVersionText());
+  swz::cli::RecordCommandLine(argc, argv);
   app.require_subcommand(1);
   const auto run = swz::cli::AddRunCommand(app);
   const auto pose = swz::cli::AddPoseCommand(app);

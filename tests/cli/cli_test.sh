@@ -25,8 +25,8 @@ small=(--z-min 0.3 --z-max 1.2 --z-step 0.3 --angle-step 0.5)
 head -1 "$tmp/out/slices.csv" | grep -q "^z_m,centre_reachable,r_s1_deg,.*,r_s2_deg,.*,r_s3_deg,.*s3_element" \
   && pass || fail "CSV header"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert abs(d['robot']['dimensions_m']['l']-0.7)<1e-12; \
-assert d['slices']==4; assert d['branch']=='out'; assert d['software']['version']; \
-assert d['software']['git_revision']; \
+assert d['slices']==4; assert d['branch']=='out'; assert d['swz_version'].startswith('swz '); \
+assert ' run ' in d['command_line'] and len(d['robot']['urdf_fnv1a64'])==16; \
 c=d['collision']; assert c['ball_cones']==3 and c['disabled_link_pairs']>0, c" "$tmp/out/summary.json" \
   && pass || fail "summary.json content"
 # Four slices are all the long-run guard's sample: their time and threads still count.

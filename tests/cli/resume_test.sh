@@ -50,7 +50,8 @@ check_resumed() {
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
 assert a["complete"] is True
-for key in ("timings", "table"):
+assert " run " in a["command_line"] and "--resume" not in a["command_line"], a["command_line"]  # the first
+for key in ("timings", "table", "command_line"):
     a.pop(key); b.pop(key)
 assert a == b, [k for k in a if a[k] != b.get(k)]
 PY

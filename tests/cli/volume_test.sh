@@ -95,13 +95,20 @@ sed 's/"joint_limits": true/"joint_limits": false/' "$out/boundary_summary.json"
 code=$?
 [ "$code" -eq 2 ] && grep -q "^swz: error: $tmp/nolimits.json: its solids were proven without joint limits" "$tmp/err.txt" \
   && pass || fail "path --solids without joint limits: exit $code: $(cat "$tmp/err.txt")"
-# The same robot, edited (a comment added): its solids no longer apply.
+# The same robot, edited (a comment added): the run's table no longer applies (docs/summary_json.md), nor
+# do its solids (against a run of the edited robot).
 cp robots/3rrs_iztech.urdf robots/3rrs_iztech.srdf "$tmp/"
 echo "<!-- edited -->" >> "$tmp/3rrs_iztech.urdf"
 "$swz" path "$tmp/3rrs_iztech.urdf" --results "$out" --from 0,0,0.7 --to 1,0,0.7 > /dev/null 2> "$tmp/err.txt"
 code=$?
+[ "$code" -eq 2 ] && grep -q "^swz: error: $out/summary.json: the run is not of $tmp/3rrs_iztech.urdf in branch out: its robot's URDF differs (another robot, or an edited one)$" "$tmp/err.txt" \
+  && pass || fail "path with an edited robot, the run's table: exit $code: $(cat "$tmp/err.txt")"
+"$swz" run "$tmp/3rrs_iztech.urdf" --z-min 0.6 --z-max 1.1 --z-step 10mm --angle-step 1 --out "$tmp/edited" > /dev/null \
+  && "$swz" path "$tmp/3rrs_iztech.urdf" --results "$tmp/edited" --solids "$out/boundary_summary.json" \
+       --from 0,0,0.7 --to 1,0,0.7 > /dev/null 2> "$tmp/err.txt"
+code=$?
 [ "$code" -eq 2 ] && grep -q "^swz: error: $out/boundary_summary.json: its solids are of another version of $tmp/3rrs_iztech.urdf, its SRDF or its collision meshes (their contents differ): run swz boundary again$" "$tmp/err.txt" \
-  && pass || fail "path with an edited robot: exit $code: $(cat "$tmp/err.txt")"
+  && pass || fail "path with an edited robot, the solids: exit $code: $(cat "$tmp/err.txt")"
 /usr/bin/python3 -c "
 import json, sys
 j = json.load(open(sys.argv[1])); j['solids'][3]['vertex_radius_deg'][5] = 'x'; json.dump(j, open(sys.argv[2], 'w'))

@@ -15,6 +15,7 @@
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
+#include "cli/io/run_folder.h"
 #include "cli/io/solids_json.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
@@ -75,7 +76,14 @@ int RunPath(const PathArguments& args) {
         samples);
     throw InputError(message);
   }
+  // The table is this robot's, in this branch, and the one its summary describes (run_folder.h); a
+  // folder whose summary sent the table elsewhere says so.
+  if (!std::filesystem::exists(args.results + "/slices.csv") &&
+      std::filesystem::exists(args.results + "/summary.json")) {
+    CheckRunFolder(args.results, model, WorkingModeName(mode));
+  }
   const SwzTable table = ReadSliceTable(args.results);
+  CheckRunFolder(args.results, model, WorkingModeName(mode));
   // The convex solids proven inside the SWZ (swz boundary): a segment with both ends in one lies in it.
   std::string solids_path = args.solids;
   if (solids_path.empty() && std::filesystem::exists(args.results + "/boundary_summary.json")) {

@@ -24,10 +24,12 @@
 
 #include "cli/commands.h"
 #include "cli/io/checksum.h"
+#include "cli/io/command_line.h"
 #include "cli/io/csv_fields.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/run_folder.h"
 #include "cli/io/solids_json.h"
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
@@ -199,7 +201,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
                            const std::vector<std::vector<SliceRadius>>& regions,
                            const std::vector<CertifiedSolid>& solids, const RegionMesh& mesh,
                            double mesh_volume_rad2_m, double wall_s, double fit_s, double solids_s,
-                           long long evaluations) {
+                           long long evaluations, const std::vector<std::string>& files,
+                           const nlohmann::json& tables_fnv1a64) {
   const double centred = CentredVolume(solids);
   nlohmann::json list = nlohmann::json::array();
   const CertifiedSolid* best = nullptr;
@@ -221,7 +224,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
     volume["mesh_files"] = {"swz_volume.glb", "swz_volume.ply"};
     volume["mesh_frame"] = "Y-up: x = alpha (rad), y = z (m), z = -beta (rad)";
   }
-  return {
+  nlohmann::json summary = {
       {"robot", model.name},
       {"urdf_fnv1a64", FileFingerprint(model.source_path)},
       {"srdf_fnv1a64", FileFingerprint(model.srdf_path)},
@@ -239,7 +242,13 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"solids_proof_wall_s", solids_s},
       {"solids", list},
       {"best_solid", best != nullptr ? nlohmann::json(SolidKindName(best->solid.kind)) : nlohmann::json()},
-      {"region", volume}};
+      {"region", volume},
+      {"swz_version", SwzVersionText()},
+      {"command_line", CommandLine()},
+      {"files", files},
+      {"tables_fnv1a64", tables_fnv1a64}};
+  // Not rounded as summary.json is: swz path reads the solids back as proven (solids_json.h).
+  return summary;
 }
 
 /// The solids on the terminal: proven size and volume against the centred cylinder.
@@ -347,6 +356,16 @@ int RunBoundary(const BoundaryArguments& args) {
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
   if (!(args.max_estimate_s >= 0))
     throw InputError("--max-estimate: must be a non-negative number of seconds");
+  // One run per folder: a boundary joins the folder's `swz run` only when it is of the same robot, SRDF
+  // and branch (run_folder.h).
+  RunOrigin folder_run;
+  if (ReadRunOrigin(args.out_dir, &folder_run)) {
+    const std::string mismatch = OriginMismatch(folder_run, OriginOf(model, WorkingModeName(options.mode)));
+    if (!mismatch.empty()) {
+      throw InputError("--out: " + args.out_dir + "/summary.json is a run this boundary would mix with (" +
+                       mismatch + "); choose another folder");
+    }
+  }
   const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
   // One run per output folder, as for swz run (output_lock.h): taken once the long-run guard passed, so
   // that a refused estimate writes nothing.
@@ -371,8 +390,11 @@ int RunBoundary(const BoundaryArguments& args) {
   for (const SliceBoundary& b : slices) reports.push_back(Report(b));
   const std::string boundary = args.out_dir + "/boundary.csv",
                     per_slice = args.out_dir + "/boundary_slices.csv";
-  WriteFileAtomically(boundary, BoundaryCsv(reports));
-  WriteFileAtomically(per_slice, BoundarySlicesCsv(reports));
+  const std::string boundary_csv = BoundaryCsv(reports), per_slice_csv = BoundarySlicesCsv(reports);
+  // The earlier boundary's files (its summary's list), removed once this one's summary is written.
+  const std::vector<std::string> former = RunFilesIn(args.out_dir, "boundary_summary.json", kBoundaryFiles);
+  WriteFileAtomically(boundary, boundary_csv);
+  WriteFileAtomically(per_slice, per_slice_csv);
   char line[256];
   std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
   std::cout << line;
@@ -412,19 +434,22 @@ int RunBoundary(const BoundaryArguments& args) {
   const std::string volume_glb = args.out_dir + "/swz_volume.glb",
                     volume_ply = args.out_dir + "/swz_volume.ply",
                     summary = args.out_dir + "/boundary_summary.json";
+  std::vector<std::string> files = {"boundary.csv", "boundary_slices.csv", "boundary_summary.json"};
   if (!mesh.triangles.empty()) {
     WriteRegionMesh(mesh, volume_glb);
     WriteRegionMesh(mesh, volume_ply);
-  } else {
-    // No two slices with a region: no mesh, and none left from an earlier run to be taken for this one's.
-    std::error_code ec;
-    std::filesystem::remove(volume_glb, ec);
-    std::filesystem::remove(volume_ply, ec);
+    files.insert(files.end(), {"swz_volume.glb", "swz_volume.ply"});
   }
-  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh,
-                                           mesh_volume_rad2_m, wall_s, fit_s, solids_s, evaluations)
-                                       .dump(2) +
-                                   "\n");
+  // No two slices with a region: no mesh, and none left from an earlier run to be taken for this one's.
+  RemoveFiles(args.out_dir, former, files);
+  nlohmann::json tables = {{"boundary.csv", Fnv1a64Hex(boundary_csv)},
+                           {"boundary_slices.csv", Fnv1a64Hex(per_slice_csv)}};
+  if (!mesh.triangles.empty()) tables["swz_volume.ply"] = FileFingerprint(volume_ply);
+  WriteFileAtomically(
+      summary, SummaryJson(model, options, args, grid, regions, solids, mesh, mesh_volume_rad2_m, wall_s,
+                           fit_s, solids_s, evaluations, files, tables)
+                       .dump(2) +
+                   "\n");
   std::cout << SolidsText(solids, fit_s, solids_s);
   if (!mesh.triangles.empty()) {
     std::snprintf(line, sizeof line, "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ",

@@ -19,10 +19,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/checksum.h"
+#include "cli/io/command_line.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/run_folder.h"
 #include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
@@ -35,7 +38,6 @@
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
 #include "swz/error.h"
-#include "swz/git_revision.h"
 #include "swz/heave_proofs.h"
 #include "swz/interference.h"
 #include "swz/robot_loader.h"
@@ -112,12 +114,13 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
 nlohmann::json CylinderJson(const std::optional<CertifiedCylinder>& c, bool certified) {
   if (!c) return nullptr;
   const SwzCylinder& y = c->cylinder;
-  nlohmann::json j = {{"radius_deg", RadToDeg(y.radius_rad)},
+  // A proven radius is rounded down (run_folder.h), so that the digits printed are proven too.
+  nlohmann::json j = {{"radius_deg", RoundedDown(RadToDeg(y.radius_rad))},
                       {"z_min_m", y.z_min_m},
                       {"z_max_m", y.z_max_m},
                       {"height_m", y.height_m()},
-                      {"volume_rad2_m", y.volume_rad2_m()},
-                      {"slice_radius_deg", RadToDeg(c->slice_radius_rad)},
+                      {"volume_deg2_m", Rad2ToDeg2(y.volume_rad2_m())},
+                      {"slice_radius_deg", RoundedDown(RadToDeg(c->slice_radius_rad))},
                       {"proven_for_every_z", certified}};
   if (certified) {
     j["heave_intervals_proven"] = c->intervals;
@@ -181,7 +184,7 @@ class ProgressLine {
 };
 
 nlohmann::json RadiusJson(const SliceRadius& r) {
-  return {{"radius_deg", RadToDeg(r.radius_rad)},
+  return {{"radius_deg", RoundedDown(RadToDeg(r.radius_rad))},
           {"direction_deg", RadToDeg(r.direction_rad)},
           {"limiting_pose",
            {{"alpha_deg", RadToDeg(r.limiting_pose.alpha_rad)},
@@ -209,9 +212,20 @@ nlohmann::json CrossCheckJson(const RunResult& run, const std::string& disagreem
           {"disagreements_table", disagreements_path}};
 }
 
+/// What summary.json says of the table and of the folder (run_folder.h).
+struct SummaryFiles {
+  std::string table_path;          ///< Where the table went ("-": standard output).
+  std::string table_fnv1a64;       ///< Fnv1a64Hex of the table's text.
+  std::string disagreements_path;  ///< "" without --collision both.
+  std::vector<std::string> files;  ///< The run's files in its folder, names.
+  std::string command_line;        ///< The command that started the run (a resumed run's first one).
+};
+
+/// summary.json; every field is described in docs/summary_json.md (tests/cli/summary_fields_test.sh
+/// checks both ways). Numbers are rounded to 12 significant digits (RoundNumbers), proven radii down.
 nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                           const std::string& table_path, const std::string& disagreements_path,
-                           const RunCylinders& cylinders) {
+                           const SummaryFiles& written, const RunCylinders& cylinders) {
+  const std::string& disagreements_path = written.disagreements_path;
   nlohmann::json legs = nlohmann::json::array();
   for (const LegModel& leg : model.legs) {
     legs.push_back({{"azimuth_deg", RadToDeg(leg.azimuth_rad())},
@@ -252,20 +266,22 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       collision["cross_check"] = CrossCheckJson(run, disagreements_path);
     }
   }
-  return {
+  nlohmann::json robot = {{"file", model.source_path},
+                          {"name", model.name},
+                          {"dimensions_m",
+                           {{"a", model.platform_radius_m},
+                            {"b", model.base_radius_m},
+                            {"l", model.active_length_m},
+                            {"r", model.passive_length_m}}},
+                          {"base_joint_height_m", model.base_joint_height_m},
+                          {"platform_ball_height_m", model.platform_ball_height_m},
+                          {"legs", legs}};
+  robot.update(RobotFingerprintsJson(model));
+  nlohmann::json summary = {
       {"complete", true},
-      {"software", {{"name", "swz"}, {"version", SWZ_VERSION_STRING}, {"git_revision", SWZ_GIT_REVISION}}},
-      {"robot",
-       {{"file", model.source_path},
-        {"name", model.name},
-        {"dimensions_m",
-         {{"a", model.platform_radius_m},
-          {"b", model.base_radius_m},
-          {"l", model.active_length_m},
-          {"r", model.passive_length_m}}},
-        {"base_joint_height_m", model.base_joint_height_m},
-        {"platform_ball_height_m", model.platform_ball_height_m},
-        {"legs", legs}}},
+      {"swz_version", SwzVersionText()},
+      {"command_line", written.command_line},
+      {"robot", robot},
       {"branch", WorkingModeName(options.slice.mode)},
       {"resolution",
        {{"z_min_m", options.z_min_m},
@@ -289,14 +305,27 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"slices_with_reachable_centre", reachable},
       {"largest", best},
       {"cylinders", CylindersJson(cylinders, options.slice.include_s3)},
-      {"table", table_path},
+      {"table", written.table_path},
+      {"table_fnv1a64", written.table_fnv1a64},
+      {"files", written.files},
       {"timings",
        {{"wall_s", run.wall_time_s},
         {"threads", run.threads_used},
         {"pose_evaluations", run.pose_evaluations},
-        {"per_slice_ms",
-         run.slices.empty() ? 0.0 : 1e3 * run.wall_time_s / static_cast<double>(run.slices.size())}}},
+        {"per_slice_s",
+         run.slices.empty() ? 0.0 : run.wall_time_s / static_cast<double>(run.slices.size())}}},
   };
+  RoundNumbers(&summary);
+  return summary;
+}
+
+/// The name of `path` in `dir` when it is a file directly in that folder, else "".
+std::string NameInFolder(const std::string& path, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(fs::absolute(path), ec);
+  const fs::path folder = fs::weakly_canonical(fs::absolute(dir), ec);
+  return !ec && file.parent_path() == folder ? file.filename().string() : std::string();
 }
 
 void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& options, const RunResult& run,
@@ -434,23 +463,48 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     return 128 + signal_number;
   }
   const std::string table = SliceTableCsv(run, options.slice.include_s3);
+  // The files of the folder's earlier run (its summary's "files"), and of a boundary there of another
+  // robot, SRDF or branch: removed below, once this run's are written, so that the folder holds this
+  // run alone (docs/summary_json.md, "One run per folder"). Files no swz run or tool listed stay.
+  const std::vector<std::string> former =
+      RunFilesIn(args.out_dir, "summary.json", {"slices.csv", "cross_check_disagreements.csv"});
+  std::vector<std::string> former_boundary;
+  RunOrigin boundary_origin;
+  if (ReadBoundaryOrigin(args.out_dir, &boundary_origin) &&
+      !OriginMismatch(boundary_origin, OriginOf(model, WorkingModeName(options.slice.mode))).empty()) {
+    former_boundary = RunFilesIn(args.out_dir, "boundary_summary.json", kBoundaryFiles);
+  }
+  SummaryFiles written{csv_to_stdout ? std::string("-") : table_path,
+                       Fnv1a64Hex(table),
+                       disagreements_path,
+                       {"summary.json"},
+                       resume_info.contains("command_line") && resume_info["command_line"].is_string()
+                           ? resume_info["command_line"].get<std::string>()
+                           : CommandLine()};
   if (csv_to_stdout) {
     WriteStandardOutput(table);  // a failed write stops here: no summary saying complete
   } else {
     WriteFileAtomically(table_path, table);
+    if (const std::string name = NameInFolder(table_path, args.out_dir); !name.empty())
+      written.files.push_back(name);
   }
-  // The folder's earlier result stays until here: replaced now, complete (an earlier cross-check's
-  // table goes with it).
-  std::error_code no_table;
+  // The folder's earlier result stays until here: replaced now, complete.
   if (cross_check) {
     WriteFileAtomically(disagreements_path, DisagreementsCsv(run));
-  } else {
-    std::filesystem::remove(out_dir / "cross_check_disagreements.csv", no_table);
+    written.files.push_back("cross_check_disagreements.csv");
   }
-  WriteFileAtomically(
-      summary_path,
-      SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");
+  std::vector<std::string> removed = RemoveFiles(args.out_dir, former, written.files);
+  const std::vector<std::string> removed_boundary = RemoveFiles(args.out_dir, former_boundary, {});
+  removed.insert(removed.end(), removed_boundary.begin(), removed_boundary.end());
+  WriteFileAtomically(summary_path,
+                      DumpShortest(SummaryJson(model, options, run, written, cylinders)) + "\n");
   checkpoint.Finish();
+  if (!removed.empty()) {
+    std::cerr << "swz: removed the earlier run's files from " << args.out_dir << ":";
+    for (const std::string& path : removed)
+      std::cerr << " " << std::filesystem::path(path).filename().string();
+    std::cerr << "\n";
+  }
   PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path,
                summary_path);
   return 0;

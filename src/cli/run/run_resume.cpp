@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "cli/io/command_line.h"
 #include "cli/io/shell_words.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_state.h"
@@ -63,6 +64,7 @@ void CheckSameRobot(const ResumeState& resume, const std::string& urdf_path, Rob
 
 nlohmann::json NewResumeInfo(const RunArguments& args, const RobotModel& model) {
   return {{"command", "swz run --resume " + ShellQuoted(args.out_dir)},
+          {"command_line", CommandLine()},  // the command that started the run, for its summary.json
           {"arguments", RunArgumentsJson(args)},
           {"working_directory", std::filesystem::current_path().string()},
           {"robot_file", model.source_path},
