@@ -192,6 +192,8 @@ endif()
 swz_cli_test(plot_swz cli/plot_test.sh 120)
 # The SWZ in 3-D: proven convex solids, the closed volume mesh, swz path against the solids.
 swz_cli_test(volume cli/volume_test.sh 300)
+# One run per results folder (issue 36): the earlier run's files removed, every reader checking the summary.
+swz_cli_test(run_folder cli/run_folder_test.sh 300)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)

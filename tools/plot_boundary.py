@@ -9,7 +9,8 @@ centred disk (the slice table's r_S3) dashed.
     tools/plot_swz.py results --polar 0.6,0.9,1.2      # the same, beside Fig. 5
 
 Reads RESULTS_DIR/boundary.csv (columns z_m, direction_deg, r_s2_deg, r_s3_deg, s3_limit, s3_element,
-found by name). Each --z picks the nearest slice of the file. Writes PREFIX.png and PREFIX.svg (default
+found by name), after checking it (and boundary_slices.csv) against the fingerprints in
+RESULTS_DIR/boundary_summary.json (tools/swz_results.py). Each --z picks the nearest slice of the file. Writes PREFIX.png and PREFIX.svg (default
 PREFIX: RESULTS_DIR/swz_boundary). Any problem with the input gives one line on standard error,
 `plot_boundary.py: <file>: <problem>`, exit code 2, and nothing written.
 Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
@@ -26,6 +27,9 @@ import matplotlib
 matplotlib.use("Agg")
 matplotlib.rcParams["svg.hashsalt"] = "plot_boundary"  # the same SVG for the same input
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import swz_results  # noqa: E402
 
 PROG = "plot_boundary.py"
 COLUMNS = ["z_m", "direction_deg", "r_s2_deg", "r_s3_deg", "s3_limit", "s3_element"]
@@ -78,6 +82,9 @@ def cause_of(limit, element):
 
 def draw_polar(results_dir, heights, prefix=None):
     """Draws the panels for `heights` (m) from RESULTS_DIR/boundary.csv; returns the files written."""
+    # One run per folder: the tables are those of the folder's boundary_summary.json.
+    swz_results.check_boundary_tables(
+        results_dir, swz_results.read_json(os.path.join(results_dir, "boundary_summary.json")))
     slices = read_boundary(os.path.join(results_dir, "boundary.csv"))
     chosen = []
     for z in heights:
@@ -129,6 +136,7 @@ def draw_polar(results_dir, heights, prefix=None):
         os.replace(temp, prefix + ext)
         written.append(prefix + ext)
     plt.close(fig)
+    swz_results.register_files(results_dir, "boundary_summary.json", written)
     return written
 
 
@@ -148,7 +156,7 @@ def main():
     try:
         for path in draw_polar(args.results_dir, heights, args.out):
             print(f"wrote {path}")
-    except InputProblem as e:
+    except (InputProblem, swz_results.ResultsProblem) as e:
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
     return 0

@@ -16,6 +16,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import swz_results  # noqa: E402
 PROG = "plot_limiting_poses.py"
 
 
@@ -34,11 +36,17 @@ def main():
         with open(summary_path) as f:
             summary = json.load(f)
         robot = summary["robot"]["file"]
-        srdf = (summary.get("collision") or {}).get("srdf") or ""
+        srdf = summary["robot"].get("srdf_file") or (summary.get("collision") or {}).get("srdf") or ""
         branch = summary["branch"]
         largest = summary["largest"]
     except (OSError, ValueError, KeyError, TypeError) as e:
         fail(summary_path, f"cannot read the run's summary ({e})")
+    # One run per folder: a complete run's summary, its robot files unchanged since (swz pose reads them).
+    try:
+        swz_results.check_run_table(args.results_dir, summary)
+        swz_results.check_robot_unchanged(args.results_dir, summary)
+    except swz_results.ResultsProblem as e:
+        fail(*str(e).split(": ", 1))
     if not os.access(args.swz, os.X_OK):
         fail(args.swz, "not an executable swz program (give --swz)")
     written = []
@@ -69,6 +77,7 @@ def main():
         if plot.returncode != 0:
             fail(json_path, plot.stderr.strip() or f"plot_pose.py exit code {plot.returncode}")
         written.append(png_path)
+        swz_results.register_files(args.results_dir, "summary.json", [json_path, png_path])
     for path in written:
         print(path)
 

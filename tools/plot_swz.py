@@ -33,6 +33,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import swz_results  # noqa: E402
+
 PROG = "plot_swz.py"
 
 # The levels, in the order drawn: column, legend label, colour.
@@ -384,6 +387,12 @@ def main():
         if not os.path.isdir(args.results_dir):
             what = "not a folder" if os.path.exists(args.results_dir) else "no such folder"
             raise InputProblem(args.results_dir, what)
+        # One run per folder: the table is the summary's (and a boundary drawn beside it, that run's).
+        run = swz_results.read_json(os.path.join(args.results_dir, "summary.json"))
+        swz_results.check_run_table(args.results_dir, run)
+        if args.polar is not None:
+            boundary = swz_results.read_json(os.path.join(args.results_dir, "boundary_summary.json"))
+            swz_results.check_boundary_of_run(args.results_dir, run, boundary)
         levels, data = read_slices(os.path.join(args.results_dir, "slices.csv"))
         title, cylinders = read_summary(os.path.join(args.results_dir, "summary.json"), args.title is None)
         prefix = args.out if args.out is not None else os.path.join(args.results_dir, "swz_fig5")
@@ -399,11 +408,11 @@ def main():
                 raise InputProblem(target, "is a folder")
         fig = draw(levels, data, args.title if args.title is not None else title, cylinders)
         save(fig, prefix)
-    except InputProblem as e:
+        swz_results.register_files(args.results_dir, "summary.json", [prefix + ".png", prefix + ".svg"])
+    except (InputProblem, swz_results.ResultsProblem) as e:
         fail(str(e))
     print(f"{prefix}.png\n{prefix}.svg")
     if args.polar is not None:
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import plot_boundary
         try:
             heights = [float(t) for t in args.polar.split(",") if t.strip()]
@@ -414,7 +423,7 @@ def main():
         try:
             for path in plot_boundary.draw_polar(args.results_dir, heights):
                 print(path)
-        except plot_boundary.InputProblem as e:
+        except (plot_boundary.InputProblem, swz_results.ResultsProblem) as e:
             fail(str(e))
     if args.limiting_poses:
         import subprocess

@@ -12,6 +12,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import swz_results  # noqa: E402
+
 PROG = "plot_volume.py"
 
 
@@ -107,6 +110,13 @@ def main(argv):
             summary = json.load(f)
     except (OSError, ValueError) as e:
         raise InputProblem(f"{summary_path}: cannot read: {e}")
+    # One run per folder: the mesh is the one this summary's boundary wrote.
+    tables = summary.get("tables_fnv1a64") if isinstance(summary, dict) else None
+    try:
+        swz_results.check_table(args.folder, "boundary_summary.json", "swz_volume.ply",
+                                tables.get("swz_volume.ply") if isinstance(tables, dict) else None)
+    except swz_results.ResultsProblem as e:
+        raise InputProblem(str(e))
     solids = {s["kind"]: s for s in summary.get("solids", [])}
 
     import matplotlib
@@ -157,6 +167,7 @@ def main(argv):
     out = args.out or os.path.join(args.folder, "swz_volume.png")
     fig.savefig(out, dpi=110, bbox_inches="tight", pad_inches=0.4)
     fig.savefig(os.path.splitext(out)[0] + ".svg", bbox_inches="tight", pad_inches=0.4)
+    swz_results.register_files(args.folder, "boundary_summary.json", [out, os.path.splitext(out)[0] + ".svg"])
     print(f"{PROG}: wrote {out} and {os.path.splitext(out)[0]}.svg")
     return 0
 
