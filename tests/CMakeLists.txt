@@ -194,6 +194,8 @@ swz_cli_test(plot_swz cli/plot_test.sh 120)
 swz_cli_test(volume cli/volume_test.sh 300)
 # One run per results folder (issue 36): the earlier run's files removed, every reader checking the summary.
 swz_cli_test(run_folder cli/run_folder_test.sh 300)
+# docs/summary_json.md lists every field of summary.json, and only those.
+swz_cli_test(summary_fields cli/summary_fields_test.sh 120)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)
