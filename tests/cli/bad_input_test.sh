@@ -19,6 +19,10 @@ cd "$work" || exit 1
 urdf=robots/3rrs_iztech.urdf
 # A good run for swz path and --resume cases (made before the snapshot, so it is part of the folder).
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.1 --angle-step 1 --out in/run > /dev/null 2>&1 || fail "setup run"
+# ... and that run's summary beside a table that is not its own (its last row dropped by hand).
+mkdir in/run_mixed && cp in/run/summary.json in/run_mixed/ && head -n -1 in/run/slices.csv > in/run_mixed/slices.csv
+# Another robot for that run: the same one, edited (a comment), its SRDF beside it.
+{ cat "$urdf"; echo "<!-- edited -->"; } > in/other_robot.urdf && cp robots/3rrs_iztech.srdf in/other_robot.srdf
 
 # --- bad files ---------------------------------------------------------------------------------------
 python3 - "$urdf" "$repo" <<'PY'
@@ -311,6 +315,9 @@ bad "results folder (swz path)" "a NaN radius" path --from 0,0,0.7 --to 1,1,0.8 
 bad "results folder (swz path)" "a negative radius" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_negative
 bad "results folder (swz path)" "z_m decreasing" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_decreasing
 bad "results folder (swz path)" "a row with too few columns" path --from 0,0,0.7 --to 1,1,0.8 --results in/results_short_row
+bad "results folder (swz path)" "slices.csv not the summary's table" path --from 0,0,0.7 --to 1,1,0.8 --results in/run_mixed
+bad "results folder (swz path)" "a run of another branch" path --branch in --from 0,0,0.7 --to 1,1,0.8 --results in/run
+bad "results folder (swz path)" "a run of another robot" path in/other_robot.urdf --from 0,0,0.7 --to 1,1,0.8 --results in/run
 bad "resume folder (run --resume)" "folder without a run" run --resume in/empty_dir
 bad "resume folder (run --resume)" "missing folder" run --resume in/nowhere
 bad "resume folder (run --resume)" "a complete run" run --resume in/run
@@ -366,6 +373,7 @@ bad "boundary options" "--threads above 256" boundary --threads 300
 bad "boundary options" "--tolerance below 1e-9 rad" boundary --tolerance 1e-9deg
 bad "boundary options" "--angle-step below 0.001 deg" boundary --angle-step 1e-6deg
 bad "boundary options" "estimated above the limit without --yes" boundary --max-estimate 1e-9 --threads 2
+bad "boundary options" "--out holds a run of another branch" boundary --branch in --out in/run
 bad "path options" "--angle-step below 0.001 deg" path --from 0,0,0.7 --to 10,5,0.9 --angle-step 1e-6deg --results in/run
 bad "path options" "a dense check of over 10^7 poses" path --from 0,0,0.7 --to 10,5,0.9 --z-step 1e-9 --results in/run
 bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 --out in/sweep_out
