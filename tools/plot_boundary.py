@@ -10,8 +10,9 @@ centred disk (the slice table's r_S3) dashed.
 
 Reads RESULTS_DIR/boundary.csv (columns z_m, direction_deg, r_s2_deg, r_s3_deg, s3_limit, s3_element,
 found by name), after checking it (and boundary_slices.csv) against the fingerprints in
-RESULTS_DIR/boundary_summary.json (tools/swz_results.py). Each --z picks the nearest slice of the file. Writes PREFIX.png and PREFIX.svg (default
-PREFIX: RESULTS_DIR/swz_boundary). Any problem with the input gives one line on standard error,
+RESULTS_DIR/boundary_summary.json (tools/swz_results.py). Each --z picks the nearest slice of the file.
+Writes PREFIX.png and PREFIX.svg (default PREFIX: RESULTS_DIR/swz_boundary; listed in the summary's
+"files" when they are in RESULTS_DIR). Any problem with the input gives one line on standard error,
 `plot_boundary.py: <file>: <problem>`, exit code 2, and nothing written.
 Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
 """

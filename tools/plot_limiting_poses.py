@@ -4,7 +4,8 @@
 radius found, in the slice where that radius is largest (the loss-type singular pose, the gain-type
 singular pose, and the first interference or joint limit of Fig. 2 / Sec. 3). Uses `swz pose` for the
 pose and tools/plot_pose.py for the drawing; writes RESULTS_DIR/limiting_s1.png, _s2.png, _s3.png and
-the pose JSON beside each.
+the pose JSON beside each (listed in summary.json's "files"). Refuses a run whose robot (URDF, SRDF)
+changed since (tools/swz_results.py).
 
 usage: tools/plot_limiting_poses.py RESULTS_DIR [--swz build/src/swz]
 """

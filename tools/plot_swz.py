@@ -11,7 +11,9 @@ Reads RESULTS_DIR/slices.csv (columns z_m, r_s1_deg, r_s2_deg and, unless the ru
 r_s3_deg, found by name) and RESULTS_DIR/summary.json (robot.name and branch for the title, unless
 --title; the optional key "cylinders" with entries largest_volume, for_height, for_radius, each null or
 an object with radius_deg, height_m, z_min_m, z_max_m). Writes PREFIX.png and PREFIX.svg (default
-PREFIX: RESULTS_DIR/swz_fig5; a trailing .png or .svg on PREFIX is dropped). Slices whose centre is
+PREFIX: RESULTS_DIR/swz_fig5; a trailing .png or .svg on PREFIX is dropped; listed in summary.json's
+"files" when they are in RESULTS_DIR). slices.csv must be the table of summary.json (its fingerprint,
+tools/swz_results.py), and with --polar the boundary must be of the run's robot, SRDF and branch. Slices whose centre is
 unreachable have radius 0 and draw as 0. Any problem with the input gives one line on standard error,
 `plot_swz.py: <file>: <problem>`, exit code 2, and nothing written.
 Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
