@@ -84,8 +84,8 @@ def cause_of(limit, element):
 def draw_polar(results_dir, heights, prefix=None):
     """Draws the panels for `heights` (m) from RESULTS_DIR/boundary.csv; returns the files written."""
     # One run per folder: the tables are those of the folder's boundary_summary.json.
-    swz_results.check_boundary_tables(
-        results_dir, swz_results.read_json(os.path.join(results_dir, "boundary_summary.json")))
+    summary = swz_results.read_json(os.path.join(results_dir, "boundary_summary.json"))
+    swz_results.check_boundary_tables(results_dir, summary)
     slices = read_boundary(os.path.join(results_dir, "boundary.csv"))
     chosen = []
     for z in heights:
@@ -137,7 +137,7 @@ def draw_polar(results_dir, heights, prefix=None):
         os.replace(temp, prefix + ext)
         written.append(prefix + ext)
     plt.close(fig)
-    swz_results.register_files(results_dir, "boundary_summary.json", written)
+    swz_results.register_files(results_dir, "boundary_summary.json", written, summary)
     return written
 
 

@@ -78,7 +78,10 @@ def main():
         if plot.returncode != 0:
             fail(json_path, plot.stderr.strip() or f"plot_pose.py exit code {plot.returncode}")
         written.append(png_path)
-        swz_results.register_files(args.results_dir, "summary.json", [json_path, png_path])
+        try:
+            swz_results.register_files(args.results_dir, "summary.json", [json_path, png_path], summary)
+        except swz_results.ResultsProblem as e:
+            fail(*str(e).split(": ", 1))
     for path in written:
         print(path)
 

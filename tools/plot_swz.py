@@ -409,8 +409,11 @@ def main():
             if os.path.isdir(target):
                 raise InputProblem(target, "is a folder")
         fig = draw(levels, data, args.title if args.title is not None else title, cylinders)
-        save(fig, prefix)
-        swz_results.register_files(args.results_dir, "summary.json", [prefix + ".png", prefix + ".svg"])
+        with swz_results.folder_lock(args.results_dir):  # no picture written while a run writes there
+            swz_results.check_unchanged(args.results_dir, "summary.json", run)
+            save(fig, prefix)
+            swz_results.register_files(args.results_dir, "summary.json", [prefix + ".png", prefix + ".svg"], run,
+                                       take_lock=False)
     except (InputProblem, swz_results.ResultsProblem) as e:
         fail(str(e))
     print(f"{prefix}.png\n{prefix}.svg")

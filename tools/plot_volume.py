@@ -167,7 +167,11 @@ def main(argv):
     out = args.out or os.path.join(args.folder, "swz_volume.png")
     fig.savefig(out, dpi=110, bbox_inches="tight", pad_inches=0.4)
     fig.savefig(os.path.splitext(out)[0] + ".svg", bbox_inches="tight", pad_inches=0.4)
-    swz_results.register_files(args.folder, "boundary_summary.json", [out, os.path.splitext(out)[0] + ".svg"])
+    try:
+        swz_results.register_files(args.folder, "boundary_summary.json", [out, os.path.splitext(out)[0] + ".svg"],
+                                   summary)
+    except swz_results.ResultsProblem as e:
+        raise InputProblem(str(e))
     print(f"{PROG}: wrote {out} and {os.path.splitext(out)[0]}.svg")
     return 0
 

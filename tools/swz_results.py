@@ -5,6 +5,8 @@ lists its files ("files") and the fingerprint of its table ("table_fnv1a64"); sw
 boundary_summary.json does the same for its tables ("tables_fnv1a64"). Fingerprints are 64-bit FNV-1a of
 the file's bytes as 16 hex digits, as swz computes them (src/cli/io/checksum.h).
 """
+import contextlib
+import fcntl
 import json
 import os
 
@@ -106,25 +108,53 @@ def check_robot_unchanged(folder, summary):
                                  "run it again")
 
 
-def register_files(folder, summary_name, paths):
-    """Adds the PATHS that lie in FOLDER to FOLDER/SUMMARY_NAME's "files", so that the next run into the
-    folder removes them with the rest of this run. The summary is replaced atomically."""
+@contextlib.contextmanager
+def folder_lock(folder):
+    """The lock swz run and swz boundary hold on FOLDER while they write (src/cli/io/output_lock.h: flock
+    on the folder itself), taken without waiting."""
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise ResultsProblem(folder, "a swz command is writing into it (see its .swz.lock): try again when it ends")
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def check_unchanged(folder, summary_name, checked):
+    """FOLDER/SUMMARY_NAME, which must still be CHECKED (as a tool read it) but for "files" (None: any)."""
     summary_path = os.path.join(folder, summary_name)
     summary = read_json(summary_path)
-    files = summary.get("files")
-    if not isinstance(files, list):
-        return  # a summary of an older swz: nothing lists the run's files
-    here = os.path.realpath(folder)
-    for path in paths:
-        if os.path.dirname(os.path.realpath(path)) == here:
-            name = os.path.basename(path)
-            if name not in files:
-                files.append(name)
-    temp = os.path.join(folder, f".{summary_name}.tmp{os.getpid()}")
-    try:
-        with open(temp, "w", encoding="utf-8") as f:
-            f.write(json.dumps(summary, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
-        os.replace(temp, summary_path)
-    finally:
-        if os.path.exists(temp):
-            os.remove(temp)
+    if checked is not None and {k: v for k, v in summary.items() if k != "files"} != {
+            k: v for k, v in checked.items() if k != "files"}:
+        raise ResultsProblem(summary_path, "replaced by another run while this tool drew: draw again")
+    return summary
+
+
+def register_files(folder, summary_name, paths, checked=None, take_lock=True):
+    """Adds the PATHS that lie in FOLDER to FOLDER/SUMMARY_NAME's "files", so that the next run into the
+    folder removes them with the rest of this run. Under the folder's lock; when CHECKED (the summary as
+    the tool read it) is given, the summary must still be that one but for "files" (no run replaced it
+    meanwhile). The summary is replaced atomically. TAKE_LOCK=False: the caller holds folder_lock."""
+    summary_path = os.path.join(folder, summary_name)
+    with folder_lock(folder) if take_lock else contextlib.nullcontext():
+        summary = check_unchanged(folder, summary_name, checked)
+        files = summary.get("files")
+        if not isinstance(files, list):
+            return  # a summary of an older swz: nothing lists the run's files
+        here = os.path.realpath(folder)
+        for path in paths:
+            if os.path.dirname(os.path.realpath(path)) == here:
+                name = os.path.basename(path)
+                if name not in files:
+                    files.append(name)
+        temp = os.path.join(folder, f".{summary_name}.tmp{os.getpid()}")
+        try:
+            with open(temp, "w", encoding="utf-8") as f:
+                f.write(json.dumps(summary, indent=2, sort_keys=True, ensure_ascii=False) + "\n")
+            os.replace(temp, summary_path)
+        finally:
+            if os.path.exists(temp):
+                os.remove(temp)

@@ -75,6 +75,11 @@ cp robots/3rrs_iztech.srdf "$tmp/edited.srdf"
 echo "<!-- edited -->" >> "$tmp/edited.srdf"
 path_refused "another SRDF" "$o/summary.json: the run is not of robots/3rrs_iztech.urdf in branch out: its SRDF differs" --srdf "$tmp/edited.srdf"
 "$swz" path --results "$o" --from 0,0,0.7 --to 1,1,0.8 > /dev/null && pass || fail "path on its own run"
+# A tool does not list its files while a swz command holds the folder (flock on it, as output_lock.h).
+flock "$o" $py tools/plot_swz.py "$o" > /dev/null 2> "$tmp/err.txt"
+code=$?
+[ "$code" -eq 2 ] && grep -q "^plot_swz.py: $o: a swz command is writing into it (see its .swz.lock): try again when it ends$" "$tmp/err.txt" \
+  && ! grep -q swz_fig5 "$o/summary.json" && [ ! -e "$o/swz_fig5.png" ] && pass || fail "plot_swz.py into a locked folder: exit $code: $(cat "$tmp/err.txt")"
 
 # The plotting tools: a boundary of another branch copied in, a boundary table of another boundary, a
 # robot edited since the run.
