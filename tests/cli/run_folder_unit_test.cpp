@@ -18,6 +18,16 @@
 namespace swz::cli {
 namespace {
 
+/// The significant digits of a number as JSON text: its mantissa's, less leading and trailing zeros.
+int SignificantDigits(const std::string& number) {
+  std::string digits;
+  for (const char c : number.substr(0, number.find_first_of("eE"))) {
+    if (c >= '0' && c <= '9') digits += c;
+  }
+  const size_t first = digits.find_first_not_of('0'), last = digits.find_last_not_of('0');
+  return first == std::string::npos ? 0 : static_cast<int>(last - first + 1);
+}
+
 TEST(RunFolder, RoundedDecimalPrintsShort) {
   EXPECT_EQ(nlohmann::json(RoundedDecimal(0.5499999999999999)).dump(), "0.55");
   EXPECT_EQ(nlohmann::json(RoundedDecimal(120.00000000000001)).dump(), "120.0");
@@ -34,8 +44,8 @@ TEST(RunFolder, RoundedDownNeverAbove) {
     const double x = mantissa(random) * std::pow(10.0, exponent(random));
     const double y = RoundedDown(x);
     ASSERT_LE(y, x) << x;
-    ASSERT_GE(y, x * (1 - 2e-11)) << x;                           // one unit of the 12th digit at most
-    ASSERT_LE(DumpShortest(nlohmann::json(y)).size(), 17u) << x;  // 12 digits, '.', "e-06"
+    ASSERT_GE(y, x * (1 - 2e-11)) << x;  // one unit of the 12th digit at most
+    ASSERT_LE(SignificantDigits(DumpShortest(nlohmann::json(y))), 12) << x;
   }
   EXPECT_EQ(RoundedDown(18.896768563681945), 18.8967685636);
   EXPECT_EQ(RoundedDown(5.0), 5.0);
@@ -51,6 +61,8 @@ TEST(RunFolder, DumpShortestRewritesFloatsOnly) {
   EXPECT_EQ(DumpShortest(j),
             j.dump(2).replace(j.dump(2).rfind("2.3161919090699998e-06"), 22, "2.31619190907e-06"));
   EXPECT_EQ(nlohmann::json::parse(DumpShortest(j)), j);
+  EXPECT_EQ(DumpShortest(nlohmann::json::array({5e-4, 120.0, 1e-9, 0.55, 1e15, -2.5e-6, 0.0})),
+            "[\n  0.0005,\n  120.0,\n  1e-09,\n  0.55,\n  1000000000000000.0,\n  -2.5e-06,\n  0.0\n]");
 }
 
 TEST(RunFolder, RoundNumbersTouchesFloatsOnly) {

@@ -97,6 +97,28 @@ void RoundNumbers(nlohmann::json* j, int digits) {
   }
 }
 
+namespace {
+
+/// x in as few significant digits as round-trip (std::to_chars), written as nlohmann writes a double:
+/// fixed with at least one decimal for exponents -5..15 (0.0005, 120.0), scientific beyond (1e-09).
+std::string ShortestNumber(double x) {
+  char scientific[64];
+  const std::to_chars_result r =
+      std::to_chars(scientific, scientific + sizeof scientific, x, std::chars_format::scientific);
+  const std::string text(scientific, r.ptr);
+  const size_t e = text.find('e');
+  if (e == std::string::npos) return text;  // inf or nan: not in JSON
+  int digits = 0;
+  for (size_t i = 0; i < e; ++i) digits += text[i] >= '0' && text[i] <= '9';
+  const int exponent = std::atoi(text.c_str() + e + 1);
+  if (exponent < -5 || exponent > 15) return text;
+  char fixed[64];
+  std::snprintf(fixed, sizeof fixed, "%.*f", std::max(1, digits - 1 - exponent), x);
+  return fixed;
+}
+
+}  // namespace
+
 std::string DumpShortest(const nlohmann::json& j) {
   const std::string text = j.dump(2);
   std::string out;
@@ -131,12 +153,7 @@ std::string DumpShortest(const nlohmann::json& j) {
       out += token;  // an integer
       continue;
     }
-    const double x = std::strtod(token.c_str(), nullptr);
-    char buffer[64];
-    const std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, x);
-    std::string shortest(buffer, r.ptr);
-    if (shortest.find_first_of(".e") == std::string::npos) shortest += ".0";
-    out += shortest;
+    out += ShortestNumber(std::strtod(token.c_str(), nullptr));
   }
   return out;
 }
