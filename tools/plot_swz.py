@@ -11,7 +11,9 @@ Reads RESULTS_DIR/slices.csv (columns z_m, r_s1_deg, r_s2_deg and, unless the ru
 r_s3_deg, found by name) and RESULTS_DIR/summary.json (robot.name and branch for the title, unless
 --title; the optional key "cylinders" with entries largest_volume, for_height, for_radius, each null or
 an object with radius_deg, height_m, z_min_m, z_max_m). Writes PREFIX.png and PREFIX.svg (default
-PREFIX: RESULTS_DIR/swz_fig5; a trailing .png or .svg on PREFIX is dropped). Slices whose centre is
+PREFIX: RESULTS_DIR/swz_fig5; a trailing .png or .svg on PREFIX is dropped; listed in summary.json's
+"files" when they are in RESULTS_DIR). slices.csv must be the table of summary.json (its fingerprint,
+tools/swz_results.py), and with --polar the boundary must be of the run's robot, SRDF and branch. Slices whose centre is
 unreachable have radius 0 and draw as 0. Any problem with the input gives one line on standard error,
 `plot_swz.py: <file>: <problem>`, exit code 2, and nothing written.
 Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
@@ -32,6 +34,9 @@ matplotlib.rcParams["svg.hashsalt"] = "plot_swz"  # the same SVG for the same in
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import swz_results  # noqa: E402
 
 PROG = "plot_swz.py"
 
@@ -384,6 +389,12 @@ def main():
         if not os.path.isdir(args.results_dir):
             what = "not a folder" if os.path.exists(args.results_dir) else "no such folder"
             raise InputProblem(args.results_dir, what)
+        # One run per folder: the table is the summary's (and a boundary drawn beside it, that run's).
+        run = swz_results.read_json(os.path.join(args.results_dir, "summary.json"))
+        swz_results.check_run_table(args.results_dir, run)
+        if args.polar is not None:
+            boundary = swz_results.read_json(os.path.join(args.results_dir, "boundary_summary.json"))
+            swz_results.check_boundary_of_run(args.results_dir, run, boundary)
         levels, data = read_slices(os.path.join(args.results_dir, "slices.csv"))
         title, cylinders = read_summary(os.path.join(args.results_dir, "summary.json"), args.title is None)
         prefix = args.out if args.out is not None else os.path.join(args.results_dir, "swz_fig5")
@@ -398,12 +409,15 @@ def main():
             if os.path.isdir(target):
                 raise InputProblem(target, "is a folder")
         fig = draw(levels, data, args.title if args.title is not None else title, cylinders)
-        save(fig, prefix)
-    except InputProblem as e:
+        with swz_results.folder_lock(args.results_dir):  # no picture written while a run writes there
+            swz_results.check_unchanged(args.results_dir, "summary.json", run)
+            save(fig, prefix)
+            swz_results.register_files(args.results_dir, "summary.json", [prefix + ".png", prefix + ".svg"], run,
+                                       take_lock=False)
+    except (InputProblem, swz_results.ResultsProblem) as e:
         fail(str(e))
     print(f"{prefix}.png\n{prefix}.svg")
     if args.polar is not None:
-        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         import plot_boundary
         try:
             heights = [float(t) for t in args.polar.split(",") if t.strip()]
@@ -414,7 +428,7 @@ def main():
         try:
             for path in plot_boundary.draw_polar(args.results_dir, heights):
                 print(path)
-        except plot_boundary.InputProblem as e:
+        except (plot_boundary.InputProblem, swz_results.ResultsProblem) as e:
             fail(str(e))
     if args.limiting_poses:
         import subprocess
