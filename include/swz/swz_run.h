@@ -27,6 +27,10 @@ struct RunOptions {
   /// Calls from different threads may run at the same time: the callee serialises what they share (a
   /// file, say), so that its slow part (encoding a slice) need not hold up the other threads.
   std::function<void(size_t, const SliceResult&)> on_slice;
+  /// Called from a worker thread as it starts a block of slices [first, last) (its search; the time the
+  /// block adds to RunResult::slice_time_s runs from here, and ends before the block's on_slice calls):
+  /// to watch a run's cost while it goes (EstimateRun's limit). Calls may run at the same time.
+  std::function<void(size_t first, size_t last)> on_block_start;
   /// When set and true, workers take no new block of slices and abandon the blocks in progress at their
   /// next pose (PoseCheckOptions::stop): the run stops early with RunResult::complete false, keeping the
   /// blocks finished. Safe to set from a signal handler (lock-free atomic).

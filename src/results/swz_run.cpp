@@ -124,6 +124,7 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
         [&]() { return PoseEvaluator(model, check, speeds); },
         [&](PoseEvaluator& evaluator, int t) {
           const size_t k0 = todo[static_cast<size_t>(t)], k1 = std::min(grid.size(), k0 + block);
+          if (options.on_block_start) options.on_block_start(k0, k1);
           const auto block_start = std::chrono::steady_clock::now();
           std::vector<SliceResult> slices =
               SearchBlock(evaluator,

@@ -115,5 +115,39 @@ TEST(RunEstimate, SamplesAreSpreadOverTheOpenSlicesAndAreTheRunsOwnResults) {
   EXPECT_EQ(none.seconds, 0);
 }
 
+// The guard's limit (issue 36): a run whose sample alone shows it is above the limit is refused before
+// the sample is done, with a lower bound above the limit; the blocks finished are kept whole.
+TEST(RunEstimate, StopsTimingOnceTheEstimateIsSureToExceedTheLimit) {
+  const RobotModel model = test::IzmirInCode();
+  RunOptions options;
+  options.z_min_m = 0.3;
+  options.z_max_m = 1.2;
+  options.z_step_m = 5e-4;  // 1801 slices in blocks of 16: a sample of 5 x 16 + 9 (the last block)
+  options.threads = 2;
+  EstimateWatch watch;
+  watch.limit_s = 1e-3;
+  int first_total = -1;
+  watch.progress = [&first_total](int done, int total) {
+    if (done == 0) first_total = total;
+  };
+  const RunEstimate estimate = EstimateRun(model, options, 6, watch);
+  EXPECT_EQ(first_total, 89);
+  EXPECT_EQ(estimate.sample_slices, 89);
+  EXPECT_EQ(estimate.remaining, 1801 - 89);
+  EXPECT_GT(estimate.seconds, watch.limit_s);
+  ASSERT_TRUE(estimate.cut_short);  // its sample takes far longer than the 10 ms the watch needs
+  EXPECT_LT(estimate.sampled, estimate.sample_slices);
+  const size_t block = BlockSlices(options.z_step_m);
+  for (const auto& [k, slice] : estimate.sample) {
+    for (size_t j = k / block * block; j < std::min<size_t>(1801, k / block * block + block); ++j)
+      EXPECT_EQ(estimate.sample.count(j), 1u) << "block of slice " << k << " kept in part";
+  }
+  // Without a limit the sample is done whole.
+  options.z_min_m = 1.0;  // 401 slices, a shorter sample
+  const RunEstimate whole = EstimateRun(model, options, 2);
+  EXPECT_FALSE(whole.cut_short);
+  EXPECT_EQ(whole.sampled, whole.sample_slices);
+}
+
 }  // namespace
 }  // namespace swz
