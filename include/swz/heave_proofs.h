@@ -94,10 +94,12 @@ struct CertifiedSolid {
 /// heave floor a 1024th of the interval, a failing pose lowering the solid to 0.95 tolerance below it), and
 /// the axis alpha = beta = 0 over it too when the solid's centre leaves the axis (the S2 reference; unproven,
 /// the interval's scale is 0). Scaled down by the smallest interval's scale, the solid is proven whole; being
-/// convex, so is every straight path in it. The same for any thread count. `speeds` may be null.
+/// convex, so is every straight path in it. The same for any thread count. `speeds` may be null. Once
+/// `stop` (when given) is true the proof is abandoned: SearchStopped is thrown (a Ctrl-C, say).
 CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& options,
                             const PlatformSpeedTable* speeds, ConstraintLevel level,
-                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads);
+                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads,
+                            const std::atomic<bool>* stop = nullptr);
 
 /// The convex solids of FitConvexSolids(z_m, regions) (the slices' S3 regions), each proven by CertifySolid
 /// at S3. In FitConvexSolids' order.

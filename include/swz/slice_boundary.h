@@ -15,6 +15,9 @@
 // centred disk, containment) and the convex shapes inside it: region_shapes.h.
 #pragma once
 
+#include <atomic>
+#include <functional>
+
 #include <vector>
 
 #include "swz/pose_margins.h"
@@ -48,9 +51,14 @@ SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const Sl
 
 /// The boundaries of the slices `z_m`, on `threads` threads (one evaluator each, made with
 /// PoseCheckOptionsFor(options) and `speeds`, which may be null): each slice by SearchSliceBoundary, alone,
-/// so the result is the same for any thread count. @throws as SearchSliceBoundary.
+/// so the result is the same for any thread count. `on_slice(k)` (when given) is called from the worker
+/// that finished slice k (calls may run at the same time). Once `stop` (when given) is true no slice is
+/// started and those in hand are abandoned at their next pose: SearchStopped is thrown (pose_margins.h).
+/// @throws as SearchSliceBoundary.
 std::vector<SliceBoundary> SearchSliceBoundaries(const RobotModel& model, const SliceSearchOptions& options,
                                                  const PlatformSpeedTable* speeds,
-                                                 const std::vector<double>& z_m, int directions, int threads);
+                                                 const std::vector<double>& z_m, int directions, int threads,
+                                                 const std::atomic<bool>* stop = nullptr,
+                                                 const std::function<void(size_t)>& on_slice = {});
 
 }  // namespace swz

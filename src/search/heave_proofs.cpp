@@ -202,7 +202,8 @@ CertifiedCylinder CertifyCylinder(const RobotModel& model, const SliceSearchOpti
 
 CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& options,
                             const PlatformSpeedTable* speeds, ConstraintLevel level,
-                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads) {
+                            const std::vector<double>& z_m, const ConvexSolid& solid, int threads,
+                            const std::atomic<bool>* stop) {
   CertifiedSolid out;
   out.fitted = solid;
   const int intervals = std::max(0, solid.last - solid.first);
@@ -212,8 +213,10 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
   // A cross-section away from the axis: the axis is proven too (the S2 reference; see Evaluate).
   const bool prove_axis =
       !solid.CentreAt(solid.z_min_m).isZero(0) || !solid.CentreAt(solid.z_max_m).isZero(0);
+  PoseCheckOptions check = PoseCheckOptionsFor(options);
+  check.stop = stop;
   ParallelFor(
-      intervals, threads, [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
+      intervals, threads, [&]() { return PoseEvaluator(model, check, speeds); },
       [&](PoseEvaluator& evaluator, int i) {
         const long long before = evaluator.evaluations();
         const size_t k = static_cast<size_t>(solid.first) + static_cast<size_t>(i);
@@ -230,7 +233,9 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
         }
         out.interval_scale[static_cast<size_t>(i)] = scale;
         evaluations += evaluator.evaluations() - before;
-      });
+      },
+      [stop]() { return stop != nullptr && stop->load(); });
+  if (stop != nullptr && stop->load()) throw SearchStopped();  // some intervals were never started
   out.scale = intervals > 0 ? *std::min_element(out.interval_scale.begin(), out.interval_scale.end()) : 1.0;
   out.solid = solid.Scaled(out.scale);
   out.pose_evaluations = evaluations;

@@ -327,16 +327,22 @@ SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const Sl
 
 std::vector<SliceBoundary> SearchSliceBoundaries(const RobotModel& model, const SliceSearchOptions& options,
                                                  const PlatformSpeedTable* speeds,
-                                                 const std::vector<double>& z_m, int directions,
-                                                 int threads) {
+                                                 const std::vector<double>& z_m, int directions, int threads,
+                                                 const std::atomic<bool>* stop,
+                                                 const std::function<void(size_t)>& on_slice) {
   std::vector<SliceBoundary> slices(z_m.size());
+  PoseCheckOptions check = PoseCheckOptionsFor(options);
+  check.stop = stop;
   ParallelFor(
-      static_cast<int>(z_m.size()), threads,
-      [&]() { return PoseEvaluator(model, PoseCheckOptionsFor(options), speeds); },
+      static_cast<int>(z_m.size()), threads, [&]() { return PoseEvaluator(model, check, speeds); },
       [&](PoseEvaluator& evaluator, int k) {
         slices[static_cast<size_t>(k)] =
             SearchSliceBoundary(evaluator, z_m[static_cast<size_t>(k)], options, directions);
-      });
+        if (on_slice) on_slice(static_cast<size_t>(k));
+      },
+      [stop]() { return stop != nullptr && stop->load(); });
+  // Stopped before a slice was started: no slice in hand saw the flag, so say it here.
+  if (stop != nullptr && stop->load()) throw SearchStopped();
   return slices;
 }
 
