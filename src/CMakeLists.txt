@@ -93,6 +93,7 @@ add_library(swz_cli_io STATIC
   cli/io/csv_fields.cpp
   cli/io/csv_readers.cpp
   cli/io/output_target.cpp
+  cli/io/progress.cpp
   cli/io/shell_words.cpp
   cli/io/solids_json.cpp
   cli/run/run_state.cpp
@@ -108,6 +109,7 @@ set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIO
 
 add_executable(swz_cli
   cli/main.cpp
+  cli/verbosity_flags.cpp
   cli/io/output_files.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp

@@ -58,6 +58,7 @@ add_executable(swz_tests
   cli/run_state_test.cpp
   cli/json_text_test.cpp
   cli/csv_fields_test.cpp
+  cli/progress_line_test.cpp
   cli/output_target_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
@@ -201,6 +202,9 @@ endif()
 swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
 swz_cli_test(resume cli/resume_test.sh 900)
+# Progress on stderr (--progress, --quiet, --verbose), results the same with or without it; Ctrl-C on swz
+# boundary; the long-run guard refusing before its sample is done (issue 36).
+swz_cli_test(progress cli/progress_test.sh 600)
 # One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
 swz_cli_test(output_lock cli/lock_test.sh 300)
 # Writers that keep what is not theirs (issue 37): FIFOs, devices and links written into or through, a

@@ -11,6 +11,10 @@ class App;
 
 namespace swz::cli {
 
+struct Verbosity;
+/// Adds --quiet, --verbose and --progress (cli/io/progress.h) to a long command (run, boundary, sweep).
+void AddVerbosityFlags(CLI::App* cmd, Verbosity* verbosity);
+
 /// Default robot, relative to the working directory (the repository root in the README's commands).
 inline constexpr const char* kDefaultRobot = "robots/3rrs_iztech.urdf";
 

@@ -208,8 +208,11 @@ bad() {
   local code=$?
   local lines message
   lines=$(wc -l < "$tmp/err")
-  # As the document shows it: the scratch folder's absolute path as ".", an estimate's duration as T.
-  message=$(head -c 400 "$tmp/err" | tr -d '\n' | sed -E -e "s|$work|.|g" -e 's/estimated [0-9.]+ (s|min|h) /estimated T /')
+  # As the document shows it: the scratch folder's absolute path as ".", an estimate's duration as T, and
+  # when its timing stopped early (long_run_guard.h) how long it took as T and the slices it finished as S.
+  message=$(head -c 400 "$tmp/err" | tr -d '\n' | sed -E -e "s|$work|.|g" \
+    -e 's/estimated (over )?[0-9.]+ (s|min|h) /estimated \1T /' \
+    -e 's/timing stopped after [0-9.]+ (s|min|h), [0-9]+ of/timing stopped after T, S of/')
   [ "$code" -eq 2 ] && pass || fail "$input / $what: exit code $code, expected 2 ($message)"
   [ "$lines" -eq 1 ] && grep -q '^swz: error: ' "$tmp/err" && pass \
     || fail "$input / $what: $lines lines on stderr, expected one 'swz: error:' line"

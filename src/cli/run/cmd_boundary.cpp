@@ -6,13 +6,17 @@
 // OUT/boundary_summary.json, and the closed volume mesh OUT/swz_volume.glb and .ply (region_mesh.h).
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -28,7 +32,9 @@
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/progress.h"
 #include "cli/io/solids_json.h"
+#include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
@@ -36,6 +42,7 @@
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 #include "swz/interference.h"
+#include "swz/pose_margins.h"
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
@@ -59,6 +66,7 @@ struct BoundaryArguments {
   bool ignore_joint_limits = false;
   std::string out_dir = "results";
   double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
+  Verbosity verbosity;           ///< --quiet, --verbose, --progress
 };
 
 /// The levels of a boundary, with their column prefixes.
@@ -287,11 +295,14 @@ std::string SolidsText(const std::vector<CertifiedSolid>& solids, double fit_s, 
 
 /// The boundaries of every slice of `grid`, behind the long-run guard: the first, middle and last slices
 /// are computed first and timed (and kept), the rest is estimated from them and refused above
-/// --max-estimate unless --yes; `started` is called once the guard has let the run go on.
+/// --max-estimate unless --yes (without --yes the timing stops as soon as the time it took already puts
+/// the estimate above the limit); `started` is called once the guard has let the run go on. A stop
+/// (`stop`: Ctrl-C, SIGTERM) throws SearchStopped.
 std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, const SliceSearchOptions& options,
                                                    const PlatformSpeedTable* speeds,
                                                    const std::vector<double>& grid, int directions,
                                                    int threads, const BoundaryArguments& args,
+                                                   const std::atomic<bool>* stop, Progress* progress,
                                                    const std::function<void()>& started) {
   std::vector<size_t> sample = {0, grid.size() / 2, grid.size() - 1};
   sample.erase(std::unique(sample.begin(), sample.end()), sample.end());
@@ -300,28 +311,203 @@ std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, cons
   for (size_t k = 0; k < grid.size(); ++k) {
     if (std::find(sample.begin(), sample.end(), k) == sample.end()) rest_z.push_back(grid[k]);
   }
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<SliceBoundary> sampled =
-      SearchSliceBoundaries(model, options, speeds, sample_z, directions, threads);
-  const double sample_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // More threads than cores do not run faster.
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int cores = std::max(1, std::min(threads, hardware));
-  const double per_slice_s =
-      sample_s * std::min(cores, static_cast<int>(sample.size())) / static_cast<double>(sample.size());
   const int remaining = static_cast<int>(rest_z.size());
-  CheckLongRun("boundary",
-               {per_slice_s * remaining / cores, remaining, cores, static_cast<int>(sample.size())},
-               args.max_estimate_s, args.yes);
+  const auto estimate_s = [&](double sample_s) {
+    const double per_slice_s =
+        sample_s * std::min(cores, static_cast<int>(sample.size())) / static_cast<double>(sample.size());
+    return per_slice_s * remaining / cores;
+  };
+  // The sample stops on `stop`, or once its time so far makes the estimate exceed the limit (the estimate
+  // grows with the sample's wall time: a lower bound of it, whatever the sample's end).
+  std::atomic<bool> sample_stop{false};
+  bool cut = false;
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds = [&start]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::thread watcher([&]() {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished) {
+      done.wait_for(lock, std::chrono::milliseconds(10), [&finished]() { return finished; });
+      if (stop != nullptr && stop->load()) sample_stop = true;
+      if (!args.yes && !cut && estimate_s(seconds()) > args.max_estimate_s) {
+        cut = true;
+        sample_stop = true;
+      }
+    }
+  });
+  const auto join = [&]() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+    }
+    done.notify_all();
+    watcher.join();
+  };
+  progress->Start("estimate", static_cast<long>(sample.size()), "slices timed");
+  std::vector<SliceBoundary> sampled;
+  std::atomic<int> sampled_count{0};
+  double sample_s = 0;
+  try {
+    sampled = SearchSliceBoundaries(model, options, speeds, sample_z, directions, threads, &sample_stop,
+                                    [&](size_t) {
+                                      ++sampled_count;
+                                      progress->Add();
+                                    });
+    sample_s = seconds();
+    join();
+  } catch (const SearchStopped&) {
+    sample_s = seconds();
+    join();
+    if (!cut || (stop != nullptr && stop->load())) throw;
+  } catch (...) {
+    join();
+    throw;
+  }
+  progress->Finish();
+  LongRunEstimate estimate{estimate_s(sample_s), remaining, cores, static_cast<int>(sample.size())};
+  if (cut && sampled.empty()) {
+    estimate.cut_short = true;
+    estimate.sampled = sampled_count;
+    estimate.sample_slices = static_cast<int>(sample.size());
+    estimate.timed_s = sample_s;
+  }
+  if (args.verbosity.verbose) {
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "swz boundary: estimate: %d of %zu sample slices in %.2f s%s: %s for %d more "
+                  "slices on %d threads\n",
+                  estimate.sampled, sample.size(), sample_s, estimate.cut_short ? " (stopped early)" : "",
+                  Duration(estimate.seconds).c_str(), remaining, cores);
+    progress->Say(line);
+  }
+  CheckLongRun("boundary", estimate, args.max_estimate_s, args.yes);
   started();
-  std::vector<SliceBoundary> rest =
-      SearchSliceBoundaries(model, options, speeds, rest_z, directions, threads);
+  progress->Start("slices", static_cast<long>(grid.size()), "slices", static_cast<long>(sample.size()));
+  std::vector<SliceBoundary> rest = SearchSliceBoundaries(model, options, speeds, rest_z, directions, threads,
+                                                          stop, [progress](size_t) { progress->Add(); });
+  progress->Finish();
   std::vector<SliceBoundary> slices;
   for (size_t k = 0, s = 0, r = 0; k < grid.size(); ++k) {
     const bool in_sample = s < sample.size() && sample[s] == k;
     slices.push_back(std::move(in_sample ? sampled[s++] : rest[r++]));
   }
   return slices;
+}
+
+/// Everything after the argument checks; a stop signal throws SearchStopped.
+int ComputeBoundary(const BoundaryArguments& args, const RobotModel& model, const SliceSearchOptions& options,
+                    const std::vector<double>& grid, const std::atomic<bool>* stop, Progress* progress,
+                    std::optional<OutputFolderLock>* lock) {
+  const bool quiet = args.verbosity.quiet, verbose = args.verbosity.verbose;
+  const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
+  // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
+  // is the same for any thread count.
+  const PlatformSpeedTable speeds(model);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<SliceBoundary> slices = SearchBoundariesGuarded(
+      model, options, &speeds, grid, args.directions, threads, args, stop, progress, [&]() {
+        // One run per output folder, as for swz run (output_lock.h): taken once the long-run guard
+        // passed, so that a refused estimate writes nothing.
+        lock->emplace(args.out_dir, "swz boundary", &std::cerr);
+        (*lock)->WriteHolder();
+        if (!quiet) {
+          std::ostringstream head;
+          head << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
+               << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << "\n";
+          std::cout << head.str() << std::flush;
+        }
+      });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  long long evaluations = 0;
+  for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
+
+  std::vector<SliceReport> reports;
+  for (const SliceBoundary& b : slices) reports.push_back(Report(b));
+  const std::string boundary = args.out_dir + "/boundary.csv",
+                    per_slice = args.out_dir + "/boundary_slices.csv";
+  std::ostringstream text;  // the terminal's report, printed once every file is written
+  char line[256];
+  std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
+  text << line;
+  text << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  S3 hull area/disk"
+          "   S3 ellipse a x b   S3 off-centre disk at (alpha, beta)   (deg)\n";
+  for (const SliceReport& r : reports) {
+    if (!r.boundary->centre_reachable) continue;
+    const LevelFigures &s2 = r.levels[1], &s3 = r.levels[2];
+    const CentredEllipse& e = r.shapes.ellipse;
+    const OffCentreDisk& d = r.shapes.disk;
+    std::snprintf(
+        line, sizeof line,
+        "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f  %17.3f  %7.3f x %7.3f  %8.4f at (%.3f, %.3f)\n",
+        r.boundary->z_m, RadToDeg(s2.disk_rad), RadToDeg(s2.max_rad), s2.area_over_disk,
+        RadToDeg(s3.disk_rad), RadToDeg(s3.max_rad), s3.area_over_disk,
+        OverDisk(StarPolygonAreaRad2(r.shapes.hull), r), RadToDeg(e.a_rad), RadToDeg(e.b_rad),
+        RadToDeg(d.radius_rad), RadToDeg(d.alpha_rad), RadToDeg(d.beta_rad));
+    text << line;
+  }
+  text << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";
+
+  // The SWZ in 3-D: the convex solids inside it, proven between the slices, and its closed mesh.
+  std::vector<std::vector<SliceRadius>> regions;
+  for (const SliceBoundary& b : slices) regions.push_back(b.s3);
+  const auto solids_start = std::chrono::steady_clock::now();
+  const std::vector<ConvexSolid> fitted_solids = FitConvexSolids(grid, regions);
+  const double fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count();
+  std::vector<CertifiedSolid> solids;
+  progress->Start("solids", static_cast<long>(fitted_solids.size()), "solids proven");
+  for (const ConvexSolid& fitted : fitted_solids) {
+    solids.push_back(
+        CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads, stop));
+    progress->Add();
+  }
+  progress->Finish();
+  const double solids_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count() - fit_s;
+  if (verbose) {
+    std::snprintf(line, sizeof line,
+                  "swz boundary: slices: %zu in %.2f s; solids: %zu fitted in %.2f s, proven in %.2f s\n",
+                  slices.size(), wall_s, fitted_solids.size(), fit_s, solids_s);
+    progress->Say(line);
+  }
+  const RegionMesh mesh = BuildRegionMesh(grid, regions);
+  const double mesh_volume_rad2_m = RegionMeshVolumeRad2M(mesh);
+  const std::string volume_glb = args.out_dir + "/swz_volume.glb",
+                    volume_ply = args.out_dir + "/swz_volume.ply",
+                    summary = args.out_dir + "/boundary_summary.json";
+  // Every file once everything is computed: a stop before here leaves the folder as it was.
+  WriteFileAtomically(boundary, BoundaryCsv(reports));
+  WriteFileAtomically(per_slice, BoundarySlicesCsv(reports));
+  if (!mesh.triangles.empty()) {
+    WriteRegionMesh(mesh, volume_glb);
+    WriteRegionMesh(mesh, volume_ply);
+  } else {
+    // No two slices with a region: no mesh, and none left from an earlier run to be taken for this one's.
+    std::error_code ec;
+    std::filesystem::remove(volume_glb, ec);
+    std::filesystem::remove(volume_ply, ec);
+  }
+  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh,
+                                           mesh_volume_rad2_m, wall_s, fit_s, solids_s, evaluations)
+                                       .dump(2) +
+                                   "\n");
+  if (quiet) return 0;
+  text << SolidsText(solids, fit_s, solids_s);
+  if (!mesh.triangles.empty()) {
+    std::snprintf(line, sizeof line, "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ",
+                  Rad2ToDeg2(mesh_volume_rad2_m), grid[static_cast<size_t>(mesh.first_slice)],
+                  grid[static_cast<size_t>(mesh.last_slice)]);
+    text << line << volume_glb << ", " << volume_ply << "\n";
+  }
+  text << "  summary: " << summary << "\n";
+  std::cout << text.str();
+  return 0;
 }
 
 int RunBoundary(const BoundaryArguments& args) {
@@ -347,93 +533,25 @@ int RunBoundary(const BoundaryArguments& args) {
   if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
   if (!(args.max_estimate_s >= 0))
     throw InputError("--max-estimate: must be a non-negative number of seconds");
-  const int threads = std::min(static_cast<int>(grid.size()), ResolveThreadCount(args.threads));
-  // One run per output folder, as for swz run (output_lock.h): taken once the long-run guard passed, so
-  // that a refused estimate writes nothing.
   std::optional<OutputFolderLock> lock;
-
-  // Slices on worker threads, each with its own evaluator; every slice is computed alone, so the table
-  // is the same for any thread count.
-  const PlatformSpeedTable speeds(model);
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<SliceBoundary> slices =
-      SearchBoundariesGuarded(model, options, &speeds, grid, args.directions, threads, args, [&]() {
-        lock.emplace(args.out_dir, "swz boundary", &std::cerr);
-        lock->WriteHolder();
-        std::cout << "swz boundary: " << model.name << ", " << grid.size() << " slices x " << args.directions
-                  << " directions on " << threads << " thread" << (threads == 1 ? "" : "s") << std::endl;
-      });
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  long long evaluations = 0;
-  for (const SliceBoundary& b : slices) evaluations += b.pose_evaluations;
-
-  std::vector<SliceReport> reports;
-  for (const SliceBoundary& b : slices) reports.push_back(Report(b));
-  const std::string boundary = args.out_dir + "/boundary.csv",
-                    per_slice = args.out_dir + "/boundary_slices.csv";
-  WriteFileAtomically(boundary, BoundaryCsv(reports));
-  WriteFileAtomically(per_slice, BoundarySlicesCsv(reports));
-  char line[256];
-  std::snprintf(line, sizeof line, "  %.2f s, %lld pose evaluations\n", wall_s, evaluations);
-  std::cout << line;
-  std::cout
-      << "      z_m   S2 disk   S2 max  S2 area/disk   S3 disk   S3 max  S3 area/disk  S3 hull area/disk"
-         "   S3 ellipse a x b   S3 off-centre disk at (alpha, beta)   (deg)\n";
-  for (const SliceReport& r : reports) {
-    if (!r.boundary->centre_reachable) continue;
-    const LevelFigures &s2 = r.levels[1], &s3 = r.levels[2];
-    const CentredEllipse& e = r.shapes.ellipse;
-    const OffCentreDisk& d = r.shapes.disk;
-    std::snprintf(
-        line, sizeof line,
-        "  %7.4f  %8.4f %8.4f  %12.3f  %8.4f %8.4f  %12.3f  %17.3f  %7.3f x %7.3f  %8.4f at (%.3f, %.3f)\n",
-        r.boundary->z_m, RadToDeg(s2.disk_rad), RadToDeg(s2.max_rad), s2.area_over_disk,
-        RadToDeg(s3.disk_rad), RadToDeg(s3.max_rad), s3.area_over_disk,
-        OverDisk(StarPolygonAreaRad2(r.shapes.hull), r), RadToDeg(e.a_rad), RadToDeg(e.b_rad),
-        RadToDeg(d.radius_rad), RadToDeg(d.alpha_rad), RadToDeg(d.beta_rad));
-    std::cout << line;
+  // Ctrl-C or SIGTERM: the slices and proofs in hand stop at their next pose. swz boundary has no resume:
+  // its files are written only once every slice is done and the solids proven, so a stop writes nothing
+  // and says so (exit 128 + the signal's number: 130, 143).
+  StopSignals signals;
+  Progress progress(ChooseProgressMode(args.verbosity), "swz boundary");
+  try {
+    return ComputeBoundary(args, model, options, grid, &signals.flag(), &progress, &lock);
+  } catch (const SearchStopped&) {
+    progress.Finish();
+    const int signal_number = signals.signal_number();
+    std::cerr << "swz: boundary interrupted by " << (signal_number == SIGTERM ? "SIGTERM" : "SIGINT")
+              << ": nothing written (swz boundary writes its files only once every slice is done and the "
+                 "solids proven, and has no resume); "
+              << (std::filesystem::is_directory(args.out_dir) ? args.out_dir + "'s files are as they were"
+                                                              : args.out_dir + " was not made")
+              << "\n";
+    return 128 + (signal_number == 0 ? SIGINT : signal_number);
   }
-  std::cout << "  boundary: " << boundary << "\n  per slice: " << per_slice << "\n";
-
-  // The SWZ in 3-D: the convex solids inside it, proven between the slices, and its closed mesh.
-  std::vector<std::vector<SliceRadius>> regions;
-  for (const SliceBoundary& b : slices) regions.push_back(b.s3);
-  const auto solids_start = std::chrono::steady_clock::now();
-  const std::vector<ConvexSolid> fitted_solids = FitConvexSolids(grid, regions);
-  const double fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count();
-  std::vector<CertifiedSolid> solids;
-  for (const ConvexSolid& fitted : fitted_solids) {
-    solids.push_back(CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads));
-  }
-  const double solids_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count() - fit_s;
-  const RegionMesh mesh = BuildRegionMesh(grid, regions);
-  const double mesh_volume_rad2_m = RegionMeshVolumeRad2M(mesh);
-  const std::string volume_glb = args.out_dir + "/swz_volume.glb",
-                    volume_ply = args.out_dir + "/swz_volume.ply",
-                    summary = args.out_dir + "/boundary_summary.json";
-  if (!mesh.triangles.empty()) {
-    WriteRegionMesh(mesh, volume_glb);
-    WriteRegionMesh(mesh, volume_ply);
-  } else {
-    // No two slices with a region: no mesh, and none left from an earlier run to be taken for this one's.
-    std::error_code ec;
-    std::filesystem::remove(volume_glb, ec);
-    std::filesystem::remove(volume_ply, ec);
-  }
-  WriteFileAtomically(summary, SummaryJson(model, options, args, grid, regions, solids, mesh,
-                                           mesh_volume_rad2_m, wall_s, fit_s, solids_s, evaluations)
-                                       .dump(2) +
-                                   "\n");
-  std::cout << SolidsText(solids, fit_s, solids_s);
-  if (!mesh.triangles.empty()) {
-    std::snprintf(line, sizeof line, "  SWZ volume: %.6g deg^2 m (slices %.4f..%.4f m), closed mesh: ",
-                  Rad2ToDeg2(mesh_volume_rad2_m), grid[static_cast<size_t>(mesh.first_slice)],
-                  grid[static_cast<size_t>(mesh.last_slice)]);
-    std::cout << line << volume_glb << ", " << volume_ply << "\n";
-  }
-  std::cout << "  summary: " << summary << "\n";
-  return 0;
 }
 
 }  // namespace
@@ -443,27 +561,34 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "boundary",
       "The safe region of each slice per direction, proven whole (a star polygon per level): "
-      "OUT/boundary.csv and OUT/boundary_slices.csv.");
+      "OUT/boundary.csv and OUT/boundary_slices.csv. Ctrl-C stops it (exit 130, SIGTERM 143) writing "
+      "nothing: it has no resume.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag(
       "--yes", args->yes,
       "Load meshes estimated above 2 million triangles (about 2 GB); run a boundary estimated above an "
-      "hour");
+      "hour (without it the timing stops, exit 2, as soon as the estimate is sure to)");
   cmd->add_option("--srdf", args->srdf,
                   "Collision list and ball cones [default: the URDF's path with .srdf]");
   cmd->add_option("--z-min", args->z_min, "Lowest slice (m unless suffixed)")->capture_default_str();
   cmd->add_option("--z-max", args->z_max, "Highest slice")->capture_default_str();
   cmd->add_option("--z-step", args->z_step, "Heave step")->capture_default_str();
   cmd->add_option("--directions", args->directions, "Directions per slice")->capture_default_str();
-  cmd->add_option("--angle-step", args->angle_step, "Resolution (deg unless suffixed)")
+  cmd->add_option("--angle-step", args->angle_step,
+                  "Angle step (deg unless suffixed): caps how far one pose's proven safe radius reaches (64 "
+                  "steps); a finer step is slower, not more accurate (that is --tolerance)")
       ->capture_default_str();
-  cmd->add_option("--tolerance", args->tolerance, "Certified bracket of each vertex")->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance,
+                  "Accuracy: each vertex is proven and its witness (a failing pose) lies at most this much "
+                  "beyond it")
+      ->capture_default_str();
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
+  AddVerbosityFlags(cmd, &args->verbosity);
   cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
       ->group("");
   return [args]() { return RunBoundary(*args); };

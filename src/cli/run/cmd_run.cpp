@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // swz run: the safe working zone (r_s1, r_s2, r_s3) of every heave slice, as a CSV table and a JSON summary.
-#include <unistd.h>
-
 #include <csignal>
 
 #include <algorithm>
@@ -23,6 +21,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/progress.h"
 #include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
@@ -62,7 +61,7 @@ struct RunCylinders {
 };
 
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                          const RunPlan& plan) {
+                          const RunPlan& plan, Progress* progress) {
   RunCylinders c;
   c.certified = options.slice.method == SearchMethod::kCover;
   if (!plan.cylinders) {
@@ -76,6 +75,10 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
     r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
   }
   std::optional<PlatformSpeedTable> speeds;
+  if (c.certified) {
+    progress->Start("cylinders", 1 + (plan.cylinder_height_m ? 1 : 0) + (plan.cylinder_radius_rad ? 1 : 0),
+                    "cylinders proven");
+  }
   auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
     if (!found) return std::nullopt;
     if (!c.certified) return CertifiedCylinder{*found, found->radius_rad, 0, {}, 0};
@@ -84,6 +87,7 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
         CertifyCylinder(model, options.slice, &*speeds, with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2,
                         z, *found, options.threads > 0 ? options.threads : run.threads_used, options.stop);
     c.stopped = c.stopped || proven.stopped;
+    progress->Add();
     return proven;
   };
   c.largest_volume = certify(LargestVolumeCylinder(z, r));
@@ -106,6 +110,7 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
       }
     }
   }
+  progress->Finish();
   return c;
 }
 
@@ -154,31 +159,6 @@ std::string CylinderLine(const char* what, const std::optional<CertifiedCylinder
   }
   return line;
 }
-
-/// A live progress line on a terminal, after the first second; silent when stderr is not a terminal.
-class ProgressLine {
- public:
-  ProgressLine() : enabled_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
-  void Update(int done, int total) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if (elapsed < 1.0 || (done < total && now - last_ < std::chrono::milliseconds(100))) return;
-    last_ = now;
-    const double eta = done > 0 ? elapsed * (total - done) / done : 0;
-    std::fprintf(stderr, "\rswz: slice %d/%d, %.1f s elapsed, ~%.0f s left   ", done, total, elapsed, eta);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Finish() {
-    if (shown_) std::fprintf(stderr, "\r%80s\r", "");
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_, last_;
-};
 
 nlohmann::json RadiusJson(const SliceRadius& r) {
   return {{"radius_deg", RadToDeg(r.radius_rad)},
@@ -389,8 +369,34 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   // Long-run guard: time a few slices (kept for the run) and refuse a run estimated over the limit.
   const PlatformSpeedTable speeds(model);
   options.speeds = &speeds;
-  const RunEstimate estimate = EstimateRun(model, options);
-  CheckLongRun("run", {estimate.seconds, estimate.remaining, estimate.threads, estimate.sampled},
+  // Without --yes the timing stops as soon as the estimate is sure to be above the limit.
+  const bool quiet = args.verbosity.quiet, verbose = args.verbosity.verbose;
+  Progress progress(ChooseProgressMode(args.verbosity), "swz run");
+  EstimateWatch watch;
+  if (!args.yes) watch.limit_s = args.max_estimate_s;
+  watch.progress = [&progress](int done, int total) {
+    if (done == 0) {
+      progress.Start("estimate", total, "slices timed");  // called so before the sample starts
+    } else {
+      progress.Set(done);
+    }
+  };
+  const RunEstimate estimate = EstimateRun(model, options, 6, watch);
+  progress.Finish();
+  if (verbose) {
+    char line[320];
+    std::snprintf(
+        line, sizeof line,
+        "swz run: estimate: %d of %d sample slices in %.2f s on %d threads%s: %s for %d more slices "
+        "(limit %s%s)\n",
+        estimate.sampled, estimate.sample_slices, estimate.sample_wall_time_s, estimate.sample_threads_used,
+        estimate.cut_short ? " (stopped early)" : "", Duration(estimate.seconds).c_str(), estimate.remaining,
+        Duration(args.max_estimate_s).c_str(), args.yes ? ", --yes" : "");
+    progress.Say(line);
+  }
+  CheckLongRun("run",
+               {estimate.seconds, estimate.remaining, estimate.threads, estimate.sampled, estimate.cut_short,
+                estimate.sample_slices, estimate.sample_wall_time_s},
                args.max_estimate_s, args.yes);
   options.finished.insert(estimate.sample.begin(), estimate.sample.end());
 
@@ -414,16 +420,35 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
     checkpoint.Append(index, slice);
     if (args.stop_after_slices > 0 && ++computed >= args.stop_after_slices) signals.Request(SIGINT);
   };
-  ProgressLine progress;
-  options.progress = [&progress](int done, int total) { progress.Update(done, total); };
+  progress.Start("slices", static_cast<long>(grid.size()), "slices",
+                 static_cast<long>(options.finished.size()));
+  options.progress = [&progress](int done, int) { progress.Set(done); };
   RunResult run = RunSafeWorkingZone(model, options);
   progress.Finish();
+  if (verbose) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "swz run: slices: %d computed in %.2f s on %d threads (%zu kept from before)\n",
+                  run.computed, run.wall_time_s, run.threads_used, options.finished.size());
+    progress.Say(line);
+  }
   // The estimate's sample is part of this run: its time counts (a short run is all sample).
   run.wall_time_s += estimate.sample_wall_time_s;
   if (run.computed == 0) run.threads_used = std::max(1, estimate.sample_threads_used);
   // The cylinders' proof honours the stop flag too; stopped there, the run is kept as a partial one whose
   // every slice is done: --resume proves the cylinders and writes the table.
-  const RunCylinders cylinders = run.complete ? FitCylinders(model, options, run, plan) : RunCylinders{};
+  const auto cylinders_start = std::chrono::steady_clock::now();
+  const RunCylinders cylinders =
+      run.complete ? FitCylinders(model, options, run, plan, &progress) : RunCylinders{};
+  if (verbose && run.complete) {
+    char line[160];
+    std::snprintf(line, sizeof line, "swz run: cylinders: %s in %.2f s\n",
+                  !cylinders.computed   ? "none (--no-cylinders)"
+                  : cylinders.certified ? "fitted and proven"
+                                        : "fitted",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - cylinders_start).count());
+    progress.Say(line);
+  }
   if (!run.complete || cylinders.stopped) {
     const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
     const int signal_number = signals.signal_number();
@@ -451,8 +476,10 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
       summary_path,
       SummaryJson(model, options, run, table_path, disagreements_path, cylinders).dump(2) + "\n");
   checkpoint.Finish();
-  PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path,
-               summary_path);
+  if (!quiet) {
+    PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path,
+                 summary_path);
+  }
   return 0;
 }
 
@@ -471,11 +498,14 @@ std::function<int()> AddRunCommand(CLI::App& app) {
                   "Highest heave slice (length), included when on the grid [default: l + r of the robot]");
   cmd->add_option("--z-step", args->z_step, "Heave step (length)")->capture_default_str();
   cmd->add_option("--angle-step", args->angle_step,
-                  "Angular resolution in roll/pitch (angle; bare number = deg)")
+                  "Angle step in roll/pitch (angle; bare number = deg). Not the cover method's accuracy "
+                  "(that is --tolerance): there it only caps how far one pose's proven safe radius reaches "
+                  "(64 steps), so a finer step is slower, not more accurate. With --method rays or scan it "
+                  "is the resolution: their radii are known to one step")
       ->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance,
-                  "Certified bracket: each radius is proven and its witness (a failing pose) lies at most "
-                  "this much beyond it (angle; cover method)")
+                  "Accuracy of the certified (cover) method: each radius is proven and its witness (a "
+                  "failing pose) lies at most this much beyond it (angle)")
       ->capture_default_str();
   cmd->add_option(
          "--max-radius", args->max_radius,
@@ -520,8 +550,9 @@ std::function<int()> AddRunCommand(CLI::App& app) {
                 "than the table); summary.json's cylinders are then null");
   cmd->add_flag(
       "--yes", args->yes,
-      "Run even when the estimate (from a few timed slices) exceeds an hour, and load meshes estimated "
-      "above 2 million triangles");
+      "Run even when the estimate (from a few timed slices) exceeds an hour (without it the timing stops, "
+      "exit 2, as soon as the estimate is sure to), and load meshes estimated above 2 million triangles");
+  AddVerbosityFlags(cmd, &args->verbosity);
   // Hidden knobs for tests (docs/reliability.md): the estimate's limit, and a deterministic interrupt.
   cmd->add_option("--max-estimate", args->max_estimate_s, "Longest estimated run allowed without --yes, s")
       ->group("");

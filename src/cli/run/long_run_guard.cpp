@@ -21,12 +21,19 @@ std::string Duration(double seconds) {
 
 void CheckLongRun(const std::string& command, const LongRunEstimate& estimate, double max_s, bool yes) {
   if (!(estimate.seconds > max_s) || yes) return;
-  char line[320];
+  char from[160];
+  if (estimate.cut_short) {
+    std::snprintf(from, sizeof from, "timing stopped after %s, %d of %d sample slices done",
+                  Duration(estimate.timed_s).c_str(), estimate.sampled, estimate.sample_slices);
+  } else {
+    std::snprintf(from, sizeof from, "from %d timed slices", estimate.sampled);
+  }
+  char line[400];
   std::snprintf(line, sizeof line,
-                "%s: estimated %s for %d more slices on %d threads (from %d timed slices), above %s; give "
-                "--yes to run it anyway, or a coarser --z-step / --angle-step",
-                command.c_str(), Duration(estimate.seconds).c_str(), estimate.remaining, estimate.threads,
-                estimate.sampled, Duration(max_s).c_str());
+                "%s: estimated %s%s for %d more slices on %d threads (%s), above %s; give --yes to run it "
+                "anyway, or a coarser --z-step / --angle-step",
+                command.c_str(), estimate.cut_short ? "over " : "", Duration(estimate.seconds).c_str(),
+                estimate.remaining, estimate.threads, from, Duration(max_s).c_str());
   throw InputError(line);
 }
 

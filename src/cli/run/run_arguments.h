@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/io/progress.h"
 #include "swz/robot_model.h"
 #include "swz/swz_run.h"
 
@@ -42,6 +43,7 @@ struct RunArguments {
   double max_estimate_s = 3600;  // hidden --max-estimate
   int stop_after_slices = 0;     // hidden --stop-after-slices: 0 = never
   std::string resume_dir;
+  Verbosity verbosity;  // --quiet, --verbose, --progress
 };
 
 /// The arguments converted to the library's options, once: every option parsed and checked, with the

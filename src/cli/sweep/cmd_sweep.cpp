@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // swz sweep SPEC.json: the SWZ of every design of a spec (docs/sweeps.md), on the threads of one machine or
 // on the ranks of an mpirun / srun job; results journaled as they arrive, tables written at the end.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -23,6 +21,7 @@
 #include "cli/io/folder_results.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
+#include "cli/io/progress.h"
 #include "cli/io/shell_words.h"
 #include "cli/sweep/sweep_journal.h"
 #include "cli/sweep/sweep_records.h"
@@ -47,7 +46,8 @@ struct SweepArguments {
   bool resume = false;
   bool fresh = false;
   int max_designs = 0;
-  bool yes = false;  ///< --yes: load large meshes
+  bool yes = false;     ///< --yes: load large meshes
+  Verbosity verbosity;  ///< --quiet, --verbose, --progress (rank 0 alone prints)
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -211,9 +211,12 @@ int Sweep(const SweepArguments& args) {
   }
   const int threads =
       (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
-  std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
-            << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
-            << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;
+  const bool quiet = args.verbosity.quiet;
+  if (!quiet) {
+    std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
+              << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
+              << " design thread" << (threads == 1 ? "" : "s") << " on rank 0" << std::endl;
+  }
   if (!pending.empty()) {
     std::error_code ec;
     for (const char* stale : {"designs.csv", "curves.csv", "summary.json"}) fs::remove(out / stale, ec);
@@ -228,7 +231,8 @@ int Sweep(const SweepArguments& args) {
   const bool sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
   if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
   DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
-  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  Progress progress(ChooseProgressMode(args.verbosity), "swz sweep");
+  progress.Start("designs", n, "designs", static_cast<long>(records.size()));
   int computed = 0;
   const RecordFn record = [&](int id, const std::string& line) {
     if (line.empty()) return;  // stopped before it was done: computed again on resume
@@ -239,15 +243,19 @@ int Sweep(const SweepArguments& args) {
     journal.Append(line);
     records[id] = std::move(r);
     ++computed;
-    if (tty) {
-      std::fprintf(stderr, "\rswz sweep: %zu/%d designs   ", records.size(), n);
-      std::fflush(stderr);
+    progress.Set(static_cast<long>(records.size()));
+    if (args.verbosity.verbose) {
+      const DesignRecord& done = records[id];
+      char text[160];
+      std::snprintf(text, sizeof text, "swz sweep: design %d %s in %.2f s (rank %d)\n", id,
+                    done.evaluation.valid ? "done" : "invalid", done.evaluation.wall_time_s, done.rank);
+      progress.Say(text);
     }
   };
   RunDesigns(dispenser, evaluate, record, threads, mpi.remote());
   std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
   std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
-  if (tty) std::fprintf(stderr, "\n");
+  progress.Finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (static_cast<int>(records.size()) < n) {
@@ -261,15 +269,18 @@ int Sweep(const SweepArguments& args) {
   WriteFileAtomically((out / "curves.csv").string(), CurvesCsv(sorted));
   WriteFileAtomically((out / "summary.json").string(),
                       SummaryJson(setup, sorted, computed, wall_s, mpi.size(), threads).dump(2) + "\n");
+  // With --quiet the files are written as ever, and nothing said of them.
+  std::ostream quiet_stream(nullptr);
+  std::ostream& say = quiet ? quiet_stream : std::cout;
   char line[256];
   std::snprintf(line, sizeof line, "  %d new designs in %.2f s (%.3f s per design of wall time)\n", computed,
                 wall_s, computed ? wall_s / computed : 0.0);
-  std::cout << line;
+  say << line;
   if (const int b = BestDesign(sorted); b >= 0) {
     const SwzCylinder& c = *sorted[b].evaluation.largest_volume;
     std::snprintf(line, sizeof line, "  best: design %d, cylinder %.4f deg x %.4f m (z %.4f..%.4f m)\n", b,
                   RadToDeg(c.radius_rad), c.height_m(), c.z_min_m, c.z_max_m);
-    std::cout << line << "    " << DesignLabel(spec, setup.designs[b]) << "\n";
+    say << line << "    " << DesignLabel(spec, setup.designs[b]) << "\n";
     // The best design as URDF + SRDF (+ meshes), to run at full resolution, view, or hand on.
     const DesignParameters params = ToDesignParameters(spec, setup.designs[b]);
     const VariedDesign best = VaryDesign(setup.base, params, spec.design.run.slice.mode);
@@ -278,7 +289,7 @@ int Sweep(const SweepArguments& args) {
       std::error_code ec;
       fs::create_directories(urdf.parent_path(), ec);
       WriteRobotUrdf(*best.model, urdf.string());
-      std::cout << "  best design's URDF: " << urdf.string() << "\n";
+      say << "  best design's URDF: " << urdf.string() << "\n";
     }
   }
   // How to take a design further (its URDF + SRDF, to run at full resolution, view or hand on): the best
@@ -290,15 +301,14 @@ int Sweep(const SweepArguments& args) {
     if (front[k] && (ids.empty() || ids.front() != sorted[k].id)) ids.push_back(sorted[k].id);
   }
   if (!ids.empty()) {
-    std::cout << "  to write a design's URDF + SRDF (best"
-              << (ids.size() > 1 ? ", then the Pareto front" : "") << "):\n";
+    say << "  to write a design's URDF + SRDF (best" << (ids.size() > 1 ? ", then the Pareto front" : "")
+        << "):\n";
   }
   for (const int id : ids) {
-    std::cout << "    swz design --sweep " << ShellQuoted(out.string()) << " --id " << id << " --out "
-              << ShellQuoted("design_" + std::to_string(id) + ".urdf") << "\n";
+    say << "    swz design --sweep " << ShellQuoted(out.string()) << " --id " << id << " --out "
+        << ShellQuoted("design_" + std::to_string(id) + ".urdf") << "\n";
   }
-  std::cout << "  tables: " << (out / "designs.csv").string() << ", " << (out / "curves.csv").string()
-            << "\n";
+  say << "  tables: " << (out / "designs.csv").string() << ", " << (out / "curves.csv").string() << "\n";
   return 0;
 }
 
@@ -326,6 +336,7 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   cmd->add_option("--max-designs", args->max_designs,
                   "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
       ->capture_default_str();
+  AddVerbosityFlags(cmd, &args->verbosity);
   return [args]() { return Sweep(*args); };
 }
 
