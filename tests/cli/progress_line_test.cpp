@@ -17,7 +17,8 @@ TEST(ProgressText, SaysFractionItemsElapsedAndTimeLeft) {
   EXPECT_EQ(ProgressText("swz run", "slices", "slices", 1240, 2951, 0, 12.0),
             "swz run: slices 42.0 % (1240/2951 slices), 12 s elapsed, 17 s left");
   // Floored: 100.0 % only when every item is done.
-  EXPECT_EQ(ProgressText("swz run", "slices", "slices", 2950, 2951, 0, 1.0).substr(0, 22), "swz run: slices 99.9 %");
+  EXPECT_EQ(ProgressText("swz run", "slices", "slices", 2950, 2951, 0, 1.0).substr(0, 22),
+            "swz run: slices 99.9 %");
   EXPECT_EQ(ProgressText("swz sweep", "designs", "designs", 8, 8, 0, 252.0),
             "swz sweep: designs 100.0 % (8/8 designs), 4 min 12 s elapsed, 0 s left");
 }

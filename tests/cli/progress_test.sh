@@ -111,8 +111,9 @@ for sig in INT TERM; do
   dir="$tmp/bsig$sig"
   cp -r "$tmp/bplain" "$dir"
   (cd "$dir" && find . -type f | sort | xargs md5sum) > "$tmp/before.md5"
-  # A longer boundary into the same folder, stopped once its slices stage has begun (after the guard).
-  "$swz" boundary "$robot" --z-min 0.3 --z-max 1.3 --z-step 20mm --directions 24 --progress \
+  # A long boundary (201 slices x 360 directions, minutes) into the same folder, stopped once its slices
+  # stage has begun (after the guard): about a second into it.
+  "$swz" boundary "$robot" --z-min 0.3 --z-max 1.3 --z-step 5mm --progress \
     --out "$dir" > /dev/null 2> "$tmp/bsig.err" &
   pid=$!
   for _ in $(seq 1 3000); do   # at most 300 s

@@ -428,7 +428,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   if (verbose) {
     char line[200];
     std::snprintf(line, sizeof line,
-                  "swz run: slices: %d computed in %.2f s on %d threads (%zu kept from before)\n",
+                  "swz run: slices: %d computed in %.2f s on %d threads (%zu done before: the estimate's, a "
+                  "resumed run's)\n",
                   run.computed, run.wall_time_s, run.threads_used, options.finished.size());
     progress.Say(line);
   }
@@ -501,7 +502,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
                   "Angle step in roll/pitch (angle; bare number = deg). Not the cover method's accuracy "
                   "(that is --tolerance): there it only caps how far one pose's proven safe radius reaches "
                   "(64 steps), so a finer step is slower, not more accurate. With --method rays or scan it "
-                  "is the resolution: their radii are known to one step")
+                  "is the resolution (their bracket is one step)")
       ->capture_default_str();
   cmd->add_option("--tolerance", args->tolerance,
                   "Accuracy of the certified (cover) method: each radius is proven and its witness (a "
