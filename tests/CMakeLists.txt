@@ -204,7 +204,7 @@ swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 swz_cli_test(resume cli/resume_test.sh 900)
 # Progress on stderr (--progress, --quiet, --verbose), results the same with or without it; Ctrl-C on swz
 # boundary; the long-run guard refusing before its sample is done (issue 36).
-swz_cli_test(progress cli/progress_test.sh 600)
+swz_cli_test(progress cli/progress_test.sh 600 ${SWZ_SWEEP_TEST_MPI})
 # One run per output folder (the lock): also under the sanitizers, so not release_suite_only.
 swz_cli_test(output_lock cli/lock_test.sh 300)
 # Writers that keep what is not theirs (issue 37): FIFOs, devices and links written into or through, a

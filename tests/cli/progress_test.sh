@@ -5,8 +5,9 @@
 # --quiet, results byte-identical with and without progress; Ctrl-C (SIGINT, SIGTERM) on swz boundary
 # mid-run (exit 130 / 143, one line saying why nothing was kept, the folder's earlier files unchanged);
 # the long-run guard refusing an estimate above the limit before its sample is done, nothing written.
-# Usage: progress_test.sh PATH/TO/swz   (run from the repository root)
+# Usage: progress_test.sh PATH/TO/swz [WITH_MPI(0|1)]   (run from the repository root)
 source "$(dirname "$0")/cli_common.sh"
+with_mpi="${2:-0}"
 robot=robots/3rrs_iztech.urdf   # with its SRDF beside it
 grid=(--z-min 0.3 --z-max 1.2 --z-step 3mm --angle-step 0.5)   # 301 slices, about a second
 
@@ -153,5 +154,18 @@ for dir in sprog squiet; do
   check "sweep: the best design's URDF written with $dir too" \
     'diff <(ls "$tmp/splain/best_design") <(ls "$tmp/$dir/best_design") > /dev/null'
 done
+
+# Under mpirun only rank 0 prints: one progress line a stage (not one per rank), every design once.
+if [ "$with_mpi" = 1 ] && command -v mpirun > /dev/null; then
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  export OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_btl=self,vader OMPI_MCA_rmaps_base_oversubscribe=1
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0"
+  mpirun -n 2 "$swz" sweep "$tmp/spec.json" --progress --verbose --out "$tmp/smpi" > /dev/null 2> "$tmp/smpi.err"
+  check "sweep under mpirun -n 2: exit code 0" '[ $? -eq 0 ]'
+  check_progress "$tmp/smpi.err" sweep designs
+  check "sweep under mpirun: one last progress line, each design once" \
+    '[ "$(grep -c "designs 100.0 %" "$tmp/smpi.err")" -eq 1 ] && [ "$(grep "^swz sweep: design [0-9]* " "$tmp/smpi.err" | cut -d" " -f4 | sort -u | wc -l)" -eq 4 ] && [ "$(grep -c "^swz sweep: design [0-9]* " "$tmp/smpi.err")" -eq 4 ]'
+  check "sweep under mpirun: tables identical" 'cmp -s "$tmp/splain/designs.csv" "$tmp/smpi/designs.csv"'
+fi
 
 report progress
