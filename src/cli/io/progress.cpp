@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli/io/progress.h"
 
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -120,8 +121,12 @@ void Progress::PrintLocked(bool last) {
       if (shown_ > 0) std::fprintf(out_, "\r%*s\r", static_cast<int>(shown_), "");
       shown_ = 0;
     } else {
-      const std::string text =
-          ProgressText(command_, stage_, unit_, done_.load(), total_, done_before_, elapsed);
+      std::string text = ProgressText(command_, stage_, unit_, done_.load(), total_, done_before_, elapsed);
+      // Cut to the terminal's width: a line that wraps cannot be rewritten in place.
+      struct winsize size {};
+      if (::ioctl(::fileno(out_), TIOCGWINSZ, &size) == 0 && size.ws_col > 1 && text.size() >= size.ws_col) {
+        text.resize(size.ws_col - 1U);
+      }
       // Padded over a longer line before it.
       std::fprintf(out_, "\r%s%*s", text.c_str(),
                    static_cast<int>(shown_ > text.size() ? shown_ - text.size() : 0), "");

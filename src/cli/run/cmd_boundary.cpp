@@ -350,7 +350,7 @@ std::vector<SliceBoundary> SearchBoundariesGuarded(const RobotModel& model, cons
     done.notify_all();
     watcher.join();
   };
-  progress->Start("estimate", static_cast<long>(sample.size()), "slices timed");
+  progress->Start("estimate", static_cast<long>(sample.size()), "slices");
   std::vector<SliceBoundary> sampled;
   std::atomic<int> sampled_count{0};
   double sample_s = 0;
@@ -461,7 +461,7 @@ int ComputeBoundary(const BoundaryArguments& args, const RobotModel& model, cons
   const std::vector<ConvexSolid> fitted_solids = FitConvexSolids(grid, regions);
   const double fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count();
   std::vector<CertifiedSolid> solids;
-  progress->Start("solids", static_cast<long>(fitted_solids.size()), "solids proven");
+  progress->Start("solids", static_cast<long>(fitted_solids.size()), "solids");
   for (const ConvexSolid& fitted : fitted_solids) {
     solids.push_back(
         CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads, stop));

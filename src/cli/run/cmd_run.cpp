@@ -77,7 +77,7 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
   std::optional<PlatformSpeedTable> speeds;
   if (c.certified) {
     progress->Start("cylinders", 1 + (plan.cylinder_height_m ? 1 : 0) + (plan.cylinder_radius_rad ? 1 : 0),
-                    "cylinders proven");
+                    "cylinders");
   }
   auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
     if (!found) return std::nullopt;
@@ -376,7 +376,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   if (!args.yes) watch.limit_s = args.max_estimate_s;
   watch.progress = [&progress](int done, int total) {
     if (done == 0) {
-      progress.Start("estimate", total, "slices timed");  // called so before the sample starts
+      progress.Start("estimate", total, "slices");  // called so before the sample starts
     } else {
       progress.Set(done);
     }
