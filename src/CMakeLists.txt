@@ -97,6 +97,7 @@ add_library(swz_cli_io STATIC
   cli/io/csv_readers.cpp
   cli/io/output_target.cpp
   cli/io/run_folder.cpp
+  cli/io/progress.cpp
   cli/io/shell_words.cpp
   cli/io/solids_json.cpp
   cli/run/run_state.cpp
@@ -113,6 +114,7 @@ set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIO
 add_executable(swz_cli
   cli/main.cpp
   cli/io/command_line.cpp
+  cli/verbosity_flags.cpp
   cli/io/output_files.cpp
   cli/io/robot_input.cpp
   cli/io/output_lock.cpp
