@@ -38,7 +38,7 @@ ls -A "$tmp/out" | grep -q '\.tmp' && fail "temporary files left in the output f
 [ ! -s "$tmp/stderr.txt" ] && pass || fail "quiet on stderr when not a terminal: $(cat "$tmp/stderr.txt")"
 # Which SRDF was used, said on the terminal and in the summary (issue 36).
 grep -q "^  SRDF: robots/3rrs_iztech.srdf (12 link pairs disabled, 3 ball cones)$" "$tmp/stdout.txt" \
-  && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['robot']['srdf'] == 'robots/3rrs_iztech.srdf'" \
+  && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['robot']['srdf_file'] == 'robots/3rrs_iztech.srdf'" \
        "$tmp/out/summary.json" && pass || fail "the SRDF used, on the terminal and in summary.json"
 
 # --- a URDF without its SRDF (issue 36): refused, unless --no-srdf says so (then said loudly); an SRDF
@@ -54,7 +54,7 @@ code=$?
   > "$tmp/lonely_out.txt" 2> "$tmp/lonely_err.txt"
 code=$?
 [ "$code" -eq 0 ] && grep -q "^  SRDF: none (--no-srdf)" "$tmp/lonely_out.txt" \
-  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['robot']['srdf'] is None \
+  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['robot']['srdf_file'] == '' \
 and d['collision']['ball_cones'] == 0 and d['collision']['disabled_link_pairs'] == 0, d" "$tmp/lonely/run/summary.json" \
   && pass || fail "--no-srdf: exit $code, $(cat "$tmp/lonely_err.txt")"
 sed 's/<robot name="3rrs_iztech"/<robot name="another_robot"/' robots/3rrs_iztech.srdf > "$tmp/lonely/3rrs_iztech.srdf"
