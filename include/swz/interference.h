@@ -142,7 +142,14 @@ class InterferenceChecker {
   PairDistances Distances(int k);
   /// Does pair k interfere, by the chosen backend(s)? Each backend's verdict is its intersection test or
   /// ClearanceLowerBound(k, 0) <= 0 (the contact policy at the top of this file).
-  PairVerdict Check(int k);
+  PairVerdict Check(int k) { return Check(k, backend_); }
+  /// As above by `backend` (kBoth: both tests, whatever the checker's backend).
+  PairVerdict Check(int k, CollisionBackend backend);
+  /// The cross-check of pair k: Check(k, kBoth), and, when the two disagree, FCL's signed value in
+  /// `*fcl_signed_distance_m` (FclSignedDistance). It leaves the pair's warm start and cached bounds as
+  /// they were, so that a search beside it answers as without it (CollisionBackend::kBoth: the verdicts
+  /// are FCL's, the triangle test re-checks them).
+  PairVerdict CrossCheck(int k, double* fcl_signed_distance_m);
 
   /// Largest distance (m) of a point of body b's shapes from the body frame origin.
   double BodyReach(int body) const { return body_reach_m_[body]; }

@@ -119,7 +119,9 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
 /// boundary each slice is searched on its own. Each slice's result keeps SearchSlice's contract (proven
 /// radius, witness, bracket at most the tolerance), but its numbers may differ from SearchSlice's within
 /// that contract; they depend only on the block (the same for any thread or block order). The baselines
-/// and CollisionBackend::kBoth (whose cross-check is counted per slice) search slice by slice.
+/// search slice by slice. CollisionBackend::kBoth gives kFcl's results (its cross-check changes no
+/// verdict); its counts are the block's shared out over the slices, each disagreement at the slice
+/// nearest its pose's heave.
 std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector<double>& z_m,
                                      const SliceSearchOptions& options);
 

@@ -694,7 +694,7 @@ double InterferenceChecker::ClearanceLowerBound(int k, double wanted_m) {
   return bound_m - offset_m;
 }
 
-PairVerdict InterferenceChecker::Check(int k) {
+PairVerdict InterferenceChecker::Check(int k, CollisionBackend backend) {
   const ShapePair& p = pairs_[k];
   ShapeSlot& a = impl_->Slot(p.body_a, p.shape_a);
   ShapeSlot& b = impl_->Slot(p.body_b, p.shape_b);
@@ -702,8 +702,8 @@ PairVerdict InterferenceChecker::Check(int k) {
   const bool boxes = IsBox(a) && IsBox(b);
   const bool has_mesh = IsSurfaceMesh(a) || IsSurfaceMesh(b);
   const bool triangulated = a.triangulated && b.triangulated;  // boxes and meshes
-  const bool use_triangles = triangulated && backend_ != CollisionBackend::kFcl;
-  if (backend_ != CollisionBackend::kTriangle || !use_triangles) {
+  const bool use_triangles = triangulated && backend != CollisionBackend::kFcl;
+  if (backend != CollisionBackend::kTriangle || !use_triangles) {
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(&impl_->Fcl(a), &impl_->Fcl(b), request, result);
@@ -742,6 +742,16 @@ PairVerdict InterferenceChecker::Check(int k) {
     v.triangle_interferes = v.triangle_checked;
   }
   v.interferes = (v.fcl_checked && v.fcl_interferes) || (v.triangle_checked && v.triangle_interferes);
+  return v;
+}
+
+PairVerdict InterferenceChecker::CrossCheck(int k, double* fcl_signed_distance_m) {
+  // Check's contact policy and FclSignedDistance may move the pair's warm start and refine its cached
+  // bounds; the caller's next bound must not see that.
+  const PairScratch saved = impl_->scratch[k];
+  const PairVerdict v = Check(k, CollisionBackend::kBoth);
+  if (fcl_signed_distance_m != nullptr && v.disagree()) *fcl_signed_distance_m = FclSignedDistance(k);
+  impl_->scratch[k] = saved;
   return v;
 }
 

@@ -298,8 +298,14 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   }
   // Interference over the collision list.
   checker_->SetBodyPoses(X_B_Body);
-  if (cross_check_) ++cross_check_->poses;
-  const bool check_all_overlapping = options_.collision != CollisionBackend::kFcl;
+  // With kBoth the verdicts are FCL's, as without the cross-check (the same search, the same table), and
+  // every pair the search queries whose bounding spheres overlap is also checked both ways, for the
+  // record only (InterferenceChecker::CrossCheck leaves the search's state as it was).
+  const bool both = options_.collision == CollisionBackend::kBoth;
+  const CollisionBackend verdict_backend = both ? CollisionBackend::kFcl : options_.collision;
+  CrossCheckStats* const record = both ? cross_check_ : nullptr;
+  if (record) ++record->poses;
+  const bool check_all_overlapping = options_.collision == CollisionBackend::kTriangle;
   const auto& pairs = checker_->pairs();
   if (!detail) pair_free_here_.assign(pairs.size(), -1.0);
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
@@ -318,22 +324,23 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
     const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : motion.NeededM(tau));
     const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
     PairVerdict v;
-    if (clearance <= 0 || spheres_overlap) {
-      v = checker_->Check(k);
-      if (cross_check_ && v.fcl_checked && v.triangle_checked) {
-        ++cross_check_->pair_checks;
-        if (v.disagree()) {
-          cross_check_->disagreements.push_back({pose, ShapePairName(model_, pairs[k]),
-                                                 checker_->FclSignedDistance(k), v.fcl_interferes,
-                                                 v.triangle_interferes, v.contained});
+    if (clearance <= 0 || spheres_overlap) v = checker_->Check(k, verdict_backend);
+    if (record && (clearance <= 0 || checker_->SphereClearance(k) <= 0)) {
+      double fcl_signed_m = 0;
+      const PairVerdict x = checker_->CrossCheck(k, &fcl_signed_m);
+      if (x.fcl_checked && x.triangle_checked) {
+        ++record->pair_checks;
+        if (x.disagree()) {
+          record->disagreements.push_back({pose, ShapePairName(model_, pairs[k]), fcl_signed_m,
+                                           x.fcl_interferes, x.triangle_interferes, x.contained});
         } else {
-          ++cross_check_->agreements;
+          ++record->agreements;
         }
       }
     }
     if (detail) {
       // For the report, both backends on every pair (the verdict above is the one that counts).
-      const PairVerdict shown = clearance <= 0 || spheres_overlap ? v : checker_->Check(k);
+      const PairVerdict shown = (clearance <= 0 || spheres_overlap) && !both ? v : checker_->Check(k);
       detail->pairs.push_back(
           {pairs[k], ShapePairName(model_, pairs[k]), clearance, checker_->Distances(k), shown});
       detail->interference_free &= !v.interferes;
@@ -403,7 +410,7 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallba
     const double free_for = motion.FreeForRad(clearance, last_tau_);
     // As in EvaluateS3: with the triangle test, pairs whose spheres overlap are checked at every pose.
     const bool spheres_overlap =
-        options_.collision != CollisionBackend::kFcl && checker_->SphereClearance(k) <= 0;
+        options_.collision == CollisionBackend::kTriangle && checker_->SphereClearance(k) <= 0;
     if (!spheres_overlap && free_for > known.radius_rad - d) {
       known = FreeDisk{last_pose_.alpha_rad, last_pose_.beta_rad, free_for, last_pose_.z_m, h};
     }

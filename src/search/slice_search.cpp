@@ -194,11 +194,19 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
                                      const SliceSearchOptions& options) {
   const size_t n = z_m.size();
   std::vector<SliceResult> results(n);
-  const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
-  if (options.method != SearchMethod::kCover || cross_check || n <= 1) {
+  if (options.method != SearchMethod::kCover || n <= 1) {
     for (size_t k = 0; k < n; ++k) results[k] = SearchSlice(evaluator, z_m[k], options);
     return results;
   }
+  // The cross-check (kBoth) runs beside the block's search without changing it; its counts are the
+  // block's, shared out over its slices below.
+  const bool cross_check = options.include_s3 && options.collision == CollisionBackend::kBoth;
+  CrossCheckStats block_check;
+  struct CrossCheckScope {
+    PoseEvaluator& evaluator;
+    ~CrossCheckScope() { evaluator.SetCrossCheck(nullptr); }
+  } scope{evaluator};
+  evaluator.SetCrossCheck(cross_check ? &block_check : nullptr);
   const long long evaluations_before = evaluator.evaluations();
   for (size_t k = 0; k < n; ++k) {
     SliceResult& r = results[k];
@@ -295,12 +303,29 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
     });
     search_level(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays, &SliceResult::s2);
   }
-  // The block's evaluations, shared out over its slices (their sum is the block's).
+  // The block's evaluations and cross-check counts, shared out over its slices (their sums are the
+  // block's); each disagreement goes to the slice nearest its pose's heave.
+  auto share = [n](long long total, size_t k) {
+    const long long count = static_cast<long long>(n);
+    return total / count + (static_cast<long long>(k) < total % count ? 1 : 0);
+  };
   const long long total = evaluator.evaluations() - evaluations_before;
+  for (const CrossCheckDisagreement& d : block_check.disagreements) {
+    size_t nearest = 0;
+    for (size_t k = 1; k < n; ++k) {
+      if (std::abs(z_m[k] - d.pose.z_m) < std::abs(z_m[nearest] - d.pose.z_m)) nearest = k;
+    }
+    results[nearest].cross_check.disagreements.push_back(d);
+  }
   for (size_t k = 0; k < n; ++k) {
     SliceResult& r = results[k];
-    r.pose_evaluations = total / static_cast<long long>(n) +
-                         (static_cast<long long>(k) < total % static_cast<long long>(n) ? 1 : 0);
+    r.pose_evaluations = share(total, k);
+    if (cross_check) {
+      r.cross_check.poses = share(block_check.poses, k);
+      r.cross_check.agreements = share(block_check.agreements, k);
+      r.cross_check.pair_checks =
+          r.cross_check.agreements + static_cast<long long>(r.cross_check.disagreements.size());
+    }
     MarkProofCaps(options, &r);
     CheckFinite(r.s1, "r_s1", r.z_m);
     CheckFinite(r.s2, "r_s2", r.z_m);

@@ -101,6 +101,17 @@ both = [l.split(",")[col] for l in open(sys.argv[3])][1:]
 assert fcl == both, (fcl, both)
 PY
 [ -f "$tmp/both/cross_check_disagreements.csv" ] && pass || fail "disagreements table missing"
+# The cross-check changes no result: at the default 0.5 mm step (blocks of 16 slices searched together)
+# the table is the default's, byte for byte, and every pair verdict it re-checked agrees.
+block=(--z-min 0.9 --z-max 0.915 --angle-step 0.5 --no-cylinders --threads 2)
+"$swz" run "${block[@]}" --out "$tmp/block_fcl" > /dev/null 2>&1 || fail "block run exit code"
+"$swz" run "${block[@]}" --collision both --out "$tmp/block_both" > /dev/null 2>&1 \
+  || fail "block run --collision both exit code"
+cmp -s "$tmp/block_fcl/slices.csv" "$tmp/block_both/slices.csv" && pass \
+  || fail "--collision both changed the table: $(diff "$tmp/block_fcl/slices.csv" "$tmp/block_both/slices.csv" | head -4)"
+python3 -c "import json,sys; c=json.load(open(sys.argv[1]))['collision']['cross_check']; \
+assert c['pair_checks'] > 0 and c['agreements'] == c['pair_checks'] and c['disagreements'] == 0, c" \
+  "$tmp/block_both/summary.json" && pass || fail "--collision both on blocks: cross-check counts"
 "$swz" compare --samples 300 > "$tmp/compare.json" || fail "compare exit code"
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['poses']==300 and d['pair_checks']>0 and d['disagreements']==0, d" \
   "$tmp/compare.json" && pass || fail "compare report"

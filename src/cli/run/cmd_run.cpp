@@ -493,7 +493,8 @@ std::function<int()> AddRunCommand(CLI::App& app) {
       "Collision list and ball cones (SRDF) [default: the URDF's path with .srdf, when it exists]");
   cmd->add_option(
          "--collision", args->collision,
-         "Interference test: fcl, triangle (Devillers-Guigue on box and mesh faces) or both (cross-check)")
+         "Interference test: fcl, triangle (Devillers-Guigue on box and mesh faces) or both (fcl's results, "
+         "each pair verdict re-checked by the triangle test)")
       ->capture_default_str();
   cmd->add_option(
          "--method", args->method,
