@@ -230,6 +230,13 @@ add_test(NAME soak COMMAND ${SWZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/soak_t
                            --designs 500)
 set_tests_properties(soak PROPERTIES TIMEOUT 900 LABELS release_suite_only)
 
+# The figures README.md and docs/*.md quote (<!-- fig:NAME --> markers), computed again by the code
+# (tools/doc_figures.py; the paper's run three times and a few small ones, about half a minute). The
+# figures of longer runs are checked by `tools/doc_figures.py --check --slow`, by hand before a release.
+add_test(NAME doc_figures COMMAND ${SWZ_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/doc_figures.py --check
+                                  --swz $<TARGET_FILE:swz_cli>)
+set_tests_properties(doc_figures PROPERTIES TIMEOUT 600 LABELS release_suite_only)
+
 # Every input path against bad input: exit 2, one line, nothing written; docs/bad_input.md is its table.
 swz_cli_test(bad_input cli/bad_input_test.sh 600)
 

@@ -89,6 +89,41 @@ class Run:
         return c["radius_deg"], c["height_m"]
 
 
+class Sweep:
+    """One finished `swz sweep` folder (designs.csv)."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        with open(os.path.join(folder, "designs.csv"), newline="") as f:
+            self.designs = [d for d in csv.DictReader(f)]
+
+    def valid(self):
+        return [d for d in self.designs if d["status"] == "ok" and d["cylinder_radius_deg"] != ""]
+
+    def best(self):
+        """The design with the largest-volume cylinder under r_s3 (lowest id on a tie)."""
+        return max(self.valid(), key=lambda d: (float(d["cylinder_volume_deg2_m"]), -int(d["design_id"])))
+
+    def pareto(self):
+        """The Pareto front (cylinder radius against height), by increasing radius."""
+        return sorted((d for d in self.designs if d["pareto"] == "1"), key=lambda d: float(d["cylinder_radius_deg"]))
+
+    @staticmethod
+    def dimensions(d):
+        """'a = 0.423, b = 0.452, l = 0.595, r = 0.928 m' of a design row (its parameter columns)."""
+        return ", ".join(f"{k} = {float(d[k + '_m']):.3f}" for k in "ablr") + " m"
+
+    @staticmethod
+    def cylinder(d):
+        """'27.50° × 0.48 m' of a design row."""
+        return f"{float(d['cylinder_radius_deg']):.2f}° × {float(d['cylinder_height_m']):.2f} m"
+
+
+def read_output(folder):
+    """A run's or a sweep's folder."""
+    return Sweep(folder) if os.path.exists(os.path.join(folder, "designs.csv")) else Run(folder)
+
+
 # ---------------------------------------------------------------------------------------------------------
 # The runs behind the figures: name -> (swz arguments, slow). Each is run once, into its own folder.
 
@@ -100,12 +135,15 @@ RUNS = {
     "paper_out_in_out": (["run", "--branch", "out,in,out", "--no-cylinders"], False),
     "paper_in": (["run", "--branch", "in", "--no-cylinders"], False),
     "four_both": (["run"] + FOUR + ["--collision", "both", "--no-cylinders"], False),
+    "sub_range": (["run", "--z-min", "0.85", "--z-max", "0.95", "--no-cylinders"], False),  # bench_full_run.sh's
     "box_limits": (["run", "robots/3rrs_iztech.urdf"] + MESH_Z5, True),
     "mesh_limits": (["run", "robots/3rrs_iztech_mesh.urdf"] + MESH_Z5, True),
     "box_interference": (["run", "robots/3rrs_iztech.urdf", "--ignore-joint-limits"] + MESH_Z5, True),
     "mesh_interference": (["run", "robots/3rrs_iztech_mesh.urdf", "--ignore-joint-limits"] + MESH_Z5, True),
     "mesh_interference_both": (["run", "robots/3rrs_iztech_mesh.urdf", "--ignore-joint-limits", "--z-step",
                                 "50mm", "--collision", "both"], True),
+    "sweep_lhs200": (["sweep", "robots/sweep_lhs200.json"], True),  # about 4 min on 2 cores
+    "izmir_10mm": (["run", "--z-min", "0", "--z-step", "10mm", "--angle-step", "1"], False),
 }
 
 # ---------------------------------------------------------------------------------------------------------
@@ -184,8 +222,47 @@ def limits_gain_zero(runs):
     return "0 at every" if worst == 0 else f"at most {worst:.6f}° at any"
 
 
+def sub_range_rows(runs):
+    """The sub-range run's rows against the paper run's: (rows, rows that differ, largest |r difference|)."""
+    full = {r["z_m"]: r for r in runs["paper_out"].rows}
+    differ, worst = 0, 0.0
+    for row in runs["sub_range"].rows:
+        other = full[row["z_m"]]
+        radii = [(float(row[f"r_{s}_deg"]), float(other[f"r_{s}_deg"])) for s in ("s1", "s2", "s3")]
+        differ += any(a != b for a, b in radii)
+        worst = max([worst] + [abs(a - b) for a, b in radii])
+    return len(runs["sub_range"].rows), differ, worst
+
+
+def best_design(sw):
+    d = sw.best()
+    return (f"design {d['design_id']}, {Sweep.dimensions(d)}: a cylinder of {Sweep.cylinder(d)} "
+            f"(z {float(d['cylinder_z_min_m']):.2f}–{float(d['cylinder_z_max_m']):.2f} m, "
+            f"{float(d['cylinder_volume_deg2_m']):.0f} deg²·m)")
+
+
+def pareto_front(sw):
+    front = sw.pareto()
+    low, high = front[0], front[-1]
+    return (f"{len(front)} designs, from {Sweep.cylinder(low)}\n(design {low['design_id']}: "
+            f"{Sweep.dimensions(low)}) to {Sweep.cylinder(high)} (design {high['design_id']})")
+
+
+def izmir_cylinder(r):
+    radius, height = r.largest_cylinder()
+    return f"{radius:.2f}° ×\n{height:.2f} m ({3.141592653589793 * radius ** 2 * height:.0f} deg²·m)"
+
+
+figure("sweeps.best_design", "sweep_lhs200", best_design)
+figure("sweeps.pareto", "sweep_lhs200", pareto_front)
+figure("sweeps.izmir_cylinder", "izmir_10mm", izmir_cylinder)
+
+
 # Figures computed from several runs: name -> (runs, function of {run: Run}).
 MULTI = {
+    "readme.sub_range": (("paper_out", "sub_range"),
+                         lambda rs: "{1} of its {0} rows, by up to {2}°".format(
+                             *sub_range_rows(rs)[:2], f"{sub_range_rows(rs)[2]:.1e}".replace("e-0", "e-"))),
     "meshes.r_s3_table": (("box_limits", "mesh_limits", "box_interference", "mesh_interference"), r_s3_table),
     "meshes.limits_gain": (("box_limits", "mesh_limits"), limits_gain_zero),
     "meshes.gain.max": (("box_interference", "mesh_interference"), lambda rs: f"{max(mesh_gain(rs))[0]:.2f}"),
@@ -268,7 +345,7 @@ def report(args, swz, found, unknown, wanted, skipped, work):
             print(f"doc_figures: run {name} failed (exit {done.returncode}): {done.stderr.strip()}",
                   file=sys.stderr)
             return 2
-        runs[name] = Run(out)
+        runs[name] = read_output(out)
     values = {n: compute(n, runs) for n in wanted}
 
     if args.write:
