@@ -12,8 +12,10 @@
 #      per slice, and by the disk areas the scan would cover (from the full run's radii); and the
 #      default method on the same sub-range, --threads 1.
 # Prints a table of wall times, per-slice costs and ratios, the machine and the exact commands, and checks
-# that scan and the default method agree on the sub-range within one angular step (r_s1, r_s2, r_s3).
-# Exit status: 0 when they agree, 1 when they do not, 2 on a usage or run error.
+# that scan and the default method agree on the sub-range within one angular step (r_s1, r_s2, r_s3), and
+# that the default method's sub-range rows are the full run's within the tolerance (their brackets
+# overlap; README, "Rows and the run's range").
+# Exit status: 0 when both hold, 1 when one does not, 2 on a usage or run error.
 #
 # Environment: SCAN_Z_CENTRE (m, default 0.9), SCAN_SLICES (odd, default 201), SCAN_BUDGET_S (default
 # 300), SWZ_BENCH_KEEP (a folder to copy every output into; default: nothing kept).
@@ -117,7 +119,7 @@ def summary(name, folder):
     return {"slices": s["slices"], "threads": s["timings"]["threads"], "wall_s": s["timings"]["wall_s"],
             "process_s": wall, "method": s["method"], "levels": s["levels"],
             "z": (s["resolution"]["z_min_m"], s["resolution"]["z_max_m"]),
-            "evals": s["timings"]["pose_evaluations"]}
+            "evals": s["timings"]["pose_evaluations"], "tolerance_deg": s["resolution"]["tolerance_deg"]}
 
 def rows(folder):
     with open(os.path.join(tmp, folder, "slices.csv"), newline="") as f:
@@ -199,15 +201,36 @@ for level in ("r_s1_deg", "r_s2_deg", "r_s3_deg"):
         if diff > d:
             d, at = diff, z
     worst[level] = (d, at)
-same_as_full = all(fast_rows[z][k] == full_rows[z][k] for z in fast_rows if z in full_rows
-                   for k in ("r_s1_deg", "r_s2_deg", "r_s3_deg"))
+# The sub-range's rows against the full run's for the same slices. A row depends on its block of slices,
+# and the blocks start at the run's --z-min (README, "Rows and the run's range"), so the rows may differ,
+# but only within the guarantee both carry: each true radius lies in both brackets [r, r_upper], each at
+# most the tolerance wide, so the two brackets overlap and the radii differ by at most the tolerance.
+tol_deg = full["tolerance_deg"]
 missing = [z for z in fast_rows if z not in full_rows]
+differ, worst_sub, overlap = 0, 0.0, True
+for z in fast_rows:
+    if z not in full_rows:
+        continue
+    row_differs = False
+    for s in ("s1", "s2", "s3"):
+        a, b = fast_rows[z], full_rows[z]
+        ra, ua, rb, ub = (float(a[f"r_{s}_deg"]), float(a[f"r_{s}_upper_deg"]), float(b[f"r_{s}_deg"]),
+                          float(b[f"r_{s}_upper_deg"]))
+        row_differs |= a[f"r_{s}_deg"] != b[f"r_{s}_deg"]
+        worst_sub = max(worst_sub, abs(ra - rb))
+        overlap &= ra <= ub and rb <= ua
+    differ += row_differs
 print(f"agreement on {len(scan_rows)} slices, |scan - cover| (tolerance: one angular step, {step_deg} deg):")
 ok = True
 for level, (d, at) in worst.items():
     good = d <= step_deg + 1e-9
     ok &= good
     print(f"  {level}: max {d:.6f} deg at z = {at} m  {'ok' if good else 'EXCEEDS ONE STEP'}")
-print(f"  cover on the sub-range equals the full run's rows: {'yes' if same_as_full and not missing else 'NO'}")
+sub_ok = not missing and overlap and worst_sub <= tol_deg + 1e-12
+ok &= sub_ok
+print(f"  cover on the sub-range against the full run's rows (determined within the tolerance, {tol_deg} deg,"
+      f" not to the digit): {differ} of {len(fast_rows)} rows differ, by at most {worst_sub:.2e} deg; every"
+      f" pair of brackets overlaps: {'yes' if overlap else 'NO'}{'' if not missing else f'; {len(missing)} slices not in the full run'}"
+      f"  {'ok' if sub_ok else 'OUTSIDE THE GUARANTEE'}")
 sys.exit(0 if ok else 1)
 EOF
