@@ -135,6 +135,7 @@ RUNS = {
     "paper_out_in_out": (["run", "--branch", "out,in,out", "--no-cylinders"], False),
     "paper_in": (["run", "--branch", "in", "--no-cylinders"], False),
     "four_both": (["run"] + FOUR + ["--collision", "both", "--no-cylinders"], False),
+    "paper_both": (["run", "--collision", "both", "--no-cylinders"], False),
     "sub_range": (["run", "--z-min", "0.85", "--z-max", "0.95", "--no-cylinders"], False),  # bench_full_run.sh's
     "box_limits": (["run", "robots/3rrs_iztech.urdf"] + MESH_Z5, True),
     "mesh_limits": (["run", "robots/3rrs_iztech_mesh.urdf"] + MESH_Z5, True),
@@ -177,6 +178,8 @@ figure("readme.out.r_s3.0.9.bracket", "paper_out",
        lambda r: f"[{r.radius_deg(0.9, 's3'):.4f}°, {r.upper_deg(0.9, 's3'):.4f}°]")
 figure("readme.out.widest_bracket", "paper_out", lambda r: f"{r.widest_bracket_deg():.4f}")
 figure("readme.four_both.pair_checks", "four_both", lambda r: thousands(r.cross_check()["pair_checks"]))
+figure("benchmarks.paper_both.pair_checks", "paper_both", lambda r: thousands(r.cross_check()["pair_checks"]))
+figure("benchmarks.paper_both.disagreements", "paper_both", lambda r: str(r.cross_check()["disagreements"]))
 figure("readme.four_both.disagreements", "four_both", lambda r: str(r.cross_check()["disagreements"]))
 for run in ("box_limits", "mesh_limits", "box_interference", "mesh_interference", "mesh_interference_both"):
     figure(f"meshes.{run}.evaluations", run, lambda r: str(r.pose_evaluations()))
@@ -260,6 +263,8 @@ figure("sweeps.izmir_cylinder", "izmir_10mm", izmir_cylinder)
 
 # Figures computed from several runs: name -> (runs, function of {run: Run}).
 MULTI = {
+    "benchmarks.paper_both.table": (("paper_out", "paper_both"), lambda rs: "the same table byte for byte" if
+                                    rs["paper_out"].rows == rs["paper_both"].rows else "a different table"),
     "readme.sub_range": (("paper_out", "sub_range"),
                          lambda rs: "{1} of its {0} rows, by up to {2}°".format(
                              *sub_range_rows(rs)[:2], f"{sub_range_rows(rs)[2]:.1e}".replace("e-0", "e-"))),

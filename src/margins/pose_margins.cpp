@@ -299,16 +299,31 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   // Interference over the collision list.
   checker_->SetBodyPoses(X_B_Body);
   // With kBoth the verdicts are FCL's, as without the cross-check (the same search, the same table), and
-  // every pair the search queries whose bounding spheres overlap is also checked both ways, for the
-  // record only (InterferenceChecker::CrossCheck leaves the search's state as it was).
+  // at every pose evaluated every pair whose bounding spheres overlap (or that the bound finds in contact)
+  // is also checked both ways, for the record only: InterferenceChecker::CrossCheck leaves the search's
+  // state as it was.
   const bool both = options_.collision == CollisionBackend::kBoth;
   const CollisionBackend verdict_backend = both ? CollisionBackend::kFcl : options_.collision;
   CrossCheckStats* const record = both ? cross_check_ : nullptr;
   if (record) ++record->poses;
+  auto cross_check = [&](int k) {
+    double fcl_signed_m = 0;
+    const PairVerdict x = checker_->CrossCheck(k, &fcl_signed_m);
+    if (!(x.fcl_checked && x.triangle_checked)) return;
+    ++record->pair_checks;
+    if (x.disagree()) {
+      record->disagreements.push_back({pose, ShapePairName(model_, checker_->pairs()[k]), fcl_signed_m,
+                                       x.fcl_interferes, x.triangle_interferes, x.contained});
+    } else {
+      ++record->agreements;
+    }
+  };
   const bool check_all_overlapping = options_.collision == CollisionBackend::kTriangle;
   const auto& pairs = checker_->pairs();
   if (!detail) pair_free_here_.assign(pairs.size(), -1.0);
   for (int k = 0; k < static_cast<int>(pairs.size()); ++k) {
+    const bool cross_checked = record && checker_->SphereClearance(k) <= 0;
+    if (cross_checked) cross_check(k);
     // A pair proven free on a disk of poses that contains this one needs no query, unless what is left
     // of that disk would shorten the safe radius: then a fresh query may give a longer one.
     FreeDisk& known = pair_free_[k];
@@ -325,19 +340,7 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
     const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
     PairVerdict v;
     if (clearance <= 0 || spheres_overlap) v = checker_->Check(k, verdict_backend);
-    if (record && (clearance <= 0 || checker_->SphereClearance(k) <= 0)) {
-      double fcl_signed_m = 0;
-      const PairVerdict x = checker_->CrossCheck(k, &fcl_signed_m);
-      if (x.fcl_checked && x.triangle_checked) {
-        ++record->pair_checks;
-        if (x.disagree()) {
-          record->disagreements.push_back({pose, ShapePairName(model_, pairs[k]), fcl_signed_m,
-                                           x.fcl_interferes, x.triangle_interferes, x.contained});
-        } else {
-          ++record->agreements;
-        }
-      }
-    }
+    if (record && !cross_checked && clearance <= 0) cross_check(k);
     if (detail) {
       // For the report, both backends on every pair (the verdict above is the one that counts).
       const PairVerdict shown = (clearance <= 0 || spheres_overlap) && !both ? v : checker_->Check(k);
