@@ -136,6 +136,8 @@ RUNS = {
     "paper_in": (["run", "--branch", "in", "--no-cylinders"], False),
     "four_both": (["run"] + FOUR + ["--collision", "both", "--no-cylinders"], False),
     "paper_both": (["run", "--collision", "both", "--no-cylinders"], False),
+    "block_exact": (["run", "--z-min", "0.896", "--z-max", "0.9035", "--no-cylinders"], False),  # a block
+    "block_shifted": (["run", "--z-min", "0.8965", "--z-max", "0.904", "--no-cylinders"], False),
     "sub_range": (["run", "--z-min", "0.85", "--z-max", "0.95", "--no-cylinders"], False),  # bench_full_run.sh's
     "box_limits": (["run", "robots/3rrs_iztech.urdf"] + MESH_Z5, True),
     "mesh_limits": (["run", "robots/3rrs_iztech_mesh.urdf"] + MESH_Z5, True),
@@ -262,7 +264,16 @@ figure("sweeps.izmir_cylinder", "izmir_10mm", izmir_cylinder)
 
 
 # Figures computed from several runs: name -> (runs, function of {run: Run}).
+def rows_equal(runs, sub):
+    """'E of N' rows of run `sub` equal to the paper run's row for the same heave."""
+    full = {r["z_m"]: r for r in runs["paper_out"].rows}
+    rows = runs[sub].rows
+    return f"{sum(r == full[r['z_m']] for r in rows)} of {len(rows)}"
+
+
 MULTI = {
+    "readme.block_exact": (("paper_out", "block_exact"), lambda rs: rows_equal(rs, "block_exact")),
+    "readme.block_shifted": (("paper_out", "block_shifted"), lambda rs: rows_equal(rs, "block_shifted")),
     "benchmarks.paper_both.table": (("paper_out", "paper_both"), lambda rs: "the same table byte for byte" if
                                     rs["paper_out"].rows == rs["paper_both"].rows else "a different table"),
     "readme.sub_range": (("paper_out", "sub_range"),
