@@ -17,8 +17,9 @@
 #include <utility>
 #include <vector>
 
-#include "cli/inspect/pose_json.h"
+#include "results/pose_report.h"
 #include "swz/angles.h"
+#include "swz/certified_shapes.h"
 #include "swz/cylinders.h"
 #include "swz/design_evaluation.h"
 #include "swz/design_variation.h"
@@ -127,9 +128,9 @@ py::array_t<double> Singularities(const RobotModel& model, const py::array_t<dou
 }
 
 /// The JSON report of `swz pose` as a dict.
-py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
-                      const std::string& branch, const std::string& collision, bool joint_limits, bool pairs,
-                      const py::object& mode) {
+py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
+                          const std::string& branch, const std::string& collision, bool joint_limits,
+                          bool pairs, const py::object& mode) {
   CheckFinite(alpha_rad, "alpha_rad");
   CheckFinite(beta_rad, "beta_rad");
   CheckFinite(z_m, "z_m");
@@ -137,10 +138,9 @@ py::object PoseReport(const RobotModel& model, double alpha_rad, double beta_rad
   options.mode = BranchArgument(branch, mode);
   options.collision = ParseCollisionBackend(collision, "collision");
   options.joint_limits = joint_limits;
-  cli::PoseJsonOptions json;
+  PoseJsonOptions json;
   json.pairs = pairs;
-  const nlohmann::ordered_json report =
-      cli::PoseReport(model, {alpha_rad, beta_rad, z_m}, options, nullptr, json);
+  const nlohmann::ordered_json report = PoseReport(model, {alpha_rad, beta_rad, z_m}, options, nullptr, json);
   return py::module_::import("json").attr("loads")(report.dump());
 }
 
@@ -668,7 +668,7 @@ PYBIND11_MODULE(swz, m) {
   m.def("singularities", &Singularities, py::arg("robot"), py::arg("poses"), py::arg("branch") = "out",
         py::arg("mode") = py::none(),
         "S1 and S2 (m^6) of the N poses of an N x 3 array (alpha_rad, beta_rad, z_m); NaN if unreachable.");
-  m.def("pose_report", &PoseReport, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
+  m.def("pose_report", &PoseReportDict, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
         py::arg("z_m"), py::arg("branch") = "out", py::arg("collision") = "fcl",
         py::arg("joint_limits") = true, py::arg("pairs") = false, py::arg("mode") = py::none(),
         "The report of `swz pose` as a dict, the verdict first (safe, s1_safe, s2_safe, s3_safe, limit, "

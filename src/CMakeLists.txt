@@ -54,6 +54,8 @@ add_library(swz
   results/swz_run.cpp
   results/run_estimate.cpp
   results/convex_solids.cpp
+  results/certified_shapes.cpp
+  results/pose_report.cpp
   results/cylinders.cpp
   results/path_check.cpp
   results/region_mesh.cpp
@@ -102,7 +104,6 @@ add_library(swz_cli_io STATIC
   cli/io/solids_json.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
-  cli/inspect/pose_json.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)

@@ -9,6 +9,9 @@ function(swz_cli_test name script timeout)
 endfunction()
 include(GoogleTest)
 
+# The pipeline's direction: no stage includes a later one (tools/check_stages.py, docs/architecture.md).
+add_test(NAME pipeline_stages COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_stages.py ${PROJECT_SOURCE_DIR})
+
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
   common/parallel_for_test.cpp

@@ -3,7 +3,7 @@
 // (slice_boundary.h): inside a convex solid every straight path is safe, so a planner needs no checks. The
 // paper's centred cylinder (a disk about alpha = beta = 0 over a heave range) and three that hold more of
 // the region: a cylinder along a tilted axis (its disk's centre moves linearly with heave), a centred
-// elliptic cylinder, and a prism of one convex polygon. Fitting uses the slices only; heave_proofs.h's
+// elliptic cylinder, and a prism of one convex polygon. Fitting uses the slices only; certified_shapes.h's
 // CertifySolid proves a solid between the slices. Angles in rad, heave in m, volumes in rad^2 m.
 #pragma once
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include "cli/inspect/pose_json.h"
+#include "results/pose_report.h"
 #include "swz/heave_bounds.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
@@ -97,7 +97,7 @@ TEST(PoseMargins, CallersAgreeWithEachOtherAndWithTheOracleOnRandomPoses) {
       const PoseMargins margins = evaluator.Inspect(x.alpha_rad, x.beta_rad);
       EXPECT_EQ(margins.verdict.ok, v.ok);
       EXPECT_EQ(margins.verdict.limit, v.limit);
-      const nlohmann::ordered_json report = cli::PoseJson(model, SolvePose(model, x, mode), margins);
+      const nlohmann::ordered_json report = PoseJson(model, SolvePose(model, x, mode), margins);
       EXPECT_EQ(report["verdict"]["safe"].get<bool>(), v.ok);
       EXPECT_EQ(report.begin().key(), "verdict");
       // Each level's boolean is that level's verdict (the levels nest as the table's radii).

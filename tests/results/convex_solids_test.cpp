@@ -15,6 +15,7 @@
 
 #include "../search/pointwise_oracle.h"
 #include "swz/angles.h"
+#include "swz/certified_shapes.h"
 #include "swz/heave_proofs.h"
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"

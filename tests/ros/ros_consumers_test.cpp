@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/inspect/pose_json.h"
+#include "results/pose_report.h"
 #include "swz/angles.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
@@ -117,7 +117,7 @@ TEST(RosConsumers, KdlTreeClosesEveryLoopAtTheExportedJointVector) {
         const PlatformPose x{tilt * std::cos(w), tilt * std::sin(w), 0.4 + 0.9 * unit(rng)};
         const PoseSolution s = SolvePose(model, x, mode);
         if (!s.reachable) continue;
-        const nlohmann::json exported = cli::PoseReport(model, x, options)["urdf_joint_positions"];
+        const nlohmann::json exported = PoseReport(model, x, options)["urdf_joint_positions"];
         KDL::JntArray q(tree.getNrOfJoints());
         for (const nlohmann::json& joint : exported["revolute"]) {
           q(q_index.at(joint["name"].get<std::string>())) = joint["position_rad"].get<double>();
@@ -170,7 +170,7 @@ TEST(RosConsumers, SrdfHomeIsTheAssembledRobot) {
     const PoseSolution s = SolvePose(model, {0, 0, z_home}, {Branch::kOut, Branch::kOut, Branch::kOut});
     ASSERT_TRUE(s.reachable);
     const nlohmann::json exported =
-        cli::PoseReport(model, {0, 0, z_home}, PoseCheckOptions{})["urdf_joint_positions"];
+        PoseReport(model, {0, 0, z_home}, PoseCheckOptions{})["urdf_joint_positions"];
     for (const nlohmann::json& joint : exported["revolute"]) {
       EXPECT_NEAR(home.at(joint["name"].get<std::string>()), joint["position_rad"].get<double>(), 1e-12)
           << joint["name"];

@@ -15,6 +15,7 @@
 
 #include "pointwise_oracle.h"
 #include "slice_levels.h"
+#include "swz/certified_shapes.h"
 #include "swz/cylinders.h"
 #include "swz/heave_bounds.h"
 #include "swz/heave_proofs.h"

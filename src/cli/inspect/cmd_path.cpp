@@ -152,7 +152,8 @@ int RunPath(const PathArguments& args) {
                                    {"inside_swz_table", all_inside}};
   if (!solids_path.empty()) report["admitted_by_a_solid"] = all_admitted;
   report["robot"] = model.source_path;
-  report["srdf"] = model.srdf_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.srdf_path);
+  report["srdf"] =
+      model.srdf_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.srdf_path);
   report["results"] = args.results + "/slices.csv";
   if (!solids_path.empty()) report["solids"] = solids_path;
   report["branch"] = WorkingModeName(mode);

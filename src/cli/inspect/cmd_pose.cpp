@@ -8,11 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "cli/inspect/pose_json.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
+#include "results/pose_report.h"
 #include "swz/error.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"

@@ -41,6 +41,7 @@
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
 #include "swz/angles.h"
+#include "swz/certified_shapes.h"
 #include "swz/convex_solids.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"

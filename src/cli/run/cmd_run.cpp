@@ -35,6 +35,7 @@
 #include "cli/run/run_resume.h"
 #include "cli/run/run_state.h"
 #include "swz/angles.h"
+#include "swz/certified_shapes.h"
 #include "swz/collision_pairs.h"
 #include "swz/cylinders.h"
 #include "swz/error.h"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The JSON description of one solved pose: parasitic motion, joint angles, S1, S2, collision shapes.
+// The JSON description of one solved pose: parasitic motion, joint angles, S1, S2, collision shapes
+// (private header of the swz library: `swz pose` and the Python module's pose_report write it).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -7,7 +8,7 @@
 #include "swz/kinematics.h"
 #include "swz/pose_margins.h"
 
-namespace swz::cli {
+namespace swz {
 
 /// What a pose report holds beyond the verdict, the kinematics, the joints and the shapes.
 struct PoseJsonOptions {
@@ -27,4 +28,4 @@ nlohmann::ordered_json PoseReport(const RobotModel& model, const PlatformPose& p
                                   const PoseCheckOptions& options, PoseMargins* margins = nullptr,
                                   const PoseJsonOptions& json = {});
 
-}  // namespace swz::cli
+}  // namespace swz

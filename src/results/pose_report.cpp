@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "cli/inspect/pose_json.h"
+#include "results/pose_report.h"
 
 #include <cmath>
 #include <string>
@@ -11,7 +11,7 @@
 #include "swz/link_poses.h"
 #include "swz/singularity.h"
 
-namespace swz::cli {
+namespace swz {
 namespace {
 
 nlohmann::ordered_json Vec(const Eigen::Vector3d& v) {
@@ -216,4 +216,4 @@ nlohmann::ordered_json PoseReport(const RobotModel& model, const PlatformPose& p
   return report;
 }
 
-}  // namespace swz::cli
+}  // namespace swz
