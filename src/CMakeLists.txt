@@ -116,6 +116,7 @@ add_executable(swz_cli
   cli/io/command_line.cpp
   cli/verbosity_flags.cpp
   cli/io/output_files.cpp
+  cli/io/margin_options.cpp
   cli/io/robot_input.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp

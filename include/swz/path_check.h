@@ -39,6 +39,11 @@ struct DenseVerdict {
 DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mode, CollisionBackend collision,
                                  const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
                                  double z_step_m);
+/// As above with the verdict's options (`options`: mode, backend, margins); options.angle_step_rad is
+/// replaced by `angle_step_rad`.
+DenseVerdict CheckSegmentDensely(const RobotModel& model, const PoseCheckOptions& options,
+                                 const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
+                                 double z_step_m);
 
 /// The poses CheckSegmentDensely tests on the segment (pieces + 1), as a double: it may be huge.
 double DenseSamples(const PlatformPose& from, const PlatformPose& to, double angle_step_rad, double z_step_m);

@@ -57,6 +57,12 @@ enum class LimitKind {
   kCentreSingular,     ///< S2 = 0 at the slice centre.
   kInterference,       ///< Two listed shapes interfere (touching counts).
   kJointLimit,         ///< A revolute joint leaves its URDF range or a ball joint its cone.
+  /// A listed pair is apart (no interference) but its clearance lower bound is not above
+  /// PoseCheckOptions::clearance_margin_m (only with a clearance margin).
+  kClearanceMargin,
+  /// A joint is within its range or cone but less than PoseCheckOptions::joint_margin_rad inside it (only
+  /// with a joint margin).
+  kJointMargin,
   /// As a radius's limit only (never a pose's): the cover's proofs stopped more than the tolerance below
   /// the witness (cells left unproven: the rate bounds are unbounded where their disk reaches the branch
   /// cut of the parasitic yaw, cos(alpha) + cos(beta) = 0, or cells at the floor size); the witness is
@@ -68,7 +74,8 @@ inline constexpr LimitKind kAllLimitKinds[] = {LimitKind::kNone,           Limit
                                                LimitKind::kLegStretched,   LimitKind::kLegFolded,
                                                LimitKind::kParasitic,      LimitKind::kGainSign,
                                                LimitKind::kCentreSingular, LimitKind::kInterference,
-                                               LimitKind::kJointLimit,     LimitKind::kProofCap};
+                                               LimitKind::kJointLimit,     LimitKind::kClearanceMargin,
+                                               LimitKind::kJointMargin,    LimitKind::kProofCap};
 /// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap", kProofCap
 /// "proof_cap").
 const char* LimitKindName(LimitKind kind);
@@ -102,6 +109,14 @@ struct CrossCheckStats {
   std::vector<CrossCheckDisagreement> disagreements;
 };
 
+/// Whether a joint's margin applies to it: it has a range narrower than a full turn (a revolute) or a
+/// cone narrower than pi (a ball). The others have no limit to keep a margin from (CellProver's rule).
+bool JointHasMarginLimit(const JointLimitState& joint);
+
+/// The largest engineering margins accepted (PoseCheckOptions): 1 m of clearance, 90 deg of joint range.
+inline constexpr double kMaxClearanceMarginM = 1.0;
+inline constexpr double kMaxJointMarginRad = kPi / 2;
+
 /// The paper's angular grid, 0.125 deg (rad): the default resolution everywhere.
 inline constexpr double kDefaultPoseCheckAngleStepRad = 0.125 * kPi / 180;
 
@@ -111,6 +126,13 @@ struct PoseCheckOptions {
   /// At S3: also the joint limits and ball cones (false: interference only).
   bool joint_limits = true;
   CollisionBackend collision = CollisionBackend::kFcl;
+  /// Engineering margins at S3 (issue 32; 0: the bare constraints, today's verdict). Every listed pair's
+  /// clearance lower bound (InterferenceChecker::ClearanceLowerBound, never FCL's distance) must exceed
+  /// clearance_margin_m (m, in [0, kMaxClearanceMarginM]); with joint_limits, every joint with a limit
+  /// (JointHasMarginLimit) must be at least joint_margin_rad (rad, in [0, kMaxJointMarginRad]) inside its
+  /// range or cone. The proofs keep (margin - threshold) positive, as they keep the margin itself.
+  double clearance_margin_m = 0;
+  double joint_margin_rad = 0;
   /// The resolution of the caller (rad, > 0): the safe radius reaches at most 64 of these and 8 deg, and
   /// the disk the rates are bounded over is the caller's radius bound plus one of these.
   double angle_step_rad = kDefaultPoseCheckAngleStepRad;
@@ -143,6 +165,9 @@ struct PairMargin {
   /// InterferenceChecker::ClearanceLowerBound: a proven lower bound on the separation (m) less
   /// kContactTolerance_m; > 0: free by the contact policy, <= 0 when the pair may touch.
   double clearance_lower_bound_m = 0;
+  /// The clearance margin asked (PoseCheckOptions::clearance_margin_m, m); the pair holds it when
+  /// clearance_lower_bound_m > clearance_threshold_m (and it does not interfere).
+  double clearance_threshold_m = 0;
   PairDistances distances;  ///< FCL's distance and contact depth (not bounds); a box pair's exact depth.
   PairVerdict verdict;      ///< Both backends where they apply.
 };
@@ -158,6 +183,10 @@ struct PoseMargins {
   std::vector<PairMargin> pairs;        ///< Every listed pair (empty when unreachable).
   bool joints_within_limits = true;
   bool interference_free = true;
+  /// The margins asked (PoseCheckOptions) and whether every joint and pair holds them (true when none is
+  /// asked and the bare constraints hold).
+  double joint_threshold_rad = 0, clearance_threshold_m = 0;
+  bool joint_margins_held = true, clearance_margins_held = true;
 };
 
 /// Proves a pair free over a set of poses by other means than one pose's disk of rate bounds (e.g. over a
@@ -165,8 +194,9 @@ struct PoseMargins {
 class PairProofFallback {
  public:
   virtual ~PairProofFallback() = default;
-  /// Whether pair k (InterferenceChecker::pairs()) is proven apart by more than kContactTolerance_m at
-  /// every pose of the implementation's set. `checker` has its shapes placed at the last verdict's pose.
+  /// Whether pair k (InterferenceChecker::pairs()) is proven apart by more than kContactTolerance_m plus
+  /// the clearance margin (PoseCheckOptions::clearance_margin_m) at every pose of the implementation's set.
+  /// `checker` has its shapes placed at the last verdict's pose.
   virtual bool PairFree(InterferenceChecker& checker, int k) = 0;
 };
 

@@ -68,6 +68,9 @@ struct SliceSearchOptions {
   /// see what the collision geometry alone allows, e.g. boxes against meshes).
   bool joint_limits = true;
   CollisionBackend collision = CollisionBackend::kFcl;
+  /// With include_s3: the engineering margins of PoseCheckOptions (0: none; ValidateSliceOptions' ranges).
+  double clearance_margin_m = 0;
+  double joint_margin_rad = 0;
 };
 
 /// One radius of one slice, and where it is attained.

@@ -63,6 +63,8 @@ inline constexpr const char* kQuantityZStep = "heave step";
 inline constexpr const char* kQuantityAngleStep = "angle step";
 inline constexpr const char* kQuantityMaxRadius = "search cap";
 inline constexpr const char* kQuantityTolerance = "certified bracket";
+inline constexpr const char* kQuantityClearanceMargin = "clearance margin";
+inline constexpr const char* kQuantityJointMargin = "joint margin";
 /// The most slices a run may have.
 inline constexpr double kMaxSlices = 1e7;
 
@@ -106,8 +108,14 @@ size_t BlockSlices(double z_step_m);
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options);
 
 /// Checks the slice options: angle step in [kMinAngleStepRad, kMaxAngleStepRad], search cap in
-/// (0, 180 deg], tolerance in [kMinToleranceRad, kMaxToleranceRad].
+/// (0, 180 deg], tolerance in [kMinToleranceRad, kMaxToleranceRad], clearance margin in
+/// [0, kMaxClearanceMarginM], joint margin in [0, kMaxJointMarginRad] (and 0 when the joint limits are off).
 /// @throws OptionValueError.
 void ValidateSliceOptions(const SliceSearchOptions& options);
+
+/// Checks the engineering margins (PoseCheckOptions): finite, clearance in [0, kMaxClearanceMarginM] m,
+/// joint margin in [0, kMaxJointMarginRad] rad. For the commands that build a verdict without a search.
+/// @throws OptionValueError for kQuantityClearanceMargin or kQuantityJointMargin.
+void ValidateMargins(double clearance_margin_m, double joint_margin_rad);
 
 }  // namespace swz

@@ -43,8 +43,16 @@ class Tightest {
 
 }  // namespace
 
-CellProver::CellProver(const RobotModel& model, const WorkingMode& mode) : model_(model), mode_(mode) {
-  auto revolute = [](const RevoluteJointModel& joint, double at_zero_rad, double sign) {
+CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad)
+    : model_(model), mode_(mode) {
+  // cos(half - margin) as a constant form; a half-range the margin takes all of (half - margin <= 0) gets
+  // the threshold 1, which no cosine exceeds: the joint fails over every cell.
+  const Interval margin(joint_margin_rad);
+  auto cos_within = [&](const Interval& half) {
+    const Interval room = joint_margin_rad > 0 ? half - margin : half;
+    return room.lo > 0 ? Affine::Of(Cos(room)) : Affine::Of(Interval(1.0));
+  };
+  auto revolute = [&](const RevoluteJointModel& joint, double at_zero_rad, double sign) {
     RevoluteTest test;
     if (!joint.has_limits || !(joint.upper_rad - joint.lower_rad < 2 * kPi)) return test;
     test.limited = true;
@@ -52,7 +60,7 @@ CellProver::CellProver(const RobotModel& model, const WorkingMode& mode) : model
     const Interval c = (Interval(joint.lower_rad) + Interval(joint.upper_rad)) * 0.5;
     const Interval kappa = Interval(at_zero_rad) + c * sign;
     CosSin(kappa, &test.cos_kappa, &test.sin_kappa);
-    test.cos_h = Affine::Of(Cos((Interval(joint.upper_rad) - Interval(joint.lower_rad)) * 0.5));
+    test.cos_h = cos_within((Interval(joint.upper_rad) - Interval(joint.lower_rad)) * 0.5);
     return test;
   };
   for (int i = 0; i < 3; ++i) {
@@ -71,7 +79,7 @@ CellProver::CellProver(const RobotModel& model, const WorkingMode& mode) : model
     ball.stud_n = leg.normal_B().dot(stud);
     CosSin(Interval(leg.theta_at_zero_rad) + Interval(leg.phi_rel_at_zero_rad), &ball.cos_ref, &ball.sin_ref);
     ball.socket_P = leg.X_PlatformSocket.linear().col(2);
-    ball.cos_max = Affine::Of(Cos(Interval(leg.ball_max_tilt_rad)));
+    ball.cos_max = cos_within(Interval(leg.ball_max_tilt_rad));
   }
 }
 

@@ -13,12 +13,13 @@
 //    the passive link vector p_i - a_i turned by +90 deg in its leg plane), so
 //    det = J00 J11 J22 + J01 J12 J20;
 //  - the joint limits (joint_limits.h) as smooth functions: a revolute q lies strictly inside [lo, hi]
-//    (hi - lo < 2 pi) iff cos(q - c) > cos(h), c = (lo + hi) / 2, h = (hi - lo) / 2, where cos and sin of
-//    the active angle theta and of phi - theta come from the knee and ball positions (theta = atan2 of
-//    the knee's leg-plane coordinates, phi of the passive link's) and q = sign (angle - angle at zero);
-//    a ball joint's tilt is below its cone's half-angle iff stud . socket > cos(max tilt), the stud (the
-//    ball frame's +Z) turned with the passive link in its leg plane from its direction at q = 0, the
-//    socket's +Z turned by R_BP.
+//    (hi - lo < 2 pi) iff cos(q - c) > cos(h), c = (lo + hi) / 2, h = (hi - lo) / 2 (with a joint margin
+//    m: inside [lo + m, hi - m] iff cos(q - c) > cos(h - m), h - m > 0; likewise the cone's max tilt - m),
+//    where cos and sin of the active angle theta and of phi - theta come from the knee and ball positions
+//    (theta = atan2 of the knee's leg-plane coordinates, phi of the passive link's) and q = sign (angle -
+//    angle at zero); a ball joint's tilt is below its cone's half-angle iff stud . socket > cos(max tilt),
+//    the stud (the ball frame's +Z) turned with the passive link in its leg plane from its direction at q =
+//    0, the socket's +Z turned by R_BP.
 // Every operation is an inclusion (interval.h's contract, outward rounding included), so each enclosure
 // contains the function's value at every pose of the cell. Heave is the forms' third coordinate, so a
 // cell may be scaled in tilt with heave (PoseCell::scale_per_m) and follow a boundary that moves with it.
@@ -94,7 +95,10 @@ struct CellProofRequest {
 /// Proves cells for one robot and working mode; holds what the joints' tests need (built once).
 class CellProver {
  public:
-  CellProver(const RobotModel& model, const WorkingMode& mode);
+  /// `joint_margin_rad` (>= 0): the joints with a limit must stay that far inside their ranges and cones
+  /// (PoseCheckOptions::joint_margin_rad; its tests then compare against cos(h - margin) and
+  /// cos(max tilt - margin), and fail everywhere when the margin takes all of a range).
+  CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad);
   /// Precondition: finite cell bounds, lo <= hi. `legs` (optional) receives the platform's and legs'
   /// forms it computed (for the cell's body poses: cell_body_poses.h).
   CellProof Prove(const PoseCell& cell, const CellProofRequest& request, CellLegs* legs = nullptr) const;

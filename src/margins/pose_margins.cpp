@@ -27,26 +27,40 @@ constexpr double kTiltScaleRad = kPi;
 
 /// How fast a pair's shapes can close in on each other about a pose: their tilt speed bound (m/rad) and
 /// how far they travel over the heave half-extent (m; 0 for a single slice, whatever the heave rate).
+/// The clearance margin (m) is a threshold the clearance lower bound must stay above: the proofs keep
+/// (clearance - threshold) positive, the subtraction's rounding allowed for at the threshold's scale.
 struct PairMotion {
   double speed_m_per_rad = 0;
   double heave_travel_m = 0;
+  double threshold_m = 0;
   PairMotion(const ShapePair& pair, const MotionRates& rates, const MotionRates& heave_rates,
-             double heave_half_m)
+             double heave_half_m, double clearance_margin_m)
       : speed_m_per_rad(rates.body_speed_m[pair.body_a] + rates.body_speed_m[pair.body_b]),
         heave_travel_m(heave_half_m > 0
                            ? (heave_rates.body_speed_m[pair.body_a] + heave_rates.body_speed_m[pair.body_b]) *
                                  heave_half_m
-                           : 0.0) {}
+                           : 0.0),
+        threshold_m(clearance_margin_m) {}
   /// The clearance (m) a tilt of radius_rad needs, raised by the proof's allowance (proof_arithmetic.h).
   double NeededM(double radius_rad) const {
     return (speed_m_per_rad * radius_rad + heave_travel_m) * (1 + kProofAllowanceRel);
   }
-  /// The tilt radius (rad) a pair with the clearance lower bound `clearance_m` (> heave_travel_m; its
-  /// rounding already subtracted: ClearanceLowerBound) stays free for, at most tau_rad (the rates hold
-  /// within tau of the pose): (clearance - heave travel) / speed, by SafeStepRad's arithmetic.
+  /// The clearance lower bound (m) to ask ClearanceLowerBound for: NeededM above the threshold.
+  double WantedM(double radius_rad) const {
+    return NeededM(radius_rad) + threshold_m * (1 + kProofAllowanceRel);
+  }
+  /// Whether `clearance_m` (a clearance lower bound) surely exceeds the threshold plus `needed_m`.
+  bool Exceeds(double clearance_m, double needed_m) const {
+    return clearance_m > needed_m + threshold_m * (1 + kProofAllowanceRel);
+  }
+  /// The tilt radius (rad) a pair with the clearance lower bound `clearance_m` (> threshold + heave
+  /// travel; its rounding already subtracted: ClearanceLowerBound) stays above the threshold for, at most
+  /// tau_rad (the rates hold within tau of the pose): (clearance - threshold - heave travel) / speed, by
+  /// SafeStepRad's arithmetic.
   double FreeForRad(double clearance_m, double tau_rad) const {
     if (!(speed_m_per_rad > 0)) return tau_rad;
-    return std::min(SafeStepRad(clearance_m - heave_travel_m * (1 + kProofAllowanceRel), 0, speed_m_per_rad),
+    return std::min(SafeStepRad(clearance_m - threshold_m - heave_travel_m * (1 + kProofAllowanceRel),
+                                threshold_m, speed_m_per_rad),
                     tau_rad);
   }
 };
@@ -80,6 +94,10 @@ double JointMarginRate(JointKind kind, const MotionRates& rates) {
   return HUGE_VAL;
 }
 
+bool JointHasMarginLimit(const JointLimitState& joint) {
+  return joint.kind == JointKind::kBall ? joint.upper_rad < kPi : joint.upper_rad - joint.lower_rad < 2 * kPi;
+}
+
 const char* LimitKindName(LimitKind kind) {
   switch (kind) {
     case LimitKind::kNone: return "search_cap";
@@ -91,6 +109,8 @@ const char* LimitKindName(LimitKind kind) {
     case LimitKind::kCentreSingular: return "centre_singular";
     case LimitKind::kInterference: return "interference";
     case LimitKind::kJointLimit: return "joint_limit";
+    case LimitKind::kClearanceMargin: return "clearance_margin";
+    case LimitKind::kJointMargin: return "joint_margin";
     case LimitKind::kProofCap: return "proof_cap";
   }
   return "unknown";
@@ -283,19 +303,34 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
   };
   // Joint limits.
   const auto joints = JointLimitStates(model_, scratch_, X_B_Body);
+  // A joint's margin threshold (rad): the joint margin asked, for the joints with a limit to keep it from.
+  auto joint_threshold = [&](const JointLimitState& j) {
+    return options_.joint_margin_rad > 0 && JointHasMarginLimit(j) ? options_.joint_margin_rad : 0.0;
+  };
   if (detail) {
     detail->joints.assign(joints.begin(), joints.end());
-    for (const JointLimitState& j : joints) detail->joints_within_limits &= j.margin_rad >= 0;
+    detail->joint_threshold_rad = options_.joint_limits ? options_.joint_margin_rad : 0.0;
+    detail->clearance_threshold_m = options_.clearance_margin_m;
+    for (const JointLimitState& j : joints) {
+      detail->joints_within_limits &= j.margin_rad >= 0;
+      if (options_.joint_limits) detail->joint_margins_held &= j.margin_rad >= joint_threshold(j);
+    }
   }
   if (options_.joint_limits) {
     for (const JointLimitState& j : joints) {
+      const double threshold = joint_threshold(j);
       if (j.margin_rad < 0) {
         fail(LimitKind::kJointLimit, j.leg, *j.name);
         if (!detail) return;
+      } else if (j.margin_rad < threshold) {
+        fail(LimitKind::kJointMargin, j.leg, *j.name);
+        if (!detail) return;
       }
+      // The margin less its threshold (the threshold <= pi: kPi is the scale of both).
       point->safe_radius_rad =
-          std::min(point->safe_radius_rad, SafeStepRad(j.margin_rad, kPi, JointMarginRate(j.kind, rates),
-                                                       JointMarginRate(j.kind, heave), heave_half_m));
+          std::min(point->safe_radius_rad,
+                   SafeStepRad(threshold > 0 ? j.margin_rad - threshold : j.margin_rad, kPi,
+                               JointMarginRate(j.kind, rates), JointMarginRate(j.kind, heave), heave_half_m));
     }
   }
   // Interference over the collision list.
@@ -316,8 +351,8 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
       known_left_rad = DiskLeftRad(known.radius_rad, da, db, kTiltScaleRad);
       if (known_left_rad > 0 && known_left_rad >= point->safe_radius_rad) continue;
     }
-    const PairMotion motion(pairs[k], rates, heave, heave_half_m);
-    const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : motion.NeededM(tau));
+    const PairMotion motion(pairs[k], rates, heave, heave_half_m, options_.clearance_margin_m);
+    const double clearance = checker_->ClearanceLowerBound(k, detail ? HUGE_VAL : motion.WantedM(tau));
     const bool spheres_overlap = check_all_overlapping && checker_->SphereClearance(k) <= 0;
     PairVerdict v;
     if (clearance <= 0 || spheres_overlap) {
@@ -336,16 +371,21 @@ void PoseEvaluator::EvaluateS3(const PlatformPose& pose, double tau, const Motio
     if (detail) {
       // For the report, both backends on every pair (the verdict above is the one that counts).
       const PairVerdict shown = clearance <= 0 || spheres_overlap ? v : checker_->Check(k);
-      detail->pairs.push_back(
-          {pairs[k], ShapePairName(model_, pairs[k]), clearance, checker_->Distances(k), shown});
+      detail->pairs.push_back({pairs[k], ShapePairName(model_, pairs[k]), clearance,
+                               options_.clearance_margin_m, checker_->Distances(k), shown});
       detail->interference_free &= !v.interferes;
+      if (options_.clearance_margin_m > 0) detail->clearance_margins_held &= motion.Exceeds(clearance, 0);
     }
     if (v.interferes) {
       fail(LimitKind::kInterference, -1, ShapePairName(model_, pairs[k]));
       if (!detail) return;
+    } else if (options_.clearance_margin_m > 0 && !motion.Exceeds(clearance, 0)) {
+      // Apart, but not provably by the margin.
+      fail(LimitKind::kClearanceMargin, -1, ShapePairName(model_, pairs[k]));
+      if (!detail) return;
     }
     if (!detail) pair_free_here_[k] = 0;
-    if (clearance <= motion.heave_travel_m) {
+    if (!motion.Exceeds(clearance, motion.heave_travel_m)) {
       point->safe_radius_rad = 0;
     } else {
       const double free_for = std::max(motion.FreeForRad(clearance, tau), known_left_rad);
@@ -396,11 +436,11 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallba
                                       ? DiskLeftRad(known.radius_rad, da, db, kTiltScaleRad)
                                       : 0.0;
     if (known_left_rad > 0 && known_left_rad >= radius_rad) continue;
-    const PairMotion motion(pairs[k], last_rates_, last_heave_rates_, h);
+    const PairMotion motion(pairs[k], last_rates_, last_heave_rates_, h, options_.clearance_margin_m);
     const double needed_m = motion.NeededM(radius_rad);
     // The body poses of the last verdict are still set (EvaluateS3).
-    const double clearance = checker_->ClearanceLowerBound(k, needed_m);
-    if (!(clearance > needed_m)) {
+    const double clearance = checker_->ClearanceLowerBound(k, motion.WantedM(radius_rad));
+    if (!motion.Exceeds(clearance, needed_m)) {
       if (fallback == nullptr) return false;
       pairs_left_.push_back(k);
       continue;

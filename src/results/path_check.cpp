@@ -63,10 +63,17 @@ double DenseSamples(const PlatformPose& from, const PlatformPose& to, double ang
 DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mode, CollisionBackend collision,
                                  const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
                                  double z_step_m) {
-  const int pieces = static_cast<int>(DenseSamples(from, to, angle_step_rad, z_step_m)) - 1;
   PoseCheckOptions options;
   options.mode = mode;
   options.collision = collision;
+  return CheckSegmentDensely(model, options, from, to, angle_step_rad, z_step_m);
+}
+
+DenseVerdict CheckSegmentDensely(const RobotModel& model, const PoseCheckOptions& check,
+                                 const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
+                                 double z_step_m) {
+  const int pieces = static_cast<int>(DenseSamples(from, to, angle_step_rad, z_step_m)) - 1;
+  PoseCheckOptions options = check;
   options.angle_step_rad = angle_step_rad;
   PoseEvaluator evaluator(model, options);
   const double tilt_bound =

@@ -86,6 +86,19 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
                            "must be at least 1e-9 rad (5.7e-8 deg): finer brackets are "
                            "below what the margins resolve");
   }
+  ValidateMargins(options.clearance_margin_m, options.joint_margin_rad);
+  if (options.joint_margin_rad > 0 && !options.joint_limits) {
+    throw OptionValueError(kQuantityJointMargin, "needs the joint limits (not with --ignore-joint-limits)");
+  }
+}
+
+void ValidateMargins(double clearance_margin_m, double joint_margin_rad) {
+  if (!(clearance_margin_m >= 0 && clearance_margin_m <= kMaxClearanceMarginM)) {
+    throw OptionValueError(kQuantityClearanceMargin, "must be a length in [0, 1] m");
+  }
+  if (!(joint_margin_rad >= 0 && joint_margin_rad <= kMaxJointMarginRad)) {
+    throw OptionValueError(kQuantityJointMargin, "must be an angle in [0, 90] deg");
+  }
 }
 
 size_t BlockSlices(double z_step_m) {

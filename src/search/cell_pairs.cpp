@@ -3,6 +3,7 @@
 #include "search/cell_pairs.h"
 
 #include "collision/cell_separation.h"
+#include "common/proof_arithmetic.h"
 #include "swz/interference.h"
 
 namespace swz::search {
@@ -16,6 +17,9 @@ bool CellPairProof::PairFree(InterferenceChecker& checker, int k) {
   if (n_B == Eigen::Vector3d::Zero()) return false;
   const double gap_m = collision::CellSupportGap(*X_B_a, checker.HullPoints_Body(p.body_a, p.shape_a), *X_B_b,
                                                  checker.HullPoints_Body(p.body_b, p.shape_b), n_B);
+  // The margin raised by the proof's allowance for the addition's rounding (proof_arithmetic.h).
+  if (clearance_margin_m_ > 0)
+    return gap_m > kContactTolerance_m + clearance_margin_m_ * (1 + kProofAllowanceRel);
   return gap_m > kContactTolerance_m;
 }
 

@@ -16,16 +16,20 @@
 namespace swz::search {
 
 /// Proves pairs free at every pose of one cell: the support gap along pair k's nearest direction at the
-/// checker's current poses (the cell's centre), over the cell, above kContactTolerance_m.
+/// checker's current poses (the cell's centre), over the cell, above kContactTolerance_m plus the
+/// clearance margin (PoseCheckOptions::clearance_margin_m).
 class CellPairProof final : public PairProofFallback {
  public:
   /// `model` must outlive this; `legs`: the platform's and legs' forms over the cell (CellProver::Prove's).
-  CellPairProof(const RobotModel& model, const WorkingMode& mode, const kinematics::CellLegs& legs)
-      : poses_(model, mode, legs) {}
+  /// `clearance_margin_m` (>= 0): the margin the gap must exceed beyond the contact tolerance.
+  CellPairProof(const RobotModel& model, const WorkingMode& mode, const kinematics::CellLegs& legs,
+                double clearance_margin_m)
+      : poses_(model, mode, legs), clearance_margin_m_(clearance_margin_m) {}
   bool PairFree(InterferenceChecker& checker, int k) override;
 
  private:
   kinematics::CellBodyPoses poses_;
+  double clearance_margin_m_ = 0;
 };
 
 }  // namespace swz::search

@@ -35,7 +35,8 @@ WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvalua
     return outcome;
   }
   // The pairs on the disk about the centre, and those it leaves over the cell itself.
-  CellPairProof over_cell(evaluator.model(), evaluator.options().mode, legs);
+  CellPairProof over_cell(evaluator.model(), evaluator.options().mode, legs,
+                          evaluator.options().clearance_margin_m);
   outcome.proven = evaluator.PairsFreeOnDisk(disk_radius_rad, &over_cell);
   return outcome;
 }

@@ -165,7 +165,8 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
   }
   star.SetGoalsFromWitnesses();
   const double bound = star.max_upper();
-  const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode);
+  const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
+                                      evaluator.options().joint_margin_rad);
   const double floor_size = tolerance_rad / kFloorFraction;
   const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
   const double safe_zero_size =

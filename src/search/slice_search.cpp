@@ -128,6 +128,8 @@ PoseCheckOptions PoseCheckOptionsFor(const SliceSearchOptions& options) {
   o.mode = options.mode;
   o.joint_limits = options.joint_limits;
   o.collision = options.collision;
+  o.clearance_margin_m = options.clearance_margin_m;
+  o.joint_margin_rad = options.joint_margin_rad;
   o.angle_step_rad = options.angle_step_rad;
   return o;
 }

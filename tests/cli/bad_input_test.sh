@@ -394,6 +394,17 @@ bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
 bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
+# issue 32, the engineering margins
+bad "margin options" "--clearance negative" run --clearance -1mm
+bad "margin options" "--clearance NaN" run --clearance nan
+bad "margin options" "--clearance above 1 m" run --clearance 2m
+bad "margin options" "--clearance not a length" pose --z 0.9 --clearance wide
+bad "margin options" "--joint-margin above 90 deg" run --joint-margin 100deg
+bad "margin options" "--joint-margin infinite" boundary --joint-margin inf
+bad "margin options" "--joint-margin with --ignore-joint-limits" run --joint-margin 2deg --ignore-joint-limits
+bad "margin options" "--clearance with --skip-s3" run --clearance 5mm --skip-s3
+bad "margin options" "--clearance negative (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --clearance -5mm --results in/run
+bad "margin options" "--joint-margin with --resume (the run's margins are its own)" run --resume in/run --joint-margin 2deg
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf
 bad URDF "200,000 pairs of collision shapes (no SRDF, on purpose)" collision-list in/many_pairs.urdf --no-srdf
 bad URDF "the same pairs for swz run" run in/many_pairs.urdf --no-srdf

@@ -76,7 +76,7 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
       ++counts->with_poses;
       // Made from the enclosures' own platform and legs (as the cover makes them): the same forms.
       CellLegs legs;
-      CellProver(model, mode).Prove(cell, {}, &legs);
+      CellProver(model, mode, 0).Prove(cell, {}, &legs);
       CellBodyPoses from_proof(model, mode, legs);
       ASSERT_NE(from_proof.Body(0), nullptr);
       for (int b = 0; b < kNumBodies; ++b) {

@@ -14,10 +14,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "pose_cells.h"
+#include "swz/angles.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/robot_loader.h"
@@ -60,7 +62,7 @@ struct Counts {
 void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
   std::mt19937 rng(seed);
   for (const WorkingMode& mode : AllWorkingModes()) {
-    const CellProver prover(model, mode);
+    const CellProver prover(model, mode, 0);
     for (const CellCase& cc : Cells(seed + 17, 150)) {
       const PoseCell& cell = cc.cell;
       // The reference sign: S2 at the cell's first corner when reachable (either sign is asked somewhere).
@@ -114,6 +116,44 @@ void CheckRobot(const RobotModel& model, unsigned seed, Counts* counts) {
   }
 }
 
+// With a joint margin m (--joint-margin), a cell whose joints are proven has every limited joint at least
+// m inside its range or cone at every sampled pose (JointLimitStates' margins); a margin that takes a
+// whole range proves no cell; the margin costs cells (fewer proven than without it).
+TEST(CellEnclosure, JointMarginProvesEveryJointThatFarInside) {
+  const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
+  std::mt19937 rng(32);
+  int proven_bare = 0;
+  std::vector<int> proven(3, 0);
+  const std::vector<double> margins_rad = {DegToRad(1.0), DegToRad(3.0), DegToRad(89.0)};
+  const CellProver bare(model, out, 0);
+  for (const CellCase& cc : Cells(32, 400)) {
+    CellProofRequest request;
+    request.joints = true;
+    proven_bare += bare.Prove(cc.cell, request).joints;
+    for (size_t m = 0; m < margins_rad.size(); ++m) {
+      const CellProof proof = CellProver(model, out, margins_rad[m]).Prove(cc.cell, request);
+      if (!proof.joints) continue;
+      ++proven[m];
+      for (const PlatformPose& pose : Samples(cc.cell, &rng)) {
+        const PoseSolution s = SolvePose(model, pose, out);
+        ASSERT_TRUE(s.reachable);
+        for (const JointLimitState& j : JointLimitStates(model, s, BodyPoses(model, s))) {
+          if (JointFunction(j) == HUGE_VAL) continue;  // no limit to keep a margin from
+          ASSERT_GE(j.margin_rad, margins_rad[m] - 1e-12)
+              << *j.name << " at " << pose.alpha_rad << ", " << pose.beta_rad << ", " << pose.z_m;
+        }
+      }
+    }
+  }
+  std::printf("joints proven over %d cells bare, %d at 1 deg, %d at 3 deg, %d at 89 deg\n", proven_bare,
+              proven[0], proven[1], proven[2]);
+  EXPECT_GT(proven[1], 0);
+  EXPECT_LT(proven[0], proven_bare);
+  EXPECT_LT(proven[1], proven[0]);
+  EXPECT_EQ(proven[2], 0);  // wider than the passive joints' half-ranges
+}
+
 TEST(CellEnclosure, ContainsEveryFunctionAtSampledPosesOfRandomAndDegenerateCells) {
   Counts counts;
   CheckRobot(IzmirFromUrdf(), 1, &counts);
@@ -130,7 +170,7 @@ TEST(CellEnclosure, ContainsEveryFunctionAtSampledPosesOfRandomAndDegenerateCell
 
 TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
   const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
-  const CellProver prover(model, {Branch::kOut, Branch::kOut, Branch::kOut});
+  const CellProver prover(model, {Branch::kOut, Branch::kOut, Branch::kOut}, 0);
   CellProofRequest request;
   request.s2 = true;
   request.joints = true;
@@ -168,7 +208,7 @@ class BallConeBoundary : public ::testing::Test {
   BallConeBoundary() { request.joints = true; }
   const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
   const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
-  const CellProver prover{model, out};
+  const CellProver prover{model, out, 0};
   CellProofRequest request;
 };
 

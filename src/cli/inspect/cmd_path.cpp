@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/margin_options.h"
 #include "cli/io/output_files.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/run_folder.h"
@@ -43,6 +44,7 @@ struct PathArguments {
   std::string angle_step = "0.125deg";
   std::string z_step = "0.5mm";
   std::string solids;  ///< --solids: a boundary_summary.json; default RESULTS/boundary_summary.json if any
+  std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
 };
 
 nlohmann::ordered_json PoseJson(const PlatformPose& x) {
@@ -65,6 +67,7 @@ int RunPath(const PathArguments& args) {
   const CollisionBackend collision = ParseCollisionBackend(args.collision, "--collision");
   const double angle_step = ParseAngle(args.angle_step, "--angle-step");
   const double z_step = ParseLength(args.z_step, "--z-step");
+  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, true);
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   if (angle_step < kMinAngleStepRad) throw InputError("--angle-step: must be at least 0.001 deg");
   double samples = 0;
@@ -91,14 +94,17 @@ int RunPath(const PathArguments& args) {
   if (solids_path.empty() && std::filesystem::exists(args.results + "/boundary_summary.json")) {
     solids_path = args.results + "/boundary_summary.json";
   }
-  const std::vector<ConvexSolid> solids = solids_path.empty()
-                                              ? std::vector<ConvexSolid>()
-                                              : ReadProvenSolids(solids_path, model, WorkingModeName(mode));
+  const std::vector<ConvexSolid> solids =
+      solids_path.empty() ? std::vector<ConvexSolid>()
+                          : ReadProvenSolids(solids_path, model, WorkingModeName(mode), margins.clearance_m,
+                                             margins.joint_margin_rad);
 
   PoseCheckOptions check;
   check.mode = mode;
   check.collision = collision;
   check.angle_step_rad = angle_step;
+  check.clearance_margin_m = margins.clearance_m;
+  check.joint_margin_rad = margins.joint_margin_rad;
   const PlatformSpeedTable speeds(model);
   PoseEvaluator evaluator(model, check, &speeds);
   nlohmann::ordered_json segments = nlohmann::ordered_json::array();
@@ -106,8 +112,7 @@ int RunPath(const PathArguments& args) {
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
     const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1]);
-    const DenseVerdict dense =
-        CheckSegmentDensely(model, mode, collision, poses[k], poses[k + 1], angle_step, z_step);
+    const DenseVerdict dense = CheckSegmentDensely(model, check, poses[k], poses[k + 1], angle_step, z_step);
     // proof_*: the proof's answer (a pose it found failing, or where it stopped); first_failure: the dense
     // check's first failing pose from `from` (an independent check, pose by pose, of the same segment).
     nlohmann::ordered_json s = {{"proof", SegmentOutcomeName(proof.outcome)},
@@ -152,10 +157,13 @@ int RunPath(const PathArguments& args) {
                                    {"inside_swz_table", all_inside}};
   if (!solids_path.empty()) report["admitted_by_a_solid"] = all_admitted;
   report["robot"] = model.source_path;
-  report["srdf"] = model.srdf_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.srdf_path);
+  report["srdf"] =
+      model.srdf_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(model.srdf_path);
   report["results"] = args.results + "/slices.csv";
   if (!solids_path.empty()) report["solids"] = solids_path;
   report["branch"] = WorkingModeName(mode);
+  // What the proof and the dense check held every pose to, beyond the bare constraints.
+  report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad);
   report["segments"] = segments;
   WriteStandardOutput(report.dump(2) + "\n");
   return all_proven ? 0 : (any_unsafe ? kExitUnsafe : kExitUnproven);
@@ -182,6 +190,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
                   "Proven convex solids (swz boundary's boundary_summary.json): which admit each segment "
                   "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
+  AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();

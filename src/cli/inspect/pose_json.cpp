@@ -49,7 +49,9 @@ int FirstFailingLevel(const PoseVerdict& verdict) {
     case LimitKind::kGainSign:
     case LimitKind::kCentreSingular: return 2;
     case LimitKind::kInterference:
-    case LimitKind::kJointLimit: return 3;
+    case LimitKind::kJointLimit:
+    case LimitKind::kClearanceMargin:
+    case LimitKind::kJointMargin: return 3;
     default: return 1;
   }
 }
@@ -76,6 +78,32 @@ nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, 
                   {"leg_margin_m", margins.leg_margin_m},
                   {"s2_centre_m6", margins.s2_centre_m6},
                   {"s2_sigma_min_m2", margins.s2_sigma_min_m2}};
+  // The engineering margins (issue 32): each one's smallest value at the pose against its threshold.
+  {
+    Json smallest_joint = nullptr, smallest_pair = nullptr;
+    double joint_rad = HUGE_VAL, clearance_m = HUGE_VAL;
+    for (const JointLimitState& state : margins.joints) {
+      if (JointHasMarginLimit(state) && state.margin_rad < joint_rad) {
+        joint_rad = state.margin_rad;
+        smallest_joint = *state.name;
+      }
+    }
+    for (const PairMargin& p : margins.pairs) {
+      if (p.clearance_lower_bound_m < clearance_m) {
+        clearance_m = p.clearance_lower_bound_m;
+        smallest_pair = p.pair;
+      }
+    }
+    j["verdict"]["margins"] = {
+        {"clearance_threshold_m", margins.clearance_threshold_m},
+        {"smallest_clearance_lower_bound_m", std::isfinite(clearance_m) ? Json(clearance_m) : Json(nullptr)},
+        {"smallest_clearance_pair", smallest_pair},
+        {"clearance_margins_held", s.reachable ? Json(margins.clearance_margins_held) : Json(nullptr)},
+        {"joint_threshold_deg", RadToDeg(margins.joint_threshold_rad)},
+        {"smallest_joint_margin_deg", std::isfinite(joint_rad) ? Json(RadToDeg(joint_rad)) : Json(nullptr)},
+        {"smallest_joint_margin_joint", smallest_joint},
+        {"joint_margins_held", s.reachable ? Json(margins.joint_margins_held) : Json(nullptr)}};
+  }
   j["pose"] = {{"alpha_deg", RadToDeg(s.pose.alpha_rad)},
                {"beta_deg", RadToDeg(s.pose.beta_rad)},
                {"z_m", s.pose.z_m}};
@@ -180,7 +208,8 @@ nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, 
                       {"value_deg", RadToDeg(state.value_rad)},
                       {"lower_deg", degrees_or_null(state.lower_rad)},
                       {"upper_deg", degrees_or_null(state.upper_rad)},
-                      {"within_limits", state.margin_rad >= 0}});
+                      {"within_limits", state.margin_rad >= 0},
+                      {"margin_deg", degrees_or_null(state.margin_rad)}});
   }
   j["joint_limits"] = joints;
   if (!options.pairs) return j;

@@ -21,8 +21,11 @@ nlohmann::json SolidJson(const ConvexSolid& solid);
 /// rounding cannot widen a proven solid). Checks that they belong to `robot` (its name, and its URDF's
 /// and SRDF's contents by their FNV-1a fingerprints: an edited robot's solids are refused) and to
 /// `working_mode`, with joint limits. @throws InputError naming the file and the field for a missing file,
-/// bad JSON, a missing or non-finite field, another robot or working mode, or solids without joint limits.
+/// bad JSON, a missing or non-finite field, another robot or working mode, or solids without joint limits,
+/// or proven with smaller margins ("margins"; absent: none) than `clearance_margin_m` (m) or
+/// `joint_margin_rad` (rad) asked.
 std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
-                                          const std::string& working_mode);
+                                          const std::string& working_mode, double clearance_margin_m = 0,
+                                          double joint_margin_rad = 0);
 
 }  // namespace swz::cli

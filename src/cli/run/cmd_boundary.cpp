@@ -31,6 +31,7 @@
 #include "cli/io/command_line.h"
 #include "cli/io/csv_fields.h"
 #include "cli/io/data_folders.h"
+#include "cli/io/margin_options.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
@@ -68,6 +69,7 @@ struct BoundaryArguments {
   int directions = kDefaultBoundaryDirections;
   int threads = 0;
   bool ignore_joint_limits = false;
+  std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
   std::string out_dir = "results";
   double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
   Verbosity verbosity;           ///< --quiet, --verbose, --progress
@@ -242,6 +244,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
+      {"margins", MarginsJson(options.clearance_margin_m, options.joint_margin_rad)},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
@@ -537,6 +540,9 @@ int RunBoundary(const BoundaryArguments& args) {
   options.joint_limits = !args.ignore_joint_limits;
   options.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
   options.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
+  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, options.joint_limits);
+  options.clearance_margin_m = margins.clearance_m;
+  options.joint_margin_rad = margins.joint_margin_rad;
   CheckCollisionGeometry(model);
   std::vector<double> grid;
   WithRunFlags([&]() {
@@ -615,6 +621,7 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
+  AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   AddVerbosityFlags(cmd, &args->verbosity);

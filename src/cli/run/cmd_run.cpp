@@ -21,6 +21,7 @@
 #include "cli/io/command_line.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/folder_results.h"
+#include "cli/io/margin_options.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
@@ -282,6 +283,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
                          : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
                                                       : nlohmann::json("interference")},
+      {"margins", with_s3 ? MarginsJson(options.slice.clearance_margin_m, options.slice.joint_margin_rad)
+                          : nlohmann::json(nullptr)},
       {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
@@ -593,6 +596,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_flag(
       "--ignore-joint-limits", args->ignore_joint_limits,
       "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
+  AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
   auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
   for (const CLI::Option* option : cmd->get_options()) {

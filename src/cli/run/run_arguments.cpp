@@ -38,9 +38,14 @@ std::vector<std::pair<const char*, std::string RunArguments::*>> TextFields() {
 
 void WithRunFlags(const std::function<void()>& check) {
   static const std::vector<std::pair<const char*, const char*>> flags = {
-      {kQuantityZMin, "--z-min"},           {kQuantityZMax, "--z-max"},
-      {kQuantityZStep, "--z-step"},         {kQuantityAngleStep, "--angle-step"},
-      {kQuantityMaxRadius, "--max-radius"}, {kQuantityTolerance, "--tolerance"}};
+      {kQuantityZMin, "--z-min"},
+      {kQuantityZMax, "--z-max"},
+      {kQuantityZStep, "--z-step"},
+      {kQuantityAngleStep, "--angle-step"},
+      {kQuantityMaxRadius, "--max-radius"},
+      {kQuantityTolerance, "--tolerance"},
+      {kQuantityClearanceMargin, "--clearance"},
+      {kQuantityJointMargin, "--joint-margin"}};
   try {
     check();
   } catch (const OptionValueError& e) {
@@ -72,6 +77,10 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
   options.slice.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
+  options.slice.clearance_margin_m = ParseLength(args.clearance, "--clearance");
+  options.slice.joint_margin_rad = ParseAngle(args.joint_margin, "--joint-margin");
+  if (args.skip_s3 && (options.slice.clearance_margin_m != 0 || options.slice.joint_margin_rad != 0))
+    throw InputError("--skip-s3: not with --clearance or --joint-margin (they are S3's margins)");
   CheckThreadCount(args.threads, "--threads");
   options.threads = args.threads;
   WithRunFlags([&]() {
@@ -103,6 +112,8 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   j["skip_s3"] = args.skip_s3;
   j["ignore_joint_limits"] = args.ignore_joint_limits;
   j["no_srdf"] = args.no_srdf;
+  j["clearance"] = args.clearance;
+  j["joint_margin"] = args.joint_margin;
   return j;
 }
 
@@ -130,6 +141,14 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
   if (no_srdf != j.end() && !no_srdf->is_boolean())
     throw InputError(source + ": arguments.no_srdf not true/false");
   args.no_srdf = no_srdf != j.end() && no_srdf->get<bool>();
+  // Absent from runs started before the margins existed: none.
+  for (const auto& [key, member] :
+       {std::pair<const char*, std::string RunArguments::*>{"clearance", &RunArguments::clearance},
+        {"joint_margin", &RunArguments::joint_margin}}) {
+    const auto it = j.find(key);
+    if (it != j.end() && !it->is_string()) throw InputError(source + ": arguments." + key + " not text");
+    args.*member = it != j.end() ? it->get<std::string>() : "0";
+  }
   return args;
 }
 

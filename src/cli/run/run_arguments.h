@@ -35,6 +35,8 @@ struct RunArguments {
   std::string method = "cover";
   bool skip_s3 = false;
   bool ignore_joint_limits = false;  // r_s3 from interference alone
+  std::string clearance = "0";       // --clearance: every pair's clearance lower bound above it (length)
+  std::string joint_margin = "0";    // --joint-margin: every joint this far inside its range (angle)
   std::string cylinder_height;       // empty: not asked
   std::string cylinder_radius;
   // How this invocation runs; not stored.

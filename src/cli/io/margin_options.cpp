@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "cli/io/margin_options.h"
+
+#include <CLI/CLI.hpp>
+
+#include "swz/angles.h"
+#include "swz/error.h"
+#include "swz/swz_run.h"
+#include "swz/units.h"
+
+namespace swz::cli {
+
+void AddMarginOptions(CLI::App* cmd, std::string* clearance, std::string* joint_margin) {
+  cmd->add_option("--clearance", *clearance,
+                  "S3 with a margin: every listed pair at least this far apart, by its proven clearance "
+                  "lower bound, over the whole proven zone (length, at most 1 m; 0: touching is the limit)")
+      ->capture_default_str();
+  cmd->add_option("--joint-margin", *joint_margin,
+                  "S3 with a margin: every limited revolute joint at least this far inside its URDF range "
+                  "and every ball joint inside its cone (angle, at most 90 deg; 0: the limits themselves)")
+      ->capture_default_str();
+}
+
+MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits) {
+  MarginValues m;
+  m.clearance_m = ParseLength(clearance, "--clearance");
+  m.joint_margin_rad = ParseAngle(joint_margin, "--joint-margin");
+  try {
+    ValidateMargins(m.clearance_m, m.joint_margin_rad);
+  } catch (const OptionValueError& e) {
+    throw InputError(std::string(e.quantity() == std::string(kQuantityClearanceMargin) ? "--clearance"
+                                                                                       : "--joint-margin") +
+                     ": " + e.problem());
+  }
+  if (m.joint_margin_rad > 0 && !joint_limits)
+    throw InputError("--joint-margin: needs the joint limits (not with --ignore-joint-limits)");
+  return m;
+}
+
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad) {
+  return {{"clearance_m", clearance_m}, {"joint_margin_deg", RadToDeg(joint_margin_rad)}};
+}
+
+}  // namespace swz::cli
