@@ -249,16 +249,18 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       collision["cross_check"] = CrossCheckJson(run, disagreements_path);
     }
   }
-  nlohmann::json robot = {{"file", model.source_path},
-                          {"name", model.name},
-                          {"dimensions_m",
-                           {{"a", model.platform_radius_m},
-                            {"b", model.base_radius_m},
-                            {"l", model.active_length_m},
-                            {"r", model.passive_length_m}}},
-                          {"base_joint_height_m", model.base_joint_height_m},
-                          {"platform_ball_height_m", model.platform_ball_height_m},
-                          {"legs", legs}};
+  nlohmann::json robot = {
+      {"file", model.source_path},
+      {"name", model.name},
+      {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
+      {"dimensions_m",
+       {{"a", model.platform_radius_m},
+        {"b", model.base_radius_m},
+        {"l", model.active_length_m},
+        {"r", model.passive_length_m}}},
+      {"base_joint_height_m", model.base_joint_height_m},
+      {"platform_ball_height_m", model.platform_ball_height_m},
+      {"legs", legs}};
   robot.update(RobotFingerprintsJson(model));
   nlohmann::json summary = {
       {"complete", true},
