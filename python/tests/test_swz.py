@@ -57,6 +57,34 @@ def test_search_slice_is_the_row_of_swz_run(robot, branch, z):
     assert got["s3"]["radius_rad"] <= got["s2"]["radius_rad"] <= got["s1"]["radius_rad"]
 
 
+def test_margins_are_keyword_arguments_as_swz_runs_flags(robot):
+    # --clearance 5mm --joint-margin 2deg through Python and through `swz run`: the same row; the margins
+    # bind (joint_margin on this slice) and never enlarge the zone; bad margins are ValueErrors naming them.
+    z = 0.9
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run([CLI, "run", ROBOT, "--z-min", str(z), "--z-max", str(z), "--clearance", "5mm",
+                        "--joint-margin", "2deg", "--out", out], check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, "slices.csv")) as f:
+            row = next(csv.DictReader(f))
+        with open(os.path.join(out, "summary.json")) as f:
+            margins = json.load(f)["margins"]
+    assert margins == pytest.approx({"clearance_m": 0.005, "joint_margin_deg": 2.0})
+    got = swz.search_slice(robot, z, clearance_m=0.005, joint_margin_rad=math.radians(2))
+    bare = swz.search_slice(robot, z)
+    assert f"{math.degrees(got['s3']['radius_rad']):.6f}" == row["r_s3_deg"]
+    assert got["s3"]["limit"] == row["s3_limit"] == "joint_margin"
+    assert got["s3"]["radius_rad"] < bare["s3"]["radius_rad"]
+    report = swz.pose_report(robot, 0, 0, z, clearance_m=0.005, joint_margin_rad=math.radians(2))
+    m = report["verdict"]["margins"]
+    assert m["clearance_threshold_m"] == 0.005 and m["joint_threshold_deg"] == pytest.approx(2.0)
+    assert m["smallest_clearance_lower_bound_m"] > 0.005 and m["joint_margins_held"]
+    for bad in (dict(clearance_m=-1e-3), dict(clearance_m=math.nan), dict(joint_margin_rad=2.0)):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            swz.search_slice(robot, z, **bad)
+    with pytest.raises(ValueError, match="joint_margin_rad"):
+        swz.search_slice(robot, z, joint_limits=False, joint_margin_rad=0.01)
+
+
 def test_solve_pose_agrees_with_the_pose_report_and_the_vectorised_singularities(robot):
     rng = np.random.default_rng(3)
     poses = np.column_stack([rng.uniform(-0.4, 0.4, 40), rng.uniform(-0.4, 0.4, 40), rng.uniform(0.3, 1.4, 40)])

@@ -316,4 +316,48 @@ else
 fi
 rm -rf "$np"
 
+# --- the engineering margins (issue 32): run, boundary, pose, path, resume ---------------------------------
+mg="$tmp/margins"
+margins=(--clearance 5mm --joint-margin 2deg)
+"$swz" run --z-min 0.8 --z-max 0.9 --z-step 0.1 --angle-step 0.5 "${margins[@]}" --out "$mg" > /dev/null \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/summary.json" && pass \
+  || fail "summary.json margins"
+grep -q ",joint_margin,leg1,platform_socket1," "$mg/slices.csv" && pass || fail "the joint margin limits r_s3: $(cat "$mg/slices.csv")"
+"$swz" boundary --z-min 0.8 --z-max 0.9 --z-step 0.1 --directions 16 --angle-step 0.5 "${margins[@]}" \
+  --out "$mg" > /dev/null \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/boundary_summary.json" && pass \
+  || fail "boundary_summary.json margins"
+# The margin's witness at z 0.9 is at 23.79 deg along alpha, the bare limit at 24.87 deg: 23.9 deg is safe
+# without margins and not with them (exit 4, the joint margin named, its value against its threshold).
+"$swz" pose --alpha 23.9 --z 0.9 > /dev/null && pass || fail "pose at 23.9 deg without margins: exit $?"
+rc=0
+"$swz" pose --alpha 23.9 --z 0.9 "${margins[@]}" > "$tmp/pose_margins.json" || rc=$?
+[ "$rc" -eq 4 ] && python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['verdict']; m=v['margins']; \
+assert v['limit'] == 'joint_margin' and not m['joint_margins_held'] and m['clearance_margins_held'], v; \
+assert m['joint_threshold_deg'] == 2.0 and 0 < m['smallest_joint_margin_deg'] < 2.0, m" "$tmp/pose_margins.json" \
+  && pass || fail "pose with margins: exit $rc, $(head -c 600 "$tmp/pose_margins.json")"
+rc=0
+"$swz" path --from 0,0,0.9 --to 23.9,0,0.9 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" || rc=$?
+[ "$rc" -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['segments'][0]; \
+assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, d['margins']; \
+assert s['proof_limit'] == 'joint_margin' and s['failure'] == 'joint_margin', s" "$tmp/path_margins.json" \
+  && pass || fail "path with margins to 23.9 deg: exit $rc, $(head -c 600 "$tmp/path_margins.json")"
+"$swz" path --from 0,0,0.85 --to 15,0,0.88 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" \
+  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['admitted_by_a_solid'], d" \
+       "$tmp/path_margins.json" && pass || fail "path inside the margins' solids"
+# Solids proven with 5 mm do not admit a path asked with 10 mm.
+rc=0
+"$swz" path --from 0,0,0.85 --to 15,0,0.88 --results "$mg" --clearance 10mm > /dev/null 2> "$tmp/err.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "smaller than those asked" "$tmp/err.txt" && pass \
+  || fail "path with a larger margin than the solids': exit $rc, $(cat "$tmp/err.txt")"
+# An interrupted run with margins resumes with its own margins: the uninterrupted run's table.
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 "${margins[@]}" --out "$mg/whole" > /dev/null
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 "${margins[@]}" --out "$mg/resumed" \
+  --stop-after-slices 1 > /dev/null 2>&1
+"$swz" run --resume "$mg/resumed" > /dev/null && cmp -s "$mg/whole/slices.csv" "$mg/resumed/slices.csv" \
+  && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['margins']['clearance_m'] == 0.005" \
+       "$mg/resumed/summary.json" && pass || fail "a resumed run with margins"
+
 report cli
