@@ -331,6 +331,11 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
                 RadToDeg(options.slice.angle_step_rad), run.wall_time_s, run.threads_used);
   out << line;
   const bool with_s3 = options.slice.include_s3;
+  if (with_s3 && (options.slice.clearance_margin_m > 0 || options.slice.joint_margin_rad > 0)) {
+    std::snprintf(line, sizeof line, "  S3 with margins: clearance %.4g mm, joint margin %.4g deg\n",
+                  options.slice.clearance_margin_m * 1e3, RadToDeg(options.slice.joint_margin_rad));
+    out << line;
+  }
   out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
                   : "      z_m   r_s1_deg   r_s2_deg  s2_limit\n");
   const size_t n = run.slices.size();
