@@ -59,7 +59,7 @@ for dir in progress quiet; do
   python3 - "$tmp/plain/summary.json" "$tmp/$dir/summary.json" <<'PY' && pass || fail "run: summary.json differs with $dir"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
-for key in ("timings", "table"):
+for key in ("timings", "table", "command_line"):  # the command line names --progress, --quiet
     a.pop(key); b.pop(key)
 assert a == b, [k for k in a if a[k] != b.get(k)]
 PY
