@@ -118,4 +118,9 @@ void ValidateSliceOptions(const SliceSearchOptions& options);
 /// @throws OptionValueError for kQuantityClearanceMargin or kQuantityJointMargin.
 void ValidateMargins(double clearance_margin_m, double joint_margin_rad);
 
+/// Refuses a joint margin that no pose of `model` can hold: at least half the range of a limited revolute
+/// joint (range narrower than a full turn) or a ball cone's half-angle.
+/// @throws OptionValueError for kQuantityJointMargin naming the joint and its room.
+void CheckJointMarginFits(const RobotModel& model, double joint_margin_rad);
+
 }  // namespace swz

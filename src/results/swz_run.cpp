@@ -101,6 +101,25 @@ void ValidateMargins(double clearance_margin_m, double joint_margin_rad) {
   }
 }
 
+void CheckJointMarginFits(const RobotModel& model, double joint_margin_rad) {
+  if (!(joint_margin_rad > 0)) return;
+  auto refuse = [&](const std::string& joint, double room_rad, const char* what) {
+    std::ostringstream msg;
+    msg << RadToDeg(joint_margin_rad) << " deg is not below " << what << " of " << joint << " ("
+        << RadToDeg(room_rad) << " deg): no pose can hold it";
+    throw OptionValueError(kQuantityJointMargin, msg.str());
+  };
+  for (const LegModel& leg : model.legs) {
+    for (const RevoluteJointModel* joint : {&leg.active, &leg.passive}) {
+      if (!joint->has_limits || !(joint->upper_rad - joint->lower_rad < 2 * kPi)) continue;
+      const double half_rad = 0.5 * (joint->upper_rad - joint->lower_rad);
+      if (joint_margin_rad >= half_rad) refuse(joint->name, half_rad, "half the range");
+    }
+    if (leg.ball_max_tilt_rad < kPi && joint_margin_rad >= leg.ball_max_tilt_rad)
+      refuse(leg.socket_link, leg.ball_max_tilt_rad, "the cone's half-angle");
+  }
+}
+
 size_t BlockSlices(double z_step_m) {
   if (!(z_step_m > 0)) return 1;
   return static_cast<size_t>(std::clamp(std::lround(kBlockHeaveM / z_step_m), 1L, kMaxBlockSlices));

@@ -400,6 +400,8 @@ bad "margin options" "--clearance NaN" run --clearance nan
 bad "margin options" "--clearance above 1 m" run --clearance 2m
 bad "margin options" "--clearance not a length" pose --z 0.9 --clearance wide
 bad "margin options" "--joint-margin above 90 deg" run --joint-margin 100deg
+bad "margin options" "--joint-margin no joint can hold" run --joint-margin 80deg
+bad "margin options" "--joint-margin no joint can hold (swz pose)" pose --z 0.9 --joint-margin 80deg
 bad "margin options" "--joint-margin infinite" boundary --joint-margin inf
 bad "margin options" "--joint-margin with --ignore-joint-limits" run --joint-margin 2deg --ignore-joint-limits
 bad "margin options" "--clearance with --skip-s3" run --clearance 5mm --skip-s3

@@ -341,7 +341,7 @@ assert m['joint_threshold_deg'] == 2.0 and 0 < m['smallest_joint_margin_deg'] < 
 rc=0
 "$swz" path --from 0,0,0.9 --to 23.9,0,0.9 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" || rc=$?
 [ "$rc" -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['segments'][0]; \
-assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, d['margins']; \
+assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0} == d['table_margins'], d; \
 assert s['proof_limit'] == 'joint_margin' and s['failure'] == 'joint_margin', s" "$tmp/path_margins.json" \
   && pass || fail "path with margins to 23.9 deg: exit $rc, $(head -c 600 "$tmp/path_margins.json")"
 "$swz" path --from 0,0,0.85 --to 15,0,0.88 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" \

@@ -4,6 +4,7 @@
 // densely.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -67,7 +68,7 @@ int RunPath(const PathArguments& args) {
   const CollisionBackend collision = ParseCollisionBackend(args.collision, "--collision");
   const double angle_step = ParseAngle(args.angle_step, "--angle-step");
   const double z_step = ParseLength(args.z_step, "--z-step");
-  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, true);
+  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, true, model);
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   if (angle_step < kMinAngleStepRad) throw InputError("--angle-step: must be at least 0.001 deg");
   double samples = 0;
@@ -164,6 +165,16 @@ int RunPath(const PathArguments& args) {
   report["branch"] = WorkingModeName(mode);
   // What the proof and the dense check held every pose to, beyond the bare constraints.
   report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad);
+  // ... and what the table was proven with (inside_swz_table is about that zone; null: no margins recorded,
+  // a run before them or with --skip-s3).
+  {
+    std::ifstream in(args.results + "/summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+    report["table_margins"] =
+        summary.is_object() && summary.contains("margins") && summary["margins"].is_object()
+            ? nlohmann::ordered_json(summary["margins"])
+            : nlohmann::ordered_json(nullptr);
+  }
   report["segments"] = segments;
   WriteStandardOutput(report.dump(2) + "\n");
   return all_proven ? 0 : (any_unsafe ? kExitUnsafe : kExitUnproven);

@@ -54,7 +54,7 @@ int RunPose(const PoseArguments& args) {
   PoseCheckOptions check;
   check.mode = mode;
   check.collision = CollisionBackend::kBoth;  // the report shows both methods on every pair
-  const MarginValues margin_values = ParseMargins(args.clearance, args.joint_margin, true);
+  const MarginValues margin_values = ParseMargins(args.clearance, args.joint_margin, true, model);
   check.clearance_margin_m = margin_values.clearance_m;
   check.joint_margin_rad = margin_values.joint_margin_rad;
   PoseMargins margins;

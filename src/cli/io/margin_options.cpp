@@ -21,12 +21,14 @@ void AddMarginOptions(CLI::App* cmd, std::string* clearance, std::string* joint_
       ->capture_default_str();
 }
 
-MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits) {
+MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits,
+                          const RobotModel& model) {
   MarginValues m;
   m.clearance_m = ParseLength(clearance, "--clearance");
   m.joint_margin_rad = ParseAngle(joint_margin, "--joint-margin");
   try {
     ValidateMargins(m.clearance_m, m.joint_margin_rad);
+    CheckJointMarginFits(model, m.joint_margin_rad);
   } catch (const OptionValueError& e) {
     throw InputError(std::string(e.quantity() == std::string(kQuantityClearanceMargin) ? "--clearance"
                                                                                        : "--joint-margin") +

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swz/robot_model.h"
+
 namespace CLI {
 class App;
 }
@@ -24,9 +26,11 @@ struct MarginValues {
 };
 
 /// Parses and checks --clearance (length) and --joint-margin (angle): ValidateMargins' ranges; a joint
-/// margin needs the joint limits (`joint_limits` false: --ignore-joint-limits).
+/// margin needs the joint limits (`joint_limits` false: --ignore-joint-limits) and must fit `model`'s
+/// joints (CheckJointMarginFits).
 /// @throws InputError naming the flag.
-MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits);
+MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits,
+                          const RobotModel& model);
 
 /// {"clearance_m": ..., "joint_margin_deg": ...}: the margins a result was proven with (0: none).
 nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad);

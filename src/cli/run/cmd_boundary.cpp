@@ -540,7 +540,7 @@ int RunBoundary(const BoundaryArguments& args) {
   options.joint_limits = !args.ignore_joint_limits;
   options.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
   options.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
-  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, options.joint_limits);
+  const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, options.joint_limits, model);
   options.clearance_margin_m = margins.clearance_m;
   options.joint_margin_rad = margins.joint_margin_rad;
   CheckCollisionGeometry(model);

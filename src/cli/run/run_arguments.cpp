@@ -85,6 +85,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.threads = args.threads;
   WithRunFlags([&]() {
     ValidateSliceOptions(options.slice);
+    CheckJointMarginFits(model, options.slice.joint_margin_rad);
     CheckHeaveRange(model, options.z_min_m, options.z_max_m);
     plan.grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
   });
