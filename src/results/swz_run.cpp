@@ -86,6 +86,38 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
                            "must be at least 1e-9 rad (5.7e-8 deg): finer brackets are "
                            "below what the margins resolve");
   }
+  ValidateMargins(options.clearance_margin_m, options.joint_margin_rad);
+  if (options.joint_margin_rad > 0 && !options.joint_limits) {
+    throw OptionValueError(kQuantityJointMargin, "needs the joint limits (not with --ignore-joint-limits)");
+  }
+}
+
+void ValidateMargins(double clearance_margin_m, double joint_margin_rad) {
+  if (!(clearance_margin_m >= 0 && clearance_margin_m <= kMaxClearanceMarginM)) {
+    throw OptionValueError(kQuantityClearanceMargin, "must be a length in [0, 1] m");
+  }
+  if (!(joint_margin_rad >= 0 && joint_margin_rad <= kMaxJointMarginRad)) {
+    throw OptionValueError(kQuantityJointMargin, "must be an angle in [0, 90] deg");
+  }
+}
+
+void CheckJointMarginFits(const RobotModel& model, double joint_margin_rad) {
+  if (!(joint_margin_rad > 0)) return;
+  auto refuse = [&](const std::string& joint, double room_rad, const char* what) {
+    std::ostringstream msg;
+    msg << RadToDeg(joint_margin_rad) << " deg is not below " << what << " of " << joint << " ("
+        << RadToDeg(room_rad) << " deg): no pose can hold it";
+    throw OptionValueError(kQuantityJointMargin, msg.str());
+  };
+  for (const LegModel& leg : model.legs) {
+    for (const RevoluteJointModel* joint : {&leg.active, &leg.passive}) {
+      if (!joint->has_limits || !(joint->upper_rad - joint->lower_rad < 2 * kPi)) continue;
+      const double half_rad = 0.5 * (joint->upper_rad - joint->lower_rad);
+      if (joint_margin_rad >= half_rad) refuse(joint->name, half_rad, "half the range");
+    }
+    if (leg.ball_max_tilt_rad < kPi && joint_margin_rad >= leg.ball_max_tilt_rad)
+      refuse(leg.socket_link, leg.ball_max_tilt_rad, "the cone's half-angle");
+  }
 }
 
 size_t BlockSlices(double z_step_m) {

@@ -21,6 +21,7 @@
 #include "cli/io/command_line.h"
 #include "cli/io/data_folders.h"
 #include "cli/io/folder_results.h"
+#include "cli/io/margin_options.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
@@ -249,16 +250,18 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       collision["cross_check"] = CrossCheckJson(run, disagreements_path);
     }
   }
-  nlohmann::json robot = {{"file", model.source_path},
-                          {"name", model.name},
-                          {"dimensions_m",
-                           {{"a", model.platform_radius_m},
-                            {"b", model.base_radius_m},
-                            {"l", model.active_length_m},
-                            {"r", model.passive_length_m}}},
-                          {"base_joint_height_m", model.base_joint_height_m},
-                          {"platform_ball_height_m", model.platform_ball_height_m},
-                          {"legs", legs}};
+  nlohmann::json robot = {
+      {"file", model.source_path},
+      {"name", model.name},
+      {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
+      {"dimensions_m",
+       {{"a", model.platform_radius_m},
+        {"b", model.base_radius_m},
+        {"l", model.active_length_m},
+        {"r", model.passive_length_m}}},
+      {"base_joint_height_m", model.base_joint_height_m},
+      {"platform_ball_height_m", model.platform_ball_height_m},
+      {"legs", legs}};
   robot.update(RobotFingerprintsJson(model));
   nlohmann::json summary = {
       {"complete", true},
@@ -283,6 +286,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
                          : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
                                                       : nlohmann::json("interference")},
+      {"margins", with_s3 ? MarginsJson(options.slice.clearance_margin_m, options.slice.joint_margin_rad)
+                          : nlohmann::json(nullptr)},
       {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
@@ -327,6 +332,11 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
                 RadToDeg(options.slice.angle_step_rad), run.wall_time_s, run.threads_used);
   out << line;
   const bool with_s3 = options.slice.include_s3;
+  if (with_s3 && (options.slice.clearance_margin_m > 0 || options.slice.joint_margin_rad > 0)) {
+    std::snprintf(line, sizeof line, "  S3 with margins: clearance %.4g mm, joint margin %.4g deg\n",
+                  options.slice.clearance_margin_m * 1e3, RadToDeg(options.slice.joint_margin_rad));
+    out << line;
+  }
   out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
                   : "      z_m   r_s1_deg   r_s2_deg  s2_limit\n");
   const size_t n = run.slices.size();
@@ -595,6 +605,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_flag(
       "--ignore-joint-limits", args->ignore_joint_limits,
       "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
+  AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
   auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
   for (const CLI::Option* option : cmd->get_options()) {
