@@ -9,13 +9,25 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "swz/robot_model.h"
 #include "swz/triangle_mesh.h"
 #include "test_robots.h"
 
 namespace swz::test {
+
+/// The 8 corners of a box of edge lengths `size_m` placed at X_B_Shape, in doubles (the exact distance
+/// oracles' input).
+inline std::vector<Eigen::Vector3d> BoxCorners_B(const Eigen::Isometry3d& X_B_Shape,
+                                                 const Eigen::Vector3d& size_m) {
+  std::vector<Eigen::Vector3d> corners;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d s(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
+    corners.push_back(X_B_Shape * (0.5 * size_m).cwiseProduct(s));
+  }
+  return corners;
+}
 
 /// A robot with one shape on the base and one on the platform.
 inline RobotModel TwoShapes(const CollisionShape& on_base, const CollisionShape& on_platform) {

@@ -46,18 +46,18 @@ inline double SafeStepRad(double margin, double margin_scale, double rate, doubl
   return left / rate * (1 - kProofAllowanceRel);
 }
 
-/// True when the disk of radius `safe_rad` about a cell's computed centre holds the whole cell: its
-/// computed farthest point is `reach_rad` from that centre, its coordinates at most `scale_rad` in
-/// magnitude (both rad; the cell's outer radius, plus the centre's offset for a moved disk).
-inline bool DiskHolds(double safe_rad, double reach_rad, double scale_rad) {
-  return safe_rad >= reach_rad * (1 + kProofAllowanceRel) + kProofAllowanceRel * scale_rad;
-}
-
 /// A radius (rad) that surely holds a set whose computed radius about its centre is `reach_rad`, its
 /// coordinates at most `scale_rad` in magnitude: what DiskHolds compares against, for callers that pass a
 /// radius on (a disk of pairs proven free, say).
 inline double ReachUpRad(double reach_rad, double scale_rad) {
   return reach_rad * (1 + kProofAllowanceRel) + kProofAllowanceRel * scale_rad;
+}
+
+/// True when the disk of radius `safe_rad` about a cell's computed centre holds the whole cell: its
+/// computed farthest point is `reach_rad` from that centre, its coordinates at most `scale_rad` in
+/// magnitude (both rad; the cell's outer radius, plus the centre's offset for a moved disk).
+inline bool DiskHolds(double safe_rad, double reach_rad, double scale_rad) {
+  return safe_rad >= ReachUpRad(reach_rad, scale_rad);
 }
 
 /// What is left (rad) of a disk of radius `radius_rad` about a point (da, db) (rad) away from the disk's

@@ -37,22 +37,13 @@ using test::BoxMesh;
 
 using Eigen::Vector3d;
 using test::At;
+using test::BoxCorners_B;
 using test::BoxShape;
 using test::ExactDistance;
 using test::LPrism;
 using test::MeshShape;
 using test::RandomRotation;
 using test::TwoShapes;
-
-/// The 8 corners of a box of edge lengths `size_m` placed at X_B_Shape, in doubles.
-std::vector<Vector3d> BoxCorners_B(const Eigen::Isometry3d& X_B_Shape, const Vector3d& size_m) {
-  std::vector<Vector3d> corners;
-  for (int c = 0; c < 8; ++c) {
-    const Vector3d s(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    corners.push_back(X_B_Shape * (0.5 * size_m).cwiseProduct(s));
-  }
-  return corners;
-}
 
 collision::OrientedBox PlacedBox(const Eigen::Isometry3d& X_B_Shape, const Vector3d& size_m) {
   collision::OrientedBox box;

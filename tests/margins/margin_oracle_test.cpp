@@ -25,22 +25,15 @@
 #include "swz/robot_loader.h"
 #include "swz/slice_search.h"
 #include "test_robots.h"
+#include "test_shapes.h"
 
 namespace swz {
 namespace {
 
 using Eigen::Vector3d;
+using test::BoxCorners_B;
 
 const WorkingMode kOut{Branch::kOut, Branch::kOut, Branch::kOut};
-
-std::vector<Vector3d> BoxCorners_B(const Eigen::Isometry3d& X_B_Shape, const Vector3d& size_m) {
-  std::vector<Vector3d> corners;
-  for (int c = 0; c < 8; ++c) {
-    const Vector3d s(c & 1 ? 1 : -1, c & 2 ? 1 : -1, c & 4 ? 1 : -1);
-    corners.push_back(X_B_Shape * (0.5 * size_m).cwiseProduct(s));
-  }
-  return corners;
-}
 
 SliceSearchOptions Options(double clearance_m, double joint_rad, bool joint_limits) {
   SliceSearchOptions o;
