@@ -21,10 +21,12 @@
 //  2. two boxes (the shapes themselves when boxes, else the boxes that hold them): the separation over
 //     their 15 separating axes, and the support gap along the direction from the vertex nearest to the
 //     other box; tight to rounding for two boxes, which end here;
-//  3. every other pair: the support gap along the direction of FCL's nearest points (a non-convex mesh
-//     counts here as the hull of its vertices, which holds it): valid for any direction, tight for
-//     convex solids where FCL is right, loose for a non-convex mesh where the other shape is near its
-//     hull but not near it (in a notch or a channel);
+//  3. every other pair: the support gap along the direction of the two solids' nearest points, found by
+//     swz's own GJK on their support functions (src/collision/gjk_direction.h, warm-started from the
+//     pair's last direction; FCL's distance is not used for it): a non-convex mesh counts here as the
+//     hull of its vertices, which holds it; valid for any direction, tight for convex solids when GJK
+//     converges, loose for a non-convex mesh where the other shape is near its hull but not near it (in
+//     a notch or a channel);
 //  4. for two triangulated shapes (a box or a mesh each) that stages 1-3 leave within the tolerance, so
 //     to settle contact, and for a non-convex mesh when wanted_m is infinite (a report: swz pose): a
 //     bound on the distance of the surfaces, triangle pair by triangle pair (one solid inside the

@@ -98,10 +98,8 @@ TEST(ContactPolicy, LevelPlatformContactsAlikeOnEveryLegWithLegsRelabelled) {
   ExpectSymmetricContacts(LoadRobot(test::SourcePath("tests/data/3rrs_iztech_relabelled.urdf"), "", no_srdf));
 }
 
-TEST(ContactPolicy, ToleranceIsPublicAndSmall) {
-  static_assert(kContactTolerance_m == 1e-9, "the documented contact tolerance");
-  SUCCEED();
-}
+// The documented contact tolerance (interference.h); a compile-time fact, not a test.
+static_assert(kContactTolerance_m == 1e-9, "the documented contact tolerance");
 
 }  // namespace
 }  // namespace swz

@@ -33,8 +33,9 @@ TEST(PathCheck, SegmentsInsideTheCylinderAreSafeBothWays) {
   const auto cylinder = LargestVolumeCylinder(table.z_m, table.radius_rad);
   ASSERT_TRUE(cylinder.has_value());
   ASSERT_GT(cylinder->height_m(), 0.1);
-  // Shrunk by one angular step: the SWZ radii are exact to the resolution.
-  const double rho = cylinder->radius_rad - options.slice.angle_step_rad;
+  // The SWZ radii are proven lower bounds: the cylinder's own radius (less a millionth, for the rounding of
+  // the random poses) holds, not only one shrunk by a step.
+  const double rho = cylinder->radius_rad * (1 - 1e-6);
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(0, 1);
   auto random_pose = [&]() {
@@ -56,7 +57,15 @@ TEST(PathCheck, SegmentsInsideTheCylinderAreSafeBothWays) {
   const DenseVerdict out = CheckSegmentDensely(model, options.slice.mode, CollisionBackend::kFcl, centre, far,
                                                options.slice.angle_step_rad, options.z_step_m);
   EXPECT_FALSE(out.safe);
-  EXPECT_LT(std::hypot(out.first_failure.alpha_rad, out.first_failure.beta_rad), DegToRad(40));
+  // The first failure lies beyond the proven radius of z 0.9 (pose by pose, no pose inside it fails) and
+  // before the segment's end.
+  const double first_failure_rad = std::hypot(out.first_failure.alpha_rad, out.first_failure.beta_rad);
+  double radius_at_centre_rad = -1;
+  for (std::size_t i = 0; i < table.z_m.size(); ++i)
+    if (std::abs(table.z_m[i] - 0.9) < 1e-9) radius_at_centre_rad = table.radius_rad[i];
+  ASSERT_GT(radius_at_centre_rad, DegToRad(10));
+  EXPECT_GE(first_failure_rad, radius_at_centre_rad * (1 - 1e-9));
+  EXPECT_LT(first_failure_rad, DegToRad(40));
   EXPECT_FALSE(SegmentInsideTable(table, centre, {0, 0, 1.3}).inside);
 }
 

@@ -103,7 +103,10 @@ TEST(RunEstimate, SamplesAreSpreadOverTheOpenSlicesAndAreTheRunsOwnResults) {
   const RunEstimate estimate = EstimateRun(model, options, 4);
   EXPECT_EQ(estimate.sampled, 4);
   EXPECT_EQ(estimate.remaining, 18 - 4);
-  EXPECT_GE(estimate.seconds, 0);
+  // Slices took time, so 14 remaining ones are estimated to take some (GE 0 could not fail).
+  EXPECT_GT(estimate.sample_wall_time_s, 0);
+  EXPECT_GE(estimate.sample_threads_used, 1);
+  EXPECT_GT(estimate.seconds, 0);
   ASSERT_EQ(estimate.sample.count(0), 0u);  // a finished slice is not sampled again
   EXPECT_EQ(estimate.sample.count(1), 1u);  // the first and the last open slices are
   EXPECT_EQ(estimate.sample.count(18), 1u);
