@@ -15,6 +15,7 @@ add_test(NAME pipeline_stages COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/check_
 # tests/ mirrors src/: one folder per stage.
 add_executable(swz_tests
   common/parallel_for_test.cpp
+  common/demand_test.cpp
   common/proof_arithmetic_test.cpp
   io/units_test.cpp
   io/input_limits_test.cpp

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Errors raised for bad user input (files, options). Internal logic errors use assert.
+// Errors swz raises: InputError for bad user input (files, options); LogicError for a broken precondition
+// or invariant inside the library (a bug: SWZ_DEMAND / SWZ_ASSERT, src/common/demand.h).
 #pragma once
 
 #include <cstddef>
@@ -37,6 +38,14 @@ class OptionValueError : public InputError {
 
  private:
   std::string quantity_, problem_;
+};
+
+/// A broken precondition or invariant inside swz (SWZ_DEMAND, SWZ_ASSERT): a bug of swz or of the code
+/// calling it, not bad input. what() names the source file, line and the condition. The CLI exits with
+/// code 1.
+class LogicError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
 };
 
 }  // namespace swz

@@ -278,6 +278,7 @@ class PoseEvaluator {
   std::vector<FreeDisk> pair_free_;
   std::array<double, kNumBodies> reach_m_{};
   double z_m_ = 0;
+  bool slice_set_ = false;  ///< SetSlice was called (SWZ_DEMAND in Evaluate, SetHeave).
   bool centre_reachable_ = false;
   int centre_failing_leg_ = -1;
   double s2_centre_ = 0, s2_sign_ = 0;

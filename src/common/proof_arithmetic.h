@@ -20,8 +20,12 @@
 //     exact by definition: the proof is over the heaves the search names. A segment's own heaves are
 //     interpolated, so `swz path` widens its pieces by their rounding (heave_proofs.cpp, ProveSegment).
 // The interval and affine forms (kinematics/interval.h) round outward on their own and need none of this.
-// A -ffast-math build would void every line of it: interval.h refuses to compile under __FAST_MATH__.
+// A -ffast-math build would void every line of it: this header and interval.h refuse to compile then.
 #pragma once
+
+#ifdef __FAST_MATH__
+#error "swz's proofs need IEEE 754 arithmetic: build without -ffast-math (and -Ofast)"
+#endif
 
 #include <algorithm>
 #include <cfloat>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swz/link_poses.h"
 
+#include "common/demand.h"
+
 namespace swz {
 namespace {
 
@@ -11,6 +13,7 @@ Eigen::Isometry3d JointTransform(const RevoluteJointModel& joint, double q_rad) 
 }  // namespace
 
 std::array<Eigen::Isometry3d, kNumBodies> BodyPoses(const RobotModel& model, const PoseSolution& s) {
+  SWZ_ASSERT(s.reachable);
   std::array<Eigen::Isometry3d, kNumBodies> X;
   X[static_cast<int>(BodyId::kBase)] = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 3; ++i) {

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "common/demand.h"
+
 namespace swz {
 namespace {
 
@@ -15,6 +17,7 @@ Eigen::Vector3d PerpendicularInLegPlane(const LegModel& leg, const Eigen::Vector
 }  // namespace
 
 Eigen::Matrix3d LossJacobian(const RobotModel& model, const PoseSolution& s) {
+  SWZ_ASSERT(s.reachable);
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (int i = 0; i < 3; ++i) {
     const LegSolution& leg = s.legs[i];
@@ -27,6 +30,7 @@ Eigen::Matrix3d LossJacobian(const RobotModel& model, const PoseSolution& s) {
 }
 
 Eigen::Matrix3d GainJacobian(const RobotModel& model, const PoseSolution& s) {
+  SWZ_ASSERT(s.reachable);
   std::array<Eigen::Vector3d, 3> p, w;  // ball centres and dp_i/dphi_i
   for (int i = 0; i < 3; ++i) {
     const LegSolution& leg = s.legs[i];

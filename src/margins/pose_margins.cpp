@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/demand.h"
 #include "common/proof_arithmetic.h"
 #include "margins/sigma_min_bound.h"
 #include "swz/angles.h"
@@ -128,6 +129,7 @@ PoseEvaluator::~PoseEvaluator() = default;
 
 void PoseEvaluator::SetSlice(double z_m) {
   z_m_ = z_m;
+  slice_set_ = true;
   const PoseSolution centre = SolvePose(model_, {0, 0, z_m}, options_.mode);
   centre_reachable_ = centre.reachable;
   centre_failing_leg_ = -1;
@@ -149,6 +151,7 @@ void PoseEvaluator::SetSlice(double z_m) {
 }
 
 void PoseEvaluator::SetHeave(double z_m) {
+  SWZ_DEMAND(slice_set_);
   z_m_ = z_m;
 }
 
@@ -167,6 +170,8 @@ inline bool PoseEvaluator::FreeDisk::CoversHeave(double z, double h) const {
 PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, ConstraintLevel level,
                                     double heave_half_m) {
   if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) throw SearchStopped();
+  // Without them the rates would be taken over no disk and every safe radius would be 0 (silently).
+  SWZ_DEMAND(slice_set_ && radius_bound_rad_ >= 0);
   const double h = std::max(heave_half_m, 0.0);
   ++evaluations_;
   last_s3_ok_ = false;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/demand.h"
 #include "swz/angles.h"
 #include "swz/cylinders.h"
 
@@ -162,6 +163,8 @@ std::vector<SliceRadius> RangeMinimum(const std::vector<std::vector<SliceRadius>
 
 std::vector<ConvexSolid> FitConvexSolids(const std::vector<double>& z_m,
                                          const std::vector<std::vector<SliceRadius>>& regions) {
+  SWZ_DEMAND(regions.size() == z_m.size());
+  SWZ_DEMAND(std::is_sorted(z_m.begin(), z_m.end()));
   const int n = static_cast<int>(z_m.size());
   std::vector<ConvexSolid> out;
   if (n < 2) return out;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "swz/cylinders.h"
 
+#include <algorithm>
 #include <deque>
 
+#include "common/demand.h"
 #include "swz/angles.h"
 
 namespace swz {
@@ -26,6 +28,8 @@ double SwzCylinder::volume_rad2_m() const {
 
 std::optional<SwzCylinder> LargestVolumeCylinder(const std::vector<double>& z_m,
                                                  const std::vector<double>& radius_rad) {
+  SWZ_DEMAND(z_m.size() == radius_rad.size());
+  SWZ_DEMAND(std::is_sorted(z_m.begin(), z_m.end()));
   const int n = static_cast<int>(radius_rad.size());
   // left[k], right[k]: the widest interval around k on which every radius is >= radius[k].
   std::vector<int> left(n), right(n), stack;
@@ -51,6 +55,8 @@ std::optional<SwzCylinder> LargestVolumeCylinder(const std::vector<double>& z_m,
 
 std::optional<SwzCylinder> LargestRadiusForHeight(const std::vector<double>& z_m,
                                                   const std::vector<double>& radius_rad, double height_m) {
+  SWZ_DEMAND(z_m.size() == radius_rad.size());
+  SWZ_DEMAND(std::is_sorted(z_m.begin(), z_m.end()));
   const int n = static_cast<int>(radius_rad.size());
   std::optional<SwzCylinder> best;
   std::deque<int> window;  // indices of increasing radius: the front is the window's minimum
@@ -72,6 +78,8 @@ std::optional<SwzCylinder> LargestRadiusForHeight(const std::vector<double>& z_m
 
 std::optional<SwzCylinder> TallestForRadius(const std::vector<double>& z_m,
                                             const std::vector<double>& radius_rad, double radius_rad_min) {
+  SWZ_DEMAND(z_m.size() == radius_rad.size());
+  SWZ_DEMAND(std::is_sorted(z_m.begin(), z_m.end()));
   const int n = static_cast<int>(radius_rad.size());
   std::optional<SwzCylinder> best;
   for (int k = 0; k < n;) {

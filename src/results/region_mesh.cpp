@@ -10,6 +10,7 @@
 #include <memory>
 #include <utility>
 
+#include "common/demand.h"
 #include "results/scene_writer.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -32,6 +33,7 @@ bool AllPositive(const std::vector<SliceRadius>& region) {
 
 RegionMesh BuildRegionMesh(const std::vector<double>& z_m,
                            const std::vector<std::vector<SliceRadius>>& regions) {
+  SWZ_DEMAND(regions.size() == z_m.size());
   RegionMesh mesh;
   const int slices = static_cast<int>(z_m.size());
   // The longest run of slices with positive polygons.

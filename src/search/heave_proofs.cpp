@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/demand.h"
 #include "common/parallel_for.h"
 #include "common/proof_arithmetic.h"
 #include "search/cell_proof.h"
@@ -36,6 +37,8 @@ bool IsCentreFailure(LimitKind k) {
 double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
                            const HeaveShape& shape, double floor_rad, double heave_floor_m,
                            double failure_margin_rad) {
+  SWZ_DEMAND(z_lo_m <= z_hi_m);
+  SWZ_DEMAND(floor_rad > 0);
   const double height = z_hi_m - z_lo_m;
   // The centre's drift per metre of heave, and whether the cells are polar about alpha = beta = 0 (then
   // the enclosures of search/cell_proof.h apply).
@@ -138,6 +141,7 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
 
 double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
                           double radius_rad, double floor_rad, double heave_floor_m) {
+  SWZ_DEMAND(radius_rad >= 0);
   HeaveShape disk;
   disk.max_radius_rad = [radius_rad](double, double) { return radius_rad; };
   const double scale = ProveShapeOverHeave(evaluator, level, z_lo_m, z_hi_m, disk, floor_rad, heave_floor_m);
