@@ -6,9 +6,9 @@
 //   - SWZ_ASSERT(condition): on in builds with SWZ_ASSERTIONS (a Debug build, and the sanitizer build of
 //     CI: CMake option SWZ_ASSERTIONS), compiled out elsewhere. For checks on hot paths (per pose, per
 //     cell) and for invariants of the library's own code.
-// A failed check throws swz::LogicError (swz/error.h) naming the file, line and condition: a bug, never bad input
-// (InputError), so the CLI reports it as an internal error (exit code 1), and a host (a Python program, a
-// ROS node) gets an exception it can report rather than a process that aborts.
+// A failed check throws swz::LogicError (swz/error.h) naming the file, line and condition: a bug, never bad
+// input (InputError), so the CLI reports it as an internal error (exit code 1), and a host (a Python program,
+// a ROS node) gets an exception it can report rather than a process that aborts.
 #pragma once
 
 #include <string>
