@@ -19,6 +19,7 @@ add_library(swz
   io/mesh_reader.cpp
   io/isolated_read.cpp
   io/urdf_writer.cpp
+  io/file_fingerprint.cpp
   model/robot_model.cpp
   model/robot_builder.cpp
   kinematics/kinematics.cpp
@@ -58,6 +59,7 @@ add_library(swz
   results/pose_report.cpp
   results/cylinders.cpp
   results/path_check.cpp
+  results/results_folder.cpp
   results/region_mesh.cpp
   results/region_shapes.cpp
   results/scene_export.cpp

@@ -3,12 +3,10 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
+#include "io/file_fingerprint.h"
 #include "swz/error.h"
 #include "swz/robot_model.h"
 
@@ -45,30 +43,18 @@ std::string CheckOfBody(const std::string& identity, const std::string& body) {
 
 }  // namespace
 
+// The file fingerprints are the library's (io/file_fingerprint.h: swz::SafeZone checks a folder as swz
+// path does).
 std::string Fnv1a64Hex(const std::string& bytes) {
-  return Hex(Fnv1a64(kFnvOffsetBasis, bytes));
+  return swz::Fnv1a64Hex(bytes);
 }
 
 std::string FileFingerprint(const std::string& path) {
-  if (path.empty()) return "";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Fnv1a64Hex(text.str());
+  return swz::FileFingerprint(path);
 }
 
 std::string MeshesFingerprint(const RobotModel& model) {
-  std::map<std::string, std::string> meshes;  // URDF filename -> resolved path
-  for (const BodyModel& body : model.bodies) {
-    for (const CollisionShape& shape : body.shapes) {
-      if (shape.type == CollisionShape::Type::kMesh) meshes[shape.mesh_uri] = shape.mesh_path;
-    }
-  }
-  if (meshes.empty()) return "";
-  std::string listing;
-  for (const auto& [uri, path] : meshes) listing += uri + "\n" + FileFingerprint(path) + "\n";
-  return Fnv1a64Hex(listing);
+  return swz::MeshesFingerprint(model);
 }
 
 std::string SignedLine(std::string body, const std::string& identity) {

@@ -13,6 +13,7 @@
 
 #include "cli/io/checksum.h"
 #include "io/input_limits.h"
+#include "results/results_folder.h"
 #include "swz/error.h"
 
 namespace swz::cli {
@@ -212,23 +213,8 @@ bool ReadBoundaryOrigin(const std::string& dir, RunOrigin* origin) {
 }
 
 void CheckRunFolder(const std::string& dir, const RobotModel& model, const std::string& branch) {
-  const std::string path = InDir(dir, "summary.json"), table = InDir(dir, "slices.csv");
-  const std::optional<nlohmann::json> s = ReadJson(path);
-  if (!s) throw InputError(path + ": cannot read the run's summary (run swz run --out " + dir + " first)");
-  if (!s->value("complete", false)) throw InputError(path + ": the run is not complete (swz run --resume)");
-  if (!s->contains("table_fnv1a64")) {
-    throw InputError(path + ": no table_fnv1a64 (written by an older swz): run swz run --out " + dir +
-                     " again");
-  }
-  std::error_code ec;
-  if (!fs::exists(table, ec)) {
-    throw InputError(table + ": missing: the run of " + path + " wrote its table to '" + Text(*s, "table") +
-                     "'");
-  }
-  if (Text(*s, "table_fnv1a64") != FileFingerprint(table)) {
-    throw InputError(table + ": not the table of " + path + " (its content differs from the run's " +
-                     Text(*s, "table") + "): the folder mixes two runs; run swz run --out " + dir + " again");
-  }
+  const std::string path = InDir(dir, "summary.json");
+  CheckRunSummary(dir);  // complete, its table slices.csv (results/results_folder.h, as swz::SafeZone)
   RunOrigin stored;
   if (!ReadRunOrigin(dir, &stored)) throw InputError(path + ": no robot fingerprints (robot.urdf_fnv1a64)");
   const std::string mismatch = OriginMismatch(stored, OriginOf(model, branch));

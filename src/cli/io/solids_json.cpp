@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "cli/io/checksum.h"
+#include "results/results_folder.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
@@ -13,22 +14,6 @@ namespace {
 
 nlohmann::json Vector2Deg(const Eigen::Vector2d& v_rad) {
   return nlohmann::json::array({RadToDeg(v_rad.x()), RadToDeg(v_rad.y())});
-}
-
-/// Field `key` of `j` as a finite number.
-double Number(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>())) {
-    throw InputError(where + ": '" + key + "' must be a finite number");
-  }
-  return j[key].get<double>();
-}
-
-Eigen::Vector2d PairDeg(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != 2 || !j[key][0].is_number() ||
-      !j[key][1].is_number()) {
-    throw InputError(where + ": '" + key + "' must be [alpha_deg, beta_deg]");
-  }
-  return {DegToRad(j[key][0].get<double>()), DegToRad(j[key][1].get<double>())};
 }
 
 }  // namespace
@@ -109,45 +94,7 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotMo
     throw InputError(path + ": its solids are of working mode '" + j.value("working_mode", std::string()) +
                      "', not '" + working_mode + "'");
   }
-  std::vector<ConvexSolid> out;
-  for (size_t i = 0; i < j["solids"].size(); ++i) {
-    const nlohmann::json& e = j["solids"][i];
-    const std::string where = path + ": solids[" + std::to_string(i) + "]";
-    const std::string kind = e.is_object() ? e.value("kind", std::string()) : std::string();
-    ConvexSolid s;
-    s.z_min_m = Number(e, "z_min_m", where);
-    s.z_max_m = Number(e, "z_max_m", where);
-    if (kind == "centred_cylinder" || kind == "tilted_cylinder") {
-      s.kind = kind == "centred_cylinder" ? SolidKind::kCentredCylinder : SolidKind::kTiltedCylinder;
-      s.radius_rad = DegToRad(Number(e, "radius_deg", where));
-      if (s.kind == SolidKind::kTiltedCylinder) {
-        s.axis_lo_rad = PairDeg(e, "axis_at_z_min_deg", where);
-        s.axis_hi_rad = PairDeg(e, "axis_at_z_max_deg", where);
-      }
-    } else if (kind == "elliptic_cylinder") {
-      s.kind = SolidKind::kEllipticCylinder;
-      s.ellipse = {DegToRad(Number(e, "a_deg", where)), DegToRad(Number(e, "b_deg", where)),
-                   DegToRad(Number(e, "angle_deg", where))};
-    } else if (kind == "convex_prism") {
-      s.kind = SolidKind::kConvexPrism;
-      if (!e.contains("vertex_radius_deg") || !e["vertex_radius_deg"].is_array() ||
-          e["vertex_radius_deg"].size() < 3) {
-        throw InputError(where + ": 'vertex_radius_deg' must list at least 3 radii");
-      }
-      for (const nlohmann::json& r : e["vertex_radius_deg"]) {
-        if (!r.is_number() || !std::isfinite(r.get<double>()) || r.get<double>() < 0) {
-          throw InputError(where + ": 'vertex_radius_deg' must hold finite radii >= 0");
-        }
-        SliceRadius v;
-        v.radius_rad = DegToRad(r.get<double>());
-        s.polygon.push_back(v);
-      }
-    } else {
-      throw InputError(where + ": unknown kind '" + kind + "'");
-    }
-    out.push_back(s.Scaled(1 - 1e-12));
-  }
-  return out;
+  return ParseProvenSolids(j["solids"], path);  // results/results_folder.h, as swz::SafeZone reads them
 }
 
 }  // namespace swz::cli
