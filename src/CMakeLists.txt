@@ -60,6 +60,7 @@ add_library(swz
   results/cylinders.cpp
   results/path_check.cpp
   results/results_folder.cpp
+  results/safe_zone.cpp
   results/region_mesh.cpp
   results/region_shapes.cpp
   results/scene_export.cpp

@@ -53,6 +53,7 @@ add_executable(swz_tests
   results/swz_run_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp
+  results/safe_zone_test.cpp
   results/region_shapes_test.cpp
   results/convex_solids_test.cpp
   results/scene_export_test.cpp
