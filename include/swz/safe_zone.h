@@ -69,6 +69,9 @@ class SafeZone {
 
   /// True only where a proof covers the pose (see the file comment); false for a non-finite pose.
   bool Contains(const PlatformPose& pose) const;
+  /// What proves the pose: the sources of the solids that hold it and "slices.csv: slice K (z Z m)" for a
+  /// row's disk at its heave; empty exactly when !Contains(pose). Allocates (for reports, not control).
+  std::vector<std::string> ProvenBy(const PlatformPose& pose) const;
   /// The pose itself when Contains(pose); else the closest pose of the zone's solids under the metric
   /// (heave_scale_m), which Contains accepts. `distance_rad` (optional): the metric distance to it (0
   /// inside). A non-finite pose gives a non-finite distance and the pose unchanged.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -428,6 +429,23 @@ bool SafeZone::Contains(const PlatformPose& p) const {
     }
   }
   return false;
+}
+
+std::vector<std::string> SafeZone::ProvenBy(const PlatformPose& p) const {
+  std::vector<std::string> out;
+  const Index& ix = *index_;
+  if (!Contains(p)) return out;
+  for (size_t k = 0; k < ix.solids.size(); ++k) {
+    if (InSolid(ix.solids[k], ix, p)) out.push_back(solids_[k].source);
+  }
+  for (size_t k = 0; k < ix.slice_z.size(); ++k) {
+    if (p.z_m == ix.slice_z[k] && p.alpha_rad * p.alpha_rad + p.beta_rad * p.beta_rad <= ix.slice_r2[k]) {
+      char text[80];
+      std::snprintf(text, sizeof text, "slices.csv: slice %zu (z %.6f m)", k, ix.slice_z[k]);
+      out.push_back(text);
+    }
+  }
+  return out;
 }
 
 PlatformPose SafeZone::Nearest(const PlatformPose& p, double* distance_rad) const {

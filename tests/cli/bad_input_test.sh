@@ -300,6 +300,9 @@ bad "pose options" "--alpha NaN" pose --alpha nan --z 0.9
 bad "pose options" "--z 1e400" pose --z 1e400
 bad "pose options" "--branch unknown" pose --z 0.9 --branch sideways
 bad "pose options" "--scene with an unknown format" pose --z 0.9 --scene in/pose.xyz
+bad "pose options" "--results a folder without a run" pose --z 0.9 --results in/nowhere
+bad "pose options" "--results a folder mixing two runs" pose --z 0.9 --results in/run_mixed
+bad "pose options" "--results a run of the other branch" pose --z 0.9 --branch in --results in/run
 bad "collision-list options" "--samples negative" collision-list --samples -5
 bad "collision-list options" "--samples above 10^6" collision-list --samples 2000000
 bad "collision-list options" "--branch unknown" collision-list --samples 10 --branch sideways

@@ -371,4 +371,22 @@ rc=0
   && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['margins']['clearance_m'] == 0.005" \
        "$mg/resumed/summary.json" && pass || fail "a resumed run with margins"
 
+# --- swz pose --results: the pose against a run's proven zone (swz::SafeZone, issue 34) ----------------
+zone=tests/data/safe_zone
+"$swz" pose --alpha 10 --z 0.8 --results "$zone" > "$tmp/pose_zone.json" \
+  && python3 -c "import json,sys; z=json.load(open(sys.argv[1]))['safe_zone']; \
+assert z['inside_proven_zone'] and z['distance_rad'] == 0 and z['nearest'] == {'alpha_deg': 10.0, 'beta_deg': 0.0, 'z_m': 0.8}, z; \
+assert 'summary.json: cylinders.largest_volume' in z['proven_by'] and 'slices.csv: slice 4 (z 0.800000 m)' in z['proven_by'], z" \
+       "$tmp/pose_zone.json" && pass || fail "pose --results inside the zone: $(head -c 600 "$tmp/pose_zone.json")"
+# Safe, but beyond what the run proved (21 deg at 0.825 m, between the slices): outside, clamped to a solid.
+"$swz" pose --alpha 21 --z 0.825 --results "$zone" > "$tmp/pose_zone.json" \
+  && python3 -c "import json,sys; j=json.load(open(sys.argv[1])); z=j['safe_zone']; \
+assert j['verdict']['safe'] and not z['inside_proven_zone'] and z['proven_by'] == [] and z['distance_rad'] > 0, z; \
+assert z['nearest']['alpha_deg'] < 21 and abs(z['heave_scale_m'] - 0.55) < 1e-12, z" "$tmp/pose_zone.json" \
+  && pass || fail "pose --results outside the zone: $(head -c 600 "$tmp/pose_zone.json")"
+rc=0
+"$swz" pose --alpha 10 --z 0.8 --results "$zone" --clearance 5mm > /dev/null 2> "$tmp/err.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "summary.json: the run was proven with margins" "$tmp/err.txt" && pass \
+  || fail "pose --results with a margin the run was not proven with: exit $rc, $(cat "$tmp/err.txt")"
+
 report cli

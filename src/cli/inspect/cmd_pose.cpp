@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,9 +15,11 @@
 #include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
 #include "results/pose_report.h"
+#include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
+#include "swz/safe_zone.h"
 #include "swz/scene_export.h"
 #include "swz/srdf_loader.h"
 #include "swz/units.h"
@@ -34,7 +37,25 @@ struct PoseArguments {
   std::string scene;
   bool pairs = false;                               ///< --pairs: every listed pair's verdict and distances
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string results;  ///< --results: a run's folder whose proven zone (swz::SafeZone) is asked too
 };
+
+/// The pose against the proven zone of a run's folder (swz/safe_zone.h): inside or not, what proves it,
+/// and the closest proven pose with its distance under the zone's metric.
+nlohmann::ordered_json SafeZoneJson(const SafeZone& zone, const PlatformPose& pose) {
+  double distance_rad = 0;
+  const PlatformPose nearest = zone.Nearest(pose, &distance_rad);
+  nlohmann::ordered_json j;
+  j["results"] = zone.folder();
+  j["inside_proven_zone"] = zone.Contains(pose);
+  j["proven_by"] = zone.ProvenBy(pose);
+  j["nearest"] = {{"alpha_deg", RadToDeg(nearest.alpha_rad)},
+                  {"beta_deg", RadToDeg(nearest.beta_rad)},
+                  {"z_m", nearest.z_m}};
+  j["distance_rad"] = distance_rad;
+  j["heave_scale_m"] = zone.heave_scale_m();
+  return j;
+}
 
 /// A scene is written as files beside each other (a .gltf and its .bin): --scene must name a file, not a
 /// device or folder, and not one of the robot's own files.
@@ -60,7 +81,18 @@ int RunPose(const PoseArguments& args) {
   PoseMargins margins;
   PoseJsonOptions json;
   json.pairs = args.pairs;
-  const nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
+  // The zone first (its folder checked before anything is computed), asked after the report.
+  std::optional<SafeZone> zone;
+  if (!args.results.empty()) {
+    SafeZoneOptions zone_options;
+    zone_options.robot = &model;
+    zone_options.branch = WorkingModeName(mode);
+    zone_options.clearance_margin_m = margin_values.clearance_m;
+    zone_options.joint_margin_rad = margin_values.joint_margin_rad;
+    zone = SafeZone::Load(args.results, zone_options);
+  }
+  nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
+  if (zone) report["safe_zone"] = SafeZoneJson(*zone, pose);
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.
@@ -94,6 +126,9 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  cmd->add_option("--results", args->results,
+                  "Also ask a run's proven zone (its folder: summary.json, slices.csv, boundary_summary.json "
+                  "when there): is the pose inside, what proves it, the nearest proven pose (safe_zone)");
   cmd->add_flag(
       "--pairs", args->pairs,
       "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "
