@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Per-piece costs of a safe-working-zone run on the shipped robot (robots/3rrs_iztech.urdf + .srdf):
 // one pose of kinematics and singularities, the joint angles and joint limits, the collision list by FCL
-// and by the triangle test, and one whole slice by each search method.
+// and by the triangle test, one whole slice by each search method, and swz::SafeZone's queries.
 //
 // The per-pose benchmarks cycle through a fixed set of kNumPoses random reachable poses (seed 1, heave
 // uniform in [|l - r|, l + r], roll/pitch uniform in a 30 deg disk), so branch prediction and caches see
@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,9 @@
 #include "swz/link_poses.h"
 #include "swz/motion_bounds.h"
 #include "swz/pose_sampling.h"
+#include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
+#include "swz/safe_zone.h"
 #include "swz/singularity.h"
 #include "swz/slice_search.h"
 #include "swz/srdf_loader.h"
@@ -281,6 +284,90 @@ void BM_PlatformSpeedTable(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PlatformSpeedTable)->Unit(benchmark::kMillisecond);
+
+// ---- SafeZone queries (swz/safe_zone.h) ---------------------------------------------------------------
+
+/// The zone of tests/data/safe_zone (the run's cylinder and the boundary's four solids, a 32-direction
+/// prism) and the same with its prism resampled on 360 directions (swz boundary's default), and 4096
+/// poses of two kinds: uniform in alpha, beta in +-30 deg, z in 0.55..1.05 m (inside and outside mixed),
+/// and near the prism's edge (0.97..1.03 of its reach, z in its range), where every solid is asked.
+struct ZoneContext {
+  std::vector<SafeZone> zones;
+  std::vector<std::vector<PlatformPose>> poses;
+  ZoneContext() {
+    const SafeZone fixture = SafeZone::Load(std::string(SWZ_SOURCE_DIR) + "/tests/data/safe_zone");
+    zones.push_back(fixture);
+    std::vector<ZoneSolid> solids = fixture.solids();
+    const ConvexSolid* prism = nullptr;
+    for (ZoneSolid& z : solids) {
+      if (z.solid.kind != SolidKind::kConvexPrism) continue;
+      std::vector<SliceRadius> fine(360);
+      for (int k = 0; k < 360; ++k)
+        fine[static_cast<size_t>(k)].radius_rad = StarPolygonRadiusAtRad(z.solid.polygon, 2 * kPi * k / 360);
+      z.solid.polygon = fine;
+      prism = &z.solid;
+    }
+    zones.emplace_back(solids, fixture.slice_z_m(), fixture.slice_radius_rad(), fixture.heave_scale_m());
+    std::mt19937 rng(kSeed);
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<PlatformPose> box, edge;
+    const double t = DegToRad(30);
+    for (int i = 0; i < 4096; ++i) {
+      box.push_back({t * (2 * unit(rng) - 1), t * (2 * unit(rng) - 1), 0.55 + 0.5 * unit(rng)});
+      const double w = 2 * kPi * unit(rng), r = prism->MaxRadiusRad(w, w) * (0.97 + 0.06 * unit(rng));
+      edge.push_back({r * std::cos(w), r * std::sin(w), prism->z_min_m + prism->height_m() * unit(rng)});
+    }
+    poses = {box, edge};
+  }
+};
+
+const ZoneContext& SharedZones() {
+  static const ZoneContext* const context = [] {
+    try {
+      return new ZoneContext();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "swz_bench: %s\n", e.what());
+      std::abort();
+    }
+  }();
+  return *context;
+}
+
+/// SafeZone::Contains; arguments: the zone (0: 32 directions, 1: 360), the poses (0: box, 1: edge).
+void BM_SafeZoneContains(benchmark::State& state) {
+  const SafeZone& zone = SharedZones().zones[static_cast<size_t>(state.range(0))];
+  const std::vector<PlatformPose>& poses = SharedZones().poses[static_cast<size_t>(state.range(1))];
+  long inside = 0;
+  for (auto _ : state) {
+    for (const PlatformPose& p : poses) inside += zone.Contains(p);
+    benchmark::ClobberMemory();
+  }
+  const long total = static_cast<long>(state.iterations()) * static_cast<long>(poses.size());
+  const long counted = inside;
+  benchmark::DoNotOptimize(counted);
+  state.SetItemsProcessed(total);
+  state.counters["inside"] = static_cast<double>(inside) / static_cast<double>(total);
+}
+BENCHMARK(BM_SafeZoneContains)->ArgsProduct({{0, 1}, {0, 1}});
+
+/// SafeZone::Nearest (with the distance), as BM_SafeZoneContains.
+void BM_SafeZoneNearest(benchmark::State& state) {
+  const SafeZone& zone = SharedZones().zones[static_cast<size_t>(state.range(0))];
+  const std::vector<PlatformPose>& poses = SharedZones().poses[static_cast<size_t>(state.range(1))];
+  double sum = 0;
+  for (auto _ : state) {
+    for (const PlatformPose& p : poses) {
+      double d = 0;
+      const PlatformPose q = zone.Nearest(p, &d);
+      sum += d + q.z_m;
+    }
+    benchmark::ClobberMemory();
+  }
+  const double checksum = sum;
+  benchmark::DoNotOptimize(checksum);
+  state.SetItemsProcessed(static_cast<long>(state.iterations()) * static_cast<long>(poses.size()));
+}
+BENCHMARK(BM_SafeZoneNearest)->ArgsProduct({{0, 1}, {0, 1}});
 
 }  // namespace
 }  // namespace swz

@@ -31,6 +31,7 @@
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
 #include "swz/robot_loader.h"
+#include "swz/safe_zone.h"
 #include "swz/singularity.h"
 #include "swz/slice_boundary.h"
 #include "swz/slice_search.h"
@@ -644,6 +645,65 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
   return d;
 }
 
+/// Broadcasts the three coordinates (scalars or arrays) as NumPy does, as float64 arrays of one shape.
+std::vector<py::array_t<double>> BroadcastPoses(const py::object& alpha_rad, const py::object& beta_rad,
+                                                const py::object& z_m) {
+  const py::object np = py::module_::import("numpy");
+  const py::tuple b = np.attr("broadcast_arrays")(np.attr("asarray")(alpha_rad, "float64"),
+                                                  np.attr("asarray")(beta_rad, "float64"),
+                                                  np.attr("asarray")(z_m, "float64"));
+  std::vector<py::array_t<double>> out;
+  for (const py::handle h : b) {
+    out.push_back(py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+        np.attr("ascontiguousarray")(h)));
+  }
+  return out;
+}
+
+bool IsScalar(const py::object& x) {
+  return py::isinstance<py::float_>(x) || py::isinstance<py::int_>(x) ||
+         (py::isinstance<py::array>(x) && py::array(x).ndim() == 0);
+}
+
+/// zone.contains / nearest / distance over scalars or arrays: `f(pose, i)` for each pose i.
+template <typename F>
+void ForEachPose(const std::vector<py::array_t<double>>& xyz, F f) {
+  const double* a = xyz[0].data();
+  const double* b = xyz[1].data();
+  const double* z = xyz[2].data();
+  const py::ssize_t n = xyz[0].size();
+  py::gil_scoped_release release;
+  for (py::ssize_t i = 0; i < n; ++i) f(PlatformPose{a[i], b[i], z[i]}, i);
+}
+
+py::object ZoneContains(const SafeZone& zone, const py::object& alpha_rad, const py::object& beta_rad,
+                        const py::object& z_m) {
+  const auto xyz = BroadcastPoses(alpha_rad, beta_rad, z_m);
+  py::array_t<bool> out(std::vector<py::ssize_t>(xyz[0].shape(), xyz[0].shape() + xyz[0].ndim()));
+  bool* o = out.mutable_data();
+  ForEachPose(xyz, [&](const PlatformPose& x, py::ssize_t i) { o[i] = zone.Contains(x); });
+  if (IsScalar(alpha_rad) && IsScalar(beta_rad) && IsScalar(z_m)) return py::bool_(o[0]);
+  return std::move(out);
+}
+
+py::object ZoneNearest(const SafeZone& zone, const py::object& alpha_rad, const py::object& beta_rad,
+                       const py::object& z_m, bool distance_only) {
+  const auto xyz = BroadcastPoses(alpha_rad, beta_rad, z_m);
+  const std::vector<py::ssize_t> shape(xyz[0].shape(), xyz[0].shape() + xyz[0].ndim());
+  py::array_t<double> a(shape), b(shape), z(shape), d(shape);
+  double *pa = a.mutable_data(), *pb = b.mutable_data(), *pz = z.mutable_data(), *pd = d.mutable_data();
+  ForEachPose(xyz, [&](const PlatformPose& x, py::ssize_t i) {
+    const PlatformPose q = zone.Nearest(x, &pd[i]);
+    pa[i] = q.alpha_rad;
+    pb[i] = q.beta_rad;
+    pz[i] = q.z_m;
+  });
+  const bool scalar = IsScalar(alpha_rad) && IsScalar(beta_rad) && IsScalar(z_m);
+  if (distance_only) return scalar ? py::object(py::float_(pd[0])) : py::object(d);
+  if (scalar) return py::make_tuple(pa[0], pb[0], pz[0]);
+  return py::make_tuple(a, b, z);
+}
+
 }  // namespace
 }  // namespace swz
 
@@ -666,6 +726,85 @@ PYBIND11_MODULE(swz, m) {
         return "<swz.RobotModel '" + r.name + "' a=" + std::to_string(r.platform_radius_m) +
                " b=" + std::to_string(r.base_radius_m) + " l=" + std::to_string(r.active_length_m) +
                " r=" + std::to_string(r.passive_length_m) + " m>";
+      });
+
+  py::class_<SafeZone>(
+      m, "SafeZone",
+      "A run's proven safe zone, for a controller (swz/safe_zone.h, docs/safe_zone.md): SafeZone(folder) "
+      "reads "
+      "FOLDER/summary.json, slices.csv and boundary_summary.json (when there) with swz path's checks. "
+      "contains() is True only where a proof covers the pose (S3, the boundary's solids, the summary's "
+      "cylinders, each row's disk at exactly its heave); nearest() is the closest pose of a proven solid "
+      "under sqrt(d_alpha^2 + d_beta^2 + (d_z / heave_scale_m)^2) (rad). Radians and metres; scalars or "
+      "NumPy arrays (broadcast).")
+      .def(py::init([](const py::object& folder, const RobotModel* robot, const std::string& branch,
+                       double clearance_m, double joint_margin_rad, double heave_scale_m, bool use_boundary) {
+             CheckFinite(clearance_m, "clearance_m");
+             CheckFinite(joint_margin_rad, "joint_margin_rad");
+             CheckFinite(heave_scale_m, "heave_scale_m");
+             SafeZoneOptions options;
+             options.robot = robot;
+             options.branch = branch;
+             options.clearance_margin_m = clearance_m;
+             options.joint_margin_rad = joint_margin_rad;
+             options.heave_scale_m = heave_scale_m;
+             options.use_boundary = use_boundary;
+             return SafeZone::Load(py::str(folder).cast<std::string>(), options);
+           }),
+           py::arg("folder"), py::arg("robot") = nullptr, py::arg("branch") = "",
+           py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0, py::arg("heave_scale_m") = 0.0,
+           py::arg("use_boundary") = true,
+           "robot: the folder must be of it (URDF, SRDF, meshes); branch: of that working mode; clearance_m, "
+           "joint_margin_rad: the margins asked (a source proven with smaller ones is refused); "
+           "heave_scale_m: the metric's length (0: the platform radius a). Raises ValueError (one line "
+           "naming the file) for a missing, incomplete or foreign folder.")
+      .def("contains", &ZoneContains, py::arg("alpha_rad"), py::arg("beta_rad"), py::arg("z_m"),
+           "True where a proof covers the pose (bool, or a bool array of the broadcast shape).")
+      .def(
+          "nearest",
+          [](const SafeZone& zone, const py::object& a, const py::object& b, const py::object& z) {
+            return ZoneNearest(zone, a, b, z, false);
+          },
+          py::arg("alpha_rad"), py::arg("beta_rad"), py::arg("z_m"),
+          "The closest proven pose, (alpha_rad, beta_rad, z_m): the pose itself when contains() is True "
+          "(a tuple of floats, or of three arrays of the broadcast shape).")
+      .def(
+          "distance",
+          [](const SafeZone& zone, const py::object& a, const py::object& b, const py::object& z) {
+            return ZoneNearest(zone, a, b, z, true);
+          },
+          py::arg("alpha_rad"), py::arg("beta_rad"), py::arg("z_m"),
+          "The metric distance to nearest() (rad; 0 inside).")
+      .def_property_readonly("heave_scale_m", &SafeZone::heave_scale_m)
+      .def_property_readonly("folder", &SafeZone::folder)
+      .def_property_readonly("branch", &SafeZone::branch)
+      .def_property_readonly(
+          "slice_z_m",
+          [](const SafeZone& z) { return py::array_t<double>(z.slice_z_m().size(), z.slice_z_m().data()); })
+      .def_property_readonly("slice_radius_rad",
+                             [](const SafeZone& z) {
+                               return py::array_t<double>(z.slice_radius_rad().size(),
+                                                          z.slice_radius_rad().data());
+                             })
+      .def_property_readonly(
+          "solids",
+          [](const SafeZone& zone) {
+            py::list list;
+            for (const ZoneSolid& s : zone.solids()) {
+              py::dict d;
+              d["source"] = s.source;
+              d["kind"] = SolidKindName(s.solid.kind);
+              d["z_min_m"] = s.solid.z_min_m;
+              d["z_max_m"] = s.solid.z_max_m;
+              d["volume_rad2_m"] = s.solid.VolumeRad2M();
+              list.append(d);
+            }
+            return list;
+          },
+          "The proven solids: source (file and field), kind, z range, volume.")
+      .def("__repr__", [](const SafeZone& z) {
+        return "<swz.SafeZone '" + z.folder() + "' " + std::to_string(z.solids().size()) + " solids, " +
+               std::to_string(z.slice_z_m().size()) + " slices>";
       });
 
   m.def(
