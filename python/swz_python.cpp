@@ -27,6 +27,7 @@
 #include "swz/heave_proofs.h"
 #include "swz/kinematics.h"
 #include "swz/path_check.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/pose_margins.h"
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
@@ -247,7 +248,15 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
                     const std::string& branch, double angle_step_rad, double tolerance_rad, bool include_s3,
                     bool joint_limits, const std::string& collision, int threads, bool prove_cylinders,
                     std::optional<double> cylinder_height_m, const py::object& mode, double clearance_m,
-                    double joint_margin_rad) {
+                    double joint_margin_rad, double pose_margin_rad, double pose_margin_m) {
+  const PoseMargin pose_margin{pose_margin_rad, pose_margin_m};
+  try {
+    ValidatePoseMargin(pose_margin);
+  } catch (const OptionValueError& e) {
+    throw InputError(std::string(e.quantity() == std::string(kQuantityPoseMarginAngle) ? "pose_margin_rad"
+                                                                                       : "pose_margin_m") +
+                     ": " + e.problem());
+  }
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
@@ -314,10 +323,34 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
     d[(s + "_element").c_str()] = element[level];
   }
   d["s2_centre_sign"] = array(s2_sign);
-  const std::vector<double>& under = radius[include_s3 ? "s3" : "s2"];
+  std::vector<double> under = radius[include_s3 ? "s3" : "s2"];
+  // With a pose margin: each level's radii with it (pose_margin_zone.h), as swz run --pose-margin's
+  // r_*_pose_margin_deg; the cylinders are fitted to them and need no further proof.
+  if (pose_margin.any()) {
+    std::vector<std::vector<double>> eroded;
+    {
+      py::gil_scoped_release release;
+      eroded = PoseMarginTable(model, run.slice, nullptr, result.slices, pose_margin, result.threads_used);
+    }
+    for (size_t level = 0; level < eroded.size(); ++level)
+      d[("r_" + std::string(levels[level]) + "_pose_margin_rad").c_str()] = array(eroded[level]);
+    under = eroded.back();
+  }
   const std::optional<SwzCylinder> largest = LargestVolumeCylinder(z, under);
   d["largest_volume_cylinder"] = CylinderDict(largest);
-  if (prove_cylinders) {
+  if (prove_cylinders && pose_margin.any()) {
+    const auto proven = [](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
+      if (!found) return std::nullopt;
+      return CertifiedCylinder{*found, found->radius_rad, found->last - found->first, {}, 0};
+    };
+    py::dict cylinders;
+    cylinders["under"] = include_s3 ? "r_s3_pose_margin" : "r_s2_pose_margin";
+    cylinders["largest_volume"] = ProvenCylinderDict(proven(largest));
+    cylinders["for_height"] =
+        cylinder_height_m ? ProvenCylinderDict(proven(LargestRadiusForHeight(z, under, *cylinder_height_m)))
+                          : py::object(py::none());
+    d["cylinders"] = cylinders;
+  } else if (prove_cylinders) {
     // As swz run's summary: the cylinders found on the slices, proven between them (every heave).
     const PlatformSpeedTable speeds(model);
     const ConstraintLevel level = include_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2;
@@ -714,13 +747,15 @@ PYBIND11_MODULE(swz, m) {
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
         py::arg("threads") = 0, py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0,
         "The safe working zone over a heave range, as swz run's table: NumPy arrays per column, slices.csv's "
         "in radians (z_m, r_s1_rad, r_s1_upper_rad, s1_direction_rad, s1_alpha_rad, s1_beta_rad: the "
         "witness; s1_limit, s1_leg ('leg1'... or None), s1_element as lists; the same for s2, s3; "
         "s2_centre_sign), the largest-volume cylinder on the "
         "slices, and (prove_cylinders) 'cylinders': the largest-volume one and, with cylinder_height_m, the "
         "widest of that height, each with its radius proven for every heave of its range, as swz run's "
-        "summary. The GIL is released while it runs.");
+        "summary. With pose_margin_rad / pose_margin_m (swz run --pose-margin): r_s1_pose_margin_rad... "
+        "and the cylinders under them. The GIL is released while it runs.");
   m.def("check_path", &CheckPath, py::arg("robot"), py::arg("poses"), py::arg("table") = py::none(),
         py::arg("branch") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
         py::arg("z_step_m") = 5e-4, py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0,

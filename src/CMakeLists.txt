@@ -57,6 +57,7 @@ add_library(swz
   results/certified_shapes.cpp
   results/pose_report.cpp
   results/cylinders.cpp
+  results/pose_margin_zone.cpp
   results/path_check.cpp
   results/region_mesh.cpp
   results/region_shapes.cpp

@@ -51,6 +51,7 @@ add_executable(swz_tests
   search/search_stop_test.cpp
   search/design_space_test.cpp
   results/swz_run_test.cpp
+  results/pose_margin_zone_test.cpp
   results/cylinders_test.cpp
   results/path_check_test.cpp
   results/region_shapes_test.cpp

@@ -82,7 +82,12 @@ const char* SegmentOutcomeName(SegmentProof::Outcome outcome);
 /// Pieces are halved until proven, failing, or shorter than `floor_rad` in tilt and `floor_m` in heave.
 /// The S2 reference of a piece is the centre pose of its middle heave; neighbouring proven pieces share an
 /// end, so S2 keeps one sign along a proven segment. Uses and resets the evaluator's slice.
+/// With a pose margin (`margin_rad` of tilt distance, `margin_m` of heave; pose_margin_zone.h) every pose
+/// within it of a pose of the segment is proven too: a piece's cylinder is widened by the margin (its
+/// verdict asked for the piece's heave half-extent plus margin_m, its safe radius against its half-length
+/// plus margin_rad); a piece at the floors still unproven leaves the segment unproven.
 SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const PlatformPose& from,
-                          const PlatformPose& to, double floor_rad = 1e-7, double floor_m = 1e-7);
+                          const PlatformPose& to, double floor_rad = 1e-7, double floor_m = 1e-7,
+                          double margin_rad = 0, double margin_m = 0);
 
 }  // namespace swz

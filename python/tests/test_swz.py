@@ -68,7 +68,8 @@ def test_margins_are_keyword_arguments_as_swz_runs_flags(robot):
             row = next(csv.DictReader(f))
         with open(os.path.join(out, "summary.json")) as f:
             margins = json.load(f)["margins"]
-    assert margins == pytest.approx({"clearance_m": 0.005, "joint_margin_deg": 2.0})
+    assert margins == pytest.approx({"clearance_m": 0.005, "joint_margin_deg": 2.0, "pose_margin_deg": 0.0,
+                                    "pose_margin_m": 0.0})
     got = swz.search_slice(robot, z, clearance_m=0.005, joint_margin_rad=math.radians(2))
     bare = swz.search_slice(robot, z)
     assert f"{math.degrees(got['s3']['radius_rad']):.6f}" == row["r_s3_deg"]
@@ -425,3 +426,28 @@ def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot
     assert "collision_pairs" not in report
     pairs = swz.pose_report(robot, 0.0, 0.0, 0.9, pairs=True)["collision_pairs"]
     assert len(pairs) > 10 and not any(p["collide"] for p in pairs)
+
+
+def test_pose_margin_as_swz_run_pose_margin(robot):
+    # pose_margin_rad / pose_margin_m through Python and --pose-margin through `swz run`: the same eroded
+    # column and cylinder; the margin never enlarges a radius; bad margins are ValueErrors naming them.
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run([CLI, "run", ROBOT, "--z-min", "0.8", "--z-max", "0.9", "--z-step", "0.01",
+                        "--angle-step", "0.5", "--pose-margin", "0.5deg,10mm", "--out", out], check=True,
+                       stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, "slices.csv")) as f:
+            rows = list(csv.DictReader(f))
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+    got = swz.run_swz(robot, 0.8, 0.9, z_step_m=0.01, angle_step_rad=math.radians(0.5),
+                      pose_margin_rad=math.radians(0.5), pose_margin_m=0.01)
+    # The CSV's proven radii are rounded down to 1e-6 deg.
+    assert [math.degrees(r) for r in got["r_s3_pose_margin_rad"]] == \
+        pytest.approx([float(row["r_s3_pose_margin_deg"]) + 5e-7 for row in rows], abs=5e-7)
+    assert all(got["r_s3_pose_margin_rad"] <= got["r_s3_rad"] - math.radians(0.5) + 1e-12)
+    cyl = got["cylinders"]["largest_volume"]
+    assert math.degrees(cyl["radius_rad"]) == pytest.approx(summary["cylinders"]["largest_volume"]["radius_deg"],
+                                                            abs=1e-6)
+    for kwargs, name in (({"pose_margin_rad": -0.1}, "pose_margin_rad"), ({"pose_margin_m": 1.0}, "pose_margin_m")):
+        with pytest.raises(ValueError, match=name):
+            swz.run_swz(robot, 0.8, 0.8, **kwargs)

@@ -154,9 +154,10 @@ const char* SegmentOutcomeName(SegmentProof::Outcome outcome) {
 }
 
 SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const PlatformPose& from,
-                          const PlatformPose& to, double floor_rad, double floor_m) {
+                          const PlatformPose& to, double floor_rad, double floor_m, double margin_rad,
+                          double margin_m) {
   const double tilt_bound =
-      std::max(std::hypot(from.alpha_rad, from.beta_rad), std::hypot(to.alpha_rad, to.beta_rad));
+      std::max(std::hypot(from.alpha_rad, from.beta_rad), std::hypot(to.alpha_rad, to.beta_rad)) + margin_rad;
   const double angle = std::hypot(to.alpha_rad - from.alpha_rad, to.beta_rad - from.beta_rad);
   const double heave = std::abs(to.z_m - from.z_m);
   // A piece's middle heave is interpolated: within a few DBL_EPSILON of the heaves' magnitude.
@@ -178,9 +179,9 @@ SegmentProof ProveSegment(PoseEvaluator& evaluator, ConstraintLevel level, const
       evaluator.SetRadiusBound(tilt_bound);
       slice_z = mid.z_m;
     }
-    const PoseVerdict v = evaluator.Evaluate(mid.alpha_rad, mid.beta_rad, level, half_heave);
+    const PoseVerdict v = evaluator.Evaluate(mid.alpha_rad, mid.beta_rad, level, half_heave + margin_m);
     ++proof.verdicts;
-    if (v.ok && DiskHolds(v.safe_radius_rad, half_angle, tilt_bound)) continue;
+    if (v.ok && DiskHolds(v.safe_radius_rad, half_angle + margin_rad, tilt_bound)) continue;
     if (!v.ok || (half_angle <= floor_rad && half_heave <= floor_m)) {
       proof.outcome = !v.ok && !IsCentreFailure(v.limit) ? SegmentProof::Outcome::kUnsafe
                                                          : SegmentProof::Outcome::kUnproven;

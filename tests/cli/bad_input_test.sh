@@ -405,6 +405,10 @@ bad "margin options" "--joint-margin no joint can hold (swz pose)" pose --z 0.9 
 bad "margin options" "--joint-margin infinite" boundary --joint-margin inf
 bad "margin options" "--joint-margin with --ignore-joint-limits" run --joint-margin 2deg --ignore-joint-limits
 bad "margin options" "--clearance with --skip-s3" run --clearance 5mm --skip-s3
+bad "margin options" "--pose-margin without its length" run --pose-margin 0.5deg
+bad "margin options" "--pose-margin negative angle" pose --z 0.9 --pose-margin -1deg,2mm
+bad "margin options" "--pose-margin length above 0.1 m" path --from 0,0,0.9 --to 1,0,0.9 --pose-margin 1deg,2
+bad "margin options" "--pose-margin NaN angle" boundary --pose-margin nan,2mm
 bad "margin options" "--clearance negative (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --clearance -5mm --results in/run
 bad "margin options" "--joint-margin with --resume (the run's margins are its own)" run --resume in/run --joint-margin 2deg
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf

@@ -332,13 +332,13 @@ mg="$tmp/margins"
 margins=(--clearance 5mm --joint-margin 2deg)
 "$swz" run --z-min 0.8 --z-max 0.9 --z-step 0.1 --angle-step 0.5 "${margins[@]}" --out "$mg" > /dev/null \
   && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
-assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/summary.json" && pass \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'pose_margin_deg': 0.0, 'pose_margin_m': 0.0}, m" "$mg/summary.json" && pass \
   || fail "summary.json margins"
 grep -q ",joint_margin,leg1,platform_socket1," "$mg/slices.csv" && pass || fail "the joint margin limits r_s3: $(cat "$mg/slices.csv")"
 "$swz" boundary --z-min 0.8 --z-max 0.9 --z-step 0.1 --directions 16 --angle-step 0.5 "${margins[@]}" \
   --out "$mg" > /dev/null \
   && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
-assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/boundary_summary.json" && pass \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'pose_margin_deg': 0.0, 'pose_margin_m': 0.0}, m" "$mg/boundary_summary.json" && pass \
   || fail "boundary_summary.json margins"
 # The margin's witness at z 0.9 is at 23.79 deg along alpha, the bare limit at 24.87 deg: 23.9 deg is safe
 # without margins and not with them (exit 4, the joint margin named, its value against its threshold).
@@ -352,7 +352,7 @@ assert m['joint_threshold_deg'] == 2.0 and 0 < m['smallest_joint_margin_deg'] < 
 rc=0
 "$swz" path --from 0,0,0.9 --to 23.9,0,0.9 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" || rc=$?
 [ "$rc" -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['segments'][0]; \
-assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0} == d['table_margins'], d; \
+assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'pose_margin_deg': 0.0, 'pose_margin_m': 0.0} == d['table_margins'], d; \
 assert s['proof_limit'] == 'joint_margin' and s['failure'] == 'joint_margin', s" "$tmp/path_margins.json" \
   && pass || fail "path with margins to 23.9 deg: exit $rc, $(head -c 600 "$tmp/path_margins.json")"
 "$swz" path --from 0,0,0.85 --to 15,0,0.88 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" \
@@ -370,5 +370,53 @@ rc=0
 "$swz" run --resume "$mg/resumed" > /dev/null && cmp -s "$mg/whole/slices.csv" "$mg/resumed/slices.csv" \
   && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['margins']['clearance_m'] == 0.005" \
        "$mg/resumed/summary.json" && pass || fail "a resumed run with margins"
+
+# --- the pose-error margin (issue 32): run, pose, path, boundary, resume --------------------------------------
+pm="$tmp/pose_margin"
+"$swz" run --z-min 0.8 --z-max 0.9 --z-step 0.01 --angle-step 0.5 --pose-margin 0.5deg,10mm --out "$pm" \
+  > /dev/null \
+  && python3 -c "import csv,json,sys; d=json.load(open(sys.argv[1])); m=d['margins']; \
+assert m == {'clearance_m': 0, 'joint_margin_deg': 0, 'pose_margin_deg': 0.5, 'pose_margin_m': 0.01}, m; \
+rows=list(csv.DictReader(open(sys.argv[2]))); \
+assert all(float(r['r_s3_pose_margin_deg']) <= float(r['r_s3_deg']) - 0.5 + 1e-6 for r in rows), rows; \
+assert float(rows[0]['r_s3_pose_margin_deg']) == 0 == float(rows[-1]['r_s3_pose_margin_deg']), rows; \
+assert float(rows[5]['r_s3_pose_margin_deg']) > 20, rows; \
+c=d['cylinders']; assert c['under'] == 'r_s3_pose_margin_deg', c; \
+y=c['largest_volume']; assert 0.8 < y['z_min_m'] and y['z_max_m'] < 0.9 and y['radius_deg'] > 20, y" \
+       "$pm/summary.json" "$pm/slices.csv" && pass || fail "run with --pose-margin: $(head -c 600 "$pm/summary.json")"
+# Safe with its box proven (exit 0), and safe but the box not proven near the edge (exit 5).
+"$swz" pose --alpha 10 --z 0.9 --pose-margin 0.5deg,2mm > "$tmp/pose_pm.json" \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['pose_margin']; \
+assert m['box_proven_safe'] and m['proven_angle_deg'] == 0.5, m" "$tmp/pose_pm.json" && pass \
+  || fail "pose with its margin box proven"
+rc=0
+"$swz" pose --alpha 24.5 --z 0.9 --pose-margin 0.5deg,2mm > "$tmp/pose_pm.json" || rc=$?
+[ "$rc" -eq 5 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); m=d['pose_margin']; \
+assert d['verdict']['safe'] and not m['box_proven_safe'] and m['proven_angle_deg'] < 0.5, d" \
+  "$tmp/pose_pm.json" && pass || fail "pose whose margin box reaches the edge: exit $rc"
+"$swz" path --from 0,0,0.85 --to 15,0,0.86 --results "$pm" --pose-margin 0.5deg,10mm > "$tmp/path_pm.json" \
+  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); \
+assert d['proven_safe'] and d['inside_swz_table'] and d['margins']['pose_margin_deg'] == 0.5, d" \
+       "$tmp/path_pm.json" && pass || fail "path with --pose-margin"
+# The same path to within 0.3 deg of the bare edge (24.87 deg at z 0.9): safe, its margin not.
+rc=0
+"$swz" path --from 0,0,0.9 --to 24.5,0,0.9 --results "$pm" --pose-margin 0.5deg,2mm > "$tmp/path_pm.json" || rc=$?
+[ "$rc" -eq 5 ] && pass || fail "path whose margin reaches the edge: exit $rc, $(head -c 400 "$tmp/path_pm.json")"
+"$swz" boundary --z-min 0.8 --z-max 0.9 --z-step 0.05 --directions 16 --angle-step 0.5 --pose-margin 0.5deg,10mm \
+  --out "$pm" > /dev/null \
+  && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['margins']['pose_margin_m'] == 0.01, d; \
+c=[s for s in d['solids'] if s['kind'] == 'centred_cylinder'][0]; \
+assert abs(c['z_min_m'] - 0.81) < 1e-12 and abs(c['z_max_m'] - 0.89) < 1e-12, c; \
+assert c['radius_deg'] <= c['fitted']['radius_deg'] - 0.5, c" "$pm/boundary_summary.json" && pass \
+  || fail "boundary with --pose-margin: its solids eroded"
+rc=0
+"$swz" path --from 0,0,0.85 --to 15,0,0.86 --results "$pm" --pose-margin 1deg,10mm > /dev/null 2> "$tmp/err.txt" \
+  || rc=$?
+[ "$rc" -eq 2 ] && grep -q "smaller than the one asked (--pose-margin)" "$tmp/err.txt" && pass \
+  || fail "path with a larger pose margin than the solids': exit $rc, $(cat "$tmp/err.txt")"
+"$swz" run --z-min 0.8 --z-max 0.9 --z-step 0.01 --angle-step 0.5 --pose-margin 0.5deg,10mm --out "$pm/resumed" \
+  --stop-after-slices 1 > /dev/null 2>&1
+"$swz" run --resume "$pm/resumed" > /dev/null && cmp -s "$pm/slices.csv" "$pm/resumed/slices.csv" && pass \
+  || fail "a resumed run with --pose-margin"
 
 report cli

@@ -46,6 +46,7 @@ struct PathArguments {
   std::string z_step = "0.5mm";
   std::string solids;  ///< --solids: a boundary_summary.json; default RESULTS/boundary_summary.json if any
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string pose_margin = "0";                    ///< --pose-margin ANGLE,LENGTH
 };
 
 nlohmann::ordered_json PoseJson(const PlatformPose& x) {
@@ -69,6 +70,7 @@ int RunPath(const PathArguments& args) {
   const double angle_step = ParseAngle(args.angle_step, "--angle-step");
   const double z_step = ParseLength(args.z_step, "--z-step");
   const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, true, model);
+  const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   if (angle_step < kMinAngleStepRad) throw InputError("--angle-step: must be at least 0.001 deg");
   double samples = 0;
@@ -98,7 +100,7 @@ int RunPath(const PathArguments& args) {
   const std::vector<ConvexSolid> solids =
       solids_path.empty() ? std::vector<ConvexSolid>()
                           : ReadProvenSolids(solids_path, model, WorkingModeName(mode), margins.clearance_m,
-                                             margins.joint_margin_rad);
+                                             margins.joint_margin_rad, pose_margin);
 
   PoseCheckOptions check;
   check.mode = mode;
@@ -112,7 +114,9 @@ int RunPath(const PathArguments& args) {
   bool all_inside = true, all_safe = true, all_proven = true, all_admitted = true, any_unsafe = false;
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
-    const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1]);
+    // With --pose-margin: every pose within the margin of the segment's (heave_proofs.h).
+    const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1], 1e-7,
+                                            1e-7, pose_margin.angle_rad, pose_margin.length_m);
     const DenseVerdict dense = CheckSegmentDensely(model, check, poses[k], poses[k + 1], angle_step, z_step);
     // proof_*: the proof's answer (a pose it found failing, or where it stopped); first_failure: the dense
     // check's first failing pose from `from` (an independent check, pose by pose, of the same segment).
@@ -164,7 +168,8 @@ int RunPath(const PathArguments& args) {
   if (!solids_path.empty()) report["solids"] = solids_path;
   report["branch"] = WorkingModeName(mode);
   // What the proof and the dense check held every pose to, beyond the bare constraints.
-  report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad);
+  // (The dense check holds the segment's own poses, not the pose margin's boxes about them.)
+  report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad, pose_margin);
   // ... and what the table was proven with (inside_swz_table is about that zone; null: no margins recorded,
   // a run before them or with --skip-s3).
   {
@@ -202,6 +207,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
                   "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddPoseMarginOption(cmd, &args->pose_margin);
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,8 @@
 #include "cli/io/robot_input.h"
 #include "results/pose_report.h"
 #include "swz/error.h"
+#include "swz/motion_bounds.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
 #include "swz/scene_export.h"
@@ -34,6 +37,7 @@ struct PoseArguments {
   std::string scene;
   bool pairs = false;                               ///< --pairs: every listed pair's verdict and distances
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string pose_margin = "0";                    ///< --pose-margin ANGLE,LENGTH
 };
 
 /// A scene is written as files beside each other (a .gltf and its .bin): --scene must name a file, not a
@@ -57,10 +61,25 @@ int RunPose(const PoseArguments& args) {
   const MarginValues margin_values = ParseMargins(args.clearance, args.joint_margin, true, model);
   check.clearance_margin_m = margin_values.clearance_m;
   check.joint_margin_rad = margin_values.joint_margin_rad;
+  const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
   PoseMargins margins;
   PoseJsonOptions json;
   json.pairs = args.pairs;
-  const nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
+  nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
+  // With --pose-margin: is every pose within the tracking error of this one proven safe at S3?
+  std::optional<MarginBoxProof> box;
+  if (pose_margin.any()) {
+    PoseCheckOptions box_check = check;
+    box_check.collision = CollisionBackend::kFcl;
+    const PlatformSpeedTable speeds(model);
+    PoseEvaluator evaluator(model, box_check, &speeds);
+    box = ProveMarginBox(evaluator, ConstraintLevel::kS3, pose, pose_margin);
+    report["pose_margin"] = {{"angle_deg", RadToDeg(pose_margin.angle_rad)},
+                             {"length_m", pose_margin.length_m},
+                             {"box_proven_safe", margins.verdict.ok && box->proven},
+                             {"proven_angle_deg", RadToDeg(box->scale * pose_margin.angle_rad)},
+                             {"axis_s2_proven", box->axis_proven}};
+  }
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.
@@ -73,7 +92,8 @@ int RunPose(const PoseArguments& args) {
     ExportScene(model, solution, red, FollowLinks(args.scene));
   }
   WriteStandardOutput(report.dump(2) + "\n");
-  return margins.verdict.ok ? 0 : kExitUnsafe;
+  if (!margins.verdict.ok) return kExitUnsafe;
+  return box && !box->proven ? kExitUnproven : 0;
 }
 
 }  // namespace
@@ -85,7 +105,8 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
       "Solve one pose: the verdict first (safe at S1, S2, S3, or what fails), then parasitic motion, joint "
       "angles and limits, the determinants S1 and S2, collision shapes (JSON). Exit code 0 when the pose is "
       "safe, 4 when it is not (unreachable, singular, interfering, beyond a joint limit or short of a "
-      "margin: --clearance, --joint-margin), 2 on bad input.");
+      "margin: --clearance, --joint-margin), 5 when it is safe but the box of --pose-margin about it is not "
+      "proven, 2 on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
@@ -94,6 +115,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddPoseMarginOption(cmd, &args->pose_margin);
   cmd->add_flag(
       "--pairs", args->pairs,
       "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "

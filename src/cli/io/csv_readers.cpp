@@ -44,6 +44,11 @@ SwzTable ParseSliceTable(std::istream& in, const std::string& source) {
     if (header[c] == "z_m") z_col = c;
     if (header[c] == "r_s3_deg" || (header[c] == "r_s2_deg" && r_col < 0)) r_col = c;
   }
+  // A table run with --pose-margin: its zone is the eroded one (pose_margin_zone.h), of the same level.
+  for (int c = 0; c < static_cast<int>(header.size()); ++c) {
+    if (r_col >= 0 && header[c] == header[static_cast<size_t>(r_col)].substr(0, 4) + "_pose_margin_deg")
+      r_col = c;
+  }
   if (z_col < 0 || r_col < 0) throw InputError(source + ": no z_m or r_s3_deg / r_s2_deg column");
   SwzTable table;
   for (int row = lines + 1; ReadCsvRecord(in, &line, &lines); row = lines + 1) {

@@ -17,7 +17,8 @@ namespace swz::cli {
 /// @throws InputError naming `where` for anything else.
 PlatformPose ParsePose(const std::string& text, const std::string& where);
 
-/// A run's table from `in`: the z_m column and r_s3_deg (r_s2_deg for a run without S3), z_m strictly
+/// A run's table from `in`: the z_m column and r_s3_deg (r_s2_deg for a run without S3; their
+/// r_LEVEL_pose_margin_deg when the run had --pose-margin: its eroded zone), z_m strictly
 /// increasing, every value finite. @throws InputError naming `source` and the row.
 SwzTable ParseSliceTable(std::istream& in, const std::string& source);
 /// ParseSliceTable of `folder`/slices.csv. @throws InputError when it cannot be read.

@@ -39,8 +39,35 @@ MarginValues ParseMargins(const std::string& clearance, const std::string& joint
   return m;
 }
 
-nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad) {
-  return {{"clearance_m", clearance_m}, {"joint_margin_deg", RadToDeg(joint_margin_rad)}};
+void AddPoseMarginOption(CLI::App* cmd, std::string* pose_margin) {
+  cmd->add_option("--pose-margin", *pose_margin,
+                  "The controller's tracking error ANGLE,LENGTH (e.g. 0.5deg,2mm): every pose within that "
+                  "tilt distance in (alpha, beta) and that heave of a pose of the reported zone is proven "
+                  "safe too (at most 10 deg, 0.1 m; 0: none)")
+      ->capture_default_str();
+}
+
+PoseMargin ParsePoseMargin(const std::string& text, const std::string& flag) {
+  PoseMargin m;
+  if (text == "0") return m;
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+    throw InputError(flag + ": expected ANGLE,LENGTH (e.g. 0.5deg,2mm) or 0, got '" + text + "'");
+  m.angle_rad = ParseAngle(text.substr(0, comma), flag + " (angle)");
+  m.length_m = ParseLength(text.substr(comma + 1), flag + " (length)");
+  try {
+    ValidatePoseMargin(m);
+  } catch (const OptionValueError& e) {
+    throw InputError(flag + ": " + e.quantity() + " " + e.problem());
+  }
+  return m;
+}
+
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, const PoseMargin& pose) {
+  return {{"clearance_m", clearance_m},
+          {"joint_margin_deg", RadToDeg(joint_margin_rad)},
+          {"pose_margin_deg", RadToDeg(pose.angle_rad)},
+          {"pose_margin_m", pose.length_m}};
 }
 
 }  // namespace swz::cli

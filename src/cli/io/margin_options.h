@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The engineering margins of the commands that prove or judge S3 (issue 32): --clearance LENGTH and
-// --joint-margin ANGLE, parsed and checked once (one-line errors naming the flag), and their JSON record in
-// every output that states what was proven.
+// --joint-margin ANGLE, and the pose-error margin --pose-margin ANGLE,LENGTH (every level: the zone eroded
+// by the controller's tracking error, pose_margin_zone.h), parsed and checked once (one-line errors naming
+// the flag), and their JSON record in every output that states what was proven.
 #pragma once
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "swz/pose_margin_zone.h"
 #include "swz/robot_model.h"
 
 namespace CLI {
@@ -32,7 +34,15 @@ struct MarginValues {
 MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits,
                           const RobotModel& model);
 
-/// {"clearance_m": ..., "joint_margin_deg": ...}: the margins a result was proven with (0: none).
-nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad);
+/// Registers --pose-margin (text, default "0") on `cmd`.
+void AddPoseMarginOption(CLI::App* cmd, std::string* pose_margin);
+
+/// Parses "ANGLE,LENGTH" (e.g. "0.5deg,2mm"; "0": none) and checks it (ValidatePoseMargin).
+/// @throws InputError naming `flag`.
+PoseMargin ParsePoseMargin(const std::string& text, const std::string& flag = "--pose-margin");
+
+/// {"clearance_m": ..., "joint_margin_deg": ..., "pose_margin_deg": ..., "pose_margin_m": ...}: the
+/// margins a result was proven with (0: none).
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, const PoseMargin& pose = {});
 
 }  // namespace swz::cli

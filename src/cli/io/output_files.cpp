@@ -8,6 +8,8 @@
 #include <cstring>
 #include <iostream>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,7 +117,8 @@ void AppendRadius(std::ostringstream& out, const SliceRadius& r) {
 
 }  // namespace
 
-std::string SliceTableCsv(const RunResult& run, bool with_s3) {
+std::string SliceTableCsv(const RunResult& run, bool with_s3,
+                          const std::vector<std::vector<double>>* pose_margin_radii) {
   std::ostringstream out;
   out << "z_m,centre_reachable";
   std::vector<const char*> levels = {"s1", "s2"};
@@ -124,8 +127,16 @@ std::string SliceTableCsv(const RunResult& run, bool with_s3) {
     out << ",r_" << s << "_deg,r_" << s << "_upper_deg," << s << "_direction_deg," << s << "_alpha_deg," << s
         << "_beta_deg," << s << "_limit," << s << "_leg," << s << "_element";
   }
-  out << ",s2_centre_sign,s1_rays,s2_rays" << (with_s3 ? ",s3_rays" : "") << "\n";
-  for (const SliceResult& slice : run.slices) {
+  out << ",s2_centre_sign,s1_rays,s2_rays" << (with_s3 ? ",s3_rays" : "");
+  // With --pose-margin: each level's radius with the margin (pose_margin_zone.h), after the columns of a
+  // table without it.
+  if (pose_margin_radii) {
+    for (size_t level = 0; level < pose_margin_radii->size(); ++level)
+      out << ",r_" << levels[level] << "_pose_margin_deg";
+  }
+  out << "\n";
+  for (size_t row = 0; row < run.slices.size(); ++row) {
+    const SliceResult& slice = run.slices[row];
     char z[32];
     std::snprintf(z, sizeof z, "%.6f", slice.z_m);
     out << z << "," << (slice.centre_reachable ? 1 : 0);
@@ -135,6 +146,14 @@ std::string SliceTableCsv(const RunResult& run, bool with_s3) {
     out << "," << (slice.s2_at_centre > 0 ? 1 : (slice.s2_at_centre < 0 ? -1 : 0)) << "," << slice.s1_rays
         << "," << slice.s2_rays;
     if (with_s3) out << "," << slice.s3_rays;
+    if (pose_margin_radii) {
+      for (const std::vector<double>& radii : *pose_margin_radii) {
+        char r[32];
+        // Proven radii are rounded down, so that the digits printed are proven too.
+        std::snprintf(r, sizeof r, ",%.6f", std::max(0.0, std::floor(RadToDeg(radii[row]) * 1e6) / 1e6));
+        out << r;
+      }
+    }
     out << "\n";
   }
   return out.str();

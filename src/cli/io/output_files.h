@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -22,8 +23,11 @@ void WriteStandardOutput(const std::string& text);
 /// Flushes standard output. @throws InputError as WriteStandardOutput when anything written failed.
 void CheckStandardOutput();
 
-/// The slice table: one row per slice, every column name carries its unit (_m, _deg).
-std::string SliceTableCsv(const RunResult& run, bool with_s3);
+/// The slice table: one row per slice, every column name carries its unit (_m, _deg). With
+/// `pose_margin_radii` (one vector of radii per level, rad, as PoseMarginRadii gives them): a column
+/// r_LEVEL_pose_margin_deg per level after the others.
+std::string SliceTableCsv(const RunResult& run, bool with_s3,
+                          const std::vector<std::vector<double>>* pose_margin_radii = nullptr);
 
 /// Every FCL / triangle-test disagreement of a run (CollisionBackend::kBoth), one row each.
 std::string DisagreementsCsv(const RunResult& run);

@@ -64,7 +64,7 @@ nlohmann::json SolidJson(const ConvexSolid& s) {
 
 std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
                                           const std::string& working_mode, double clearance_margin_m,
-                                          double joint_margin_rad) {
+                                          double joint_margin_rad, const PoseMargin& pose_margin) {
   const std::string& robot_name = robot.name;
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open (run swz boundary first)");
@@ -103,6 +103,13 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotMo
       throw InputError(path + ": its solids were proven with margins clearance " +
                        std::to_string(clearance_m) + " m, joint " + std::to_string(joint_deg) +
                        " deg, smaller than those asked");
+    }
+    const double pose_deg = margins.is_object() ? margins.value("pose_margin_deg", 0.0) : 0.0;
+    const double pose_m = margins.is_object() ? margins.value("pose_margin_m", 0.0) : 0.0;
+    if (DegToRad(pose_deg) < pose_margin.angle_rad * (1 - 1e-9) ||
+        pose_m < pose_margin.length_m * (1 - 1e-9)) {
+      throw InputError(path + ": its solids were eroded by the pose margin " + std::to_string(pose_deg) +
+                       " deg, " + std::to_string(pose_m) + " m, smaller than the one asked (--pose-margin)");
     }
   }
   if (j.value("working_mode", std::string()) != working_mode) {

@@ -47,6 +47,7 @@
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 #include "swz/interference.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/pose_margins.h"
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
@@ -71,6 +72,7 @@ struct BoundaryArguments {
   int threads = 0;
   bool ignore_joint_limits = false;
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string pose_margin = "0";                    ///< --pose-margin: the solids eroded by it
   std::string out_dir = "results";
   double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
   Verbosity verbosity;           ///< --quiet, --verbose, --progress
@@ -245,7 +247,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
-      {"margins", MarginsJson(options.clearance_margin_m, options.joint_margin_rad)},
+      {"margins",
+       MarginsJson(options.clearance_margin_m, options.joint_margin_rad, ParsePoseMargin(args.pose_margin))},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
@@ -479,10 +482,19 @@ int ComputeBoundary(const BoundaryArguments& args, const RobotModel& model, cons
   const double fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - solids_start).count();
   std::vector<CertifiedSolid> solids;
   progress->Start("solids", static_cast<long>(fitted_solids.size()), "solids");
+  // With --pose-margin each proven solid is eroded by it (ErodeSolid: every pose within the margin of
+  // one of the result's lies in the proven solid); a solid the margin leaves nothing of is dropped.
+  const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
   for (const ConvexSolid& fitted : fitted_solids) {
-    solids.push_back(
-        CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads, stop));
+    CertifiedSolid proven =
+        CertifySolid(model, options, &speeds, ConstraintLevel::kS3, grid, fitted, threads, stop);
     progress->Add();
+    if (pose_margin.any()) {
+      const std::optional<ConvexSolid> eroded = ErodeSolid(proven.solid, pose_margin);
+      if (!eroded) continue;
+      proven.solid = *eroded;
+    }
+    solids.push_back(std::move(proven));
   }
   progress->Finish();
   const double solids_s =
@@ -544,6 +556,7 @@ int RunBoundary(const BoundaryArguments& args) {
   const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, options.joint_limits, model);
   options.clearance_margin_m = margins.clearance_m;
   options.joint_margin_rad = margins.joint_margin_rad;
+  ParsePoseMargin(args.pose_margin);  // refused here, before anything is written
   CheckCollisionGeometry(model);
   std::vector<double> grid;
   WithRunFlags([&]() {
@@ -623,6 +636,11 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  cmd->add_option("--pose-margin", args->pose_margin,
+                  "The controller's tracking error ANGLE,LENGTH (e.g. 0.5deg,2mm): the proven convex solids "
+                  "eroded by it, so that every pose within it of a pose of a solid is safe (the boundary's "
+                  "tables are not eroded; 0: none)")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   AddVerbosityFlags(cmd, &args->verbosity);

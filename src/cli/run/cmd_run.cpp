@@ -42,6 +42,7 @@
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 #include "swz/interference.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/robot_loader.h"
 #include "swz/run_estimate.h"
 #include "swz/srdf_loader.h"
@@ -61,12 +62,16 @@ struct RunCylinders {
   double height_m = 0, radius_rad = 0;
   bool height_asked = false, radius_asked = false;
   bool certified = false;
-  bool computed = true;  ///< false with --no-cylinders: none fitted, none proven.
-  bool stopped = false;  ///< A stop signal came during a proof: nothing here holds.
+  bool computed = true;      ///< false with --no-cylinders: none fitted, none proven.
+  bool stopped = false;      ///< A stop signal came during a proof: nothing here holds.
+  bool pose_margin = false;  ///< Fitted to the radii with the pose margin (r_s3_pose_margin_deg).
 };
 
+/// With a pose margin (`pose_margin_radii`, PoseMarginTable's), the cylinders are fitted to the radii with
+/// the margin, which are proven over heave already (pose_margin_zone.h): nothing is left to certify.
 RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                          const RunPlan& plan, Progress* progress) {
+                          const RunPlan& plan, Progress* progress,
+                          const std::vector<std::vector<double>>& pose_margin_radii) {
   RunCylinders c;
   c.certified = options.slice.method == SearchMethod::kCover;
   if (!plan.cylinders) {
@@ -79,14 +84,21 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
     z.push_back(s.z_m);
     r.push_back(with_s3 ? s.s3.radius_rad : s.s2.radius_rad);
   }
+  const bool eroded = !pose_margin_radii.empty();
+  if (eroded) {
+    c.pose_margin = true;
+    r = pose_margin_radii.back();
+    c.certified = true;  // proven by the interval proofs of the margin
+  }
   std::optional<PlatformSpeedTable> speeds;
-  if (c.certified) {
+  if (c.certified && !eroded) {
     progress->Start("cylinders", 1 + (plan.cylinder_height_m ? 1 : 0) + (plan.cylinder_radius_rad ? 1 : 0),
                     "cylinders");
   }
   auto certify = [&](const std::optional<SwzCylinder>& found) -> std::optional<CertifiedCylinder> {
     if (!found) return std::nullopt;
     if (!c.certified) return CertifiedCylinder{*found, found->radius_rad, 0, {}, 0};
+    if (eroded) return CertifiedCylinder{*found, found->radius_rad, found->last - found->first, {}, 0};
     if (!speeds) speeds.emplace(model);
     CertifiedCylinder proven =
         CertifyCylinder(model, options.slice, &*speeds, with_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2,
@@ -105,7 +117,7 @@ RunCylinders FitCylinders(const RobotModel& model, const RunOptions& options, co
     c.radius_asked = true;
     c.radius_rad = *plan.cylinder_radius_rad;
     c.for_radius = certify(TallestForRadius(z, r, c.radius_rad));
-    if (c.certified && c.for_radius) {
+    if (c.certified && !eroded && c.for_radius) {
       // This one keeps the radius asked: shortened to its longest run of intervals proven at it.
       const std::optional<SwzCylinder> run_proven = LongestProvenRun(*c.for_radius, z);
       if (run_proven) {
@@ -138,7 +150,9 @@ nlohmann::json CylinderJson(const std::optional<CertifiedCylinder>& c, bool cert
 }
 
 nlohmann::json CylindersJson(const RunCylinders& c, bool with_s3) {
-  nlohmann::json j = {{"under", with_s3 ? "r_s3_deg" : "r_s2_deg"},
+  const std::string under =
+      std::string(with_s3 ? "r_s3" : "r_s2") + (c.pose_margin ? "_pose_margin_deg" : "_deg");
+  nlohmann::json j = {{"under", under},
                       {"computed", c.computed},
                       {"largest_volume", CylinderJson(c.largest_volume, c.certified)},
                       {"for_height", nullptr},
@@ -207,7 +221,8 @@ struct SummaryFiles {
 /// summary.json; every field is described in docs/summary_json.md (tests/cli/summary_fields_test.sh
 /// checks both ways). Numbers are rounded to 12 significant digits (RoundNumbers), proven radii down.
 nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, const RunResult& run,
-                           const SummaryFiles& written, const RunCylinders& cylinders) {
+                           const SummaryFiles& written, const RunCylinders& cylinders,
+                           const PoseMargin& pose_margin) {
   const std::string& disagreements_path = written.disagreements_path;
   nlohmann::json legs = nlohmann::json::array();
   for (const LegModel& leg : model.legs) {
@@ -286,8 +301,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
                          : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
                                                       : nlohmann::json("interference")},
-      {"margins", with_s3 ? MarginsJson(options.slice.clearance_margin_m, options.slice.joint_margin_rad)
-                          : nlohmann::json(nullptr)},
+      {"margins", with_s3 || pose_margin.any() ? MarginsJson(options.slice.clearance_margin_m,
+                                                             options.slice.joint_margin_rad, pose_margin)
+                                               : nlohmann::json(nullptr)},
       {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
@@ -318,7 +334,7 @@ std::string NameInFolder(const std::string& path, const std::string& dir) {
 
 void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& options, const RunResult& run,
                   const RunCylinders& cylinders, const std::string& table_path,
-                  const std::string& summary_path) {
+                  const std::string& summary_path, const PoseMargin& pose_margin) {
   char line[256];
   out << "swz " SWZ_VERSION_STRING ": " << model.name << " (" << model.source_path << ")\n";
   std::snprintf(line, sizeof line, "  a = %.4f m, b = %.4f m, l = %.4f m, r = %.4f m, branch %s\n",
@@ -335,6 +351,13 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   if (with_s3 && (options.slice.clearance_margin_m > 0 || options.slice.joint_margin_rad > 0)) {
     std::snprintf(line, sizeof line, "  S3 with margins: clearance %.4g mm, joint margin %.4g deg\n",
                   options.slice.clearance_margin_m * 1e3, RadToDeg(options.slice.joint_margin_rad));
+    out << line;
+  }
+  if (pose_margin.any()) {
+    std::snprintf(
+        line, sizeof line,
+        "  pose margin %.4g deg, %.4g mm: the table's r_*_pose_margin_deg and the cylinders hold it\n",
+        RadToDeg(pose_margin.angle_rad), pose_margin.length_m * 1e3);
     out << line;
   }
   out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
@@ -482,8 +505,18 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   // The cylinders' proof honours the stop flag too; stopped there, the run is kept as a partial one whose
   // every slice is done: --resume proves the cylinders and writes the table.
   const auto cylinders_start = std::chrono::steady_clock::now();
-  const RunCylinders cylinders =
-      run.complete ? FitCylinders(model, options, run, plan, &progress) : RunCylinders{};
+  // The pose margin's interval proofs (pose_margin_zone.h): every level's radii with the margin.
+  std::vector<std::vector<double>> pose_margin_radii;
+  bool pose_margin_stopped = false;
+  if (run.complete && plan.pose_margin.any()) {
+    pose_margin_radii =
+        PoseMarginTable(model, options.slice, &speeds, run.slices, plan.pose_margin,
+                        options.threads > 0 ? options.threads : run.threads_used, options.stop);
+    pose_margin_stopped = pose_margin_radii.empty();
+  }
+  const RunCylinders cylinders = run.complete && !pose_margin_stopped
+                                     ? FitCylinders(model, options, run, plan, &progress, pose_margin_radii)
+                                     : RunCylinders{};
   if (verbose && run.complete) {
     char line[160];
     std::snprintf(line, sizeof line, "swz run: cylinders: %s in %.2f s\n",
@@ -493,7 +526,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - cylinders_start).count());
     progress.Say(line);
   }
-  if (!run.complete || cylinders.stopped) {
+  if (!run.complete || cylinders.stopped || pose_margin_stopped) {
     const std::string partial = checkpoint.WritePartial(run, options.slice.include_s3);
     const int signal_number = signals.signal_number();
     const long done = std::count(run.done.begin(), run.done.end(), true);
@@ -502,7 +535,8 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
               << ShellQuoted(args.out_dir) << "\n";
     return 128 + signal_number;
   }
-  const std::string table = SliceTableCsv(run, options.slice.include_s3);
+  const std::string table =
+      SliceTableCsv(run, options.slice.include_s3, plan.pose_margin.any() ? &pose_margin_radii : nullptr);
   // The files of the folder's earlier run (its summary's "files"), and of a boundary there of another
   // robot, SRDF or branch: removed below, once this run's are written, so that the folder holds this
   // run alone (docs/summary_json.md, "One run per folder"). Files no swz run or tool listed stay.
@@ -536,8 +570,9 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   std::vector<std::string> removed = RemoveFiles(args.out_dir, former, written.files);
   const std::vector<std::string> removed_boundary = RemoveFiles(args.out_dir, former_boundary, {});
   removed.insert(removed.end(), removed_boundary.begin(), removed_boundary.end());
-  WriteFileAtomically(summary_path,
-                      DumpShortest(SummaryJson(model, options, run, written, cylinders)) + "\n");
+  WriteFileAtomically(
+      summary_path,
+      DumpShortest(SummaryJson(model, options, run, written, cylinders, plan.pose_margin)) + "\n");
   checkpoint.Finish();
   if (!quiet && !removed.empty()) {
     std::cerr << "swz: removed the earlier run's files from " << args.out_dir << ":";
@@ -547,7 +582,7 @@ int Run(RunArguments args, const std::vector<const CLI::Option*>& table_options)
   }
   if (!quiet) {
     PrintSummary(csv_to_stdout ? std::cerr : std::cout, model, options, run, cylinders, table_path,
-                 summary_path);
+                 summary_path, plan.pose_margin);
   }
   return 0;
 }
@@ -606,6 +641,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
       "--ignore-joint-limits", args->ignore_joint_limits,
       "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddPoseMarginOption(cmd, &args->pose_margin);
   // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
   auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
   for (const CLI::Option* option : cmd->get_options()) {

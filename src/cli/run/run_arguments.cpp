@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/io/margin_options.h"
 #include "io/utf8_text.h"
 #include "swz/error.h"
 #include "swz/interference.h"
@@ -101,6 +102,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   if (args.no_cylinders && (plan.cylinder_height_m || plan.cylinder_radius_rad))
     throw InputError("--no-cylinders: not with --cylinder-height or --cylinder-radius");
   plan.cylinders = !args.no_cylinders;
+  plan.pose_margin = ParsePoseMargin(args.pose_margin);
   if (!(args.max_estimate_s >= 0))
     throw InputError("--max-estimate: must be a non-negative number of seconds");
   if (args.stop_after_slices < 0) throw InputError("--stop-after-slices: must be 0 (never) or positive");
@@ -115,6 +117,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   j["no_srdf"] = args.no_srdf;
   j["clearance"] = args.clearance;
   j["joint_margin"] = args.joint_margin;
+  j["pose_margin"] = args.pose_margin;
   return j;
 }
 
@@ -145,7 +148,8 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
   // Absent from runs started before the margins existed: none.
   for (const auto& [key, member] :
        {std::pair<const char*, std::string RunArguments::*>{"clearance", &RunArguments::clearance},
-        {"joint_margin", &RunArguments::joint_margin}}) {
+        {"joint_margin", &RunArguments::joint_margin},
+        {"pose_margin", &RunArguments::pose_margin}}) {
     const auto it = j.find(key);
     if (it != j.end() && !it->is_string()) throw InputError(source + ": arguments." + key + " not text");
     args.*member = it != j.end() ? it->get<std::string>() : "0";

@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/io/progress.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/robot_model.h"
 #include "swz/swz_run.h"
 
@@ -37,6 +38,7 @@ struct RunArguments {
   bool ignore_joint_limits = false;  // r_s3 from interference alone
   std::string clearance = "0";       // --clearance: every pair's clearance lower bound above it (length)
   std::string joint_margin = "0";    // --joint-margin: every joint this far inside its range (angle)
+  std::string pose_margin = "0";     // --pose-margin ANGLE,LENGTH: the tracking error (pose_margin_zone.h)
   std::string cylinder_height;       // empty: not asked
   std::string cylinder_radius;
   // How this invocation runs; not stored.
@@ -57,6 +59,7 @@ struct RunPlan {
   std::optional<double> cylinder_height_m;    ///< --cylinder-height, when given.
   std::optional<double> cylinder_radius_rad;  ///< --cylinder-radius, when given.
   bool cylinders = true;                      ///< Fit and prove the cylinders (false: --no-cylinders).
+  PoseMargin pose_margin;                     ///< --pose-margin (none: 0).
 };
 /// @throws InputError naming the flag at fault.
 RunPlan PlanRun(const RunArguments& args, const RobotModel& model);
