@@ -124,6 +124,7 @@ add_executable(swz_cli
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp
   cli/run/cmd_run.cpp
+  cli/run/cmd_margins.cpp
   cli/run/long_run_guard.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp

@@ -209,6 +209,8 @@ swz_cli_test(volume cli/volume_test.sh 300)
 swz_cli_test(run_folder cli/run_folder_test.sh 300)
 # docs/summary_json.md lists every field of summary.json, and only those.
 swz_cli_test(summary_fields cli/summary_fields_test.sh 120)
+# swz margins (the price of safety) at a coarse resolution, and its plot.
+swz_cli_test(margins cli/margins_test.sh 180)
 
 # swz sweep end to end: threads, mpirun -n 1 and -n 3 (when built with MPI), resume, invalid designs, bad specs.
 if(SWZ_WITH_MPI)

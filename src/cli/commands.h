@@ -43,5 +43,7 @@ std::function<int()> AddSweepCommand(CLI::App& app);
 std::function<int()> AddDesignCommand(CLI::App& app);
 /// Registers `swz boundary`.
 std::function<int()> AddBoundaryCommand(CLI::App& app);
+/// swz margins: the price of safety, each margin over a range (cli/run/cmd_margins.cpp).
+std::function<int()> AddMarginsCommand(CLI::App& app);
 
 }  // namespace swz::cli

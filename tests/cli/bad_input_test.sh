@@ -409,6 +409,12 @@ bad "margin options" "--pose-margin without its length" run --pose-margin 0.5deg
 bad "margin options" "--pose-margin negative angle" pose --z 0.9 --pose-margin -1deg,2mm
 bad "margin options" "--pose-margin length above 0.1 m" path --from 0,0,0.9 --to 1,0,0.9 --pose-margin 1deg,2
 bad "margin options" "--pose-margin NaN angle" boundary --pose-margin nan,2mm
+bad "margin options" "swz margins: a range of two parts" margins --clearance 0:20mm
+bad "margin options" "swz margins: TO below FROM" margins --joint-margin 5deg:0deg:3
+bad "margin options" "swz margins: COUNT 0" margins --pose-margin-angle 0:2deg:0
+bad "margin options" "swz margins: a negative FROM" margins --clearance -1mm:2mm:3
+bad "margin options" "swz margins: a joint margin no joint can hold" margins --joint-margin 0:80deg:3
+bad "margin options" "swz margins: a pose margin above 10 deg" margins --pose-margin-angle 0:20deg:3
 bad "margin options" "--clearance negative (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --clearance -5mm --results in/run
 bad "margin options" "--joint-margin with --resume (the run's margins are its own)" run --resume in/run --joint-margin 2deg
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf

@@ -1,0 +1,69 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# swz margins (the price of safety, issue 32) end to end at a coarse resolution: the table's columns carry
+# their units, each margin's row at 0 is swz run's cylinders, a larger margin never gives a larger cylinder
+# (up to the certified bracket, 0.01 deg: each row's radii are proven to within it of the true ones), and
+# tools/plot_margins.py draws the table.
+source "$(dirname "$0")/cli_common.sh"
+
+coarse=(--z-min 0.4 --z-max 1.3 --z-step 20mm --angle-step 0.5 --cylinder-height 0.4m)
+out="$tmp/margins"
+"$swz" margins "${coarse[@]}" --clearance 0:20mm:3 --joint-margin 0:4deg:3 --pose-margin-angle 0:2deg:3 \
+  --pose-margin-length 10mm --out "$out" --quiet && [ -f "$out/margins.csv" ] && [ -f "$out/margins_summary.json" ] \
+  && pass || fail "swz margins exit code or outputs"
+head -1 "$out/margins.csv" | grep -q "^varied,clearance_m,joint_margin_deg,pose_margin_deg,pose_margin_m,largest_volume_radius_deg,largest_volume_height_m,largest_volume_z_min_m,largest_volume_z_max_m,largest_volume_volume_deg2_m,for_height_radius_deg" \
+  && pass || fail "margins.csv header: $(head -1 "$out/margins.csv")"
+[ "$(wc -l < "$out/margins.csv")" -eq 10 ] && pass || fail "3 values of 3 margins: 9 rows"
+
+# Monotone: per margin, by increasing value, neither cylinder grows (radius within the bracket; volume
+# within the bracket's share of it).
+python3 - "$out/margins.csv" <<'PY' && pass || fail "a larger margin gave a larger cylinder"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+tol = 0.01
+for kind, column in (("clearance", "clearance_m"), ("joint_margin", "joint_margin_deg"),
+                     ("pose_margin", "pose_margin_deg")):
+    rs = sorted((r for r in rows if r["varied"] == kind), key=lambda r: float(r[column]))
+    assert len(rs) == 3 and float(rs[0][column]) == 0, rs
+    for a, b in zip(rs, rs[1:]):
+        for which in ("largest_volume", "for_height"):
+            ra, rb = float(a[which + "_radius_deg"]), float(b[which + "_radius_deg"])
+            assert rb <= ra + tol, (kind, which, a, b)
+        va, vb = float(a["largest_volume_volume_deg2_m"]), float(b["largest_volume_volume_deg2_m"])
+        ra = float(a["largest_volume_radius_deg"])
+        assert vb <= va * (1 + 2 * tol / ra) + 1e-9, (kind, a, b)
+# The margins bind on this robot: the joint margin and the pose margin cost radius.
+for kind in ("joint_margin", "pose_margin"):
+    rs = [r for r in rows if r["varied"] == kind]
+    assert float(rs[-1]["largest_volume_radius_deg"]) < float(rs[0]["largest_volume_radius_deg"]) - 0.5, rs
+PY
+
+# Each margin's row at 0 is swz run's cylinders (same resolution, --cylinder-height).
+"$swz" run "${coarse[@]}" --out "$tmp/run" > /dev/null
+python3 - "$out/margins.csv" "$tmp/run/summary.json" <<'PY' && pass || fail "the rows at 0 are not swz run's cylinders"
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+c = json.load(open(sys.argv[2]))["cylinders"]
+zero = [r for r in rows if float(r["clearance_m"]) == float(r["joint_margin_deg"]) == float(r["pose_margin_deg"]) == 0]
+assert len(zero) == 3, zero
+for r in zero:
+    for which in ("largest_volume", "for_height"):
+        y = c[which]
+        # The CSV rounds the proven radius down to 1e-6 deg, the summary to 12 digits.
+        assert 0 <= y["radius_deg"] - float(r[which + "_radius_deg"]) < 1e-6, (which, y, r)
+        assert abs(y["z_min_m"] - float(r[which + "_z_min_m"])) < 1e-9, (which, y, r)
+        assert abs(y["z_max_m"] - float(r[which + "_z_max_m"])) < 1e-9, (which, y, r)
+PY
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); m=d['margins']; \
+assert sorted(m) == ['clearance', 'joint_margin', 'pose_margin'] and len(m['joint_margin']) == 3, m; \
+assert d['pose_margin_m'] == 0.01 and d['cylinder_height_m'] == 0.4, d" "$out/margins_summary.json" \
+  && pass || fail "margins_summary.json"
+
+# The plot: one panel per margin, radius and volume against it.
+# Debian's python3 with matplotlib (tools/install-deps.sh), as tests/cli/plot_test.sh.
+/usr/bin/python3 tools/plot_margins.py "$out" > /dev/null && [ -s "$out/margins.png" ] && [ -s "$out/margins.svg" ] \
+  && pass || fail "tools/plot_margins.py"
+/usr/bin/python3 tools/plot_margins.py "$tmp/nowhere" > /dev/null 2> "$tmp/err.txt"
+[ $? -ne 0 ] && [ "$(wc -l < "$tmp/err.txt")" -eq 1 ] && grep -q "run swz margins first" "$tmp/err.txt" && pass \
+  || fail "tools/plot_margins.py on a folder without margins.csv: $(cat "$tmp/err.txt")"
+
+report margins
