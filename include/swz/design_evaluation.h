@@ -10,6 +10,7 @@
 
 #include "swz/cylinders.h"
 #include "swz/design_variation.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/swz_run.h"
 
 namespace swz {
@@ -19,6 +20,9 @@ struct DesignRunOptions {
   bool z_max_is_reach = false;  ///< Take z_max = l + r of each design instead of run.z_max_m.
   std::optional<double> cylinder_height_m;  ///< Also the largest radius for this height (m, > 0).
   ConeAxis cone_axis = ConeAxis::kReaimAtHome;
+  /// The pose-error margin (pose_margin_zone.h): the cylinders fitted to the radii with it, proven by the
+  /// interval proofs (the curve, volume and largest r_s3 stay the bare ones). None: the slices' cylinders.
+  PoseMargin pose_margin;
 };
 
 /// One slice of a design's curves (radians, metres).

@@ -82,6 +82,18 @@ DesignEvaluation EvaluateDesign(const RobotModel& base, const DesignParameters& 
   } else {
     out.valid = true;
     out.swz_volume_rad2_m = SwzVolume(z, r3);
+    if (options.pose_margin.any()) {
+      const ConstraintLevel level = run.slice.include_s3 ? ConstraintLevel::kS3 : ConstraintLevel::kS2;
+      for (size_t k = 0; k < r3.size(); ++k) r3[k] = out.curve[k].centre_reachable ? r3[k] : 0.0;
+      const std::vector<double> intervals =
+          ProveIntervalRadii(model, run.slice, run.speeds, level, z, r3, run.threads, run.stop);
+      if (run.stop != nullptr && run.stop->load()) {
+        out.valid = false;
+        out.stopped = true;
+        return out;
+      }
+      r3 = PoseMarginRadii(z, r3, intervals, options.pose_margin);
+    }
     out.largest_volume = LargestVolumeCylinder(z, r3);
     if (options.cylinder_height_m) out.for_height = LargestRadiusForHeight(z, r3, *options.cylinder_height_m);
   }

@@ -194,6 +194,10 @@ w("fine_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_st
 w("mm_spec.json", spec + '"resolution": {"z_min_m": 300, "z_max_m": 1200, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 w("srdf_and_none_spec.json", spec.replace('"parameters"', '"srdf": "../robots/3rrs_iztech.srdf", "no_srdf": true, "parameters"', 1)
   + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
+w("clearance_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"clearance": "-5mm"}}\n')
+w("joint_margin_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"joint_margin": 2}}\n')
+w("pose_margin_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"pose_margin": "0.5deg"}}\n')
+w("margin_key_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"clearence": "5mm"}}\n')
 PY
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
@@ -394,6 +398,10 @@ bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
 bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
+bad "sweep spec" "margins.clearance negative" sweep in/clearance_spec.json --out in/sweep_out
+bad "sweep spec" "margins.joint_margin a number, not text with its unit" sweep in/joint_margin_spec.json --out in/sweep_out
+bad "sweep spec" "margins.pose_margin without its length" sweep in/pose_margin_spec.json --out in/sweep_out
+bad "sweep spec" "margins with an unknown key" sweep in/margin_key_spec.json --out in/sweep_out
 # issue 32, the engineering margins
 bad "margin options" "--clearance negative" run --clearance -1mm
 bad "margin options" "--clearance NaN" run --clearance nan

@@ -66,4 +66,36 @@ assert d['pose_margin_m'] == 0.01 and d['cylinder_height_m'] == 0.4, d" "$out/ma
 [ $? -ne 0 ] && [ "$(wc -l < "$tmp/err.txt")" -eq 1 ] && grep -q "run swz margins first" "$tmp/err.txt" && pass \
   || fail "tools/plot_margins.py on a folder without margins.csv: $(cat "$tmp/err.txt")"
 
+# The margins in a sweep spec: the design's curve is swz run's with the same flags on the design's URDF,
+# and swz design --sweep prints those flags; a bad margin is one line naming its key (bad_input_test.sh).
+root=$(pwd)
+robot_rel=$(python3 -c "import os,sys; print(os.path.relpath(sys.argv[1], sys.argv[2]))" "$root/robots/3rrs_iztech.urdf" "$tmp")
+cat > "$tmp/spec.json" <<EOF
+{"robot": "$robot_rel", "parameters": {"a_m": {"value": 0.55}},
+ "resolution": {"z_min_m": 0.6, "z_max_m": 1.0, "z_step_m": 0.05, "angle_step_deg": 1},
+ "margins": {"clearance": "5mm", "joint_margin": "2deg", "pose_margin": "0.5deg,50mm"}}
+EOF
+"$swz" sweep "$tmp/spec.json" --out "$tmp/sweep" > /dev/null 2>&1 \
+  && "$swz" design --sweep "$tmp/sweep" --id 0 --out "$tmp/d0.urdf" > "$tmp/design.txt" \
+  && grep -q "the sweep's margins, to give swz run: --clearance 5mm --joint-margin 2deg --pose-margin 0.5deg,50mm" "$tmp/design.txt" \
+  && pass || fail "sweep with margins and swz design --sweep: $(cat "$tmp/design.txt")"
+"$swz" run "$tmp/d0.urdf" --z-min 0.6 --z-max 1.0 --z-step 0.05 --angle-step 1 --clearance 5mm --joint-margin 2deg \
+  --pose-margin 0.5deg,50mm --out "$tmp/d0_run" > /dev/null
+python3 - "$tmp/sweep/curves.csv" "$tmp/d0_run/slices.csv" "$tmp/sweep/summary.json" "$tmp/sweep/designs.csv" \
+  "$tmp/d0_run/summary.json" <<'PY' && pass || fail "the sweep's margins are not swz run's"
+import csv, json, sys
+curves = list(csv.DictReader(open(sys.argv[1])))
+run = list(csv.DictReader(open(sys.argv[2])))
+assert len(curves) == len(run) == 9, (len(curves), len(run))
+for c, r in zip(curves, run):
+    assert [c[k] for k in ("z_m", "r_s3_deg", "s3_limit")] == [r[k] for k in ("z_m", "r_s3_deg", "s3_limit")], (c, r)
+m = json.load(open(sys.argv[3]))["margins"]
+assert m == {"clearance_m": 0.005, "joint_margin_deg": 2, "pose_margin_deg": 0.5, "pose_margin_m": 0.05}, m
+row = next(csv.DictReader(open(sys.argv[4])))
+y = json.load(open(sys.argv[5]))["cylinders"]["largest_volume"]
+assert abs(float(row["cylinder_radius_deg"]) - y["radius_deg"]) < 1e-5, (row, y)
+assert abs(float(row["cylinder_z_min_m"]) - y["z_min_m"]) < 1e-9, (row, y)
+assert abs(float(row["cylinder_z_max_m"]) - y["z_max_m"]) < 1e-9, (row, y)
+PY
+
 report margins

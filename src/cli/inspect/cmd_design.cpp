@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // swz design: one design as a robot of its own (URDF + SRDF + meshes, swz/urdf_writer.h), given by its
 // parameters on a base robot or by its id in a sweep's folder, mapped exactly as the sweep maps it.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,8 @@
 #include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
 #include "cli/sweep/sweep_spec.h"
+#include "swz/angles.h"
+#include "swz/design_evaluation.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
 #include "swz/robot_loader.h"
@@ -38,10 +41,33 @@ struct DesignArguments {
   bool no_srdf = false;
 };
 
+/// The margins of a sweep's spec as swz run's flags (" --clearance 5mm ..."), "" when none: what its
+/// designs' cylinders were proven with, to run the written design the same way.
+std::string MarginFlags(const DesignRunOptions& design) {
+  std::string flags;
+  char text[96];
+  if (design.run.slice.clearance_margin_m > 0) {
+    std::snprintf(text, sizeof text, " --clearance %.9gmm", design.run.slice.clearance_margin_m * 1e3);
+    flags += text;
+  }
+  if (design.run.slice.joint_margin_rad > 0) {
+    std::snprintf(text, sizeof text, " --joint-margin %.9gdeg", RadToDeg(design.run.slice.joint_margin_rad));
+    flags += text;
+  }
+  if (design.pose_margin.any()) {
+    std::snprintf(text, sizeof text, " --pose-margin %.9gdeg,%.9gmm", RadToDeg(design.pose_margin.angle_rad),
+                  design.pose_margin.length_m * 1e3);
+    flags += text;
+  }
+  // Lane A (issue 32): --singularity-margin here, as the three above.
+  return flags;
+}
+
 int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
   RobotModel base;
   DesignParameters params;
   WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
+  std::string margins;  // a sweep's margins, as swz run's flags (its cylinders were proven with them)
   if (!args.sweep_dir.empty()) {
     for (const char* option :
          {"--a", "--b", "--l", "--r", "--cone", "--section-scale", "--cone-axis", "--branch"}) {
@@ -72,6 +98,7 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
     base = LoadCommandRobot(spec.robot_path, spec.srdf_path, spec.no_srdf, args.yes);
     params = ToDesignParameters(spec, designs[args.id]);
     mode = spec.design.run.slice.mode;
+    margins = MarginFlags(spec.design);
   } else {
     base = LoadCommandRobot(FindDataFile(args.robot), args.srdf, args.no_srdf, args.yes);
     if (!args.a.empty()) params.platform_radius_m = ParseLength(args.a, "--a");
@@ -103,6 +130,7 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
               << std::filesystem::path(written[2]).parent_path().string() << "/";
   }
   std::cout << "\n";
+  if (!margins.empty()) std::cout << "  the sweep's margins, to give swz run:" << margins << "\n";
   return 0;
 }
 

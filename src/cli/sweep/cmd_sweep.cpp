@@ -21,6 +21,7 @@
 #include "cli/commands.h"
 #include "cli/io/checksum.h"
 #include "cli/io/folder_results.h"
+#include "cli/io/margin_options.h"
 #include "cli/io/output_files.h"
 #include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
@@ -185,6 +186,9 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)}}},
       {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
                                                             : nlohmann::json(nullptr)},
+      // The spec's "margins" (0: none); the cylinders hold them.
+      {"margins",
+       MarginsJson(run.slice.clearance_margin_m, run.slice.joint_margin_rad, s.spec.design.pose_margin)},
       {"best_design", best},
       {"pareto_design_ids", pareto},
       {"tables", {{"designs", "designs.csv"}, {"curves", "curves.csv"}, {"journal", "journal.jsonl"}}},

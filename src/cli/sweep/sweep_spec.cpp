@@ -13,12 +13,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/io/margin_options.h"
 #include "io/input_limits.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/srdf_loader.h"
 #include "swz/swz_run.h"
+#include "swz/units.h"
 
 namespace swz::cli {
 namespace {
@@ -175,11 +177,46 @@ json ReadJsonFile(const std::string& path) {
   }
 }
 
+/// The spec's "margins" (issue 32), text with units as the command line's flags, each checked as they
+/// are (one line naming the spec key): {"clearance": "5mm", "joint_margin": "2deg", "pose_margin":
+/// "0.5deg,2mm"}. One entry per margin.
+static void ReadSpecMargins(const std::string& path, const json& value, DesignRunOptions* design) {
+  const Reader margins(path, value, "margins");
+  SliceSearchOptions& slice = design->run.slice;
+  using Apply = void (*)(const std::string& text, const std::string& key, DesignRunOptions* design);
+  static const std::vector<std::pair<const char*, Apply>> kinds = {
+      {"clearance", [](const std::string& t, const std::string& k,
+                       DesignRunOptions* d) { d->run.slice.clearance_margin_m = ParseLength(t, k); }},
+      {"joint_margin", [](const std::string& t, const std::string& k,
+                          DesignRunOptions* d) { d->run.slice.joint_margin_rad = ParseAngle(t, k); }},
+      {"pose_margin", [](const std::string& t, const std::string& k,
+                         DesignRunOptions* d) { d->pose_margin = cli::ParsePoseMargin(t, k); }},
+      // Lane A (issue 32): {"singularity_margin", ...} here, as the three above.
+  };
+  std::set<std::string> keys;
+  for (const auto& kind : kinds) keys.insert(kind.first);
+  margins.OnlyKeys(keys);
+  for (const auto& [key, apply] : kinds) {
+    if (!margins.Has(key)) continue;
+    const std::string name = std::string("margins.") + key;
+    apply(margins.String(key), path + ": key '" + name + "'", design);
+  }
+  try {
+    ValidateMargins(slice.clearance_margin_m, slice.joint_margin_rad);
+  } catch (const OptionValueError& e) {
+    margins.Fail(
+        e.quantity() == std::string(kQuantityClearanceMargin) ? "margins.clearance" : "margins.joint_margin",
+        e.problem());
+  }
+  if (!slice.include_s3 && (slice.clearance_margin_m > 0 || slice.joint_margin_rad > 0))
+    margins.Fail("margins", "clearance and joint_margin are S3's margins: not with skip_s3");
+}
+
 SweepSpec LoadSweepSpec(const std::string& path) {
   const json root = ReadJsonFile(path);
   const Reader top(path, root, "");
   top.OnlyKeys({"robot", "srdf", "parameters", "samples", "seed", "resolution", "branch", "collision",
-                "method", "skip_s3", "cylinder_height_m", "cone_axis", "no_srdf"});
+                "method", "skip_s3", "cylinder_height_m", "cone_axis", "no_srdf", "margins"});
   SweepSpec spec;
   spec.spec_path = path;
   spec.robot_path = ResolveBeside(path, top.String("robot"));
@@ -245,6 +282,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   if (top.Has("method")) run.slice.method = ParseSearchMethod(top.String("method"), key_prefix + "method'");
   if (top.Has("skip_s3")) run.slice.include_s3 = !top.Bool("skip_s3");
   if (top.Has("cylinder_height_m")) spec.design.cylinder_height_m = top.Positive("cylinder_height_m");
+  if (top.Has("margins")) ReadSpecMargins(path, top.Get("margins"), &spec.design);
   if (top.Has("cone_axis")) {
     const std::string axis = top.String("cone_axis");
     if (axis == "reaim") {
