@@ -45,6 +45,12 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 c = json.load(open(sys.argv[2]))["cylinders"]
 zero = [r for r in rows if float(r["clearance_m"]) == float(r["joint_margin_deg"]) == float(r["pose_margin_deg"]) == 0]
 assert len(zero) == 3, zero
+# The pose margin's row at 0 deg keeps its 10 mm of heave: eroded (interval proofs), not the bare run's.
+held = [r for r in zero if r["varied"] == "pose_margin"][0]
+assert float(held["pose_margin_m"]) == 0.01, held
+assert float(held["largest_volume_radius_deg"]) <= c["largest_volume"]["radius_deg"] + 1e-6, held
+assert float(held["largest_volume_volume_deg2_m"]) < c["largest_volume"]["volume_deg2_m"] - 1, held
+zero = [r for r in zero if r["varied"] != "pose_margin"]
 for r in zero:
     for which in ("largest_volume", "for_height"):
         y = c[which]

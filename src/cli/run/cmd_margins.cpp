@@ -284,7 +284,8 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
   };
   for (MarginRow& row : rows) {
     const auto row_start = std::chrono::steady_clock::now();
-    const bool zero = row.value == 0;
+    // A row with no margin at all is the bare run's (the pose margin's at angle 0 keeps its length).
+    const bool zero = row.value == 0 && !row.settings.pose.any();
     if ((zero || row.kind->after_run) && !bare) {
       bare = RunSafeWorkingZone(model, base);
       for (const SliceResult& s : bare->slices) z.push_back(s.z_m);
