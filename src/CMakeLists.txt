@@ -103,11 +103,12 @@ add_library(swz_cli_io STATIC
   cli/io/progress.cpp
   cli/io/shell_words.cpp
   cli/io/solids_json.cpp
+  cli/io/margin_options.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz_cli_io PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
 # The last data folder searched for the default robot: this source tree (cli/io/data_folders.h).
@@ -118,7 +119,6 @@ add_executable(swz_cli
   cli/io/command_line.cpp
   cli/verbosity_flags.cpp
   cli/io/output_files.cpp
-  cli/io/margin_options.cpp
   cli/io/robot_input.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
