@@ -58,6 +58,7 @@ add_library(swz
   results/certified_shapes.cpp
   results/pose_report.cpp
   results/cylinders.cpp
+  results/pose_margin_zone.cpp
   results/path_check.cpp
   results/results_folder.cpp
   results/safe_zone.cpp
@@ -105,11 +106,12 @@ add_library(swz_cli_io STATIC
   cli/io/progress.cpp
   cli/io/shell_words.cpp
   cli/io/solids_json.cpp
+  cli/io/margin_options.cpp
   cli/run/run_state.cpp
   cli/sweep/sweep_spec.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz_cli_io PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
 # The last data folder searched for the default robot: this source tree (cli/io/data_folders.h).
@@ -120,12 +122,12 @@ add_executable(swz_cli
   cli/io/command_line.cpp
   cli/verbosity_flags.cpp
   cli/io/output_files.cpp
-  cli/io/margin_options.cpp
   cli/io/robot_input.cpp
   cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp
   cli/run/cmd_run.cpp
+  cli/run/cmd_margins.cpp
   cli/run/long_run_guard.cpp
   cli/run/run_arguments.cpp
   cli/run/run_checkpoint.cpp

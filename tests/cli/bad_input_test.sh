@@ -194,6 +194,10 @@ w("fine_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_st
 w("mm_spec.json", spec + '"resolution": {"z_min_m": 300, "z_max_m": 1200, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 w("srdf_and_none_spec.json", spec.replace('"parameters"', '"srdf": "../robots/3rrs_iztech.srdf", "no_srdf": true, "parameters"', 1)
   + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
+w("clearance_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"clearance": "-5mm"}}\n')
+w("joint_margin_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"joint_margin": 2}}\n')
+w("pose_margin_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"pose_margin": "0.5deg"}}\n')
+w("margin_key_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}, "margins": {"clearence": "5mm"}}\n')
 PY
 # An interrupted run whose state file has a line nested 100,000 deep before its last line.
 "$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --stop-after-slices 1 --out in/deep_state > /dev/null 2>&1
@@ -397,6 +401,10 @@ bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
 bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
+bad "sweep spec" "margins.clearance negative" sweep in/clearance_spec.json --out in/sweep_out
+bad "sweep spec" "margins.joint_margin a number, not text with its unit" sweep in/joint_margin_spec.json --out in/sweep_out
+bad "sweep spec" "margins.pose_margin without its length" sweep in/pose_margin_spec.json --out in/sweep_out
+bad "sweep spec" "margins with an unknown key" sweep in/margin_key_spec.json --out in/sweep_out
 # issue 32, the engineering margins
 bad "margin options" "--clearance negative" run --clearance -1mm
 bad "margin options" "--clearance NaN" run --clearance nan
@@ -408,6 +416,16 @@ bad "margin options" "--joint-margin no joint can hold (swz pose)" pose --z 0.9 
 bad "margin options" "--joint-margin infinite" boundary --joint-margin inf
 bad "margin options" "--joint-margin with --ignore-joint-limits" run --joint-margin 2deg --ignore-joint-limits
 bad "margin options" "--clearance with --skip-s3" run --clearance 5mm --skip-s3
+bad "margin options" "--pose-margin without its length" run --pose-margin 0.5deg
+bad "margin options" "--pose-margin negative angle" pose --z 0.9 --pose-margin -1deg,2mm
+bad "margin options" "--pose-margin length above 0.1 m" path --from 0,0,0.9 --to 1,0,0.9 --pose-margin 1deg,2
+bad "margin options" "--pose-margin NaN angle" boundary --pose-margin nan,2mm
+bad "margin options" "swz margins: a range of two parts" margins --clearance 0:20mm
+bad "margin options" "swz margins: TO below FROM" margins --joint-margin 5deg:0deg:3
+bad "margin options" "swz margins: COUNT 0" margins --pose-margin-angle 0:2deg:0
+bad "margin options" "swz margins: a negative FROM" margins --clearance -1mm:2mm:3
+bad "margin options" "swz margins: a joint margin no joint can hold" margins --joint-margin 0:80deg:3
+bad "margin options" "swz margins: a pose margin above 10 deg" margins --pose-margin-angle 0:20deg:3
 bad "margin options" "--clearance negative (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --clearance -5mm --results in/run
 bad "margin options" "--joint-margin with --resume (the run's margins are its own)" run --resume in/run --joint-margin 2deg
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf

@@ -17,6 +17,8 @@
 #include "results/pose_report.h"
 #include "swz/angles.h"
 #include "swz/error.h"
+#include "swz/motion_bounds.h"
+#include "swz/pose_margin_zone.h"
 #include "swz/pose_margins.h"
 #include "swz/robot_loader.h"
 #include "swz/safe_zone.h"
@@ -38,6 +40,7 @@ struct PoseArguments {
   bool pairs = false;                               ///< --pairs: every listed pair's verdict and distances
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
   std::string results;  ///< --results: a run's folder whose proven zone (swz::SafeZone) is asked too
+  std::string pose_margin = "0";                    ///< --pose-margin ANGLE,LENGTH
 };
 
 /// The pose against the proven zone of a run's folder (swz/safe_zone.h): inside or not, what proves it,
@@ -78,6 +81,7 @@ int RunPose(const PoseArguments& args) {
   const MarginValues margin_values = ParseMargins(args.clearance, args.joint_margin, true, model);
   check.clearance_margin_m = margin_values.clearance_m;
   check.joint_margin_rad = margin_values.joint_margin_rad;
+  const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
   PoseMargins margins;
   PoseJsonOptions json;
   json.pairs = args.pairs;
@@ -93,6 +97,21 @@ int RunPose(const PoseArguments& args) {
   }
   nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
   if (zone) report["safe_zone"] = SafeZoneJson(*zone, pose);
+  nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
+  // With --pose-margin: is every pose within the tracking error of this one proven safe at S3?
+  std::optional<MarginBoxProof> box;
+  if (pose_margin.any()) {
+    PoseCheckOptions box_check = check;
+    box_check.collision = CollisionBackend::kFcl;
+    const PlatformSpeedTable speeds(model);
+    PoseEvaluator evaluator(model, box_check, &speeds);
+    box = ProveMarginBox(evaluator, ConstraintLevel::kS3, pose, pose_margin);
+    report["pose_margin"] = {{"angle_deg", RadToDeg(pose_margin.angle_rad)},
+                             {"length_m", pose_margin.length_m},
+                             {"box_proven_safe", margins.verdict.ok && box->proven},
+                             {"proven_angle_deg", RadToDeg(box->scale * pose_margin.angle_rad)},
+                             {"axis_s2_proven", box->axis_proven}};
+  }
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.
@@ -105,7 +124,8 @@ int RunPose(const PoseArguments& args) {
     ExportScene(model, solution, red, FollowLinks(args.scene));
   }
   WriteStandardOutput(report.dump(2) + "\n");
-  return margins.verdict.ok ? 0 : kExitUnsafe;
+  if (!margins.verdict.ok) return kExitUnsafe;
+  return box && !box->proven ? kExitUnproven : 0;
 }
 
 }  // namespace
@@ -117,7 +137,8 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
       "Solve one pose: the verdict first (safe at S1, S2, S3, or what fails), then parasitic motion, joint "
       "angles and limits, the determinants S1 and S2, collision shapes (JSON). Exit code 0 when the pose is "
       "safe, 4 when it is not (unreachable, singular, interfering, beyond a joint limit or short of a "
-      "margin: --clearance, --joint-margin), 2 on bad input.");
+      "margin: --clearance, --joint-margin), 5 when it is safe but the box of --pose-margin about it is not "
+      "proven, 2 on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
@@ -129,6 +150,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--results", args->results,
                   "Also ask a run's proven zone (its folder: summary.json, slices.csv, boundary_summary.json "
                   "when there): is the pose inside, what proves it, the nearest proven pose (safe_zone)");
+  AddPoseMarginOption(cmd, &args->pose_margin);
   cmd->add_flag(
       "--pairs", args->pairs,
       "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "
