@@ -178,6 +178,7 @@ TEST(CertifiedAudit, SlicesSearchedInBlocks) {
         }
         if (IsCapOrCentre(b.limit)) continue;
         fresh.SetSlice(slice.z_m);
+        fresh.SetRadiusBound(std::hypot(b.limiting_pose.alpha_rad, b.limiting_pose.beta_rad));
         const PoseVerdict v = fresh.Evaluate(b.limiting_pose.alpha_rad, b.limiting_pose.beta_rad, level);
         EXPECT_FALSE(v.ok) << c.branch << " z " << slice.z_m;
         EXPECT_EQ(v.limit, b.limit) << c.branch << " z " << slice.z_m << " level " << static_cast<int>(level);

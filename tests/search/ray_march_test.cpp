@@ -30,6 +30,7 @@ bool CheckOutcome(const RobotModel& model, const PoseCheckOptions& check, double
                   const std::string& what) {
   PoseEvaluator fresh(model, check);
   fresh.SetSlice(z);
+  fresh.SetRadiusBound(kPi / 2);  // the rays' tilts are at most pi / 2
   const auto at = [&](double t) { return fresh.Evaluate(t * std::cos(omega), t * std::sin(omega), level); };
   const PoseVerdict end = at(o.fail_rad);
   EXPECT_FALSE(end.ok) << what;

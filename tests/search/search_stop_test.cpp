@@ -19,6 +19,7 @@ TEST(SearchStop, AStoppedEvaluatorThrowsAtItsNextPose) {
   check.stop = &stop;
   PoseEvaluator evaluator(model, check);
   evaluator.SetSlice(0.9);
+  evaluator.SetRadiusBound(0.1);
   EXPECT_NO_THROW(evaluator.Evaluate(0, 0, ConstraintLevel::kS1));
   stop = true;
   EXPECT_THROW(evaluator.Evaluate(0, 0, ConstraintLevel::kS1), SearchStopped);
