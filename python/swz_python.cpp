@@ -144,10 +144,22 @@ void SetMargins(double clearance_m, double joint_margin_rad, bool joint_limits, 
   *joint_out = joint_margin_rad;
 }
 
+/// The singularity margin (issue 32) from the keyword argument singularity_margin, checked as
+/// --singularity-margin (InputError naming the argument).
+double SingularityMarginArgument(double singularity_margin) {
+  try {
+    ValidateSingularityMargin(singularity_margin);
+  } catch (const OptionValueError& e) {
+    throw InputError("singularity_margin: " + e.problem());
+  }
+  return singularity_margin;
+}
+
 /// The JSON report of `swz pose` as a dict.
 py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                           const std::string& branch, const std::string& collision, bool joint_limits,
-                          bool pairs, const py::object& mode, double clearance_m, double joint_margin_rad) {
+                          bool pairs, const py::object& mode, double clearance_m, double joint_margin_rad,
+                          double singularity_margin) {
   CheckFinite(alpha_rad, "alpha_rad");
   CheckFinite(beta_rad, "beta_rad");
   CheckFinite(z_m, "z_m");
@@ -157,6 +169,7 @@ py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta
   options.joint_limits = joint_limits;
   SetMargins(clearance_m, joint_margin_rad, joint_limits, &options.clearance_margin_m,
              &options.joint_margin_rad);
+  options.singularity_margin = SingularityMarginArgument(singularity_margin);
   PoseJsonOptions json;
   json.pairs = pairs;
   const nlohmann::ordered_json report = PoseReport(model, {alpha_rad, beta_rad, z_m}, options, nullptr, json);
@@ -177,7 +190,7 @@ py::dict RadiusDict(const SliceRadius& r) {
 /// The slice search's options from the module's arguments, each checked (InputError naming it).
 SliceSearchOptions SliceOptions(const WorkingMode& mode, double angle_step_rad, double tolerance_rad,
                                 bool joint_limits, const std::string& collision, double clearance_m,
-                                double joint_margin_rad) {
+                                double joint_margin_rad, double singularity_margin) {
   SliceSearchOptions options;
   options.mode = mode;
   if (!(angle_step_rad > 0 && angle_step_rad <= kMaxAngleStepRad)) {
@@ -192,16 +205,18 @@ SliceSearchOptions SliceOptions(const WorkingMode& mode, double angle_step_rad, 
   options.collision = ParseCollisionBackend(collision, "collision");
   SetMargins(clearance_m, joint_margin_rad, joint_limits, &options.clearance_margin_m,
              &options.joint_margin_rad);
+  options.singularity_margin = SingularityMarginArgument(singularity_margin);
   return options;
 }
 
 py::dict SearchSliceDict(const RobotModel& model, double z_m, const std::string& branch,
                          double angle_step_rad, double tolerance_rad, bool include_s3, bool joint_limits,
                          const std::string& collision, const py::object& mode, double clearance_m,
-                         double joint_margin_rad) {
+                         double joint_margin_rad, double singularity_margin) {
   CheckHeaves(model, z_m, z_m, "z_m", "z_m");
-  SliceSearchOptions options = SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad,
-                                            joint_limits, collision, clearance_m, joint_margin_rad);
+  SliceSearchOptions options =
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision,
+                   clearance_m, joint_margin_rad, singularity_margin);
   options.include_s3 = include_s3;
   const PlatformSpeedTable speeds(model);
   SliceResult result;
@@ -247,7 +262,7 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
                     const std::string& branch, double angle_step_rad, double tolerance_rad, bool include_s3,
                     bool joint_limits, const std::string& collision, int threads, bool prove_cylinders,
                     std::optional<double> cylinder_height_m, const py::object& mode, double clearance_m,
-                    double joint_margin_rad) {
+                    double joint_margin_rad, double singularity_margin) {
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
@@ -267,6 +282,7 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
   run.slice.collision = ParseCollisionBackend(collision, "collision");
   SetMargins(clearance_m, joint_margin_rad, joint_limits && include_s3, &run.slice.clearance_margin_m,
              &run.slice.joint_margin_rad);
+  run.slice.singularity_margin = SingularityMarginArgument(singularity_margin);
   RunResult result;
   {
     py::gil_scoped_release release;
@@ -351,7 +367,8 @@ py::tuple PoseTuple(const PlatformPose& x) {
 /// check, and (with a run's table: z_m and r_s3_rad, as run_swz returns) whether it lies inside the SWZ.
 py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, const py::object& table,
                    const std::string& branch, const std::string& collision, double angle_step_rad,
-                   double z_step_m, const py::object& mode, double clearance_m, double joint_margin_rad) {
+                   double z_step_m, const py::object& mode, double clearance_m, double joint_margin_rad,
+                   double singularity_margin) {
   const auto x = poses.unchecked<2>();
   if (x.shape(1) != 3 || x.shape(0) < 2) {
     throw InputError("poses: expected an N x 3 array (alpha_rad, beta_rad, z_m), N >= 2");
@@ -376,6 +393,7 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
   check.collision = ParseCollisionBackend(collision, "collision");
   check.angle_step_rad = angle_step_rad;
   SetMargins(clearance_m, joint_margin_rad, true, &check.clearance_margin_m, &check.joint_margin_rad);
+  check.singularity_margin = SingularityMarginArgument(singularity_margin);
   std::vector<SegmentProof> proofs;
   std::vector<DenseVerdict> dense;
   std::vector<TableVerdict> inside;
@@ -525,10 +543,11 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
 py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, const std::string& branch,
                            double angle_step_rad, double tolerance_rad, bool joint_limits,
                            const std::string& collision, const py::object& mode, double clearance_m,
-                           double joint_margin_rad) {
+                           double joint_margin_rad, double singularity_margin) {
   CheckHeaves(model, z_m, z_m, "z_m", "z_m");
-  const SliceSearchOptions options = SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad,
-                                                  joint_limits, collision, clearance_m, joint_margin_rad);
+  const SliceSearchOptions options =
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision,
+                   clearance_m, joint_margin_rad, singularity_margin);
   SliceBoundary b;
   RegionShapes shapes;
   {
@@ -611,9 +630,11 @@ py::dict SolidDict(const CertifiedSolid& c, double centred_volume) {
 py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_m, int directions,
                           const std::string& branch, double angle_step_rad, double tolerance_rad,
                           bool joint_limits, const std::string& collision, int threads,
-                          const py::object& mode, double clearance_m, double joint_margin_rad) {
-  const SliceSearchOptions options = SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad,
-                                                  joint_limits, collision, clearance_m, joint_margin_rad);
+                          const py::object& mode, double clearance_m, double joint_margin_rad,
+                          double singularity_margin) {
+  const SliceSearchOptions options =
+      SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision,
+                   clearance_m, joint_margin_rad, singularity_margin);
   if (z_m.size() < 2) throw InputError("z_m: at least two slices");
   for (size_t i = 0; i + 1 < z_m.size(); ++i) {
     if (!(z_m[i + 1] > z_m[i])) throw InputError("z_m: must increase");
@@ -698,7 +719,7 @@ PYBIND11_MODULE(swz, m) {
   m.def("pose_report", &PoseReportDict, py::arg("robot"), py::arg("alpha_rad"), py::arg("beta_rad"),
         py::arg("z_m"), py::arg("branch") = "out", py::arg("collision") = "fcl",
         py::arg("joint_limits") = true, py::arg("pairs") = false, py::arg("mode") = py::none(),
-        py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0, py::arg("singularity_margin") = 0.0,
         "The report of `swz pose` as a dict, the verdict first (safe, s1_safe, s2_safe, s3_safe, limit, "
         "leg, element): joints and limits, s1_det_m6, s2_det_m6, urdf_joint_positions, and with pairs=True "
         "(swz pose --pairs) every listed pair.");
@@ -706,6 +727,7 @@ PYBIND11_MODULE(swz, m) {
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("singularity_margin") = 0.0,
         "The certified radii of one heave slice, as one row of `swz run`: s1, s2, s3 each with the proven "
         "radius_rad, the witness's tilt upper_rad, the limit and the witness pose.");
   m.def("run_swz", &RunSwzDict, py::arg("robot"), py::arg("z_min_m"), py::arg("z_max_m"),
@@ -714,6 +736,7 @@ PYBIND11_MODULE(swz, m) {
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
         py::arg("threads") = 0, py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("singularity_margin") = 0.0,
         "The safe working zone over a heave range, as swz run's table: NumPy arrays per column, slices.csv's "
         "in radians (z_m, r_s1_rad, r_s1_upper_rad, s1_direction_rad, s1_alpha_rad, s1_beta_rad: the "
         "witness; s1_limit, s1_leg ('leg1'... or None), s1_element as lists; the same for s2, s3; "
@@ -724,7 +747,7 @@ PYBIND11_MODULE(swz, m) {
   m.def("check_path", &CheckPath, py::arg("robot"), py::arg("poses"), py::arg("table") = py::none(),
         py::arg("branch") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
         py::arg("z_step_m") = 5e-4, py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0,
-        py::arg("joint_margin_rad") = 0.0,
+        py::arg("joint_margin_rad") = 0.0, py::arg("singularity_margin") = 0.0,
         "swz path: a chain of straight segments through the rows of an N x 3 array (alpha_rad, beta_rad, "
         "z_m). Per segment a dict: 'proof' ('proven_safe', 'unsafe' or 'unproven': every pose of it, every "
         "heave, S1 + S2 + S3; 'proof_failure': a pose it found failing, 'proof_stuck_at': where an unproven "
@@ -734,7 +757,7 @@ PYBIND11_MODULE(swz, m) {
         py::arg("directions") = kDefaultBoundaryDirections, py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("mode") = py::none(),
-        py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0, py::arg("singularity_margin") = 0.0,
         "swz boundary on one slice: per direction (direction_rad) each level's proven radius r_<s>_rad (the "
         "vertices of a star polygon proven whole), its witness tilt and limit, the polygon's centred disk "
         "and area; and inside the SWZ (S3) the largest convex polygon (s3_convex_rad, per direction), "
@@ -744,6 +767,7 @@ PYBIND11_MODULE(swz, m) {
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 1,
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("singularity_margin") = 0.0,
         "swz boundary's convex solids on the slices z_m (increasing): the centred, tilted and elliptic "
         "cylinders and the convex prism, each proven for every heave of its range (kind, z range, shape in "
         "rad, proven_scale, volume_rad2_m and its ratio to the centred cylinder's), and the volume of the "

@@ -127,10 +127,11 @@ gtest_discover_tests(swz_convex_hull_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DI
 
 # The clearance bounds against CGAL's exact distance of polytopes (Polytope_distance_d, Gmpzf), and
 # the sigma_min bound against an exact (Gmpq) test of J^T J - b^2 I >= 0, the engineering margins
-# (--clearance, --joint-margin) against the exact distance and the solved joint angles.
+# (--clearance, --joint-margin) against the exact distance and the solved joint angles, and the
+# singularity margin's measures against long double oracles (the knee's angle, a Jacobi SVD).
 add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision/gjk_direction_test.cpp
                collision/cell_separation_test.cpp margins/sigma_min_exact_test.cpp
-               margins/margin_oracle_test.cpp)
+               margins/margin_oracle_test.cpp margins/singularity_margin_test.cpp)
 target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

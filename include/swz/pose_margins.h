@@ -63,6 +63,10 @@ enum class LimitKind {
   /// A joint is within its range or cone but less than PoseCheckOptions::joint_margin_rad inside it (only
   /// with a joint margin).
   kJointMargin,
+  /// A closeness-to-singularity measure is below PoseCheckOptions::singularity_margin (only with a
+  /// singularity margin): at S1 a leg's knee sine (leg set), at S2 sigma_min(d eta / d phi) relative to the
+  /// home pose's (leg -1).
+  kSingularityMargin,
   /// As a radius's limit only (never a pose's): the cover's proofs stopped more than the tolerance below
   /// the witness (cells left unproven: the rate bounds are unbounded where their disk reaches the branch
   /// cut of the parasitic yaw, cos(alpha) + cos(beta) = 0, or cells at the floor size); the witness is
@@ -75,7 +79,8 @@ inline constexpr LimitKind kAllLimitKinds[] = {LimitKind::kNone,           Limit
                                                LimitKind::kParasitic,      LimitKind::kGainSign,
                                                LimitKind::kCentreSingular, LimitKind::kInterference,
                                                LimitKind::kJointLimit,     LimitKind::kClearanceMargin,
-                                               LimitKind::kJointMargin,    LimitKind::kProofCap};
+                                               LimitKind::kJointMargin,    LimitKind::kSingularityMargin,
+                                               LimitKind::kProofCap};
 /// The name used in tables and JSON ("leg_stretched", ...; kNone is "search_cap", kProofCap
 /// "proof_cap").
 const char* LimitKindName(LimitKind kind);
@@ -117,6 +122,47 @@ bool JointHasMarginLimit(const JointLimitState& joint);
 inline constexpr double kMaxClearanceMarginM = 1.0;
 inline constexpr double kMaxJointMarginRad = kPi / 2;
 
+/// The singularity margin X (PoseCheckOptions::singularity_margin) is dimensionless, in [0, 1): 1 would ask
+/// for perpendicular knees everywhere.
+inline constexpr double kMaxSingularityMargin = 1.0;
+
+/// The singularity margin's measures (issue 32; docs/margins.md), each dimensionless and 1 at its
+/// reference:
+///  - S1 (the inverse kinematics, Gosselin & Angeles 1990's type I): a leg's knee sine |sin psi_i|, psi_i
+///    the angle between its active and passive links. With d_i = |p_i - b_i| (active joint to ball
+///    centre), d_i^2 = l^2 + r^2 - 2 l r cos psi_i and d d_i / d psi_i = l r sin psi_i / d_i: the leg's own
+///    Jacobian, which vanishes exactly where S1 does (the leg stretched or folded), relative to its best
+///    value l r (perpendicular links; Yoshikawa's manipulability of the 2R chain, normalised). The measure
+///    is min_i |sin psi_i|, its reference 1 (no per-design constant needed); "at least X" is the leg
+///    distance range [d_lo, d_hi], d^2 = l^2 + r^2 -+ 2 l r sqrt(1 - X^2) (KneeSineDistances), so its rate
+///    bound is the leg distance's (the ball-centre speed V) and the cells' test the same d^2 enclosure.
+///  - S2 (gain type): sigma_min(J), J = d eta / d phi (m^2), relative to sigma_ref, its value at the design's
+///    home pose (SingularityMarginReference: the axis pose alpha = beta = 0 whose legs are best conditioned,
+///    largest smallest knee sine, the links as near perpendicular as the design allows; one constant per
+///    design and working mode, not per slice, so the zone is one zone). sigma_min is
+///    the distance of J to the nearest singular matrix (Eckart-Young; Salisbury & Craig 1982, Merlet 2006
+///    on why it, and not det J, measures closeness) and 1-Lipschitz in J, so S2's proven rate bound
+///    |dJ/dt|_F serves it unchanged: sigma_min - X sigma_ref has rate L and is kept positive like sigma_min.
+///    The proofs use sigma_min's proven lower bounds (sigma_min_bound.h; on cells |det J| > c |adj J|_F,
+///    the first of them), so a pose is held to sigma_min >= X sigma_ref with room to spare.
+struct SingularityReference {
+  double home_z_m = 0;      ///< The home pose (0, 0, home_z_m) (m).
+  double sigma_min_m2 = 0;  ///< sigma_min(d eta / d phi) there (m^2, Eigen's JacobiSVD); 0 when no axis
+                            ///< pose is reachable.
+};
+/// The home pose and sigma_ref of `model` in `mode`: of the axis poses (0, 0, z), z = k (l + r) / 1024,
+/// k = 0..1024, that the mode reaches, the one of largest smallest knee sine (the lowest on ties), and
+/// sigma_min there. A few milliseconds.
+SingularityReference SingularityMarginReference(const RobotModel& model, const WorkingMode& mode);
+
+/// The leg distances (m) whose knee sine is at least `min_knee_sine` (in [0, 1)): d^2 = l^2 + r^2 -+
+/// 2 l r sqrt(1 - X^2) (for X = 0, |l - r| and l + r). Plain double arithmetic: the callers allow for its
+/// rounding (the proof's allowance at the legs' scale; the cells use interval arithmetic of their own).
+struct KneeSineRange {
+  double lo_m = 0, hi_m = 0;
+};
+KneeSineRange KneeSineDistances(const RobotModel& model, double min_knee_sine);
+
 /// The paper's angular grid, 0.125 deg (rad): the default resolution everywhere.
 inline constexpr double kDefaultPoseCheckAngleStepRad = 0.125 * kPi / 180;
 
@@ -133,6 +179,10 @@ struct PoseCheckOptions {
   /// range or cone. The proofs keep (margin - threshold) positive, as they keep the margin itself.
   double clearance_margin_m = 0;
   double joint_margin_rad = 0;
+  /// The singularity margin X (dimensionless, in [0, kMaxSingularityMargin); 0: none): at S1 and beyond
+  /// every leg's knee sine at least X, at S2 and beyond sigma_min(d eta / d phi) at least X sigma_ref
+  /// (SingularityReference). The proofs keep both measures less X positive over the proven disks and cells.
+  double singularity_margin = 0;
   /// The resolution of the caller (rad, > 0): the safe radius reaches at most 64 of these and 8 deg, and
   /// the disk the rates are bounded over is the caller's radius bound plus one of these.
   double angle_step_rad = kDefaultPoseCheckAngleStepRad;
@@ -174,11 +224,21 @@ struct PairMargin {
 
 /// Every margin of one pose, for inspection (`swz pose`): the same rules as the verdict, nothing skipped.
 struct PoseMargins {
-  PoseVerdict verdict;                  ///< At S3, as Evaluate gives it.
-  double leg_margin_m = 0;              ///< The smallest leg distance margin (m); negative when unreachable.
-  double s2_m6 = 0;                     ///< S2 at the pose.
-  double s2_centre_m6 = 0;              ///< S2 at the slice centre (its sign is the reference).
-  double s2_sigma_min_m2 = 0;           ///< Lower bound on sigma_min(d eta / d phi).
+  PoseVerdict verdict;         ///< At S3, as Evaluate gives it.
+  double leg_margin_m = 0;     ///< The smallest leg distance margin (m); negative when unreachable.
+  double s2_m6 = 0;            ///< S2 at the pose.
+  double s2_centre_m6 = 0;     ///< S2 at the slice centre (its sign is the reference).
+  double s2_sigma_min_m2 = 0;  ///< Lower bound on sigma_min(d eta / d phi).
+  /// The singularity margin's measures (SingularityReference): the smallest knee sine (from the legs'
+  /// distances; 0 when unreachable), sigma_min (Eigen's JacobiSVD) over sigma_ref and the proven lower
+  /// bound s2_sigma_min_m2 over sigma_ref (0 when sigma_ref is); the threshold X asked, and whether each
+  /// measure holds it (the S2 one by its lower bound, as the verdict; true when none is asked).
+  double knee_sine_min = 0;
+  int knee_sine_leg = -1;  ///< The leg of the smallest knee sine (0-based).
+  double s2_measure = 0, s2_measure_lower_bound = 0;
+  SingularityReference singularity_reference;
+  double singularity_threshold = 0;
+  bool s1_singularity_margin_held = true, s2_singularity_margin_held = true;
   std::vector<JointLimitState> joints;  ///< The 9 joints (empty when unreachable).
   std::vector<PairMargin> pairs;        ///< Every listed pair (empty when unreachable).
   bool joints_within_limits = true;
@@ -253,6 +313,10 @@ class PoseEvaluator {
   const RobotModel& model() const { return model_; }
   const PoseCheckOptions& options() const { return options_; }
   double z_m() const { return z_m_; }
+  /// With a singularity margin: the reference of its S2 measure (else zeros), and the S2 threshold
+  /// X sigma_ref raised by the rounding of its product (m^2; 0 without a margin).
+  const SingularityReference& singularity_reference() const { return singularity_reference_; }
+  double sigma_threshold_m2() const { return sigma_threshold_m2_; }
 
   /// Where the comparison of the two backends goes (CollisionBackend::kBoth); null: nowhere.
   void SetCrossCheck(CrossCheckStats* stats) { cross_check_ = stats; }
@@ -283,6 +347,10 @@ class PoseEvaluator {
   double s2_centre_ = 0, s2_sign_ = 0;
   double radius_bound_rad_ = -1;
   double ball_speed_m_ = HUGE_VAL;
+  /// The singularity margin's thresholds: the leg distances of knee sine X (m) and X sigma_ref (m^2).
+  SingularityReference singularity_reference_;
+  KneeSineRange knee_range_;
+  double sigma_threshold_m2_ = 0;
   PoseSolution scratch_;
   long long evaluations_ = 0;
   /// The last S3 verdict's pose, rates, heave half-extent and the rates' reach (for PairsFreeOnDisk);

@@ -71,6 +71,8 @@ struct SliceSearchOptions {
   /// With include_s3: the engineering margins of PoseCheckOptions (0: none; ValidateSliceOptions' ranges).
   double clearance_margin_m = 0;
   double joint_margin_rad = 0;
+  /// At every level: the singularity margin X of PoseCheckOptions (0: none; in [0, 1)).
+  double singularity_margin = 0;
 };
 
 /// One radius of one slice, and where it is attained.

@@ -65,6 +65,7 @@ inline constexpr const char* kQuantityMaxRadius = "search cap";
 inline constexpr const char* kQuantityTolerance = "certified bracket";
 inline constexpr const char* kQuantityClearanceMargin = "clearance margin";
 inline constexpr const char* kQuantityJointMargin = "joint margin";
+inline constexpr const char* kQuantitySingularityMargin = "singularity margin";
 /// The most slices a run may have.
 inline constexpr double kMaxSlices = 1e7;
 
@@ -117,6 +118,10 @@ void ValidateSliceOptions(const SliceSearchOptions& options);
 /// joint margin in [0, kMaxJointMarginRad] rad. For the commands that build a verdict without a search.
 /// @throws OptionValueError for kQuantityClearanceMargin or kQuantityJointMargin.
 void ValidateMargins(double clearance_margin_m, double joint_margin_rad);
+
+/// Checks the singularity margin (PoseCheckOptions::singularity_margin): finite, in [0, 1).
+/// @throws OptionValueError for kQuantitySingularityMargin.
+void ValidateSingularityMargin(double singularity_margin);
 
 /// Refuses a joint margin that no pose of `model` can hold: at least half the range of a limited revolute
 /// joint (range narrower than a full turn) or a ball cone's half-angle.

@@ -14,4 +14,8 @@ double ParseLength(const std::string& text, const std::string& option);
 /// @throws InputError naming `option` for a malformed, non-finite or non-angle value.
 double ParseAngle(const std::string& text, const std::string& option);
 
+/// Parses a dimensionless number: "0.05" (no unit suffix).
+/// @throws InputError naming `option` for a malformed or non-finite value or any suffix.
+double ParseDimensionless(const std::string& text, const std::string& option);
+
 }  // namespace swz

@@ -66,4 +66,13 @@ double ParseAngle(const std::string& text, const std::string& option) {
   return Convert(text, option, "angle", kAngleUnits, "deg", "deg, rad or mrad");
 }
 
+double ParseDimensionless(const std::string& text, const std::string& option) {
+  const auto [value, suffix] = SplitNumber(text, option, "number");
+  if (!suffix.empty()) {
+    throw InputError(option + ": '" + text + "' has a unit suffix '" + suffix +
+                     "' (expected a dimensionless number)");
+  }
+  return value;
+}
+
 }  // namespace swz

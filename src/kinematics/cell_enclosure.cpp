@@ -43,8 +43,22 @@ class Tightest {
 
 }  // namespace
 
-CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad)
+CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
+                       double min_knee_sine)
     : model_(model), mode_(mode) {
+  const double l = model.active_length_m, r = model.passive_length_m;
+  if (min_knee_sine > 0) {
+    // d^2 = l^2 + r^2 - 2 l r cos psi with |cos psi| <= sqrt(1 - X^2) where the knee sine is X or more.
+    const Interval base = Sqr(Interval(l)) + Sqr(Interval(r));
+    const Interval cross =
+        Interval(2 * l) * Interval(r) *
+        Sqrt((Interval(1.0) - Interval(min_knee_sine)) * (Interval(1.0) + Interval(min_knee_sine)));
+    reach_hi_sq_ = base + cross;
+    reach_lo_sq_ = base - cross;
+  } else {
+    reach_hi_sq_ = Sqr(Interval(l) + Interval(r));
+    reach_lo_sq_ = Sqr(Interval(l) - Interval(r));
+  }
   // cos(half - margin) as a constant form; a half-range the margin takes all of (half - margin <= 0) gets
   // the threshold 1, which no cosine exceeds: the joint fails over every cell.
   const Interval margin(joint_margin_rad);
@@ -92,8 +106,7 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
   const bool yaw_defined = LegsOverCell(model, cell, &legs);
   proof.cos_sum = legs.cos_sum.Range();
   if (!tightest.Positive(legs.cos_sum) || !yaw_defined) return proof;
-  const double l = model.active_length_m, r = model.passive_length_m;
-  const Interval reach_hi = Sqr(Interval(l) + Interval(r)), reach_lo = Sqr(Interval(l) - Interval(r));
+  const Interval &reach_hi = reach_hi_sq_, &reach_lo = reach_lo_sq_;
   bool s1 = true;
   for (int i = 0; i < 3; ++i) {
     proof.leg_distance_sq_m2[i] = legs.d_sq[i].Range();
@@ -163,6 +176,16 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
   const Affine det = J_ii[0] * J_ii[1] * J_ii[2] + J_ij[0] * J_ij[1] * J_ij[2];
   proof.s2_m6 = det.Range();
   proof.s2 = tightest.Positive(request.s2_sign > 0 ? det : -det);
+  if (proof.s2 && request.sigma_threshold_m2 > 0) {
+    // J = [[a0, b0, 0], [0, a1, b1], [b2, 0, a2]] (a_k = J(k, k), b_k = J(k, k + 1)): its nine cofactors.
+    const std::array<Affine, 3>&a = J_ii, &b = J_ij;
+    const Affine cofactors[9] = {a[1] * a[2], b[1] * b[2], a[1] * b[2], b[0] * a[2], a[0] * a[2],
+                                 b[0] * b[2], b[0] * b[1], a[0] * b[1], a[0] * a[1]};
+    Affine adj_sq = cofactors[0] * cofactors[0];
+    for (int k = 1; k < 9; ++k) adj_sq = adj_sq + cofactors[k] * cofactors[k];
+    const double c_sq = Sqr(Interval(request.sigma_threshold_m2)).hi;
+    proof.s2 = tightest.Positive(det * det - adj_sq * c_sq);
+  }
   return proof;
 }
 

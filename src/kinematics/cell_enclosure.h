@@ -64,9 +64,10 @@ struct PoseCell {
 /// What the cell's enclosures prove, and where the uncertainty of the tightest one comes from.
 struct CellProof {
   /// S1 holds at every pose of the cell: gamma is defined and every leg distance lies strictly inside
-  /// [|l - r|, l + r].
+  /// [|l - r|, l + r] (with a knee-sine threshold: inside its range).
   bool s1 = false;
-  /// S2 (asked) holds too: det(d eta / d phi) has the sign asked at every pose of the cell.
+  /// S2 (asked) holds too: det(d eta / d phi) has the sign asked at every pose of the cell (and
+  /// sigma_min above the request's threshold).
   bool s2 = false;
   /// With S1, every joint (asked) is strictly inside its limits at every pose of the cell.
   bool joints = false;
@@ -90,6 +91,10 @@ struct CellProofRequest {
   bool s2 = false;
   double s2_sign = 1;  ///< The sign S2 must keep (+1 or -1).
   bool joints = false;
+  /// With s2, the singularity margin's S2 threshold c = X sigma_ref (m^2, PoseEvaluator::
+  /// sigma_threshold_m2; 0: none): also sigma_min(J) > c at every pose of the cell, proven by
+  /// det^2 - c^2 |adj J|_F^2 > 0 (sigma_min >= |det J| / |adj J|_F: sigma_min_bound.h).
+  double sigma_threshold_m2 = 0;
 };
 
 /// Proves cells for one robot and working mode; holds what the joints' tests need (built once).
@@ -98,7 +103,11 @@ class CellProver {
   /// `joint_margin_rad` (>= 0): the joints with a limit must stay that far inside their ranges and cones
   /// (PoseCheckOptions::joint_margin_rad; its tests then compare against cos(h - margin) and
   /// cos(max tilt - margin), and fail everywhere when the margin takes all of a range).
-  CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad);
+  /// `min_knee_sine` (in [0, 1); PoseCheckOptions::singularity_margin): S1 then needs every leg's knee sine
+  /// above it, its distance inside KneeSineDistances' range (d^2 within l^2 + r^2 -+ 2 l r sqrt(1 - X^2),
+  /// in interval arithmetic).
+  CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
+             double min_knee_sine = 0);
   /// Precondition: finite cell bounds, lo <= hi. `legs` (optional) receives the platform's and legs'
   /// forms it computed (for the cell's body poses: cell_body_poses.h).
   CellProof Prove(const PoseCell& cell, const CellProofRequest& request, CellLegs* legs = nullptr) const;
@@ -120,6 +129,9 @@ class CellProver {
   };
   const RobotModel& model_;
   WorkingMode mode_;
+  /// The legs' squared distances S1 keeps strictly between (m^2): (l - r)^2 and (l + r)^2, or the knee-sine
+  /// range's.
+  Interval reach_lo_sq_, reach_hi_sq_;
   std::array<RevoluteTest, 3> active_, passive_;
   std::array<BallTest, 3> ball_;
 };

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/SVD>
+
 #include "common/proof_arithmetic.h"
 #include "margins/sigma_min_bound.h"
 #include "swz/angles.h"
@@ -83,7 +85,58 @@ LegMargin SmallestLegMargin(const RobotModel& model, const PoseSolution& s) {
   return m;
 }
 
+/// The smallest margin (m) of a solved pose's leg distances to the knee-sine range (KneeSineDistances):
+/// the S1 singularity margin's measure as a distance, and which leg.
+LegMargin SmallestKneeMargin(const KneeSineRange& range, const PoseSolution& s) {
+  LegMargin m;
+  for (int i = 0; i < 3; ++i) {
+    const double d = s.legs[i].distance_m;
+    const double room = std::min(range.hi_m - d, d - range.lo_m);
+    if (room < m.margin_m) m = {room, LimitKind::kSingularityMargin, i};
+  }
+  return m;
+}
+
+/// Whether a margin (its units) surely exceeds 0 given its rounding at `scale` (proof_arithmetic.h).
+bool SurelyPositive(double margin, double scale) {
+  return margin > kProofAllowanceRel * scale;
+}
+
 }  // namespace
+
+SingularityReference SingularityMarginReference(const RobotModel& model, const WorkingMode& mode) {
+  // The home pose: the axis pose whose legs are best conditioned (largest smallest knee sine; the lowest
+  // such heave on the grid), where the links are as near perpendicular as the design allows.
+  const double top_m = model.active_length_m + model.passive_length_m;
+  constexpr int kSteps = 1024;
+  double best_knee = -1;
+  SingularityReference home;
+  PoseSolution best;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double z = top_m * k / kSteps;
+    const PoseSolution s = SolvePose(model, {0, 0, z}, mode);
+    if (!s.reachable) continue;
+    double knee = HUGE_VAL;
+    for (int i = 0; i < 3; ++i) knee = std::min(knee, KneeSine(model, s.legs[i].distance_m));
+    if (knee > best_knee) {
+      best_knee = knee;
+      home.home_z_m = z;
+      best = s;
+    }
+  }
+  if (best_knee < 0) return home;  // no axis pose reachable: no reference (sigma_ref 0)
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(GainJacobian(model, best));
+  home.sigma_min_m2 = svd.singularValues()(2);
+  return home;
+}
+
+KneeSineRange KneeSineDistances(const RobotModel& model, double min_knee_sine) {
+  const double l = model.active_length_m, r = model.passive_length_m;
+  if (!(min_knee_sine > 0)) return {std::abs(l - r), l + r};
+  const double c = std::sqrt((1 - min_knee_sine) * (1 + min_knee_sine));  // cos psi at the range's ends
+  const double base = l * l + r * r, cross = 2 * l * r * c;
+  return {std::sqrt(std::max(0.0, base - cross)), std::sqrt(base + cross)};
+}
 
 double JointMarginRate(JointKind kind, const MotionRates& rates) {
   switch (kind) {
@@ -111,6 +164,7 @@ const char* LimitKindName(LimitKind kind) {
     case LimitKind::kJointLimit: return "joint_limit";
     case LimitKind::kClearanceMargin: return "clearance_margin";
     case LimitKind::kJointMargin: return "joint_margin";
+    case LimitKind::kSingularityMargin: return "singularity_margin";
     case LimitKind::kProofCap: return "proof_cap";
   }
   return "unknown";
@@ -122,7 +176,15 @@ bool IsCappedLimit(LimitKind kind) {
 
 PoseEvaluator::PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
                              const PlatformSpeedTable* speeds)
-    : model_(model), options_(options), speeds_(speeds) {}
+    : model_(model), options_(options), speeds_(speeds) {
+  if (options_.singularity_margin > 0) {
+    singularity_reference_ = SingularityMarginReference(model_, options_.mode);
+    knee_range_ = KneeSineDistances(model_, options_.singularity_margin);
+    // X sigma_ref, raised by the rounding of the product.
+    sigma_threshold_m2_ =
+        options_.singularity_margin * singularity_reference_.sigma_min_m2 * (1 + kProofAllowanceRel);
+  }
+}
 
 PoseEvaluator::~PoseEvaluator() = default;
 
@@ -199,6 +261,18 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   if (!point.reachable) return point;
   point.limit = LimitKind::kNone;
   point.leg = -1;
+  // With a singularity margin, S1 is every knee sine at least X: the legs' distances inside the knee-sine
+  // range, a tighter reach than the stretched and folded legs' (the same rate bound V).
+  double s1_margin_m = margin;
+  if (options_.singularity_margin > 0) {
+    const LegMargin knees = SmallestKneeMargin(knee_range_, scratch_);
+    if (!SurelyPositive(knees.margin_m, leg_scale_m)) {
+      point.limit = LimitKind::kSingularityMargin;
+      point.leg = knees.leg;
+      return point;
+    }
+    s1_margin_m = knees.margin_m;
+  }
   // The rates are bounded over the poses a step can reach: tilt at most this pose's plus the step cap
   // (and the radius bound), much tighter near the centre of a wide disk than the bound over the disk.
   const double step_cap = std::min(kMaxStepInAngleSteps * options_.angle_step_rad, kMaxStepRad);
@@ -208,7 +282,7 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
           ? ball_speed_m_
           : BoundMotionRates(model_, local_bound_rad, 1.0, reach_m_, speeds_).ball_speed_m;
   // A leg's distance moves at most V per rad of tilt and 1 per metre of heave.
-  const double s1_step = std::min(step_cap, SafeStepRad(margin, leg_scale_m, ball_speed_m, 1.0, h));
+  const double s1_step = std::min(step_cap, SafeStepRad(s1_margin_m, leg_scale_m, ball_speed_m, 1.0, h));
   point.safe_radius_rad = s1_step;
   point.ok = true;
   if (level == ConstraintLevel::kS1) return point;
@@ -245,22 +319,39 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
     point.limit = LimitKind::kGainSign;
     return point;
   }
-  if (level == ConstraintLevel::kS2) {
-    const double sigma_min = margins::SigmaMinLowerBound(J);
-    // A lower bound for the J computed; J's own rounding moves sigma_min by at most |dJ|_2 (Weyl), a
-    // rounding of J's scale.
-    const double jacobian_scale = J.norm();
-    // |dJ/dt|_F: each of J's six non-zero entries is 2 d.w with d = p_j - p_i (rigid: |d| fixed, d' =
-    // Omega x d) and w = the passive link vector turned in its leg plane (|w| = r, |w'| = r |phi'| <=
-    // V / s_knee), so |d(2 d.w)/dt| <= 2 |d| (|Omega| r + V / s_knee).
-    double side_m = 0;
+  // S2's regularity margin: sigma_min less the singularity margin's threshold X sigma_ref (0 without one).
+  // At S3 it is computed only with a singularity margin (S3 is searched inside r_S2 without one).
+  const bool sigma_kept = options_.singularity_margin > 0;
+  const bool sigma_needed = sigma_kept || level == ConstraintLevel::kS2;
+  const double sigma_min = sigma_needed ? margins::SigmaMinLowerBound(J) : 0.0;
+  // A lower bound for the J computed; J's own rounding moves sigma_min by at most |dJ|_2 (Weyl), a
+  // rounding of J's scale (at least the threshold's when the margin is positive).
+  const double jacobian_scale = sigma_needed ? J.norm() : 0.0;
+  const double sigma_margin = sigma_min - sigma_threshold_m2_;
+  if (sigma_kept && !SurelyPositive(sigma_margin, std::max(jacobian_scale, sigma_threshold_m2_))) {
+    point.ok = false;
+    point.safe_radius_rad = 0;
+    point.limit = LimitKind::kSingularityMargin;
+    return point;
+  }
+  // |dJ/dt|_F: each of J's six non-zero entries is 2 d.w with d = p_j - p_i (rigid: |d| fixed, d' =
+  // Omega x d) and w = the passive link vector turned in its leg plane (|w| = r, |w'| = r |phi'| <=
+  // V / s_knee), so |d(2 d.w)/dt| <= 2 |d| (|Omega| r + V / s_knee). It bounds the rate of sigma_min and
+  // of sigma_min - X sigma_ref alike (sigma_min is 1-Lipschitz in the spectral norm, <= Frobenius).
+  auto side_m = [&]() {
+    double side = 0;
     for (int k = 0; k < 3; ++k) {
-      side_m = std::max(side_m, (scratch_.legs[(k + 1) % 3].p_BoPi_B - scratch_.legs[k].p_BoPi_B).norm());
+      side = std::max(side, (scratch_.legs[(k + 1) % 3].p_BoPi_B - scratch_.legs[k].p_BoPi_B).norm());
     }
-    const double r = model_.passive_length_m;
-    auto jacobian_rate = [&](const MotionRates& m, double ks) {
-      return ks > 0 ? 2 * std::sqrt(6.0) * side_m * (m.angular_speed * r + m.ball_speed_m / ks) : HUGE_VAL;
-    };
+    return side;
+  };
+  auto jacobian_rate = [&](double side, const MotionRates& m, double ks) {
+    return ks > 0
+               ? 2 * std::sqrt(6.0) * side * (m.angular_speed * model_.passive_length_m + m.ball_speed_m / ks)
+               : HUGE_VAL;
+  };
+  if (level == ConstraintLevel::kS2) {
+    const double side = side_m();
     // The step trades reach against the knee sine over it: the best of a few candidate steps.
     double best = 0;
     for (const double fraction : {0.25, 0.5, 0.75, 0.95}) {
@@ -269,8 +360,9 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
       const MotionRates& m =
           fraction == 0.5 ? rates : BoundMotionRates(model_, local_bound_rad, ks, reach_m_, speeds_);
       const MotionRates& w = fraction == 0.5 ? heave : HeaveMotionRates(model_, ks, reach_m_);
-      best = std::max(best, std::min(step, SafeStepRad(sigma_min, jacobian_scale, jacobian_rate(m, ks),
-                                                       jacobian_rate(w, ks), h)));
+      best =
+          std::max(best, std::min(step, SafeStepRad(sigma_margin, jacobian_scale, jacobian_rate(side, m, ks),
+                                                    jacobian_rate(side, w, ks), h)));
     }
     point.safe_radius_rad = std::min(s1_step, best);
     return point;
@@ -278,6 +370,15 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   // S3 is searched inside the disk already proven to keep S2's sign (r_S3 <= r_S2): the sign is still
   // tested at every pose, but S2's margin does not shorten S3's steps.
   point.safe_radius_rad = std::min(s1_step, tau);
+  if (sigma_kept) {
+    // With a singularity margin S3 keeps S2's measure too (its cells and heave proofs do not rest on
+    // r_S2): the rates of the step tau, over which they hold.
+    const double side = side_m();
+    point.safe_radius_rad =
+        std::min(point.safe_radius_rad,
+                 SafeStepRad(sigma_margin, jacobian_scale, jacobian_rate(side, rates, knee_sine),
+                             jacobian_rate(side, heave, knee_sine), h));
+  }
   EvaluateS3(pose, tau, rates, heave, h, &point, nullptr);
   if (!point.ok) point.safe_radius_rad = 0;
   last_s3_ok_ = point.ok;
@@ -476,6 +577,8 @@ bool PoseEvaluator::PairsFreeOnDisk(double radius_rad, PairProofFallback* fallba
 PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   PoseMargins m;
   m.s2_centre_m6 = s2_centre_;
+  m.singularity_reference = singularity_reference_;
+  m.singularity_threshold = options_.singularity_margin;
   m.verdict = Evaluate(alpha_rad, beta_rad, ConstraintLevel::kS3);
   if (!centre_reachable_ || !scratch_.parasitic_ok) return m;
   m.leg_margin_m = SmallestLegMargin(model_, scratch_).margin_m;
@@ -483,6 +586,26 @@ PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   const Eigen::Matrix3d J = GainJacobian(model_, scratch_);
   m.s2_m6 = J.determinant();
   m.s2_sigma_min_m2 = margins::SigmaMinLowerBound(J);
+  // The singularity margin's measures and whether they hold its threshold, by the verdict's rules.
+  for (int i = 0; i < 3; ++i) {
+    const double ks = KneeSine(model_, scratch_.legs[i].distance_m);
+    if (m.knee_sine_leg < 0 || ks < m.knee_sine_min) {
+      m.knee_sine_min = ks;
+      m.knee_sine_leg = i;
+    }
+  }
+  if (singularity_reference_.sigma_min_m2 > 0) {
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(J);
+    m.s2_measure = svd.singularValues()(2) / singularity_reference_.sigma_min_m2;
+    m.s2_measure_lower_bound = m.s2_sigma_min_m2 / singularity_reference_.sigma_min_m2;
+  }
+  if (options_.singularity_margin > 0) {
+    const double leg_scale_m = model_.active_length_m + model_.passive_length_m;
+    m.s1_singularity_margin_held =
+        SurelyPositive(SmallestKneeMargin(knee_range_, scratch_).margin_m, leg_scale_m);
+    m.s2_singularity_margin_held =
+        SurelyPositive(m.s2_sigma_min_m2 - sigma_threshold_m2_, std::max(J.norm(), sigma_threshold_m2_));
+  }
   // Every joint and pair, with the verdict's rules (the reach of the proofs does not matter here).
   PoseVerdict all = m.verdict;
   all.ok = true;

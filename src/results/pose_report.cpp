@@ -52,6 +52,7 @@ int FirstFailingLevel(const PoseVerdict& verdict) {
     case LimitKind::kJointLimit:
     case LimitKind::kClearanceMargin:
     case LimitKind::kJointMargin: return 3;
+    case LimitKind::kSingularityMargin: return verdict.leg >= 0 ? 1 : 2;  // a knee (S1) or sigma_min (S2)
     default: return 1;
   }
 }
@@ -103,6 +104,25 @@ nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, 
         {"smallest_joint_margin_deg", std::isfinite(joint_rad) ? Json(RadToDeg(joint_rad)) : Json(nullptr)},
         {"smallest_joint_margin_joint", smallest_joint},
         {"joint_margins_held", s.reachable ? Json(margins.joint_margins_held) : Json(nullptr)}};
+    // The singularity margin (pose_margins.h, SingularityReference): S1's smallest knee sine and S2's
+    // sigma_min over sigma_ref, each against the threshold X.
+    const SingularityReference& ref = margins.singularity_reference;
+    j["verdict"]["margins"]["singularity_threshold"] = margins.singularity_threshold;
+    j["verdict"]["margins"]["s1_knee_sine"] = s.reachable ? Json(margins.knee_sine_min) : Json(nullptr);
+    j["verdict"]["margins"]["s1_knee_sine_leg"] =
+        s.reachable && margins.knee_sine_leg >= 0 ? Json("leg" + std::to_string(margins.knee_sine_leg + 1))
+                                                  : Json(nullptr);
+    j["verdict"]["margins"]["s1_singularity_margin_held"] =
+        s.reachable ? Json(margins.s1_singularity_margin_held) : Json(nullptr);
+    const bool s2_known = s.reachable && ref.sigma_min_m2 > 0;
+    j["verdict"]["margins"]["s2_sigma_ratio"] = s2_known ? Json(margins.s2_measure) : Json(nullptr);
+    j["verdict"]["margins"]["s2_sigma_ratio_lower_bound"] =
+        s2_known ? Json(margins.s2_measure_lower_bound) : Json(nullptr);
+    j["verdict"]["margins"]["s2_singularity_margin_held"] =
+        s.reachable ? Json(margins.s2_singularity_margin_held) : Json(nullptr);
+    j["verdict"]["margins"]["singularity_reference"] =
+        ref.sigma_min_m2 > 0 ? Json({{"home_z_m", ref.home_z_m}, {"sigma_min_m2", ref.sigma_min_m2}})
+                             : Json(nullptr);
   }
   j["pose"] = {{"alpha_deg", RadToDeg(s.pose.alpha_rad)},
                {"beta_deg", RadToDeg(s.pose.beta_rad)},

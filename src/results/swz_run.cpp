@@ -87,6 +87,7 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
                            "below what the margins resolve");
   }
   ValidateMargins(options.clearance_margin_m, options.joint_margin_rad);
+  ValidateSingularityMargin(options.singularity_margin);
   if (options.joint_margin_rad > 0 && !options.joint_limits) {
     throw OptionValueError(kQuantityJointMargin, "needs the joint limits (not with --ignore-joint-limits)");
   }
@@ -117,6 +118,12 @@ void CheckJointMarginFits(const RobotModel& model, double joint_margin_rad) {
     }
     if (leg.ball_max_tilt_rad < kPi && joint_margin_rad >= leg.ball_max_tilt_rad)
       refuse(leg.socket_link, leg.ball_max_tilt_rad, "the cone's half-angle");
+  }
+}
+
+void ValidateSingularityMargin(double singularity_margin) {
+  if (!(singularity_margin >= 0 && singularity_margin < kMaxSingularityMargin)) {
+    throw OptionValueError(kQuantitySingularityMargin, "must be a number in [0, 1) (dimensionless)");
   }
 }
 

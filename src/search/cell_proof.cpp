@@ -13,7 +13,10 @@ WholeCellOutcome ProveCellWhole(const kinematics::CellProver& prover, PoseEvalua
                                 ConstraintLevel level, const kinematics::PoseCell& cell,
                                 double disk_radius_rad, bool longer_side_radial) {
   kinematics::CellProofRequest request;
-  request.s2 = level == ConstraintLevel::kS2;
+  // With a singularity margin S3's cells keep S2's measure too (as the verdict's S3 disks do).
+  const bool sigma_kept = evaluator.options().singularity_margin > 0;
+  request.s2 = level == ConstraintLevel::kS2 || (sigma_kept && level == ConstraintLevel::kS3);
+  request.sigma_threshold_m2 = evaluator.sigma_threshold_m2();
   request.s2_sign = evaluator.s2_at_centre_m6() > 0 ? 1.0 : -1.0;
   request.joints = level == ConstraintLevel::kS3 && evaluator.options().joint_limits;
   kinematics::CellLegs legs;

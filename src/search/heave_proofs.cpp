@@ -55,7 +55,8 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
   evaluator.SetSlice(0.5 * (z_lo_m + z_hi_m));  // the S2 reference: the middle heave's centre
   evaluator.SetRadiusBound(reach + std::max(shape.centre_lo_rad.norm(), shape.centre_hi_rad.norm()));
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
-                                      evaluator.options().joint_margin_rad);
+                                      evaluator.options().joint_margin_rad,
+                                      evaluator.options().singularity_margin);
   // Cells in (tilt, direction, heave) about the shape's centre: a polar cell over a heave range.
   struct HeaveCell {
     search::PolarCell cell;

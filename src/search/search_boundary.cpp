@@ -166,7 +166,8 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
   star.SetGoalsFromWitnesses();
   const double bound = star.max_upper();
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
-                                      evaluator.options().joint_margin_rad);
+                                      evaluator.options().joint_margin_rad,
+                                      evaluator.options().singularity_margin);
   const double floor_size = tolerance_rad / kFloorFraction;
   const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
   const double safe_zero_size =

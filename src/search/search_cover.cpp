@@ -126,7 +126,8 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
   std::vector<SliceState> slices;
   for (int k = 0; k < n; ++k) slices.push_back({Witness(radii[k], tolerance_rad, z_m[k]), z_m[k]});
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
-                                      evaluator.options().joint_margin_rad);
+                                      evaluator.options().joint_margin_rad,
+                                      evaluator.options().singularity_margin);
   // A witness's tilt needs to be known to a small part of the bracket only.
   const double witness_bisection = tolerance_rad / kWitnessBisectionFraction;
   double probed_z_m = -HUGE_VAL;  // the heave of the last slice whose probes ran

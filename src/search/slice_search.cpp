@@ -130,6 +130,7 @@ PoseCheckOptions PoseCheckOptionsFor(const SliceSearchOptions& options) {
   o.collision = options.collision;
   o.clearance_margin_m = options.clearance_margin_m;
   o.joint_margin_rad = options.joint_margin_rad;
+  o.singularity_margin = options.singularity_margin;
   o.angle_step_rad = options.angle_step_rad;
   return o;
 }

@@ -46,6 +46,7 @@ struct PathArguments {
   std::string z_step = "0.5mm";
   std::string solids;  ///< --solids: a boundary_summary.json; default RESULTS/boundary_summary.json if any
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string singularity_margin = "0";             ///< --singularity-margin
 };
 
 nlohmann::ordered_json PoseJson(const PlatformPose& x) {
@@ -69,6 +70,7 @@ int RunPath(const PathArguments& args) {
   const double angle_step = ParseAngle(args.angle_step, "--angle-step");
   const double z_step = ParseLength(args.z_step, "--z-step");
   const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, true, model);
+  const double singularity_margin = ParseSingularityMargin(args.singularity_margin);
   if (!(angle_step > 0) || !(z_step > 0)) throw InputError("--angle-step/--z-step: must be positive");
   if (angle_step < kMinAngleStepRad) throw InputError("--angle-step: must be at least 0.001 deg");
   double samples = 0;
@@ -98,7 +100,7 @@ int RunPath(const PathArguments& args) {
   const std::vector<ConvexSolid> solids =
       solids_path.empty() ? std::vector<ConvexSolid>()
                           : ReadProvenSolids(solids_path, model, WorkingModeName(mode), margins.clearance_m,
-                                             margins.joint_margin_rad);
+                                             margins.joint_margin_rad, singularity_margin);
 
   PoseCheckOptions check;
   check.mode = mode;
@@ -106,6 +108,7 @@ int RunPath(const PathArguments& args) {
   check.angle_step_rad = angle_step;
   check.clearance_margin_m = margins.clearance_m;
   check.joint_margin_rad = margins.joint_margin_rad;
+  check.singularity_margin = singularity_margin;
   const PlatformSpeedTable speeds(model);
   PoseEvaluator evaluator(model, check, &speeds);
   nlohmann::ordered_json segments = nlohmann::ordered_json::array();
@@ -164,7 +167,10 @@ int RunPath(const PathArguments& args) {
   if (!solids_path.empty()) report["solids"] = solids_path;
   report["branch"] = WorkingModeName(mode);
   // What the proof and the dense check held every pose to, beyond the bare constraints.
-  report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad);
+  const SingularityReference reference =
+      singularity_margin > 0 ? SingularityMarginReference(model, mode) : SingularityReference{};
+  report["margins"] =
+      MarginsJson(margins.clearance_m, margins.joint_margin_rad, singularity_margin, &reference);
   // ... and what the table was proven with (inside_swz_table is about that zone; null: no margins recorded,
   // a run before them or with --skip-s3).
   {
@@ -202,6 +208,7 @@ std::function<int()> AddPathCommand(CLI::App& app) {
                   "[default: RESULTS/boundary_summary.json when it exists]");
   cmd->add_option("--branch", args->branch, "Working mode")->capture_default_str();
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   cmd->add_option("--collision", args->collision, "Interference test: fcl, triangle or both")
       ->capture_default_str();

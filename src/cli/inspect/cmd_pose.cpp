@@ -34,6 +34,7 @@ struct PoseArguments {
   std::string scene;
   bool pairs = false;                               ///< --pairs: every listed pair's verdict and distances
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string singularity_margin = "0";             ///< --singularity-margin
 };
 
 /// A scene is written as files beside each other (a .gltf and its .bin): --scene must name a file, not a
@@ -57,6 +58,7 @@ int RunPose(const PoseArguments& args) {
   const MarginValues margin_values = ParseMargins(args.clearance, args.joint_margin, true, model);
   check.clearance_margin_m = margin_values.clearance_m;
   check.joint_margin_rad = margin_values.joint_margin_rad;
+  check.singularity_margin = ParseSingularityMargin(args.singularity_margin);
   PoseMargins margins;
   PoseJsonOptions json;
   json.pairs = args.pairs;
@@ -85,7 +87,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
       "Solve one pose: the verdict first (safe at S1, S2, S3, or what fails), then parasitic motion, joint "
       "angles and limits, the determinants S1 and S2, collision shapes (JSON). Exit code 0 when the pose is "
       "safe, 4 when it is not (unreachable, singular, interfering, beyond a joint limit or short of a "
-      "margin: --clearance, --joint-margin), 2 on bad input.");
+      "margin: --clearance, --joint-margin, --singularity-margin), 2 on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
@@ -94,6 +96,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
   cmd->add_option("--branch", args->branch, "Working mode: out, in, or out,in,out")->capture_default_str();
   AddSrdfOptions(cmd, &args->srdf, &args->no_srdf);
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   cmd->add_flag(
       "--pairs", args->pairs,
       "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "

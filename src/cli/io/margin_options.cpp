@@ -21,6 +21,24 @@ void AddMarginOptions(CLI::App* cmd, std::string* clearance, std::string* joint_
       ->capture_default_str();
 }
 
+void AddSingularityMarginOption(CLI::App* cmd, std::string* singularity_margin) {
+  cmd->add_option("--singularity-margin", *singularity_margin,
+                  "S1 and S2 with a margin: every knee sine at least X and sigma_min(d eta / d phi) at "
+                  "least X times its value at the home pose, over the whole proven zone (dimensionless, "
+                  "0 <= X < 1; 0: the singularities themselves; docs/margins.md)")
+      ->capture_default_str();
+}
+
+double ParseSingularityMargin(const std::string& text) {
+  const double x = ParseDimensionless(text, "--singularity-margin");
+  try {
+    ValidateSingularityMargin(x);
+  } catch (const OptionValueError& e) {
+    throw InputError("--singularity-margin: " + e.problem());
+  }
+  return x;
+}
+
 MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits,
                           const RobotModel& model) {
   MarginValues m;
@@ -39,8 +57,16 @@ MarginValues ParseMargins(const std::string& clearance, const std::string& joint
   return m;
 }
 
-nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad) {
-  return {{"clearance_m", clearance_m}, {"joint_margin_deg", RadToDeg(joint_margin_rad)}};
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, double singularity_margin,
+                           const SingularityReference* reference) {
+  nlohmann::json j = {{"clearance_m", clearance_m},
+                      {"joint_margin_deg", RadToDeg(joint_margin_rad)},
+                      {"singularity_margin", singularity_margin}};
+  if (singularity_margin > 0 && reference != nullptr) {
+    j["singularity_reference"] = {{"home_z_m", reference->home_z_m},
+                                  {"sigma_min_m2", reference->sigma_min_m2}};
+  }
+  return j;
 }
 
 }  // namespace swz::cli

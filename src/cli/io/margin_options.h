@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "swz/pose_margins.h"
 #include "swz/robot_model.h"
 
 namespace CLI {
@@ -18,6 +19,13 @@ namespace swz::cli {
 
 /// Registers --clearance and --joint-margin (text, default "0") on `cmd`.
 void AddMarginOptions(CLI::App* cmd, std::string* clearance, std::string* joint_margin);
+
+/// Registers --singularity-margin (text, default "0") on `cmd`.
+void AddSingularityMarginOption(CLI::App* cmd, std::string* singularity_margin);
+
+/// Parses and checks --singularity-margin: a dimensionless number in [0, 1) (ValidateSingularityMargin).
+/// @throws InputError naming the flag.
+double ParseSingularityMargin(const std::string& text);
 
 /// The margins in the library's units.
 struct MarginValues {
@@ -32,7 +40,10 @@ struct MarginValues {
 MarginValues ParseMargins(const std::string& clearance, const std::string& joint_margin, bool joint_limits,
                           const RobotModel& model);
 
-/// {"clearance_m": ..., "joint_margin_deg": ...}: the margins a result was proven with (0: none).
-nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad);
+/// {"clearance_m": ..., "joint_margin_deg": ..., "singularity_margin": ...}: the margins a result was proven
+/// with (0: none); with a singularity margin and `reference`, also "singularity_reference": {"home_z_m",
+/// "sigma_min_m2"} (the S2 measure's reference, SingularityMarginReference).
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, double singularity_margin,
+                           const SingularityReference* reference = nullptr);
 
 }  // namespace swz::cli

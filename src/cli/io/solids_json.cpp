@@ -64,7 +64,7 @@ nlohmann::json SolidJson(const ConvexSolid& s) {
 
 std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
                                           const std::string& working_mode, double clearance_margin_m,
-                                          double joint_margin_rad) {
+                                          double joint_margin_rad, double singularity_margin) {
   const std::string& robot_name = robot.name;
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open (run swz boundary first)");
@@ -98,11 +98,13 @@ std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotMo
     const nlohmann::json margins = j.value("margins", nlohmann::json::object());
     const double clearance_m = margins.is_object() ? margins.value("clearance_m", 0.0) : 0.0;
     const double joint_deg = margins.is_object() ? margins.value("joint_margin_deg", 0.0) : 0.0;
+    const double singularity = margins.is_object() ? margins.value("singularity_margin", 0.0) : 0.0;
     if (clearance_m < clearance_margin_m * (1 - 1e-9) ||
-        DegToRad(joint_deg) < joint_margin_rad * (1 - 1e-9)) {
+        DegToRad(joint_deg) < joint_margin_rad * (1 - 1e-9) ||
+        singularity < singularity_margin * (1 - 1e-9)) {
       throw InputError(path + ": its solids were proven with margins clearance " +
                        std::to_string(clearance_m) + " m, joint " + std::to_string(joint_deg) +
-                       " deg, smaller than those asked");
+                       " deg, singularity " + std::to_string(singularity) + ", smaller than those asked");
     }
   }
   if (j.value("working_mode", std::string()) != working_mode) {

@@ -23,9 +23,9 @@ nlohmann::json SolidJson(const ConvexSolid& solid);
 /// `working_mode`, with joint limits. @throws InputError naming the file and the field for a missing file,
 /// bad JSON, a missing or non-finite field, another robot or working mode, or solids without joint limits,
 /// or proven with smaller margins ("margins"; absent: none) than `clearance_margin_m` (m) or
-/// `joint_margin_rad` (rad) asked.
+/// `joint_margin_rad` (rad) or `singularity_margin` asked.
 std::vector<ConvexSolid> ReadProvenSolids(const std::string& path, const RobotModel& robot,
                                           const std::string& working_mode, double clearance_margin_m = 0,
-                                          double joint_margin_rad = 0);
+                                          double joint_margin_rad = 0, double singularity_margin = 0);
 
 }  // namespace swz::cli

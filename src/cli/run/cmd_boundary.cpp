@@ -71,6 +71,7 @@ struct BoundaryArguments {
   int threads = 0;
   bool ignore_joint_limits = false;
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
+  std::string singularity_margin = "0";             ///< --singularity-margin
   std::string out_dir = "results";
   double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
   Verbosity verbosity;           ///< --quiet, --verbose, --progress
@@ -217,6 +218,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
                            long long evaluations, const std::vector<std::string>& files,
                            const nlohmann::json& tables_fnv1a64) {
   const double centred = CentredVolume(solids);
+  const SingularityReference singularity_reference = options.singularity_margin > 0
+                                                         ? SingularityMarginReference(model, options.mode)
+                                                         : SingularityReference{};
   nlohmann::json list = nlohmann::json::array();
   const CertifiedSolid* best = nullptr;
   for (const CertifiedSolid& c : solids) {
@@ -245,7 +249,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
-      {"margins", MarginsJson(options.clearance_margin_m, options.joint_margin_rad)},
+      {"margins", MarginsJson(options.clearance_margin_m, options.joint_margin_rad,
+                              options.singularity_margin, &singularity_reference)},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
@@ -544,6 +549,7 @@ int RunBoundary(const BoundaryArguments& args) {
   const MarginValues margins = ParseMargins(args.clearance, args.joint_margin, options.joint_limits, model);
   options.clearance_margin_m = margins.clearance_m;
   options.joint_margin_rad = margins.joint_margin_rad;
+  options.singularity_margin = ParseSingularityMargin(args.singularity_margin);
   CheckCollisionGeometry(model);
   std::vector<double> grid;
   WithRunFlags([&]() {
@@ -623,6 +629,7 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--ignore-joint-limits", args->ignore_joint_limits, "S3: interference only");
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   AddVerbosityFlags(cmd, &args->verbosity);

@@ -216,6 +216,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
                     {"passive_joint", leg.passive.name}});
   }
   const bool with_s3 = options.slice.include_s3;
+  const SingularityReference singularity_reference =
+      options.slice.singularity_margin > 0 ? SingularityMarginReference(model, options.slice.mode)
+                                           : SingularityReference{};
   int reachable = 0;
   for (const SliceResult& s : run.slices) reachable += s.centre_reachable;
   nlohmann::json best = nlohmann::json::object();
@@ -286,8 +289,10 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
       {"s3_constraints", !with_s3                     ? nlohmann::json(nullptr)
                          : options.slice.joint_limits ? nlohmann::json("interference,joint_limits")
                                                       : nlohmann::json("interference")},
-      {"margins", with_s3 ? MarginsJson(options.slice.clearance_margin_m, options.slice.joint_margin_rad)
-                          : nlohmann::json(nullptr)},
+      {"margins", with_s3 || options.slice.singularity_margin > 0
+                      ? MarginsJson(options.slice.clearance_margin_m, options.slice.joint_margin_rad,
+                                    options.slice.singularity_margin, &singularity_reference)
+                      : nlohmann::json(nullptr)},
       {"collision", collision},
       {"slices", run.slices.size()},
       {"slices_with_reachable_centre", reachable},
@@ -335,6 +340,15 @@ void PrintSummary(std::ostream& out, const RobotModel& model, const RunOptions& 
   if (with_s3 && (options.slice.clearance_margin_m > 0 || options.slice.joint_margin_rad > 0)) {
     std::snprintf(line, sizeof line, "  S3 with margins: clearance %.4g mm, joint margin %.4g deg\n",
                   options.slice.clearance_margin_m * 1e3, RadToDeg(options.slice.joint_margin_rad));
+    out << line;
+  }
+  if (options.slice.singularity_margin > 0) {
+    const SingularityReference ref = SingularityMarginReference(model, options.slice.mode);
+    std::snprintf(
+        line, sizeof line,
+        "  S1, S2 with singularity margin %.4g: knee sines and sigma_min / %.6g m^2 (home z %.4f m) "
+        "at least that\n",
+        options.slice.singularity_margin, ref.sigma_min_m2, ref.home_z_m);
     out << line;
   }
   out << (with_s3 ? "      z_m   r_s1_deg   r_s2_deg   r_s3_deg  s3_limit\n"
@@ -606,6 +620,7 @@ std::function<int()> AddRunCommand(CLI::App& app) {
       "--ignore-joint-limits", args->ignore_joint_limits,
       "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   // Every option above defines the table, so --resume (which takes them from DIR) refuses them.
   auto table_options = std::make_shared<std::vector<const CLI::Option*>>();
   for (const CLI::Option* option : cmd->get_options()) {

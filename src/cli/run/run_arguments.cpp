@@ -45,7 +45,8 @@ void WithRunFlags(const std::function<void()>& check) {
       {kQuantityMaxRadius, "--max-radius"},
       {kQuantityTolerance, "--tolerance"},
       {kQuantityClearanceMargin, "--clearance"},
-      {kQuantityJointMargin, "--joint-margin"}};
+      {kQuantityJointMargin, "--joint-margin"},
+      {kQuantitySingularityMargin, "--singularity-margin"}};
   try {
     check();
   } catch (const OptionValueError& e) {
@@ -79,6 +80,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
   options.slice.clearance_margin_m = ParseLength(args.clearance, "--clearance");
   options.slice.joint_margin_rad = ParseAngle(args.joint_margin, "--joint-margin");
+  options.slice.singularity_margin = ParseDimensionless(args.singularity_margin, "--singularity-margin");
   if (args.skip_s3 && (options.slice.clearance_margin_m != 0 || options.slice.joint_margin_rad != 0))
     throw InputError("--skip-s3: not with --clearance or --joint-margin (they are S3's margins)");
   CheckThreadCount(args.threads, "--threads");
@@ -115,6 +117,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   j["no_srdf"] = args.no_srdf;
   j["clearance"] = args.clearance;
   j["joint_margin"] = args.joint_margin;
+  j["singularity_margin"] = args.singularity_margin;
   return j;
 }
 
@@ -145,7 +148,8 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
   // Absent from runs started before the margins existed: none.
   for (const auto& [key, member] :
        {std::pair<const char*, std::string RunArguments::*>{"clearance", &RunArguments::clearance},
-        {"joint_margin", &RunArguments::joint_margin}}) {
+        {"joint_margin", &RunArguments::joint_margin},
+        {"singularity_margin", &RunArguments::singularity_margin}}) {
     const auto it = j.find(key);
     if (it != j.end() && !it->is_string()) throw InputError(source + ": arguments." + key + " not text");
     args.*member = it != j.end() ? it->get<std::string>() : "0";
