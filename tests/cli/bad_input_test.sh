@@ -407,6 +407,13 @@ bad "margin options" "--joint-margin with --ignore-joint-limits" run --joint-mar
 bad "margin options" "--clearance with --skip-s3" run --clearance 5mm --skip-s3
 bad "margin options" "--clearance negative (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --clearance -5mm --results in/run
 bad "margin options" "--joint-margin with --resume (the run's margins are its own)" run --resume in/run --joint-margin 2deg
+bad "margin options" "--singularity-margin negative" run --singularity-margin -0.1
+bad "margin options" "--singularity-margin NaN" run --singularity-margin nan
+bad "margin options" "--singularity-margin 1 (at least 1)" run --singularity-margin 1
+bad "margin options" "--singularity-margin with a unit suffix" pose --z 0.9 --singularity-margin 5deg
+bad "margin options" "--singularity-margin not a number (swz boundary)" boundary --singularity-margin high
+bad "margin options" "--singularity-margin above 1 (swz path)" path --from 0,0,0.7 --to 1,1,0.8 --singularity-margin 1.5 --results in/run
+bad "margin options" "--singularity-margin with --resume" run --resume in/run --singularity-margin 0.05
 bad URDF "20,000 collision boxes on two links" collision-list in/many_boxes.urdf
 bad URDF "200,000 pairs of collision shapes (no SRDF, on purpose)" collision-list in/many_pairs.urdf --no-srdf
 bad URDF "the same pairs for swz run" run in/many_pairs.urdf --no-srdf

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # docs/summary_json.md lists every field of summary.json, and only those: the fields of real summaries
-# (a run with every optional part: cross-check, the three cylinders; and one with none: --skip-s3, rays,
+# (a run with every optional part: cross-check, the three cylinders, a singularity margin; and one with none: --skip-s3, rays,
 # --no-cylinders, --csv -) against the field column of the document's table.
 # Usage: tests/cli/summary_fields_test.sh PATH/TO/swz   (from the repository root)
 source "$(dirname "$0")/cli_common.sh"
 grid=(--z-min 0.6 --z-max 1.1 --z-step 0.1 --angle-step 1)
-"$swz" run "${grid[@]}" --collision both --cylinder-height 0.2 --cylinder-radius 5 --out "$tmp/full" > /dev/null \
+"$swz" run "${grid[@]}" --collision both --cylinder-height 0.2 --cylinder-radius 5 --singularity-margin 0.05 \
+  --out "$tmp/full" > /dev/null \
   && "$swz" run "${grid[@]}" --skip-s3 --method rays --no-cylinders --csv - --out "$tmp/bare" > /dev/null 2>&1 \
   || { fail "the runs"; report summary_fields; exit 1; }
 /usr/bin/python3 - docs/summary_json.md "$tmp/full/summary.json" "$tmp/bare/summary.json" <<'PY' && pass \

@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "kinematics/cell_enclosure.h"
 #include "swz/angles.h"
 #include "swz/kinematics.h"
 #include "swz/motion_bounds.h"
@@ -252,47 +253,127 @@ TEST(SingularityMargin, MeasuresHoldInsideTheProvenRadii) {
   EXPECT_GT(binding_s3, 0);
 }
 
-// The verdict's own safe disks (the proofs' building block), at S1, S2 and S3, about random safe poses
-// near the margin's edge (tilts up to the radius without the margin, where the margin binds): every pose
-// on the rim keeps the level's measures by the oracles.
+// The verdict's own safe disks (the proofs' building block), at S1, S2 and S3 (with the joint limits, and
+// with interference alone, where S2's measure is what bounds S3's steps), about poses just inside the
+// margin's edge (found by bisection along rays, then moved in by 0.1 % to 3 % of their tilt) and at random:
+// every pose the verdict calls safe keeps the level's measures, and so does every pose on its safe disk's
+// rim, by the oracles.
 TEST(SingularityMargin, TheVerdictsSafeDisksKeepTheMeasures) {
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
   const double x = 0.15;
-  PoseEvaluator evaluator(model, PoseCheckOptionsFor(Options(x)));
-  const Ld sigma_ref = evaluator.singularity_reference().sigma_min_m2;
-  int safe = 0, rims = 0;
-  for (const ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
-    for (const double z_m : {0.2, 0.45, 0.7, 0.9, 1.35}) {
-      const SliceResult bare = SearchSlice(model, z_m, Options(0));
-      const double reach = level == ConstraintLevel::kS1   ? bare.s1.upper_rad
-                           : level == ConstraintLevel::kS2 ? bare.s2.upper_rad
-                                                           : bare.s2.upper_rad;
-      evaluator.SetSlice(z_m);
-      evaluator.SetRadiusBound(reach);
-      for (int k = 0; k < 80; ++k) {
-        const double t = reach * (0.5 + 0.5 * u(rng)), w = 2 * kPi * u(rng);
-        const PoseVerdict v = evaluator.Evaluate(t * std::cos(w), t * std::sin(w), level);
-        if (!v.ok || !(v.safe_radius_rad > 0)) continue;
-        ++safe;
-        for (const PlatformPose& p :
-             PosesInside(t * std::cos(w), t * std::sin(w), v.safe_radius_rad, z_m, rng, 8)) {
-          const PoseSolution s = SolvePose(model, p, kOut);
-          ASSERT_TRUE(s.reachable);
-          ++rims;
-          ASSERT_GE(KneeSineOracle(model, s), static_cast<Ld>(x)) << z_m;
-          if (level != ConstraintLevel::kS1) {
-            ASSERT_GE(SigmaMinOracle(model, s) / sigma_ref, static_cast<Ld>(x))
-                << "level " << static_cast<int>(level) << " z " << z_m << " safe radius "
-                << RadToDeg(v.safe_radius_rad);
+  int safe = 0, rims = 0, s3_sigma_bound = 0;
+  for (const bool joint_limits : {true, false}) {
+    SliceSearchOptions o = Options(x);
+    o.joint_limits = joint_limits;
+    PoseEvaluator evaluator(model, PoseCheckOptionsFor(o));
+    const Ld sigma_ref = evaluator.singularity_reference().sigma_min_m2;
+    for (const ConstraintLevel level : {ConstraintLevel::kS1, ConstraintLevel::kS2, ConstraintLevel::kS3}) {
+      if (!joint_limits && level != ConstraintLevel::kS3) continue;
+      for (const double z_m : {0.2, 0.45, 0.7, 0.9, 1.35}) {
+        const SliceResult bare = SearchSlice(model, z_m, Options(0));
+        const double reach = std::max(bare.s1.upper_rad, bare.s2.upper_rad);
+        evaluator.SetSlice(z_m);
+        evaluator.SetRadiusBound(reach);
+        // The level at the margin's own measures (S2's for S3: S3's other constraints are not the point).
+        const ConstraintLevel edge_level = level == ConstraintLevel::kS3 ? ConstraintLevel::kS2 : level;
+        std::vector<PlatformPose> poses;
+        for (int k = 0; k < 40; ++k) {
+          const double t = reach * (0.5 + 0.5 * u(rng)), w = 2 * kPi * u(rng);
+          poses.push_back({t * std::cos(w), t * std::sin(w), z_m});
+          const PlatformPose far{reach * std::cos(w), reach * std::sin(w), z_m};
+          auto holds = [&](const PlatformPose& p) {
+            return evaluator.Evaluate(p.alpha_rad, p.beta_rad, edge_level).ok;
+          };
+          if (holds(far) || !holds({0, 0, z_m})) continue;
+          const PlatformPose edge = Bisect({0, 0, z_m}, far, holds);
+          const double in = 1 - std::pow(10.0, -3 + 1.5 * u(rng));
+          poses.push_back({edge.alpha_rad * in, edge.beta_rad * in, z_m});
+        }
+        for (const PlatformPose& c : poses) {
+          const PoseVerdict v = evaluator.Evaluate(c.alpha_rad, c.beta_rad, level);
+          if (!v.ok) continue;
+          ++safe;
+          std::vector<PlatformPose> checked = {c};
+          if (v.safe_radius_rad > 0) {
+            for (const PlatformPose& p :
+                 PosesInside(c.alpha_rad, c.beta_rad, v.safe_radius_rad, z_m, rng, 16))
+              checked.push_back(p);
           }
+          for (const PlatformPose& p : checked) {
+            const PoseSolution s = SolvePose(model, p, kOut);
+            ASSERT_TRUE(s.reachable);
+            ++rims;
+            ASSERT_GE(KneeSineOracle(model, s), static_cast<Ld>(x)) << z_m;
+            if (level != ConstraintLevel::kS1) {
+              ASSERT_GE(SigmaMinOracle(model, s) / sigma_ref, static_cast<Ld>(x))
+                  << "level " << static_cast<int>(level) << " joint limits " << joint_limits << " z " << z_m
+                  << " safe radius " << RadToDeg(v.safe_radius_rad);
+            }
+          }
+          s3_sigma_bound += level == ConstraintLevel::kS3 && !joint_limits;
         }
       }
     }
   }
-  std::printf("%d safe poses, %d poses on their safe disks keep the measures\n", safe, rims);
+  std::printf(
+      "%d safe poses (%d at S3 by interference alone), %d poses of them and on their safe disks' "
+      "rims keep the measures\n",
+      safe, s3_sigma_bound, rims);
   EXPECT_GT(safe, 300);
+}
+
+// The cells' enclosures with the margin (kinematics/cell_enclosure.h): over small random polar cells near
+// the margin's edges (tilts up to the bare r_s1 and r_s2), a cell proven at S1 has every sampled pose's
+// knee sine at least X, one proven at S2 also sigma_min at least X sigma_ref, by the oracles; and some
+// cells are proven, some not.
+TEST(SingularityMargin, CellsProvenWithTheMarginKeepTheMeasures) {
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double x = 0.15;
+  PoseCheckOptions check;
+  check.singularity_margin = x;
+  const PoseEvaluator evaluator(model, check);
+  const Ld sigma_ref = evaluator.singularity_reference().sigma_min_m2;
+  const kinematics::CellProver prover(model, kOut, 0, x);
+  int proven_s1 = 0, proven_s2 = 0, cells = 0;
+  for (const double z_m : {0.2, 0.45, 0.7, 0.9, 1.35}) {
+    const SliceResult bare = SearchSlice(model, z_m, Options(0));
+    const PoseSolution centre = SolvePose(model, {0, 0, z_m}, kOut);
+    ASSERT_TRUE(centre.reachable);
+    kinematics::CellProofRequest request;
+    request.s2 = true;
+    request.s2_sign = GainSingularity(model, centre) > 0 ? 1 : -1;
+    request.sigma_threshold_m2 = evaluator.sigma_threshold_m2();
+    for (int k = 0; k < 300; ++k) {
+      const double reach = std::max(bare.s1.radius_rad, bare.s2.radius_rad);
+      const double t0 = reach * u(rng), dt = DegToRad(0.05 + 2 * u(rng)), w0 = 2 * kPi * u(rng),
+                   dw = 0.002 + 0.05 * u(rng);
+      const kinematics::PoseCell cell{kinematics::Interval(t0, t0 + dt), kinematics::Interval(w0, w0 + dw),
+                                      kinematics::Interval(z_m)};
+      const kinematics::CellProof proof = prover.Prove(cell, request);
+      ++cells;
+      if (!proof.s1) continue;
+      ++proven_s1;
+      proven_s2 += proof.s2;
+      for (int j = 0; j < 9; ++j) {
+        const double t = t0 + dt * (j / 3) / 2.0, w = w0 + dw * (j % 3) / 2.0;
+        const PoseSolution s = SolvePose(model, {t * std::cos(w), t * std::sin(w), z_m}, kOut);
+        ASSERT_TRUE(s.reachable);
+        ASSERT_GE(KneeSineOracle(model, s), static_cast<Ld>(x)) << z_m;
+        if (proof.s2) {
+          ASSERT_GE(SigmaMinOracle(model, s) / sigma_ref, static_cast<Ld>(x))
+              << "z " << z_m << " t " << RadToDeg(t) << " w " << w;
+        }
+      }
+    }
+  }
+  std::printf("%d cells, %d proven at S1 with the margin, %d at S2\n", cells, proven_s1, proven_s2);
+  EXPECT_GT(proven_s2, cells / 10);
+  EXPECT_LT(proven_s1, cells);
+  EXPECT_LT(proven_s2, proven_s1);
 }
 
 // The margin never enlarges the zone: per slice and level, over random margins and three working modes,
