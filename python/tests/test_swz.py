@@ -68,7 +68,7 @@ def test_margins_are_keyword_arguments_as_swz_runs_flags(robot):
             row = next(csv.DictReader(f))
         with open(os.path.join(out, "summary.json")) as f:
             margins = json.load(f)["margins"]
-    assert margins == pytest.approx({"clearance_m": 0.005, "joint_margin_deg": 2.0})
+    assert margins == pytest.approx({"clearance_m": 0.005, "joint_margin_deg": 2.0, "singularity_margin": 0.0})
     got = swz.search_slice(robot, z, clearance_m=0.005, joint_margin_rad=math.radians(2))
     bare = swz.search_slice(robot, z)
     assert f"{math.degrees(got['s3']['radius_rad']):.6f}" == row["r_s3_deg"]
@@ -83,6 +83,33 @@ def test_margins_are_keyword_arguments_as_swz_runs_flags(robot):
             swz.search_slice(robot, z, **bad)
     with pytest.raises(ValueError, match="joint_margin_rad"):
         swz.search_slice(robot, z, joint_limits=False, joint_margin_rad=0.01)
+
+
+def test_singularity_margin_is_a_keyword_argument_as_swz_runs_flag(robot):
+    # --singularity-margin 0.2 through Python and through `swz run`: the same row, the margin binds
+    # (singularity_margin at S2 on this slice) and never enlarges the zone; the pose report gives each
+    # measure against the threshold; bad values are ValueErrors naming the argument.
+    z = 0.7
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run([CLI, "run", ROBOT, "--z-min", str(z), "--z-max", str(z), "--singularity-margin", "0.2",
+                        "--out", out], check=True, stdout=subprocess.DEVNULL)
+        with open(os.path.join(out, "slices.csv")) as f:
+            row = next(csv.DictReader(f))
+        with open(os.path.join(out, "summary.json")) as f:
+            margins = json.load(f)["margins"]
+    assert margins["singularity_margin"] == 0.2 and margins["singularity_reference"]["sigma_min_m2"] > 0
+    got = swz.search_slice(robot, z, singularity_margin=0.2)
+    bare = swz.search_slice(robot, z)
+    for level in ("s1", "s2", "s3"):
+        assert f"{math.degrees(got[level]['radius_rad']):.6f}" == row[f"r_{level}_deg"]
+        assert got[level]["radius_rad"] <= bare[level]["radius_rad"]
+    assert got["s2"]["limit"] == row["s2_limit"] == "singularity_margin"
+    m = swz.pose_report(robot, 0, 0, z, singularity_margin=0.2)["verdict"]["margins"]
+    assert m["singularity_threshold"] == 0.2 and m["s1_singularity_margin_held"] and m["s2_singularity_margin_held"]
+    assert m["s1_knee_sine"] > 0.2 and m["s2_sigma_ratio"] >= m["s2_sigma_ratio_lower_bound"] > 0.2
+    for bad in (-0.1, 1.0, math.nan):
+        with pytest.raises(ValueError, match="singularity_margin"):
+            swz.search_slice(robot, z, singularity_margin=bad)
 
 
 def test_solve_pose_agrees_with_the_pose_report_and_the_vectorised_singularities(robot):

@@ -332,13 +332,13 @@ mg="$tmp/margins"
 margins=(--clearance 5mm --joint-margin 2deg)
 "$swz" run --z-min 0.8 --z-max 0.9 --z-step 0.1 --angle-step 0.5 "${margins[@]}" --out "$mg" > /dev/null \
   && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
-assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/summary.json" && pass \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'singularity_margin': 0}, m" "$mg/summary.json" && pass \
   || fail "summary.json margins"
 grep -q ",joint_margin,leg1,platform_socket1," "$mg/slices.csv" && pass || fail "the joint margin limits r_s3: $(cat "$mg/slices.csv")"
 "$swz" boundary --z-min 0.8 --z-max 0.9 --z-step 0.1 --directions 16 --angle-step 0.5 "${margins[@]}" \
   --out "$mg" > /dev/null \
   && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
-assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0}, m" "$mg/boundary_summary.json" && pass \
+assert m == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'singularity_margin': 0}, m" "$mg/boundary_summary.json" && pass \
   || fail "boundary_summary.json margins"
 # The margin's witness at z 0.9 is at 23.79 deg along alpha, the bare limit at 24.87 deg: 23.9 deg is safe
 # without margins and not with them (exit 4, the joint margin named, its value against its threshold).
@@ -352,7 +352,7 @@ assert m['joint_threshold_deg'] == 2.0 and 0 < m['smallest_joint_margin_deg'] < 
 rc=0
 "$swz" path --from 0,0,0.9 --to 23.9,0,0.9 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" || rc=$?
 [ "$rc" -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['segments'][0]; \
-assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0} == d['table_margins'], d; \
+assert d['margins'] == {'clearance_m': 0.005, 'joint_margin_deg': 2.0, 'singularity_margin': 0} == d['table_margins'], d; \
 assert s['proof_limit'] == 'joint_margin' and s['failure'] == 'joint_margin', s" "$tmp/path_margins.json" \
   && pass || fail "path with margins to 23.9 deg: exit $rc, $(head -c 600 "$tmp/path_margins.json")"
 "$swz" path --from 0,0,0.85 --to 15,0,0.88 --results "$mg" "${margins[@]}" > "$tmp/path_margins.json" \
@@ -370,5 +370,39 @@ rc=0
 "$swz" run --resume "$mg/resumed" > /dev/null && cmp -s "$mg/whole/slices.csv" "$mg/resumed/slices.csv" \
   && python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['margins']['clearance_m'] == 0.005" \
        "$mg/resumed/summary.json" && pass || fail "a resumed run with margins"
+
+# --- the singularity margin (issue 32): run, pose, path, boundary ----------------------------------------
+sg="$tmp/singularity"
+"$swz" run --z-min 0.7 --z-max 0.8 --z-step 0.1 --angle-step 0.5 --singularity-margin 0.2 --out "$sg" > /dev/null \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; r=m['singularity_reference']; \
+assert m['singularity_margin'] == 0.2 and r['sigma_min_m2'] > 0 and 0 < r['home_z_m'] < 1.475, m" "$sg/summary.json" \
+  && grep -q ",singularity_margin,leg1,,.*,singularity_margin,,," "$sg/slices.csv" && pass \
+  || fail "run with a singularity margin: $(cat "$sg/slices.csv" "$sg/summary.json" 2>&1 | head -c 900)"
+# alpha 18 deg at z 0.7 m is safe without the margin (r_s3 20.65 deg along alpha) and not with X = 0.2:
+# sigma_min / sigma_ref is 0.145 there (exit 4, S1 safe, S2 not, each measure against the threshold).
+"$swz" pose --alpha 18 --z 0.7 > /dev/null && pass || fail "pose at 18 deg without the margin: exit $?"
+rc=0
+"$swz" pose --alpha 18 --z 0.7 --singularity-margin 0.2 > "$tmp/pose_singular.json" || rc=$?
+[ "$rc" -eq 4 ] && python3 -c "import json,sys; v=json.load(open(sys.argv[1]))['verdict']; m=v['margins']; \
+assert v['limit'] == 'singularity_margin' and v['s1_safe'] and not v['s2_safe'], v; \
+assert m['singularity_threshold'] == 0.2 and m['s1_singularity_margin_held'] and m['s1_knee_sine'] > 0.2, m; \
+assert not m['s2_singularity_margin_held'] and m['s2_sigma_ratio_lower_bound'] <= m['s2_sigma_ratio'] < 0.2, m" \
+  "$tmp/pose_singular.json" && pass || fail "pose with a singularity margin: exit $rc, $(head -c 900 "$tmp/pose_singular.json")"
+rc=0
+"$swz" path --from 0,0,0.7 --to 18,0,0.7 --results "$sg" --singularity-margin 0.2 > "$tmp/path_singular.json" || rc=$?
+[ "$rc" -eq 4 ] && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=d['segments'][0]; \
+assert d['margins']['singularity_margin'] == 0.2 == d['table_margins']['singularity_margin'], d; \
+assert s['proof_limit'] == 'singularity_margin' and s['failure'] == 'singularity_margin', s" "$tmp/path_singular.json" \
+  && pass || fail "path with a singularity margin: exit $rc, $(head -c 900 "$tmp/path_singular.json")"
+"$swz" boundary --z-min 0.7 --z-max 0.8 --z-step 0.1 --directions 16 --angle-step 0.5 --singularity-margin 0.2 \
+  --out "$sg" > /dev/null \
+  && python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['margins']; \
+assert m['singularity_margin'] == 0.2 and 'singularity_reference' in m, m" "$sg/boundary_summary.json" && pass \
+  || fail "boundary_summary.json with a singularity margin"
+# Solids proven with X = 0.2 do not admit a path asked with X = 0.3.
+rc=0
+"$swz" path --from 0,0,0.72 --to 5,0,0.75 --results "$sg" --singularity-margin 0.3 > /dev/null 2> "$tmp/err.txt" || rc=$?
+[ "$rc" -eq 2 ] && grep -q "smaller than those asked" "$tmp/err.txt" && pass \
+  || fail "path with a larger singularity margin than the solids': exit $rc, $(cat "$tmp/err.txt")"
 
 report cli
