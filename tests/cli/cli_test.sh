@@ -404,5 +404,11 @@ rc=0
 "$swz" path --from 0,0,0.72 --to 5,0,0.75 --results "$sg" --singularity-margin 0.3 > /dev/null 2> "$tmp/err.txt" || rc=$?
 [ "$rc" -eq 2 ] && grep -q "smaller than those asked" "$tmp/err.txt" && pass \
   || fail "path with a larger singularity margin than the solids': exit $rc, $(cat "$tmp/err.txt")"
+# An interrupted run with a singularity margin resumes with it: the uninterrupted run's table.
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --singularity-margin 0.1 --out "$sg/whole" > /dev/null
+"$swz" run --z-min 0.6 --z-max 0.9 --z-step 0.01 --angle-step 1 --singularity-margin 0.1 --out "$sg/resumed" \
+  --stop-after-slices 1 > /dev/null 2>&1
+"$swz" run --resume "$sg/resumed" > /dev/null && cmp -s "$sg/whole/slices.csv" "$sg/resumed/slices.csv" \
+  && grep -q singularity_margin "$sg/resumed/slices.csv" && pass || fail "a resumed run with a singularity margin"
 
 report cli
