@@ -35,6 +35,9 @@ struct SafeZoneOptions {
   std::string branch;
   /// The margins asked: a source proven with smaller ones is refused (0: the bare constraints).
   double clearance_margin_m = 0, joint_margin_rad = 0;
+  /// The singularity margin asked (dimensionless, pose_margins.h): a source proven with a smaller one is
+  /// refused.
+  double singularity_margin = 0;
   /// The metric's length L (m): Nearest's distance is sqrt(d_alpha^2 + d_beta^2 + (d_z / L)^2) (rad),
   /// so a heave of L weighs as much as a tilt of 1 rad. <= 0: the robot's platform radius a (the
   /// summary's robot.dimensions_m.a; a tilt of 1 rad moves a ball about a).

@@ -299,17 +299,20 @@ double Cell(const std::string& cell, const std::string& where) {
   return value;
 }
 
-/// The margins a source records ("margins": clearance_m, joint_margin_deg; absent or null: none) against
+/// The margins a source records ("margins": clearance_m, joint_margin_deg, singularity_margin; absent or null: none) against
 /// those asked, compared with a relative 1e-9 for their printing, as ReadProvenSolids does.
 void CheckMargins(const nlohmann::json& j, const std::string& path, const SafeZoneOptions& options,
                   const char* what) {
   const nlohmann::json margins = j.value("margins", nlohmann::json::object());
   const double clearance_m = margins.is_object() ? margins.value("clearance_m", 0.0) : 0.0;
   const double joint_deg = margins.is_object() ? margins.value("joint_margin_deg", 0.0) : 0.0;
+  const double singularity = margins.is_object() ? margins.value("singularity_margin", 0.0) : 0.0;
   if (clearance_m < options.clearance_margin_m * (1 - 1e-9) ||
-      DegToRad(joint_deg) < options.joint_margin_rad * (1 - 1e-9)) {
+      DegToRad(joint_deg) < options.joint_margin_rad * (1 - 1e-9) ||
+      singularity < options.singularity_margin * (1 - 1e-9)) {
     throw InputError(path + ": " + what + " proven with margins clearance " + std::to_string(clearance_m) +
-                     " m, joint " + std::to_string(joint_deg) + " deg, smaller than those asked");
+                     " m, joint " + std::to_string(joint_deg) + " deg, singularity " +
+                     std::to_string(singularity) + ", smaller than those asked");
   }
 }
 

@@ -59,7 +59,10 @@ std::string MarginFlags(const DesignRunOptions& design) {
                   design.pose_margin.length_m * 1e3);
     flags += text;
   }
-  // Lane A (issue 32): --singularity-margin here, as the three above.
+  if (design.run.slice.singularity_margin > 0) {
+    std::snprintf(text, sizeof text, " --singularity-margin %.9g", design.run.slice.singularity_margin);
+    flags += text;
+  }
   return flags;
 }
 

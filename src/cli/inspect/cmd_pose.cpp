@@ -41,6 +41,7 @@ struct PoseArguments {
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
   std::string results;  ///< --results: a run's folder whose proven zone (swz::SafeZone) is asked too
   std::string pose_margin = "0";                    ///< --pose-margin ANGLE,LENGTH
+  std::string singularity_margin = "0";             ///< --singularity-margin
 };
 
 /// The pose against the proven zone of a run's folder (swz/safe_zone.h): inside or not, what proves it,
@@ -82,6 +83,7 @@ int RunPose(const PoseArguments& args) {
   check.clearance_margin_m = margin_values.clearance_m;
   check.joint_margin_rad = margin_values.joint_margin_rad;
   const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
+  check.singularity_margin = ParseSingularityMargin(args.singularity_margin);
   PoseMargins margins;
   PoseJsonOptions json;
   json.pairs = args.pairs;
@@ -93,10 +95,9 @@ int RunPose(const PoseArguments& args) {
     zone_options.branch = WorkingModeName(mode);
     zone_options.clearance_margin_m = margin_values.clearance_m;
     zone_options.joint_margin_rad = margin_values.joint_margin_rad;
+    zone_options.singularity_margin = check.singularity_margin;
     zone = SafeZone::Load(args.results, zone_options);
   }
-  nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
-  if (zone) report["safe_zone"] = SafeZoneJson(*zone, pose);
   nlohmann::ordered_json report = PoseReport(model, pose, check, &margins, json);
   // With --pose-margin: is every pose within the tracking error of this one proven safe at S3?
   std::optional<MarginBoxProof> box;
@@ -112,6 +113,7 @@ int RunPose(const PoseArguments& args) {
                              {"proven_angle_deg", RadToDeg(box->scale * pose_margin.angle_rad)},
                              {"axis_s2_proven", box->axis_proven}};
   }
+  if (zone) report["safe_zone"] = SafeZoneJson(*zone, pose);
   if (!args.scene.empty()) {
     if (!solution.reachable) throw InputError("--scene: the pose is not reachable; there is nothing to draw");
     // Shapes of every interfering pair in red.
@@ -137,8 +139,8 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
       "Solve one pose: the verdict first (safe at S1, S2, S3, or what fails), then parasitic motion, joint "
       "angles and limits, the determinants S1 and S2, collision shapes (JSON). Exit code 0 when the pose is "
       "safe, 4 when it is not (unreachable, singular, interfering, beyond a joint limit or short of a "
-      "margin: --clearance, --joint-margin), 5 when it is safe but the box of --pose-margin about it is not "
-      "proven, 2 on bad input.");
+      "margin: --clearance, --joint-margin, --singularity-margin), 5 when it is safe but the box of "
+      "--pose-margin about it is not proven, 2 on bad input.");
   cmd->add_option("robot", args->robot, "Robot URDF file")->capture_default_str();
   cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
   cmd->add_option("--alpha", args->alpha, "Roll alpha (angle; bare number = deg)")->capture_default_str();
@@ -151,6 +153,7 @@ std::function<int()> AddPoseCommand(CLI::App& app) {
                   "Also ask a run's proven zone (its folder: summary.json, slices.csv, boundary_summary.json "
                   "when there): is the pose inside, what proves it, the nearest proven pose (safe_zone)");
   AddPoseMarginOption(cmd, &args->pose_margin);
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   cmd->add_flag(
       "--pairs", args->pairs,
       "Also list every checked pair of links: collide (both methods), proven clearance bound, FCL's "

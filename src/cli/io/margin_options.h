@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swz/pose_margin_zone.h"
+#include "swz/pose_margins.h"
 #include "swz/robot_model.h"
 
 namespace CLI {
@@ -20,6 +21,13 @@ namespace swz::cli {
 
 /// Registers --clearance and --joint-margin (text, default "0") on `cmd`.
 void AddMarginOptions(CLI::App* cmd, std::string* clearance, std::string* joint_margin);
+
+/// Registers --singularity-margin (text, default "0") on `cmd`.
+void AddSingularityMarginOption(CLI::App* cmd, std::string* singularity_margin);
+
+/// Parses and checks --singularity-margin: a dimensionless number in [0, 1) (ValidateSingularityMargin).
+/// @throws InputError naming the flag.
+double ParseSingularityMargin(const std::string& text);
 
 /// The margins in the library's units.
 struct MarginValues {
@@ -41,8 +49,11 @@ void AddPoseMarginOption(CLI::App* cmd, std::string* pose_margin);
 /// @throws InputError naming `flag`.
 PoseMargin ParsePoseMargin(const std::string& text, const std::string& flag = "--pose-margin");
 
-/// {"clearance_m": ..., "joint_margin_deg": ..., "pose_margin_deg": ..., "pose_margin_m": ...}: the
-/// margins a result was proven with (0: none).
-nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, const PoseMargin& pose = {});
+/// {"clearance_m", "joint_margin_deg", "singularity_margin", "pose_margin_deg", "pose_margin_m"}: the
+/// margins a result was proven with (0: none); with a singularity margin and `reference`, also
+/// "singularity_reference": {"home_z_m", "sigma_min_m2"} (the S2 measure's reference,
+/// SingularityMarginReference).
+nlohmann::json MarginsJson(double clearance_m, double joint_margin_rad, double singularity_margin = 0,
+                           const SingularityReference* reference = nullptr, const PoseMargin& pose = {});
 
 }  // namespace swz::cli

@@ -73,6 +73,7 @@ struct BoundaryArguments {
   bool ignore_joint_limits = false;
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
   std::string pose_margin = "0";                    ///< --pose-margin: the solids eroded by it
+  std::string singularity_margin = "0";             ///< --singularity-margin
   std::string out_dir = "results";
   double max_estimate_s = 3600;  ///< --max-estimate: the long-run guard's limit
   Verbosity verbosity;           ///< --quiet, --verbose, --progress
@@ -219,6 +220,9 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
                            long long evaluations, const std::vector<std::string>& files,
                            const nlohmann::json& tables_fnv1a64) {
   const double centred = CentredVolume(solids);
+  const SingularityReference singularity_reference = options.singularity_margin > 0
+                                                         ? SingularityMarginReference(model, options.mode)
+                                                         : SingularityReference{};
   nlohmann::json list = nlohmann::json::array();
   const CertifiedSolid* best = nullptr;
   for (const CertifiedSolid& c : solids) {
@@ -247,8 +251,8 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
-      {"margins",
-       MarginsJson(options.clearance_margin_m, options.joint_margin_rad, ParsePoseMargin(args.pose_margin))},
+      {"margins", MarginsJson(options.clearance_margin_m, options.joint_margin_rad, options.singularity_margin,
+                              &singularity_reference, ParsePoseMargin(args.pose_margin))},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
@@ -557,6 +561,7 @@ int RunBoundary(const BoundaryArguments& args) {
   options.clearance_margin_m = margins.clearance_m;
   options.joint_margin_rad = margins.joint_margin_rad;
   ParsePoseMargin(args.pose_margin);  // refused here, before anything is written
+  options.singularity_margin = ParseSingularityMargin(args.singularity_margin);
   CheckCollisionGeometry(model);
   std::vector<double> grid;
   WithRunFlags([&]() {
@@ -641,6 +646,7 @@ std::function<int()> AddBoundaryCommand(CLI::App& app) {
                   "eroded by it, so that every pose within it of a pose of a solid is safe (the boundary's "
                   "tables are not eroded; 0: none)")
       ->capture_default_str();
+  AddSingularityMarginOption(cmd, &args->singularity_margin);
   cmd->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   AddVerbosityFlags(cmd, &args->verbosity);

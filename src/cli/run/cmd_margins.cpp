@@ -71,9 +71,8 @@ const MarginKind kMarginKinds[] = {
      [](double v, MarginSettings* s) { s->slice.joint_margin_rad = v; }},
     {"pose_margin", "--pose-margin-angle", "0:2deg:5", MarginUnit::kAngle, "pose_margin_deg", 180 / kPi, true,
      [](double v, MarginSettings* s) { s->pose.angle_rad = v; }},
-    // Lane A (issue 32, --singularity-margin) adds its row here, e.g.:
-    // {"singularity_margin", "--singularity-margin", "0:0.3:5", MarginUnit::kNumber, "singularity_margin",
-    //  1, false, [](double v, MarginSettings* s) { s->slice.singularity_margin = v; }},
+    {"singularity_margin", "--singularity-margin", "0:0.3:5", MarginUnit::kNumber, "singularity_margin", 1,
+     false, [](double v, MarginSettings* s) { s->slice.singularity_margin = v; }},
 };
 
 struct MarginsArguments {

@@ -186,9 +186,10 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)}}},
       {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
                                                             : nlohmann::json(nullptr)},
-      // The spec's "margins" (0: none); the cylinders hold them.
-      {"margins",
-       MarginsJson(run.slice.clearance_margin_m, run.slice.joint_margin_rad, s.spec.design.pose_margin)},
+      // The spec's "margins" (0: none); the cylinders hold them. The singularity margin's reference is each
+      // design's own (SingularityMarginReference), so none is recorded here.
+      {"margins", MarginsJson(run.slice.clearance_margin_m, run.slice.joint_margin_rad,
+                              run.slice.singularity_margin, nullptr, s.spec.design.pose_margin)},
       {"best_design", best},
       {"pareto_design_ids", pareto},
       {"tables", {{"designs", "designs.csv"}, {"curves", "curves.csv"}, {"journal", "journal.jsonl"}}},

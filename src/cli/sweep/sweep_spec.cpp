@@ -179,7 +179,7 @@ json ReadJsonFile(const std::string& path) {
 
 /// The spec's "margins" (issue 32), text with units as the command line's flags, each checked as they
 /// are (one line naming the spec key): {"clearance": "5mm", "joint_margin": "2deg", "pose_margin":
-/// "0.5deg,2mm"}. One entry per margin.
+/// "0.5deg,2mm", "singularity_margin": "0.05"}. One entry per margin.
 static void ReadSpecMargins(const std::string& path, const json& value, DesignRunOptions* design) {
   const Reader margins(path, value, "margins");
   SliceSearchOptions& slice = design->run.slice;
@@ -191,7 +191,10 @@ static void ReadSpecMargins(const std::string& path, const json& value, DesignRu
                           DesignRunOptions* d) { d->run.slice.joint_margin_rad = ParseAngle(t, k); }},
       {"pose_margin", [](const std::string& t, const std::string& k,
                          DesignRunOptions* d) { d->pose_margin = cli::ParsePoseMargin(t, k); }},
-      // Lane A (issue 32): {"singularity_margin", ...} here, as the three above.
+      {"singularity_margin",
+       [](const std::string& t, const std::string& k, DesignRunOptions* d) {
+         d->run.slice.singularity_margin = ParseDimensionless(t, k);
+       }},
   };
   std::set<std::string> keys;
   for (const auto& kind : kinds) keys.insert(kind.first);
@@ -207,6 +210,11 @@ static void ReadSpecMargins(const std::string& path, const json& value, DesignRu
     margins.Fail(
         e.quantity() == std::string(kQuantityClearanceMargin) ? "margins.clearance" : "margins.joint_margin",
         e.problem());
+  }
+  try {
+    ValidateSingularityMargin(slice.singularity_margin);
+  } catch (const OptionValueError& e) {
+    margins.Fail("margins.singularity_margin", e.problem());
   }
   if (!slice.include_s3 && (slice.clearance_margin_m > 0 || slice.joint_margin_rad > 0))
     margins.Fail("margins", "clearance and joint_margin are S3's margins: not with skip_s3");
