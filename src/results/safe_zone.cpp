@@ -299,8 +299,9 @@ double Cell(const std::string& cell, const std::string& where) {
   return value;
 }
 
-/// The margins a source records ("margins": clearance_m, joint_margin_deg, singularity_margin; absent or null: none) against
-/// those asked, compared with a relative 1e-9 for their printing, as ReadProvenSolids does.
+/// The margins a source records ("margins": clearance_m, joint_margin_deg, singularity_margin; absent or
+/// null: none) against those asked, compared with a relative 1e-9 for their printing, as ReadProvenSolids
+/// does.
 void CheckMargins(const nlohmann::json& j, const std::string& path, const SafeZoneOptions& options,
                   const char* what) {
   const nlohmann::json margins = j.value("margins", nlohmann::json::object());

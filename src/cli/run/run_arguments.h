@@ -35,10 +35,10 @@ struct RunArguments {
   std::string collision = "fcl";
   std::string method = "cover";
   bool skip_s3 = false;
-  bool ignore_joint_limits = false;      // r_s3 from interference alone
-  std::string clearance = "0";           // --clearance: every pair's clearance lower bound above it (length)
-  std::string joint_margin = "0";        // --joint-margin: every joint this far inside its range (angle)
-  std::string pose_margin = "0";         // --pose-margin ANGLE,LENGTH: the tracking error (pose_margin_zone.h)
+  bool ignore_joint_limits = false;  // r_s3 from interference alone
+  std::string clearance = "0";       // --clearance: every pair's clearance lower bound above it (length)
+  std::string joint_margin = "0";    // --joint-margin: every joint this far inside its range (angle)
+  std::string pose_margin = "0";     // --pose-margin ANGLE,LENGTH: the tracking error (pose_margin_zone.h)
   std::string singularity_margin = "0";  // --singularity-margin: knee sines and sigma_min / sigma_ref >= X
   std::string cylinder_height;           // empty: not asked
   std::string cylinder_radius;
