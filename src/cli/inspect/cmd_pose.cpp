@@ -40,8 +40,8 @@ struct PoseArguments {
   bool pairs = false;                               ///< --pairs: every listed pair's verdict and distances
   std::string clearance = "0", joint_margin = "0";  ///< --clearance, --joint-margin
   std::string results;  ///< --results: a run's folder whose proven zone (swz::SafeZone) is asked too
-  std::string pose_margin = "0";                    ///< --pose-margin ANGLE,LENGTH
-  std::string singularity_margin = "0";             ///< --singularity-margin
+  std::string pose_margin = "0";         ///< --pose-margin ANGLE,LENGTH
+  std::string singularity_margin = "0";  ///< --singularity-margin
 };
 
 /// The pose against the proven zone of a run's folder (swz/safe_zone.h): inside or not, what proves it,
