@@ -909,8 +909,7 @@ PYBIND11_MODULE(swz, m) {
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
         py::arg("threads") = 0, py::arg("prove_cylinders") = true, py::arg("cylinder_height_m") = py::none(),
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
-        py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0,
-        py::arg("singularity_margin") = 0.0,
+        py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0, py::arg("singularity_margin") = 0.0,
         "The safe working zone over a heave range, as swz run's table: NumPy arrays per column, slices.csv's "
         "in radians (z_m, r_s1_rad, r_s1_upper_rad, s1_direction_rad, s1_alpha_rad, s1_beta_rad: the "
         "witness; s1_limit, s1_leg ('leg1'... or None), s1_element as lists; the same for s2, s3; "

@@ -174,8 +174,8 @@ int RunPath(const PathArguments& args) {
   // (The dense check holds the segment's own poses, not the pose margin's boxes about them.)
   const SingularityReference reference =
       singularity_margin > 0 ? SingularityMarginReference(model, mode) : SingularityReference{};
-  report["margins"] = MarginsJson(margins.clearance_m, margins.joint_margin_rad, singularity_margin,
-                                  &reference, pose_margin);
+  report["margins"] =
+      MarginsJson(margins.clearance_m, margins.joint_margin_rad, singularity_margin, &reference, pose_margin);
   // ... and what the table was proven with (inside_swz_table is about that zone; null: no margins recorded,
   // a run before them or with --skip-s3).
   {
