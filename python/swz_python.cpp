@@ -425,7 +425,8 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
                             std::optional<double> z_max_m, double z_step_m, const std::string& branch,
                             double angle_step_rad, double tolerance_rad, bool include_s3,
                             const std::string& collision, std::optional<double> cylinder_height_m,
-                            const std::string& cone_axis, int threads, const py::object& mode) {
+                            const std::string& cone_axis, int threads, const py::object& mode,
+                            double max_radius_rad, double block_heave_m) {
   DesignParameters params;
   std::map<std::string, std::optional<double>*> fields = {{"a_m", &params.platform_radius_m},
                                                           {"b_m", &params.base_radius_m},
@@ -468,6 +469,7 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   }
   params.cone_axis = cone_axis == "reaim" ? ConeAxis::kReaimAtHome : ConeAxis::kFixed;
   DesignRunOptions options;
+  options.run = DesignStudyRunOptions();
   options.cone_axis = params.cone_axis;
   // Finite only: the reach is the varied design's (EvaluateDesign reports a design below z_min_m).
   CheckFinite(z_min_m, "z_min_m");
@@ -480,6 +482,8 @@ py::dict EvaluateDesignDict(const RobotModel& base, const py::dict& parameters, 
   options.run.slice.mode = BranchArgument(branch, mode);
   options.run.slice.angle_step_rad = angle_step_rad;
   options.run.slice.tolerance_rad = tolerance_rad;
+  options.run.slice.max_radius_rad = max_radius_rad;
+  options.run.block_heave_m = block_heave_m;
   options.run.slice.include_s3 = include_s3;
   options.run.slice.collision = ParseCollisionBackend(collision, "collision");
   options.cylinder_height_m = cylinder_height_m;
@@ -751,15 +755,17 @@ PYBIND11_MODULE(swz, m) {
   m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
         py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
         py::arg("branch") = "out", py::arg("angle_step_rad") = DegToRad(1.0),
-        py::arg("tolerance_rad") = kDefaultToleranceRad, py::arg("include_s3") = true,
+        py::arg("tolerance_rad") = kDesignToleranceRad, py::arg("include_s3") = true,
         py::arg("collision") = "fcl", py::arg("cylinder_height_m") = py::none(),
         py::arg("cone_axis") = "reaim", py::arg("threads") = 1, py::arg("mode") = py::none(),
+        py::arg("max_radius_rad") = kDesignMaxRadiusRad, py::arg("block_heave_m") = kDesignBlockHeaveM,
         "One design of a sweep, as swz sweep evaluates it: the robot varied by `parameters` (a dict of "
         "a_m, b_m, l_m, r_m, ball_max_tilt_rad, link_section_scale, active_/passive_lower_rad/upper_rad, "
         "or the sweep spec's names in degrees: ball_max_tilt_deg, active_lower_deg, ...; absent keys keep "
         "the robot's), its curves (z_m, r_s1_rad, r_s2_rad, r_s3_rad, s3_limit) up to "
-        "z_max_m (None: the reach l + r), SWZ volume and cylinders. An invalid design gives valid=False "
-        "and the reason.");
+        "z_max_m (None: the reach l + r), SWZ volume and cylinders, at the sweep's design-study defaults "
+        "(tolerance_rad 0.1 deg, max_radius_rad 60 deg, block_heave_m 0.04). An invalid design gives "
+        "valid=False and the reason.");
   m.def(
       "largest_volume_cylinder",
       [](const std::vector<double>& z_m, const std::vector<double>& radius_rad) {

@@ -8,15 +8,34 @@
 #include <string>
 #include <vector>
 
+#include "swz/angles.h"
 #include "swz/cylinders.h"
 #include "swz/design_variation.h"
 #include "swz/swz_run.h"
 
 namespace swz {
 
+/// The design studies' resolution defaults (swz sweep's spec, Python's evaluate_design), where the spec
+/// does not set them; each is stated in the sweep's summary.json and can be asked otherwise
+/// (resolution.tolerance_deg, max_radius_deg, block_heave_m). A design study compares many designs at a
+/// coarse heave step: a bracket of 0.1 deg (r_upper - r; swz run's default is 0.01 deg), a search cap of
+/// 60 deg (a larger radius is reported as the cap, limit search_cap: a proven lower bound; the SWZ of
+/// 3-RRS designs lies far below it, but S1's disk reaches the parametrisation limit, 127 deg, on most
+/// slices, and proving it cost most of a design), and blocks of 40 mm of heave (4 slices at 10 mm) whose
+/// cells over several slices share the interior's proofs. `swz run --tolerance 0.1deg --max-radius 60deg
+/// --block-heave 40mm` at the same resolution gives a design's rows exactly (tests/cli/sweep_test.sh).
+inline constexpr double kDesignToleranceRad = DegToRad(0.1);
+inline constexpr double kDesignMaxRadiusRad = DegToRad(60.0);
+inline constexpr double kDesignBlockHeaveM = 0.04;
+
+/// RunOptions with the design studies' defaults above (one thread; the rest swz run's defaults).
+RunOptions DesignStudyRunOptions();
+
 struct DesignRunOptions {
-  RunOptions run;               ///< z range, step, slice options; `threads` per design (1 in sweeps).
-  bool z_max_is_reach = false;  ///< Take z_max = l + r of each design instead of run.z_max_m.
+  /// z range, step, slice options; `threads` per design (1 in sweeps). swz run's defaults here; a design
+  /// study starts from DesignStudyRunOptions().
+  RunOptions run;
+  bool z_max_is_reach = false;              ///< Take z_max = l + r of each design instead of run.z_max_m.
   std::optional<double> cylinder_height_m;  ///< Also the largest radius for this height (m, > 0).
   ConeAxis cone_axis = ConeAxis::kReaimAtHome;
 };

@@ -13,10 +13,20 @@
 
 namespace swz {
 
+/// The heave length of a block of slices searched together (RunOptions::block_heave_m, BlockSlices):
+/// the default, and the largest accepted (m).
+inline constexpr double kBlockHeaveM = 0.008;
+inline constexpr double kMaxBlockHeaveM = 1.0;
+
 struct RunOptions {
   double z_min_m = 0;
   double z_max_m = 0;      ///< Included when it falls on the grid up to rounding.
   double z_step_m = 5e-4;  ///< > 0.
+  /// The heave length of a block of slices searched together (BlockSlices; m, in [0, kMaxBlockHeaveM]):
+  /// the default suits the paper's 0.5 mm step (blocks of 16 slices) and gives blocks of one slice at
+  /// steps of 16 mm and more; design studies at coarse steps take longer blocks (kDesignBlockHeaveM,
+  /// design_evaluation.h). Part of what a run's numbers depend on, as the tolerance is.
+  double block_heave_m = kBlockHeaveM;
   SliceSearchOptions slice;
   int threads = 0;  ///< 0: all hardware threads.
   /// Called from the worker threads, serialised, after each finished slice: (done, total), counting the
@@ -65,6 +75,7 @@ inline constexpr const char* kQuantityMaxRadius = "search cap";
 inline constexpr const char* kQuantityTolerance = "certified bracket";
 inline constexpr const char* kQuantityClearanceMargin = "clearance margin";
 inline constexpr const char* kQuantityJointMargin = "joint margin";
+inline constexpr const char* kQuantityBlockHeave = "block heave";
 /// The most slices a run may have.
 inline constexpr double kMaxSlices = 1e7;
 
@@ -94,11 +105,14 @@ inline constexpr double kHeaveReachSlackM = 1e-9;
 ///         the reach; the message gives the value, l + r and the reachable range, in m.
 void CheckHeaveRange(const RobotModel& model, double z_min_m, double z_max_m);
 
-/// The slices are computed in blocks of neighbouring slices about kBlockHeaveM of heave long (at most
-/// kMaxBlockSlices), fixed by the grid: BlockSlices(z_step_m) slices each, the first from index 0.
-inline constexpr double kBlockHeaveM = 0.008;
+/// The slices are computed in blocks of neighbouring slices about RunOptions::block_heave_m of heave long
+/// (default kBlockHeaveM; at least one slice, at most kMaxBlockSlices), fixed by the grid:
+/// BlockSlices(z_step_m, block_heave_m) slices each, the first from index 0.
 inline constexpr long kMaxBlockSlices = 256;
-size_t BlockSlices(double z_step_m);
+size_t BlockSlices(double z_step_m, double block_heave_m = kBlockHeaveM);
+
+/// Checks a block heave: finite, in [0, kMaxBlockHeaveM] m. @throws OptionValueError for kQuantityBlockHeave.
+void ValidateBlockHeave(double block_heave_m);
 
 /// Computes every slice not in options.finished (or only options.only_indices), until done or stopped,
 /// block by block (SearchBlock): a block with a slice to compute is computed whole, and its other slices

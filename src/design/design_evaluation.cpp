@@ -8,6 +8,15 @@
 
 namespace swz {
 
+RunOptions DesignStudyRunOptions() {
+  RunOptions run;
+  run.threads = 1;
+  run.block_heave_m = kDesignBlockHeaveM;
+  run.slice.tolerance_rad = kDesignToleranceRad;
+  run.slice.max_radius_rad = kDesignMaxRadiusRad;
+  return run;
+}
+
 double SwzVolume(const std::vector<double>& z_m, const std::vector<double>& radius_rad) {
   double volume = 0;
   for (size_t k = 1; k < z_m.size(); ++k) {

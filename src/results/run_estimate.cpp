@@ -72,7 +72,7 @@ RunEstimate EstimateRun(const RobotModel& model, const RunOptions& options, int 
   if (open.empty()) return estimate;
   // The sample's slices are its indices' blocks, computed whole (RunSafeWorkingZone); the open slices
   // outside them are what the estimate is for.
-  const size_t block = BlockSlices(options.z_step_m);
+  const size_t block = BlockSlices(options.z_step_m, options.block_heave_m);
   std::set<size_t> sample_blocks;
   for (const size_t k : sample_options.only_indices) sample_blocks.insert(k / block * block);
   for (const size_t k0 : sample_blocks) {

@@ -120,13 +120,23 @@ void CheckJointMarginFits(const RobotModel& model, double joint_margin_rad) {
   }
 }
 
-size_t BlockSlices(double z_step_m) {
-  if (!(z_step_m > 0)) return 1;
-  return static_cast<size_t>(std::clamp(std::lround(kBlockHeaveM / z_step_m), 1L, kMaxBlockSlices));
+size_t BlockSlices(double z_step_m, double block_heave_m) {
+  if (!(z_step_m > 0) || !(block_heave_m > 0)) return 1;
+  return static_cast<size_t>(
+      std::clamp(std::lround(std::min(block_heave_m, kMaxBlockHeaveM) / z_step_m), 1L, kMaxBlockSlices));
+}
+
+void ValidateBlockHeave(double block_heave_m) {
+  if (!(block_heave_m >= 0 && block_heave_m <= kMaxBlockHeaveM)) {
+    std::ostringstream msg;
+    msg << "must be a length in [0, " << kMaxBlockHeaveM << "] m, got " << block_heave_m << " m";
+    throw OptionValueError(kQuantityBlockHeave, msg.str());
+  }
 }
 
 RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options) {
   ValidateSliceOptions(options.slice);
+  ValidateBlockHeave(options.block_heave_m);
   const std::vector<double> grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
   RunResult result;
   result.slices.resize(grid.size());
@@ -145,7 +155,7 @@ RunResult RunSafeWorkingZone(const RobotModel& model, const RunOptions& options)
   // The work is done in blocks of neighbouring slices (SearchBlock), fixed by the grid alone, and always
   // computed whole: a slice's result depends only on its block, whichever thread computes it, whatever was
   // asked or finished before. A block's slices that are neither finished nor asked are kept too.
-  const size_t block = BlockSlices(options.z_step_m);
+  const size_t block = BlockSlices(options.z_step_m, options.block_heave_m);
   std::vector<size_t> todo;  // first slices of the blocks to compute
   for (size_t k0 = 0; k0 < grid.size(); k0 += block) {
     for (size_t k = k0; k < std::min(grid.size(), k0 + block); ++k) {

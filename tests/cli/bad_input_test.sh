@@ -167,6 +167,8 @@ cat > in/good_spec.json << EOF_SPEC
 {"robot": "$work/robots/3rrs_iztech.urdf", "samples": 2, "seed": 1, "parameters": {"a_m": {"range": [0.5, 0.6]}},
  "resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 2}}
 EOF_SPEC
+# Issue 33: a spec whose blocks of slices are negative.
+sed 's/"angle_step_deg": 2}/"angle_step_deg": 2, "block_heave_m": -0.01}/' in/good_spec.json > in/block_spec.json
 # Issue 37, limits: robots over the shape and pair limits, an OBJ of tiny faces, names that are not UTF-8,
 # sweep specs with too many threads or too fine a step.
 python3 - "$urdf" <<'PY'
@@ -394,6 +396,10 @@ bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
 bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
+# issue 33, the design studies' blocks of slices
+bad "run options" "--block-heave negative" run --block-heave -1mm
+bad "run options" "--block-heave above 1 m" run --block-heave 2m
+bad "sweep spec" "resolution.block_heave_m negative" sweep in/block_spec.json --out in/sweep_out
 # issue 32, the engineering margins
 bad "margin options" "--clearance negative" run --clearance -1mm
 bad "margin options" "--clearance NaN" run --clearance nan

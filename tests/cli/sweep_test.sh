@@ -25,7 +25,7 @@ cat > "$spec" <<EOF
 {"robot": "$robot_rel", "samples": 8, "seed": 7,
  "parameters": {"a_m": {"range": [0.45, 0.65]}, "b_m": {"range": [0.45, 0.65]},
                 "l_m": {"range": [0.6, 0.8]}, "r_m": {"range": [0.65, 0.85]}},
- "resolution": {"z_min_m": 0.2, "z_step_m": 0.05, "angle_step_deg": 2}, "cylinder_height_m": 0.2}
+ "resolution": {"z_min_m": 0.2, "z_step_m": 0.05, "angle_step_deg": 2, "block_heave_m": 0.1}, "cylinder_height_m": 0.2}
 EOF
 
 # --- threads -----------------------------------------------------------------------------------------
@@ -33,12 +33,22 @@ EOF
 [ -f "$tmp/ref/designs.csv" ] && [ -f "$tmp/ref/curves.csv" ] && [ -f "$tmp/ref/summary.json" ] && pass \
   || fail "sweep outputs"
 ls -A "$tmp/ref" | grep -q '\.tmp' && fail "temporary files left" || pass
-# The best design as URDF + SRDF: swz run on it at the sweep's resolution gives that design's curves.
+# The design studies' defaults (tolerance, search cap; the blocks asked: 2 slices), stated in summary.json
+# with the swz run flags that reproduce a row.
+python3 - "$tmp/ref/summary.json" "$tmp/ref.txt" <<'PY' && pass || fail "summary.json's resolution: $(grep -A12 '"resolution"' "$tmp/ref/summary.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))["resolution"]
+assert abs(r["tolerance_deg"] - 0.1) < 1e-12 and abs(r["max_radius_deg"] - 60) < 1e-12 and r["block_heave_m"] == 0.1, r
+assert r["swz_run_flags"] == "--z-min 0.2m --z-step 0.05m --angle-step 2deg --tolerance 0.1deg --max-radius 60deg --block-heave 0.1m", r
+assert "bracket (tolerance) 0.1 deg, search cap 60 deg, blocks of 0.1 m" in open(sys.argv[2]).read()
+PY
+# The best design as URDF + SRDF: swz run on it with the summary's flags gives that design's curves.
 best=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['best_design']['design_id'])" "$tmp/ref/summary.json")
-zr=$(python3 -c "
-import csv, sys; z = [float(r['z_m']) for r in csv.DictReader(open(sys.argv[1])) if r['design_id'] == sys.argv[2]]
-print(min(z), max(z))" "$tmp/ref/curves.csv" "$best")
-"$swz" run "$tmp/ref/best_design/design_$best.urdf" --z-min ${zr% *} --z-max ${zr#* } --z-step 0.05 --angle-step 2 \
+zmax=$(python3 -c "
+import csv, sys; print(max(float(r['z_m']) for r in csv.DictReader(open(sys.argv[1])) if r['design_id'] == sys.argv[2]))" \
+  "$tmp/ref/curves.csv" "$best")
+read -r -a run_flags < <(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['resolution']['swz_run_flags'])" "$tmp/ref/summary.json")
+"$swz" run "$tmp/ref/best_design/design_$best.urdf" "${run_flags[@]}" --z-max "$zmax" --threads 2 \
   --out "$tmp/best_run" > /dev/null 2>&1
 check "the best design's URDF runs" '[ $? -eq 0 ] && [ -s "$tmp/ref/best_design/design_$best.srdf" ]'
 python3 - "$tmp/ref/curves.csv" "$best" "$tmp/best_run/slices.csv" <<'PY' && pass || fail "best design's URDF: swz run's table differs from the sweep's curves"

@@ -47,6 +47,77 @@ TEST(DesignEvaluation, TheBaseDesignIsTheBaseRun) {
   EXPECT_GT(e.swz_volume_rad2_m, e.largest_volume->volume_rad2_m());  // the cylinder is inside the SWZ
 }
 
+// The design studies' defaults (a bracket of 0.1 deg, a search cap of 60 deg, blocks of 40 mm of heave)
+// on a few designs: each row is the run's at those options on any thread count (what swz run with the
+// sweep's flags gives), every radius is proven to the bracket, and each bracket overlaps the one swz run's
+// defaults (0.01 deg, 8 mm blocks) prove for the same slice: both contain the true radius.
+TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProven) {
+  const RobotModel base = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  DesignRunOptions study;
+  study.run = DesignStudyRunOptions();
+  EXPECT_EQ(study.run.slice.tolerance_rad, kDesignToleranceRad);
+  EXPECT_EQ(study.run.slice.max_radius_rad, kDesignMaxRadiusRad);
+  EXPECT_EQ(study.run.block_heave_m, kDesignBlockHeaveM);
+  study.run.z_min_m = 0.5;
+  study.run.z_max_m = 1.1;
+  study.run.z_step_m = 0.02;  // blocks of 2 slices at 40 mm
+  study.run.slice.angle_step_rad = DegToRad(2);
+  ASSERT_EQ(BlockSlices(study.run.z_step_m, study.run.block_heave_m), 2u);
+  DesignParameters wide, long_legs, small;
+  wide.platform_radius_m = 0.62;
+  long_legs.active_length_m = 0.8;
+  long_legs.passive_length_m = 0.9;
+  small.base_radius_m = 0.45;
+  small.passive_length_m = 0.65;
+  for (const DesignParameters& p : {wide, long_legs, small}) {
+    const DesignEvaluation e = EvaluateDesign(base, p, study);
+    ASSERT_TRUE(e.valid) << e.reason;
+    const VariedDesign varied = VaryDesign(base, p, study.run.slice.mode);
+    ASSERT_TRUE(varied.model);
+    RunOptions threaded = study.run;
+    threaded.threads = 2;
+    const RunResult run = RunSafeWorkingZone(*varied.model, threaded);
+    RunOptions reference = study.run;  // swz run's defaults at the same grid
+    reference.block_heave_m = kBlockHeaveM;
+    reference.slice.tolerance_rad = kDefaultToleranceRad;
+    reference.slice.max_radius_rad = kPi;
+    const RunResult fine = RunSafeWorkingZone(*varied.model, reference);
+    ASSERT_EQ(e.curve.size(), run.slices.size());
+    ASSERT_EQ(fine.slices.size(), run.slices.size());
+    int slices_differing = 0;
+    for (size_t k = 0; k < run.slices.size(); ++k) {
+      const SliceResult& s = run.slices[k];
+      EXPECT_EQ(e.curve[k].r_s1_rad, s.s1.radius_rad) << k;
+      EXPECT_EQ(e.curve[k].r_s2_rad, s.s2.radius_rad) << k;
+      EXPECT_EQ(e.curve[k].r_s3_rad, s.s3.radius_rad) << k;
+      EXPECT_EQ(e.curve[k].s3_limit, s.s3.limit) << k;
+      const SliceRadius* coarse_levels[] = {&s.s1, &s.s2, &s.s3};
+      const SliceRadius* fine_levels[] = {&fine.slices[k].s1, &fine.slices[k].s2, &fine.slices[k].s3};
+      for (int level = 0; level < 3; ++level) {
+        const SliceRadius& c = *coarse_levels[level];
+        const SliceRadius& f = *fine_levels[level];
+        EXPECT_LE(c.radius_rad, c.upper_rad) << k << " level " << level;
+        EXPECT_LE(c.upper_rad, kDesignMaxRadiusRad) << k << " level " << level;
+        if (!IsCappedLimit(c.limit)) {
+          EXPECT_LE(c.upper_rad - c.radius_rad, kDesignToleranceRad) << k << " level " << level;
+        }
+        // Both brackets hold the true radius: neither proven radius exceeds the other's witness.
+        EXPECT_LE(c.radius_rad, f.upper_rad) << k << " level " << level;
+        if (c.limit != LimitKind::kNone) {
+          EXPECT_LE(f.radius_rad, c.upper_rad) << k << " level " << level;
+        }
+        slices_differing += c.radius_rad != f.radius_rad;
+      }
+    }
+    EXPECT_GT(slices_differing, 0);           // the options are in effect
+    RunOptions one_slice_blocks = study.run;  // the blocks too: 8 mm is one slice at 20 mm
+    one_slice_blocks.block_heave_m = kBlockHeaveM;
+    EXPECT_NE(RunSafeWorkingZone(*varied.model, one_slice_blocks).pose_evaluations, run.pose_evaluations);
+    // The blocks share the interior's proofs and the bracket is coarser: fewer evaluations.
+    EXPECT_LT(e.pose_evaluations, fine.pose_evaluations);
+  }
+}
+
 TEST(DesignEvaluation, ZMaxFollowsEachDesignsReach) {
   const RobotModel base = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   DesignRunOptions options = Coarse();

@@ -276,6 +276,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"angle_step_deg", RadToDeg(options.slice.angle_step_rad)},
         {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
         {"tolerance_deg", RadToDeg(options.slice.tolerance_rad)},
+        {"block_heave_m", options.block_heave_m},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
       {"method", SearchMethodName(options.slice.method)},
       {"certified", options.slice.method == SearchMethod::kCover},
@@ -575,6 +576,12 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_option("--tolerance", args->tolerance,
                   "Accuracy of the certified (cover) method: each radius is proven and its witness (a "
                   "failing pose) lies at most this much beyond it (angle)")
+      ->capture_default_str();
+  cmd->add_option("--block-heave", args->block_heave,
+                  "Heave length of a block of slices searched together (length, 0 to 1 m; at least one "
+                  "slice): its cells over several slices share the proofs of the disk's interior. The "
+                  "results are proven for any value and depend on it within the tolerance; swz sweep's "
+                  "designs use 40mm")
       ->capture_default_str();
   cmd->add_option(
          "--max-radius", args->max_radius,

@@ -45,7 +45,8 @@ void WithRunFlags(const std::function<void()>& check) {
       {kQuantityMaxRadius, "--max-radius"},
       {kQuantityTolerance, "--tolerance"},
       {kQuantityClearanceMargin, "--clearance"},
-      {kQuantityJointMargin, "--joint-margin"}};
+      {kQuantityJointMargin, "--joint-margin"},
+      {kQuantityBlockHeave, "--block-heave"}};
   try {
     check();
   } catch (const OptionValueError& e) {
@@ -76,6 +77,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.angle_step_rad = ParseAngle(args.angle_step, "--angle-step");
   options.slice.max_radius_rad = ParseAngle(args.max_radius, "--max-radius");
   options.slice.tolerance_rad = ParseAngle(args.tolerance, "--tolerance");
+  options.block_heave_m = ParseLength(args.block_heave, "--block-heave");
   options.slice.mode = ParseWorkingMode(args.branch, "--branch");
   options.slice.clearance_margin_m = ParseLength(args.clearance, "--clearance");
   options.slice.joint_margin_rad = ParseAngle(args.joint_margin, "--joint-margin");
@@ -85,6 +87,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.threads = args.threads;
   WithRunFlags([&]() {
     ValidateSliceOptions(options.slice);
+    ValidateBlockHeave(options.block_heave_m);
     CheckJointMarginFits(model, options.slice.joint_margin_rad);
     CheckHeaveRange(model, options.z_min_m, options.z_max_m);
     plan.grid = HeaveGrid(options.z_min_m, options.z_max_m, options.z_step_m);
@@ -115,6 +118,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   j["no_srdf"] = args.no_srdf;
   j["clearance"] = args.clearance;
   j["joint_margin"] = args.joint_margin;
+  j["block_heave"] = args.block_heave;
   return j;
 }
 
@@ -150,6 +154,11 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
     if (it != j.end() && !it->is_string()) throw InputError(source + ": arguments." + key + " not text");
     args.*member = it != j.end() ? it->get<std::string>() : "0";
   }
+  // Absent from runs started before --block-heave existed: the blocks were then 8 mm.
+  const auto block_heave = j.find("block_heave");
+  if (block_heave != j.end() && !block_heave->is_string())
+    throw InputError(source + ": arguments.block_heave not text");
+  args.block_heave = block_heave != j.end() ? block_heave->get<std::string>() : "8mm";
   return args;
 }
 

@@ -26,6 +26,7 @@ struct RunArguments {
   std::string angle_step = "0.125deg";
   std::string max_radius = "180deg";
   std::string tolerance = "0.01deg";  // the certified bracket r_upper - r
+  std::string block_heave = "8mm";    // --block-heave: the heave of a block of slices searched together
   std::string branch = "out";
   std::string out_dir = "results";
   std::string csv;

@@ -126,6 +126,31 @@ std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
   return label;
 }
 
+/// The resolution's accuracy settings, said at the start (the design studies' defaults differ from swz
+/// run's).
+std::string ResolutionLine(const RunOptions& run) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "each design: bracket (tolerance) %.4g deg, search cap %.4g deg, blocks of %.4g m of heave "
+                "(z step %.4g m, angle step %.4g deg)",
+                RadToDeg(run.slice.tolerance_rad), RadToDeg(run.slice.max_radius_rad), run.block_heave_m,
+                run.z_step_m, RadToDeg(run.slice.angle_step_rad));
+  return text;
+}
+
+/// The swz run flags that give a design's rows exactly, with its URDF (the resolution but z_max, which is
+/// each design's l + r or the spec's z_max_m).
+std::string SwzRunFlags(const RunOptions& run) {
+  char text[320];
+  std::snprintf(
+      text, sizeof text,
+      "--z-min %.15gm --z-step %.15gm --angle-step %.15gdeg --tolerance %.15gdeg --max-radius %.15gdeg "
+      "--block-heave %.15gm",
+      run.z_min_m, run.z_step_m, RadToDeg(run.slice.angle_step_rad), RadToDeg(run.slice.tolerance_rad),
+      RadToDeg(run.slice.max_radius_rad), run.block_heave_m);
+  return text;
+}
+
 /// The best design: the largest-volume cylinder (ties: the lower id); -1 when no design has one.
 int BestDesign(const std::vector<DesignRecord>& records) {
   int best = -1;
@@ -182,7 +207,11 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"z_max_m",
          s.spec.design.z_max_is_reach ? nlohmann::json("l + r of each design") : nlohmann::json(run.z_max_m)},
         {"z_step_m", run.z_step_m},
-        {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)}}},
+        {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)},
+        {"tolerance_deg", RadToDeg(run.slice.tolerance_rad)},
+        {"max_radius_deg", RadToDeg(run.slice.max_radius_rad)},
+        {"block_heave_m", run.block_heave_m},
+        {"swz_run_flags", SwzRunFlags(run)}}},
       {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
                                                             : nlohmann::json(nullptr)},
       {"best_design", best},
@@ -247,7 +276,7 @@ int Sweep(const SweepArguments& args) {
     std::cout << "swz sweep: " << n << " designs (" << records.size() << " already in " << journal.path()
               << "), " << mpi.size() << (mpi.size() == 1 ? " rank" : " ranks") << ", " << threads
               << " design thread" << (threads == 1 ? "" : "s") << " on rank 0\n  " << SrdfUsed(setup.base)
-              << std::endl;
+              << "\n  " << ResolutionLine(spec.design.run) << std::endl;
   }
   if (!pending.empty()) {
     std::error_code ec;

@@ -204,10 +204,10 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   if (spec.parameters.empty()) top.Fail("parameters", "names no parameter to vary");
 
   const Reader resolution(path, top.Get("resolution"), "resolution");
-  resolution.OnlyKeys(
-      {"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg", "tolerance_deg"});
+  resolution.OnlyKeys({"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg", "tolerance_deg",
+                       "block_heave_m"});
   RunOptions& run = spec.design.run;
-  run.threads = 1;
+  run = DesignStudyRunOptions();  // the design studies' tolerance, search cap and blocks unless asked
   run.z_min_m = resolution.Has("z_min_m") ? resolution.Number("z_min_m") : 0.0;
   spec.design.z_max_is_reach = !resolution.Has("z_max_m");
   if (!spec.design.z_max_is_reach) {
@@ -220,9 +220,11 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     run.slice.max_radius_rad = DegToRad(resolution.Positive("max_radius_deg"));
   if (resolution.Has("tolerance_deg"))
     run.slice.tolerance_rad = DegToRad(resolution.Positive("tolerance_deg"));
+  if (resolution.Has("block_heave_m")) run.block_heave_m = resolution.Number("block_heave_m");
   // The library's own checks of the resolution, its errors naming the spec's keys.
   try {
     ValidateSliceOptions(run.slice);
+    ValidateBlockHeave(run.block_heave_m);
     if (!spec.design.z_max_is_reach) HeaveGrid(run.z_min_m, run.z_max_m, run.z_step_m);
   } catch (const OptionValueError& e) {
     static const std::vector<std::pair<const char*, const char*>> keys = {
@@ -231,7 +233,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
         {kQuantityZStep, "resolution.z_step_m"},
         {kQuantityAngleStep, "resolution.angle_step_deg"},
         {kQuantityMaxRadius, "resolution.max_radius_deg"},
-        {kQuantityTolerance, "resolution.tolerance_deg"}};
+        {kQuantityTolerance, "resolution.tolerance_deg"},
+        {kQuantityBlockHeave, "resolution.block_heave_m"}};
     for (const auto& [quantity, key] : keys) {
       if (e.quantity() == quantity) resolution.Fail(key, e.problem());
     }
@@ -256,7 +259,15 @@ SweepSpec LoadSweepSpec(const std::string& path) {
     }
   }
   // The fingerprint covers what the results depend on: the spec as parsed and the robot files.
+  // The resolution as used (defaults included): a journal computed under other defaults is another sweep's.
   std::uint64_t h = Fnv1a(root.dump());
+  {
+    std::ostringstream used;
+    used.precision(17);
+    used << " tolerance_rad " << run.slice.tolerance_rad << " max_radius_rad " << run.slice.max_radius_rad
+         << " block_heave_m " << run.block_heave_m;
+    h = Fnv1a(used.str(), h);
+  }
   std::error_code ec;
   if (!fs::is_regular_file(spec.robot_path, ec)) top.Fail("robot", spec.robot_path + ": cannot read file");
   if (!spec.srdf_path.empty() && !fs::is_regular_file(spec.srdf_path, ec)) {
