@@ -33,6 +33,23 @@ find_package(CGAL REQUIRED)  # exact predicates (the kernel, LGPL-3.0+; header-o
 find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# swz plan (issue 34): OMPL's planners (Debian's libompl-dev, BSD-3-Clause), optional. Without it the CLI
+# builds and `swz plan` says how to get it (exit 2).
+set(SWZ_OMPL AUTO CACHE STRING "swz plan with OMPL: AUTO (when OMPL is found), ON (required) or OFF")
+set_property(CACHE SWZ_OMPL PROPERTY STRINGS AUTO ON OFF)
+set(SWZ_WITH_OMPL OFF)
+if(SWZ_OMPL STREQUAL "ON")
+  find_package(ompl REQUIRED)
+  set(SWZ_WITH_OMPL ON)
+elseif(SWZ_OMPL STREQUAL "AUTO")
+  find_package(ompl QUIET)
+  if(OMPL_FOUND)
+    set(SWZ_WITH_OMPL ON)
+  endif()
+elseif(NOT SWZ_OMPL STREQUAL "OFF")
+  message(FATAL_ERROR "SWZ_OMPL must be AUTO, ON or OFF, not '${SWZ_OMPL}'")
+endif()
+message(STATUS "swz plan with OMPL: ${SWZ_WITH_OMPL}")
 set(SWZ_WITH_MPI OFF)
 if(SWZ_MPI STREQUAL "ON")
   set(MPI_CXX_SKIP_MPICXX ON)  # the C API only

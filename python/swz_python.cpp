@@ -25,8 +25,10 @@
 #include "swz/design_variation.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
+#include "swz/joint_trajectory.h"
 #include "swz/kinematics.h"
 #include "swz/path_check.h"
+#include "swz/path_planner.h"
 #include "swz/pose_margins.h"
 #include "swz/region_mesh.h"
 #include "swz/region_shapes.h"
@@ -644,6 +646,104 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
   return d;
 }
 
+/// swz plan: a proven path through the rows of `stops` (N x 3, alpha_rad, beta_rad, z_m; N >= 2) and its
+/// joint trajectory. ValueError for a stop that is not safe (or bad arguments), RuntimeError when no path
+/// is found within the budget.
+py::dict PlanDict(const RobotModel& model, const py::array_t<double>& stops, const std::string& branch,
+                  const std::string& collision, double clearance_m, double joint_margin_rad,
+                  double time_budget_s, int iterations, unsigned seed, double heave_scale_m,
+                  const py::object& bounds, double max_acceleration_rad_s2) {
+  if (!PlannerAvailable())
+    throw InputError("plan: this swz was built without OMPL (install libompl-dev, rebuild)");
+  const auto x = stops.unchecked<2>();
+  if (x.shape(1) != 3 || x.shape(0) < 2)
+    throw InputError("stops: expected an N x 3 array (alpha_rad, beta_rad, z_m), N >= 2");
+  std::vector<PlatformPose> poses;
+  for (py::ssize_t k = 0; k < x.shape(0); ++k) {
+    for (py::ssize_t c = 0; c < 3; ++c) {
+      if (!std::isfinite(x(k, c))) throw InputError("stops: row " + std::to_string(k) + " is not finite");
+    }
+    poses.push_back({x(k, 0), x(k, 1), x(k, 2)});
+  }
+  if (!(time_budget_s > 0)) throw InputError("time_budget_s: must be positive");
+  if (iterations < 0) throw InputError("iterations: must be at least 0");
+  if (seed == 0) throw InputError("seed: must be positive");
+  if (!(heave_scale_m > 0)) throw InputError("heave_scale_m: must be positive");
+  PlanOptions options;
+  options.check.mode = ParseWorkingMode(branch, "branch");
+  options.check.collision = ParseCollisionBackend(collision, "collision");
+  SetMargins(clearance_m, joint_margin_rad, true, &options.check.clearance_margin_m,
+             &options.check.joint_margin_rad);
+  options.time_budget_s = time_budget_s;
+  options.optimize_iterations = iterations;
+  options.seed = seed;
+  options.heave_scale_m = heave_scale_m;
+  PlanResult plan;
+  JointTrajectory trajectory;
+  {
+    py::gil_scoped_release release;
+    if (bounds.is_none()) {
+      options.bounds = RobotPlanBounds(model, options.check);
+    }
+  }
+  if (!bounds.is_none()) {
+    options.bounds.tilt_max_rad = bounds["tilt_max_rad"].cast<double>();
+    options.bounds.z_lo_m = bounds["z_min_m"].cast<double>();
+    options.bounds.z_hi_m = bounds["z_max_m"].cast<double>();
+  }
+  try {
+    py::gil_scoped_release release;
+    plan = PlanPath(model, poses, options);
+    trajectory = TimeParametrise(model, options.check.mode, plan.waypoints, max_acceleration_rad_s2);
+  } catch (const PlanStopUnsafe& e) {
+    throw InputError("stops: row " + std::to_string(e.stop()) + ": " + e.what());
+  } catch (const PlanNotFound& e) {
+    throw std::runtime_error(std::string("plan: no path: ") + e.what());
+  }
+  const auto rows = [](const std::vector<PlatformPose>& p) {
+    py::array_t<double> out({static_cast<py::ssize_t>(p.size()), py::ssize_t{3}});
+    auto o = out.mutable_unchecked<2>();
+    for (size_t k = 0; k < p.size(); ++k) {
+      const auto i = static_cast<py::ssize_t>(k);
+      o(i, 0) = p[k].alpha_rad, o(i, 1) = p[k].beta_rad, o(i, 2) = p[k].z_m;
+    }
+    return out;
+  };
+  py::dict d;
+  d["waypoints"] = rows(plan.waypoints);
+  py::list edges, legs;
+  for (const PlanEdge& e : plan.edges) {
+    py::dict de;
+    de["proof"] = e.proof;
+    de["proof_verdicts"] = e.verdicts;
+    edges.append(de);
+  }
+  for (const PlanLeg& leg : plan.legs) {
+    py::dict dl;
+    dl["method"] = leg.method;
+    dl["edges"] = leg.edges;
+    dl["length"] = leg.length;
+    dl["straight_length"] = leg.straight_length;
+    dl["planning_cpu_s"] = leg.planning_cpu_s;
+    dl["time_budget_reached"] = leg.time_budget_reached;
+    legs.append(dl);
+  }
+  d["edges"] = edges;
+  d["legs"] = legs;
+  d["length"] = plan.length;
+  d["straight_length"] = plan.straight_length;
+  py::dict t;
+  t["joint_names"] = trajectory.joint_names;
+  t["max_velocity_rad_s"] = trajectory.max_velocity_rad_s;
+  t["time_s"] = trajectory.time_s;
+  t["position_rad"] = trajectory.position_rad;
+  t["velocity_rad_s"] = trajectory.velocity_rad_s;
+  t["acceleration_rad_s2"] = trajectory.acceleration_rad_s2;
+  t["poses"] = rows(trajectory.poses);
+  d["trajectory"] = t;
+  return d;
+}
+
 }  // namespace
 }  // namespace swz
 
@@ -730,6 +830,19 @@ PYBIND11_MODULE(swz, m) {
         "heave, S1 + S2 + S3; 'proof_failure': a pose it found failing, 'proof_stuck_at': where an unproven "
         "one stopped), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
         "with a run's table (run_swz's dict) 'inside_swz_table'. The GIL is released while it runs.");
+  m.def("plan", &PlanDict, py::arg("robot"), py::arg("stops"), py::arg("branch") = "out",
+        py::arg("collision") = "fcl", py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
+        py::arg("time_budget_s") = 1.0, py::arg("iterations") = 300, py::arg("seed") = 1u,
+        py::arg("heave_scale_m") = kDefaultPlanHeaveScaleM, py::arg("bounds") = py::none(),
+        py::arg("max_acceleration_rad_s2") = kDefaultMaxJointAccelerationRadS2,
+        "swz plan: a path through the rows of `stops` (N x 3: alpha_rad, beta_rad, z_m; start, vias, goal) "
+        "whose every pose is proven safe at S3 (straight, or planned by OMPL with every edge proven), and "
+        "its joint trajectory. A dict: 'waypoints' (M x 3), 'edges' (each 'proof': 'solid' or 'segment'), "
+        "'legs' ('method': 'straight' or 'planned', 'planning_cpu_s', lengths in the metric sqrt(da^2 + "
+        "db^2 + (dz / heave_scale_m)^2)), 'length', 'straight_length', and 'trajectory' (joint_names, "
+        "time_s, position_rad, velocity_rad_s, acceleration_rad_s2, poses). `bounds`: a dict tilt_max_rad, "
+        "z_min_m, z_max_m (None: from the robot). ValueError for a stop that is not safe, RuntimeError when "
+        "no path is found within the budget. Deterministic for a seed. The GIL is released while it runs.");
   m.def("slice_boundary", &SliceBoundaryDict, py::arg("robot"), py::arg("z_m"),
         py::arg("directions") = kDefaultBoundaryDirections, py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,

@@ -89,6 +89,22 @@ target_link_libraries(swz PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The planner (swz plan, the Python module's plan): a stage after design (src/plan), in a library of its
+# own so that OMPL (optional: SWZ_WITH_OMPL) reaches only it and its consumers, never swz's package.
+add_library(swz_plan STATIC
+  plan/path_planner.cpp
+  plan/joint_trajectory.cpp
+)
+target_include_directories(swz_plan PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_plan PUBLIC swz)
+if(SWZ_WITH_OMPL)
+  target_compile_definitions(swz_plan PRIVATE SWZ_WITH_OMPL)
+  target_include_directories(swz_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(swz_plan PRIVATE ${OMPL_LIBRARIES})
+endif()
+target_compile_options(swz_plan PRIVATE ${SWZ_WARNINGS})
+set_target_properties(swz_plan PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
+
 # The command line's file readers and pose report, in a library of their own so that the fuzzers
 # (tests/fuzz/) and the tests link them.
 add_library(swz_cli_io STATIC
@@ -138,6 +154,7 @@ add_executable(swz_cli
   cli/inspect/cmd_collision_list.cpp
   cli/inspect/cmd_pack.cpp
   cli/inspect/cmd_design.cpp
+  cli/inspect/cmd_plan.cpp
 )
 # MPI only in the command line, only in one file: sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
 if(SWZ_WITH_MPI)
@@ -155,7 +172,7 @@ add_custom_target(swz_git_revision
   COMMENT "swz: git revision")
 add_dependencies(swz_cli swz_git_revision)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli PRIVATE swz swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli PRIVATE swz swz_plan swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})
 
 install(TARGETS swz EXPORT swzTargets

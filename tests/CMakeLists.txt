@@ -58,6 +58,7 @@ add_executable(swz_tests
   results/scene_export_test.cpp
   design/design_variation_test.cpp
   design/design_evaluation_test.cpp
+  plan/path_planner_test.cpp
   design/design_stop_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
@@ -67,7 +68,7 @@ add_executable(swz_tests
   cli/output_target_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
+target_link_libraries(swz_tests PRIVATE swz swz_plan swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
                       GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})

@@ -74,6 +74,8 @@ struct RevoluteJointModel {
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< Unit axis, in the joint (= child) frame.
   bool has_limits = false;                            ///< false for URDF "continuous".
   double lower_rad = 0, upper_rad = 0;
+  /// `<limit velocity>` (rad/s; 0 when the URDF gives none or 0): what `swz plan`'s trajectories keep to.
+  double velocity_rad_s = 0;
 };
 
 /// One RRS leg. Maps the paper's planar angles to URDF joint values:

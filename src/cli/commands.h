@@ -23,6 +23,8 @@ inline constexpr const char* kDefaultRobot = "robots/3rrs_iztech.urdf";
 /// stopped by --max-designs (resumable), 4 a verdict of unsafe (a failing pose was found), 5 a verdict of
 /// unproven (no failing pose found, but the proof did not close), 130 / 143 SIGINT / SIGTERM.
 inline constexpr int kExitUnsafe = 4;
+/// `swz plan`: no proven path was found within the time budget (3, as a stopped sweep: try again with more).
+inline constexpr int kExitNoPath = 3;
 inline constexpr int kExitUnproven = 5;
 
 /// Registers `swz run`; the returned function runs it and returns the exit code.
@@ -43,5 +45,7 @@ std::function<int()> AddSweepCommand(CLI::App& app);
 std::function<int()> AddDesignCommand(CLI::App& app);
 /// Registers `swz boundary`.
 std::function<int()> AddBoundaryCommand(CLI::App& app);
+/// Registers `swz plan`.
+std::function<int()> AddPlanCommand(CLI::App& app);
 
 }  // namespace swz::cli

@@ -273,6 +273,9 @@ RevoluteJointModel Loader::ToRevolute(const urdf::Joint& joint) const {
   out.name = joint.name;
   out.X_ParentJoint = ToIsometry(joint.parent_to_joint_origin_transform, "joint " + Q(joint.name));
   out.axis_J = UnitAxis(joint);
+  if (joint.limits && std::isfinite(joint.limits->velocity) && joint.limits->velocity > 0) {
+    out.velocity_rad_s = joint.limits->velocity;
+  }
   if (joint.type == urdf::Joint::REVOLUTE) {
     if (!joint.limits) Fail("joint " + Q(joint.name) + ": revolute joint has no <limit>");
     out.has_limits = true;
