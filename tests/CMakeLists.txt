@@ -236,6 +236,10 @@ set_tests_properties(gltf_validate PROPERTIES SKIP_RETURN_CODE 77)
 # What three.js viewers show: urdf-loader, GLTFLoader and OBJLoader in headless Chromium (tools/check_viewers.js).
 swz_cli_test(viewers cli/viewers_test.sh 300)
 set_tests_properties(viewers PROPERTIES SKIP_RETURN_CODE 77)
+# swz plan end to end: a path around the region's notch re-checked by swz path, seeds, exits 2 and 3, the
+# trajectory files, and the animation in headless Chromium (tools/check_animation.js). Skipped without OMPL.
+swz_cli_test(plan cli/plan_test.sh 300)
+set_tests_properties(plan PROPERTIES SKIP_RETURN_CODE 77)
 
 # Golden slice tables of coarse runs (box robot, mesh robot, a mixed working mode, rays, scan): a
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).

@@ -425,3 +425,44 @@ def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot
     assert "collision_pairs" not in report
     pairs = swz.pose_report(robot, 0.0, 0.0, 0.9, pairs=True)["collision_pairs"]
     assert len(pairs) > 10 and not any(p["collide"] for p in pairs)
+
+
+# swz.plan (issue 34): the pair across the region's notch at z = 0.5 m (tests/plan/path_planner_test.cpp).
+PLAN_STOPS = [(math.radians(12.21), math.radians(16.74), 0.5), (math.radians(11.18), math.radians(-10.7), 0.5)]
+
+
+def test_plan_is_a_proven_path_verified_densely_and_deterministic(robot):
+    try:
+        plan = swz.plan(robot, PLAN_STOPS)
+    except ValueError as e:
+        if "without OMPL" in str(e):
+            pytest.skip("built without OMPL")
+        raise
+    assert plan["legs"][0]["method"] == "planned"
+    w = np.asarray(plan["waypoints"])
+    assert w.shape[0] >= 3 and w.shape[1] == 3
+    assert np.array_equal(w[0], PLAN_STOPS[0]) and np.array_equal(w[-1], PLAN_STOPS[1])
+    # swz path's proof and its dense check (0.01 deg, 0.1 mm apart) on every edge.
+    for segment in swz.check_path(robot, w, angle_step_rad=math.radians(0.04), z_step_m=4e-4):
+        assert segment["proof"] == "proven_safe" and segment["verified_safe"]
+    again = swz.plan(robot, PLAN_STOPS)
+    assert np.array_equal(np.asarray(again["waypoints"]), w)
+    t = plan["trajectory"]
+    assert t["joint_names"] == ["leg1_active_joint", "leg2_active_joint", "leg3_active_joint"]
+    v = np.abs(np.asarray(t["velocity_rad_s"]))
+    assert (v <= np.asarray(t["max_velocity_rad_s"])).all()
+    assert (np.abs(np.asarray(t["acceleration_rad_s2"])) <= 5.0).all()
+
+
+def test_plan_errors_name_the_stop_or_the_budget(robot):
+    if not hasattr(swz, "plan"):
+        pytest.skip("no plan")
+    try:
+        with pytest.raises(ValueError, match=r"stops: row 1: .*s2_sign_change"):
+            swz.plan(robot, [(0, 0, 0.8), (math.radians(25), 0, 0.7)])
+        with pytest.raises(RuntimeError, match="no proven path found"):
+            swz.plan(robot, PLAN_STOPS, time_budget_s=1e-7)
+    except ValueError as e:
+        if "without OMPL" in str(e):
+            pytest.skip("built without OMPL")
+        raise
