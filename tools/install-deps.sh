@@ -30,6 +30,7 @@ test_packages=(
   doxygen                                # the API reference (cmake --build build --target doc; ctest doxygen)
   libresource-retriever-dev libkdl-parser-dev liborocos-kdl-dev  # ROS consumers of the URDFs (tests/ros)
   chromium                               # headless browser of the three.js viewer test (tools/check_viewers.js)
+  libompl-dev                            # swz plan's planners (optional at build time: -DSWZ_OMPL)
 )
 packages=("${run_packages[@]}")
 scope=all

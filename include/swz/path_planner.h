@@ -50,9 +50,10 @@ struct PlanOptions {
   int optimize_iterations = 300;  ///< RRT* iterations after the first path (0: none).
   double range = 0.1;             ///< The planners' longest edge, in the metric's units (rad).
   unsigned seed = 1;              ///< OMPL's seed (> 0); the same seed gives the same path.
-  /// ProveSegment's floors for the motion validator and the final check: a piece shorter than these that
-  /// is not proven makes the edge unproven (rejected).
-  double proof_floor_rad = 1e-5, proof_floor_m = 1e-6;
+  /// ProveSegment's floors (rad, m) for the motion validator and the final check, its defaults (as `swz
+  /// path`): a piece shorter than these that is not proven makes the edge unproven (rejected). A stop
+  /// closer to the zone's boundary than the floors allow cannot be left by a proven edge.
+  double proof_floor_rad = 1e-7, proof_floor_m = 1e-7;
   bool simplify = true;  ///< Shortcut and reduce the path (every new edge proven by the motion validator).
 };
 

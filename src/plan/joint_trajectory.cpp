@@ -24,7 +24,6 @@ PlatformPose Lerp(const PlatformPose& a, const PlatformPose& b, double s) {
 std::array<double, 3> ActiveJoints(const RobotModel& model, const WorkingMode& mode, const PlatformPose& x) {
   const PoseSolution s = SolvePose(model, x, mode);
   if (!s.reachable) throw std::logic_error("TimeParametrise: a pose of the path is unreachable");
-  (void)model;
   return {s.legs[0].q_active_rad, s.legs[1].q_active_rad, s.legs[2].q_active_rad};
 }
 

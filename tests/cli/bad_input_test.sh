@@ -311,6 +311,12 @@ bad "path options" "--from with two values" path --from 0,0 --to 1,1,0.9 --resul
 bad "path options" "--from without --to" path --from 0,0,0.9 --results in/run
 bad "path options" "--poses and --from together" path --poses in/poses_one.csv --from 0,0,0.9 --to 1,1,0.9 --results in/run
 bad "path options" "--angle-step 0" path --from 0,0,0.7 --to 1,1,0.8 --angle-step 0 --results in/run
+bad "plan options" "--from without --to" plan --from 0,0,0.8
+bad "plan options" "--to outside the zone (S2's sign changes there)" plan --from 0,0,0.8 --to 25,0,0.7
+bad "plan options" "a --via beyond a joint limit" plan --from 0,0,0.8 --via 6.4,11.1,0.45 --to 0,0,0.9
+bad "plan options" "--time-budget 0" plan --from 0,0,0.8 --to 5,0,0.8 --time-budget 0
+bad "plan options" "--max-acceleration 0" plan --from 0,0,0.8 --to 5,0,0.8 --max-acceleration 0
+bad "plan options" "--csv is a folder" plan --from 0,0,0.8 --to 5,0,0.8 --csv in
 bad "pose CSV (--poses)" "missing file" path --poses in/nowhere.csv --results in/run
 bad "pose CSV (--poses)" "empty file" path --poses in/poses_empty.csv --results in/run
 bad "pose CSV (--poses)" "wrong header" path --poses in/poses_header.csv --results in/run
