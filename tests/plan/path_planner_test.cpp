@@ -151,22 +151,27 @@ TEST(PathPlanner, NoPathWithinTheBudgetIsAnErrorNeverAPath) {
   EXPECT_THROW(PlanPath(model, {kLobeA, kLobeB}, options), PlanNotFound);
 }
 
-TEST(JointTrajectory, KeepsToTheLimitsAndSolvesTheLegs) {
-  if (!PlannerAvailable()) GTEST_SKIP() << "built without OMPL";
-  const RobotModel model = IzmirFromUrdf();
+/// The trajectory's samples keep to the velocity limits and `a_max`, by its own values and by finite
+/// differences of its positions; its joint angles solve the legs; it starts and ends at rest. Returns
+/// the largest |velocity| / limit and |acceleration| / a_max reached (so a caller can ask that a limit
+/// binds).
+std::pair<double, double> CheckTrajectory(const RobotModel& model, const std::vector<PlatformPose>& path,
+                                          double a_max) {
   const WorkingMode mode{Branch::kOut, Branch::kOut, Branch::kOut};
-  const PlanResult plan = PlanPath(model, {Deg(0, 0, 0.8), kLobeA, kLobeB, Deg(-20, 5, 1.0)}, Options(model));
-  const double a_max = 3.0;
-  const JointTrajectory t = TimeParametrise(model, mode, plan.waypoints, a_max);
-  ASSERT_GT(t.time_s.size(), 10u);
-  ASSERT_EQ(t.joint_names,
+  const JointTrajectory t = TimeParametrise(model, mode, path, a_max);
+  EXPECT_GT(t.time_s.size(), 10u);
+  EXPECT_EQ(t.joint_names,
             (std::vector<std::string>{"leg1_active_joint", "leg2_active_joint", "leg3_active_joint"}));
-  EXPECT_EQ(t.waypoint_time_s.size(), plan.waypoints.size());
+  EXPECT_EQ(t.waypoint_time_s.size(), path.size());
   const double dt = t.time_s[1] - t.time_s[0];
+  double v_ratio = 0, a_ratio = 0;
   for (size_t k = 0; k < t.time_s.size(); ++k) {
     for (int j = 0; j < 3; ++j) {
-      EXPECT_LE(std::abs(t.velocity_rad_s[k][j]), model.legs[j].active.velocity_rad_s) << k;
+      const double v_max = model.legs[j].active.velocity_rad_s;
+      EXPECT_LE(std::abs(t.velocity_rad_s[k][j]), v_max) << k;
       EXPECT_LE(std::abs(t.acceleration_rad_s2[k][j]), a_max) << k;
+      v_ratio = std::max(v_ratio, std::abs(t.velocity_rad_s[k][j]) / v_max);
+      a_ratio = std::max(a_ratio, std::abs(t.acceleration_rad_s2[k][j]) / a_max);
     }
     // Finite differences of the positions keep to the limits too (the samples, not only the formula).
     if (k >= 1 && t.time_s[k] - t.time_s[k - 1] > 0.5 * dt) {
@@ -185,7 +190,7 @@ TEST(JointTrajectory, KeepsToTheLimitsAndSolvesTheLegs) {
     // IK residual: the knee from the active angle theta = theta0 + sign q, at l from the joint, lies at r
     // from the ball centre of the pose.
     const PoseSolution s = SolvePose(model, t.poses[k], mode);
-    ASSERT_TRUE(s.reachable);
+    EXPECT_TRUE(s.reachable);
     for (int i = 0; i < 3; ++i) {
       const LegModel& leg = model.legs[i];
       const double theta = leg.theta_at_zero_rad + leg.theta_sign * t.position_rad[k][i];
@@ -195,12 +200,27 @@ TEST(JointTrajectory, KeepsToTheLimitsAndSolvesTheLegs) {
       EXPECT_NEAR((s.legs[i].p_BoPi_B - knee).norm(), model.passive_length_m, 1e-9) << k;
     }
   }
-  // At rest at the start and the end; at the stops' poses at their times.
+  // At rest at the start and the end, at the last stop.
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(t.velocity_rad_s.front()[j], 0);
     EXPECT_NEAR(t.velocity_rad_s.back()[j], 0, 1e-12);
   }
-  EXPECT_NEAR(t.poses.back().alpha_rad, plan.waypoints.back().alpha_rad, 1e-12);
+  EXPECT_NEAR(t.poses.back().alpha_rad, path.back().alpha_rad, 1e-12);
+  return {v_ratio, a_ratio};
+}
+
+TEST(JointTrajectory, KeepsToTheLimitsAndSolvesTheLegs) {
+  if (!PlannerAvailable()) GTEST_SKIP() << "built without OMPL";
+  const RobotModel model = IzmirFromUrdf();
+  const PlanResult plan = PlanPath(model, {Deg(0, 0, 0.8), kLobeA, kLobeB, Deg(-20, 5, 1.0)}, Options(model));
+  // A low acceleration bound binds (the profile reaches most of it), ...
+  const auto [v_low, a_low] = CheckTrajectory(model, plan.waypoints, 3.0);
+  EXPECT_GT(a_low, 0.5);
+  // ... a high one leaves the velocity limits to bind (some joint reaches most of its limit).
+  const auto [v_high, a_high] = CheckTrajectory(model, plan.waypoints, 1000.0);
+  EXPECT_GT(v_high, 0.8);
+  EXPECT_LT(v_low, v_high + 1e-12);
+  EXPECT_LT(a_high, 1.0);
 }
 
 TEST(JointTrajectory, NeedsTheVelocityLimits) {
