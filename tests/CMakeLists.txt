@@ -61,6 +61,7 @@ add_executable(swz_tests
   results/scene_export_test.cpp
   design/design_variation_test.cpp
   design/design_evaluation_test.cpp
+  plan/path_planner_test.cpp
   design/design_stop_test.cpp
   cli/run_state_test.cpp
   cli/json_text_test.cpp
@@ -70,7 +71,7 @@ add_executable(swz_tests
   cli/output_target_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swz_tests PRIVATE swz swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
+target_link_libraries(swz_tests PRIVATE swz swz_plan swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
                       GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})
@@ -241,6 +242,10 @@ set_tests_properties(gltf_validate PROPERTIES SKIP_RETURN_CODE 77)
 # What three.js viewers show: urdf-loader, GLTFLoader and OBJLoader in headless Chromium (tools/check_viewers.js).
 swz_cli_test(viewers cli/viewers_test.sh 300)
 set_tests_properties(viewers PROPERTIES SKIP_RETURN_CODE 77)
+# swz plan end to end: a path around the region's notch re-checked by swz path, seeds, exits 2 and 3, the
+# trajectory files, and the animation in headless Chromium (tools/check_animation.js). Skipped without OMPL.
+swz_cli_test(plan cli/plan_test.sh 300)
+set_tests_properties(plan PROPERTIES SKIP_RETURN_CODE 77)
 
 # Golden slice tables of coarse runs (box robot, mesh robot, a mixed working mode, rays, scan): a
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).
