@@ -46,6 +46,21 @@ elseif(NOT SWZ_MPI STREQUAL "OFF")
   message(FATAL_ERROR "SWZ_MPI must be AUTO, ON or OFF, not '${SWZ_MPI}'")
 endif()
 message(STATUS "swz sweep with MPI: ${SWZ_WITH_MPI}")
+# swz optimize's algorithms: pagmo2 (Debian's libpagmo-dev; LGPL-3.0+ / GPL-3.0+, linked dynamically).
+# AUTO builds the command when pagmo is found; without it, swz optimize says how to get it (exit 2).
+set(SWZ_PAGMO AUTO CACHE STRING "swz optimize with pagmo2: AUTO, ON (required) or OFF")
+set_property(CACHE SWZ_PAGMO PROPERTY STRINGS AUTO ON OFF)
+set(SWZ_WITH_PAGMO OFF)
+if(SWZ_PAGMO STREQUAL "ON")
+  find_package(Pagmo REQUIRED)
+  set(SWZ_WITH_PAGMO ON)
+elseif(SWZ_PAGMO STREQUAL "AUTO")
+  find_package(Pagmo QUIET)
+  set(SWZ_WITH_PAGMO ${Pagmo_FOUND})
+elseif(NOT SWZ_PAGMO STREQUAL "OFF")
+  message(FATAL_ERROR "SWZ_PAGMO must be AUTO, ON or OFF, not '${SWZ_PAGMO}'")
+endif()
+message(STATUS "swz optimize with pagmo2: ${SWZ_WITH_PAGMO}")
 # Python bindings (python/): AUTO builds them when pybind11 and Python 3 are found, not in the sanitizer
 # and fuzzing builds (an instrumented module cannot load into the system's python3).
 set(SWZ_PYTHON AUTO CACHE STRING "Python bindings: AUTO, ON (required) or OFF")

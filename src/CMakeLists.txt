@@ -138,7 +138,17 @@ add_executable(swz_cli
   cli/inspect/cmd_collision_list.cpp
   cli/inspect/cmd_pack.cpp
   cli/inspect/cmd_design.cpp
+  cli/optimize/cmd_optimize.cpp
+  cli/optimize/optimize_spec.cpp
+  cli/optimize/optimize_tables.cpp
 )
+# pagmo2 only in swz optimize, only in one file: optimize/optimizer.cpp (optimizer_none.cpp without it).
+if(SWZ_WITH_PAGMO)
+  target_sources(swz_cli PRIVATE cli/optimize/optimizer.cpp)
+  target_link_libraries(swz_cli PRIVATE Pagmo::pagmo)
+else()
+  target_sources(swz_cli PRIVATE cli/optimize/optimizer_none.cpp)
+endif()
 # MPI only in the command line, only in one file: sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI).
 if(SWZ_WITH_MPI)
   target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi.cpp)

@@ -24,6 +24,7 @@ test_packages=(
   libgtest-dev libgmock-dev              # test suite
   libbenchmark-dev                       # bench/ (optional)
   libopenmpi-dev openmpi-bin             # swz sweep over MPI ranks (mpirun)
+  libpagmo-dev                           # swz optimize (pagmo2: NSGA-II, MOEA/D, CMA-ES, SADE, DE; optional)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev               # libFuzzer targets (tools/run_fuzzers.sh), the sanitizer build
   clang-tidy cppcheck                    # tools/static_check.sh

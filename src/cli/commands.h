@@ -41,6 +41,8 @@ std::function<int()> AddPackCommand(CLI::App& app);
 std::function<int()> AddSweepCommand(CLI::App& app);
 /// Registers `swz design`.
 std::function<int()> AddDesignCommand(CLI::App& app);
+/// Registers `swz optimize` (without pagmo2 it says how to get it, exit 2).
+std::function<int()> AddOptimizeCommand(CLI::App& app);
 /// Registers `swz boundary`.
 std::function<int()> AddBoundaryCommand(CLI::App& app);
 

@@ -33,6 +33,7 @@ int Main(int argc, char** argv) {
   const auto sweep = swz::cli::AddSweepCommand(app);
   const auto design = swz::cli::AddDesignCommand(app);
   const auto boundary = swz::cli::AddBoundaryCommand(app);
+  const auto optimize = swz::cli::AddOptimizeCommand(app);
   // Paths and names given here end up in JSON, which holds only UTF-8: refused before anything is read.
   for (int i = 1; i < argc; ++i) {
     const bool after_option = i > 1 && argv[i - 1][0] == '-' && argv[i][0] != '-';
@@ -64,6 +65,7 @@ int Main(int argc, char** argv) {
     if (app.got_subcommand("pack")) return pack();
     if (app.got_subcommand("design")) return design();
     if (app.got_subcommand("sweep")) return sweep();
+    if (app.got_subcommand("optimize")) return optimize();
     if (app.got_subcommand("boundary")) return boundary();
     return 2;
   };

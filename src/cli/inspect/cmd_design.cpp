@@ -28,7 +28,8 @@ struct DesignArguments {
   std::string robot = kDefaultRobot;
   std::string srdf;
   std::string a, b, l, r, cone;  ///< Lengths / angle with unit suffixes; empty: the base's.
-  double section_scale = 0;      ///< 0: the base's.
+  std::string active_lower, active_upper, passive_lower, passive_upper;  ///< Joint limits (angles).
+  double section_scale = 0;                                              ///< 0: the base's.
   std::string cone_axis = "reaim";
   std::string branch = "out";
   std::string sweep_dir;
@@ -44,7 +45,8 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
   WorkingMode mode = ParseWorkingMode(args.branch, "--branch");
   if (!args.sweep_dir.empty()) {
     for (const char* option :
-         {"--a", "--b", "--l", "--r", "--cone", "--section-scale", "--cone-axis", "--branch"}) {
+         {"--a", "--b", "--l", "--r", "--cone", "--section-scale", "--cone-axis", "--branch",
+          "--active-lower", "--active-upper", "--passive-lower", "--passive-upper"}) {
       if (cmd.count(option) > 0)
         throw InputError(std::string(option) + ": not with --sweep (the sweep's spec says it)");
     }
@@ -79,6 +81,12 @@ int RunDesign(const DesignArguments& args, const CLI::App& cmd) {
     if (!args.l.empty()) params.active_length_m = ParseLength(args.l, "--l");
     if (!args.r.empty()) params.passive_length_m = ParseLength(args.r, "--r");
     if (!args.cone.empty()) params.ball_max_tilt_rad = ParseAngle(args.cone, "--cone");
+    if (!args.active_lower.empty()) params.active_lower_rad = ParseAngle(args.active_lower, "--active-lower");
+    if (!args.active_upper.empty()) params.active_upper_rad = ParseAngle(args.active_upper, "--active-upper");
+    if (!args.passive_lower.empty())
+      params.passive_lower_rad = ParseAngle(args.passive_lower, "--passive-lower");
+    if (!args.passive_upper.empty())
+      params.passive_upper_rad = ParseAngle(args.passive_upper, "--passive-upper");
     if (cmd.count("--section-scale") > 0) params.link_section_scale = args.section_scale;
     if (args.cone_axis == "fixed") {
       params.cone_axis = ConeAxis::kFixed;
@@ -123,6 +131,10 @@ std::function<int()> AddDesignCommand(CLI::App& app) {
   cmd->add_option("--r", args->r, "Passive link length r (m)");
   cmd->add_option("--cone", args->cone, "Ball joint cone half-angle (deg; unit suffixes)");
   cmd->add_option("--section-scale", args->section_scale, "Links' section scale (1: unchanged)");
+  cmd->add_option("--active-lower", args->active_lower, "Active joints' lower limit (deg; unit suffixes)");
+  cmd->add_option("--active-upper", args->active_upper, "Active joints' upper limit (deg)");
+  cmd->add_option("--passive-lower", args->passive_lower, "Passive joints' lower limit (deg)");
+  cmd->add_option("--passive-upper", args->passive_upper, "Passive joints' upper limit (deg)");
   cmd->add_option("--cone-axis", args->cone_axis,
                   "reaim (socket frames re-aimed at the design's home) or fixed")
       ->capture_default_str();

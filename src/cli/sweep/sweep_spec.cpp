@@ -176,17 +176,28 @@ json ReadJsonFile(const std::string& path) {
 }
 
 SweepSpec LoadSweepSpec(const std::string& path) {
-  const json root = ReadJsonFile(path);
+  return SweepSpecFromJson(path, ReadJsonFile(path), {});
+}
+
+SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
+                            const std::set<std::string>& extra_keys) {
   const Reader top(path, root, "");
-  top.OnlyKeys({"robot", "srdf", "parameters", "samples", "seed", "resolution", "branch", "collision",
-                "method", "skip_s3", "cylinder_height_m", "cone_axis", "no_srdf"});
+  const bool ranges_only = !extra_keys.empty();  // swz optimize's spec: bounds, no samples
+  std::set<std::string> allowed = {"robot",     "srdf",   "parameters", "resolution",        "branch",
+                                   "collision", "method", "skip_s3",    "cylinder_height_m", "cone_axis",
+                                   "no_srdf"};
+  if (!ranges_only) allowed.insert({"samples", "seed"});
+  allowed.insert(extra_keys.begin(), extra_keys.end());
+  top.OnlyKeys(allowed);
   SweepSpec spec;
   spec.spec_path = path;
   spec.robot_path = ResolveBeside(path, top.String("robot"));
   if (top.Has("srdf")) spec.srdf_path = ResolveBeside(path, top.String("srdf"));
   spec.no_srdf = top.Has("no_srdf") && top.Bool("no_srdf");
   if (spec.no_srdf && !spec.srdf_path.empty()) top.Fail("no_srdf", "not with 'srdf'");
-  if (top.Has("samples")) {
+  if (ranges_only) {
+    // Each parameter a range (or a value), read as a Latin hypercube's; the spec's "seed" is its own.
+  } else if (top.Has("samples")) {
     spec.samples = static_cast<int>(top.Integer("samples", 1, kMaxDesigns));
     spec.seed = top.Has("seed") ? static_cast<std::uint64_t>(top.Integer("seed", 0, (1LL << 53))) : 0;
   } else if (top.Has("seed")) {
@@ -197,7 +208,7 @@ SweepSpec LoadSweepSpec(const std::string& path) {
   long long designs = 1;
   for (const std::string& key : SweepParameterKeys()) {
     if (!parameters.Has(key)) continue;
-    spec.parameters.push_back(ReadParameter(parameters, key, spec.samples > 0, path));
+    spec.parameters.push_back(ReadParameter(parameters, key, ranges_only || spec.samples > 0, path));
     designs *= std::max(1, spec.parameters.back().count);
     if (designs > kMaxDesigns) top.Fail("parameters", "the grid has more than 10^6 designs");
   }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,12 @@ const std::vector<std::string>& SweepParameterKeys();
 
 /// Reads and checks a spec. @throws InputError, one line "FILE: key 'a.b': reason".
 SweepSpec LoadSweepSpec(const std::string& path);
+
+/// A spec already read (`root`, from `path`): LoadSweepSpec's checks and fingerprint. With `extra_keys`
+/// (swz optimize's spec: those keys are the caller's), every parameter is a range or a value, with no
+/// samples or count. @throws InputError as LoadSweepSpec.
+SweepSpec SweepSpecFromJson(const std::string& path, const nlohmann::json& root,
+                            const std::set<std::string>& extra_keys);
 
 /// A JSON file (a spec, a sweep's summary.json) within the input limits (kJsonLimits: size and nesting
 /// checked before the parser sees it). @throws InputError "PATH: cannot read file", a limit, or

@@ -1,0 +1,408 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// swz optimize SPEC.json: the best designs for a task (docs/optimize.md), searched with pagmo2's
+// algorithms, every candidate's SWZ certified as `swz sweep` computes it, in batches over threads;
+// journaled as they arrive (a resumed study computes no design twice), tables written at the end.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/io/checksum.h"
+#include "cli/io/folder_results.h"
+#include "cli/io/output_files.h"
+#include "cli/io/output_lock.h"
+#include "cli/io/progress.h"
+#include "cli/io/robot_input.h"
+#include "cli/io/shell_words.h"
+#include "cli/optimize/optimize_spec.h"
+#include "cli/optimize/optimize_tables.h"
+#include "cli/optimize/optimizer.h"
+#include "cli/sweep/sweep_journal.h"
+#include "cli/sweep/sweep_runner.h"
+#include "io/input_limits.h"
+#include "swz/angles.h"
+#include "swz/design_variation.h"
+#include "swz/error.h"
+#include "swz/interference.h"
+#include "swz/robot_loader.h"
+#include "swz/thread_limits.h"
+#include "swz/urdf_writer.h"
+#include "swz/version.h"
+
+namespace swz::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct OptimizeArguments {
+  std::string spec;
+  std::string out_dir = "optimize";
+  int threads = 0;  // 0: all cores
+  bool resume = false;
+  bool fresh = false;
+  int max_evaluations = 0;
+  bool yes = false;
+  Verbosity verbosity;
+};
+
+std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_signal{0};
+
+extern "C" void OnOptimizeInterrupt(int signal_number) {
+  g_signal = signal_number;
+  g_interrupted = true;
+  std::signal(signal_number, SIG_DFL);
+}
+
+/// Thrown through pagmo when the study stops (Ctrl-C, --max-evaluations): resumable.
+struct StudyStopped {};
+
+std::string Hex(double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(bits));
+  return buf;
+}
+
+double FromHex(const std::string& text) {
+  if (text.size() != 16 || text.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw std::runtime_error("bad parameter bits '" + text + "'");
+  const std::uint64_t bits = std::stoull(text, nullptr, 16);
+  double v = 0;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+std::string KeyOf(const std::vector<double>& x) {
+  std::string key;
+  for (double v : x) key += Hex(v);
+  return key;
+}
+
+/// The study's journal (OUT/journal.jsonl): a header naming the spec's fingerprint, then one checksummed
+/// line per evaluated design (its id, generation, the decision vector's exact bits and its record).
+class OptimizeJournal {
+ public:
+  OptimizeJournal(const std::string& path, const std::string& fingerprint, JournalMode mode)
+      : path_(path), header_(json{{"swz_optimize_journal", 1}, {"fingerprint", fingerprint}}.dump()) {
+    std::error_code ec;
+    const bool exists = fs::exists(path, ec);
+    if (mode == JournalMode::kResume && !exists) throw InputError(path + ": --resume: no journal to resume");
+    if (exists && mode != JournalMode::kFresh) {
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw InputError(path + ": cannot read file");
+      std::string first, line;
+      std::getline(in, first);
+      if (first != header_) {
+        throw InputError(path + ": journal of another spec or robot (header " + first +
+                         "); pass --fresh to discard it, or choose another --out");
+      }
+      std::streamoff good_end = in.tellg();
+      int number = 1;
+      while (std::getline(in, line)) {
+        ++number;
+        if (in.eof()) break;  // cut short by a kill: dropped
+        const std::string where = path + ":" + std::to_string(number) + ": ";
+        CheckJsonLimits(line, path + ":" + std::to_string(number), kJsonLimits);
+        json j = json::parse(line, nullptr, false);
+        const LineCheck verdict = VerifyAndStripCheck(line, &j, header_);
+        if (verdict == LineCheck::kMissing) throw InputError(where + "not a checksummed evaluation");
+        if (verdict == LineCheck::kMismatch)
+          throw InputError(where +
+                           "checksum mismatch: the line was edited or corrupted, or is another study's");
+        try {
+          Evaluation e;
+          e.id = j.at("evaluation_id").get<int>();
+          e.generation = j.at("generation").get<int>();
+          for (const json& bits : j.at("x")) e.x.push_back(FromHex(bits.get<std::string>()));
+          e.record = ParseRecord(j.at("record").dump());
+          const std::string key = KeyOf(e.x);
+          if (!finished_.emplace(key, std::move(e)).second)
+            throw std::runtime_error("a design appears twice");
+        } catch (const std::exception& e) {
+          throw InputError(where + e.what());
+        }
+        good_end = in.tellg();
+      }
+      in.close();
+      fs::resize_file(path, static_cast<std::uintmax_t>(good_end), ec);
+      if (ec) throw InputError(path + ": cannot truncate the unfinished last line: " + ec.message());
+      file_ = std::fopen(path.c_str(), "ab");
+    } else {
+      file_ = std::fopen(path.c_str(), "wb");
+      if (file_) {
+        std::fputs((header_ + "\n").c_str(), file_);
+        std::fflush(file_);
+      }
+    }
+    if (!file_) throw InputError(path + ": cannot write file");
+  }
+  ~OptimizeJournal() {
+    if (file_) std::fclose(file_);
+  }
+  OptimizeJournal(const OptimizeJournal&) = delete;
+  OptimizeJournal& operator=(const OptimizeJournal&) = delete;
+
+  /// The designs evaluated before this run, by KeyOf their decision vector.
+  const std::map<std::string, Evaluation>& finished() const { return finished_; }
+  void Append(const Evaluation& e, const std::string& record_line) {
+    json bits = json::array();
+    for (double v : e.x) bits.push_back(Hex(v));
+    const json j = {{"evaluation_id", e.id},
+                    {"generation", e.generation},
+                    {"x", bits},
+                    {"record", json::parse(record_line)}};
+    const std::string line = SignedJsonLine(j, header_) + "\n";
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+      throw InputError(path_ + ": write failed");
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, header_;
+  std::FILE* file_ = nullptr;
+  std::map<std::string, Evaluation> finished_;
+};
+
+int Optimize(const OptimizeArguments& args) {
+  MpiSession mpi;
+  if (mpi.size() > 1) {
+    if (mpi.rank() != 0) return 2;
+    throw InputError(
+        "swz optimize: runs on the threads of one process (mpirun -n 1, or no mpirun); "
+        "its designs over MPI ranks are not built yet");
+  }
+  if (!OptimizerBuilt()) RunOptimizer({}, {}, {});  // says how to get pagmo2
+  OptimizeSpec spec = LoadOptimizeSpec(args.spec);
+  const RobotModel base =
+      LoadCommandRobot(spec.sweep.robot_path, spec.sweep.srdf_path, spec.sweep.no_srdf, args.yes);
+  if (const std::string meshes = MeshesFingerprint(base); !meshes.empty())
+    spec.fingerprint = Fnv1a64Hex(spec.fingerprint + " meshes " + meshes);
+  if (spec.sweep.design.run.slice.include_s3) CheckCollisionGeometry(base);
+  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+  if (args.threads != 0) CheckThreadCount(args.threads, "--threads");
+  if (args.max_evaluations < 0) throw InputError("--max-evaluations: must be 0 (no limit) or positive");
+  if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
+  spec.sweep.design.run.stop = &g_interrupted;
+
+  const fs::path out(args.out_dir);
+  OutputFolderLock lock(args.out_dir, "swz optimize", &std::cerr);
+  if (const std::string held = RunResultsIn(args.out_dir); !held.empty()) {
+    throw InputError("--out: " + args.out_dir + " holds " + held +
+                     ", whose summary.json a study would replace; choose another folder");
+  }
+  lock.WriteHolder();
+  OptimizeJournal journal(
+      (out / "journal.jsonl").string(), spec.fingerprint,
+      args.fresh ? JournalMode::kFresh : (args.resume ? JournalMode::kResume : JournalMode::kAuto));
+  std::error_code ec;
+  for (const char* stale :
+       {"evaluations.csv", "pareto.csv", "convergence.csv", "summary.json", "design_commands.sh"})
+    fs::remove(out / stale, ec);
+  const int threads = ResolveThreadCount(args.threads);
+  const bool quiet = args.verbosity.quiet;
+  if (!quiet) {
+    std::cout << "swz optimize: " << spec.algorithm << ", population " << spec.population << ", "
+              << (spec.generations ? std::to_string(spec.generations) + " generations"
+                                   : std::to_string(spec.evaluations) + " evaluations")
+              << ", seed " << spec.seed << " (" << journal.finished().size() << " designs already in "
+              << journal.path() << "), " << threads << " design thread" << (threads == 1 ? "" : "s") << "\n  "
+              << SrdfUsed(base) << std::endl;
+  }
+
+  std::vector<Evaluation> evaluations;  // by id
+  std::vector<ConvergenceRow> convergence;
+  int computed = 0;
+  Progress progress(ChooseProgressMode(args.verbosity), "swz optimize");
+  const long budget =
+      spec.evaluations ? spec.evaluations : static_cast<long>(spec.population) * (spec.generations + 1);
+  const auto start = std::chrono::steady_clock::now();
+  const bool sigint_ignored = std::signal(SIGINT, OnOptimizeInterrupt) == SIG_IGN;
+  if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
+  const bool sigterm_ignored = std::signal(SIGTERM, OnOptimizeInterrupt) == SIG_IGN;
+  if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
+  int max_new = args.max_evaluations;
+
+  // The fitness of a batch: from the journal, or computed over the threads (the sweep's machinery).
+  const BatchFitness batch = [&](const std::vector<std::vector<double>>& xs, int generation) {
+    std::vector<int> todo;  // indices into `evaluations` to compute
+    std::vector<int> ids;
+    for (const std::vector<double>& x : xs) {
+      Evaluation e;
+      e.id = static_cast<int>(evaluations.size());
+      e.generation = generation;
+      e.x = x;
+      e.values = DesignValues(spec, x);
+      const auto it = journal.finished().find(KeyOf(x));
+      if (it != journal.finished().end()) {
+        if (it->second.id != e.id || it->second.generation != generation) {
+          throw InputError(journal.path() + ": evaluation " + std::to_string(it->second.id) +
+                           " is not this study's (swz changed since?); pass --fresh to start over");
+        }
+        e.record = it->second.record;
+        e.done = true;
+      } else {
+        todo.push_back(e.id);
+      }
+      ids.push_back(e.id);
+      evaluations.push_back(std::move(e));
+    }
+    if (!todo.empty()) {
+      if (args.max_evaluations > 0 && max_new <= 0) throw StudyStopped{};
+      DesignDispenser dispenser(todo, args.max_evaluations > 0 ? max_new : 0, &g_interrupted);
+      const EvaluateFn evaluate = [&](int id) {
+        DesignRecord r;
+        r.id = id;
+        r.rank = mpi.rank();
+        SweepDesign d;
+        d.values = evaluations[static_cast<size_t>(id)].values;
+        r.evaluation = EvaluateDesign(base, ToDesignParameters(spec.sweep, d), spec.sweep.design);
+        return r.evaluation.stopped ? std::string() : RecordJson(r);
+      };
+      const RecordFn record = [&](int id, const std::string& line) {
+        if (line.empty()) return;
+        Evaluation& e = evaluations[static_cast<size_t>(id)];
+        e.record = ParseRecord(line);
+        journal.Append(e, line);
+        e.done = true;
+        ++computed;
+        --max_new;
+        progress.Add();
+      };
+      RunDesigns(dispenser, evaluate, record, threads, nullptr);
+      for (const int id : todo) {
+        if (!evaluations[static_cast<size_t>(id)].done) throw StudyStopped{};
+      }
+    }
+    std::vector<std::vector<double>> fitness;
+    for (const int id : ids) {
+      Evaluation& e = evaluations[static_cast<size_t>(id)];
+      e.objectives = EvaluateObjectives(spec, base, e.values, e.record.evaluation);
+      fitness.push_back(Fitness(spec, e.objectives));
+    }
+    return fitness;
+  };
+  const GenerationDone done = [&](int generation, long evaluated) {
+    convergence.push_back(ConvergenceAt(spec, evaluations, generation));
+    const std::string best = BestText(spec, evaluations);
+    progress.Start("generation " + std::to_string(generation + 1) + (best.empty() ? "" : ", best " + best),
+                   budget, "evaluations", evaluated);
+    progress.Set(evaluated);
+    return spec.generations ? generation < spec.generations : evaluated < spec.evaluations;
+  };
+  progress.Start("generation 0", budget, "evaluations", static_cast<long>(0));
+  bool stopped = false;
+  try {
+    OptimizerSettings settings;
+    settings.algorithm = spec.algorithm;
+    settings.population = spec.population;
+    settings.seed = spec.seed;
+    settings.objectives = static_cast<int>(spec.objectives.size());
+    for (const int j : spec.varied) {
+      settings.lower.push_back(spec.sweep.parameters[static_cast<size_t>(j)].min);
+      settings.upper.push_back(spec.sweep.parameters[static_cast<size_t>(j)].max);
+    }
+    RunOptimizer(settings, batch, done);
+  } catch (const StudyStopped&) {
+    stopped = true;
+  }
+  std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
+  std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
+  progress.Finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (stopped) {
+    std::cout << "swz optimize: stopped after " << computed << " new designs ("
+              << (journal.finished().size() + computed) << " in " << journal.path()
+              << "); run the same command again to resume\n";
+    return g_interrupted ? 128 + g_signal : 3;
+  }
+  const std::vector<bool> front = ParetoOf(spec, evaluations);
+  const int best = BestOf(spec, evaluations);
+  WriteFileAtomically((out / "evaluations.csv").string(), EvaluationsCsv(spec, evaluations, front));
+  WriteFileAtomically((out / "pareto.csv").string(), ParetoCsv(spec, evaluations, front));
+  WriteFileAtomically((out / "convergence.csv").string(), ConvergenceCsv(spec, convergence));
+  std::vector<int> ids;
+  if (best >= 0) ids.push_back(best);
+  for (const int id : ParetoOrder(spec, evaluations, front)) {
+    if (id != best) ids.push_back(id);
+  }
+  std::string commands = "#!/bin/sh\n# swz optimize " + ShellQuoted(args.spec) +
+                         ": the URDF + SRDF of the best design, then of each design on the Pareto front\n";
+  for (const int id : ids) commands += DesignCommand(spec, evaluations[static_cast<size_t>(id)]) + "\n";
+  WriteFileAtomically((out / "design_commands.sh").string(), commands);
+  json summary = SummaryJson(spec, base, evaluations, front, best, convergence);
+  summary["spec"] = fs::absolute(spec.sweep.spec_path).lexically_normal().string();
+  summary["timings"] = {{"this_run_wall_s", wall_s},
+                        {"this_run_evaluations", computed},
+                        {"ranks", mpi.size()},
+                        {"threads_rank0", threads},
+                        {"design_s_mean", MeanDesignSeconds(evaluations)}};
+  WriteFileAtomically((out / "summary.json").string(), summary.dump(2) + "\n");
+
+  std::ostream quiet_stream(nullptr);
+  std::ostream& say = quiet ? quiet_stream : std::cout;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  %zu designs evaluated, %d new in %.2f s (%.3f s per design of wall time)\n",
+                evaluations.size(), computed, wall_s, computed ? wall_s / computed : 0.0);
+  say << line;
+  if (best >= 0) {
+    say << "  best: evaluation " << best << ", " << BestText(spec, evaluations) << "\n    "
+        << DesignLabel(spec, evaluations[static_cast<size_t>(best)]) << "\n";
+  } else {
+    say << "  no feasible design found\n";
+  }
+  if (!ids.empty()) {
+    say << "  to write a design's URDF + SRDF (best" << (ids.size() > 1 ? ", then the Pareto front" : "")
+        << "; also in " << (out / "design_commands.sh").string() << "):\n";
+    const size_t shown = std::min<size_t>(ids.size(), 12);
+    for (size_t k = 0; k < shown; ++k)
+      say << "    " << DesignCommand(spec, evaluations[static_cast<size_t>(ids[k])]) << "\n";
+    if (shown < ids.size()) say << "    ... " << ids.size() - shown << " more\n";
+  }
+  say << "  tables: " << (out / "evaluations.csv").string() << ", " << (out / "pareto.csv").string() << ", "
+      << (out / "convergence.csv").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddOptimizeCommand(CLI::App& app) {
+  auto args = std::make_shared<OptimizeArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize",
+      "The best designs for a task (JSON spec; docs/optimize.md): pagmo2's NSGA-II, MOEA/D, CMA-ES, SADE or "
+      "DE over a sweep spec's parameters, each candidate's SWZ certified as swz sweep computes it.");
+  cmd->add_option("spec", args->spec, "Optimisation specification (JSON)")->required();
+  cmd->add_option("--out", args->out_dir,
+                  "Output folder (journal.jsonl, evaluations.csv, pareto.csv, convergence.csv, summary.json)")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Designs computed at once, each on one thread (0: all cores)")
+      ->capture_default_str();
+  cmd->add_flag("--resume", args->resume,
+                "Continue the study in --out (an error when it has no journal); the default resumes a "
+                "matching journal anyway");
+  cmd->add_flag("--fresh", args->fresh, "Discard the journal in --out and start over");
+  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
+  cmd->add_option("--max-evaluations", args->max_evaluations,
+                  "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
+      ->capture_default_str();
+  AddVerbosityFlags(cmd, &args->verbosity);
+  return [args]() { return Optimize(*args); };
+}
+
+}  // namespace swz::cli
