@@ -192,6 +192,37 @@ spec = '{"robot": "../robots/3rrs_iztech.urdf", "parameters": {"a_m": {"range": 
 w("small_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 w("fine_spec.json", spec + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 1e-6}}\n')
 w("mm_spec.json", spec + '"resolution": {"z_min_m": 300, "z_max_m": 1200, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
+# swz optimize's specs (issue 33): a good one, then one key broken each.
+import json
+good = {"robot": "../robots/3rrs_iztech.urdf", "parameters": {"a_m": {"range": [0.5, 0.6]}, "l_m": {"value": 0.7}},
+        "resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2},
+        "algorithm": "cmaes", "population": 8, "generations": 2, "seed": 1,
+        "objectives": [{"name": "cylinder_volume", "goal": "maximize"}]}
+def opt(name, **change):
+    s = json.loads(json.dumps(good))
+    for k, v in change.items():
+        if v is None:
+            del s[k]
+        else:
+            s[k] = v
+    w(name, json.dumps(s) + "\n")
+opt("opt_good.json")
+opt("opt_unknown_objective.json", objectives=[{"name": "beauty", "goal": "maximize"}])
+opt("opt_reversed_bounds.json", parameters={"a_m": {"range": [0.6, 0.5]}})
+opt("opt_zero_budget.json", generations=0)
+opt("opt_zero_evaluations.json", generations=None, evaluations=0)
+opt("opt_no_budget.json", generations=None)
+opt("opt_bad_algorithm.json", algorithm="simplex")
+opt("opt_two_objectives_cmaes.json", objectives=[{"name": "cylinder_volume", "goal": "maximize"},
+                                                 {"name": "link_length", "goal": "minimize"}])
+opt("opt_one_objective_nsga2.json", algorithm="nsga2")
+opt("opt_bad_goal.json", objectives=[{"name": "cylinder_volume", "goal": "up"}])
+opt("opt_nsga2_population.json", algorithm="nsga2", population=10, objectives=[
+    {"name": "cylinder_volume", "goal": "maximize"}, {"name": "link_length", "goal": "minimize"}])
+opt("opt_height_without_height.json", constraints={"min_radius_at_height_deg": 5})
+opt("opt_unknown_constraint.json", constraints={"max_cost": 5})
+opt("opt_nothing_varied.json", parameters={"a_m": {"value": 0.5}})
+opt("opt_samples.json", samples=10)
 w("srdf_and_none_spec.json", spec.replace('"parameters"', '"srdf": "../robots/3rrs_iztech.srdf", "no_srdf": true, "parameters"', 1)
   + '"resolution": {"z_min_m": 0.6, "z_max_m": 0.9, "z_step_m": 0.1, "angle_step_deg": 2}}\n')
 PY
@@ -394,6 +425,22 @@ bad "sweep spec" "--threads above 256" sweep in/small_spec.json --threads 50000 
 bad "sweep spec" "angle_step_deg below 0.001 deg" sweep in/fine_spec.json --out in/sweep_out
 bad "sweep spec" "heaves in millimetres (beyond every design's reach)" sweep in/mm_spec.json --out in/sweep_out
 bad "sweep spec" "srdf and no_srdf together" sweep in/srdf_and_none_spec.json --out in/sweep_out
+# issue 33, swz optimize's spec
+bad "optimize spec" "an unknown objective" optimize in/opt_unknown_objective.json --out in/opt_out
+bad "optimize spec" "bounds reversed" optimize in/opt_reversed_bounds.json --out in/opt_out
+bad "optimize spec" "zero generations" optimize in/opt_zero_budget.json --out in/opt_out
+bad "optimize spec" "zero evaluations" optimize in/opt_zero_evaluations.json --out in/opt_out
+bad "optimize spec" "no budget" optimize in/opt_no_budget.json --out in/opt_out
+bad "optimize spec" "an unknown algorithm" optimize in/opt_bad_algorithm.json --out in/opt_out
+bad "optimize spec" "two objectives for a single-objective algorithm" optimize in/opt_two_objectives_cmaes.json --out in/opt_out
+bad "optimize spec" "one objective for a multi-objective algorithm" optimize in/opt_one_objective_nsga2.json --out in/opt_out
+bad "optimize spec" "a goal neither maximize nor minimize" optimize in/opt_bad_goal.json --out in/opt_out
+bad "optimize spec" "an NSGA-II population not a multiple of 4" optimize in/opt_nsga2_population.json --out in/opt_out
+bad "optimize spec" "a radius-at-height constraint without cylinder_height_m" optimize in/opt_height_without_height.json --out in/opt_out
+bad "optimize spec" "an unknown constraint" optimize in/opt_unknown_constraint.json --out in/opt_out
+bad "optimize spec" "no parameter with a range" optimize in/opt_nothing_varied.json --out in/opt_out
+bad "optimize spec" "samples (a sweep's key)" optimize in/opt_samples.json --out in/opt_out
+bad "optimize options" "--max-evaluations negative" optimize in/opt_good.json --max-evaluations -1 --out in/opt_out
 # issue 32, the engineering margins
 bad "margin options" "--clearance negative" run --clearance -1mm
 bad "margin options" "--clearance NaN" run --clearance nan

@@ -26,6 +26,7 @@
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/shell_words.h"
+#include "cli/optimize/optimize_mpi.h"
 #include "cli/optimize/optimize_spec.h"
 #include "cli/optimize/optimize_tables.h"
 #include "cli/optimize/optimizer.h"
@@ -50,7 +51,7 @@ using nlohmann::json;
 struct OptimizeArguments {
   std::string spec;
   std::string out_dir = "optimize";
-  int threads = 0;  // 0: all cores
+  int threads = -1;  // -1: all cores on a single rank, 1 on rank 0 of a multi-rank job
   bool resume = false;
   bool fresh = false;
   int max_evaluations = 0;
@@ -179,25 +180,46 @@ class OptimizeJournal {
 };
 
 int Optimize(const OptimizeArguments& args) {
-  MpiSession mpi;
-  if (mpi.size() > 1) {
-    if (mpi.rank() != 0) return 2;
-    throw InputError(
-        "swz optimize: runs on the threads of one process (mpirun -n 1, or no mpirun); "
-        "its designs over MPI ranks are not built yet");
+  OptimizeMpi mpi;
+  OptimizeSpec spec;
+  RobotModel base;
+  try {
+    spec = LoadOptimizeSpec(args.spec);
+    if (!OptimizerBuilt()) RunOptimizer({}, {}, {});  // says how to get pagmo2 (after the spec's own errors)
+    base = LoadCommandRobot(spec.sweep.robot_path, spec.sweep.srdf_path, spec.sweep.no_srdf, args.yes);
+    if (const std::string meshes = MeshesFingerprint(base); !meshes.empty())
+      spec.fingerprint = Fnv1a64Hex(spec.fingerprint + " meshes " + meshes);
+    if (spec.sweep.design.run.slice.include_s3) CheckCollisionGeometry(base);
+    if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
+    if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
+    if (args.max_evaluations < 0) throw InputError("--max-evaluations: must be 0 (no limit) or positive");
+    if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
+  } catch (const InputError&) {
+    if (mpi.rank() != 0) return 2;  // rank 0 says why
+    throw;
   }
-  if (!OptimizerBuilt()) RunOptimizer({}, {}, {});  // says how to get pagmo2
-  OptimizeSpec spec = LoadOptimizeSpec(args.spec);
-  const RobotModel base =
-      LoadCommandRobot(spec.sweep.robot_path, spec.sweep.srdf_path, spec.sweep.no_srdf, args.yes);
-  if (const std::string meshes = MeshesFingerprint(base); !meshes.empty())
-    spec.fingerprint = Fnv1a64Hex(spec.fingerprint + " meshes " + meshes);
-  if (spec.sweep.design.run.slice.include_s3) CheckCollisionGeometry(base);
-  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  if (args.threads != 0) CheckThreadCount(args.threads, "--threads");
-  if (args.max_evaluations < 0) throw InputError("--max-evaluations: must be 0 (no limit) or positive");
-  if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
   spec.sweep.design.run.stop = &g_interrupted;
+  // Design `id` (its values) computed; a worker rank's id is 0 (rank 0 knows it).
+  const auto evaluate_values = [&](int id, const std::vector<double>& values) {
+    DesignRecord r;
+    r.id = id;
+    r.rank = mpi.rank();
+    SweepDesign d;
+    d.values = values;
+    r.evaluation = EvaluateDesign(base, ToDesignParameters(spec.sweep, d), spec.sweep.design);
+    return r.evaluation.stopped ? std::string() : RecordJson(r);
+  };
+  if (mpi.rank() != 0) {
+    // A design travels as text: its values' exact bits (KeyOf).
+    std::signal(SIGINT, OnOptimizeInterrupt);
+    std::signal(SIGTERM, OnOptimizeInterrupt);
+    mpi.Work([&](const std::string& payload) {
+      std::vector<double> values;
+      for (size_t k = 0; k + 16 <= payload.size(); k += 16) values.push_back(FromHex(payload.substr(k, 16)));
+      return evaluate_values(0, values);
+    });
+    return 0;
+  }
 
   const fs::path out(args.out_dir);
   OutputFolderLock lock(args.out_dir, "swz optimize", &std::cerr);
@@ -213,7 +235,8 @@ int Optimize(const OptimizeArguments& args) {
   for (const char* stale :
        {"evaluations.csv", "pareto.csv", "convergence.csv", "summary.json", "design_commands.sh"})
     fs::remove(out / stale, ec);
-  const int threads = ResolveThreadCount(args.threads);
+  const int threads =
+      (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   const bool quiet = args.verbosity.quiet;
   if (!quiet) {
     std::cout << "swz optimize: " << spec.algorithm << ", population " << spec.population << ", "
@@ -265,25 +288,21 @@ int Optimize(const OptimizeArguments& args) {
       if (args.max_evaluations > 0 && max_new <= 0) throw StudyStopped{};
       DesignDispenser dispenser(todo, args.max_evaluations > 0 ? max_new : 0, &g_interrupted);
       const EvaluateFn evaluate = [&](int id) {
-        DesignRecord r;
-        r.id = id;
-        r.rank = mpi.rank();
-        SweepDesign d;
-        d.values = evaluations[static_cast<size_t>(id)].values;
-        r.evaluation = EvaluateDesign(base, ToDesignParameters(spec.sweep, d), spec.sweep.design);
-        return r.evaluation.stopped ? std::string() : RecordJson(r);
+        return evaluate_values(id, evaluations[static_cast<size_t>(id)].values);
       };
+      const PayloadFn payload = [&](int id) { return KeyOf(evaluations[static_cast<size_t>(id)].values); };
       const RecordFn record = [&](int id, const std::string& line) {
         if (line.empty()) return;
         Evaluation& e = evaluations[static_cast<size_t>(id)];
         e.record = ParseRecord(line);
-        journal.Append(e, line);
+        e.record.id = id;
+        journal.Append(e, RecordJson(e.record));
         e.done = true;
         ++computed;
         --max_new;
         progress.Add();
       };
-      RunDesigns(dispenser, evaluate, record, threads, nullptr);
+      RunDesigns(dispenser, evaluate, record, threads, mpi.remote(&payload));
       for (const int id : todo) {
         if (!evaluations[static_cast<size_t>(id)].done) throw StudyStopped{};
       }
@@ -391,8 +410,10 @@ std::function<int()> AddOptimizeCommand(CLI::App& app) {
   cmd->add_option("--out", args->out_dir,
                   "Output folder (journal.jsonl, evaluations.csv, pareto.csv, convergence.csv, summary.json)")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Designs computed at once, each on one thread (0: all cores)")
-      ->capture_default_str();
+  cmd->add_option(
+      "--threads", args->threads,
+      "Designs computed at once on rank 0, each on one thread (0: all cores) [default: all cores; 1 "
+      "under mpirun with several ranks]");
   cmd->add_flag("--resume", args->resume,
                 "Continue the study in --out (an error when it has no journal); the default resumes a "
                 "matching journal anyway");
