@@ -216,6 +216,11 @@ else()
   set(SWZ_SWEEP_TEST_MPI 0)
 endif()
 swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
+# swz optimize end to end (pagmo2): single- and multi-objective, the best design rerun, threads and
+# mpirun -n 1 / -n 2 identical, resume without recomputing.
+if(SWZ_WITH_PAGMO)
+  swz_cli_test(optimize cli/optimize_test.sh 600 ${SWZ_SWEEP_TEST_MPI})
+endif()
 # The docs' mpirun commands: README.md's runs as written (as root on CI), none asks for more ranks than cores.
 swz_cli_test(mpi_docs cli/mpi_docs_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
 # Interrupt (SIGINT, SIGTERM, --stop-after-slices) and --resume: the same table as an uninterrupted run.
