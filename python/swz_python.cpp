@@ -3,6 +3,7 @@
 // certified slice search, for scripts and notebooks. SI units and radians, as the library; NumPy arrays
 // for vectors and matrices. swz::InputError becomes ValueError with the same one-line message.
 #include <pybind11/eigen.h>
+#include <pybind11/eval.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -645,6 +646,52 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
 }
 
 }  // namespace
+/// swz.optimize, in Python: the study runs in the command line's `swz optimize` (pagmo2, the journal, the
+/// threads and ranks live there, and the module stays a sibling of the CLI, not a user of its code); its
+/// tables come back as NumPy arrays.
+constexpr const char* kOptimizePython = R"PY(
+def optimize(spec, out, threads=0, fresh=False, executable=None):
+    """Runs `swz optimize SPEC --out OUT` (docs/optimize.md) and returns its tables: a dict with
+    "evaluations", "pareto" and "convergence" (each a dict of columns, as in the CSV files: NumPy float
+    arrays, NaN for an empty cell; text columns as NumPy arrays of str) and "summary" (summary.json as a
+    dict). A study already in OUT resumes from its journal (fresh=True: starts over). The swz executable:
+    `executable`, else $SWZ_CLI, else the build tree's beside this module (../src/swz), else swz on PATH.
+    A bad spec raises ValueError (InputError) with swz's one-line message; a stopped study RuntimeError."""
+    import csv, json, os, shutil, subprocess
+    import numpy as np
+    exe = executable or os.environ.get("SWZ_CLI")
+    if not exe:
+        beside = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "src", "swz")
+        exe = beside if os.path.isfile(beside) else shutil.which("swz")
+    if not exe:
+        raise RuntimeError("swz.optimize: no swz executable found (pass executable=, or set SWZ_CLI)")
+    argv = [str(exe), "optimize", os.fspath(spec), "--out", os.fspath(out), "--quiet", "--threads", str(int(threads))]
+    if fresh:
+        argv.append("--fresh")
+    done = subprocess.run(argv, capture_output=True, text=True)
+    if done.returncode == 2:
+        message = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else "swz optimize: exit 2"
+        raise InputError(message.replace("swz: error: ", "", 1))
+    if done.returncode != 0:
+        raise RuntimeError("swz optimize: exit %d: %s" % (done.returncode, done.stderr.strip() or done.stdout.strip()))
+    def table(name):
+        with open(os.path.join(os.fspath(out), name), newline="") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            columns = {}
+            for c in reader.fieldnames or []:
+                cells = [r[c] for r in rows]
+                try:
+                    columns[c] = np.array([float(v) if v != "" else np.nan for v in cells], dtype=float)
+                except ValueError:
+                    columns[c] = np.array(cells, dtype=str)
+            return columns
+    with open(os.path.join(os.fspath(out), "summary.json")) as f:
+        summary = json.load(f)
+    return {"evaluations": table("evaluations.csv"), "pareto": table("pareto.csv"),
+            "convergence": table("convergence.csv"), "summary": summary}
+)PY";
+
 }  // namespace swz
 
 PYBIND11_MODULE(swz, m) {
@@ -768,4 +815,7 @@ PYBIND11_MODULE(swz, m) {
       },
       py::arg("z_m"), py::arg("radius_rad"),
       "The cylinder of largest volume under a radius curve (Fig. 5's), or None.");
+  // swz.optimize (kOptimizePython): defined in the module's own namespace, InputError in reach.
+  py::dict scope = m.attr("__dict__");
+  py::exec(kOptimizePython, scope);
 }

@@ -425,3 +425,36 @@ def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot
     assert "collision_pairs" not in report
     pairs = swz.pose_report(robot, 0.0, 0.0, 0.9, pairs=True)["collision_pairs"]
     assert len(pairs) > 10 and not any(p["collide"] for p in pairs)
+
+
+def test_optimize_returns_the_study_tables(tmp_path):
+    """swz.optimize runs swz optimize and gives its tables as NumPy arrays, the same as the CSV files."""
+    if subprocess.run([CLI, "optimize", "--help"], capture_output=True).returncode != 0:
+        pytest.skip("swz optimize not built")
+    spec = json.load(open(os.path.join(ROOT, "robots", "optimize_example.json")))
+    for key in ("robot", "srdf"):
+        spec[key] = os.path.join(ROOT, "robots", spec[key])
+    spec.update({"resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4.0}, "population": 8,
+                 "generations": 1})
+    path = tmp_path / "spec.json"
+    path.write_text(json.dumps(spec))
+    out = tmp_path / "study"
+    study = swz.optimize(path, out, threads=2, executable=CLI)
+    ev, front, conv = study["evaluations"], study["pareto"], study["convergence"]
+    assert np.array_equal(ev["evaluation_id"], np.arange(16))
+    rows = list(csv.DictReader(open(out / "evaluations.csv")))
+    assert [float(r["objective_cylinder_volume_deg2_m"]) for r in rows] == list(ev["objective_cylinder_volume_deg2_m"])
+    assert list(ev["status"]) == [r["status"] for r in rows]
+    best = study["summary"]["best_design"]
+    vol = ev["objective_cylinder_volume_deg2_m"]
+    assert best["evaluation_id"] == int(ev["evaluation_id"][np.nanargmax(np.where(ev["feasible"] == 1, vol, np.nan))])
+    assert front["evaluation_id"][0] == best["evaluation_id"]
+    assert list(conv["generation"]) == [0.0, 1.0] and conv["best_cylinder_volume_deg2_m"][-1] == vol.max()
+    # Again: resumed from the journal, nothing computed, the same tables.
+    again = swz.optimize(path, out, executable=CLI)
+    assert again["summary"]["timings"]["this_run_evaluations"] == 0
+    assert np.array_equal(again["evaluations"]["objective_cylinder_volume_deg2_m"], vol)
+    spec["objectives"] = [{"name": "beauty", "goal": "maximize"}]
+    path.write_text(json.dumps(spec))
+    with pytest.raises(ValueError, match="objectives\\[0\\].name"):
+        swz.optimize(path, tmp_path / "bad", executable=CLI)

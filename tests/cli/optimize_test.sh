@@ -175,4 +175,12 @@ assert vols == sorted(vols, reverse=True), vols
 PY
 cmds=$(tail -n +3 "$tmp/mo/design_commands.sh" | wc -l)
 check "a swz design command per Pareto design" '[ "$cmds" -eq "$(tail -n +2 "$tmp/mo/pareto.csv" | wc -l)" ]'
+# The plot: the front with the best designs marked (two objectives), the convergence (one); a folder
+# without a study is refused in one line.
+for study in mo s2; do
+  /usr/bin/python3 tools/plot_optimize.py "$tmp/$study" > /dev/null 2>&1
+  check "plot_optimize.py on the $study study" '[ $? -eq 0 ] && head -c 8 "$tmp/$study/optimize_pareto.png" | od -An -c | grep -q "P   N   G" && grep -q "<svg" "$tmp/$study/optimize_pareto.svg"'
+done
+/usr/bin/python3 tools/plot_optimize.py "$tmp/nowhere" > /dev/null 2> "$tmp/plot_err.txt"
+check "plot_optimize.py refuses a folder without a study" '[ $? -eq 2 ] && [ "$(wc -l < "$tmp/plot_err.txt")" -eq 1 ]'
 report optimize
