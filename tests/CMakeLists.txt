@@ -220,6 +220,7 @@ swz_cli_test(sweep cli/sweep_test.sh 900 ${SWZ_SWEEP_TEST_MPI})
 # mpirun -n 1 / -n 2 identical, resume without recomputing.
 if(SWZ_WITH_PAGMO)
   swz_cli_test(optimize cli/optimize_test.sh 600 ${SWZ_SWEEP_TEST_MPI})
+  set_tests_properties(optimize PROPERTIES LABELS release_suite_only)  # its bad specs run in bad_input
 endif()
 # The docs' mpirun commands: README.md's runs as written (as root on CI), none asks for more ranks than cores.
 swz_cli_test(mpi_docs cli/mpi_docs_test.sh 300 ${SWZ_SWEEP_TEST_MPI})
