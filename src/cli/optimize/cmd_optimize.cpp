@@ -317,13 +317,18 @@ int Optimize(const OptimizeArguments& args) {
   };
   const GenerationDone done = [&](int generation, long evaluated) {
     convergence.push_back(ConvergenceAt(spec, evaluations, generation));
-    const std::string best = BestText(spec, evaluations);
-    progress.Start("generation " + std::to_string(generation + 1) + (best.empty() ? "" : ", best " + best),
-                   budget, "evaluations", evaluated);
-    progress.Set(evaluated);
-    return spec.generations ? generation < spec.generations : evaluated < spec.evaluations;
+    const bool more = spec.generations ? generation < spec.generations : evaluated < spec.evaluations;
+    if (more) {  // the next generation's line: "generation 3, best cylinder_volume_deg2_m 1214.75 (maximize),
+                 // ..."
+      const std::string best = BestText(spec, evaluations);
+      progress.Start(
+          "generation " + std::to_string(generation + 1) + (best.empty() ? "" : ", best " + best) + ",",
+          budget, "evaluations", evaluated);
+      progress.Set(evaluated);
+    }
+    return more;
   };
-  progress.Start("generation 0", budget, "evaluations", static_cast<long>(0));
+  progress.Start("generation 0 (the initial population),", budget, "evaluations", static_cast<long>(0));
   bool stopped = false;
   try {
     OptimizerSettings settings;
