@@ -430,7 +430,7 @@ def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot
 def test_optimize_returns_the_study_tables(tmp_path):
     """swz.optimize runs swz optimize and gives its tables as NumPy arrays, the same as the CSV files."""
     if subprocess.run([CLI, "optimize", "--help"], capture_output=True).returncode != 0:
-        pytest.skip("swz optimize not built")
+        pytest.skip("swz optimize not in this swz")
     spec = json.load(open(os.path.join(ROOT, "robots", "optimize_example.json")))
     for key in ("robot", "srdf"):
         spec[key] = os.path.join(ROOT, "robots", spec[key])
@@ -439,7 +439,12 @@ def test_optimize_returns_the_study_tables(tmp_path):
     path = tmp_path / "spec.json"
     path.write_text(json.dumps(spec))
     out = tmp_path / "study"
-    study = swz.optimize(path, out, threads=2, executable=CLI)
+    try:
+        study = swz.optimize(path, out, threads=2, executable=CLI)
+    except ValueError as e:
+        if "built without pagmo2" in str(e):
+            pytest.skip("swz built without pagmo2")
+        raise
     ev, front, conv = study["evaluations"], study["pareto"], study["convergence"]
     assert np.array_equal(ev["evaluation_id"], np.arange(16))
     rows = list(csv.DictReader(open(out / "evaluations.csv")))
