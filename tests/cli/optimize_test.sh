@@ -138,6 +138,24 @@ PY
 check "resumed and uninterrupted studies: identical files" 'same_tables "$tmp/r" "$tmp/s2"'
 "$swz" optimize "$tmp/single.json" --out "$tmp/r" > "$tmp/r2.txt" 2>&1
 check "a finished study run again computes nothing" '[ $? -eq 0 ] && grep -q "24 designs evaluated, 0 new" "$tmp/r2.txt" && same_tables "$tmp/r" "$tmp/s2"'
+# SIGTERM (Ctrl-C is ignored in a background job): the designs in flight are dropped (not journaled), exit
+# 143; the same command resumes and ends
+# with the same files, each design computed once.
+coarse robots/optimize_example.json "$tmp/long.json" generations=8
+"$swz" optimize "$tmp/long.json" --threads 2 --out "$tmp/long_ref" --quiet > /dev/null 2>&1 || fail "72-design study"
+"$swz" optimize "$tmp/long.json" --threads 2 --out "$tmp/int" --quiet > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do  # the first design journaled, 71 to go
+  [ "$(tail -n +2 "$tmp/int/journal.jsonl" 2>/dev/null | wc -l)" -ge 1 ] && break
+  sleep 0.02
+done
+kill -TERM "$pid"
+wait "$pid"
+code=$?
+check "SIGTERM stops the study (exit 143, no tables)" '[ "$code" -eq 143 ] && [ ! -e "$tmp/int/evaluations.csv" ]'
+before=$(tail -n +2 "$tmp/int/journal.jsonl" | wc -l)
+"$swz" optimize "$tmp/single.json" --threads 2 --out "$tmp/int" > "$tmp/int.txt" 2>&1
+check "after SIGTERM the study resumes with the same files" '[ $? -eq 0 ] && grep -q "72 designs evaluated, $((72 - before)) new" "$tmp/int.txt" && same_tables "$tmp/int" "$tmp/long_ref"'
 # A journal of another spec is refused.
 coarse robots/optimize_example.json "$tmp/other.json" seed=5
 "$swz" optimize "$tmp/other.json" --out "$tmp/r" > /dev/null 2> "$tmp/other.txt"
