@@ -154,7 +154,7 @@ wait "$pid"
 code=$?
 check "SIGTERM stops the study (exit 143, no tables)" '[ "$code" -eq 143 ] && [ ! -e "$tmp/int/evaluations.csv" ]'
 before=$(tail -n +2 "$tmp/int/journal.jsonl" | wc -l)
-"$swz" optimize "$tmp/single.json" --threads 2 --out "$tmp/int" > "$tmp/int.txt" 2>&1
+"$swz" optimize "$tmp/long.json" --threads 2 --out "$tmp/int" > "$tmp/int.txt" 2>&1
 check "after SIGTERM the study resumes with the same files" '[ $? -eq 0 ] && grep -q "72 designs evaluated, $((72 - before)) new" "$tmp/int.txt" && same_tables "$tmp/int" "$tmp/long_ref"'
 # A journal of another spec is refused.
 coarse robots/optimize_example.json "$tmp/other.json" seed=5
