@@ -519,3 +519,41 @@ def test_plan_errors_name_the_stop_or_the_budget(robot):
         if "without OMPL" in str(e):
             pytest.skip("built without OMPL")
         raise
+
+
+def test_optimize_returns_the_study_tables(tmp_path):
+    """swz.optimize runs swz optimize and gives its tables as NumPy arrays, the same as the CSV files."""
+    if subprocess.run([CLI, "optimize", "--help"], capture_output=True).returncode != 0:
+        pytest.skip("swz optimize not in this swz")
+    spec = json.load(open(os.path.join(ROOT, "robots", "optimize_example.json")))
+    for key in ("robot", "srdf"):
+        spec[key] = os.path.join(ROOT, "robots", spec[key])
+    spec.update({"resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4.0}, "population": 8,
+                 "generations": 1})
+    path = tmp_path / "spec.json"
+    path.write_text(json.dumps(spec))
+    out = tmp_path / "study"
+    try:
+        study = swz.optimize(path, out, threads=2, executable=CLI)
+    except ValueError as e:
+        if "built without pagmo2" in str(e):
+            pytest.skip("swz built without pagmo2")
+        raise
+    ev, front, conv = study["evaluations"], study["pareto"], study["convergence"]
+    assert np.array_equal(ev["evaluation_id"], np.arange(16))
+    rows = list(csv.DictReader(open(out / "evaluations.csv")))
+    assert [float(r["objective_cylinder_volume_deg2_m"]) for r in rows] == list(ev["objective_cylinder_volume_deg2_m"])
+    assert list(ev["status"]) == [r["status"] for r in rows]
+    best = study["summary"]["best_design"]
+    vol = ev["objective_cylinder_volume_deg2_m"]
+    assert best["evaluation_id"] == int(ev["evaluation_id"][np.nanargmax(np.where(ev["feasible"] == 1, vol, np.nan))])
+    assert front["evaluation_id"][0] == best["evaluation_id"]
+    assert list(conv["generation"]) == [0.0, 1.0] and conv["best_cylinder_volume_deg2_m"][-1] == vol.max()
+    # Again: resumed from the journal, nothing computed, the same tables.
+    again = swz.optimize(path, out, executable=CLI)
+    assert again["summary"]["timings"]["this_run_evaluations"] == 0
+    assert np.array_equal(again["evaluations"]["objective_cylinder_volume_deg2_m"], vol)
+    spec["objectives"] = [{"name": "beauty", "goal": "maximize"}]
+    path.write_text(json.dumps(spec))
+    with pytest.raises(ValueError, match="objectives\\[0\\].name"):
+        swz.optimize(path, tmp_path / "bad", executable=CLI)
