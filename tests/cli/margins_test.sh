@@ -8,11 +8,11 @@ source "$(dirname "$0")/cli_common.sh"
 coarse=(--z-min 0.4 --z-max 1.3 --z-step 20mm --angle-step 0.5 --cylinder-height 0.4m)
 out="$tmp/margins"
 "$swz" margins "${coarse[@]}" --clearance 0:20mm:3 --joint-margin 0:4deg:3 --pose-margin-angle 0:2deg:3 \
-  --pose-margin-length 10mm --out "$out" --quiet && [ -f "$out/margins.csv" ] && [ -f "$out/margins_summary.json" ] \
+  --singularity-margin 0:0.2:3 --pose-margin-length 10mm --out "$out" --quiet && [ -f "$out/margins.csv" ] && [ -f "$out/margins_summary.json" ] \
   && pass || fail "swz margins exit code or outputs"
-head -1 "$out/margins.csv" | grep -q "^varied,clearance_m,joint_margin_deg,pose_margin_deg,pose_margin_m,largest_volume_radius_deg,largest_volume_height_m,largest_volume_z_min_m,largest_volume_z_max_m,largest_volume_volume_deg2_m,for_height_radius_deg" \
+head -1 "$out/margins.csv" | grep -q "^varied,clearance_m,joint_margin_deg,pose_margin_deg,singularity_margin,pose_margin_m,largest_volume_radius_deg,largest_volume_height_m,largest_volume_z_min_m,largest_volume_z_max_m,largest_volume_volume_deg2_m,for_height_radius_deg" \
   && pass || fail "margins.csv header: $(head -1 "$out/margins.csv")"
-[ "$(wc -l < "$out/margins.csv")" -eq 10 ] && pass || fail "3 values of 3 margins: 9 rows"
+[ "$(wc -l < "$out/margins.csv")" -eq 13 ] && pass || fail "3 values of 4 margins: 12 rows"
 
 # Monotone: per margin, by increasing value, neither cylinder grows (radius within the bracket; volume
 # within the bracket's share of it).
@@ -21,7 +21,7 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 tol = 0.01
 for kind, column in (("clearance", "clearance_m"), ("joint_margin", "joint_margin_deg"),
-                     ("pose_margin", "pose_margin_deg")):
+                     ("pose_margin", "pose_margin_deg"), ("singularity_margin", "singularity_margin")):
     rs = sorted((r for r in rows if r["varied"] == kind), key=lambda r: float(r[column]))
     assert len(rs) == 3 and float(rs[0][column]) == 0, rs
     for a, b in zip(rs, rs[1:]):
@@ -31,8 +31,8 @@ for kind, column in (("clearance", "clearance_m"), ("joint_margin", "joint_margi
         va, vb = float(a["largest_volume_volume_deg2_m"]), float(b["largest_volume_volume_deg2_m"])
         ra = float(a["largest_volume_radius_deg"])
         assert vb <= va * (1 + 2 * tol / ra) + 1e-9, (kind, a, b)
-# The margins bind on this robot: the joint margin and the pose margin cost radius.
-for kind in ("joint_margin", "pose_margin"):
+# The margins bind on this robot: the joint, pose and singularity margins cost radius.
+for kind in ("joint_margin", "pose_margin", "singularity_margin"):
     rs = [r for r in rows if r["varied"] == kind]
     assert float(rs[-1]["largest_volume_radius_deg"]) < float(rs[0]["largest_volume_radius_deg"]) - 0.5, rs
 PY
@@ -43,8 +43,9 @@ python3 - "$out/margins.csv" "$tmp/run/summary.json" <<'PY' && pass || fail "the
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 c = json.load(open(sys.argv[2]))["cylinders"]
-zero = [r for r in rows if float(r["clearance_m"]) == float(r["joint_margin_deg"]) == float(r["pose_margin_deg"]) == 0]
-assert len(zero) == 3, zero
+zero = [r for r in rows if float(r["clearance_m"]) == float(r["joint_margin_deg"]) == float(r["pose_margin_deg"]) ==
+        float(r["singularity_margin"]) == 0]
+assert len(zero) == 4, zero
 # The pose margin's row at 0 deg keeps its 10 mm of heave: eroded (interval proofs), not the bare run's.
 held = [r for r in zero if r["varied"] == "pose_margin"][0]
 assert float(held["pose_margin_m"]) == 0.01, held
@@ -60,7 +61,7 @@ for r in zero:
         assert abs(y["z_max_m"] - float(r[which + "_z_max_m"])) < 1e-9, (which, y, r)
 PY
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); m=d['margins']; \
-assert sorted(m) == ['clearance', 'joint_margin', 'pose_margin'] and len(m['joint_margin']) == 3, m; \
+assert sorted(m) == ['clearance', 'joint_margin', 'pose_margin', 'singularity_margin'] and len(m['joint_margin']) == 3, m; \
 assert d['pose_margin_m'] == 0.01 and d['cylinder_height_m'] == 0.4, d" "$out/margins_summary.json" \
   && pass || fail "margins_summary.json"
 
@@ -85,7 +86,10 @@ EOF
   && "$swz" design --sweep "$tmp/sweep" --id 0 --out "$tmp/d0.urdf" > "$tmp/design.txt" \
   && grep -q "the sweep's margins, to give swz run: --clearance 5mm --joint-margin 2deg --pose-margin 0.5deg,50mm" "$tmp/design.txt" \
   && pass || fail "sweep with margins and swz design --sweep: $(cat "$tmp/design.txt")"
-"$swz" run "$tmp/d0.urdf" --z-min 0.6 --z-max 1.0 --z-step 0.05 --angle-step 1 --clearance 5mm --joint-margin 2deg \
+# At the sweep's own settings (the design studies' bracket, cap and blocks: its summary's swz_run_flags).
+read -r -a sweep_flags < <(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['resolution']['swz_run_flags'])" \
+  "$tmp/sweep/summary.json")
+"$swz" run "$tmp/d0.urdf" "${sweep_flags[@]}" --z-max 1.0 --clearance 5mm --joint-margin 2deg \
   --pose-margin 0.5deg,50mm --out "$tmp/d0_run" > /dev/null
 python3 - "$tmp/sweep/curves.csv" "$tmp/d0_run/slices.csv" "$tmp/sweep/summary.json" "$tmp/sweep/designs.csv" \
   "$tmp/d0_run/summary.json" <<'PY' && pass || fail "the sweep's margins are not swz run's"
@@ -96,7 +100,8 @@ assert len(curves) == len(run) == 9, (len(curves), len(run))
 for c, r in zip(curves, run):
     assert [c[k] for k in ("z_m", "r_s3_deg", "s3_limit")] == [r[k] for k in ("z_m", "r_s3_deg", "s3_limit")], (c, r)
 m = json.load(open(sys.argv[3]))["margins"]
-assert m == {"clearance_m": 0.005, "joint_margin_deg": 2, "pose_margin_deg": 0.5, "pose_margin_m": 0.05}, m
+assert m == {"clearance_m": 0.005, "joint_margin_deg": 2, "singularity_margin": 0, "pose_margin_deg": 0.5,
+             "pose_margin_m": 0.05}, m
 row = next(csv.DictReader(open(sys.argv[4])))
 y = json.load(open(sys.argv[5]))["cylinders"]["largest_volume"]
 assert abs(float(row["cylinder_radius_deg"]) - y["radius_deg"]) < 1e-5, (row, y)
