@@ -24,6 +24,7 @@ add_executable(swz_tests
   io/srdf_loader_test.cpp
   io/triangle_mesh_test.cpp
   io/isolated_read_test.cpp
+  io/mesh_isolation_test.cpp
   io/inertial_test.cpp
   io/urdf_writer_test.cpp
   kinematics/kinematics_test.cpp

@@ -13,13 +13,30 @@
 
 namespace swz {
 
+/// Where the mesh reader (assimp) runs.
+enum class MeshReaderIsolation {
+  /// In the calling process and thread (the library's and the Python module's default): no fork, no
+  /// change to the environment, safe inside a multi-threaded host (a Python program, a ROS node). A
+  /// file that crashes or hangs assimp 5.2 crashes or hangs the host: the checks made before assimp sees
+  /// a file refuse every such file found so far (docs/reliability.md), not ones not found yet.
+  kInProcess,
+  /// In a forked child process (what the command line asks for): a crash of the reader becomes an
+  /// InputError "PATH: cannot read mesh (the mesh reader crashed: SIGSEGV)", a hang one at a deadline
+  /// (MeshReadDeadline_s, SWZ_MESH_READ_TIMEOUT_S). fork() copies only the calling thread: meant for a
+  /// single-threaded caller (the CLI loads its robot before it starts threads); the child sets
+  /// LIBC_FATAL_STDERR_ in its own environment.
+  kChildProcess,
+};
+
 /// Reads `path` with assimp (every format it imports; triangulated, identical vertices joined, all
 /// meshes of the file's node tree placed by their node transforms), then scales each coordinate by
 /// `scale` (a negative factor mirrors; the triangle order is then flipped so orientation is kept).
+/// `isolation` says where assimp runs; the triangles are the same, bit for bit, either way.
 /// @throws InputError "PATH: ..." when the file cannot be read, holds no triangles, or has a
 ///         non-finite coordinate. A mesh that is not closed is returned with closed_defect set.
-std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path,
-                                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+std::shared_ptr<const TriangleMesh> LoadTriangleMesh(
+    const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+    MeshReaderIsolation isolation = MeshReaderIsolation::kInProcess);
 
 /// Meshes above this many triangles (estimated before reading) are loaded only when asked (--yes): about
 /// 1 kB of memory and 10 us per triangle (docs/meshes.md, "Large meshes").

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "swz/mesh_reader.h"
 #include "swz/robot_model.h"
 
 namespace swz {
@@ -21,6 +22,10 @@ struct RobotLoadOptions {
   /// different bodies is checked, adjacent ones too, and the ball joints have no cones. Without it a
   /// missing SRDF is an error, since it changes the answer.
   bool no_srdf = false;
+  /// Where assimp reads the URDF's mesh files (swz/mesh_reader.h). The library's default runs it in
+  /// the calling process: no fork, safe in a multi-threaded host. The command line asks for
+  /// kChildProcess, which turns a crash or hang of assimp on a broken file into one InputError.
+  MeshReaderIsolation mesh_reader = MeshReaderIsolation::kInProcess;
 };
 
 /// Loads and validates the robot in `urdf_path`.

@@ -425,3 +425,19 @@ def test_pose_report_puts_the_verdict_first_and_the_pairs_behind_an_option(robot
     assert "collision_pairs" not in report
     pairs = swz.pose_report(robot, 0.0, 0.0, 0.9, pairs=True)["collision_pairs"]
     assert len(pairs) > 10 and not any(p["collide"] for p in pairs)
+
+
+def test_load_robot_reads_meshes_in_process(monkeypatch):
+    """The module (the library's default) reads mesh files in the Python process: no child is forked
+    (no SIGCHLD arrives) and the mesh reader's child deadline, which only a child has, does not apply;
+    the command line's swz forks the reader (tests/cli/mesh_cli_test.sh)."""
+    import signal
+    children = []
+    previous = signal.signal(signal.SIGCHLD, lambda *_: children.append(1))
+    try:
+        monkeypatch.setenv("SWZ_MESH_READ_TIMEOUT_S", "1e-9")  # would kill any child before it reads
+        robot = swz.load_robot(os.path.join(ROOT, "robots", "3rrs_iztech_mesh.urdf"))
+        assert robot.name == "3rrs_iztech"  # (a pending signal's handler has run by the next line)
+    finally:
+        signal.signal(signal.SIGCHLD, previous)
+    assert children == []

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Mesh files read through assimp (swz/mesh_reader.h): the formats' own checks before assimp reads a file,
-// the read in a child process (io/isolated_read.h), identical positions merged, the file's unit applied.
+// the read in the caller's process or, when asked, in a child process (io/isolated_read.h), identical
+// positions merged, the file's unit applied.
 #include "swz/mesh_reader.h"
 
 #include <assimp/postprocess.h>
@@ -266,7 +267,7 @@ void CollectTriangles(const aiScene& scene, const aiNode& node, const aiMatrix4x
 }
 
 /// The mesh file's triangles as assimp reads them, in file units, placed by the file's node transforms.
-/// Runs in the mesh reader's child process (ReadTrianglesInChild).
+/// Runs in the caller's process, or in the mesh reader's child process (ReadTrianglesInChild).
 TriangleSoup ReadTrianglesWithAssimp(const std::string& path) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -294,17 +295,23 @@ TriangleSoup ReadTrianglesWithAssimp(const std::string& path) {
 
 }  // namespace
 
-std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, const Eigen::Vector3d& scale) {
+std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& path, const Eigen::Vector3d& scale,
+                                                     MeshReaderIsolation isolation) {
   if (!scale.allFinite() || (scale.array() == 0).any()) {
     throw InputError(path + ": mesh scale must be finite and non-zero");
   }
   const ColladaFacts collada_facts = IsCollada(path) ? CheckCollada(path) : ColladaFacts{};
   CheckPlyHeader(path);
-  // assimp runs in a child process: a crash or a hang of it on a broken file is one line, not the end.
-  std::error_code size_error;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
-  const TriangleSoup soup = ReadTrianglesInChild(
-      path, [&path] { return ReadTrianglesWithAssimp(path); }, MeshReadDeadline_s(size_error ? 0 : bytes));
+  TriangleSoup soup;
+  if (isolation == MeshReaderIsolation::kChildProcess) {
+    // assimp in a child process: a crash or a hang of it on a broken file is one line, not the end.
+    std::error_code size_error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+    soup = ReadTrianglesInChild(
+        path, [&path] { return ReadTrianglesWithAssimp(path); }, MeshReadDeadline_s(size_error ? 0 : bytes));
+  } else {
+    soup = ReadTrianglesWithAssimp(path);
+  }
 
   const Eigen::Vector3d factor = collada_facts.unit_m * scale;
   const bool mirrored = factor.prod() < 0;

@@ -416,7 +416,7 @@ CollisionShape Loader::ReadShape(const urdf::Geometry& g, const urdf::Pose& orig
       try {
         if (!cached) {
           if (!options_.allow_large_meshes) CheckMeshLoadEstimate(s.mesh_path);
-          cached = LoadTriangleMesh(s.mesh_path, s.mesh_scale);
+          cached = LoadTriangleMesh(s.mesh_path, s.mesh_scale, options_.mesh_reader);
         }
       } catch (const InputError& e) {
         Fail(element + ": " + e.what());

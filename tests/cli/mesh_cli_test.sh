@@ -116,4 +116,20 @@ sed 's|passive_link_i_section.stl|open.stl|' "$robot" > "$tmp/robot/robots/r.urd
 "$swz" pack "$tmp/robot/robots/r.urdf" > /dev/null 2> "$tmp/err.txt"; code=$?
 [ "$code" -eq 2 ] && grep -q "open.stl: mesh is not closed" "$tmp/err.txt" && pass || fail "pack of an open mesh: $code"
 
+# --- the mesh reader in a child process (what the CLI asks for; the library's default reads in-process) --
+# Only the child's path has a deadline, so these two show that every command below forks the reader:
+# SWZ_MESH_READ_TIMEOUT_S is read (and a bad value refused), and a deadline too short for any read
+# kills the child, which is one error line (a hang of assimp ends the same way).
+for command in "pose $robot --z 0.9" "pack $robot"; do
+  read -r -a words <<< "$command"
+  SWZ_MESH_READ_TIMEOUT_S=soon "$swz" "${words[@]}" > /dev/null 2> "$tmp/err.txt"; code=$?
+  [ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/err.txt")" -eq 1 ] \
+    && grep -q 'SWZ_MESH_READ_TIMEOUT_S="soon" is not a positive number of seconds' "$tmp/err.txt" \
+    && pass || fail "swz ${words[0]} with SWZ_MESH_READ_TIMEOUT_S=soon: exit $code, $(cat "$tmp/err.txt")"
+  SWZ_MESH_READ_TIMEOUT_S=1e-9 "$swz" "${words[@]}" > /dev/null 2> "$tmp/err.txt"; code=$?
+  [ "$code" -eq 2 ] && [ "$(wc -l < "$tmp/err.txt")" -eq 1 ] \
+    && grep -q 'cannot read mesh (the mesh reader did not finish in 1e-09 s' "$tmp/err.txt" \
+    && pass || fail "swz ${words[0]} with a 1 ns mesh deadline: exit $code, $(cat "$tmp/err.txt")"
+done
+
 report mesh_cli

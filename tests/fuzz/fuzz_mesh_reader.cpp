@@ -6,8 +6,8 @@
 // Expected outcomes: a mesh, or swz::InputError. Findings: a crash, a hang (libFuzzer's -timeout), a
 // sanitizer report, any other exception, or a mesh that breaks TriangleMesh's invariants (non-finite
 // vertex, index out of range, a closed mesh without a positive finite volume or a hull).
-// assimp itself runs in a child process (src/io/isolated_read.h): its crashes and hangs are expected
-// InputErrors here ("the mesh reader crashed: ..."), and the deadline is 5 s, below libFuzzer's
+// assimp itself runs in a child process (src/io/isolated_read.h), as the CLI asks: its crashes and hangs are
+// expected InputErrors here ("the mesh reader crashed: ..."), and the deadline is 5 s, below libFuzzer's
 // -timeout, so that a hang is seen to end in one.
 #include <pthread.h>
 #include <unistd.h>
@@ -113,8 +113,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!out) std::abort();
   }
   try {
-    CheckMesh(*swz::LoadTriangleMesh(path));
-    CheckMesh(*swz::LoadTriangleMesh(path, Eigen::Vector3d(-1e-3, 2, 1)));  // mirrored, scaled
+    // As the command line reads meshes: assimp in a child process.
+    constexpr swz::MeshReaderIsolation kChild = swz::MeshReaderIsolation::kChildProcess;
+    CheckMesh(*swz::LoadTriangleMesh(path, Eigen::Vector3d::Ones(), kChild));
+    CheckMesh(*swz::LoadTriangleMesh(path, Eigen::Vector3d(-1e-3, 2, 1), kChild));  // mirrored, scaled
   } catch (const swz::InputError&) {
     // The expected outcome for bad input.
   }

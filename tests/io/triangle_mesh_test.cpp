@@ -236,8 +236,9 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
       [&] { LoadTriangleMesh(Path("bad_index.dae")); },
       "bad_index\\.dae:[0-9]+: a <p> list holds a character that is not part of an index"));
   // The fifth: a PLY header that assimp's PLY reader answers with a free() of memory it had not
-  // allocated (glibc aborts the process). No check before assimp: the reader runs in a child process,
-  // and its crash is one line (tests/io/isolated_read_test.cpp tests the child on its own).
+  // allocated (glibc aborts the process). No check before assimp: the reader runs in a child process
+  // when asked (the CLI does; in-process this file would end the test), and its crash is one line
+  // (tests/io/isolated_read_test.cpp tests the child on its own).
   {
     std::ifstream seed(test::SourcePath("tests/fuzz/corpus/mesh_reader/regression_ply_bad_free"),
                        std::ios::binary);
@@ -248,7 +249,9 @@ TEST_F(MeshFiles, UnreadableFilesNameThePath) {
   // (What the reader does with it depends on the allocator: glibc aborts, under AddressSanitizer it
   // reports the bad free, or the free goes unnoticed and the reader fails later; each is one line.)
   EXPECT_TRUE(test::ThrowsInputError(
-      [&] { LoadTriangleMesh(Path("bad_free.ply")); },
+      [&] {
+        LoadTriangleMesh(Path("bad_free.ply"), Eigen::Vector3d::Ones(), MeshReaderIsolation::kChildProcess);
+      },
       "^.*bad_free\\.ply: cannot read mesh \\((the mesh reader crashed: "
       "SIG[A-Z]+(: .*)?|the mesh reader failed with exit code 1(: .*)?|assimp: .*)\\)$"));
 }

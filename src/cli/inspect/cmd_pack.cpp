@@ -49,7 +49,8 @@ nlohmann::json PackingJson(const RobotModel& model, const std::vector<MeshPackin
 }
 
 int RunPack(const PackArguments& args) {
-  const RobotModel model = LoadRobotModel(FindDataFile(args.robot), {args.yes});
+  const RobotModel model =
+      LoadRobotModel(FindDataFile(args.robot), {args.yes, false, MeshReaderIsolation::kChildProcess});
   if (!args.json.empty()) {
     CheckOutputTarget("--json", args.json);
     RefuseSameFile("--json", args.json, RobotFiles(model));

@@ -26,6 +26,7 @@ RobotModel LoadCommandRobot(const std::string& urdf_path, const std::string& srd
   RobotLoadOptions options;
   options.allow_large_meshes = yes;
   options.no_srdf = no_srdf;
+  options.mesh_reader = MeshReaderIsolation::kChildProcess;  // a crash of assimp is one line, not the end
   RobotModel model = LoadRobot(urdf_path, srdf_path, options);
   if (const std::string mismatch = SrdfNameMismatch(model); !mismatch.empty()) {
     std::cerr << "swz: warning: " << TerminalText(mismatch) << "\n";

@@ -17,8 +17,9 @@ namespace swz::cli {
 /// Registers --srdf FILE and --no-srdf on `cmd`.
 void AddSrdfOptions(CLI::App* cmd, std::string* srdf, bool* no_srdf);
 
-/// LoadRobot(urdf_path, srdf_path, {yes, no_srdf}); prints to standard error a warning when the SRDF's
-/// robot name is not the URDF's. (Which SRDF was used, or none, each command's summary says: SrdfUsed.)
+/// LoadRobot(urdf_path, srdf_path, {yes, no_srdf}), assimp in a child process (kChildProcess); prints to
+/// standard error a warning when the SRDF's robot name is not the URDF's. (Which SRDF was used, or none, each
+/// command's summary says: SrdfUsed.)
 /// @throws InputError for --srdf with --no-srdf, a missing SRDF without --no-srdf, or a bad URDF/SRDF.
 RobotModel LoadCommandRobot(const std::string& urdf_path, const std::string& srdf_path, bool no_srdf,
                             bool yes);
