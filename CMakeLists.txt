@@ -20,6 +20,8 @@ option(SWZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 set(SWZ_MPI AUTO CACHE STRING "swz sweep over MPI ranks: AUTO (when MPI is found), ON (required) or OFF")
 set_property(CACHE SWZ_MPI PROPERTY STRINGS AUTO ON OFF)
 option(SWZ_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; instruments the library)" OFF)
+# libswz as a shared library (libswz.so.MAJOR.MINOR, src/CMakeLists.txt); BUILD_SHARED_LIBS=ON sets it too.
+option(SWZ_SHARED "Build libswz as a shared library (the default: static)" ${BUILD_SHARED_LIBS})
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -52,7 +54,19 @@ set(SWZ_PYTHON AUTO CACHE STRING "Python bindings: AUTO, ON (required) or OFF")
 set_property(CACHE SWZ_PYTHON PROPERTY STRINGS AUTO ON OFF)
 set(SWZ_WITH_PYTHON OFF)
 if(NOT SWZ_PYTHON STREQUAL "OFF" AND NOT SWZ_SANITIZE AND NOT SWZ_FUZZ)
-  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the bindings are for (Debian's)")
+  # The interpreter: -DPython_EXECUTABLE=... when given (setup.py passes the one running pip). Otherwise
+  # the Python of the installation that provides pybind11 (Debian's python3 for pybind11-dev, a venv's or
+  # a conda env's for theirs): the module is built with that pybind11 and is tested with its packages
+  # (pytest, NumPy), which another python3 earlier on PATH (pyenv's, say) may not have.
+  if(NOT Python_EXECUTABLE AND NOT Python_ROOT_DIR)
+    foreach(prefix IN LISTS CMAKE_PREFIX_PATH CMAKE_SYSTEM_PREFIX_PATH)
+      if(EXISTS "${prefix}/lib/cmake/pybind11/pybind11Config.cmake"
+         OR EXISTS "${prefix}/share/cmake/pybind11/pybind11Config.cmake")
+        set(Python_ROOT_DIR "${prefix}")  # searched first (FindPython's LOCATION strategy), then PATH
+        break()
+      endif()
+    endforeach()
+  endif()
   find_package(Python 3 COMPONENTS Interpreter Development.Module)
   if(Python_FOUND)
     find_package(pybind11 CONFIG)

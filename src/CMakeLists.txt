@@ -4,7 +4,12 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h 
 # The library, one folder per stage of the pipeline (docs/architecture.md; tools/check_stages.py):
 # common -> geometry -> model -> io -> kinematics -> collision -> margins (the pose verdict) -> search ->
 # results -> design.
-add_library(swz
+if(SWZ_SHARED)
+  set(SWZ_LIBRARY_TYPE SHARED)
+else()
+  set(SWZ_LIBRARY_TYPE STATIC)
+endif()
+add_library(swz ${SWZ_LIBRARY_TYPE}
   geometry/convex_hull.cpp
   geometry/triangle_mesh.cpp
   io/units.cpp
@@ -88,6 +93,14 @@ target_sources(swz PRIVATE $<TARGET_OBJECTS:swz_exact_predicates>)
 target_link_libraries(swz PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 target_compile_options(swz PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# SWZ_SHARED: libswz.so.0.1.0, soname libswz.so.0.1. While the major version is 0 a minor version may
+# change the ABI (the CMake package's SameMinorVersion compatibility), so the soname carries both.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(SWZ_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(SWZ_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(swz PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${SWZ_SOVERSION})
 
 # The command line's file readers and pose report, in a library of their own so that the fuzzers
 # (tests/fuzz/) and the tests link them.
@@ -160,6 +173,10 @@ target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})
 
 install(TARGETS swz EXPORT swzTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(SWZ_SHARED)  # the installed swz finds the installed libswz.so under any prefix
+  file(RELATIVE_PATH SWZ_BIN_TO_LIB /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(swz_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${SWZ_BIN_TO_LIB}")
+endif()
 install(TARGETS swz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/swz ${CMAKE_CURRENT_BINARY_DIR}/generated/swz
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

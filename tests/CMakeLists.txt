@@ -184,9 +184,14 @@ swz_cli_test(mesh_cli cli/mesh_cli_test.sh 600)
 # Another project finds the installed package and calls the engine (not in a sanitizer build, whose
 # library needs the sanitizer runtime in the consumer too).
 if(NOT SWZ_SANITIZE)
+# With the Python module: the interpreter it is for and its folder under the prefix (python/CMakeLists.txt).
+set(SWZ_PYTHON_TEST_ARGS "")
+if(SWZ_WITH_PYTHON)
+  set(SWZ_PYTHON_TEST_ARGS ${Python_EXECUTABLE} ${SWZ_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME cmake_export
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work)
+                 ${CMAKE_CURRENT_BINARY_DIR}/cmake_export_work ${SWZ_PYTHON_TEST_ARGS})
 set_tests_properties(cmake_export PROPERTIES TIMEOUT 600)
 # The API reference builds without a Doxygen warning (WARN_AS_ERROR in docs/Doxyfile.in).
 if(DOXYGEN_FOUND)
@@ -197,7 +202,7 @@ endif()
 # and CMake package work from there. Release only: a sanitizer build would package instrumented binaries.
 add_test(NAME deb_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/deb_package_work)
+                 ${CMAKE_CURRENT_BINARY_DIR}/deb_package_work ${SWZ_PYTHON_TEST_ARGS})
 set_tests_properties(deb_package PROPERTIES TIMEOUT 600 LABELS release_suite_only)
 endif()
 

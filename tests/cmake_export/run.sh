@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs the built swz into a scratch prefix, then builds and runs a separate project that uses
-# find_package(swz) and calls the engine. Usage: run.sh BUILD_DIR WORK_DIR
+# find_package(swz) and calls the engine. Usage: run.sh BUILD_DIR WORK_DIR [PYTHON PYTHON_DIR]
+# (PYTHON_DIR: the Python module's folder under the prefix, when the build made the module.)
 set -euo pipefail
-build="$1"; work="$2"; here="$(cd "$(dirname "$0")" && pwd)"
+build="$1"; work="$2"; python="${3:-}"; python_dir="${4:-}"; here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"; mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 # The licence is installed with the documentation and beside the ROS manifest that names it.
@@ -22,12 +23,13 @@ grep -q "\"file\": \"$work/prefix/share/swz/robots/3rrs_iztech.urdf\"" "$work/el
 (cd "$work/elsewhere" && "$work/prefix/bin/swz" pose robots/3rrs_iztech_mesh.urdf --z 0.9 > pose.json)
 grep -q "$work/prefix/share/swz/meshes/gearbox.stl" "$work/elsewhere/pose.json"
 echo "cmake_export: the installed swz runs from any folder"
-# The installed Python module (when the build made it): imported from PREFIX/lib/python3/dist-packages
-# in a folder without the sources, it loads the installed mesh robot (package://swz/ meshes from
-# share/swz) and solves a slice.
-module=$(find "$work/prefix/lib/python3/dist-packages" -name 'swz*.so' 2> /dev/null | head -n 1)
-if [ -n "$module" ]; then
-  (cd "$work/elsewhere" && PYTHONPATH="$(dirname "$module")" /usr/bin/python3 -c "
+# The installed Python module (when the build made it): imported from PREFIX/PYTHON_DIR in a folder
+# without the sources, it loads the installed mesh robot (package://swz/ meshes from share/swz) and
+# solves a slice.
+if [ -n "$python" ]; then
+  module=$(find "$work/prefix/$python_dir" -maxdepth 1 -name 'swz*.so' 2> /dev/null | head -n 1 || true)
+  [ -n "$module" ] || { echo "cmake_export: no Python module in PREFIX/$python_dir"; exit 1; }
+  (cd "$work/elsewhere" && PYTHONPATH="$(dirname "$module")" "$python" -c "
 import sys, swz
 assert swz.__file__.startswith(sys.argv[1]), swz.__file__
 robot = swz.load_robot(sys.argv[1] + '/share/swz/robots/3rrs_iztech_mesh.urdf')

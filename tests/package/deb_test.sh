@@ -4,9 +4,11 @@
 # it into an empty root, and from a folder without the sources the unpacked swz runs the default robot
 # and the mesh robot, the Python module imports and solves a slice, the pkg-config file names the
 # unpacked prefix, and a C++ consumer of the CMake package builds against it.
-# Usage: deb_test.sh BUILD_DIR WORK_DIR
+# Usage: deb_test.sh BUILD_DIR WORK_DIR [PYTHON PYTHON_DIR]  (PYTHON_DIR: the module's folder under the
+# prefix, when the build made the module)
 set -euo pipefail
-build="$(cd "$1" && pwd)"; work="$2"; here="$(cd "$(dirname "$0")" && pwd)"
+build="$(cd "$1" && pwd)"; work="$2"; python="${3:-}"; python_dir="${4:-}"
+here="$(cd "$(dirname "$0")" && pwd)"
 rm -rf "$work"; mkdir -p "$work/root" "$work/elsewhere"
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" > cpack.log 2>&1) || { cat "$work/cpack.log"; exit 1; }
 debs=("$work"/swz_*.deb)
@@ -18,7 +20,14 @@ grep -q "^ Package: swz$" <<< "$info"
 grep -Eq "^ Depends: .*liburdfdom-model" <<< "$info"
 dpkg-deb -x "$deb" "$work/root"
 usr="$work/root/usr"
-for f in bin/swz lib/libswz.a lib/cmake/swz/swzConfig.cmake lib/pkgconfig/swz.pc include/swz/robot_model.h \
+# The library: static by default, libswz.so.MAJOR.MINOR (and its links) with -DSWZ_SHARED=ON.
+library=lib/libswz.a
+if grep -q '^SWZ_SHARED:BOOL=ON' "$build/CMakeCache.txt"; then
+  library="lib/libswz.so $(cd "$usr" && ls lib/libswz.so.*.* 2> /dev/null | tr '\n' ' ')"
+  [ -L "$usr/lib/libswz.so" ] && readelf -d "$usr/bin/swz" | grep -q 'NEEDED.*libswz\.so' \
+    || { echo "deb_test: a shared build's package without libswz.so or a swz that does not need it"; exit 1; }
+fi
+for f in bin/swz $library lib/cmake/swz/swzConfig.cmake lib/pkgconfig/swz.pc include/swz/robot_model.h \
          include/swz/version.h include/swz/git_revision.h share/swz/robots/3rrs_iztech.urdf \
          share/swz/meshes/gearbox.stl share/swz/package.xml share/doc/swz/README.md; do
   [ -e "$usr/$f" ] || { echo "deb_test: $f missing from the package"; exit 1; }
@@ -33,12 +42,14 @@ grep -q "^swz " <<< "$version"
 # pkg-config: the unpacked prefix, from the .pc file's own folder, and a program built and linked by it.
 [ "$(PKG_CONFIG_PATH="$usr/lib/pkgconfig" pkg-config --variable=includedir swz)" -ef "$usr/include" ]
 read -r -a flags <<< "$(PKG_CONFIG_PATH="$usr/lib/pkgconfig" pkg-config --cflags --libs --static swz)"
-c++ -std=c++17 "$here/pkg_config_consumer.cpp" -o "$work/pkg_config_consumer" "${flags[@]}"
+# (The run path: a shared libswz is unpacked, not installed where the loader looks; a static one ignores it.)
+c++ -std=c++17 "$here/pkg_config_consumer.cpp" -o "$work/pkg_config_consumer" "${flags[@]}" -Wl,-rpath,"$usr/lib"
 [ "$("$work/pkg_config_consumer" "$usr/share/swz/robots/3rrs_iztech.urdf")" = "3rrs_iztech l = 0.7" ]
 # The Python module, when the build made one.
-module=$(find "$usr/lib/python3/dist-packages" -name 'swz*.so' 2> /dev/null | head -n 1)
-if [ -n "$module" ]; then
-  (cd "$work/elsewhere" && PYTHONPATH="$usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+if [ -n "$python" ]; then
+  module=$(find "$usr/$python_dir" -maxdepth 1 -name 'swz*.so' 2> /dev/null | head -n 1 || true)
+  [ -n "$module" ] || { echo "deb_test: no Python module in /usr/$python_dir of the package"; exit 1; }
+  (cd "$work/elsewhere" && PYTHONPATH="$usr/$python_dir" "$python" -c "
 import sys, swz
 assert swz.__file__.startswith(sys.argv[1]), swz.__file__
 robot = swz.load_robot(sys.argv[1] + '/share/swz/robots/3rrs_iztech.urdf')
