@@ -3,8 +3,10 @@
 //
 // assimp 5.2 has crashed (SIGSEGV, a bad free), aborted (ai_assert) and hung on broken mesh files
 // (docs/reliability.md, fuzz findings). Each one found was checked for before assimp sees the file, but
-// the next one is not known yet. So the reader runs in a forked child: a crash or a hang of the reader
-// becomes an InputError naming the file, never the end of swz.
+// the next one is not known yet. So the command line runs the reader in a forked child: a crash or a hang
+// of the reader becomes an InputError naming the file, never the end of swz. Only when asked
+// (MeshReaderIsolation::kChildProcess, swz/mesh_reader.h): the library's default reads in-process, since a
+// fork is wrong inside a multi-threaded host.
 #pragma once
 
 #include <array>
