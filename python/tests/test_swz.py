@@ -24,6 +24,8 @@ CLI = os.environ.get("SWZ_CLI", os.path.join(ROOT, "build", "src", "swz"))
 
 
 @pytest.fixture(scope="module")
+
+
 def robot():
     return swz.load_robot(ROBOT)
 
@@ -35,6 +37,8 @@ def test_the_robot_has_the_papers_dimensions(robot):
 
 
 @pytest.mark.parametrize("branch,z", [("out", 0.9), ("out,in,out", 0.9718), ("in", 1.1)])
+
+
 def test_search_slice_is_the_row_of_swz_run(robot, branch, z):
     # One slice through Python and through `swz run`: the same certified radii, limits and witnesses.
     with tempfile.TemporaryDirectory() as out:
@@ -150,6 +154,8 @@ def test_bad_input_is_a_value_error_with_the_message(robot):
 
 
 @pytest.mark.parametrize("z", [math.nan, math.inf, -math.inf, 300.0, -1.5])
+
+
 def test_heaves_that_are_not_finite_or_beyond_reach_are_value_errors(robot, z):
     # l + r = 1.475 m: no pose is reachable beyond it (a range in millimetres, say); NaN is refused too.
     with pytest.raises(ValueError, match=r"^z_m: "):
@@ -557,3 +563,19 @@ def test_optimize_returns_the_study_tables(tmp_path):
     path.write_text(json.dumps(spec))
     with pytest.raises(ValueError, match="objectives\\[0\\].name"):
         swz.optimize(path, tmp_path / "bad", executable=CLI)
+
+
+def test_load_robot_reads_meshes_in_process(monkeypatch):
+    """The module (the library's default) reads mesh files in the Python process: no child is forked
+    (no SIGCHLD arrives) and the mesh reader's child deadline, which only a child has, does not apply;
+    the command line's swz forks the reader (tests/cli/mesh_cli_test.sh)."""
+    import signal
+    children = []
+    previous = signal.signal(signal.SIGCHLD, lambda *_: children.append(1))
+    try:
+        monkeypatch.setenv("SWZ_MESH_READ_TIMEOUT_S", "1e-9")  # would kill any child before it reads
+        robot = swz.load_robot(os.path.join(ROOT, "robots", "3rrs_iztech_mesh.urdf"))
+        assert robot.name == "3rrs_iztech"  # (a pending signal's handler has run by the next line)
+    finally:
+        signal.signal(signal.SIGCHLD, previous)
+    assert children == []
