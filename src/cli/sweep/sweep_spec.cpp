@@ -230,7 +230,7 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
   const bool ranges_only = !extra_keys.empty();  // swz optimize's spec: bounds, no samples
   std::set<std::string> allowed = {"robot",     "srdf",   "parameters", "resolution",        "branch",
                                    "collision", "method", "skip_s3",    "cylinder_height_m", "cone_axis",
-                                   "no_srdf",    "margins"};
+                                   "no_srdf",   "margins"};
   if (!ranges_only) allowed.insert({"samples", "seed"});
   allowed.insert(extra_keys.begin(), extra_keys.end());
   top.OnlyKeys(allowed);
