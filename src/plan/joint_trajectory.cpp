@@ -108,8 +108,8 @@ JointTrajectory TimeParametrise(const RobotModel& model, const WorkingMode& mode
     }
     profiles.push_back(p);
   }
-  std::vector<double> start = {0};
-  for (const Profile& p : profiles) start.push_back(start.back() + p.duration());
+  std::vector<double> start(profiles.size() + 1, 0.0);  // each edge's start time, then the end
+  for (size_t e = 0; e < profiles.size(); ++e) start[e + 1] = start[e] + profiles[e].duration();
   traj.waypoint_time_s = start;
   const double total = start.back();
   const int samples = std::max(1, static_cast<int>(std::ceil(total / period_s - 1e-9)));
