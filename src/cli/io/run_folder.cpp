@@ -25,25 +25,6 @@ std::string InDir(const std::string& dir, const std::string& name) {
   return (fs::path(dir) / name).string();
 }
 
-/// DIR/name parsed, or nullopt when it is missing, too large or not JSON (a reader that needs it says so).
-std::optional<nlohmann::json> ReadJson(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  try {
-    CheckFileSize(path, kJsonLimits);
-    std::ostringstream text;
-    text << in.rdbuf();
-    CheckJsonLimits(text.str(), path, kJsonLimits);
-    nlohmann::json j = nlohmann::json::parse(text.str());
-    if (!j.is_object()) return std::nullopt;
-    return j;
-  } catch (const InputError&) {
-    return std::nullopt;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
 std::string Text(const nlohmann::json& j, const char* key) {
   const auto it = j.find(key);
   return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -161,7 +142,7 @@ std::string DumpShortest(const nlohmann::json& j) {
 
 std::vector<std::string> RunFilesIn(const std::string& dir, const std::string& summary_name,
                                     const std::vector<std::string>& legacy) {
-  const std::optional<nlohmann::json> summary = ReadJson(InDir(dir, summary_name));
+  const std::optional<nlohmann::json> summary = ReadJsonObject(InDir(dir, summary_name));
   std::vector<std::string> names;
   if (!summary) return names;
   const auto files = summary->find("files");
@@ -195,7 +176,7 @@ std::vector<std::string> RemoveFiles(const std::string& dir, const std::vector<s
 }
 
 bool ReadRunOrigin(const std::string& dir, RunOrigin* origin) {
-  const std::optional<nlohmann::json> s = ReadJson(InDir(dir, "summary.json"));
+  const std::optional<nlohmann::json> s = ReadJsonObject(InDir(dir, "summary.json"));
   if (!s || !s->contains("robot") || !(*s)["robot"].is_object() || !(*s)["robot"].contains("urdf_fnv1a64"))
     return false;
   const nlohmann::json& robot = (*s)["robot"];
@@ -205,7 +186,7 @@ bool ReadRunOrigin(const std::string& dir, RunOrigin* origin) {
 }
 
 bool ReadBoundaryOrigin(const std::string& dir, RunOrigin* origin) {
-  const std::optional<nlohmann::json> s = ReadJson(InDir(dir, "boundary_summary.json"));
+  const std::optional<nlohmann::json> s = ReadJsonObject(InDir(dir, "boundary_summary.json"));
   if (!s || !s->contains("urdf_fnv1a64")) return false;
   *origin = {Text(*s, "urdf_fnv1a64"), Text(*s, "srdf_fnv1a64"), Text(*s, "meshes_fnv1a64"),
              Text(*s, "working_mode")};
