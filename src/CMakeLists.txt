@@ -164,6 +164,8 @@ add_executable(swz_cli
   cli/run/run_resume.cpp
   cli/sweep/cmd_sweep.cpp
   cli/sweep/sweep_records.cpp
+  cli/sweep/study_journal.cpp
+  cli/sweep/study_options.cpp
   cli/sweep/sweep_journal.cpp
   cli/sweep/sweep_runner.cpp
   cli/inspect/cmd_pose.cpp
@@ -184,13 +186,13 @@ if(SWZ_WITH_PAGMO)
 else()
   target_sources(swz_cli PRIVATE cli/optimize/optimizer_none.cpp)
 endif()
-# MPI only in the command line, only in sweep/sweep_mpi.cpp and optimize/optimize_mpi.cpp (their _none.cpp
-# without MPI).
+# MPI only in the command line, only in sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI): the session of
+# swz sweep and swz optimize.
 if(SWZ_WITH_MPI)
-  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi.cpp cli/optimize/optimize_mpi.cpp)
+  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi.cpp)
   target_link_libraries(swz_cli PRIVATE MPI::MPI_CXX)
 else()
-  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi_none.cpp cli/optimize/optimize_mpi_none.cpp)
+  target_sources(swz_cli PRIVATE cli/sweep/sweep_mpi_none.cpp)
 endif()
 set_target_properties(swz_cli PROPERTIES OUTPUT_NAME swz)
 # The git revision of the sources (swz --version, summary.json), refreshed at every build.

@@ -26,11 +26,12 @@
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/shell_words.h"
-#include "cli/optimize/optimize_mpi.h"
 #include "cli/optimize/optimize_spec.h"
 #include "cli/optimize/optimize_tables.h"
 #include "cli/optimize/optimizer.h"
-#include "cli/sweep/sweep_journal.h"
+#include "cli/sweep/study_journal.h"
+#include "cli/sweep/study_options.h"
+#include "cli/sweep/sweep_records.h"
 #include "cli/sweep/sweep_runner.h"
 #include "io/input_limits.h"
 #include "swz/angles.h"
@@ -48,16 +49,11 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct OptimizeArguments {
-  std::string spec;
-  std::string out_dir = "optimize";
-  int threads = -1;  // -1: all cores on a single rank, 1 on rank 0 of a multi-rank job
-  bool resume = false;
-  bool fresh = false;
-  int max_evaluations = 0;
-  bool yes = false;
-  Verbosity verbosity;
-};
+/// `swz optimize`'s words for the options it shares with `swz sweep`.
+constexpr StudyOptionWords kOptimizeWords{
+    "Optimisation specification (JSON)",
+    "journal.jsonl, evaluations.csv, pareto.csv, convergence.csv, summary.json", "study",
+    "--max-evaluations"};
 
 std::atomic<bool> g_interrupted{false};
 std::atomic<int> g_signal{0};
@@ -94,93 +90,43 @@ std::string KeyOf(const std::vector<double>& x) {
   return key;
 }
 
-/// The study's journal (OUT/journal.jsonl): a header naming the spec's fingerprint, then one checksummed
-/// line per evaluated design (its id, generation, the decision vector's exact bits and its record).
+/// The study's journal (OUT/journal.jsonl, a StudyJournal): a header naming the spec's fingerprint, then
+/// one checksummed line per evaluated design (its id, generation, the decision vector's exact bits and
+/// its record), on disk before the next design is recorded.
 class OptimizeJournal {
  public:
   OptimizeJournal(const std::string& path, const std::string& fingerprint, JournalMode mode)
-      : path_(path), header_(json{{"swz_optimize_journal", 1}, {"fingerprint", fingerprint}}.dump()) {
-    std::error_code ec;
-    const bool exists = fs::exists(path, ec);
-    if (mode == JournalMode::kResume && !exists) throw InputError(path + ": --resume: no journal to resume");
-    if (exists && mode != JournalMode::kFresh) {
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw InputError(path + ": cannot read file");
-      std::string first, line;
-      std::getline(in, first);
-      if (first != header_) {
-        throw InputError(path + ": journal of another spec or robot (header " + first +
-                         "); pass --fresh to discard it, or choose another --out");
-      }
-      std::streamoff good_end = in.tellg();
-      int number = 1;
-      while (std::getline(in, line)) {
-        ++number;
-        if (in.eof()) break;  // cut short by a kill: dropped
-        const std::string where = path + ":" + std::to_string(number) + ": ";
-        CheckJsonLimits(line, path + ":" + std::to_string(number), kJsonLimits);
-        json j = json::parse(line, nullptr, false);
-        const LineCheck verdict = VerifyAndStripCheck(line, &j, header_);
-        if (verdict == LineCheck::kMissing) throw InputError(where + "not a checksummed evaluation");
-        if (verdict == LineCheck::kMismatch)
-          throw InputError(where +
-                           "checksum mismatch: the line was edited or corrupted, or is another study's");
-        try {
-          Evaluation e;
-          e.id = j.at("evaluation_id").get<int>();
-          e.generation = j.at("generation").get<int>();
-          for (const json& bits : j.at("x")) e.x.push_back(FromHex(bits.get<std::string>()));
-          e.record = ParseRecord(j.at("record").dump());
-          const std::string key = KeyOf(e.x);
-          if (!finished_.emplace(key, std::move(e)).second)
-            throw std::runtime_error("a design appears twice");
-        } catch (const std::exception& e) {
-          throw InputError(where + e.what());
-        }
-        good_end = in.tellg();
-      }
-      in.close();
-      fs::resize_file(path, static_cast<std::uintmax_t>(good_end), ec);
-      if (ec) throw InputError(path + ": cannot truncate the unfinished last line: " + ec.message());
-      file_ = std::fopen(path.c_str(), "ab");
-    } else {
-      file_ = std::fopen(path.c_str(), "wb");
-      if (file_) {
-        std::fputs((header_ + "\n").c_str(), file_);
-        std::fflush(file_);
-      }
-    }
-    if (!file_) throw InputError(path + ": cannot write file");
-  }
-  ~OptimizeJournal() {
-    if (file_) std::fclose(file_);
-  }
-  OptimizeJournal(const OptimizeJournal&) = delete;
-  OptimizeJournal& operator=(const OptimizeJournal&) = delete;
+      : journal_(path, json{{"swz_optimize_journal", 1}, {"fingerprint", fingerprint}}.dump(), mode,
+                 JournalWords{"spec or robot", "evaluation", "study"}, [this](json j) {
+                   Evaluation e;
+                   e.id = j.at("evaluation_id").get<int>();
+                   e.generation = j.at("generation").get<int>();
+                   for (const json& bits : j.at("x")) e.x.push_back(FromHex(bits.get<std::string>()));
+                   e.record = ParseRecord(j.at("record").dump());
+                   const std::string key = KeyOf(e.x);
+                   if (!finished_.emplace(key, std::move(e)).second)
+                     throw std::runtime_error("a design appears twice");
+                 }) {}
 
   /// The designs evaluated before this run, by KeyOf their decision vector.
   const std::map<std::string, Evaluation>& finished() const { return finished_; }
   void Append(const Evaluation& e, const std::string& record_line) {
     json bits = json::array();
     for (double v : e.x) bits.push_back(Hex(v));
-    const json j = {{"evaluation_id", e.id},
-                    {"generation", e.generation},
-                    {"x", bits},
-                    {"record", json::parse(record_line)}};
-    const std::string line = SignedJsonLine(j, header_) + "\n";
-    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-      throw InputError(path_ + ": write failed");
+    journal_.Append({{"evaluation_id", e.id},
+                     {"generation", e.generation},
+                     {"x", bits},
+                     {"record", json::parse(record_line)}});
   }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return journal_.path(); }
 
  private:
-  std::string path_, header_;
-  std::FILE* file_ = nullptr;
-  std::map<std::string, Evaluation> finished_;
+  std::map<std::string, Evaluation> finished_;  // before journal_: filled while it opens
+  StudyJournal journal_;
 };
 
-int Optimize(const OptimizeArguments& args) {
-  OptimizeMpi mpi;
+int Optimize(const StudyArguments& args) {
+  MpiSession mpi;
   OptimizeSpec spec;
   RobotModel base;
   try {
@@ -190,10 +136,7 @@ int Optimize(const OptimizeArguments& args) {
     if (const std::string meshes = MeshesFingerprint(base); !meshes.empty())
       spec.fingerprint = Fnv1a64Hex(spec.fingerprint + " meshes " + meshes);
     if (spec.sweep.design.run.slice.include_s3) CheckCollisionGeometry(base);
-    if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-    if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
-    if (args.max_evaluations < 0) throw InputError("--max-evaluations: must be 0 (no limit) or positive");
-    if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
+    CheckStudyArguments(args, kOptimizeWords);
   } catch (const InputError&) {
     if (mpi.rank() != 0) return 2;  // rank 0 says why
     throw;
@@ -258,7 +201,7 @@ int Optimize(const OptimizeArguments& args) {
   if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
   const bool sigterm_ignored = std::signal(SIGTERM, OnOptimizeInterrupt) == SIG_IGN;
   if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
-  int max_new = args.max_evaluations;
+  int max_new = args.max_new;
 
   // The fitness of a batch: from the journal, or computed over the threads (the sweep's machinery).
   const BatchFitness batch = [&](const std::vector<std::vector<double>>& xs, int generation) {
@@ -285,8 +228,8 @@ int Optimize(const OptimizeArguments& args) {
       evaluations.push_back(std::move(e));
     }
     if (!todo.empty()) {
-      if (args.max_evaluations > 0 && max_new <= 0) throw StudyStopped{};
-      DesignDispenser dispenser(todo, args.max_evaluations > 0 ? max_new : 0, &g_interrupted);
+      if (args.max_new > 0 && max_new <= 0) throw StudyStopped{};
+      DesignDispenser dispenser(todo, args.max_new > 0 ? max_new : 0, &g_interrupted);
       const EvaluateFn evaluate = [&](int id) {
         return evaluate_values(id, evaluations[static_cast<size_t>(id)].values);
       };
@@ -406,28 +349,13 @@ int Optimize(const OptimizeArguments& args) {
 }  // namespace
 
 std::function<int()> AddOptimizeCommand(CLI::App& app) {
-  auto args = std::make_shared<OptimizeArguments>();
+  auto args = std::make_shared<StudyArguments>();
+  args->out_dir = "optimize";
   CLI::App* cmd = app.add_subcommand(
       "optimize",
       "The best designs for a task (JSON spec; docs/optimize.md): pagmo2's NSGA-II, MOEA/D, CMA-ES, SADE or "
       "DE over a sweep spec's parameters, each candidate's SWZ certified as swz sweep computes it.");
-  cmd->add_option("spec", args->spec, "Optimisation specification (JSON)")->required();
-  cmd->add_option("--out", args->out_dir,
-                  "Output folder (journal.jsonl, evaluations.csv, pareto.csv, convergence.csv, summary.json)")
-      ->capture_default_str();
-  cmd->add_option(
-      "--threads", args->threads,
-      "Designs computed at once on rank 0, each on one thread (0: all cores) [default: all cores; 1 "
-      "under mpirun with several ranks]");
-  cmd->add_flag("--resume", args->resume,
-                "Continue the study in --out (an error when it has no journal); the default resumes a "
-                "matching journal anyway");
-  cmd->add_flag("--fresh", args->fresh, "Discard the journal in --out and start over");
-  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
-  cmd->add_option("--max-evaluations", args->max_evaluations,
-                  "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
-      ->capture_default_str();
-  AddVerbosityFlags(cmd, &args->verbosity);
+  AddStudyOptions(cmd, args.get(), kOptimizeWords);
   return [args]() { return Optimize(*args); };
 }
 

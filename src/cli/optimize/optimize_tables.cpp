@@ -19,12 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string Fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v == 0 ? 0.0 : v);
-  return buf;
-}
-
 /// The shortest decimal that reads back to the same double.
 std::string Exact(double v) {
   char buf[48];
@@ -33,15 +27,6 @@ std::string Exact(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
-}
-
-std::string CylinderCells(const std::optional<SwzCylinder>& c, bool with_volume) {
-  if (!c) return with_volume ? ",,,," : ",,,";
-  std::string cells = Fixed(RadToDeg(c->radius_rad), 6) + "," + Fixed(c->height_m(), 6) + "," +
-                      Fixed(c->z_min_m, 6) + "," + Fixed(c->z_max_m, 6);
-  if (with_volume)
-    cells += "," + Fixed(kPi * RadToDeg(c->radius_rad) * RadToDeg(c->radius_rad) * c->height_m(), 4);
-  return cells;
 }
 
 /// The minimised value of objective k (pagmo's sign).
@@ -82,13 +67,13 @@ std::string RowCells(const OptimizeSpec& spec, const Evaluation& ev, bool on_fro
   const DesignEvaluation& e = ev.record.evaluation;
   std::ostringstream out;
   out << ev.id << "," << ev.generation;
-  for (double v : ev.values) out << "," << Fixed(v, 9);
+  for (double v : ev.values) out << "," << CsvFixed(v, 9);
   out << "," << (e.valid ? "ok" : "invalid") << "," << CsvField(e.reason) << ","
-      << (ev.objectives.feasible ? 1 : 0) << "," << Fixed(ev.objectives.violation, 6);
-  for (double v : ev.objectives.values) out << "," << Fixed(v, 6);
+      << (ev.objectives.feasible ? 1 : 0) << "," << CsvFixed(ev.objectives.violation, 6);
+  for (double v : ev.objectives.values) out << "," << CsvFixed(v, 6);
   const double deg2 = RadToDeg(1) * RadToDeg(1);
-  out << "," << e.curve.size() << "," << e.slices_assembled << "," << Fixed(e.swz_volume_rad2_m * deg2, 4)
-      << "," << Fixed(RadToDeg(e.max_r_s3_rad), 6) << "," << CylinderCells(e.largest_volume, true) << ","
+  out << "," << e.curve.size() << "," << e.slices_assembled << "," << CsvFixed(e.swz_volume_rad2_m * deg2, 4)
+      << "," << CsvFixed(RadToDeg(e.max_r_s3_rad), 6) << "," << CylinderCells(e.largest_volume, true) << ","
       << CylinderCells(e.for_height, false) << "," << (on_front ? 1 : 0) << "\n";
   static_cast<void>(spec);
   return out.str();
@@ -219,7 +204,7 @@ std::string ConvergenceCsv(const OptimizeSpec& spec, const std::vector<Convergen
   for (const ConvergenceRow& r : rows) {
     text +=
         std::to_string(r.generation) + "," + std::to_string(r.evaluations) + "," + std::to_string(r.feasible);
-    for (double v : r.best) text += "," + (std::isnan(v) ? std::string() : Fixed(v, 6));
+    for (double v : r.best) text += "," + (std::isnan(v) ? std::string() : CsvFixed(v, 6));
     text += "," + std::to_string(r.pareto) + "\n";
   }
   return text;

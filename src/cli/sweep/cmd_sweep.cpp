@@ -27,6 +27,7 @@
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/shell_words.h"
+#include "cli/sweep/study_options.h"
 #include "cli/sweep/sweep_journal.h"
 #include "cli/sweep/sweep_records.h"
 #include "cli/sweep/sweep_runner.h"
@@ -43,16 +44,10 @@
 namespace swz::cli {
 namespace {
 
-struct SweepArguments {
-  std::string spec;
-  std::string out_dir = "sweep";
-  int threads = -1;  // -1: all cores on a single rank, 1 on rank 0 of a multi-rank job
-  bool resume = false;
-  bool fresh = false;
-  int max_designs = 0;
-  bool yes = false;     ///< --yes: load large meshes
-  Verbosity verbosity;  ///< --quiet, --verbose, --progress (rank 0 alone prints)
-};
+/// `swz sweep`'s words for the options it shares with `swz optimize`.
+constexpr StudyOptionWords kSweepWords{"Sweep specification (JSON)",
+                                       "journal.jsonl, designs.csv, curves.csv, summary.json", "sweep",
+                                       "--max-designs"};
 
 std::atomic<bool> g_interrupted{false};
 std::atomic<int> g_signal{0};
@@ -97,7 +92,7 @@ void CheckSweepHeaves(const SweepSetup& s) {
   if (!s.spec.design.z_max_is_reach) check("resolution.z_max_m", run.z_max_m);
 }
 
-SweepSetup Prepare(const SweepArguments& args) {
+SweepSetup Prepare(const StudyArguments& args) {
   SweepSetup s;
   s.spec = LoadSweepSpec(args.spec);
   s.base = LoadCommandRobot(s.spec.robot_path, s.spec.srdf_path, s.spec.no_srdf, args.yes);
@@ -110,10 +105,7 @@ SweepSetup Prepare(const SweepArguments& args) {
   if (run.slice.include_s3) CheckCollisionGeometry(s.base);
   s.designs = SweepDesigns(s.spec);
   CheckSweepHeaves(s);
-  if (args.out_dir.empty()) throw InputError("--out: folder name is empty");
-  if (args.threads != -1) CheckThreadCount(args.threads, "--threads");
-  if (args.max_designs < 0) throw InputError("--max-designs: must be 0 (no limit) or positive");
-  if (args.resume && args.fresh) throw InputError("--resume and --fresh exclude each other");
+  CheckStudyArguments(args, kSweepWords);
   return s;
 }
 
@@ -232,7 +224,7 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"design_s_max", max_s}}}};
 }
 
-int Sweep(const SweepArguments& args) {
+int Sweep(const StudyArguments& args) {
   MpiSession mpi;
   SweepSetup setup;
   try {
@@ -252,7 +244,7 @@ int Sweep(const SweepArguments& args) {
     return r.evaluation.stopped ? std::string() : RecordJson(r);  // a stopped design is not a record
   };
   if (mpi.rank() != 0) {
-    mpi.Work(evaluate);
+    mpi.Work([&](const std::string& id) { return evaluate(std::stoi(id)); });
     return 0;
   }
 
@@ -296,7 +288,7 @@ int Sweep(const SweepArguments& args) {
   if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
   const bool sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
   if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
-  DesignDispenser dispenser(pending, args.max_designs, &g_interrupted);
+  DesignDispenser dispenser(pending, args.max_new, &g_interrupted);
   Progress progress(ChooseProgressMode(args.verbosity), "swz sweep");
   progress.Start("designs", n, "designs", static_cast<long>(records.size()));
   int computed = 0;
@@ -381,28 +373,13 @@ int Sweep(const SweepArguments& args) {
 }  // namespace
 
 std::function<int()> AddSweepCommand(CLI::App& app) {
-  auto args = std::make_shared<SweepArguments>();
+  auto args = std::make_shared<StudyArguments>();
+  args->out_dir = "sweep";
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "The SWZ of every design of a sweep spec (JSON; docs/sweeps.md): designs.csv, curves.csv. Under "
       "mpirun the designs are shared out over the ranks; without it, over threads.");
-  cmd->add_option("spec", args->spec, "Sweep specification (JSON)")->required();
-  cmd->add_option("--out", args->out_dir,
-                  "Output folder (journal.jsonl, designs.csv, curves.csv, summary.json)")
-      ->capture_default_str();
-  cmd->add_option(
-      "--threads", args->threads,
-      "Designs computed at once on rank 0, each on one thread (0: all cores) [default: all cores; 1 "
-      "under mpirun with several ranks]");
-  cmd->add_flag("--resume", args->resume,
-                "Continue the sweep in --out (an error when it has no journal); "
-                "the default resumes a matching journal anyway");
-  cmd->add_flag("--fresh", args->fresh, "Discard the journal in --out and start over");
-  cmd->add_flag("--yes", args->yes, "Load meshes estimated above 2 million triangles (about 2 GB)");
-  cmd->add_option("--max-designs", args->max_designs,
-                  "Compute at most this many new designs, then stop (exit 3; rerun to resume)")
-      ->capture_default_str();
-  AddVerbosityFlags(cmd, &args->verbosity);
+  AddStudyOptions(cmd, args.get(), kSweepWords);
   return [args]() { return Sweep(*args); };
 }
 

@@ -1,23 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The sweep's append-only journal (OUT/journal.jsonl): a header line naming the spec's fingerprint and
-// design count, then one line per finished design (a DesignRecord), flushed to disk as it arrives, with a
-// checksum of its content and of the header (cli/io/checksum.h). A stopped sweep resumes from it; a
-// truncated last line (a kill mid-write) is dropped; an edited, corrupted or foreign line is refused.
+// The sweep's append-only journal (OUT/journal.jsonl, a StudyJournal): a header line naming the spec's
+// fingerprint and design count, then one line per finished design (a DesignRecord), written to disk as it
+// arrives, with a checksum of its content and of the header (cli/io/checksum.h). A stopped sweep resumes
+// from it; a truncated last line (a kill mid-write) is dropped; an edited, corrupted or foreign line is
+// refused.
 #pragma once
 
-#include <cstdio>
 #include <map>
 #include <string>
 
+#include "cli/sweep/study_journal.h"
 #include "cli/sweep/sweep_records.h"
 
 namespace swz::cli {
-
-enum class JournalMode {
-  kAuto,    ///< Resume when the journal exists (it must be this spec's), else start one.
-  kResume,  ///< The journal must exist.
-  kFresh,   ///< Discard an existing journal.
-};
 
 class SweepJournal {
  public:
@@ -25,22 +20,17 @@ class SweepJournal {
   /// or design count, a complete line does not verify or is no record of this sweep (id out of range or
   /// twice), or (kResume) the file does not exist.
   SweepJournal(const std::string& path, const std::string& fingerprint, int design_count, JournalMode mode);
-  ~SweepJournal();
-  SweepJournal(const SweepJournal&) = delete;
-  SweepJournal& operator=(const SweepJournal&) = delete;
 
   /// The designs finished before this run, by id.
   const std::map<int, DesignRecord>& finished() const { return finished_; }
   /// Appends one record line (RecordJson), checksummed, and flushes it to disk.
   /// @throws InputError on a write error.
   void Append(const std::string& record_line);
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return journal_.path(); }
 
  private:
-  std::string path_;
-  std::string identity_;  ///< The header line: what each record's checksum covers besides the record.
-  std::FILE* file_ = nullptr;
-  std::map<int, DesignRecord> finished_;
+  std::map<int, DesignRecord> finished_;  // before journal_: filled while it opens
+  StudyJournal journal_;
 };
 
 }  // namespace swz::cli

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The only source file that includes MPI: the session of `swz sweep` under mpirun or srun. Rank 0 answers
-// each request or result of a worker rank with the next design id (or a stop); a worker rank computes
-// one design at a time. Built when SWZ_MPI is on; sweep_mpi_none.cpp stands in otherwise.
+// The only source file that includes MPI: the session of `swz sweep` and `swz optimize` under mpirun or
+// srun. Rank 0 answers each request or result of a worker rank with the next design of the batch, as
+// text (its id, then its payload), or leaves the rank idle until the next batch; a worker rank computes
+// one design at a time until told to stop. Built when SWZ_MPI is on; sweep_mpi_none.cpp stands in
+// otherwise.
 #include <mpi.h>
 
 #include <cstdlib>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,58 +26,92 @@ bool LaunchedByMpi() {
   return false;
 }
 
+/// Receives the message `status` announces.
+std::string Receive(const MPI_Status& status) {
+  int count = 0;
+  MPI_Get_count(&status, MPI_CHAR, &count);
+  std::string message(static_cast<size_t>(count), '\0');
+  MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  return message;
+}
+
+void Send(const std::string& message, int rank, int tag) {
+  MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, rank, tag, MPI_COMM_WORLD);
+}
+
 }  // namespace
 
 struct MpiSession::Remote : RemoteWorkers {
-  explicit Remote(int size) : stopped(static_cast<size_t>(size), false) { stopped[0] = true; }
+  explicit Remote(int size)
+      : busy(static_cast<size_t>(size), false), stopped(static_cast<size_t>(size), false) {
+    stopped[0] = true;
+  }
+
+  /// Gives the next design of the batch to `rank`, or leaves it idle (waiting for the next batch).
+  void Serve(DesignDispenser& dispenser, int rank) {
+    if (const std::optional<int> id = dispenser.Next()) {
+      Send(std::to_string(*id) + "\n" + (payload ? (*payload)(*id) : std::to_string(*id)), rank, kDesign);
+      busy[static_cast<size_t>(rank)] = true;
+    } else {
+      idle.insert(rank);
+    }
+  }
 
   bool Poll(DesignDispenser& dispenser, const RecordFn& record) override {
+    bool handled = false;
+    while (!idle.empty()) {  // a new batch: the ranks waiting since the last one first
+      const int rank = *idle.begin();
+      idle.erase(idle.begin());
+      Serve(dispenser, rank);
+      if (idle.count(rank)) break;  // nothing to hand out
+      handled = true;
+    }
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (!flag) return false;
-    int count = 0;
-    MPI_Get_count(&status, MPI_CHAR, &count);
-    std::string message(static_cast<size_t>(count), '\0');
-    MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-             MPI_STATUS_IGNORE);
+    if (!flag) return handled;
+    const std::string message = Receive(status);
+    busy[static_cast<size_t>(status.MPI_SOURCE)] = false;
     if (status.MPI_TAG == kResult) {
       const size_t newline = message.find('\n');
       record(std::stoi(message.substr(0, newline)), message.substr(newline + 1));
     }
-    if (const std::optional<int> id = dispenser.Next()) {
-      int value = *id;
-      MPI_Send(&value, 1, MPI_INT, status.MPI_SOURCE, kDesign, MPI_COMM_WORLD);
-    } else {
-      MPI_Send(nullptr, 0, MPI_INT, status.MPI_SOURCE, kStop, MPI_COMM_WORLD);
-      stopped[static_cast<size_t>(status.MPI_SOURCE)] = true;
-    }
+    Serve(dispenser, status.MPI_SOURCE);
     return true;
-  }
-
-  /// Answers every rank not yet stopped with a stop (after its current design), so all can finalise.
-  void StopAll() {
-    while (!Done()) {
-      MPI_Status status;
-      MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-      int count = 0;
-      MPI_Get_count(&status, MPI_CHAR, &count);
-      std::string message(static_cast<size_t>(count), '\0');
-      MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
-      MPI_Send(nullptr, 0, MPI_INT, status.MPI_SOURCE, kStop, MPI_COMM_WORLD);
-      stopped[static_cast<size_t>(status.MPI_SOURCE)] = true;
-    }
   }
 
   bool Done() const override {
-    for (bool s : stopped) {
-      if (!s) return false;
+    for (bool b : busy) {
+      if (b) return false;
     }
     return true;
   }
 
-  std::vector<bool> stopped;
+  /// Tells every rank to stop, once it has asked (its design in flight finished and dropped), so all can
+  /// finalise.
+  void StopAll() {
+    for (size_t r = 1; r < stopped.size(); ++r) {
+      if (idle.count(static_cast<int>(r))) {
+        Send("", static_cast<int>(r), kStop);
+        stopped[r] = true;
+      }
+    }
+    while (true) {
+      bool all = true;
+      for (bool s : stopped) all = all && s;
+      if (all) return;
+      MPI_Status status;
+      MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+      Receive(status);
+      Send("", status.MPI_SOURCE, kStop);
+      stopped[static_cast<size_t>(status.MPI_SOURCE)] = true;
+    }
+  }
+
+  const PayloadFn* payload = nullptr;
+  std::vector<bool> busy, stopped;
+  std::set<int> idle;
 };
 
 MpiSession::MpiSession() {
@@ -88,24 +125,25 @@ MpiSession::MpiSession() {
 }
 
 MpiSession::~MpiSession() {
-  if (remote_) remote_->StopAll();  // rank 0 leaving early (an error): release the workers
+  if (remote_) remote_->StopAll();  // also when rank 0 leaves early (an error): release the workers
   delete remote_;
   if (initialised_) MPI_Finalize();
 }
 
-RemoteWorkers* MpiSession::remote() {
+RemoteWorkers* MpiSession::remote(const PayloadFn* payload) {
+  if (remote_) remote_->payload = payload;
   return remote_;
 }
 
-void MpiSession::Work(const EvaluateFn& evaluate) {
-  MPI_Send(nullptr, 0, MPI_CHAR, 0, kRequest, MPI_COMM_WORLD);
+void MpiSession::Work(const PayloadEvaluateFn& evaluate) {
+  Send("", 0, kRequest);
   while (true) {
-    int id = -1;
     MPI_Status status;
-    MPI_Recv(&id, 1, MPI_INT, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    const std::string message = Receive(status);
     if (status.MPI_TAG == kStop) return;
-    const std::string message = std::to_string(id) + "\n" + evaluate(id);
-    MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
+    const size_t newline = message.find('\n');
+    Send(message.substr(0, newline) + "\n" + evaluate(message.substr(newline + 1)), 0, kResult);
   }
 }
 

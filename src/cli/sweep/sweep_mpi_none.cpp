@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The MPI session of `swz sweep` in a build without MPI: always a single rank.
+// The MPI session of `swz sweep` and `swz optimize` in a build without MPI: always a single rank.
 #include "cli/sweep/sweep_runner.h"
 
 namespace swz::cli {
@@ -12,10 +12,10 @@ MpiSession::~MpiSession() {
   static_cast<void>(initialised_);
   static_cast<void>(remote_);
 }
-RemoteWorkers* MpiSession::remote() {
+RemoteWorkers* MpiSession::remote(const PayloadFn*) {
   return nullptr;
 }
-void MpiSession::Work(const EvaluateFn&) {}
+void MpiSession::Work(const PayloadEvaluateFn&) {}
 bool MpiSession::Built() {
   return false;
 }

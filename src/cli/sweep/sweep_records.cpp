@@ -42,23 +42,22 @@ LimitKind ParseLimit(const std::string& name) {
   throw std::runtime_error("unknown limit '" + name + "'");
 }
 
-std::string Fixed(double v, int decimals) {
+}  // namespace
+
+std::string CsvFixed(double v, int decimals) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v == 0 ? 0.0 : v);
   return buf;
 }
 
-/// Cylinder columns: radius_deg, height_m, z_min_m, z_max_m (empty when none).
 std::string CylinderCells(const std::optional<SwzCylinder>& c, bool with_volume) {
   if (!c) return with_volume ? ",,,," : ",,,";
-  std::string cells = Fixed(RadToDeg(c->radius_rad), 6) + "," + Fixed(c->height_m(), 6) + "," +
-                      Fixed(c->z_min_m, 6) + "," + Fixed(c->z_max_m, 6);
+  std::string cells = CsvFixed(RadToDeg(c->radius_rad), 6) + "," + CsvFixed(c->height_m(), 6) + "," +
+                      CsvFixed(c->z_min_m, 6) + "," + CsvFixed(c->z_max_m, 6);
   if (with_volume)
-    cells += "," + Fixed(kPi * RadToDeg(c->radius_rad) * RadToDeg(c->radius_rad) * c->height_m(), 4);
+    cells += "," + CsvFixed(kPi * RadToDeg(c->radius_rad) * RadToDeg(c->radius_rad) * c->height_m(), 4);
   return cells;
 }
-
-}  // namespace
 
 std::string RecordJson(const DesignRecord& r) {
   const DesignEvaluation& e = r.evaluation;
@@ -139,11 +138,11 @@ std::string DesignsCsv(const SweepSpec& spec, const std::vector<SweepDesign>& de
   for (size_t k = 0; k < designs.size(); ++k) {
     const DesignEvaluation& e = records[k].evaluation;
     out << designs[k].id;
-    for (double v : designs[k].values) out << "," << Fixed(v, 9);
+    for (double v : designs[k].values) out << "," << CsvFixed(v, 9);
     const double deg2 = RadToDeg(1) * RadToDeg(1);
     out << "," << (e.valid ? "ok" : "invalid") << "," << CsvField(e.reason) << "," << e.curve.size() << ","
-        << e.slices_assembled << "," << Fixed(e.swz_volume_rad2_m * deg2, 4) << ","
-        << Fixed(RadToDeg(e.max_r_s3_rad), 6) << "," << CylinderCells(e.largest_volume, true) << ","
+        << e.slices_assembled << "," << CsvFixed(e.swz_volume_rad2_m * deg2, 4) << ","
+        << CsvFixed(RadToDeg(e.max_r_s3_rad), 6) << "," << CylinderCells(e.largest_volume, true) << ","
         << CylinderCells(e.for_height, false) << "," << (front[k] ? 1 : 0) << "\n";
   }
   return out.str();
@@ -154,9 +153,9 @@ std::string CurvesCsv(const std::vector<DesignRecord>& records) {
   out << "design_id,z_m,centre_reachable,r_s1_deg,r_s2_deg,r_s3_deg,s3_limit\n";
   for (const DesignRecord& r : records) {
     for (const DesignCurvePoint& p : r.evaluation.curve) {
-      out << r.id << "," << Fixed(p.z_m, 6) << "," << (p.centre_reachable ? 1 : 0) << ","
-          << Fixed(RadToDeg(p.r_s1_rad), 6) << "," << Fixed(RadToDeg(p.r_s2_rad), 6) << ","
-          << Fixed(RadToDeg(p.r_s3_rad), 6) << "," << LimitKindName(p.s3_limit) << "\n";
+      out << r.id << "," << CsvFixed(p.z_m, 6) << "," << (p.centre_reachable ? 1 : 0) << ","
+          << CsvFixed(RadToDeg(p.r_s1_rad), 6) << "," << CsvFixed(RadToDeg(p.r_s2_rad), 6) << ","
+          << CsvFixed(RadToDeg(p.r_s3_rad), 6) << "," << LimitKindName(p.s3_limit) << "\n";
     }
   }
   return out.str();

@@ -3,6 +3,7 @@
 // and the final tables designs.csv and curves.csv built from the records, sorted by design id.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ std::string DesignsCsv(const SweepSpec& spec, const std::vector<SweepDesign>& de
                        const std::vector<DesignRecord>& records);
 /// curves.csv: design_id, z_m, centre_reachable, r_s1_deg, r_s2_deg, r_s3_deg, s3_limit.
 std::string CurvesCsv(const std::vector<DesignRecord>& records);
+
+/// `v` with `decimals` decimals, -0 written as 0: a CSV cell.
+std::string CsvFixed(double v, int decimals);
+/// A cylinder's CSV cells: radius_deg, height_m, z_min_m, z_max_m, then (with_volume) its volume
+/// pi r^2 h in deg^2 m; all empty when there is none.
+std::string CylinderCells(const std::optional<SwzCylinder>& c, bool with_volume);
 
 /// Designs on the Pareto front (same order as `records`).
 std::vector<bool> SweepParetoFront(const std::vector<DesignRecord>& records);

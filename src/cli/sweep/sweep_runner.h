@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Running a sweep's designs: rank 0 (the only process without MPI) hands design ids out one at a time,
-// to its own worker threads and, under mpirun, to the other ranks; every result is recorded on rank 0's
-// main thread as it arrives. MPI itself is confined to sweep_mpi.cpp (sweep_mpi_none.cpp without it).
+// Running a design study's designs (swz sweep, swz optimize): rank 0 (the only process without MPI) hands
+// design ids out one at a time, to its own worker threads and, under mpirun, to the other ranks; every
+// result is recorded on rank 0's main thread as it arrives. MPI itself is confined to sweep_mpi.cpp
+// (sweep_mpi_none.cpp without it).
 #pragma once
 
 #include <atomic>
@@ -55,19 +56,28 @@ class RemoteWorkers {
 void RunDesigns(DesignDispenser& dispenser, const EvaluateFn& evaluate, const RecordFn& record, int threads,
                 RemoteWorkers* remote);
 
-/// The MPI session of `swz sweep` (a single rank without MPI or without mpirun).
+/// The text of design `id` that rank 0 sends a worker rank (swz optimize: its parameters' exact bits).
+using PayloadFn = std::function<std::string(int id)>;
+/// Computes a design from that text, on a worker rank, and returns its record line (RecordJson).
+using PayloadEvaluateFn = std::function<std::string(const std::string& payload)>;
+
+/// The MPI session of a design study, `swz sweep` or `swz optimize` (a single rank without MPI or without
+/// mpirun). Rank 0 hands each design, as text, to a worker rank that asks; a worker rank computes one
+/// design at a time and stays, idle, between the batches of a study (RunDesigns once per batch), until
+/// rank 0's session ends.
 class MpiSession {
  public:
-  MpiSession();  ///< Initialises MPI when built with it and launched by mpirun (or srun).
-  ~MpiSession();
+  MpiSession();   ///< Initialises MPI when built with it and launched by mpirun (or srun).
+  ~MpiSession();  ///< On rank 0: tells every other rank to stop (after its design in flight).
   MpiSession(const MpiSession&) = delete;
   MpiSession& operator=(const MpiSession&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
-  /// On rank 0 with size > 1: the other ranks, to pass to RunDesigns. Else nullptr.
-  RemoteWorkers* remote();
+  /// On rank 0 with size > 1: the other ranks, to pass to RunDesigns (for every batch), sent the text
+  /// `payload` gives (nullptr: the design's id in decimal). Else nullptr.
+  RemoteWorkers* remote(const PayloadFn* payload = nullptr);
   /// On a rank > 0: computes the designs rank 0 sends until told to stop.
-  void Work(const EvaluateFn& evaluate);
+  void Work(const PayloadEvaluateFn& evaluate);
   /// Whether this build has MPI.
   static bool Built();
 
