@@ -128,8 +128,10 @@ fi
 "$swz" optimize "$tmp/single.json" --threads 2 --max-evaluations 11 --out "$tmp/r" --quiet > /dev/null 2>&1
 check "--max-evaluations stops the study (exit 3)" '[ $? -eq 3 ] && [ ! -e "$tmp/r/evaluations.csv" ]'
 check "11 designs journaled" '[ "$(tail -n +2 "$tmp/r/journal.jsonl" | wc -l)" -eq 11 ]'
+# A kill or a crash mid-write leaves a torn last line (no newline): dropped and cut off on resume.
+printf '{"evaluation_id":11,"generation":1,"x":["3fe3' >> "$tmp/r/journal.jsonl"
 "$swz" optimize "$tmp/single.json" --threads 2 --out "$tmp/r" > "$tmp/r.txt" 2>&1
-check "the study resumes" '[ $? -eq 0 ] && grep -q "11 designs already in" "$tmp/r.txt" && grep -q "24 designs evaluated, 13 new" "$tmp/r.txt"'
+check "the study resumes (a torn last journal line dropped)" '[ $? -eq 0 ] && grep -q "11 designs already in" "$tmp/r.txt" && grep -q "24 designs evaluated, 13 new" "$tmp/r.txt"'
 python3 - "$tmp/r/journal.jsonl" <<'PY' && pass || fail "a design computed twice"
 import json, sys
 lines = [json.loads(l) for l in open(sys.argv[1]).read().splitlines()[1:]]
@@ -137,6 +139,7 @@ ids = [l["evaluation_id"] for l in lines]
 xs = [tuple(l["x"]) for l in lines]
 assert len(ids) == len(set(ids)) == len(set(xs)) == 24, (len(ids), len(set(xs)))
 PY
+check "the journal has only whole lines after the resume" '[ "$(tail -c 1 "$tmp/r/journal.jsonl" | od -An -c | tr -d " ")" = "\\n" ]'
 check "resumed and uninterrupted studies: identical files" 'same_tables "$tmp/r" "$tmp/s2"'
 "$swz" optimize "$tmp/single.json" --out "$tmp/r" > "$tmp/r2.txt" 2>&1
 check "a finished study run again computes nothing" '[ $? -eq 0 ] && grep -q "24 designs evaluated, 0 new" "$tmp/r2.txt" && same_tables "$tmp/r" "$tmp/s2"'
@@ -158,6 +161,15 @@ check "SIGTERM stops the study (exit 143, no tables)" '[ "$code" -eq 143 ] && [ 
 before=$(tail -n +2 "$tmp/int/journal.jsonl" | wc -l)
 "$swz" optimize "$tmp/long.json" --threads 2 --out "$tmp/int" > "$tmp/int.txt" 2>&1
 check "after SIGTERM the study resumes with the same files" '[ $? -eq 0 ] && grep -q "72 designs evaluated, $((72 - before)) new" "$tmp/int.txt" && same_tables "$tmp/int" "$tmp/long_ref"'
+# Durable journal: each design's line is on disk (fdatasync) before the next is recorded (where strace
+# can trace: the header and each of 3 designs, at least 4 calls).
+if strace -f -qq -e trace=fdatasync true > /dev/null 2>&1; then
+  strace -f -qq -e trace=fdatasync -o "$tmp/strace.txt" "$swz" optimize "$tmp/single.json" --threads 1 \
+    --max-evaluations 3 --out "$tmp/sync" --quiet > /dev/null 2>&1
+  check "the journal's lines are fdatasync'd (header + 3 designs)" '[ "$(grep -c "fdatasync(" "$tmp/strace.txt")" -ge 4 ]'
+else
+  echo "optimize: strace cannot trace here: the fdatasync check is skipped"
+fi
 # A journal of another spec is refused.
 coarse robots/optimize_example.json "$tmp/other.json" seed=5
 "$swz" optimize "$tmp/other.json" --out "$tmp/r" > /dev/null 2> "$tmp/other.txt"

@@ -150,6 +150,15 @@ python3 -c "import json,sys; assert json.load(open(sys.argv[1]))['timings']['thi
 printf '{"design_id": 5, "curve": [[0.2' >> "$tmp/cut/journal.jsonl"
 "$swz" sweep "$spec" --out "$tmp/cut" > "$tmp/cut.txt" 2>&1 && same_tables "$tmp/ref" "$tmp/cut" && unique_ids "$tmp/cut" 8 \
   && pass || fail "resume after a truncated journal line: $(cat "$tmp/cut.txt")"
+# Durable journal: each design's line is on disk (fdatasync) before the next is recorded (where strace
+# can trace: the header and each of 2 designs, at least 3 calls).
+if strace -f -qq -e trace=fdatasync true > /dev/null 2>&1; then
+  strace -f -qq -e trace=fdatasync -o "$tmp/strace.txt" "$swz" sweep "$spec" --threads 1 --max-designs 2 \
+    --out "$tmp/sync" > /dev/null 2>&1
+  [ "$(grep -c "fdatasync(" "$tmp/strace.txt")" -ge 3 ] && pass || fail "the journal's lines are not fdatasync'd: $(cat "$tmp/strace.txt")"
+else
+  echo "sweep: strace cannot trace here: the fdatasync check is skipped"
+fi
 # An edited record (a value that still parses) is refused on resume: one line naming the file and line,
 # exit 2, the journal left as it was and no tables written.
 "$swz" sweep "$spec" --out "$tmp/edit" --max-designs 2 > /dev/null 2>&1
