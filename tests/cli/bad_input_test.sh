@@ -464,6 +464,8 @@ bad "optimize spec" "an unknown constraint" optimize in/opt_unknown_constraint.j
 bad "optimize spec" "no parameter with a range" optimize in/opt_nothing_varied.json --out in/opt_out
 bad "optimize spec" "samples (a sweep's key)" optimize in/opt_samples.json --out in/opt_out
 bad "optimize options" "--max-evaluations negative" optimize in/opt_good.json --max-evaluations -1 --out in/opt_out
+bad "optimize options" "--resume with --fresh" optimize in/opt_good.json --resume --fresh --out in/opt_out
+bad "optimize options" "--threads negative" optimize in/opt_good.json --threads -2 --out in/opt_out
 # issue 32, the engineering margins
 bad "margin options" "--clearance negative" run --clearance -1mm
 bad "margin options" "--clearance NaN" run --clearance nan
