@@ -27,7 +27,7 @@ namespace swz {
 ///    a ray from the slice centre that finds a failure on it and lowers the witness. No cell is accepted
 ///    by its centre alone: the reported radius is proven (every pose of tilt at most it is shown safe by
 ///    the bounds), and the witness's tilt r_upper is at most `tolerance_rad` beyond it (cells are proven
-///    up to r_upper - 0.95 tolerance).
+///    up to r_upper - kGoalToleranceFraction tolerance).
 ///  - kRays: rays with arc spacing <= the angular step at the radius found, each sphere-traced (a
 ///    baseline: a radius verified on rays, not proven between them).
 ///  - kScan: the paper's method, as a baseline: grow the disk in rings one angular step apart, testing
@@ -49,6 +49,10 @@ inline constexpr double kMinAngleStepRad = 0.001 * kPi / 180;
 /// The certified bracket r_upper - r asked when none is (rad): 0.01 deg; and the largest accepted.
 inline constexpr double kDefaultToleranceRad = 0.01 * kPi / 180;
 inline constexpr double kMaxToleranceRad = 1.0 * kPi / 180;
+/// kCover proves a radius up to r_upper - kGoalToleranceFraction tolerance once a failure is known (the
+/// bracket, with room for rounding below the tolerance); the proofs of convex solids lower a solid to as
+/// many tolerances below a failing pose.
+inline constexpr double kGoalToleranceFraction = 0.95;
 /// The finest bracket accepted (rad): 1e-9 rad (5.7e-8 deg). The cells go down to 1/2048 of the
 /// tolerance, 4.9e-13 rad here, about 1100 ulps of pi; a tenth of it, the margins near the boundary are
 /// at rounding (1e-9 m is contact, docs/collision.md) and one slice takes 100 times longer.

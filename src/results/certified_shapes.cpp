@@ -21,9 +21,6 @@ constexpr int kBlockIntervals = 32;
 /// A convex solid's heave range is halved at most until it is 1 / kSolidHeaveSplits of an interval between
 /// slices (the slices of a boundary are far apart: 50 mm by default).
 constexpr double kSolidHeaveSplits = 1024;
-/// A failing pose inside a solid lowers it at once to this many tolerances below the pose (as the slice
-/// boundary's vertices sit below their witnesses).
-constexpr double kFailureMargin = 0.95;
 
 }  // namespace
 
@@ -101,7 +98,7 @@ CertifiedSolid CertifySolid(const RobotModel& model, const SliceSearchOptions& o
         shape.centre_hi_rad = solid.CentreAt(z_m[k + 1]);
         double scale = ProveShapeOverHeave(evaluator, level, z_m[k], z_m[k + 1], shape, floor_rad,
                                            (z_m[k + 1] - z_m[k]) / kSolidHeaveSplits,
-                                           kFailureMargin * options.tolerance_rad);
+                                           kGoalToleranceFraction * options.tolerance_rad);
         if (prove_axis &&
             ProveDiskOverHeave(evaluator, level, z_m[k], z_m[k + 1], floor_rad, floor_rad) < floor_rad) {
           scale = 0;

@@ -15,12 +15,10 @@
 #include "common/proof_arithmetic.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/proof_constants.h"
 
 namespace swz {
 namespace {
-
-/// Sectors of the first cells (as the slice cover's).
-constexpr int kSectors = 64;
 
 PlatformPose Lerp(const PlatformPose& a, const PlatformPose& b, double s) {
   return {a.alpha_rad + s * (b.alpha_rad - a.alpha_rad), a.beta_rad + s * (b.beta_rad - a.beta_rad),
@@ -49,7 +47,7 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
   const auto centre_at = [&](double z) -> Eigen::Vector2d {
     return shape.centre_lo_rad + (z - z_lo_m) * drift;
   };
-  std::vector<search::PolarCell> first = search::FirstSectors(kSectors, 0);
+  std::vector<search::PolarCell> first = search::FirstSectors(search::kHeaveSectors, 0);
   double reach = 0;
   for (search::PolarCell& c : first) {
     c.t1 = shape.max_radius_rad(c.w0, c.w1);

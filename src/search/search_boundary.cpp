@@ -13,6 +13,7 @@
 #include "common/parallel_for.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/proof_constants.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -25,16 +26,15 @@ using search::PolarCell;
 using search::RayMarcher;
 using search::RayOutcome;
 
-/// As the slice cover (search_cover.cpp): vertices are proven up to r_upper - kGoalFraction tolerance;
-/// witness rays bisect to tolerance / kWitnessBisectionFraction; cells below tolerance / kFloorFraction
-/// stay unproven, below tolerance / kWitnessRayFraction they send a ray along their bisector.
-constexpr double kGoalFraction = 0.95;
-constexpr double kWitnessBisectionFraction = 64;
-constexpr double kFloorFraction = 2048;
-constexpr double kWitnessRayFraction = 32;
-/// A cell whose centre holds with a safe radius of 0 is left unproven once its sides are below
-/// max(kSafeZeroTolerances tolerance, the angular step).
-constexpr double kSafeZeroTolerances = 32;
+// As the slice cover (search_cover.cpp), the constants of search/proof_constants.h: vertices are proven
+// up to r_upper - kGoalFraction tolerance; witness rays bisect to tolerance / kWitnessBisectionFraction;
+// cells below tolerance / kFloorFraction stay unproven, below tolerance / kWitnessRayFraction they send a
+// ray along their bisector.
+using search::kFloorFraction;
+using search::kGoalFraction;
+using search::kSafeZeroTolerances;
+using search::kWitnessBisectionFraction;
+using search::kWitnessRayFraction;
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();

@@ -12,6 +12,7 @@
 
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/proof_constants.h"
 #include "search/scaled_cells.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
@@ -21,18 +22,6 @@ namespace {
 
 /// Rays that give the cover method its first witnesses (the cells find the rest).
 constexpr int kCoverFirstRays = 4;
-/// A cell whose sides are below tolerance / kWitnessRayFraction and still unproven sends one ray along
-/// its bisector to look for a failure beyond it; below tolerance / kFloorFraction it stays unproven and
-/// bounds the radius from above.
-constexpr double kWitnessRayFraction = 32;
-constexpr double kFloorFraction = 2048;
-/// The cells prove the disk up to r_upper - kGoalFraction tolerance: the bracket, with a margin for
-/// rounding below the tolerance.
-constexpr double kGoalFraction = 0.95;
-/// Witness rays bisect their first failing bracket to tolerance / kWitnessBisectionFraction.
-constexpr double kWitnessBisectionFraction = 64;
-/// Sectors of the first cells.
-constexpr int kCoverSectors = 32;
 /// A cell over the slices a..b of a block (heave span s = z_b - z_a) reaches the largest of their scaled
 /// goals. Unproven, it is split into two slice ranges rather than in tilt or direction: when it fails at
 /// its centre; when its enclosures' heave share is the largest; when their remainder is and its size is
@@ -217,7 +206,7 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     return lowered;
   };
   std::vector<BlockCell> stack;
-  for (const PolarCell& c : FirstSectors(kCoverSectors, n > 1 ? tau_reach * (1 + 1e-12) : bound)) {
+  for (const PolarCell& c : FirstSectors(kCoverSectors, n > 1 ? ReachUpRad(tau_reach, 0) : bound)) {
     stack.push_back({c, 0, n - 1});
   }
   const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
@@ -231,8 +220,8 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
       // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
       const double goal_max = *std::max_element(scaled_goals.begin() + bc.a, scaled_goals.begin() + bc.b + 1);
       // Below the largest scaled goal by more than the rounding of t0 S_k and of g_k / S_k, a cell is
-      // needed by that slice; else each slice is asked exactly.
-      bool needed = cell.t0 < goal_max * (1 - 1e-12);
+      // needed by that slice; else each slice is asked exactly (a shortcut: it decides no proof).
+      bool needed = cell.t0 < goal_max * (1 - kProofAllowanceRel);
       for (int k = bc.a; k <= bc.b && !needed; ++k) needed = cell.t0 * scale[k] < goals[k];
       // Reports the cell at each of its slices, in their tilts.
       auto observe = [&](CoverVerdict v) {

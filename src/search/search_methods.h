@@ -83,7 +83,7 @@ int SearchRadiusByRays(RayMarcher& marcher, ConstraintLevel level, double step_r
 int SearchRadiusByScan(PoseEvaluator& evaluator, ConstraintLevel level, double step_rad, double z_m,
                        SliceRadius* radius);
 
-/// Rays of the first pass (rays method; the cover method's cells are that many sectors).
+/// Rays of the first pass (rays method; the cover's first sectors are search/proof_constants.h's).
 inline constexpr int kCoarseRays = 64;
 
 }  // namespace swz::search
