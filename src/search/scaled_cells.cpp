@@ -33,17 +33,12 @@ BlockScale FitScale(const std::vector<double>& z_m, const std::vector<double>& g
 }
 
 PolarCell AtSlice(const PolarCell& cell, double s) {
-  PolarCell c = cell;
-  c.t0 = cell.t0 * s, c.t1 = cell.t1 * s;
-  return c;
+  return cell.WithRadii(cell.t0 * s, cell.t1 * s);
 }
 
 PolarCell ScaledFootprint(const PolarCell& cell, double s_lo, double s_hi) {
-  PolarCell c = cell;
   // Rounding is monotonic: t s for s in [s_lo, s_hi] rounds to a double between these two.
-  c.t0 = cell.t0 * s_lo;
-  c.t1 = cell.t1 * s_hi;
-  return c;
+  return cell.WithRadii(cell.t0 * s_lo, cell.t1 * s_hi);
 }
 
 kinematics::PoseCell ScaledPoseCell(const PolarCell& cell, const BlockScale& scale, double z_lo_m,

@@ -46,15 +46,13 @@ class StarPolygon {
  public:
   StarPolygon(std::vector<SliceRadius>* vertices, double tolerance_rad)
       : v_(*vertices), tolerance_rad_(tolerance_rad) {
+    // The sectors' sides, as the cells have them (polar_cells.h): u_[k] starts sector k, u_[n] ends the
+    // last one (just past vertex 0's direction u_[0]).
     const int n = static_cast<int>(v_.size());
-    for (int k = 0; k < n; ++k) {
-      const double w = 2 * kPi * k / n;
-      u_.emplace_back(std::cos(w), std::sin(w));
-    }
+    for (int k = 0; k <= n; ++k) u_.push_back(search::SideDirection(search::SectorStartRad(k, n)));
     goal_.resize(v_.size());
   }
   int size() const { return static_cast<int>(v_.size()); }
-  const Eigen::Vector2d& u(int k) const { return u_[k]; }
   /// After the rays: each vertex's goal below its witness (the cap when its ray found no failure).
   void SetGoalsFromWitnesses() {
     for (size_t k = 0; k < v_.size(); ++k) {
@@ -69,7 +67,7 @@ class StarPolygon {
   double ChordAt(int k, const Eigen::Vector2d& dir) const {
     const int j = (k + 1) % size();
     if (dir == u_[k]) return goal_[k];
-    if (dir == u_[j]) return goal_[j];
+    if (dir == u_[k + 1]) return goal_[j];
     const Eigen::Vector2d a = goal_[k] * u_[k], b = goal_[j] * u_[j], ab = b - a;
     const double den = Cross(dir, ab);
     if (goal_[k] == 0 || goal_[j] == 0 || den == 0) return std::min(goal_[k], goal_[j]);
@@ -88,7 +86,7 @@ class StarPolygon {
     if (!(now > target_rad)) return;
     const double target = std::max(0.0, target_rad);
     // On a vertex's own ray only that vertex needs to move.
-    if (dir == u_[k] || dir == u_[j]) {
+    if (dir == u_[k] || dir == u_[k + 1]) {
       double& r = dir == u_[k] ? goal_[k] : goal_[j];
       r = std::min(r, target);
       return;
@@ -136,7 +134,7 @@ class StarPolygon {
  private:
   std::vector<SliceRadius>& v_;
   double tolerance_rad_;
-  std::vector<Eigen::Vector2d> u_;
+  std::vector<Eigen::Vector2d> u_;  // n + 1 sides
   std::vector<double> goal_;
 };
 
@@ -179,8 +177,7 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
   std::vector<SectorCell> stack;
   for (int k = n - 1; k >= 0; --k) {
     const int j = (k + 1) % n;
-    const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
-    stack.push_back({{0, std::max(star.goal(k), star.goal(j)), w0, w1, star.u(k), star.u(j)}, k});
+    stack.push_back({search::Sector(k, n, 0, std::max(star.goal(k), star.goal(j))), k});
   }
   // A failing pose at tilt t on direction `dir` of sector k: the chord is pulled kGoalFraction tolerance
   // below it (a chord closer to the boundary than that would take cells far below the tolerance).

@@ -241,8 +241,8 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
         continue;
       }
       if (cell.t1 > goal_max) {
-        stack.push_back({{goal_max, cell.t1, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
-        stack.push_back({{cell.t0, goal_max, cell.w0, cell.w1, cell.u0, cell.u1}, bc.a, bc.b});
+        stack.push_back({cell.WithRadii(goal_max, cell.t1), bc.a, bc.b});
+        stack.push_back({cell.WithRadii(cell.t0, goal_max), bc.a, bc.b});
         continue;
       }
       // Its poses over the block (S_k lies between the scales of the block's ends: S is monotonic).

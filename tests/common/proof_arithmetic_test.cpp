@@ -113,7 +113,7 @@ TEST(ProofArithmetic, HeaveRangesNestAndTheTestIsExactToItsRounding) {
   EXPECT_FALSE(CoversHeaveRange(0.7, 0.0, std::nextafter(0.7, 1.0), 0.0));
 }
 
-TEST(ProofArithmetic, FirstSectorsShareEverySideExactlyAroundTheCircle) {
+TEST(ProofArithmetic, FirstSectorsShareEverySideAndCoverTheTurn) {
   for (const int sectors : {3, 8, 32, 64}) {
     const std::vector<search::PolarCell> cells = search::FirstSectors(sectors, 0.1);
     ASSERT_EQ(static_cast<int>(cells.size()), sectors);
@@ -121,7 +121,16 @@ TEST(ProofArithmetic, FirstSectorsShareEverySideExactlyAroundTheCircle) {
     for (int j = 0; j < sectors; ++j) {
       const search::PolarCell& s = cells[static_cast<size_t>(sectors - 1 - j)];
       const search::PolarCell& next = cells[static_cast<size_t>(sectors - 1 - (j + 1) % sectors)];
-      EXPECT_EQ(s.u1, next.u0) << "sector " << j << " of " << sectors;
+      if (j + 1 < sectors) {
+        EXPECT_EQ(s.w1, next.w0) << "sector " << j << " of " << sectors;
+        EXPECT_EQ(s.u1, next.u0) << "sector " << j << " of " << sectors;
+      } else {
+        // The last sector ends just past 2 pi (2 kPi is below it), its side just past (1, 0): the sectors'
+        // angles cover the whole turn, and so do their sides' vectors (tests/search/polar_cells_test.cpp).
+        EXPECT_GT(static_cast<long double>(s.w1), 2 * std::acos(-1.0L));
+        EXPECT_EQ(next.u0, Eigen::Vector2d(1, 0));
+        EXPECT_GT(s.u1.y(), 0);
+      }
     }
   }
 }
