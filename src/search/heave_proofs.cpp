@@ -14,6 +14,7 @@
 #include "common/parallel_for.h"
 #include "common/proof_arithmetic.h"
 #include "search/cell_proof.h"
+#include "search/cell_refiner.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
 
@@ -30,6 +31,130 @@ bool IsCentreFailure(LimitKind k) {
   return k == LimitKind::kCentreUnreachable || k == LimitKind::kCentreSingular;
 }
 
+/// The policy of ProveShapeOverHeave's cells (search/cell_refiner.h): polar cells about the shape's
+/// centre over a heave range, proven by the verdict at the cell's centre pose over the range's half-extent
+/// or (about alpha = beta = 0 only) by the enclosures. Every cell left unproven lies at or beyond
+/// `scale()` times the shape (its inner edge is beyond the scaled boundary on all its directions), so the
+/// scaled shape lies in proven cells over the whole heave range (a cell's inner edge is the outer edge of
+/// cells proven or split further; a heave split keeps the polar cell).
+class HeaveShapeCells {
+ public:
+  /// Cells in (tilt, direction, heave) about the shape's centre: a polar cell over a heave range.
+  struct Cell {
+    search::PolarCell cell;
+    double z_lo, z_hi;
+  };
+
+  HeaveShapeCells(PoseEvaluator& evaluator, const kinematics::CellProver& prover, ConstraintLevel level,
+                  const HeaveShape& shape, double z_lo_m, const Eigen::Vector2d& drift, double floor_rad,
+                  double heave_floor_m, double failure_margin_rad)
+      : evaluator_(evaluator),
+        prover_(prover),
+        level_(level),
+        shape_(shape),
+        z_lo_m_(z_lo_m),
+        drift_(drift),
+        floor_rad_(floor_rad),
+        heave_floor_m_(heave_floor_m),
+        failure_margin_rad_(failure_margin_rad),
+        // The enclosures of search/cell_proof.h apply to cells polar about alpha = beta = 0.
+        about_axis_(shape.centre_lo_rad.isZero(0) && shape.centre_hi_rad.isZero(0)) {}
+
+  double scale() const { return scale_; }
+  bool Pop(Cell* c) {
+    if (stack_.empty()) return false;
+    *c = stack_.back();
+    stack_.pop_back();
+    return true;
+  }
+  void PushBack(const Cell& c) { stack_.push_back(c); }
+  void Push(const Cell& c, const search::PolarCell& half) { stack_.push_back({half, c.z_lo, c.z_hi}); }
+  void PushHeaveHalves(const Cell& c) {
+    stack_.push_back({c.cell, z_mid_, c.z_hi});
+    stack_.push_back({c.cell, c.z_lo, z_mid_});
+  }
+  double FloorRad() const { return floor_rad_; }
+
+  bool Prepare(const Cell& c, search::CellGeometry* g, search::CellGeometry* split) {
+    const double need = scale_ * shape_.max_radius_rad(c.cell.w0, c.cell.w1);
+    if (c.cell.t0 >= need) return false;
+    *g = search::Geometry(c.cell, std::min(c.cell.t1, need));
+    *split = *g;
+    return true;
+  }
+  PoseVerdict Centre(const Cell& c, const search::CellGeometry& g) {
+    z_mid_ = 0.5 * (c.z_lo + c.z_hi);
+    h_ = CoveringHalfHeave(c.z_lo, z_mid_, c.z_hi);
+    // The cell's poses lie within its circumradius of the centre pose plus the centre's drift over h.
+    shift_ = drift_.norm() * h_;
+    const Eigen::Vector2d offset = shape_.centre_lo_rad + (z_mid_ - z_lo_m_) * drift_;
+    pose_ = offset + g.centre;
+    offset_rad_ = offset.cwiseAbs().maxCoeff();
+    evaluator_.SetHeave(z_mid_);
+    return evaluator_.Evaluate(pose_.x(), pose_.y(), level_, h_);
+  }
+  bool DiskHolds(const Cell&, const search::CellGeometry& g, const PoseVerdict& centre) const {
+    return g.HeldBy(centre.safe_radius_rad, shift_, offset_rad_);
+  }
+  bool ProveWhole(const Cell& c, const search::CellGeometry& g, bool* radially) {
+    return about_axis_ && search::ProveCellWhole(prover_, evaluator_, level_, c.cell, g, h_, radially);
+  }
+  void Proven(const Cell&, const search::CellGeometry&) {}
+  search::CentreFailed Failed(const Cell& c, const search::CellGeometry& g, const PoseVerdict& centre) {
+    if (IsCentreFailure(centre.limit)) {
+      LowerTo(c.cell);
+      return search::CentreFailed::kSettled;
+    }
+    if (failure_margin_rad_ > 0) {
+      // A failing pose inside the scaled shape: the shape ends failure_margin_rad before it, and the cell
+      // is looked at again (the scale falls by at least failure_margin_rad / rho each time).
+      const double tc = 0.5 * (c.cell.t0 + g.t1), rho = shape_.max_radius_rad(g.wc, g.wc);
+      if (rho > 0 && tc <= scale_ * rho) {
+        scale_ = std::min(scale_, std::max(0.0, tc - failure_margin_rad_) / rho);
+        return search::CentreFailed::kRetry;
+      }
+    }
+    return search::CentreFailed::kSplit;
+  }
+  /// Split the heave range when the heave is what is missing: the cell is at the tilt floor, or the
+  /// centre's safe disk at its own heave alone would contain it.
+  bool SplitHeave(const Cell&, const search::CellGeometry& g, const PoseVerdict& centre, double size) {
+    if (!centre.ok || !(h_ > heave_floor_m_)) return false;
+    return size <= floor_rad_ ||
+           search::HeaveIsWhatIsMissing(evaluator_, pose_.x(), pose_.y(), level_, g, offset_rad_);
+  }
+  bool Stuck(const Cell&, const search::CellGeometry&, const PoseVerdict&, double) const { return false; }
+  void Unproven(const Cell& c, const search::CellGeometry&) { LowerTo(c.cell); }
+  bool WitnessRay(const Cell&, const search::CellGeometry&, const PoseVerdict&, double) const {
+    return false;
+  }
+  void Split(const Cell&, const search::CellGeometry&) {}
+
+ private:
+  /// The scale falls to where `cell` begins, so that the cell is beyond the scaled shape.
+  void LowerTo(const search::PolarCell& cell) {
+    const double outer = shape_.max_radius_rad(cell.w0, cell.w1);
+    double s = outer > 0 ? cell.t0 / outer : 0.0;
+    if (s * outer > cell.t0) s = std::nextafter(s, 0.0);
+    scale_ = std::min(scale_, s);
+  }
+
+  PoseEvaluator& evaluator_;
+  const kinematics::CellProver& prover_;
+  ConstraintLevel level_;
+  const HeaveShape& shape_;
+  double z_lo_m_;
+  Eigen::Vector2d drift_;
+  double floor_rad_, heave_floor_m_, failure_margin_rad_;
+  bool about_axis_;
+  double scale_ = 1;
+  std::vector<Cell> stack_;
+  // The cell being refined: its middle heave, half-extent, the centre's drift over it, its centre pose
+  // and the shape centre's magnitude there.
+  double z_mid_ = 0, h_ = 0, shift_ = 0, offset_rad_ = 0;
+  Eigen::Vector2d pose_ = Eigen::Vector2d::Zero();
+};
+
 }  // namespace
 
 double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,
@@ -38,15 +163,10 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
   SWZ_DEMAND(z_lo_m <= z_hi_m);
   SWZ_DEMAND(floor_rad > 0);
   const double height = z_hi_m - z_lo_m;
-  // The centre's drift per metre of heave, and whether the cells are polar about alpha = beta = 0 (then
-  // the enclosures of search/cell_proof.h apply).
+  // The centre's drift per metre of heave.
   const Eigen::Vector2d drift = height > 0
                                     ? Eigen::Vector2d((shape.centre_hi_rad - shape.centre_lo_rad) / height)
                                     : Eigen::Vector2d::Zero();
-  const bool about_axis = shape.centre_lo_rad.isZero(0) && shape.centre_hi_rad.isZero(0);
-  const auto centre_at = [&](double z) -> Eigen::Vector2d {
-    return shape.centre_lo_rad + (z - z_lo_m) * drift;
-  };
   std::vector<search::PolarCell> first = search::FirstSectors(search::kHeaveSectors, 0);
   double reach = 0;
   for (search::PolarCell& c : first) {
@@ -58,84 +178,12 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
                                       evaluator.options().joint_margin_rad,
                                       evaluator.options().singularity_margin);
-  // Cells in (tilt, direction, heave) about the shape's centre: a polar cell over a heave range.
-  struct HeaveCell {
-    search::PolarCell cell;
-    double z_lo, z_hi;
-  };
-  std::vector<HeaveCell> stack;
-  for (const search::PolarCell& c : first) stack.push_back({c, z_lo_m, z_hi_m});
   if (!(heave_floor_m > 0)) heave_floor_m = height / kHeaveFloorSplits;
-  // Every cell left unproven lies at or beyond `scale` times the shape (its inner edge is beyond the
-  // scaled boundary on all its directions), so the scaled shape lies in proven cells over the whole heave
-  // range (a cell's inner edge is the outer edge of cells proven or split further; a heave split keeps
-  // the polar cell).
-  double scale = 1;
-  const auto lower_to = [&](const search::PolarCell& cell) {
-    const double outer = shape.max_radius_rad(cell.w0, cell.w1);
-    double s = outer > 0 ? cell.t0 / outer : 0.0;
-    if (s * outer > cell.t0) s = std::nextafter(s, 0.0);  // so that the cell is beyond the scaled shape
-    scale = std::min(scale, s);
-  };
-  while (!stack.empty()) {
-    const HeaveCell hc = stack.back();
-    stack.pop_back();
-    const search::PolarCell& cell = hc.cell;
-    const double need = scale * shape.max_radius_rad(cell.w0, cell.w1);
-    if (cell.t0 >= need) continue;
-    const search::CellGeometry g = search::Geometry(cell, std::min(cell.t1, need));
-    const double z_mid = 0.5 * (hc.z_lo + hc.z_hi), h = CoveringHalfHeave(hc.z_lo, z_mid, hc.z_hi);
-    // The cell's poses lie within its circumradius of the centre pose plus the centre's drift over h.
-    const double shift = drift.norm() * h;
-    const Eigen::Vector2d offset = centre_at(z_mid), pose = offset + g.centre;
-    const double offset_rad = offset.cwiseAbs().maxCoeff();
-    evaluator.SetHeave(z_mid);
-    const PoseVerdict centre = evaluator.Evaluate(pose.x(), pose.y(), level, h);
-    if (centre.ok && g.HeldBy(centre.safe_radius_rad, shift, offset_rad)) continue;
-    bool radially = g.radial >= g.arc;
-    if (centre.ok && about_axis && search::ProveCellWhole(prover, evaluator, level, cell, g, h, &radially)) {
-      continue;
-    }
-    if (IsCentreFailure(centre.limit)) {
-      lower_to(cell);
-      continue;
-    }
-    if (!centre.ok && failure_margin_rad > 0) {
-      // A failing pose inside the scaled shape: the shape ends failure_margin_rad before it, and the cell
-      // is looked at again (the scale falls by at least failure_margin_rad / rho each time).
-      const double tc = 0.5 * (cell.t0 + g.t1), rho = shape.max_radius_rad(g.wc, g.wc);
-      if (rho > 0 && tc <= scale * rho) {
-        scale = std::min(scale, std::max(0.0, tc - failure_margin_rad) / rho);
-        stack.push_back(hc);
-        continue;
-      }
-    }
-    const bool at_floor = std::max(g.radial, g.arc) <= floor_rad;
-    // Split the heave range when the heave is what is missing: the cell is at the tilt floor, or the
-    // centre's safe disk at its own heave alone would contain it.
-    bool split_heave = false;
-    if (centre.ok && h > heave_floor_m) {
-      if (at_floor) {
-        split_heave = true;
-      } else {
-        const PoseVerdict flat = evaluator.Evaluate(pose.x(), pose.y(), level);
-        split_heave = flat.ok && g.HeldBy(flat.safe_radius_rad, 0, offset_rad);
-      }
-    }
-    if (split_heave) {
-      stack.push_back({cell, z_mid, hc.z_hi});
-      stack.push_back({cell, hc.z_lo, z_mid});
-      continue;
-    }
-    if (at_floor) {
-      lower_to(cell);
-      continue;
-    }
-    if ((radially ? g.radial : g.arc) <= floor_rad) radially = !radially;
-    for (const search::PolarCell& half : search::HalvesAlong(cell, g, radially))
-      stack.push_back({half, hc.z_lo, hc.z_hi});
-  }
-  return scale;
+  HeaveShapeCells cells(evaluator, prover, level, shape, z_lo_m, drift, floor_rad, heave_floor_m,
+                        failure_margin_rad);
+  for (const search::PolarCell& c : first) cells.PushBack({c, z_lo_m, z_hi_m});
+  search::RefineCells(cells);
+  return cells.scale();
 }
 
 double ProveDiskOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, double z_lo_m, double z_hi_m,

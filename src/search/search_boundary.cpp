@@ -12,6 +12,7 @@
 
 #include "common/parallel_for.h"
 #include "search/cell_proof.h"
+#include "search/cell_refiner.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
 #include "search/search_methods.h"
@@ -138,6 +139,110 @@ class StarPolygon {
   std::vector<double> goal_;
 };
 
+/// The policy of a level's sector cells (search/cell_refiner.h): the cells of sector k cover its triangle
+/// of the star polygon; a failure or an unproven cell pulls the chord below it.
+class SectorCells {
+ public:
+  struct Cell {
+    PolarCell cell;
+    int k;
+  };
+
+  SectorCells(RayMarcher& marcher, PoseEvaluator& evaluator, const kinematics::CellProver& prover,
+              ConstraintLevel level, double tolerance_rad, StarPolygon* star)
+      : marcher_(marcher),
+        evaluator_(evaluator),
+        prover_(prover),
+        level_(level),
+        tolerance_rad_(tolerance_rad),
+        star_(*star),
+        bound_(star->max_upper()),
+        bisection_(tolerance_rad / kWitnessBisectionFraction),
+        floor_size_(tolerance_rad / kFloorFraction),
+        witness_ray_size_(tolerance_rad / kWitnessRayFraction),
+        safe_zero_size_(std::max(kSafeZeroTolerances * tolerance_rad, evaluator.options().angle_step_rad)) {}
+
+  bool Pop(Cell* c) {
+    if (stack_.empty()) return false;
+    *c = stack_.back();
+    stack_.pop_back();
+    return true;
+  }
+  void PushBack(const Cell& c) { stack_.push_back(c); }
+  void Push(const Cell& c, const PolarCell& half) { stack_.push_back({half, c.k}); }
+  void PushHeaveHalves(const Cell&) {}
+  double FloorRad() const { return floor_size_; }
+
+  bool Prepare(const Cell& c, CellGeometry* g, CellGeometry* split) {
+    const double need = star_.Need(c.k, c.cell);
+    if (c.cell.t0 >= need) return false;
+    evaluator_.SetRadiusBound(bound_);
+    *g = search::Geometry(c.cell, std::min(c.cell.t1, need));
+    *split = *g;
+    return true;
+  }
+  PoseVerdict Centre(const Cell&, const CellGeometry& g) {
+    return evaluator_.Evaluate(g.centre.x(), g.centre.y(), level_);
+  }
+  bool DiskHolds(const Cell&, const CellGeometry& g, const PoseVerdict& centre) const {
+    return g.HeldBy(centre.safe_radius_rad);
+  }
+  bool ProveWhole(const Cell& c, const CellGeometry& g, bool* radially) {
+    return search::ProveCellWhole(prover_, evaluator_, level_, c.cell, g, 0, radially);
+  }
+  void Proven(const Cell&, const CellGeometry&) {}
+  /// A failing pose in the triangle: the chord is pulled below it and the cell looked at again (a failure
+  /// nearer the centre on this ray shows in the cell's inner half then; the vertices' witnesses come from
+  /// their own rays).
+  search::CentreFailed Failed(const Cell& c, const CellGeometry& g, const PoseVerdict&) {
+    const double tc = 0.5 * (c.cell.t0 + g.t1);
+    if (tc - kGoalFraction * tolerance_rad_ < star_.ChordAt(c.k, g.uc)) {
+      LowerBelow(c.k, g.uc, tc);
+      return search::CentreFailed::kRetry;
+    }
+    return search::CentreFailed::kSplit;
+  }
+  bool SplitHeave(const Cell&, const CellGeometry&, const PoseVerdict&, double) const { return false; }
+  /// A safe radius of 0 at a valid pose: a rate bound is infinite about it (tilts near the yaw's branch
+  /// cut) or the margin is used up; smaller cells help only so far.
+  bool Stuck(const Cell&, const CellGeometry&, const PoseVerdict& centre, double size) const {
+    return centre.ok && centre.safe_radius_rad <= 0 && size <= safe_zero_size_;
+  }
+  /// Unproven at the floor: the triangle ends before the cell.
+  void Unproven(const Cell& c, const CellGeometry&) {
+    star_.LowerTo(c.k, c.cell.u0, c.cell.t0);
+    star_.LowerTo(c.k, c.cell.u1, c.cell.t0);
+  }
+  /// Near a boundary that no vertex explains (the region bends inwards between two rays).
+  bool WitnessRay(const Cell& c, const CellGeometry& g, const PoseVerdict& centre, double size) {
+    if (!(centre.ok && size <= witness_ray_size_ && 2 * size > witness_ray_size_)) return false;
+    const double chord = star_.ChordAt(c.k, g.uc);
+    const RayOutcome o = marcher_.March(g.wc, chord + tolerance_rad_, level_, bisection_, bound_);
+    if (o.fail_rad - kGoalFraction * tolerance_rad_ < chord) {
+      LowerBelow(c.k, g.uc, o.fail_rad);
+      return true;
+    }
+    return false;
+  }
+  void Split(const Cell&, const CellGeometry&) {}
+
+ private:
+  /// A failing pose at tilt t on direction `dir` of sector k: the chord is pulled kGoalFraction tolerance
+  /// below it (a chord closer to the boundary than that would take cells far below the tolerance).
+  void LowerBelow(int k, const Eigen::Vector2d& dir, double t_fail) {
+    star_.LowerTo(k, dir, t_fail - kGoalFraction * tolerance_rad_);
+  }
+
+  RayMarcher& marcher_;
+  PoseEvaluator& evaluator_;
+  const kinematics::CellProver& prover_;
+  ConstraintLevel level_;
+  double tolerance_rad_;
+  StarPolygon& star_;
+  double bound_, bisection_, floor_size_, witness_ray_size_, safe_zero_size_;
+  std::vector<Cell> stack_;
+};
+
 /// One level: rays give each vertex a witness (a failing pose on its ray), then the sectors' triangles
 /// are covered by cells. `vertices` hold the caps (and the previous level's witnesses) on entry.
 void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level, double tolerance_rad,
@@ -166,72 +271,12 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
   const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
                                       evaluator.options().joint_margin_rad,
                                       evaluator.options().singularity_margin);
-  const double floor_size = tolerance_rad / kFloorFraction;
-  const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
-  const double safe_zero_size =
-      std::max(kSafeZeroTolerances * tolerance_rad, evaluator.options().angle_step_rad);
-  struct SectorCell {
-    PolarCell cell;
-    int k;
-  };
-  std::vector<SectorCell> stack;
+  SectorCells cells(marcher, evaluator, prover, level, tolerance_rad, &star);
   for (int k = n - 1; k >= 0; --k) {
     const int j = (k + 1) % n;
-    stack.push_back({search::Sector(k, n, 0, std::max(star.goal(k), star.goal(j))), k});
+    cells.PushBack({search::Sector(k, n, 0, std::max(star.goal(k), star.goal(j))), k});
   }
-  // A failing pose at tilt t on direction `dir` of sector k: the chord is pulled kGoalFraction tolerance
-  // below it (a chord closer to the boundary than that would take cells far below the tolerance).
-  auto lower_below = [&](int k, const Eigen::Vector2d& dir, double t_fail) {
-    star.LowerTo(k, dir, t_fail - kGoalFraction * tolerance_rad);
-  };
-  while (!stack.empty()) {
-    const SectorCell sc = stack.back();
-    stack.pop_back();
-    const PolarCell& cell = sc.cell;
-    const double need = star.Need(sc.k, cell);
-    if (cell.t0 >= need) continue;
-    evaluator.SetRadiusBound(bound);
-    const CellGeometry g = search::Geometry(cell, std::min(cell.t1, need));
-    const double tc = 0.5 * (cell.t0 + g.t1);
-    const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-    bool radially = g.radial >= g.arc;
-    if (!centre.ok) {
-      // A failing pose in the triangle: the chord is pulled below it and the cell looked at again (a
-      // failure nearer the centre on this ray shows in the cell's inner half then; the vertices' witnesses
-      // come from their own rays).
-      if (tc - kGoalFraction * tolerance_rad < star.ChordAt(sc.k, g.uc)) {
-        lower_below(sc.k, g.uc, tc);
-        stack.push_back(sc);
-        continue;
-      }
-    } else {
-      if (g.HeldBy(centre.safe_radius_rad)) continue;  // proven
-      if (search::ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) continue;
-    }
-    const double size = std::max(g.radial, g.arc);
-    // A safe radius of 0 at a valid pose: a rate bound is infinite about it (tilts near the yaw's branch
-    // cut) or the margin is used up; smaller cells help only so far.
-    const bool stuck = centre.ok && centre.safe_radius_rad <= 0 && size <= safe_zero_size;
-    if (size <= floor_size || stuck) {
-      // Unproven at the floor: the triangle ends before the cell.
-      star.LowerTo(sc.k, cell.u0, cell.t0);
-      star.LowerTo(sc.k, cell.u1, cell.t0);
-      continue;
-    }
-    if (centre.ok && size <= witness_ray_size && 2 * size > witness_ray_size) {
-      // Near a boundary that no vertex explains (the region bends inwards between two rays).
-      const double chord = star.ChordAt(sc.k, g.uc);
-      const RayOutcome o = marcher.March(g.wc, chord + tolerance_rad, level, bisection, bound);
-      if (o.fail_rad - kGoalFraction * tolerance_rad < chord) {
-        lower_below(sc.k, g.uc, o.fail_rad);
-        stack.push_back(sc);
-        continue;
-      }
-    }
-    // Split where the uncertainty is, unless that side is already at the floor.
-    if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
-    for (const PolarCell& half : search::HalvesAlong(cell, g, radially)) stack.push_back({half, sc.k});
-  }
+  search::RefineCells(cells);
   star.Finish();
   // A vertex that its sectors pulled lower than its witness by more than the tolerance: the first failure
   // on its ray instead (at or beyond the proven vertex), so that r_upper says how far that ray reaches.

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "search/cell_proof.h"
+#include "search/cell_refiner.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
 #include "search/scaled_cells.h"
@@ -106,6 +107,248 @@ void PushHeaveHalves(const BlockCell& c, const std::vector<double>& scale, std::
   }
 }
 
+/// The policy of the cover's cells (cell_refiner.h) over a block of slices: a cell over several slices
+/// (its radii scaled ones, scaled_cells.h) is proven over all of them at once, or split into two ranges of
+/// slices or in tilt; a cell over one slice is proven at its slice's heave, and its failures and the cells
+/// left unproven at the floor lower that slice's goal.
+class CoverCells {
+ public:
+  using Cell = BlockCell;
+
+  CoverCells(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level, double tolerance_rad,
+             const std::vector<double>& z_m, std::vector<SliceState>* slices)
+      : marcher_(marcher),
+        evaluator_(evaluator),
+        prover_(evaluator.model(), evaluator.options().mode, evaluator.options().joint_margin_rad,
+                evaluator.options().singularity_margin),
+        level_(level),
+        tolerance_rad_(tolerance_rad),
+        slices_(*slices),
+        witness_bisection_(tolerance_rad / kWitnessBisectionFraction),
+        witness_ray_size_(tolerance_rad / kWitnessRayFraction),
+        floor_size_(tolerance_rad / kFloorFraction) {
+    const int n = static_cast<int>(z_m.size());
+    // The rates are bounded over the disk of the largest witness (it only shrinks, so the pair proofs
+    // made under it stay valid: PoseEvaluator::SetRadiusBound).
+    bound_ = RatesBound();
+    // The block's tilt scale, from the goals the witnesses set (later failures only lower them: the cover
+    // holds for any scale).
+    for (const SliceState& s : slices_) goals_.push_back(s.goal());
+    block_scale_ = FitScale(z_m, goals_, tolerance_rad);
+    double tau_reach = 0;  // scaled radius whose cell reaches every slice's bound
+    for (int k = 0; k < n; ++k) {
+      scale_.push_back(block_scale_.At(z_m[k]));
+      tau_reach = std::max(tau_reach, bound_ / scale_[k]);
+    }
+    first_reach_ = n > 1 ? ReachUpRad(tau_reach, 0) : bound_;
+    // Each slice's goal (`goals_`) and its goal over its scale (what a cell over several slices must
+    // reach), kept as the witnesses and unproven cells lower them, in arrays: the cells over many slices
+    // scan them.
+    scaled_goals_.resize(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) Refresh(k);
+  }
+  /// The outer radius of the first sectors (scaled, over several slices).
+  double first_reach() const { return first_reach_; }
+
+  bool Pop(Cell* c) {
+    if (stack_.empty()) return false;
+    *c = stack_.back();
+    stack_.pop_back();
+    return true;
+  }
+  void PushBack(const Cell& c) { stack_.push_back(c); }
+  void Push(const Cell& c, const PolarCell& half) { stack_.push_back({half, c.a, c.b}); }
+  void PushHeaveHalves(const Cell& c) { search::PushHeaveHalves(c, scale_, &stack_); }
+  double FloorRad() const { return floor_size_; }
+
+  bool Prepare(const Cell& bc, CellGeometry* g, CellGeometry* split) {
+    const PolarCell& cell = bc.cell;
+    if (bc.a < bc.b) {
+      // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
+      // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
+      const double goal_max =
+          *std::max_element(scaled_goals_.begin() + bc.a, scaled_goals_.begin() + bc.b + 1);
+      // Below the largest scaled goal by more than the rounding of t0 S_k and of g_k / S_k, a cell is
+      // needed by that slice; else each slice is asked exactly (a shortcut: it decides no proof).
+      bool needed = cell.t0 < goal_max * (1 - kProofAllowanceRel);
+      for (int k = bc.a; k <= bc.b && !needed; ++k) needed = cell.t0 * scale_[k] < goals_[k];
+      if (!needed) {
+        ObserveBlock(bc, CoverVerdict::kBeyondGoal);
+        return false;
+      }
+      evaluator_.SetRadiusBound(bound_);
+      if (cell.t0 >= goal_max) {  // needed by a rounding of goal / S_k only: slice by slice
+        PushHeaveHalves(bc);
+        return false;
+      }
+      if (cell.t1 > goal_max) {
+        stack_.push_back({cell.WithRadii(goal_max, cell.t1), bc.a, bc.b});
+        stack_.push_back({cell.WithRadii(cell.t0, goal_max), bc.a, bc.b});
+        return false;
+      }
+      // Its poses over the block (S_k lies between the scales of the block's ends: S is monotonic): the
+      // disk about the footprint's centre must hold them; the cell itself is split.
+      const PolarCell foot =
+          ScaledFootprint(cell, std::min(scale_[bc.a], scale_[bc.b]), std::max(scale_[bc.a], scale_[bc.b]));
+      *g = Geometry(foot, foot.t1);
+      *split = Geometry(cell, cell.t1);
+      own_ = *split;
+      return true;
+    }
+    SliceState& s = slices_[bc.a];
+    const double goal = s.goal();
+    if (cell.t0 >= goal) {
+      Observe(level_, s.z_m, cell.t0, cell.t1, cell, CoverVerdict::kBeyondGoal);
+      return false;
+    }
+    evaluator_.SetRadiusBound(bound_);
+    *g = Geometry(cell, std::min(cell.t1, goal));
+    *split = *g;
+    return true;
+  }
+  PoseVerdict Centre(const Cell& bc, const CellGeometry& g) {
+    decided_ = split_heave_ = false;
+    if (bc.a < bc.b) {
+      const double z_lo = slices_[bc.a].z_m, z_hi = slices_[bc.b].z_m, z_mid = 0.5 * (z_lo + z_hi);
+      const double h = CoveringHalfHeave(z_lo, z_mid, z_hi);
+      evaluator_.SetHeave(z_mid);
+      return evaluator_.Evaluate(g.centre.x(), g.centre.y(), level_, h);
+    }
+    evaluator_.SetHeave(slices_[bc.a].z_m);
+    return evaluator_.Evaluate(g.centre.x(), g.centre.y(), level_);
+  }
+  bool DiskHolds(const Cell&, const CellGeometry& g, const PoseVerdict& centre) const {
+    return g.HeldBy(centre.safe_radius_rad);
+  }
+  bool ProveWhole(const Cell& bc, const CellGeometry& g, bool* radially) {
+    if (bc.a == bc.b) return ProveCellWhole(prover_, evaluator_, level_, bc.cell, g, 0, radially);
+    // The enclosures over the scaled cell at every heave of the block, so at each slice's tilts.
+    const double z_lo = slices_[bc.a].z_m, z_hi = slices_[bc.b].z_m;
+    const kinematics::PoseCell whole = ScaledPoseCell(bc.cell, block_scale_, z_lo, z_hi);
+    const WholeCellOutcome outcome =
+        ProveCellWhole(prover_, evaluator_, level_, whole, g.ReachUp(), *radially);
+    if (outcome.proven) return true;
+    if (!outcome.enclosures_held) {
+      // Split where the enclosures' uncertainty is: the heave when its share is the largest, or when the
+      // remainder is and the cell is small against its heave span (the heave's cross terms).
+      *radially = outcome.radially;
+      split_heave_ = outcome.heave_dominant ||
+                     (outcome.remainder_dominant &&
+                      std::max(own_.radial, own_.arc) <= kSharedRemainderRadPerM * (z_hi - z_lo)) ||
+                     (*radially ? own_.radial : own_.arc) <= tolerance_rad_ / kSharedMinSideFraction;
+      decided_ = true;
+    }
+    return false;
+  }
+  void Proven(const Cell& bc, const CellGeometry& g) {
+    if (bc.a < bc.b) {
+      ObserveBlock(bc, CoverVerdict::kProven);
+    } else {
+      Settle(bc, g, CoverVerdict::kProven);
+    }
+  }
+  CentreFailed Failed(const Cell& bc, const CellGeometry& g, const PoseVerdict& centre) {
+    if (bc.a < bc.b) {
+      decided_ = split_heave_ = true;  // a failure is looked at slice by slice
+      return CentreFailed::kSplit;
+    }
+    // A failure inside the goal lowers the witness: the first one the march finds on its ray, or the
+    // centre itself (the march's steps are at least the angular step, so it may step over a small failing
+    // set); then the cell is looked at again, against the lower goal.
+    SliceState& s = slices_[bc.a];
+    const double tc = 0.5 * (bc.cell.t0 + g.t1);
+    ++s.rays;
+    if (!Record(s, g.wc, marcher_.March(g.wc, tc, level_, witness_bisection_, bound_))) {
+      RayOutcome at_centre;
+      at_centre.fail_rad = tc;
+      at_centre.failure = centre;
+      Record(s, g.wc, at_centre);
+    }
+    return CentreFailed::kRetry;
+  }
+  bool SplitHeave(const Cell& bc, const CellGeometry& g, const PoseVerdict&, double size) {
+    if (bc.a == bc.b) return false;
+    if (!decided_) {
+      // The pairs failed (or the cell is beyond the enclosures' reach): split the slices apart when the
+      // heave is what is missing (the centre's safe disk at its own heave would contain the cell) or the
+      // cell is small against the heave span; else split in tilt and keep the cell over its slices.
+      split_heave_ = size <= kSharedFloorRadPerM * (slices_[bc.b].z_m - slices_[bc.a].z_m) ||
+                     HeaveIsWhatIsMissing(evaluator_, g.centre.x(), g.centre.y(), level_, g);
+    }
+    return split_heave_ || size <= floor_size_;
+  }
+  bool Stuck(const Cell&, const CellGeometry&, const PoseVerdict&, double) const { return false; }
+  // A safe radius of 0 at a valid pose means a rate bound is infinite there (the disk of the rates reaches
+  // gamma's branch cut) or the heave alone uses the margin up. The rates are bounded over the tilts a step
+  // from the pose reaches and the cell's enclosures need no rates, so smaller cells may still be proven:
+  // such a cell is split as any other, down to the floor.
+  void Unproven(const Cell& bc, const CellGeometry& g) {
+    SliceState& s = slices_[bc.a];
+    s.unproven_from = std::min(s.unproven_from, bc.cell.t0);
+    Refresh(bc.a);
+    Settle(bc, g, CoverVerdict::kUnproven);
+  }
+  /// Near a boundary that no witness explains yet: look for a failure along the cell's bisector.
+  bool WitnessRay(const Cell& bc, const CellGeometry& g, const PoseVerdict&, double size) {
+    if (bc.a < bc.b || !(size <= witness_ray_size_ && 2 * size > witness_ray_size_)) return false;
+    SliceState& s = slices_[bc.a];
+    ++s.rays;
+    return Record(s, g.wc, marcher_.March(g.wc, s.witness.upper_rad(), level_, witness_bisection_, bound_));
+  }
+  void Split(const Cell& bc, const CellGeometry& g) {
+    if (bc.a == bc.b) Settle(bc, g, CoverVerdict::kBeyondGoal);
+  }
+
+ private:
+  double RatesBound() const {
+    double bound = 0;
+    for (const SliceState& s : slices_) bound = std::max(bound, s.witness.upper_rad());
+    return bound;
+  }
+  void Refresh(int k) {
+    goals_[k] = slices_[k].goal();
+    scaled_goals_[k] = goals_[k] / scale_[k];
+  }
+  /// Keeps ray `omega`'s failure when it is the nearest so far for slice s; true when it lowered r_upper.
+  bool Record(SliceState& s, double omega, const RayOutcome& o) {
+    const bool lowered = s.witness.Record(omega, o);
+    if (lowered) {
+      bound_ = RatesBound();
+      Refresh(static_cast<int>(&s - slices_.data()));
+    }
+    return lowered;
+  }
+  /// Reports a cell over several slices at each of them, in their tilts.
+  void ObserveBlock(const Cell& bc, CoverVerdict v) const {
+    for (int k = bc.a; k <= bc.b && cover_observer != nullptr; ++k) {
+      const PolarCell at = AtSlice(bc.cell, scale_[k]);
+      Observe(level_, slices_[k].z_m, at.t0, at.t1, at, v);
+    }
+  }
+  /// Reports a cell of one slice as settled (cut at the goal) and its part beyond the goal.
+  void Settle(const Cell& bc, const CellGeometry& g, CoverVerdict v) const {
+    const double z = slices_[bc.a].z_m;
+    if (v != CoverVerdict::kBeyondGoal) Observe(level_, z, bc.cell.t0, g.t1, bc.cell, v);
+    if (g.t1 < bc.cell.t1) Observe(level_, z, g.t1, bc.cell.t1, bc.cell, CoverVerdict::kBeyondGoal);
+  }
+
+  RayMarcher& marcher_;
+  PoseEvaluator& evaluator_;
+  const kinematics::CellProver prover_;
+  ConstraintLevel level_;
+  double tolerance_rad_;
+  std::vector<SliceState>& slices_;
+  double witness_bisection_, witness_ray_size_, floor_size_;
+  double bound_ = 0, first_reach_ = 0;
+  BlockScale block_scale_;
+  std::vector<double> scale_, goals_, scaled_goals_;
+  std::vector<BlockCell> stack_;
+  // The block cell being refined: its own geometry (what it is split by), and whether its split is
+  // decided and in heave.
+  CellGeometry own_;
+  bool decided_ = false, split_heave_ = false;
+};
+
 }  // namespace
 
 std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel level,
@@ -114,9 +357,6 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
   const int n = static_cast<int>(z_m.size());
   std::vector<SliceState> slices;
   for (int k = 0; k < n; ++k) slices.push_back({Witness(radii[k], tolerance_rad, z_m[k]), z_m[k]});
-  const kinematics::CellProver prover(evaluator.model(), evaluator.options().mode,
-                                      evaluator.options().joint_margin_rad,
-                                      evaluator.options().singularity_margin);
   // A witness's tilt needs to be known to a small part of the bracket only.
   const double witness_bisection = tolerance_rad / kWitnessBisectionFraction;
   double probed_z_m = -HUGE_VAL;  // the heave of the last slice whose probes ran
@@ -170,196 +410,9 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
       s.witness.Record(omega, marcher.March(omega, s.witness.upper_rad(), level, witness_bisection));
     }
   }
-  // The rates are bounded over the disk of the largest witness (it only shrinks, so the pair proofs made
-  // under it stay valid: PoseEvaluator::SetRadiusBound).
-  auto rates_bound = [&]() {
-    double bound = 0;
-    for (const SliceState& s : slices) bound = std::max(bound, s.witness.upper_rad());
-    return bound;
-  };
-  double bound = rates_bound();
-  // The block's tilt scale, from the goals the witnesses set (later failures only lower them: the cover
-  // holds for any scale).
-  std::vector<double> goals;
-  for (const SliceState& s : slices) goals.push_back(s.goal());
-  const BlockScale block_scale = FitScale(z_m, goals, tolerance_rad);
-  std::vector<double> scale;
-  double tau_reach = 0;  // scaled radius whose cell reaches every slice's bound
-  for (int k = 0; k < n; ++k) {
-    scale.push_back(block_scale.At(z_m[k]));
-    tau_reach = std::max(tau_reach, bound / scale[k]);
-  }
-  // Each slice's goal (`goals`) and its goal over its scale (what a cell over several slices must reach),
-  // kept as the witnesses and unproven cells lower them, in arrays: the cells over many slices scan them.
-  std::vector<double> scaled_goals(static_cast<size_t>(n));
-  auto refresh = [&](int k) {
-    goals[k] = slices[k].goal();
-    scaled_goals[k] = goals[k] / scale[k];
-  };
-  for (int k = 0; k < n; ++k) refresh(k);
-  auto record = [&](SliceState& s, double omega, const RayOutcome& o) {
-    const bool lowered = s.witness.Record(omega, o);
-    if (lowered) {
-      bound = rates_bound();
-      refresh(static_cast<int>(&s - slices.data()));
-    }
-    return lowered;
-  };
-  std::vector<BlockCell> stack;
-  for (const PolarCell& c : FirstSectors(kCoverSectors, n > 1 ? ReachUpRad(tau_reach, 0) : bound)) {
-    stack.push_back({c, 0, n - 1});
-  }
-  const double witness_ray_size = tolerance_rad / kWitnessRayFraction;
-  const double floor_size = tolerance_rad / kFloorFraction;
-  while (!stack.empty()) {
-    const BlockCell bc = stack.back();
-    stack.pop_back();
-    const PolarCell& cell = bc.cell;
-    if (bc.a < bc.b) {
-      // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
-      // proven over all of them, or split; it is not needed once it lies beyond every slice's goal.
-      const double goal_max = *std::max_element(scaled_goals.begin() + bc.a, scaled_goals.begin() + bc.b + 1);
-      // Below the largest scaled goal by more than the rounding of t0 S_k and of g_k / S_k, a cell is
-      // needed by that slice; else each slice is asked exactly (a shortcut: it decides no proof).
-      bool needed = cell.t0 < goal_max * (1 - kProofAllowanceRel);
-      for (int k = bc.a; k <= bc.b && !needed; ++k) needed = cell.t0 * scale[k] < goals[k];
-      // Reports the cell at each of its slices, in their tilts.
-      auto observe = [&](CoverVerdict v) {
-        for (int k = bc.a; k <= bc.b && cover_observer != nullptr; ++k) {
-          const PolarCell at = AtSlice(cell, scale[k]);
-          Observe(level, slices[k].z_m, at.t0, at.t1, at, v);
-        }
-      };
-      if (!needed) {
-        observe(CoverVerdict::kBeyondGoal);
-        continue;
-      }
-      evaluator.SetRadiusBound(bound);
-      const double span_m = slices[bc.b].z_m - slices[bc.a].z_m;
-      if (cell.t0 >= goal_max) {  // needed by a rounding of goal / S_k only: slice by slice
-        PushHeaveHalves(bc, scale, &stack);
-        continue;
-      }
-      if (cell.t1 > goal_max) {
-        stack.push_back({cell.WithRadii(goal_max, cell.t1), bc.a, bc.b});
-        stack.push_back({cell.WithRadii(cell.t0, goal_max), bc.a, bc.b});
-        continue;
-      }
-      // Its poses over the block (S_k lies between the scales of the block's ends: S is monotonic).
-      const PolarCell foot =
-          ScaledFootprint(cell, std::min(scale[bc.a], scale[bc.b]), std::max(scale[bc.a], scale[bc.b]));
-      const CellGeometry g = Geometry(foot, foot.t1), own = Geometry(cell, cell.t1);
-      const double z_lo = slices[bc.a].z_m, z_hi = slices[bc.b].z_m, z_mid = 0.5 * (z_lo + z_hi);
-      const double h = CoveringHalfHeave(z_lo, z_mid, z_hi);
-      evaluator.SetHeave(z_mid);
-      const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level, h);
-      if (centre.ok && g.HeldBy(centre.safe_radius_rad)) {
-        observe(CoverVerdict::kProven);
-        continue;
-      }
-      bool radially = own.radial >= own.arc;
-      bool split_heave = !centre.ok;  // a failure is looked at slice by slice
-      bool decided = split_heave;
-      if (centre.ok) {
-        // The enclosures over the scaled cell at every heave of the block, so at each slice's tilts.
-        const kinematics::PoseCell whole = ScaledPoseCell(cell, block_scale, z_lo, z_hi);
-        const WholeCellOutcome outcome =
-            ProveCellWhole(prover, evaluator, level, whole, g.ReachUp(), radially);
-        if (outcome.proven) {
-          observe(CoverVerdict::kProven);
-          continue;
-        }
-        if (!outcome.enclosures_held) {
-          // Split where the enclosures' uncertainty is: the heave when its share is the largest, or when
-          // the remainder is and the cell is small against its heave span (the heave's cross terms).
-          radially = outcome.radially;
-          split_heave = outcome.heave_dominant ||
-                        (outcome.remainder_dominant &&
-                         std::max(own.radial, own.arc) <= kSharedRemainderRadPerM * span_m) ||
-                        (radially ? own.radial : own.arc) <= tolerance_rad / kSharedMinSideFraction;
-          decided = true;
-        }
-      }
-      const double size = std::max(own.radial, own.arc);
-      if (!decided) {
-        // The pairs failed (or the cell is beyond the enclosures' reach): split the slices apart when the
-        // heave is what is missing (the centre's safe disk at its own heave would contain the cell) or the
-        // cell is small against the heave span; else split in tilt and keep the cell over its slices.
-        split_heave = size <= kSharedFloorRadPerM * span_m;
-        if (!split_heave) {
-          const PoseVerdict flat = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-          split_heave = flat.ok && g.HeldBy(flat.safe_radius_rad);
-        }
-      }
-      if (split_heave || size <= floor_size) {
-        PushHeaveHalves(bc, scale, &stack);
-      } else {
-        if ((radially ? own.radial : own.arc) <= floor_size) radially = !radially;
-        for (const PolarCell& half : HalvesAlong(cell, own, radially)) stack.push_back({half, bc.a, bc.b});
-      }
-      continue;
-    }
-    // One slice.
-    SliceState& s = slices[bc.a];
-    const double goal = s.goal();
-    if (cell.t0 >= goal) {
-      Observe(level, s.z_m, cell.t0, cell.t1, cell, CoverVerdict::kBeyondGoal);
-      continue;
-    }
-    evaluator.SetRadiusBound(bound);
-    const CellGeometry g = Geometry(cell, std::min(cell.t1, goal));
-    // Reports the cell as settled (cut at the goal) and its part beyond the goal.
-    auto settle = [&](CoverVerdict v) {
-      if (v != CoverVerdict::kBeyondGoal) Observe(level, s.z_m, cell.t0, g.t1, cell, v);
-      if (g.t1 < cell.t1) Observe(level, s.z_m, g.t1, cell.t1, cell, CoverVerdict::kBeyondGoal);
-    };
-    const double tc = 0.5 * (cell.t0 + g.t1), wc = g.wc;
-    evaluator.SetHeave(s.z_m);
-    const PoseVerdict centre = evaluator.Evaluate(g.centre.x(), g.centre.y(), level);
-    if (!centre.ok) {
-      // A failure inside the goal lowers the witness: the first one the march finds on its ray, or the
-      // centre itself (the march's steps are at least the angular step, so it may step over a small
-      // failing set); then the cell is looked at again, against the lower goal.
-      ++s.rays;
-      if (!record(s, wc, marcher.March(wc, tc, level, witness_bisection, bound))) {
-        RayOutcome at_centre;
-        at_centre.fail_rad = tc;
-        at_centre.failure = centre;
-        record(s, wc, at_centre);
-      }
-      stack.push_back(bc);
-      continue;
-    }
-    bool radially = g.radial >= g.arc;
-    if (g.HeldBy(centre.safe_radius_rad) ||  // proven safe
-        ProveCellWhole(prover, evaluator, level, cell, g, 0, &radially)) {
-      settle(CoverVerdict::kProven);
-      continue;
-    }
-    const double size = std::max(g.radial, g.arc);
-    // A safe radius of 0 at a valid pose means a rate bound is infinite there (the disk of the rates
-    // reaches gamma's branch cut) or the heave alone uses the margin up. The rates are bounded over the
-    // tilts a step from the pose reaches and the cell's enclosures need no rates, so smaller cells may
-    // still be proven: such a cell is split as any other, down to the floor.
-    if (size <= floor_size) {
-      s.unproven_from = std::min(s.unproven_from, cell.t0);
-      refresh(bc.a);
-      settle(CoverVerdict::kUnproven);
-      continue;
-    }
-    if (size <= witness_ray_size && 2 * size > witness_ray_size) {
-      // Near a boundary that no witness explains yet: look for a failure along the cell's bisector.
-      ++s.rays;
-      if (record(s, wc, marcher.March(wc, s.witness.upper_rad(), level, witness_bisection, bound))) {
-        stack.push_back(bc);
-        continue;
-      }
-    }
-    // Split where the uncertainty is, unless that side is already at the floor.
-    if ((radially ? g.radial : g.arc) <= floor_size) radially = !radially;
-    for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack.push_back({half, bc.a, bc.a});
-    settle(CoverVerdict::kBeyondGoal);
-  }
+  CoverCells cells(marcher, evaluator, level, tolerance_rad, z_m, &slices);
+  for (const PolarCell& c : FirstSectors(kCoverSectors, cells.first_reach())) cells.PushBack({c, 0, n - 1});
+  RefineCells(cells);
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     radii[k]->radius_rad = slices[k].goal();
