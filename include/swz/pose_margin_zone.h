@@ -64,7 +64,9 @@ std::vector<double> ProveIntervalRadii(const RobotModel& model, const SliceSearc
 
 /// r'_j of the header comment, from the interval radii of ProveIntervalRadii: the radius of each slice
 /// with the pose margin (rad, >= 0, <= the interval radii about it). With one slice only (no interval),
-/// and no heave margin, r'_0 = max(0, radius_rad[0] - angle); with a heave margin, 0.
+/// and no heave margin, r'_0 = max(0, radius_rad[0] - angle); with a heave margin, 0. Each subtraction of
+/// the angle is rounded down (towards 0), so r'_j + angle never exceeds, in exact arithmetic, the radii it
+/// comes from.
 /// Preconditions: interval_radius_rad.size() == z_m.size() - 1 (or both of size <= 1).
 std::vector<double> PoseMarginRadii(const std::vector<double>& z_m, const std::vector<double>& radius_rad,
                                     const std::vector<double>& interval_radius_rad, const PoseMargin& margin);

@@ -14,6 +14,20 @@
 #include "swz/heave_proofs.h"
 
 namespace swz {
+namespace {
+
+/// r - a (r, a >= 0) rounded down, never negative: the radius left to a disk eroded by the angle a. The
+/// subtraction's error is exact by TwoSum (Knuth); when it is negative the rounded difference lies above
+/// the exact one and is moved one ulp towards 0, so the eroded radius is never larger than r - a.
+double ErodedRadiusRad(double r, double a) {
+  const double d = r - a;
+  if (!(d > 0)) return 0.0;
+  const double bv = d - r;
+  const double error = (r - (d - bv)) + (-a - bv);
+  return error < 0 ? std::nextafter(d, 0.0) : d;
+}
+
+}  // namespace
 
 void ValidatePoseMargin(const PoseMargin& margin) {
   if (!std::isfinite(margin.angle_rad) || margin.angle_rad < 0 || margin.angle_rad > kMaxPoseMarginAngleRad)
@@ -51,7 +65,7 @@ std::vector<double> PoseMarginRadii(const std::vector<double>& z_m, const std::v
   std::vector<double> out(n, 0.0);
   if (n == 0) return out;
   if (n == 1) {
-    if (margin.length_m == 0) out[0] = std::max(0.0, radius_rad[0] - margin.angle_rad);
+    if (margin.length_m == 0) out[0] = ErodedRadiusRad(radius_rad[0], margin.angle_rad);
     return out;
   }
   // The heave window [z_j - h, z_j + h], widened by the proof allowance so that rounding of the grid's
@@ -72,7 +86,7 @@ std::vector<double> PoseMarginRadii(const std::vector<double>& z_m, const std::v
     k1 = std::max(k1, std::min(j + 1, n - 1));
     double r = HUGE_VAL;
     for (size_t k = k0; k < k1; ++k) r = std::min(r, interval_radius_rad[k]);
-    out[j] = std::max(0.0, r - margin.angle_rad);
+    out[j] = r == HUGE_VAL ? 0.0 : ErodedRadiusRad(r, margin.angle_rad);
   }
   return out;
 }

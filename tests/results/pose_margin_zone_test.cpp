@@ -150,12 +150,44 @@ TEST(PoseMarginZone, AMarginNeverEnlargesTheZone) {
   EXPECT_GT(table[2][zone.z.size() / 2], 0.0);
 }
 
+// The erosion's subtraction is rounded down: r' + angle <= rho in exact arithmetic (long double holds the
+// sum of two doubles this close in exponent exactly), where rounding to nearest gives 0.5 - 0.1 = 0.4,
+// above the exact difference.
+TEST(PoseMarginZone, TheErosionIsRoundedDown) {
+  const std::vector<double> z = {0.0, 0.1};
+  for (const double rho : {0.5, 0.7, 1.0, 0.3, 1e-3}) {
+    for (const double angle : {0.1, 0.2, DegToRad(0.5), 1e-4 / 3}) {
+      const std::vector<double> out = PoseMarginRadii(z, {rho, rho}, {rho}, {angle, 0});
+      const auto held = [&](double r) {  // 0 when the angle takes all of rho, else r + angle <= rho
+        return angle >= rho ? r == 0
+                            : static_cast<long double>(r) + static_cast<long double>(angle) <=
+                                  static_cast<long double>(rho);
+      };
+      for (const double r : out) {
+        EXPECT_TRUE(held(r)) << rho << " " << angle << ": " << r;
+        EXPECT_GE(r, std::nextafter(std::max(0.0, rho - angle), 0.0));
+      }
+      const std::vector<double> one = PoseMarginRadii({0.0}, {rho}, {}, {angle, 0});
+      EXPECT_TRUE(held(one[0])) << rho << " " << angle;
+    }
+  }
+  // 0.5 - 0.1 rounds up to nearest: the witness that the rounding is directed.
+  ASSERT_GT(static_cast<long double>(0.5 - 0.1) + static_cast<long double>(0.1), 0.5L);
+}
+
 TEST(PoseMarginZone, WindowsAndValidation) {
   const std::vector<double> z = {0.0, 0.1, 0.2, 0.3};
   const std::vector<double> r = {1, 1, 1, 1};
   const std::vector<double> intervals = {0.5, 0.9, 0.7};
-  // No heave margin: the intervals touching the slice.
-  EXPECT_EQ(PoseMarginRadii(z, r, intervals, {0.1, 0}), (std::vector<double>{0.4, 0.4, 0.6, 0.6}));
+  // No heave margin: the intervals touching the slice, less the angle rounded down: at most the
+  // nearest double of the difference and within one ulp of it.
+  const std::vector<double> narrow = PoseMarginRadii(z, r, intervals, {0.1, 0});
+  const std::vector<double> nearest = {0.5 - 0.1, 0.5 - 0.1, 0.7 - 0.1, 0.7 - 0.1};
+  ASSERT_EQ(narrow.size(), nearest.size());
+  for (size_t j = 0; j < narrow.size(); ++j) {
+    EXPECT_LE(narrow[j], nearest[j]) << j;
+    EXPECT_GE(narrow[j], std::nextafter(nearest[j], 0.0)) << j;
+  }
   // 0.1 m: the windows of the inner slices meet all three intervals (touching counts); the outer ones
   // leave the grid.
   const std::vector<double> wide = PoseMarginRadii(z, r, intervals, {0.1, 0.1});
