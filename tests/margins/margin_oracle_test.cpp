@@ -286,5 +286,57 @@ TEST(MarginOracle, MarginsNeverEnlargeTheZone) {
   EXPECT_EQ(smaller, compared) << "every margin binds on these slices";
 }
 
+// The contract of every margin against the run without (docs/margins.md, "A margin never enlarges the
+// zone"): per slice and level, with the three search margins together at random values and in three
+// working modes, (1) the radius with margins is below the witness of the run without (that witness fails
+// a bare constraint, so it fails the stronger one with margins: no proven disk reaches it), and (2) it is
+// at most the radius without plus the search's tolerance (the two runs' brackets of 0.01 deg are
+// certified separately, so the one with margins may end up to that much above where the margin does not
+// bind). swz margins, which computes both, caps each row's radii at the run without (cmd_margins.cpp).
+TEST(MarginOracle, AMarginsRadiusIsBelowTheWitnessWithoutItAndWithinTheTolerance) {
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> u(0, 1);
+  struct Case {
+    WorkingMode mode;
+    bool joint_limits;
+    std::vector<double> z_m;
+  };
+  const std::vector<Case> cases = {{kOut, true, {0.45, 0.7, 1.1}},
+                                   {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.35}},
+                                   {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}};
+  int compared = 0, nonzero = 0;
+  for (const Case& c : cases) {
+    for (const double z_m : c.z_m) {
+      SliceSearchOptions none = Options(0, 0, c.joint_limits);
+      none.mode = c.mode;
+      const SliceResult base = SearchSlice(model, z_m, none);
+      for (int draw = 0; draw < 3; ++draw) {
+        SliceSearchOptions o = none;
+        o.clearance_margin_m = 0.005 * u(rng);
+        o.joint_margin_rad = c.joint_limits ? DegToRad(2.0) * u(rng) : 0.0;
+        o.singularity_margin = 0.2 * u(rng);
+        const SliceResult r = SearchSlice(model, z_m, o);
+        const std::pair<const SliceRadius*, const SliceRadius*> levels[] = {
+            {&r.s1, &base.s1}, {&r.s2, &base.s2}, {&r.s3, &base.s3}};
+        for (int l = 0; l < 3; ++l) {
+          const SliceRadius& with = *levels[l].first;
+          const SliceRadius& without = *levels[l].second;
+          ++compared;
+          nonzero += with.radius_rad > 0;
+          EXPECT_TRUE(with.radius_rad < without.upper_rad || (with.radius_rad == 0 && without.upper_rad == 0))
+              << "level " << l + 1 << " z " << z_m << ": r " << with.radius_rad << " against the witness at "
+              << without.upper_rad;
+          EXPECT_LE(with.radius_rad, without.radius_rad + none.tolerance_rad)
+              << "level " << l + 1 << " z " << z_m;
+        }
+      }
+    }
+  }
+  std::printf("%d radii with random margins against the run without, %d of them positive\n", compared,
+              nonzero);
+  EXPECT_GT(nonzero, compared / 2);
+}
+
 }  // namespace
 }  // namespace swz

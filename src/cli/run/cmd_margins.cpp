@@ -272,8 +272,14 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
   base.speeds = &speeds;
   const int threads = base.threads;
   // The run with no margin, shared by every row whose margin is 0 or erodes a run (after_run), and its
-  // S3 interval proofs (one set for every pose margin).
+  // S3 interval proofs (one set for every pose margin). Every row's radii are capped by it, slice by
+  // slice, and by the previous row's of the same kind (a smaller value of it): each run's radius is
+  // certified only to within its tolerance, so a margin that does not bind may come out up to that much
+  // above the run without; the smaller of two proven radii is proven, and the table never grows with a
+  // margin (docs/margins.md, "A margin never enlarges the zone").
   std::optional<RunResult> bare;
+  std::vector<double> previous;  // the radii of the previous row, when it was of the same kind
+  const MarginKind* previous_kind = nullptr;
   std::vector<double> z, intervals;
   std::optional<MarginRow> bare_row;
   auto radii_of = [](const RunResult& run) {
@@ -285,7 +291,7 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
     const auto row_start = std::chrono::steady_clock::now();
     // A row with no margin at all is the bare run's (the pose margin's at angle 0 keeps its length).
     const bool zero = row.value == 0 && !row.settings.pose.any();
-    if ((zero || row.kind->after_run) && !bare) {
+    if (!bare) {
       bare = RunSafeWorkingZone(model, base);
       for (const SliceResult& s : bare->slices) z.push_back(s.z_m);
     }
@@ -295,10 +301,12 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
       row.largest_volume = copy.largest_volume;
       row.for_height = copy.for_height;
       row.pose_evaluations = copy.pose_evaluations;
+      previous = radii_of(*bare);
     } else if (zero) {
       row.pose_evaluations = bare->pose_evaluations;
       FitRowCylinders(model, base.slice, speeds, z, radii_of(*bare), false, height_m, used, &row);
       bare_row = row;
+      previous = radii_of(*bare);
     } else if (row.kind->after_run) {
       if (intervals.empty()) {
         intervals =
@@ -306,6 +314,7 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
       }
       const std::vector<double> eroded = PoseMarginRadii(z, radii_of(*bare), intervals, row.settings.pose);
       FitRowCylinders(model, base.slice, speeds, z, eroded, true, height_m, used, &row);
+      previous = eroded;  // (each at most the bare run's and smaller for a larger angle by construction)
     } else {
       RunOptions options = base;
       options.slice = row.settings.slice;
@@ -313,9 +322,17 @@ int RunMargins(const MarginsArguments& args, const std::vector<bool>& range_give
       std::vector<double> rz;
       for (const SliceResult& s : run.slices) rz.push_back(s.z_m);
       row.pose_evaluations = run.pose_evaluations;
-      FitRowCylinders(model, options.slice, speeds, rz, radii_of(run), false, height_m,
+      std::vector<double> r = radii_of(run);
+      const std::vector<double> without = radii_of(*bare);
+      for (size_t j = 0; j < r.size() && j < without.size(); ++j) {
+        r[j] = std::min(r[j], without[j]);
+        if (previous_kind == row.kind && j < previous.size()) r[j] = std::min(r[j], previous[j]);
+      }
+      FitRowCylinders(model, options.slice, speeds, rz, r, false, height_m,
                       threads > 0 ? threads : run.threads_used, &row);
+      previous = r;
     }
+    previous_kind = row.kind;
     row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - row_start).count();
     if (!args.quiet) {
       std::fprintf(stderr, "swz margins: %s %.6g: largest-volume cylinder %.4f deg x %.4f m (%.2f s)\n",
