@@ -160,11 +160,26 @@ double SingularityMarginArgument(double singularity_margin) {
   return singularity_margin;
 }
 
-/// The JSON report of `swz pose` as a dict.
+/// The pose-error margin (issue 32) from the keyword arguments pose_margin_rad and pose_margin_m, checked
+/// as --pose-margin (InputError naming the argument).
+PoseMargin PoseMarginArgument(double pose_margin_rad, double pose_margin_m) {
+  const PoseMargin pose_margin{pose_margin_rad, pose_margin_m};
+  try {
+    ValidatePoseMargin(pose_margin);
+  } catch (const OptionValueError& e) {
+    throw InputError(std::string(e.quantity() == std::string(kQuantityPoseMarginAngle) ? "pose_margin_rad"
+                                                                                       : "pose_margin_m") +
+                     ": " + e.problem());
+  }
+  return pose_margin;
+}
+
+/// The JSON report of `swz pose` as a dict; with a pose margin its 'pose_margin' (swz pose --pose-margin:
+/// whether the margin's whole box about the pose is proven safe at S3).
 py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta_rad, double z_m,
                           const std::string& branch, const std::string& collision, bool joint_limits,
                           bool pairs, const py::object& mode, double clearance_m, double joint_margin_rad,
-                          double singularity_margin) {
+                          double singularity_margin, double pose_margin_rad, double pose_margin_m) {
   CheckFinite(alpha_rad, "alpha_rad");
   CheckFinite(beta_rad, "beta_rad");
   CheckFinite(z_m, "z_m");
@@ -175,9 +190,29 @@ py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta
   SetMargins(clearance_m, joint_margin_rad, joint_limits, &options.clearance_margin_m,
              &options.joint_margin_rad);
   options.singularity_margin = SingularityMarginArgument(singularity_margin);
+  const PoseMargin pose_margin = PoseMarginArgument(pose_margin_rad, pose_margin_m);
   PoseJsonOptions json;
   json.pairs = pairs;
-  const nlohmann::ordered_json report = PoseReport(model, {alpha_rad, beta_rad, z_m}, options, nullptr, json);
+  const PlatformPose pose{alpha_rad, beta_rad, z_m};
+  PoseMargins margins;
+  nlohmann::ordered_json report = PoseReport(model, pose, options, &margins, json);
+  if (pose_margin.any()) {
+    // As swz pose --pose-margin (its box proven with FCL's distances when both backends are asked).
+    PoseCheckOptions box_check = options;
+    if (box_check.collision == CollisionBackend::kBoth) box_check.collision = CollisionBackend::kFcl;
+    MarginBoxProof box;
+    {
+      py::gil_scoped_release release;
+      const PlatformSpeedTable speeds(model);
+      PoseEvaluator evaluator(model, box_check, &speeds);
+      box = ProveMarginBox(evaluator, ConstraintLevel::kS3, pose, pose_margin);
+    }
+    report["pose_margin"] = {{"angle_deg", RadToDeg(pose_margin.angle_rad)},
+                             {"length_m", pose_margin.length_m},
+                             {"box_proven_safe", margins.verdict.ok && box.proven},
+                             {"proven_angle_deg", RadToDeg(box.scale * pose_margin.angle_rad)},
+                             {"axis_s2_proven", box.axis_proven}};
+  }
   return py::module_::import("json").attr("loads")(report.dump());
 }
 
@@ -269,14 +304,7 @@ py::dict RunSwzDict(const RobotModel& model, double z_min_m, double z_max_m, dou
                     std::optional<double> cylinder_height_m, const py::object& mode, double clearance_m,
                     double joint_margin_rad, double pose_margin_rad, double pose_margin_m,
                     double singularity_margin) {
-  const PoseMargin pose_margin{pose_margin_rad, pose_margin_m};
-  try {
-    ValidatePoseMargin(pose_margin);
-  } catch (const OptionValueError& e) {
-    throw InputError(std::string(e.quantity() == std::string(kQuantityPoseMarginAngle) ? "pose_margin_rad"
-                                                                                       : "pose_margin_m") +
-                     ": " + e.problem());
-  }
+  const PoseMargin pose_margin = PoseMarginArgument(pose_margin_rad, pose_margin_m);
   if (cylinder_height_m && !(*cylinder_height_m > 0)) {
     throw InputError("cylinder_height_m: must be positive (m)");
   }
@@ -406,7 +434,8 @@ py::tuple PoseTuple(const PlatformPose& x) {
 py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, const py::object& table,
                    const std::string& branch, const std::string& collision, double angle_step_rad,
                    double z_step_m, const py::object& mode, double clearance_m, double joint_margin_rad,
-                   double singularity_margin) {
+                   double singularity_margin, double pose_margin_rad, double pose_margin_m) {
+  const PoseMargin pose_margin = PoseMarginArgument(pose_margin_rad, pose_margin_m);
   const auto x = poses.unchecked<2>();
   if (x.shape(1) != 3 || x.shape(0) < 2) {
     throw InputError("poses: expected an N x 3 array (alpha_rad, beta_rad, z_m), N >= 2");
@@ -441,7 +470,9 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
     PoseEvaluator evaluator(model, check, &speeds);
     for (py::ssize_t k = 0; k + 1 < x.shape(0); ++k) {
       const PlatformPose from = PoseRow(x, k), to = PoseRow(x, k + 1);
-      proofs.push_back(ProveSegment(evaluator, ConstraintLevel::kS3, from, to));
+      // With a pose margin: every pose within it of the segment's (swz path --pose-margin).
+      proofs.push_back(ProveSegment(evaluator, ConstraintLevel::kS3, from, to, 1e-7, 1e-7,
+                                    pose_margin.angle_rad, pose_margin.length_m));
       dense.push_back(CheckSegmentDensely(model, check, from, to, angle_step_rad, z_step_m));
       if (swz_table) inside.push_back(SegmentInsideTable(*swz_table, from, to));
     }
@@ -673,7 +704,8 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
                           const std::string& branch, double angle_step_rad, double tolerance_rad,
                           bool joint_limits, const std::string& collision, int threads,
                           const py::object& mode, double clearance_m, double joint_margin_rad,
-                          double singularity_margin) {
+                          double singularity_margin, double pose_margin_rad, double pose_margin_m) {
+  const PoseMargin pose_margin = PoseMarginArgument(pose_margin_rad, pose_margin_m);
   const SliceSearchOptions options =
       SliceOptions(BranchArgument(branch, mode), angle_step_rad, tolerance_rad, joint_limits, collision,
                    clearance_m, joint_margin_rad, singularity_margin);
@@ -692,6 +724,17 @@ py::dict ConvexSolidsDict(const RobotModel& model, const std::vector<double>& z_
     for (const SliceBoundary& b : SearchSliceBoundaries(model, options, &speeds, z_m, directions, threads))
       regions.push_back(b.s3);
     solids = ProveConvexSolids(model, options, &speeds, z_m, regions, threads);
+    // With a pose margin each solid eroded by it, one it leaves nothing of dropped (swz boundary).
+    if (pose_margin.any()) {
+      std::vector<CertifiedSolid> eroded;
+      for (CertifiedSolid& c : solids) {
+        const std::optional<ConvexSolid> e = ErodeSolid(c.solid, pose_margin);
+        if (!e) continue;
+        c.solid = *e;
+        eroded.push_back(std::move(c));
+      }
+      solids = std::move(eroded);
+    }
     const RegionMesh mesh = BuildRegionMesh(z_m, regions);
     region = RegionMeshVolumeRad2M(mesh);
   }
@@ -1044,9 +1087,12 @@ PYBIND11_MODULE(swz, m) {
         py::arg("z_m"), py::arg("branch") = "out", py::arg("collision") = "fcl",
         py::arg("joint_limits") = true, py::arg("pairs") = false, py::arg("mode") = py::none(),
         py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0, py::arg("singularity_margin") = 0.0,
+        py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0,
         "The report of `swz pose` as a dict, the verdict first (safe, s1_safe, s2_safe, s3_safe, limit, "
         "leg, element): joints and limits, s1_det_m6, s2_det_m6, urdf_joint_positions, and with pairs=True "
-        "(swz pose --pairs) every listed pair.");
+        "(swz pose --pairs) every listed pair. With pose_margin_rad / pose_margin_m (swz pose "
+        "--pose-margin): 'pose_margin' (angle_deg, length_m, box_proven_safe: every pose within the margin "
+        "proven safe at S3, proven_angle_deg, axis_s2_proven).");
   m.def("search_slice", &SearchSliceDict, py::arg("robot"), py::arg("z_m"), py::arg("branch") = "out",
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("include_s3") = true, py::arg("joint_limits") = true, py::arg("collision") = "fcl",
@@ -1073,11 +1119,14 @@ PYBIND11_MODULE(swz, m) {
         py::arg("branch") = "out", py::arg("collision") = "fcl", py::arg("angle_step_rad") = DegToRad(0.125),
         py::arg("z_step_m") = 5e-4, py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0,
         py::arg("joint_margin_rad") = 0.0, py::arg("singularity_margin") = 0.0,
+        py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0,
         "swz path: a chain of straight segments through the rows of an N x 3 array (alpha_rad, beta_rad, "
         "z_m). Per segment a dict: 'proof' ('proven_safe', 'unsafe' or 'unproven': every pose of it, every "
         "heave, S1 + S2 + S3; 'proof_failure': a pose it found failing, 'proof_stuck_at': where an unproven "
-        "one stopped), the dense check ('verified_safe', 'poses_checked', 'first_failure'), and "
-        "with a run's table (run_swz's dict) 'inside_swz_table'. The GIL is released while it runs.");
+        "one stopped; with pose_margin_rad / pose_margin_m, as swz path --pose-margin, every pose "
+        "within that margin of the segment's too), the dense check ('verified_safe', 'poses_checked', "
+        "'first_failure': the segment's own poses), and with a run's table (run_swz's dict) "
+        "'inside_swz_table'. The GIL is released while it runs.");
   m.def("plan", &PlanDict, py::arg("robot"), py::arg("stops"), py::arg("branch") = "out",
         py::arg("collision") = "fcl", py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
         py::arg("time_budget_s") = 1.0, py::arg("iterations") = 300, py::arg("seed") = 1u,
@@ -1105,11 +1154,13 @@ PYBIND11_MODULE(swz, m) {
         py::arg("angle_step_rad") = kDefaultAngleStepRad, py::arg("tolerance_rad") = kDefaultToleranceRad,
         py::arg("joint_limits") = true, py::arg("collision") = "fcl", py::arg("threads") = 1,
         py::arg("mode") = py::none(), py::arg("clearance_m") = 0.0, py::arg("joint_margin_rad") = 0.0,
-        py::arg("singularity_margin") = 0.0,
+        py::arg("singularity_margin") = 0.0, py::arg("pose_margin_rad") = 0.0, py::arg("pose_margin_m") = 0.0,
         "swz boundary's convex solids on the slices z_m (increasing): the centred, tilted and elliptic "
         "cylinders and the convex prism, each proven for every heave of its range (kind, z range, shape in "
         "rad, proven_scale, volume_rad2_m and its ratio to the centred cylinder's), and the volume of the "
-        "SWZ's mesh (swz_volume_rad2_m). The GIL is released while it runs.");
+        "SWZ's mesh (swz_volume_rad2_m, without the pose margin). With pose_margin_rad / pose_margin_m (swz "
+        "boundary --pose-margin) each solid eroded by it (a solid it leaves nothing of dropped). The GIL is "
+        "released while it runs.");
   m.def("evaluate_design", &EvaluateDesignDict, py::arg("robot"), py::arg("parameters"),
         py::arg("z_min_m") = 0.0, py::arg("z_max_m") = py::none(), py::arg("z_step_m") = 0.02,
         py::arg("branch") = "out", py::arg("angle_step_rad") = DegToRad(1.0),

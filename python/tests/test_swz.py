@@ -486,6 +486,64 @@ def test_pose_margin_as_swz_run_pose_margin(robot):
             swz.run_swz(robot, 0.8, 0.8, **kwargs)
 
 
+def test_pose_margin_in_pose_report_check_path_and_convex_solids(robot, tmp_path):
+    # pose_margin_rad / pose_margin_m in pose_report, check_path and convex_solids against --pose-margin in
+    # `swz pose`, `swz path` and `swz boundary`: the same box verdicts, segment proofs and eroded solids.
+    margin = dict(pose_margin_rad=math.radians(0.5), pose_margin_m=0.002)
+    for alpha_deg, proven in ((10.0, True), (24.5, False)):
+        run = subprocess.run([CLI, "pose", ROBOT, "--alpha", str(alpha_deg), "--z", "0.9", "--pose-margin",
+                              "0.5deg,2mm"], capture_output=True, text=True)
+        assert run.returncode == (0 if proven else 5), run.stderr
+        cli = json.loads(run.stdout)["pose_margin"]
+        got = swz.pose_report(robot, math.radians(alpha_deg), 0, 0.9, **margin)
+        assert got["verdict"]["safe"]
+        assert got["pose_margin"]["box_proven_safe"] == cli["box_proven_safe"] == proven
+        assert got["pose_margin"]["proven_angle_deg"] == pytest.approx(cli["proven_angle_deg"], rel=1e-12)
+        assert got["pose_margin"]["angle_deg"] == pytest.approx(0.5) and got["pose_margin"]["length_m"] == 0.002
+        assert "pose_margin" not in swz.pose_report(robot, math.radians(alpha_deg), 0, 0.9)
+    # A segment to within 0.4 deg of the bare edge (24.87 deg at z 0.9): proven, its margin not.
+    out = tmp_path / "run"
+    subprocess.run([CLI, "run", ROBOT, "--z-min", "0.85", "--z-max", "0.95", "--z-step", "0.01", "--angle-step",
+                    "0.5", "--out", str(out)], check=True, stdout=subprocess.DEVNULL)
+    poses = np.array([(math.radians(24.5), 0.0, 0.9), (0.0, 0.0, 0.9), (math.radians(8), 0.0, 0.91)])
+    run = subprocess.run([CLI, "path", ROBOT, "--from", "24.5,0,0.9", "--to", "0,0,0.9", "--results", str(out),
+                          "--pose-margin", "0.5deg,2mm"], capture_output=True, text=True)
+    assert run.returncode == 5, run.stderr
+    cli = json.loads(run.stdout)["segments"][0]
+    got = swz.check_path(robot, poses, **margin)
+    assert got[0]["proof"] == cli["proof"] == "unproven"
+    assert [g["proof"] for g in swz.check_path(robot, poses)] == ["proven_safe", "proven_safe"]
+    assert got[1]["proof"] == "proven_safe"  # well inside: its margin too
+    # The solids eroded as swz boundary erodes them: shorter by the length at each end, narrower.
+    out = tmp_path / "solids"
+    subprocess.run([CLI, "boundary", ROBOT, "--z-min", "0.8", "--z-max", "0.9", "--z-step", "0.05", "--directions",
+                    "16", "--angle-step", "0.5", "--pose-margin", "0.5deg,10mm", "--out", str(out)], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(out / "boundary_summary.json") as f:
+        summary = json.load(f)
+    assert summary["margins"]["pose_margin_applies_to"] == ["solids"]
+    z = [0.8, 0.85, 0.9]
+    kw = dict(directions=16, angle_step_rad=math.radians(0.5))
+    bare = swz.convex_solids(robot, z, **kw)["solids"]
+    got = swz.convex_solids(robot, z, pose_margin_rad=math.radians(0.5), pose_margin_m=0.01, **kw)["solids"]
+    assert [s["kind"] for s in got] == [s["kind"] for s in summary["solids"]]
+    for mine, cli in zip(got, summary["solids"]):
+        assert mine["z_min_m"] == pytest.approx(cli["z_min_m"], abs=1e-12)
+        assert mine["z_max_m"] == pytest.approx(cli["z_max_m"], abs=1e-12)
+        assert math.degrees(math.degrees(mine["volume_rad2_m"])) == pytest.approx(cli["volume_deg2_m"], rel=1e-9)
+    for mine, b in zip(got, bare):
+        assert mine["kind"] == b["kind"] and mine["volume_rad2_m"] < b["volume_rad2_m"]
+        assert mine["z_min_m"] == pytest.approx(b["z_min_m"] + 0.01) and mine["z_max_m"] == pytest.approx(b["z_max_m"] - 0.01)
+        if "radius_rad" in mine:
+            assert mine["radius_rad"] <= b["radius_rad"] - math.radians(0.5)
+    for f, args in ((swz.pose_report, (robot, 0, 0, 0.9)), (swz.check_path, (robot, poses)),
+                    (swz.convex_solids, (robot, z))):
+        with pytest.raises(ValueError, match="pose_margin_rad"):
+            f(*args, pose_margin_rad=-0.01)
+        with pytest.raises(ValueError, match="pose_margin_m"):
+            f(*args, pose_margin_m=0.5)
+
+
 # swz.plan (issue 34): the pair across the region's notch at z = 0.5 m (tests/plan/path_planner_test.cpp).
 PLAN_STOPS = [(math.radians(12.21), math.radians(16.74), 0.5), (math.radians(11.18), math.radians(-10.7), 0.5)]
 

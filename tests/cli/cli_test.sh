@@ -422,6 +422,7 @@ rc=0
 "$swz" boundary --z-min 0.8 --z-max 0.9 --z-step 0.05 --directions 16 --angle-step 0.5 --pose-margin 0.5deg,10mm \
   --out "$pm" > /dev/null \
   && python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['margins']['pose_margin_m'] == 0.01, d; \
+assert d['margins']['pose_margin_applies_to'] == ['solids'], d; \
 c=[s for s in d['solids'] if s['kind'] == 'centred_cylinder'][0]; \
 assert abs(c['z_min_m'] - 0.81) < 1e-12 and abs(c['z_max_m'] - 0.89) < 1e-12, c; \
 assert c['radius_deg'] <= c['fitted']['radius_deg'] - 0.5, c" "$pm/boundary_summary.json" && pass \

@@ -243,6 +243,11 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
     volume["mesh_files"] = {"swz_volume.glb", "swz_volume.ply"};
     volume["mesh_frame"] = "Y-up: x = alpha (rad), y = z (m), z = -beta (rad)";
   }
+  const PoseMargin pose_margin = ParsePoseMargin(args.pose_margin);
+  // The pose margin erodes the proven solids only: the tables and the mesh are the zone without it.
+  nlohmann::json margins = MarginsJson(options.clearance_margin_m, options.joint_margin_rad,
+                                       options.singularity_margin, &singularity_reference, pose_margin);
+  if (pose_margin.any()) margins["pose_margin_applies_to"] = {"solids"};
   nlohmann::json summary = {
       {"robot", model.name},
       {"srdf", model.srdf_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(model.srdf_path)},
@@ -251,9 +256,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const SliceSearchOptions& op
       {"meshes_fnv1a64", MeshesFingerprint(model)},
       {"working_mode", WorkingModeName(options.mode)},
       {"joint_limits", options.joint_limits},
-      {"margins",
-       MarginsJson(options.clearance_margin_m, options.joint_margin_rad, options.singularity_margin,
-                   &singularity_reference, ParsePoseMargin(args.pose_margin))},
+      {"margins", margins},
       {"z_min_m", z_m.front()},
       {"z_max_m", z_m.back()},
       {"slices", z_m.size()},
