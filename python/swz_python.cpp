@@ -438,10 +438,11 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
   {
     py::gil_scoped_release release;
     const PlatformSpeedTable speeds(model);
-    PoseEvaluator evaluator(model, check, &speeds);
+    std::vector<PlatformPose> path;
+    for (py::ssize_t k = 0; k < x.shape(0); ++k) path.push_back(PoseRow(x, k));
+    proofs = ProvePath(model, check, path, ConstraintLevel::kS3, 0, 0, &speeds);
     for (py::ssize_t k = 0; k + 1 < x.shape(0); ++k) {
       const PlatformPose from = PoseRow(x, k), to = PoseRow(x, k + 1);
-      proofs.push_back(ProveSegment(evaluator, ConstraintLevel::kS3, from, to));
       dense.push_back(CheckSegmentDensely(model, check, from, to, angle_step_rad, z_step_m));
       if (swz_table) inside.push_back(SegmentInsideTable(*swz_table, from, to));
     }
@@ -595,8 +596,7 @@ py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, 
   {
     py::gil_scoped_release release;
     const PlatformSpeedTable speeds(model);
-    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
-    b = SearchSliceBoundary(evaluator, z_m, options, directions);
+    b = SearchSliceBoundaries(model, options, &speeds, {z_m}, directions, 1).front();
     shapes = FitRegionShapes(b.s3);
   }
   const CentredEllipse& ellipse = shapes.ellipse;

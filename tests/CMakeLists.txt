@@ -41,6 +41,7 @@ add_executable(swz_tests
   collision/packing_test.cpp
   collision/collision_limits_test.cpp
   margins/pose_margins_test.cpp
+  margins/evaluate_pose_test.cpp
   margins/sigma_min_bound_test.cpp
   search/slice_search_test.cpp
   search/s3_search_test.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swz/heave_proofs.h"
 #include "swz/interference.h"
 #include "swz/kinematics.h"
 #include "swz/slice_search.h"
@@ -44,6 +45,17 @@ DenseVerdict CheckSegmentDensely(const RobotModel& model, const WorkingMode& mod
 DenseVerdict CheckSegmentDensely(const RobotModel& model, const PoseCheckOptions& options,
                                  const PlatformPose& from, const PlatformPose& to, double angle_step_rad,
                                  double z_step_m);
+
+/// Each segment of the polyline `poses` (at least two) proven at `level` with the verdict's `options`
+/// (ProveSegment, heave_proofs.h: a proof of every pose of the segment, or a pose that fails, or where
+/// the proof stopped), one pose prover serving the whole path. With a pose margin (`margin_rad` of tilt
+/// distance, `margin_m` of heave) every pose within it of the path is proven too. `speeds` (optional)
+/// tightens the rate bounds. Pieces are halved down to 1e-7 rad and 1e-7 m. @throws InputError for fewer
+/// than two poses.
+std::vector<SegmentProof> ProvePath(const RobotModel& model, const PoseCheckOptions& options,
+                                    const std::vector<PlatformPose>& poses,
+                                    ConstraintLevel level = ConstraintLevel::kS3, double margin_rad = 0,
+                                    double margin_m = 0, const PlatformSpeedTable* speeds = nullptr);
 
 /// The poses CheckSegmentDensely tests on the segment (pieces + 1), as a double: it may be huge.
 double DenseSamples(const PlatformPose& from, const PlatformPose& to, double angle_step_rad, double z_step_m);

@@ -83,14 +83,16 @@ std::vector<std::vector<double>> PoseMarginTable(const RobotModel& model, const 
 /// about the pose over [z - length, z + length] (cells down to a 256th of the angle), and, for S2 and S3,
 /// the axis alpha = beta = 0 proven at S2 over that heave range (ProveSegment), so that the S2 reference of
 /// every heave of the box has the sign of the middle's. `scale`: the fraction of the angle proven about
-/// the pose over the heave range (1: all). Uses and resets the evaluator's slice.
+/// the pose over the heave range (1: all). `options` say the mode, backend and margins; `speeds` (optional)
+/// tightens the rate bounds.
 struct MarginBoxProof {
   bool proven = false;
   double scale = 0;
   bool axis_proven = true;
 };
-MarginBoxProof ProveMarginBox(PoseEvaluator& evaluator, ConstraintLevel level, const PlatformPose& pose,
-                              const PoseMargin& margin);
+MarginBoxProof ProveMarginBox(const RobotModel& model, const PoseCheckOptions& options,
+                              const PlatformSpeedTable* speeds, ConstraintLevel level,
+                              const PlatformPose& pose, const PoseMargin& margin);
 
 /// A convex solid proven for every heave of its range (CertifySolid), eroded by the margin: its heave
 /// range shortened by the length at each end and its cross-section scaled about its centre by

@@ -118,7 +118,7 @@ struct DisabledCollision {
 
 /// The robot as the loader derives it from the URDF and SRDF: its dimensions (a, b, l, r), legs and bodies
 /// in the base frame B (metres, radians), its collision list and cones. Immutable during a run; the
-/// per-evaluation scratch lives elsewhere (PoseEvaluator).
+/// per-evaluation scratch lives elsewhere (the pose prover, src/margins/pose_evaluator.h).
 struct RobotModel {
   std::string name;                   ///< `<robot name=...>`.
   std::string source_path;            ///< URDF it was read from; empty when built in code.

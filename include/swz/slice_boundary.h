@@ -42,13 +42,6 @@ struct SliceBoundary {
   long long pose_evaluations = 0;
 };
 
-/// The boundary of slice `z_m` in `directions` directions (kMinBoundaryDirections..kMaxBoundaryDirections)
-/// with the evaluator's robot (made with PoseCheckOptionsFor(options)). options.method must be kCover
-/// (the baselines prove nothing between their rays); include_s3 false leaves s3 empty. Deterministic.
-/// @throws InputError for a method other than kCover or a direction count out of range.
-SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options,
-                                  int directions);
-
 /// The boundaries of the slices `z_m`, on `threads` threads (one evaluator each, made with
 /// PoseCheckOptionsFor(options) and `speeds`, which may be null): each slice by SearchSliceBoundary, alone,
 /// so the result is the same for any thread count. `on_slice(k)` (when given) is called from the worker

@@ -114,22 +114,6 @@ SliceResult SearchSlice(const RobotModel& model, double z_m, const SliceSearchOp
 /// The verdict's options that a search with `options` uses.
 PoseCheckOptions PoseCheckOptionsFor(const SliceSearchOptions& options);
 
-/// As above with the caller's evaluator (made with PoseCheckOptionsFor(options)), so that one evaluator
-/// (and its collision model) serves every slice a thread computes. The same result as a fresh evaluator.
-SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options);
-
-/// The radii of a block of slices at heaves z_m (increasing), searched together: with kCover, cells over
-/// several slices (a range of heave, proven by the heave bounds of pose_margins.h and the cell
-/// enclosures) prove what all of them need, so the work far from the boundaries is shared; near a
-/// boundary each slice is searched on its own. Each slice's result keeps SearchSlice's contract (proven
-/// radius, witness, bracket at most the tolerance), but its numbers may differ from SearchSlice's within
-/// that contract; they depend only on the block (the same for any thread or block order). The baselines
-/// search slice by slice. CollisionBackend::kBoth gives kFcl's results (its cross-check changes no
-/// verdict); its counts are the block's shared out over the slices, each disagreement at the slice
-/// nearest its pose's heave.
-std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector<double>& z_m,
-                                     const SliceSearchOptions& options);
-
 /// kCover: names the cap of every radius whose bracket exceeds the tolerance and is not capped already
 /// (the cover's proofs stopped below the witness): limit kProofCap, the witness kept. SearchSlice and
 /// SearchBlock apply it to every result, so a row either meets the tolerance or IsCappedLimit says so.

@@ -9,6 +9,7 @@
 
 #include "common/demand.h"
 #include "common/proof_arithmetic.h"
+#include "margins/pose_evaluator.h"
 #include "margins/sigma_min_bound.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
@@ -174,6 +175,8 @@ const char* LimitKindName(LimitKind kind) {
 bool IsCappedLimit(LimitKind kind) {
   return kind == LimitKind::kNone || kind == LimitKind::kCentreUnreachable || kind == LimitKind::kProofCap;
 }
+
+namespace internal {
 
 PoseEvaluator::PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
                              const PlatformSpeedTable* speeds)
@@ -619,6 +622,25 @@ PoseMargins PoseEvaluator::Inspect(double alpha_rad, double beta_rad) {
   EvaluateS3({alpha_rad, beta_rad, z_m_}, kMaxStepRad, rates, HeaveMotionRates(model_, 1.0, reach_m_), 0,
              &all, &m);
   return m;
+}
+
+}  // namespace internal
+
+PoseEvaluation EvaluatePose(const RobotModel& model, const PlatformPose& pose,
+                            const PoseCheckOptions& options, const PlatformSpeedTable* speeds) {
+  // A fresh prover on the pose's slice, its rates over the disk of the pose's tilt: the answer depends on
+  // the arguments alone. Inspect first (its S3 verdict on an empty cache of pair proofs, as `swz pose`
+  // has always reported it), then the S1 and S2 verdicts, which use no pair proofs.
+  internal::PoseEvaluator evaluator(model, options, speeds);
+  evaluator.SetSlice(pose.z_m);
+  evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
+  PoseEvaluation e;
+  e.pose = pose;
+  e.margins = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
+  e.s1 = evaluator.Evaluate(pose.alpha_rad, pose.beta_rad, ConstraintLevel::kS1);
+  e.s2 = evaluator.Evaluate(pose.alpha_rad, pose.beta_rad, ConstraintLevel::kS2);
+  e.s3 = e.margins.verdict;
+  return e;
 }
 
 }  // namespace swz

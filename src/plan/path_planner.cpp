@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/heave_proofs.h"
 #include "swz/swz_run.h"

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/parallel_for.h"
+#include "search/prover_searches.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 

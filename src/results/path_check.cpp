@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "search/prover_searches.h"
+#include "swz/error.h"
 #include "swz/pose_margins.h"
 
 namespace swz {
@@ -98,6 +100,19 @@ DenseVerdict CheckSegmentDensely(const RobotModel& model, const PoseCheckOptions
   }
   verdict.safe = true;
   return verdict;
+}
+
+std::vector<SegmentProof> ProvePath(const RobotModel& model, const PoseCheckOptions& options,
+                                    const std::vector<PlatformPose>& poses, ConstraintLevel level,
+                                    double margin_rad, double margin_m, const PlatformSpeedTable* speeds) {
+  if (poses.size() < 2) throw InputError("ProvePath: a path needs at least two poses");
+  PoseEvaluator evaluator(model, options, speeds);
+  std::vector<SegmentProof> proofs;
+  for (size_t k = 0; k + 1 < poses.size(); ++k) {
+    proofs.push_back(
+        ProveSegment(evaluator, level, poses[k], poses[k + 1], 1e-7, 1e-7, margin_rad, margin_m));
+  }
+  return proofs;
 }
 
 }  // namespace swz

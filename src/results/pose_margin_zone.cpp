@@ -10,6 +10,7 @@
 
 #include "common/parallel_for.h"
 #include "common/proof_arithmetic.h"
+#include "search/prover_searches.h"
 #include "swz/error.h"
 #include "swz/heave_proofs.h"
 
@@ -100,8 +101,10 @@ std::vector<std::vector<double>> PoseMarginTable(const RobotModel& model, const 
   return table;
 }
 
-MarginBoxProof ProveMarginBox(PoseEvaluator& evaluator, ConstraintLevel level, const PlatformPose& pose,
-                              const PoseMargin& margin) {
+MarginBoxProof ProveMarginBox(const RobotModel& model, const PoseCheckOptions& options,
+                              const PlatformSpeedTable* speeds, ConstraintLevel level,
+                              const PlatformPose& pose, const PoseMargin& margin) {
+  PoseEvaluator evaluator(model, options, speeds);
   MarginBoxProof out;
   const double z_lo = pose.z_m - margin.length_m, z_hi = pose.z_m + margin.length_m;
   HeaveShape shape;

@@ -256,10 +256,7 @@ nlohmann::ordered_json PoseJson(const RobotModel& model, const PoseSolution& s, 
 nlohmann::ordered_json PoseReport(const RobotModel& model, const PlatformPose& pose,
                                   const PoseCheckOptions& options, PoseMargins* margins,
                                   const PoseJsonOptions& json) {
-  PoseEvaluator evaluator(model, options);
-  evaluator.SetSlice(pose.z_m);
-  evaluator.SetRadiusBound(std::hypot(pose.alpha_rad, pose.beta_rad));
-  PoseMargins inspected = evaluator.Inspect(pose.alpha_rad, pose.beta_rad);
+  PoseMargins inspected = EvaluatePose(model, pose, options).margins;
   nlohmann::ordered_json report = PoseJson(model, SolvePose(model, pose, options.mode), inspected, json);
   if (margins) *margins = std::move(inspected);
   return report;

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "common/parallel_for.h"
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/thread_limits.h"

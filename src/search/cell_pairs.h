@@ -11,6 +11,7 @@
 
 #include "kinematics/cell_body_poses.h"
 #include "kinematics/cell_enclosure.h"
+#include "margins/pose_evaluator.h"
 #include "swz/pose_margins.h"
 
 namespace swz::search {

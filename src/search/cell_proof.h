@@ -7,6 +7,7 @@
 #pragma once
 
 #include "kinematics/cell_enclosure.h"
+#include "margins/pose_evaluator.h"
 #include "search/polar_cells.h"
 #include "swz/pose_margins.h"
 

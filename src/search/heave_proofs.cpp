@@ -15,6 +15,7 @@
 #include "common/proof_arithmetic.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/prover_searches.h"
 
 namespace swz {
 namespace {

@@ -13,6 +13,7 @@
 #include "common/parallel_for.h"
 #include "search/cell_proof.h"
 #include "search/polar_cells.h"
+#include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
 #include "swz/error.h"

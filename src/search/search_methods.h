@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "margins/pose_evaluator.h"
 #include "swz/pose_margins.h"
 #include "swz/slice_search.h"
 

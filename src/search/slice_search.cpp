@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/proof_arithmetic.h"
+#include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "swz/error.h"
 

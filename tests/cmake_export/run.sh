@@ -12,6 +12,10 @@ cmp "$here/../../LICENSE" "$work/prefix/share/doc/swz/LICENSE"
 cmp "$here/../../LICENSE" "$work/prefix/share/swz/LICENSE"
 test -s "$work/prefix/share/doc/swz/licences.md"
 grep -q '<license file="LICENSE">BSD-3-Clause</license>' "$work/prefix/share/swz/package.xml"
+# The stateful pose prover is internal (src/margins/pose_evaluator.h): no installed header names it.
+if grep -rnwE "PoseEvaluator|PairProofFallback|namespace internal" "$work/prefix/include/swz"; then
+  echo "cmake_export: an installed header exposes the internal pose prover"; exit 1
+fi
 cmake -S "$here/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
 cmake --build "$work/consumer-build" > "$work/build.log"
 "$work/consumer-build/swz_consumer" "$work/prefix/share/swz/robots/3rrs_iztech.urdf"

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "search/prover_searches.h"
 #include "swz/cylinders.h"
 #include "swz/pose_margins.h"
 #include "test_robots.h"

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "collision/exact_distance_oracle.h"
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/interference.h"

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "results/pose_report.h"
+#include "search/prover_searches.h"
 #include "swz/heave_bounds.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"

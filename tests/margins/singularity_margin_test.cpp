@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kinematics/cell_enclosure.h"
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/kinematics.h"
 #include "swz/motion_bounds.h"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../search/pointwise_oracle.h"
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/heave_proofs.h"

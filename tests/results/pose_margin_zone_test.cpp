@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/pose_margin_zone.h"

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../search/pointwise_oracle.h"
+#include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/robot_loader.h"
 #include "swz/slice_boundary.h"

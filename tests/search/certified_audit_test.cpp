@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pointwise_oracle.h"
+#include "search/prover_searches.h"
 #include "slice_levels.h"
 #include "swz/certified_shapes.h"
 #include "swz/cylinders.h"

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "slice_levels.h"
 #include "swz/angles.h"

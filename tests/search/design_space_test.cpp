@@ -22,6 +22,7 @@
 
 #include "cli/run/run_state.h"
 #include "search/pointwise_oracle.h"
+#include "search/prover_searches.h"
 #include "search/slice_levels.h"
 #include "swz/angles.h"
 #include "swz/design_variation.h"

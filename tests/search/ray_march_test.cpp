@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
 #include "swz/pose_margins.h"

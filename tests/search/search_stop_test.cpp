@@ -5,6 +5,7 @@
 
 #include <atomic>
 
+#include "search/prover_searches.h"
 #include "swz/pose_margins.h"
 #include "swz/slice_search.h"
 #include "test_robots.h"

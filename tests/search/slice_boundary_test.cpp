@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pointwise_oracle.h"
+#include "search/prover_searches.h"
 #include "slice_levels.h"
 #include "swz/angles.h"
 #include "swz/error.h"

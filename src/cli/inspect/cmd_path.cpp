@@ -112,14 +112,14 @@ int RunPath(const PathArguments& args) {
   check.joint_margin_rad = margins.joint_margin_rad;
   check.singularity_margin = singularity_margin;
   const PlatformSpeedTable speeds(model);
-  PoseEvaluator evaluator(model, check, &speeds);
+  // With --pose-margin: every pose within the margin of the segments' (heave_proofs.h).
+  const std::vector<SegmentProof> proofs = ProvePath(model, check, poses, ConstraintLevel::kS3,
+                                                     pose_margin.angle_rad, pose_margin.length_m, &speeds);
   nlohmann::ordered_json segments = nlohmann::ordered_json::array();
   bool all_inside = true, all_safe = true, all_proven = true, all_admitted = true, any_unsafe = false;
   for (size_t k = 0; k + 1 < poses.size(); ++k) {
     const TableVerdict in_table = SegmentInsideTable(table, poses[k], poses[k + 1]);
-    // With --pose-margin: every pose within the margin of the segment's (heave_proofs.h).
-    const SegmentProof proof = ProveSegment(evaluator, ConstraintLevel::kS3, poses[k], poses[k + 1], 1e-7,
-                                            1e-7, pose_margin.angle_rad, pose_margin.length_m);
+    const SegmentProof& proof = proofs[k];
     const DenseVerdict dense = CheckSegmentDensely(model, check, poses[k], poses[k + 1], angle_step, z_step);
     // proof_*: the proof's answer (a pose it found failing, or where it stopped); first_failure: the dense
     // check's first failing pose from `from` (an independent check, pose by pose, of the same segment).

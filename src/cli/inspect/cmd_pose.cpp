@@ -105,8 +105,7 @@ int RunPose(const PoseArguments& args) {
     PoseCheckOptions box_check = check;
     box_check.collision = CollisionBackend::kFcl;
     const PlatformSpeedTable speeds(model);
-    PoseEvaluator evaluator(model, box_check, &speeds);
-    box = ProveMarginBox(evaluator, ConstraintLevel::kS3, pose, pose_margin);
+    box = ProveMarginBox(model, box_check, &speeds, ConstraintLevel::kS3, pose, pose_margin);
     report["pose_margin"] = {{"angle_deg", RadToDeg(pose_margin.angle_rad)},
                              {"length_m", pose_margin.length_m},
                              {"box_proven_safe", margins.verdict.ok && box->proven},
