@@ -653,6 +653,20 @@ RobotModel Loader::Load() {
       Fail(pq + ": axis " + Vec(axis_passive_B) +
            " (in the base frame, at zero) is not parallel to the leg-plane normal " + Vec(n));
     }
+    // One model of the axes (issue 31): the point kinematics (link_poses.cpp, the ball cones' tilt) turn
+    // the links about axis_J, the cell enclosures (cell_enclosure.cpp) about the leg-plane normal n
+    // exactly. An axis accepted above as parallel to n (within kAngleTolRad) is snapped to +-n, so both
+    // check the same function. The snap is the leg-planarity idealisation the loader already makes for
+    // the knee and ball (within kLengthTolM of the plane). Axes parallel to n to the rounding of the
+    // joint origins' rotations (the shipped robots') are kept as written, bit for bit.
+    constexpr double kAxisRoundingRad = 1e-14;
+    const auto snap = [&](const Eigen::Matrix3d& R_B_Joint, const Eigen::Vector3d& axis_B,
+                          Eigen::Vector3d* axis_J) {
+      if (axis_B.cross(n).norm() <= kAxisRoundingRad) return;
+      *axis_J = R_B_Joint.transpose() * (axis_B.dot(n) > 0 ? n : Eigen::Vector3d(-n));
+    };
+    snap(leg.active.X_ParentJoint.linear(), axis_active_B, &leg.active.axis_J);
+    snap(X_BA.linear(), axis_passive_B, &leg.passive.axis_J);
     const double knee_off = n.dot(p_BoAi), ball_off = n.dot(p_BoPi);
     if (std::abs(knee_off) >= kLengthTolM) {
       Fail(pq + ": knee is " + Num(knee_off) + " m off the plane of leg " + Q(leg.active.name));

@@ -15,7 +15,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "pose_cells.h"
@@ -166,6 +170,34 @@ TEST(CellEnclosure, ContainsEveryFunctionAtSampledPosesOfRandomAndDegenerateCell
   EXPECT_GT(counts.joints, counts.cells / 50);
   EXPECT_LT(counts.joints, counts.s1);
   RecordProperty("poses", counts.poses);
+}
+
+// The ball cones over a cell are enclosed turning the passive link about the leg-plane normal; the point
+// check turns it about the URDF's axis. A passive axis 5e-7 rad off the normal (within the loader's 1e-6
+// rad) is snapped to the normal at load, so the enclosures contain the point values of the same function
+// (without the snap the one-ulp cells' tight enclosures miss the tilt by about 5e-7 rad).
+TEST(CellEnclosure, APassiveAxisOffTheLegNormalIsTheFunctionTheEnclosuresBound) {
+  std::ifstream in(SourcePath("robots/3rrs_iztech.urdf"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const std::string joint = "<joint name=\"leg1_passive_joint\"";
+  const size_t at = urdf.find("<axis xyz=\"0 -1 0\"/>", urdf.find(joint));
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, std::string("<axis xyz=\"0 -1 0\"/>").size(), "<axis xyz=\"0 -1 5e-7\"/>");
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "axis_off_normal";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path urdf_path = dir / "3rrs_iztech.urdf";
+  std::ofstream(urdf_path) << urdf;
+  // The meshes' package:// paths do not matter: the box robot has none.
+  const RobotModel model = LoadRobot(urdf_path.string(), SourcePath("robots/3rrs_iztech.srdf"));
+  const LegModel& leg = model.legs[0];
+  const Eigen::Vector3d axis_B =
+      (leg.active.X_ParentJoint * leg.passive.X_ParentJoint).linear() * leg.passive.axis_J;
+  EXPECT_LT(axis_B.cross(leg.normal_B()).norm(), 1e-15);  // snapped to the leg normal
+  Counts counts;
+  CheckRobot(model, 5, &counts);
+  EXPECT_GT(counts.joints, counts.cells / 50);
 }
 
 TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
