@@ -467,12 +467,13 @@ py::list CheckPath(const RobotModel& model, const py::array_t<double>& poses, co
   {
     py::gil_scoped_release release;
     const PlatformSpeedTable speeds(model);
-    PoseEvaluator evaluator(model, check, &speeds);
+    std::vector<PlatformPose> path;
+    for (py::ssize_t k = 0; k < x.shape(0); ++k) path.push_back(PoseRow(x, k));
+    // With a pose margin: every pose within it of each segment's (swz path --pose-margin).
+    proofs = ProvePath(model, check, path, ConstraintLevel::kS3, pose_margin.angle_rad, pose_margin.length_m,
+                       &speeds);
     for (py::ssize_t k = 0; k + 1 < x.shape(0); ++k) {
       const PlatformPose from = PoseRow(x, k), to = PoseRow(x, k + 1);
-      // With a pose margin: every pose within it of the segment's (swz path --pose-margin).
-      proofs.push_back(ProveSegment(evaluator, ConstraintLevel::kS3, from, to, 1e-7, 1e-7,
-                                    pose_margin.angle_rad, pose_margin.length_m));
       dense.push_back(CheckSegmentDensely(model, check, from, to, angle_step_rad, z_step_m));
       if (swz_table) inside.push_back(SegmentInsideTable(*swz_table, from, to));
     }
@@ -626,8 +627,7 @@ py::dict SliceBoundaryDict(const RobotModel& model, double z_m, int directions, 
   {
     py::gil_scoped_release release;
     const PlatformSpeedTable speeds(model);
-    PoseEvaluator evaluator(model, PoseCheckOptionsFor(options), &speeds);
-    b = SearchSliceBoundary(evaluator, z_m, options, directions);
+    b = SearchSliceBoundaries(model, options, &speeds, {z_m}, directions, 1).front();
     shapes = FitRegionShapes(b.s3);
   }
   const CentredEllipse& ellipse = shapes.ellipse;

@@ -17,6 +17,7 @@
 #include "search/cell_refiner.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
+#include "search/prover_searches.h"
 
 namespace swz {
 namespace {

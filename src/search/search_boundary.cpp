@@ -15,6 +15,7 @@
 #include "search/cell_refiner.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
+#include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "swz/angles.h"
 #include "swz/error.h"
