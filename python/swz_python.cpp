@@ -204,8 +204,7 @@ py::object PoseReportDict(const RobotModel& model, double alpha_rad, double beta
     {
       py::gil_scoped_release release;
       const PlatformSpeedTable speeds(model);
-      PoseEvaluator evaluator(model, box_check, &speeds);
-      box = ProveMarginBox(evaluator, ConstraintLevel::kS3, pose, pose_margin);
+      box = ProveMarginBox(model, box_check, &speeds, ConstraintLevel::kS3, pose, pose_margin);
     }
     report["pose_margin"] = {{"angle_deg", RadToDeg(pose_margin.angle_rad)},
                              {"length_m", pose_margin.length_m},
