@@ -35,6 +35,7 @@ add_executable(swz_tests
   kinematics/cell_enclosure_test.cpp
   kinematics/cell_body_poses_test.cpp
   kinematics/numerics_test.cpp
+  kinematics/rate_rounding_test.cpp
   collision/interference_test.cpp
   collision/mesh_interference_test.cpp
   collision/contact_policy_test.cpp

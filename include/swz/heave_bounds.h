@@ -16,7 +16,7 @@
 namespace swz {
 
 /// The rates per metre of heave (m/m for speeds, rad/m for angles), given the smallest knee sine over the
-/// step and each body's reach (as BoundMotionRates).
+/// step and each body's reach (as BoundMotionRates, and outward-rounded as it is).
 MotionRates HeaveMotionRates(const RobotModel& model, double knee_sine,
                              const std::array<double, kNumBodies>& reach_m);
 

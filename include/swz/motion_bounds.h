@@ -63,7 +63,9 @@ namespace swz {
 double ParasiticYawRateBound(double radius_rad);
 
 /// |sin| of the knee angle of a leg whose ball centre is at distance d_m from its active joint (law of
-/// cosines); 0 outside (|l - r|, l + r) and for a non-finite d (never NaN).
+/// cosines); 0 outside (|l - r|, l + r) and for a non-finite d (never NaN). A lower bound of the exact
+/// sine at this d: Heron's form with l + r and l - r carried exactly (no cancellation next to a folded or
+/// stretched knee), every operation rounded down (within 2e-14 of the exact value, relative).
 double KneeSine(const RobotModel& model, double d_m);
 
 /// Per-robot upper bounds on the speeds of the platform, per degree of disk radius: the largest speed of
@@ -115,7 +117,10 @@ struct MotionRates {
 /// `reach_m[b]`: largest distance of body b's collision shapes from its frame origin (0 when none).
 /// `speeds`: optional tighter platform speeds (nullptr: the closed-form bounds). Every rate is proven for
 /// poses with alpha^2 + beta^2 <= radius_rad^2 (the closed forms above, with G of ParasiticYawRateBound,
-/// and the table's entries).
+/// |s| the sockets' largest distance from the platform origin, and the table's entries). Outward-rounded:
+/// every operation of the closed forms is rounded up (a divisor down, kinematics/interval.h's Up and
+/// Down), so each rate is at or above the exact value of its closed form on these inputs, with no
+/// allowance (tests/kinematics/rate_rounding_test.cpp compares them in long double).
 MotionRates BoundMotionRates(const RobotModel& model, double radius_rad, double knee_sine,
                              const std::array<double, kNumBodies>& reach_m,
                              const PlatformSpeedTable* speeds = nullptr);

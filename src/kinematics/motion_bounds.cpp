@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "common/proof_arithmetic.h"
 #include "kinematics/cell_enclosure.h"
 #include "kinematics/interval.h"
 #include "swz/angles.h"
@@ -227,16 +226,19 @@ double ParasiticYawRateBound(double radius_rad) {
 }
 
 double KneeSine(const RobotModel& model, double d_m) {
+  using kinematics::Down;
+  using kinematics::Up;
   const double l = model.active_length_m, r = model.passive_length_m;
   // sin of the knee angle of the triangle (l, r, d): 1 - cos^2 = (1 - c)(1 + c), each factor a product of
   // differences of the sides (Heron's form), so no cancellation near a stretched or folded knee where
-  // sqrt(1 - c^2) loses every digit; each factor is within a few DBL_EPSILON of its exact value and the
-  // result is lowered by the proof's allowance (proof_arithmetic.h): a lower bound at this d.
+  // sqrt(1 - c^2) loses every digit. Outward-rounded: every operation after the exact ones is moved down
+  // (Down, a margin above its rounding; the divisor up), so the result is a lower bound of the exact
+  // sine at this d whatever the rounding, without an allowance (tested at 1e-14 from both ends).
   // Rule: d at or beyond |l - r| or l + r (a folded or stretched knee) and a NaN d give 0, the value that
   // makes every rate bound built on it unbounded (conservative), never NaN.
   // l + r and l - r rounded lose the digits that d's distance to them keeps: each is carried as a rounded
   // value plus its exact error (Knuth's TwoSum), and d minus the rounded value is exact (Sterbenz) where
-  // it matters, next to it.
+  // it matters, next to it; there Down costs 4 ulp of a small difference, not of l + r.
   auto two_sum = [](double a, double b, double* err) {
     const double s = a + b, bb = s - a;
     *err = (a - (s - bb)) + (b - bb);
@@ -244,18 +246,24 @@ double KneeSine(const RobotModel& model, double d_m) {
   };
   double sum_err = 0, diff_err = 0;
   const double sum = two_sum(l, r, &sum_err), diff = two_sum(l, -r, &diff_err);
-  const double stretched = (sum - d_m) + sum_err;
-  const double folded = diff >= 0 ? (d_m - diff) - diff_err : (d_m + diff) + diff_err;
+  // The four factors, each a lower bound of its exact value: l + r - d, d - |l - r|, d + |l - r|, l + r + d
+  // (|l - r| = diff + diff_err when diff >= 0, -(diff + diff_err) otherwise).
+  const double stretched = Down(Down(sum - d_m) + sum_err);
+  const double folded = diff >= 0 ? Down(Down(d_m - diff) - diff_err) : Down(Down(d_m + diff) + diff_err);
   if (!(folded > 0 && stretched > 0)) return 0.0;
-  const double product = folded * (d_m + std::abs(diff)) * stretched * (sum + d_m);
-  return std::sqrt(product) / (2 * l * r) * (1 - kProofAllowanceRel);
+  const double abs_diff_err = diff >= 0 ? diff_err : -diff_err;
+  const double opened = Down(Down(d_m + std::abs(diff)) + abs_diff_err);
+  const double spread = Down(Down(sum + d_m) + sum_err);
+  const double product = Down(Down(Down(folded * opened) * stretched) * spread);
+  if (!(product > 0)) return 0.0;
+  return std::max(0.0, Down(Down(std::sqrt(product)) / Up(2 * l * r)));
 }
 
 namespace {
 
-/// rate * reach, with 0 for a body without shapes even when the rate is unbounded.
+/// rate * reach rounded up, with 0 for a body without shapes even when the rate is unbounded.
 double Speed(double rate, double reach_m) {
-  return reach_m > 0 ? rate * reach_m : 0.0;
+  return reach_m > 0 ? kinematics::Up(rate * reach_m) : 0.0;
 }
 
 using Vec3 = std::array<Affine, 3>;
@@ -492,27 +500,34 @@ double PlatformSpeedTable::OriginSpeed(double radius_rad) const {
 MotionRates BoundMotionRates(const RobotModel& model, double radius_rad, double knee_sine,
                              const std::array<double, kNumBodies>& reach_m,
                              const PlatformSpeedTable* speeds) {
+  // Every operation is rounded up (Up: a margin above its rounding; a divisor down), so each rate is an
+  // upper bound of its closed form's exact value over the disk, without an allowance (the tables'
+  // entries and G are proven upper bounds already; a minimum of upper bounds is one).
+  using kinematics::Down;
+  using kinematics::Up;
   MotionRates m;
-  const double s = std::hypot(model.platform_radius_m, model.platform_ball_height_m);
-  m.angular_speed = 1 + ParasiticYawRateBound(radius_rad);
-  m.ball_speed_m = 3 * s * m.angular_speed;
-  double origin_speed = 2 * s * m.angular_speed;
+  // |s|: the ball centres' largest distance from the platform origin, from the sockets themselves.
+  double s = 0;
+  for (const LegModel& leg : model.legs) s = std::max(s, Up(leg.X_PlatformSocket.translation().norm()));
+  m.angular_speed = Up(1 + ParasiticYawRateBound(radius_rad));
+  m.ball_speed_m = Up(Up(3 * s) * m.angular_speed);
+  double origin_speed = Up(2 * s * m.angular_speed);  // 2 s exact
   if (speeds) {
     m.ball_speed_m = std::min(m.ball_speed_m, speeds->BallSpeed(radius_rad));
     origin_speed = std::min(origin_speed, speeds->OriginSpeed(radius_rad));
   }
   const double l = model.active_length_m, r = model.passive_length_m;
-  m.theta_rate = knee_sine > 0 ? m.ball_speed_m / (l * knee_sine) : HUGE_VAL;
-  m.phi_rate = knee_sine > 0 ? m.ball_speed_m / (r * knee_sine) : HUGE_VAL;
+  m.theta_rate = knee_sine > 0 ? Up(m.ball_speed_m / Down(l * knee_sine)) : HUGE_VAL;
+  m.phi_rate = knee_sine > 0 ? Up(m.ball_speed_m / Down(r * knee_sine)) : HUGE_VAL;
   m.body_speed_m[static_cast<int>(BodyId::kBase)] = 0;
   for (int i = 0; i < 3; ++i) {
     m.body_speed_m[static_cast<int>(ActiveBody(i))] =
         Speed(m.theta_rate, reach_m[static_cast<int>(ActiveBody(i))]);
     m.body_speed_m[static_cast<int>(PassiveBody(i))] =
-        l * m.theta_rate + Speed(m.phi_rate, reach_m[static_cast<int>(PassiveBody(i))]);
+        Up(Up(l * m.theta_rate) + Speed(m.phi_rate, reach_m[static_cast<int>(PassiveBody(i))]));
   }
   m.body_speed_m[static_cast<int>(BodyId::kPlatform)] =
-      origin_speed + m.angular_speed * reach_m[static_cast<int>(BodyId::kPlatform)];
+      Up(origin_speed + Up(m.angular_speed * reach_m[static_cast<int>(BodyId::kPlatform)]));
   return m;
 }
 
