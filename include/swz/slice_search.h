@@ -73,7 +73,18 @@ struct SliceSearchOptions {
   double joint_margin_rad = 0;
   /// At every level: the singularity margin X of PoseCheckOptions (0: none; in [0, 1)).
   double singularity_margin = 0;
+  /// kCover with include_s3 (design studies, whose figures are r_S3's): r_S1 and r_S2 are searched only
+  /// as far as r_S3 needs, to the nearest S3 failure found on kS3ReachRays rays of the slice plus the
+  /// tolerance (0 plus the tolerance when the centre fails S3), at most max_radius_rad. A radius that
+  /// reaches it is reported at it, limit search_cap (a proven lower bound, as at max_radius_rad); r_S3 is
+  /// searched and proven as without it.
+  bool s1_s2_to_s3 = false;
 };
+
+/// Rays of the S3 reach (SliceSearchOptions::s1_s2_to_s3): evenly spaced from direction 0 (0 and 180 deg;
+/// on sweep_lhs200's designs 2 rays cost less than 3, 4, 6 or 12: a larger reach costs S1 and S2 less
+/// than the rays it saves).
+inline constexpr int kS3ReachRays = 2;
 
 /// One radius of one slice, and where it is attained.
 struct SliceRadius {

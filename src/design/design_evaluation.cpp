@@ -14,6 +14,7 @@ RunOptions DesignStudyRunOptions() {
   run.block_heave_m = kDesignBlockHeaveM;
   run.slice.tolerance_rad = kDesignToleranceRad;
   run.slice.max_radius_rad = kDesignMaxRadiusRad;
+  run.slice.s1_s2_to_s3 = true;
   return run;
 }
 

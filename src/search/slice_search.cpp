@@ -66,6 +66,36 @@ void StartS1(PoseEvaluator& evaluator, const SliceSearchOptions& options, double
   r->limiting_element = v.element;
 }
 
+/// The search cap of S1 and S2 at a slice (SliceSearchOptions::s1_s2_to_s3): S3's nearest failure found on
+/// kS3ReachRays rays plus the tolerance, at most the cap; only the tolerance when the centre fails S3 or
+/// is singular (r_S3 = 0). Every tilt below S3's witness is then searched at S1 and S2, so r_S3's search
+/// (from r_S2's radius, cap and witness) is the same search as without the cap. After SetSlice(z_m), with
+/// the centre reachable.
+double S3Reach(search::RayMarcher& marcher, PoseEvaluator& evaluator, const SliceSearchOptions& options,
+               bool centre_singular) {
+  const double cap = options.max_radius_rad, tol = options.tolerance_rad;
+  evaluator.SetRadiusBound(0);
+  if (centre_singular || !evaluator.Evaluate(0, 0, ConstraintLevel::kS3).ok) return std::min(cap, tol);
+  double nearest = HUGE_VAL;
+  for (int j = 0; j < kS3ReachRays; ++j) {
+    const double omega = 2 * kPi * j / kS3ReachRays;
+    // The first failing step of the march is bracketed to the angle step only: any failing tilt will do.
+    nearest =
+        std::min(nearest, marcher.March(omega, cap, ConstraintLevel::kS3, options.angle_step_rad).fail_rad);
+  }
+  return nearest < HUGE_VAL ? std::min(cap, nearest + tol) : cap;
+}
+
+/// The options of a slice's S1 start: the S3 reach as the cap when asked (S3Reach).
+SliceSearchOptions StartOptions(search::RayMarcher& marcher, PoseEvaluator& evaluator,
+                                const SliceSearchOptions& options, bool centre_singular) {
+  SliceSearchOptions start = options;
+  if (options.s1_s2_to_s3 && options.include_s3 && options.method == SearchMethod::kCover) {
+    start.max_radius_rad = S3Reach(marcher, evaluator, options, centre_singular);
+  }
+  return start;
+}
+
 /// A radius of 0 because the centre itself fails.
 SliceRadius CentreFailure(const PoseVerdict& centre, const PlatformPose& pose) {
   SliceRadius r;
@@ -161,7 +191,7 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   evaluator.SetCrossCheck(cross_check ? &result.cross_check : nullptr);
   search::RayMarcher marcher(options, &evaluator);
 
-  StartS1(evaluator, options, z_m, &result.s1);
+  StartS1(evaluator, StartOptions(marcher, evaluator, options, result.s2_at_centre == 0), z_m, &result.s1);
   result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
   if (result.s2_at_centre == 0) {
     CentreSingular(centre_pose, &result);
@@ -212,6 +242,7 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
   } scope{evaluator};
   evaluator.SetCrossCheck(cross_check ? &block_check : nullptr);
   const long long evaluations_before = evaluator.evaluations();
+  search::RayMarcher marcher(options, &evaluator);
   for (size_t k = 0; k < n; ++k) {
     SliceResult& r = results[k];
     r.z_m = z_m[k];
@@ -222,9 +253,8 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
       continue;
     }
     r.s2_at_centre = evaluator.s2_at_centre_m6();
-    StartS1(evaluator, options, z_m[k], &r.s1);
+    StartS1(evaluator, StartOptions(marcher, evaluator, options, r.s2_at_centre == 0), z_m[k], &r.s1);
   }
-  search::RayMarcher marcher(options, &evaluator);
   // Calls run(k0, k1) for each run [k0, k1) of neighbouring slices that take part (`in[k]`) and, unless
   // at S1, share the S2 sign of their centres (the reference of S2, and of S3's pose by pose test).
   auto for_each_run = [&](ConstraintLevel level, const std::vector<bool>& in, const auto& run) {

@@ -100,7 +100,7 @@ print(b['evaluation_id'], repr(b['parameters']['l_m'] + b['parameters']['r_m']))
 # At the design studies' defaults the spec's parser gives every study (docs/sweeps.md: a 0.1 deg bracket, a
 # 60 deg search cap, 40 mm blocks).
 "$swz" run "$tmp/best/design_$best_id.urdf" --z-min 0.2 --z-max "$zmax" --z-step 0.1 --angle-step 4 \
-  --tolerance 0.1deg --max-radius 60deg --block-heave 40mm --out "$tmp/best_run" > /dev/null 2>&1
+  --tolerance 0.1deg --max-radius 60deg --block-heave 40mm --s1-s2-to-s3 --out "$tmp/best_run" > /dev/null 2>&1
 check "swz run on the best design's URDF" '[ $? -eq 0 ]'
 python3 - "$tmp/s2/evaluations.csv" "$best_id" "$tmp/best_run/summary.json" <<'PY' && pass || fail "swz run's cylinder differs from the recorded one"
 import csv, json, sys

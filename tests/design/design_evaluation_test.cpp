@@ -58,6 +58,7 @@ TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProve
   EXPECT_EQ(study.run.slice.tolerance_rad, kDesignToleranceRad);
   EXPECT_EQ(study.run.slice.max_radius_rad, kDesignMaxRadiusRad);
   EXPECT_EQ(study.run.block_heave_m, kDesignBlockHeaveM);
+  EXPECT_TRUE(study.run.slice.s1_s2_to_s3);
   study.run.z_min_m = 0.5;
   study.run.z_max_m = 1.1;
   study.run.z_step_m = 0.02;  // blocks of 2 slices at 40 mm
@@ -81,6 +82,7 @@ TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProve
     reference.block_heave_m = kBlockHeaveM;
     reference.slice.tolerance_rad = kDefaultToleranceRad;
     reference.slice.max_radius_rad = kPi;
+    reference.slice.s1_s2_to_s3 = false;
     const RunResult fine = RunSafeWorkingZone(*varied.model, reference);
     ASSERT_EQ(e.curve.size(), run.slices.size());
     ASSERT_EQ(fine.slices.size(), run.slices.size());
@@ -116,6 +118,61 @@ TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProve
     // The blocks share the interior's proofs and the bracket is coarser: fewer evaluations.
     EXPECT_LT(e.pose_evaluations, fine.pose_evaluations);
   }
+}
+
+// SliceSearchOptions::s1_s2_to_s3 (a design study's default): r_S1 and r_S2 are searched only as far as
+// r_S3 needs. On every slice r_S3 is still searched to the bracket (capped exactly when it is without the
+// option, and the two brackets overlap), r_S1 and r_S2 stay proven lower bounds of the full search's, each
+// at least r_S3, and cut where S1 or S2 reach beyond S3; single-slice blocks (SearchSlice) too.
+TEST(DesignEvaluation, SearchingS1AndS2AsFarAsS3NeedsKeepsR_S3AndEveryRadiusProven) {
+  const RobotModel base = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  DesignParameters wide, small;
+  wide.platform_radius_m = 0.62;
+  small.base_radius_m = 0.45;
+  small.passive_length_m = 0.65;
+  int cut = 0;
+  for (const double block_heave_m : {kDesignBlockHeaveM, 0.0}) {
+    for (const DesignParameters& p : {DesignParameters{}, wide, small}) {
+      const VariedDesign varied = VaryDesign(base, p, DesignStudyRunOptions().slice.mode);
+      ASSERT_TRUE(varied.model);
+      RunOptions capped = DesignStudyRunOptions();
+      capped.z_min_m = 0.3;
+      capped.z_max_m = 1.2;
+      capped.z_step_m = 0.02;
+      capped.block_heave_m = block_heave_m;
+      capped.slice.angle_step_rad = DegToRad(2);
+      RunOptions full = capped;
+      full.slice.s1_s2_to_s3 = false;
+      const RunResult a = RunSafeWorkingZone(*varied.model, capped);
+      const RunResult b = RunSafeWorkingZone(*varied.model, full);
+      ASSERT_EQ(a.slices.size(), b.slices.size());
+      const double tol = capped.slice.tolerance_rad;
+      for (size_t k = 0; k < a.slices.size(); ++k) {
+        const SliceResult &s = a.slices[k], &f = b.slices[k];
+        ASSERT_EQ(s.centre_reachable, f.centre_reachable) << k;
+        EXPECT_EQ(IsCappedLimit(s.s3.limit), IsCappedLimit(f.s3.limit))
+            << k << " " << LimitKindName(s.s3.limit);
+        EXPECT_LE(s.s3.radius_rad, f.s3.upper_rad) << k;
+        EXPECT_LE(f.s3.radius_rad, s.s3.upper_rad) << k;
+        EXPECT_NEAR(s.s3.radius_rad, f.s3.radius_rad, tol) << k;
+        const SliceRadius* levels[] = {&s.s1, &s.s2};
+        const SliceRadius* full_levels[] = {&f.s1, &f.s2};
+        for (int level = 0; level < 2; ++level) {
+          const SliceRadius &c = *levels[level], &g = *full_levels[level];
+          EXPECT_GE(c.radius_rad, s.s3.radius_rad) << k << " level " << level;
+          EXPECT_LE(c.radius_rad, g.upper_rad) << k << " level " << level;  // a proven lower bound
+          if (c.limit != LimitKind::kNone) {
+            EXPECT_LE(g.radius_rad, c.upper_rad) << k << " level " << level;
+          } else {
+            EXPECT_EQ(c.radius_rad, c.upper_rad) << k << " level " << level;
+          }
+          cut += c.radius_rad < g.radius_rad - tol;
+        }
+      }
+      EXPECT_LT(a.pose_evaluations, b.pose_evaluations);
+    }
+  }
+  EXPECT_GT(cut, 0);  // the option is in effect
 }
 
 TEST(DesignEvaluation, ZMaxFollowsEachDesignsReach) {

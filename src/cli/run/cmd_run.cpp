@@ -295,6 +295,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"max_radius_deg", RadToDeg(options.slice.max_radius_rad)},
         {"tolerance_deg", RadToDeg(options.slice.tolerance_rad)},
         {"block_heave_m", options.block_heave_m},
+        {"s1_s2_to_s3", options.slice.s1_s2_to_s3},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
       {"method", SearchMethodName(options.slice.method)},
       {"certified", options.slice.method == SearchMethod::kCover},
@@ -660,6 +661,11 @@ std::function<int()> AddRunCommand(CLI::App& app) {
   cmd->add_flag(
       "--ignore-joint-limits", args->ignore_joint_limits,
       "r_s3 from interference alone (no joint limits or ball cones): what the collision geometry allows");
+  cmd->add_flag("--s1-s2-to-s3", args->s1_s2_to_s3,
+                "Search r_s1 and r_s2 only as far as r_s3 needs (swz sweep's designs do): up to S3's nearest "
+                "failure found on 2 rays (0 and 180 deg) of each slice plus the tolerance; a larger one is "
+                "reported at that tilt, "
+                "limit search_cap (a proven lower bound). r_s3 is searched as without it");
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   AddPoseMarginOption(cmd, &args->pose_margin);
   AddSingularityMarginOption(cmd, &args->singularity_margin);

@@ -66,6 +66,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   RunOptions& options = plan.options;
   options.slice.include_s3 = !args.skip_s3;
   options.slice.joint_limits = !args.ignore_joint_limits;
+  options.slice.s1_s2_to_s3 = args.s1_s2_to_s3;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
   options.slice.method = ParseSearchMethod(args.method, "--method");
   // The collision geometry is refused here (an open mesh, ...), before anything is written.
@@ -119,6 +120,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   for (const auto& [key, member] : TextFields()) j[key] = args.*member;
   j["skip_s3"] = args.skip_s3;
   j["ignore_joint_limits"] = args.ignore_joint_limits;
+  j["s1_s2_to_s3"] = args.s1_s2_to_s3;
   j["no_srdf"] = args.no_srdf;
   j["clearance"] = args.clearance;
   j["joint_margin"] = args.joint_margin;
@@ -145,6 +147,13 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
     if (flag == j.end() || !flag->is_boolean())
       throw InputError(source + ": arguments." + key + " missing or not true/false");
     args.*member = flag->get<bool>();
+  }
+  // Absent from runs started before --s1-s2-to-s3 existed: r_s1 and r_s2 were then searched in full.
+  if (const auto flag = j.find("s1_s2_to_s3"); flag != j.end()) {
+    if (!flag->is_boolean()) throw InputError(source + ": arguments.s1_s2_to_s3 not true/false");
+    args.s1_s2_to_s3 = flag->get<bool>();
+  } else {
+    args.s1_s2_to_s3 = false;
   }
   // Absent from runs started before --no-srdf existed (an SRDF was then optional; a run without one has
   // an empty srdf_file, which CheckSameRobot compares).

@@ -130,12 +130,13 @@ std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
 /// The resolution's accuracy settings, said at the start (the design studies' defaults differ from swz
 /// run's).
 std::string ResolutionLine(const RunOptions& run) {
-  char text[256];
+  char text[320];
   std::snprintf(text, sizeof text,
                 "each design: bracket (tolerance) %.4g deg, search cap %.4g deg, blocks of %.4g m of heave "
-                "(z step %.4g m, angle step %.4g deg)",
+                "(z step %.4g m, angle step %.4g deg)%s",
                 RadToDeg(run.slice.tolerance_rad), RadToDeg(run.slice.max_radius_rad), run.block_heave_m,
-                run.z_step_m, RadToDeg(run.slice.angle_step_rad));
+                run.z_step_m, RadToDeg(run.slice.angle_step_rad),
+                run.slice.s1_s2_to_s3 ? ", r_s1 and r_s2 searched as far as r_s3 needs" : "");
   return text;
 }
 
@@ -146,9 +147,9 @@ std::string SwzRunFlags(const RunOptions& run) {
   std::snprintf(
       text, sizeof text,
       "--z-min %.15gm --z-step %.15gm --angle-step %.15gdeg --tolerance %.15gdeg --max-radius %.15gdeg "
-      "--block-heave %.15gm",
+      "--block-heave %.15gm%s",
       run.z_min_m, run.z_step_m, RadToDeg(run.slice.angle_step_rad), RadToDeg(run.slice.tolerance_rad),
-      RadToDeg(run.slice.max_radius_rad), run.block_heave_m);
+      RadToDeg(run.slice.max_radius_rad), run.block_heave_m, run.slice.s1_s2_to_s3 ? " --s1-s2-to-s3" : "");
   return text;
 }
 
@@ -212,6 +213,7 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"tolerance_deg", RadToDeg(run.slice.tolerance_rad)},
         {"max_radius_deg", RadToDeg(run.slice.max_radius_rad)},
         {"block_heave_m", run.block_heave_m},
+        {"s1_s2_to_s3", run.slice.s1_s2_to_s3},
         {"swz_run_flags", SwzRunFlags(run)}}},
       {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
                                                             : nlohmann::json(nullptr)},

@@ -261,7 +261,7 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
 
   const Reader resolution(path, top.Get("resolution"), "resolution");
   resolution.OnlyKeys({"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg", "tolerance_deg",
-                       "block_heave_m"});
+                       "block_heave_m", "s1_s2_to_s3"});
   RunOptions& run = spec.design.run;
   run = DesignStudyRunOptions();  // the design studies' tolerance, search cap and blocks unless asked
   run.z_min_m = resolution.Has("z_min_m") ? resolution.Number("z_min_m") : 0.0;
@@ -277,6 +277,7 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
   if (resolution.Has("tolerance_deg"))
     run.slice.tolerance_rad = DegToRad(resolution.Positive("tolerance_deg"));
   if (resolution.Has("block_heave_m")) run.block_heave_m = resolution.Number("block_heave_m");
+  if (resolution.Has("s1_s2_to_s3")) run.slice.s1_s2_to_s3 = resolution.Bool("s1_s2_to_s3");
   // The library's own checks of the resolution, its errors naming the spec's keys.
   try {
     ValidateSliceOptions(run.slice);
@@ -322,7 +323,7 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
     std::ostringstream used;
     used.precision(17);
     used << " tolerance_rad " << run.slice.tolerance_rad << " max_radius_rad " << run.slice.max_radius_rad
-         << " block_heave_m " << run.block_heave_m;
+         << " block_heave_m " << run.block_heave_m << " s1_s2_to_s3 " << run.slice.s1_s2_to_s3;
     h = Fnv1a(used.str(), h);
   }
   std::error_code ec;
