@@ -49,6 +49,7 @@ add_executable(swz_tests
   search/certified_audit_test.cpp
   search/cover_tiling_test.cpp
   search/polar_cells_test.cpp
+  search/cell_refiner_test.cpp
   search/scaled_cells_test.cpp
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp

@@ -62,26 +62,15 @@ class HeaveShapeCells {
         about_axis_(shape.centre_lo_rad.isZero(0) && shape.centre_hi_rad.isZero(0)) {}
 
   double scale() const { return scale_; }
-  bool Pop(Cell* c) {
-    if (stack_.empty()) return false;
-    *c = stack_.back();
-    stack_.pop_back();
-    return true;
-  }
-  void PushBack(const Cell& c) { stack_.push_back(c); }
-  void Push(const Cell& c, const search::PolarCell& half) { stack_.push_back({half, c.z_lo, c.z_hi}); }
-  void PushHeaveHalves(const Cell& c) {
-    stack_.push_back({c.cell, z_mid_, c.z_hi});
-    stack_.push_back({c.cell, c.z_lo, z_mid_});
-  }
   double FloorRad() const { return floor_rad_; }
 
-  bool Prepare(const Cell& c, search::CellGeometry* g, search::CellGeometry* split) {
+  search::Prepared Prepare(const Cell& c, search::CellGeometry* g, search::CellGeometry* split,
+                           search::CellPair<Cell>*) {
     const double need = scale_ * shape_.max_radius_rad(c.cell.w0, c.cell.w1);
-    if (c.cell.t0 >= need) return false;
+    if (c.cell.t0 >= need) return search::Prepared::kNotNeeded;
     *g = search::Geometry(c.cell, std::min(c.cell.t1, need));
     *split = *g;
-    return true;
+    return search::Prepared::kProve;
   }
   PoseVerdict Centre(const Cell& c, const search::CellGeometry& g) {
     z_mid_ = 0.5 * (c.z_lo + c.z_hi);
@@ -118,11 +107,16 @@ class HeaveShapeCells {
     return search::CentreFailed::kSplit;
   }
   /// Split the heave range when the heave is what is missing: the cell is at the tilt floor, or the
-  /// centre's safe disk at its own heave alone would contain it.
-  bool SplitHeave(const Cell&, const search::CellGeometry& g, const PoseVerdict& centre, double size) {
+  /// centre's safe disk at its own heave alone would contain it. The lower half is looked at first.
+  bool SplitHeave(const Cell& c, const search::CellGeometry& g, const PoseVerdict& centre, double size,
+                  search::CellPair<Cell>* halves) {
     if (!centre.ok || !(h_ > heave_floor_m_)) return false;
-    return size <= floor_rad_ ||
-           search::HeaveIsWhatIsMissing(evaluator_, pose_.x(), pose_.y(), level_, g, offset_rad_);
+    if (!(size <= floor_rad_ ||
+          search::HeaveIsWhatIsMissing(evaluator_, pose_.x(), pose_.y(), level_, g, offset_rad_))) {
+      return false;
+    }
+    *halves = {Cell{c.cell, z_mid_, c.z_hi}, Cell{c.cell, c.z_lo, z_mid_}};
+    return true;
   }
   bool Stuck(const Cell&, const search::CellGeometry&, const PoseVerdict&, double) const { return false; }
   void Unproven(const Cell& c, const search::CellGeometry&) { LowerTo(c.cell); }
@@ -149,7 +143,6 @@ class HeaveShapeCells {
   double floor_rad_, heave_floor_m_, failure_margin_rad_;
   bool about_axis_;
   double scale_ = 1;
-  std::vector<Cell> stack_;
   // The cell being refined: its middle heave, half-extent, the centre's drift over it, its centre pose
   // and the shape centre's magnitude there.
   double z_mid_ = 0, h_ = 0, shift_ = 0, offset_rad_ = 0;
@@ -182,8 +175,9 @@ double ProveShapeOverHeave(PoseEvaluator& evaluator, ConstraintLevel level, doub
   if (!(heave_floor_m > 0)) heave_floor_m = height / kHeaveFloorSplits;
   HeaveShapeCells cells(evaluator, prover, level, shape, z_lo_m, drift, floor_rad, heave_floor_m,
                         failure_margin_rad);
-  for (const search::PolarCell& c : first) cells.PushBack({c, z_lo_m, z_hi_m});
-  search::RefineCells(cells);
+  std::vector<HeaveShapeCells::Cell> first_cells;
+  for (const search::PolarCell& c : first) first_cells.push_back({c, z_lo_m, z_hi_m});
+  search::RefineCells(cells, first_cells);
   return cells.scale();
 }
 

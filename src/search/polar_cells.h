@@ -109,15 +109,4 @@ inline std::array<PolarCell, 2> HalvesAlong(const PolarCell& cell, const CellGeo
           PolarCell{cell.t0, g.t1, cell.w0, g.wc, cell.u0, g.uc}};
 }
 
-/// Pushes the two halves of `cell` (HalvesAlong), the inner or first half last.
-inline void PushHalvesAlong(const PolarCell& cell, const CellGeometry& g, bool radially,
-                            std::vector<PolarCell>* stack) {
-  for (const PolarCell& half : HalvesAlong(cell, g, radially)) stack->push_back(half);
-}
-
-/// Pushes the two halves of `cell` (cut at g.t1) along its longer side.
-inline void PushHalves(const PolarCell& cell, const CellGeometry& g, std::vector<PolarCell>* stack) {
-  PushHalvesAlong(cell, g, g.radial >= g.arc, stack);
-}
-
 }  // namespace swz::search

@@ -163,24 +163,15 @@ class SectorCells {
         witness_ray_size_(tolerance_rad / kWitnessRayFraction),
         safe_zero_size_(std::max(kSafeZeroTolerances * tolerance_rad, evaluator.options().angle_step_rad)) {}
 
-  bool Pop(Cell* c) {
-    if (stack_.empty()) return false;
-    *c = stack_.back();
-    stack_.pop_back();
-    return true;
-  }
-  void PushBack(const Cell& c) { stack_.push_back(c); }
-  void Push(const Cell& c, const PolarCell& half) { stack_.push_back({half, c.k}); }
-  void PushHeaveHalves(const Cell&) {}
   double FloorRad() const { return floor_size_; }
 
-  bool Prepare(const Cell& c, CellGeometry* g, CellGeometry* split) {
+  search::Prepared Prepare(const Cell& c, CellGeometry* g, CellGeometry* split, search::CellPair<Cell>*) {
     const double need = star_.Need(c.k, c.cell);
-    if (c.cell.t0 >= need) return false;
+    if (c.cell.t0 >= need) return search::Prepared::kNotNeeded;
     evaluator_.SetRadiusBound(bound_);
     *g = search::Geometry(c.cell, std::min(c.cell.t1, need));
     *split = *g;
-    return true;
+    return search::Prepared::kProve;
   }
   PoseVerdict Centre(const Cell&, const CellGeometry& g) {
     return evaluator_.Evaluate(g.centre.x(), g.centre.y(), level_);
@@ -203,7 +194,10 @@ class SectorCells {
     }
     return search::CentreFailed::kSplit;
   }
-  bool SplitHeave(const Cell&, const CellGeometry&, const PoseVerdict&, double) const { return false; }
+  bool SplitHeave(const Cell&, const CellGeometry&, const PoseVerdict&, double,
+                  search::CellPair<Cell>*) const {
+    return false;
+  }
   /// A safe radius of 0 at a valid pose: a rate bound is infinite about it (tilts near the yaw's branch
   /// cut) or the margin is used up; smaller cells help only so far.
   bool Stuck(const Cell&, const CellGeometry&, const PoseVerdict& centre, double size) const {
@@ -241,7 +235,6 @@ class SectorCells {
   double tolerance_rad_;
   StarPolygon& star_;
   double bound_, bisection_, floor_size_, witness_ray_size_, safe_zero_size_;
-  std::vector<Cell> stack_;
 };
 
 /// One level: rays give each vertex a witness (a failing pose on its ray), then the sectors' triangles
@@ -273,11 +266,12 @@ void ProveStar(RayMarcher& marcher, PoseEvaluator& evaluator, ConstraintLevel le
                                       evaluator.options().joint_margin_rad,
                                       evaluator.options().singularity_margin);
   SectorCells cells(marcher, evaluator, prover, level, tolerance_rad, &star);
+  std::vector<SectorCells::Cell> first;  // sector 0 last (looked at first)
   for (int k = n - 1; k >= 0; --k) {
     const int j = (k + 1) % n;
-    cells.PushBack({search::Sector(k, n, 0, std::max(star.goal(k), star.goal(j))), k});
+    first.push_back({search::Sector(k, n, 0, std::max(star.goal(k), star.goal(j))), k});
   }
-  search::RefineCells(cells);
+  search::RefineCells(cells, first);
   star.Finish();
   // A vertex that its sectors pulled lower than its witness by more than the tolerance: the first failure
   // on its ray instead (at or beyond the proven vertex), so that r_upper says how far that ray reaches.

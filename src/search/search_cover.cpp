@@ -5,7 +5,6 @@
 // tilt with heave as the block's goals are (so that along a moving boundary they stay shared).
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -98,13 +97,14 @@ struct BlockCell {
   int a, b;
 };
 
-/// Pushes the two halves of the slice range of `c` (a < b), the lower half last; a half of one slice
-/// gets its tilts (AtSlice).
-void PushHeaveHalves(const BlockCell& c, const std::vector<double>& scale, std::vector<BlockCell>* stack) {
+/// The two halves of the slice range of `c` (a < b), the lower half second (looked at first); a half of
+/// one slice gets its tilts (AtSlice).
+CellPair<BlockCell> HeaveHalves(const BlockCell& c, const std::vector<double>& scale) {
   const int m = c.a + (c.b - c.a) / 2;
-  for (const auto& [a, b] : {std::pair{m + 1, c.b}, std::pair{c.a, m}}) {
-    stack->push_back({a == b ? AtSlice(c.cell, scale[a]) : c.cell, a, b});
-  }
+  const auto half = [&](int a, int b) {
+    return BlockCell{a == b ? AtSlice(c.cell, scale[a]) : c.cell, a, b};
+  };
+  return {half(m + 1, c.b), half(c.a, m)};
 }
 
 /// The policy of the cover's cells (cell_refiner.h) over a block of slices: a cell over several slices
@@ -150,18 +150,9 @@ class CoverCells {
   /// The outer radius of the first sectors (scaled, over several slices).
   double first_reach() const { return first_reach_; }
 
-  bool Pop(Cell* c) {
-    if (stack_.empty()) return false;
-    *c = stack_.back();
-    stack_.pop_back();
-    return true;
-  }
-  void PushBack(const Cell& c) { stack_.push_back(c); }
-  void Push(const Cell& c, const PolarCell& half) { stack_.push_back({half, c.a, c.b}); }
-  void PushHeaveHalves(const Cell& c) { search::PushHeaveHalves(c, scale_, &stack_); }
   double FloorRad() const { return floor_size_; }
 
-  bool Prepare(const Cell& bc, CellGeometry* g, CellGeometry* split) {
+  Prepared Prepare(const Cell& bc, CellGeometry* g, CellGeometry* split, CellPair<Cell>* pieces) {
     const PolarCell& cell = bc.cell;
     if (bc.a < bc.b) {
       // A cell over several slices (its radii scaled ones) is cut at the largest of their scaled goals and
@@ -174,17 +165,17 @@ class CoverCells {
       for (int k = bc.a; k <= bc.b && !needed; ++k) needed = cell.t0 * scale_[k] < goals_[k];
       if (!needed) {
         ObserveBlock(bc, CoverVerdict::kBeyondGoal);
-        return false;
+        return Prepared::kNotNeeded;
       }
       evaluator_.SetRadiusBound(bound_);
       if (cell.t0 >= goal_max) {  // needed by a rounding of goal / S_k only: slice by slice
-        PushHeaveHalves(bc);
-        return false;
+        *pieces = HeaveHalves(bc, scale_);
+        return Prepared::kReplaced;
       }
-      if (cell.t1 > goal_max) {
-        stack_.push_back({cell.WithRadii(goal_max, cell.t1), bc.a, bc.b});
-        stack_.push_back({cell.WithRadii(cell.t0, goal_max), bc.a, bc.b});
-        return false;
+      if (cell.t1 > goal_max) {  // cut at the largest scaled goal, the inner piece looked at first
+        *pieces = {Cell{cell.WithRadii(goal_max, cell.t1), bc.a, bc.b},
+                   Cell{cell.WithRadii(cell.t0, goal_max), bc.a, bc.b}};
+        return Prepared::kReplaced;
       }
       // Its poses over the block (S_k lies between the scales of the block's ends: S is monotonic): the
       // disk about the footprint's centre must hold them; the cell itself is split.
@@ -193,18 +184,18 @@ class CoverCells {
       *g = Geometry(foot, foot.t1);
       *split = Geometry(cell, cell.t1);
       own_ = *split;
-      return true;
+      return Prepared::kProve;
     }
     SliceState& s = slices_[bc.a];
     const double goal = s.goal();
     if (cell.t0 >= goal) {
       Observe(level_, s.z_m, cell.t0, cell.t1, cell, CoverVerdict::kBeyondGoal);
-      return false;
+      return Prepared::kNotNeeded;
     }
     evaluator_.SetRadiusBound(bound_);
     *g = Geometry(cell, std::min(cell.t1, goal));
     *split = *g;
-    return true;
+    return Prepared::kProve;
   }
   PoseVerdict Centre(const Cell& bc, const CellGeometry& g) {
     decided_ = split_heave_ = false;
@@ -266,7 +257,8 @@ class CoverCells {
     }
     return CentreFailed::kRetry;
   }
-  bool SplitHeave(const Cell& bc, const CellGeometry& g, const PoseVerdict&, double size) {
+  bool SplitHeave(const Cell& bc, const CellGeometry& g, const PoseVerdict&, double size,
+                  CellPair<Cell>* halves) {
     if (bc.a == bc.b) return false;
     if (!decided_) {
       // The pairs failed (or the cell is beyond the enclosures' reach): split the slices apart when the
@@ -275,7 +267,9 @@ class CoverCells {
       split_heave_ = size <= kSharedFloorRadPerM * (slices_[bc.b].z_m - slices_[bc.a].z_m) ||
                      HeaveIsWhatIsMissing(evaluator_, g.centre.x(), g.centre.y(), level_, g);
     }
-    return split_heave_ || size <= floor_size_;
+    if (!(split_heave_ || size <= floor_size_)) return false;
+    *halves = HeaveHalves(bc, scale_);
+    return true;
   }
   bool Stuck(const Cell&, const CellGeometry&, const PoseVerdict&, double) const { return false; }
   // A safe radius of 0 at a valid pose means a rate bound is infinite there (the disk of the rates reaches
@@ -342,7 +336,6 @@ class CoverCells {
   double bound_ = 0, first_reach_ = 0;
   BlockScale block_scale_;
   std::vector<double> scale_, goals_, scaled_goals_;
-  std::vector<BlockCell> stack_;
   // The block cell being refined: its own geometry (what it is split by), and whether its split is
   // decided and in heave.
   CellGeometry own_;
@@ -411,8 +404,9 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     }
   }
   CoverCells cells(marcher, evaluator, level, tolerance_rad, z_m, &slices);
-  for (const PolarCell& c : FirstSectors(kCoverSectors, cells.first_reach())) cells.PushBack({c, 0, n - 1});
-  RefineCells(cells);
+  std::vector<BlockCell> first;
+  for (const PolarCell& c : FirstSectors(kCoverSectors, cells.first_reach())) first.push_back({c, 0, n - 1});
+  RefineCells(cells, first);
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     radii[k]->radius_rad = slices[k].goal();
