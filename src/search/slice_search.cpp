@@ -127,6 +127,52 @@ void CentreSingular(const PlatformPose& centre_pose, SliceResult* result) {
   result->s3 = result->s2;
 }
 
+/// S3 at the slice centre (the evaluator at the slice): false, with r_S3 = 0, when the centre fails it.
+bool CentreHoldsS3(PoseEvaluator& evaluator, SliceResult* result) {
+  evaluator.SetRadiusBound(0);
+  const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+  if (!at_centre.ok) result->s3 = CentreFailure(at_centre, {0, 0, result->z_m});
+  return at_centre.ok;
+}
+
+/// The order of the levels, for one slice (SearchSlice) or a block of them (SearchBlock): S1 at the
+/// slices `in` (centre reachable, S1 started: StartS1); where S2 is 0 at the centre, r_S2 = r_S3 = 0;
+/// S2 at the others; where asked, S3 at those whose centre passes S3 (`centre_s3(&in)` drops the others,
+/// r_S3 = 0). Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no
+/// further: each level starts from the previous one's radius, cap and witness (a pose failing a level
+/// fails the next), and keeps them when it finds no failure of its own. S2's proofs include S1's
+/// margins; S3's include S1's but test S2 only pose by pose, so r_S3 is also held to the proven r_S2.
+/// `search(level, in, radius, rays)` searches one level at the slices `in` (SliceResult's members
+/// `radius` and `rays` of that level).
+template <class Search, class CentreS3>
+void SearchLevels(std::vector<SliceResult>* results, std::vector<bool> in, bool include_s3,
+                  const Search& search, const CentreS3& centre_s3) {
+  std::vector<SliceResult>& r = *results;
+  search(ConstraintLevel::kS1, in, &SliceResult::s1, &SliceResult::s1_rays);
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (!in[k]) continue;
+    if (r[k].s2_at_centre == 0) {
+      CentreSingular({0, 0, r[k].z_m}, &r[k]);
+      in[k] = false;
+    } else {
+      r[k].s2 = r[k].s1;
+    }
+  }
+  search(ConstraintLevel::kS2, in, &SliceResult::s2, &SliceResult::s2_rays);
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (in[k]) r[k].s2.radius_rad = std::min(r[k].s2.radius_rad, r[k].s1.radius_rad);
+  }
+  if (!include_s3) return;
+  centre_s3(&in);
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (in[k]) r[k].s3 = r[k].s2;
+  }
+  search(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays);
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (in[k]) r[k].s3.radius_rad = std::min(r[k].s3.radius_rad, r[k].s2.radius_rad);
+  }
+}
+
 }  // namespace
 
 void MarkProofCaps(const SliceSearchOptions& options, SliceResult* result) {
@@ -176,7 +222,8 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   // Bad input, not a bug: a NaN heave from a library caller (Python's search_slice) used to end in the
   // internal error below, "z = -nan m".
   if (!std::isfinite(z_m)) throw OptionValueError("heave z", "must be finite, got " + std::to_string(z_m));
-  SliceResult result;
+  std::vector<SliceResult> one(1);
+  SliceResult& result = one[0];
   result.z_m = z_m;
   const PlatformPose centre_pose{0, 0, z_m};
   evaluator.SetSlice(z_m);
@@ -193,29 +240,13 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   search::RayMarcher marcher(options, &evaluator);
 
   StartS1(evaluator, StartOptions(marcher, evaluator, options, result.s2_at_centre == 0), z_m, &result.s1);
-  result.s1_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS1, options, z_m, &result.s1);
-  if (result.s2_at_centre == 0) {
-    CentreSingular(centre_pose, &result);
-  } else {
-    // Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no further: each
-    // level starts from the previous one's radius, cap and witness (a pose failing a level fails the
-    // next), and keeps them when it finds no failure of its own. S2's proofs include S1's margins; S3's
-    // include S1's but test S2 only pose by pose, so r_S3 is also held to the proven r_S2.
-    result.s2 = result.s1;
-    result.s2_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS2, options, z_m, &result.s2);
-    result.s2.radius_rad = std::min(result.s2.radius_rad, result.s1.radius_rad);
-    if (options.include_s3) {
-      evaluator.SetRadiusBound(0);
-      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
-      if (!at_centre.ok) {
-        result.s3 = CentreFailure(at_centre, centre_pose);
-      } else {
-        result.s3 = result.s2;
-        result.s3_rays = SearchRadius(marcher, evaluator, ConstraintLevel::kS3, options, z_m, &result.s3);
-        result.s3.radius_rad = std::min(result.s3.radius_rad, result.s2.radius_rad);
-      }
-    }
-  }
+  SearchLevels(
+      &one, {true}, options.include_s3,
+      [&](ConstraintLevel level, const std::vector<bool>& in, SliceRadius SliceResult::*radius,
+          int SliceResult::*rays) {
+        if (in[0]) result.*rays = SearchRadius(marcher, evaluator, level, options, z_m, &(result.*radius));
+      },
+      [&](std::vector<bool>* in) { (*in)[0] = CentreHoldsS3(evaluator, &result); });
   evaluator.SetCrossCheck(nullptr);
   result.pose_evaluations += evaluator.evaluations() - evaluations_before;
   MarkProofCaps(options, &result);
@@ -271,11 +302,9 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
       k0 = k1;
     }
   };
-  // One level over its runs; each radius is then held to the previous level's (`within`, SearchSlice's
-  // rule).
+  // One level over its runs.
   auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in,
-                          SliceRadius SliceResult::*radius, int SliceResult::*rays,
-                          SliceRadius SliceResult::*within) {
+                          SliceRadius SliceResult::*radius, int SliceResult::*rays) {
     for_each_run(level, in, [&](size_t k0, size_t k1) {
       std::vector<double> zs(z_m.begin() + static_cast<std::ptrdiff_t>(k0),
                              z_m.begin() + static_cast<std::ptrdiff_t>(k1));
@@ -284,60 +313,31 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
       evaluator.SetSlice(z_m[k0 + (k1 - k0) / 2]);
       const std::vector<int> used =
           search::SearchRadiiByCover(marcher, evaluator, level, options.tolerance_rad, zs, radii);
-      for (size_t k = k0; k < k1; ++k) {
-        SliceResult& r = results[k];
-        r.*rays = used[k - k0];
-        if (within != nullptr)
-          (r.*radius).radius_rad = std::min((r.*radius).radius_rad, (r.*within).radius_rad);
-      }
+      for (size_t k = k0; k < k1; ++k) results[k].*rays = used[k - k0];
     });
   };
-  std::vector<bool> in(n);
-  for (size_t k = 0; k < n; ++k) in[k] = results[k].centre_reachable;
-  search_level(ConstraintLevel::kS1, in, &SliceResult::s1, &SliceResult::s1_rays, nullptr);
-  // S2 (and S3) inside S1, from its radius, cap and witness (SearchSlice's rules).
-  for (size_t k = 0; k < n; ++k) {
-    SliceResult& r = results[k];
-    if (!r.centre_reachable) continue;
-    if (r.s2_at_centre == 0) {
-      CentreSingular({0, 0, z_m[k]}, &r);
-      in[k] = false;
-    } else {
-      r.s2 = r.s1;
-    }
-  }
-  search_level(ConstraintLevel::kS2, in, &SliceResult::s2, &SliceResult::s2_rays, &SliceResult::s1);
-  if (options.include_s3) {
-    // S3 at the slices' centres: proven for a whole run at once where the safe radius of one centre pose
-    // over the run's heave range is positive (the axis then holds at every heave of it), else slice by
-    // slice (a failing centre gives r_S3 = 0).
-    for_each_run(ConstraintLevel::kS3, in, [&](size_t k0, size_t k1) {
+  // S3 at the slices' centres: proven for a whole run at once where the safe radius of one centre pose
+  // over the run's heave range is positive (the axis then holds at every heave of it), else slice by
+  // slice (a failing centre gives r_S3 = 0).
+  auto centre_s3 = [&](std::vector<bool>* in) {
+    for_each_run(ConstraintLevel::kS3, *in, [&](size_t k0, size_t k1) {
       if (k1 - k0 > 1) {
         const double z_ref = z_m[k0 + (k1 - k0) / 2];
         evaluator.SetSlice(z_ref);
         evaluator.SetRadiusBound(0);
         const double h = CoveringHalfHeave(z_m[k0], z_ref, z_m[k1 - 1]);
         const PoseVerdict axis = evaluator.Evaluate(0, 0, ConstraintLevel::kS3, h);
-        if (axis.ok && axis.safe_radius_rad > 0) {
-          for (size_t k = k0; k < k1; ++k) results[k].s3 = results[k].s2;
-          return;
-        }
+        if (axis.ok && axis.safe_radius_rad > 0) return;
       }
       for (size_t k = k0; k < k1; ++k) {
-        SliceResult& r = results[k];
         evaluator.SetSlice(z_m[k]);
-        evaluator.SetRadiusBound(0);
-        const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
-        if (!at_centre.ok) {
-          r.s3 = CentreFailure(at_centre, {0, 0, z_m[k]});
-          in[k] = false;
-        } else {
-          r.s3 = r.s2;
-        }
+        (*in)[k] = CentreHoldsS3(evaluator, &results[k]);
       }
     });
-    search_level(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays, &SliceResult::s2);
-  }
+  };
+  std::vector<bool> in(n);
+  for (size_t k = 0; k < n; ++k) in[k] = results[k].centre_reachable;
+  SearchLevels(&results, in, options.include_s3, search_level, centre_s3);
   // The block's evaluations and cross-check counts, shared out over its slices (their sums are the
   // block's); each disagreement goes to the slice nearest its pose's heave.
   auto share = [n](long long total, size_t k) {
