@@ -13,6 +13,7 @@
 #include "common/parallel_for.h"
 #include "search/cell_proof.h"
 #include "search/cell_refiner.h"
+#include "search/level_order.h"
 #include "search/polar_cells.h"
 #include "search/proof_constants.h"
 #include "search/prover_searches.h"
@@ -296,21 +297,6 @@ std::vector<SliceRadius> AtCentre(int n, LimitKind limit, int leg, const std::st
   return std::vector<SliceRadius>(static_cast<size_t>(n), r);
 }
 
-/// The next level starts from this one: its caps and witnesses (a pose failing a level fails the next).
-std::vector<SliceRadius> Caps(const std::vector<SliceRadius>& previous) {
-  std::vector<SliceRadius> caps = previous;
-  for (SliceRadius& c : caps) c.radius_rad = c.upper_rad;
-  return caps;
-}
-
-/// Holds a level's vertices to the previous level's (its verdict tests the previous level pose by pose
-/// only, or proves it too: either way the smaller polygon lies in both).
-void HoldTo(const std::vector<SliceRadius>& previous, std::vector<SliceRadius>* level) {
-  for (size_t k = 0; k < level->size(); ++k) {
-    (*level)[k].radius_rad = std::min((*level)[k].radius_rad, previous[k].radius_rad);
-  }
-}
-
 }  // namespace
 
 SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const SliceSearchOptions& options,
@@ -323,7 +309,8 @@ SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const Sl
                      std::to_string(kMinBoundaryDirections) + ".." + std::to_string(kMaxBoundaryDirections) +
                      ", got " + std::to_string(directions));
   }
-  SliceBoundary b;
+  std::vector<SliceBoundary> one(1);
+  SliceBoundary& b = one[0];
   b.z_m = z_m;
   for (int k = 0; k < directions; ++k) b.direction_rad.push_back(2 * kPi * k / directions);
   evaluator.SetSlice(z_m);
@@ -340,26 +327,26 @@ SliceBoundary SearchSliceBoundary(PoseEvaluator& evaluator, double z_m, const Sl
   SliceRadius cap;
   cap.radius_rad = cap.upper_rad = options.max_radius_rad;
   b.s1.assign(static_cast<size_t>(directions), cap);
-  ProveStar(marcher, evaluator, ConstraintLevel::kS1, options.tolerance_rad, z_m, &b.s1);
-  if (evaluator.s2_at_centre_m6() == 0) {
-    b.s2 = AtCentre(directions, LimitKind::kCentreSingular, -1, "", z_m);
-    if (options.include_s3) b.s3 = b.s2;
-  } else {
-    b.s2 = Caps(b.s1);
-    ProveStar(marcher, evaluator, ConstraintLevel::kS2, options.tolerance_rad, z_m, &b.s2);
-    HoldTo(b.s1, &b.s2);
-    if (options.include_s3) {
-      evaluator.SetRadiusBound(0);
-      const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
-      if (!at_centre.ok) {
-        b.s3 = AtCentre(directions, at_centre.limit, at_centre.leg, at_centre.element, z_m);
-      } else {
-        b.s3 = Caps(b.s2);
-        ProveStar(marcher, evaluator, ConstraintLevel::kS3, options.tolerance_rad, z_m, &b.s3);
-        HoldTo(b.s2, &b.s3);
-      }
-    }
-  }
+  // The levels in their order (search/level_order.h), each polygon from the previous one's vertices.
+  search::SearchLevels(
+      &one, {true}, options.include_s3,
+      [&](ConstraintLevel level, const std::vector<bool>& in) {
+        if (in[0])
+          ProveStar(marcher, evaluator, level, options.tolerance_rad, z_m, &search::LevelOf(b, level));
+      },
+      [&](size_t) {
+        if (evaluator.s2_at_centre_m6() != 0) return false;
+        b.s2 = AtCentre(directions, LimitKind::kCentreSingular, -1, "", z_m);
+        if (options.include_s3) b.s3 = b.s2;
+        return true;
+      },
+      [&](std::vector<bool>* in) {
+        evaluator.SetRadiusBound(0);
+        const PoseVerdict at_centre = evaluator.Evaluate(0, 0, ConstraintLevel::kS3);
+        if (!at_centre.ok)
+          b.s3 = AtCentre(directions, at_centre.limit, at_centre.leg, at_centre.element, z_m);
+        (*in)[0] = at_centre.ok;
+      });
   b.pose_evaluations = 1 + evaluator.evaluations() - before;
   return b;
 }

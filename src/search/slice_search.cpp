@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/proof_arithmetic.h"
+#include "search/level_order.h"
 #include "search/prover_searches.h"
 #include "search/search_methods.h"
 #include "swz/error.h"
@@ -135,42 +136,16 @@ bool CentreHoldsS3(PoseEvaluator& evaluator, SliceResult* result) {
   return at_centre.ok;
 }
 
-/// The order of the levels, for one slice (SearchSlice) or a block of them (SearchBlock): S1 at the
-/// slices `in` (centre reachable, S1 started: StartS1); where S2 is 0 at the centre, r_S2 = r_S3 = 0;
-/// S2 at the others; where asked, S3 at those whose centre passes S3 (`centre_s3(&in)` drops the others,
-/// r_S3 = 0). Each level holds only where the previous one does: r_S3 <= r_S2 <= r_S1. Search no
-/// further: each level starts from the previous one's radius, cap and witness (a pose failing a level
-/// fails the next), and keeps them when it finds no failure of its own. S2's proofs include S1's
-/// margins; S3's include S1's but test S2 only pose by pose, so r_S3 is also held to the proven r_S2.
-/// `search(level, in, radius, rays)` searches one level at the slices `in` (SliceResult's members
-/// `radius` and `rays` of that level).
-template <class Search, class CentreS3>
-void SearchLevels(std::vector<SliceResult>* results, std::vector<bool> in, bool include_s3,
-                  const Search& search, const CentreS3& centre_s3) {
-  std::vector<SliceResult>& r = *results;
-  search(ConstraintLevel::kS1, in, &SliceResult::s1, &SliceResult::s1_rays);
-  for (size_t k = 0; k < r.size(); ++k) {
-    if (!in[k]) continue;
-    if (r[k].s2_at_centre == 0) {
-      CentreSingular({0, 0, r[k].z_m}, &r[k]);
-      in[k] = false;
-    } else {
-      r[k].s2 = r[k].s1;
-    }
-  }
-  search(ConstraintLevel::kS2, in, &SliceResult::s2, &SliceResult::s2_rays);
-  for (size_t k = 0; k < r.size(); ++k) {
-    if (in[k]) r[k].s2.radius_rad = std::min(r[k].s2.radius_rad, r[k].s1.radius_rad);
-  }
-  if (!include_s3) return;
-  centre_s3(&in);
-  for (size_t k = 0; k < r.size(); ++k) {
-    if (in[k]) r[k].s3 = r[k].s2;
-  }
-  search(ConstraintLevel::kS3, in, &SliceResult::s3, &SliceResult::s3_rays);
-  for (size_t k = 0; k < r.size(); ++k) {
-    if (in[k]) r[k].s3.radius_rad = std::min(r[k].s3.radius_rad, r[k].s2.radius_rad);
-  }
+/// The rays searched for a slice's radius at `level`.
+int& RaysOf(SliceResult& r, ConstraintLevel level) {
+  return level == ConstraintLevel::kS1 ? r.s1_rays : (level == ConstraintLevel::kS2 ? r.s2_rays : r.s3_rays);
+}
+
+/// SearchLevels's check of the slice centre's S2 (level_order.h): singular, r_S2 = r_S3 = 0.
+bool CentreSingularAt(SliceResult* result) {
+  if (result->s2_at_centre != 0) return false;
+  CentreSingular({0, 0, result->z_m}, result);
+  return true;
 }
 
 }  // namespace
@@ -240,12 +215,14 @@ SliceResult SearchSlice(PoseEvaluator& evaluator, double z_m, const SliceSearchO
   search::RayMarcher marcher(options, &evaluator);
 
   StartS1(evaluator, StartOptions(marcher, evaluator, options, result.s2_at_centre == 0), z_m, &result.s1);
-  SearchLevels(
+  search::SearchLevels(
       &one, {true}, options.include_s3,
-      [&](ConstraintLevel level, const std::vector<bool>& in, SliceRadius SliceResult::*radius,
-          int SliceResult::*rays) {
-        if (in[0]) result.*rays = SearchRadius(marcher, evaluator, level, options, z_m, &(result.*radius));
+      [&](ConstraintLevel level, const std::vector<bool>& in) {
+        if (!in[0]) return;
+        RaysOf(result, level) =
+            SearchRadius(marcher, evaluator, level, options, z_m, &search::LevelOf(result, level));
       },
+      [&](size_t) { return CentreSingularAt(&result); },
       [&](std::vector<bool>* in) { (*in)[0] = CentreHoldsS3(evaluator, &result); });
   evaluator.SetCrossCheck(nullptr);
   result.pose_evaluations += evaluator.evaluations() - evaluations_before;
@@ -303,17 +280,16 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
     }
   };
   // One level over its runs.
-  auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in,
-                          SliceRadius SliceResult::*radius, int SliceResult::*rays) {
+  auto search_level = [&](ConstraintLevel level, const std::vector<bool>& in) {
     for_each_run(level, in, [&](size_t k0, size_t k1) {
       std::vector<double> zs(z_m.begin() + static_cast<std::ptrdiff_t>(k0),
                              z_m.begin() + static_cast<std::ptrdiff_t>(k1));
       std::vector<SliceRadius*> radii;
-      for (size_t k = k0; k < k1; ++k) radii.push_back(&(results[k].*radius));
+      for (size_t k = k0; k < k1; ++k) radii.push_back(&search::LevelOf(results[k], level));
       evaluator.SetSlice(z_m[k0 + (k1 - k0) / 2]);
       const std::vector<int> used =
           search::SearchRadiiByCover(marcher, evaluator, level, options.tolerance_rad, zs, radii);
-      for (size_t k = k0; k < k1; ++k) results[k].*rays = used[k - k0];
+      for (size_t k = k0; k < k1; ++k) RaysOf(results[k], level) = used[k - k0];
     });
   };
   // S3 at the slices' centres: proven for a whole run at once where the safe radius of one centre pose
@@ -337,7 +313,9 @@ std::vector<SliceResult> SearchBlock(PoseEvaluator& evaluator, const std::vector
   };
   std::vector<bool> in(n);
   for (size_t k = 0; k < n; ++k) in[k] = results[k].centre_reachable;
-  SearchLevels(&results, in, options.include_s3, search_level, centre_s3);
+  search::SearchLevels(
+      &results, in, options.include_s3, search_level, [&](size_t k) { return CentreSingularAt(&results[k]); },
+      centre_s3);
   // The block's evaluations and cross-check counts, shared out over its slices (their sums are the
   // block's); each disagreement goes to the slice nearest its pose's heave.
   auto share = [n](long long total, size_t k) {
