@@ -50,6 +50,7 @@ add_executable(swz_tests
   search/cover_tiling_test.cpp
   search/polar_cells_test.cpp
   search/cell_refiner_test.cpp
+  search/level_order_test.cpp
   search/scaled_cells_test.cpp
   search/readme_numbers_test.cpp
   search/slice_boundary_test.cpp
