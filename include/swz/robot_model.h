@@ -145,4 +145,34 @@ struct RobotModel {
   int BodyOfLink(const std::string& link_name) const;
 };
 
+/// One representation of the leg geometry (issue 31). The point kinematics (SolvePose) and the cell
+/// enclosures use the stored a, b, l, r and heights with each leg's azimuth, normal and socket; the joint
+/// chain (BodyPoses, LegBallPose, JointLimitStates) uses each leg's transforms. Both describe one robot
+/// when every leg is the symmetric robot's: azimuths psi_0 + k 120 deg (psi_0 = leg 0's), p_BoBi_B =
+/// the active joint origin = b u_i + base_joint_height_m e_z, the knee at l and the ball at r from the
+/// previous joint in the leg plane at zero, the socket at a u_i + platform_ball_height_m e_z in P.
+
+/// Rewrites every leg onto that symmetric robot, from its stored averages (the URDF loader, which has
+/// checked that the legs agree within 1e-6 m and rad): each leg turned about Z onto the 120-deg pattern
+/// of leg 0, its active joint moved to b u_i + h e_z, the knee and ball moved into the leg plane at l
+/// and r (direction kept), the socket moved to a u_i + h_p e_z, both revolute axes snapped to +-n_i.
+/// A quantity within `keep_within` (m or rad) of its symmetric value is kept as written, bit for bit.
+/// Refreshes each leg's azimuth (SetAzimuth); the angle conventions (theta_at_zero_rad, ...) are the
+/// caller's to derive from the result.
+void CanonicaliseLegs(RobotModel* model, double keep_within);
+
+/// How far (relative to the robot's size l + r + a + b, and in rad) the legs may be from the symmetric
+/// robot of the stored averages for LegGeometryMismatch: rounding, far below the loader's 1e-6.
+inline constexpr double kLegGeometryTolRel = 1e-12;
+
+/// Empty when the legs describe the symmetric robot of the stored averages (above) within
+/// kLegGeometryTolRel; else a sentence naming the first leg and quantity that does not. Cheap (a few
+/// dozen operations a leg): the provers check it when a model enters them (DemandOneLegGeometry).
+std::string LegGeometryMismatch(const RobotModel& model);
+
+/// Throws LogicError naming the mismatch when LegGeometryMismatch is not empty: a model built or edited
+/// in code whose stored a, b, l, r, heights and per-leg transforms describe different robots, which the
+/// point checks and the cell enclosures would bound differently. `who` names the caller in the message.
+void DemandOneLegGeometry(const RobotModel& model, const char* who);
+
 }  // namespace swz

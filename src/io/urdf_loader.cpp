@@ -641,7 +641,7 @@ RobotModel Loader::Load() {
     leg.SetAzimuth(Wrap2Pi(std::atan2(p_BoBi.y(), p_BoBi.x())));
     leg.p_BoBi_B = p_BoBi;
     height[i] = p_BoBi.z();
-    const Eigen::Vector3d u = leg.radial_B(), n = leg.normal_B();
+    const Eigen::Vector3d n = leg.normal_B();
 
     const Eigen::Vector3d axis_active_B = leg.active.X_ParentJoint.linear() * leg.active.axis_J;
     const Eigen::Vector3d axis_passive_B = X_BA.linear() * leg.passive.axis_J;
@@ -653,20 +653,6 @@ RobotModel Loader::Load() {
       Fail(pq + ": axis " + Vec(axis_passive_B) +
            " (in the base frame, at zero) is not parallel to the leg-plane normal " + Vec(n));
     }
-    // One model of the axes (issue 31): the point kinematics (link_poses.cpp, the ball cones' tilt) turn
-    // the links about axis_J, the cell enclosures (cell_enclosure.cpp) about the leg-plane normal n
-    // exactly. An axis accepted above as parallel to n (within kAngleTolRad) is snapped to +-n, so both
-    // check the same function. The snap is the leg-planarity idealisation the loader already makes for
-    // the knee and ball (within kLengthTolM of the plane). Axes parallel to n to the rounding of the
-    // joint origins' rotations (the shipped robots') are kept as written, bit for bit.
-    constexpr double kAxisRoundingRad = 1e-14;
-    const auto snap = [&](const Eigen::Matrix3d& R_B_Joint, const Eigen::Vector3d& axis_B,
-                          Eigen::Vector3d* axis_J) {
-      if (axis_B.cross(n).norm() <= kAxisRoundingRad) return;
-      *axis_J = R_B_Joint.transpose() * (axis_B.dot(n) > 0 ? n : Eigen::Vector3d(-n));
-    };
-    snap(leg.active.X_ParentJoint.linear(), axis_active_B, &leg.active.axis_J);
-    snap(X_BA.linear(), axis_passive_B, &leg.passive.axis_J);
     const double knee_off = n.dot(p_BoAi), ball_off = n.dot(p_BoPi);
     if (std::abs(knee_off) >= kLengthTolM) {
       Fail(pq + ": knee is " + Num(knee_off) + " m off the plane of leg " + Q(leg.active.name));
@@ -675,7 +661,6 @@ RobotModel Loader::Load() {
       Fail("link " + Q(ball->name) + ": ball centre is " + Num(ball_off) + " m off the plane of leg " +
            Q(leg.active.name));
     }
-    const Eigen::Vector3d BA = p_BoAi - p_BoBi, AP = p_BoPi - p_BoAi;
     // The lengths from the translations in the links' own frames: equal to |BA| and |AP|, but free of
     // the rounding of the joint origins' rotations (a shipped URDF turns them by its home angles), so
     // that a slice on a reach boundary (z = r - l at a = b) is decided by the dimensions as written.
@@ -685,12 +670,6 @@ RobotModel Loader::Load() {
     if (!(r[i] > kLengthTolM)) {
       Fail("link " + Q(ball->name) + ": ball centre coincides with the knee (r = " + Num(r[i]) + ")");
     }
-    // A rotation about +n takes u towards -Z, i.e. decreases theta.
-    leg.theta_at_zero_rad = std::atan2(BA.z(), u.dot(BA));
-    leg.theta_sign = axis_active_B.dot(n) > 0 ? -1.0 : 1.0;
-    const double phi_at_zero = std::atan2(AP.z(), u.dot(AP));
-    leg.phi_rel_at_zero_rad = WrapPi(phi_at_zero - leg.theta_at_zero_rad);
-    leg.phi_rel_sign = axis_passive_B.dot(n) > 0 ? -1.0 : 1.0;
   }
 
   // Azimuths 120 deg apart, as a set.
@@ -750,6 +729,29 @@ RobotModel Loader::Load() {
   }
   robot.platform_radius_m = check_equal(a, "platform radii", "a");
   robot.platform_ball_height_m = check_equal(ball_height, "socket heights", "z");
+
+  // One robot (issue 31): the point kinematics and the cell enclosures use the averages above with each
+  // leg's azimuth, normal and socket; the joint chain (link poses, ball cones, joint values) each leg's
+  // transforms, and the enclosures turn the links about the leg-plane normal n exactly. Every leg
+  // accepted above (within kLengthTolM and kAngleTolRad) is rewritten onto the symmetric robot of the
+  // averages, its azimuth onto leg 0's 120-deg pattern (the parasitic motion's closed form needs it), its
+  // axes onto +-n: the idealisation the loader already makes for the legs' planarity (robots/README.md).
+  // A quantity within kRoundingKept of its symmetric value (the shipped robots', ~1e-15) is kept as
+  // written, bit for bit.
+  constexpr double kRoundingKept = 1e-14;
+  CanonicaliseLegs(&robot, kRoundingKept);
+  for (LegModel& leg : robot.legs) {
+    const Eigen::Isometry3d X_BA = leg.active.X_ParentJoint * leg.passive.X_ParentJoint;
+    const Eigen::Vector3d BA = X_BA.translation() - leg.p_BoBi_B;
+    const Eigen::Vector3d AP = (X_BA * leg.X_PassiveBall).translation() - X_BA.translation();
+    const Eigen::Vector3d u = leg.radial_B(), n = leg.normal_B();
+    // A rotation about +n takes u towards -Z, i.e. decreases theta.
+    leg.theta_at_zero_rad = std::atan2(BA.z(), u.dot(BA));
+    leg.theta_sign = (leg.active.X_ParentJoint.linear() * leg.active.axis_J).dot(n) > 0 ? -1.0 : 1.0;
+    const double phi_at_zero = std::atan2(AP.z(), u.dot(AP));
+    leg.phi_rel_at_zero_rad = WrapPi(phi_at_zero - leg.theta_at_zero_rad);
+    leg.phi_rel_sign = (X_BA.linear() * leg.passive.axis_J).dot(n) > 0 ? -1.0 : 1.0;
+  }
   return robot;
 }
 

@@ -46,6 +46,7 @@ class Tightest {
 CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
                        double min_knee_sine)
     : model_(model), mode_(mode) {
+  DemandOneLegGeometry(model, "CellProver");  // the enclosures bound the point checks' robot
   const double l = model.active_length_m, r = model.passive_length_m;
   if (min_knee_sine > 0) {
     // d^2 = l^2 + r^2 - 2 l r cos psi with |cos psi| <= sqrt(1 - X^2) where the knee sine is X or more.

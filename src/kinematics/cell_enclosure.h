@@ -105,7 +105,8 @@ class CellProver {
   /// cos(max tilt - margin), and fail everywhere when the margin takes all of a range).
   /// `min_knee_sine` (in [0, 1); PoseCheckOptions::singularity_margin): S1 then needs every leg's knee sine
   /// above it, its distance inside KneeSineDistances' range (d^2 within l^2 + r^2 -+ 2 l r sqrt(1 - X^2),
-  /// in interval arithmetic).
+  /// in interval arithmetic). Throws LogicError when the model's stored dimensions and its legs' transforms
+  /// are not one robot (DemandOneLegGeometry, robot_model.h): the enclosures would bound another function.
   CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
              double min_knee_sine = 0);
   /// Precondition: finite cell bounds, lo <= hi. `legs` (optional) receives the platform's and legs'

@@ -38,6 +38,8 @@ class PoseEvaluator {
  public:
   /// `speeds` (optional, built once per robot) tightens the speed bounds; `cross_check` (optional, with
   /// CollisionBackend::kBoth) receives the comparison of the two backends on every pair checked both ways.
+  /// @throws LogicError when the model's stored a, b, l, r and heights and its legs' transforms are not one
+  /// robot (DemandOneLegGeometry, robot_model.h).
   PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
                 const PlatformSpeedTable* speeds = nullptr);
   ~PoseEvaluator();

@@ -181,6 +181,7 @@ namespace internal {
 PoseEvaluator::PoseEvaluator(const RobotModel& model, const PoseCheckOptions& options,
                              const PlatformSpeedTable* speeds)
     : model_(model), options_(options), speeds_(speeds) {
+  DemandOneLegGeometry(model_, "PoseEvaluator");  // the point checks and the cell enclosures: one robot
   if (options_.singularity_margin > 0) {
     singularity_reference_ = SingularityMarginReference(model_, options_.mode);
     knee_range_ = KneeSineDistances(model_, options_.singularity_margin);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +25,7 @@
 
 #include "pose_cells.h"
 #include "swz/angles.h"
+#include "swz/error.h"
 #include "swz/joint_limits.h"
 #include "swz/link_poses.h"
 #include "swz/robot_loader.h"
@@ -198,6 +200,118 @@ TEST(CellEnclosure, APassiveAxisOffTheLegNormalIsTheFunctionTheEnclosuresBound) 
   Counts counts;
   CheckRobot(model, 5, &counts);
   EXPECT_GT(counts.joints, counts.cells / 50);
+}
+
+/// The shipped box robot (robots/3rrs_iztech.urdf, its SRDF) with each edit {text, replacement, the text
+/// after which the first `text` is replaced} applied, written to a temporary directory and loaded.
+RobotModel EditedIztech(const std::string& dir_name, const std::vector<std::array<std::string, 3>>& edits) {
+  std::ifstream in(SourcePath("robots/3rrs_iztech.urdf"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  for (const auto& [from, to, after] : edits) {
+    const size_t at = urdf.find(from, urdf.find(after));
+    EXPECT_NE(at, std::string::npos) << from << " after " << after;
+    if (at == std::string::npos) continue;
+    urdf.replace(at, from.size(), to);
+  }
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / dir_name;
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path urdf_path = dir / "3rrs_iztech.urdf";
+  std::ofstream(urdf_path) << urdf;
+  return LoadRobot(urdf_path.string(), SourcePath("robots/3rrs_iztech.srdf"));
+}
+
+// One leg-geometry representation (issue 31): legs that differ by about 5e-7 m in b, l, r, a and the
+// socket height and by 5e-7 rad in azimuth (all within the loader's 1e-6) are rewritten at load onto the
+// symmetric robot of the averages. The pose SolvePose finds then closes the loop through the legs' own
+// transforms (the URDF chain, LegBallPose and BodyPoses) to rounding, and every cell enclosure contains
+// the point values (without the rewrite the chain misses the sockets by about 5e-7 m, and the one-ulp
+// cells' enclosures miss the ball cones' tilt).
+TEST(CellEnclosure, LegsThatDifferWithinTheLoadersToleranceAreOneRobot) {
+  const RobotModel model = EditedIztech(
+      "legs_differ",
+      {{{"<origin xyz=\"-0.275 0.476313972081441 0\" rpy=\"0 -0.5884345237559726 2.0943951023931953\"/>",
+         "<origin xyz=\"-0.2750004881571681 0.4763142675939586 0\" rpy=\"0 -0.5884345237559726 "
+         "2.0943956023931953\"/>",
+         "<joint name=\"leg2_active_joint\""},  // b + 5e-7 m, azimuth + 5e-7 rad
+        {"<origin xyz=\"0.7 0 0\"", "<origin xyz=\"0.7000005 0 0\"", "<joint name=\"leg2_passive_joint\""},
+        {"<origin xyz=\"0.775 0 0\"", "<origin xyz=\"0.7749995 0 0\"", "<joint name=\"leg3_ball_joint\""},
+        {"<origin xyz=\"-0.275 -0.476313972081441 0\"",
+         "<origin xyz=\"-0.27499980000000024 -0.4763136256712796 0\"",
+         "<joint name=\"platform_socket3_joint\""},  // a - 4e-7 m
+        {"<origin xyz=\"0.55 0 0\"", "<origin xyz=\"0.55 0 5e-7\"",
+         "<joint name=\"platform_socket1_joint\""}}});
+  EXPECT_EQ(LegGeometryMismatch(model), "");
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> tilt(-0.5, 0.5), heave(0.6, 1.2);
+  int solved = 0;
+  double worst_m = 0;
+  for (const WorkingMode& mode : AllWorkingModes()) {
+    for (int k = 0; k < 200; ++k) {
+      const PoseSolution s = SolvePose(model, {tilt(rng), tilt(rng), heave(rng)}, mode);
+      if (!s.reachable) continue;
+      ++solved;
+      const auto X = BodyPoses(model, s);
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Isometry3d X_B_Ball =
+            LegBallPose(model, i, s.legs[i].q_active_rad, s.legs[i].q_passive_rad);
+        const Eigen::Vector3d socket_B =
+            X[static_cast<int>(BodyId::kPlatform)] * model.legs[i].X_PlatformSocket.translation();
+        const Eigen::Vector3d knee_B = X[static_cast<int>(PassiveBody(i))].translation();
+        worst_m = std::max({worst_m, (X_B_Ball.translation() - socket_B).norm(),
+                            (X_B_Ball.translation() - s.legs[i].p_BoPi_B).norm(),
+                            (knee_B - s.legs[i].p_BoAi_B).norm()});
+      }
+    }
+  }
+  EXPECT_GT(solved, 800);
+  EXPECT_LT(worst_m, 1e-12);
+  Counts counts;
+  CheckRobot(model, 9, &counts);
+  EXPECT_GT(counts.joints, counts.cells / 50);
+}
+
+// The shipped robots' legs equal to rounding are kept as written, and a robot built in code is already
+// the symmetric robot; a model edited in code so that its stored averages and its legs' transforms
+// describe different robots is refused where it enters the prover, naming what differs.
+TEST(CellEnclosure, AModelWhoseAveragesAndLegsDifferIsRefused) {
+  for (const char* urdf : {"robots/3rrs_iztech.urdf", "robots/3rrs_iztech_mesh.urdf"}) {
+    EXPECT_EQ(LegGeometryMismatch(LoadRobot(SourcePath(urdf))), "") << urdf;
+  }
+  for (const double psi : {0.0, 0.3, -2.0, 7.0}) EXPECT_EQ(LegGeometryMismatch(IzmirInCode(psi)), "") << psi;
+  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
+  const RobotModel good = IzmirInCode(0.3);
+  EXPECT_NO_THROW({ const CellProver prover(good, out, 0); });
+  const auto refused = [&](const RobotModel& model, const std::string& what) {
+    try {
+      const CellProver prover(model, out, 0);
+    } catch (const LogicError& e) {
+      return std::string(e.what()).find(what) != std::string::npos
+                 ? ::testing::AssertionSuccess()
+                 : ::testing::AssertionFailure() << "message " << e.what() << " does not name " << what;
+    }
+    return ::testing::AssertionFailure() << "accepted, expected refused for " << what;
+  };
+  RobotModel longer = good;
+  longer.active_length_m += 1e-9;  // the stored l, not the knees
+  EXPECT_TRUE(refused(longer, "the knee is 0.69999999999999996 m from the active joint"));
+  RobotModel raised = good;
+  for (LegModel& leg : raised.legs) leg.X_PlatformSocket.translation().z() += 1e-9;  // not the stored h_p
+  EXPECT_TRUE(refused(raised, "the socket is"));
+  RobotModel moved = good;
+  moved.legs[2].p_BoBi_B.x() += 1e-9;  // not the active joint's origin
+  EXPECT_TRUE(refused(moved, "leg 3 ('leg3_active_joint'): p_BoBi_B"));
+  RobotModel turned = good;
+  turned.legs[1].SetAzimuth(turned.legs[1].azimuth_rad() + 1e-9);
+  EXPECT_TRUE(refused(turned, "leg 2 ('leg2_active_joint'): azimuth"));
+  RobotModel same = good;
+  same.legs[2].SetAzimuth(same.legs[1].azimuth_rad());
+  EXPECT_TRUE(refused(same, "another leg's"));
+  // Within rounding (1e-12 of the robot's size) is one robot.
+  RobotModel rounded = good;
+  rounded.active_length_m = std::nextafter(rounded.active_length_m, 1.0);
+  EXPECT_NO_THROW({ const CellProver prover(rounded, out, 0); });
 }
 
 TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
