@@ -745,12 +745,14 @@ RobotModel Loader::Load() {
     const Eigen::Vector3d BA = X_BA.translation() - leg.p_BoBi_B;
     const Eigen::Vector3d AP = (X_BA * leg.X_PassiveBall).translation() - X_BA.translation();
     const Eigen::Vector3d u = leg.radial_B(), n = leg.normal_B();
+    const Eigen::Vector3d axis_active_B = leg.active.X_ParentJoint.linear() * leg.active.axis_J;
+    const Eigen::Vector3d axis_passive_B = X_BA.linear() * leg.passive.axis_J;
     // A rotation about +n takes u towards -Z, i.e. decreases theta.
     leg.theta_at_zero_rad = std::atan2(BA.z(), u.dot(BA));
-    leg.theta_sign = (leg.active.X_ParentJoint.linear() * leg.active.axis_J).dot(n) > 0 ? -1.0 : 1.0;
+    leg.theta_sign = axis_active_B.dot(n) > 0 ? -1.0 : 1.0;
     const double phi_at_zero = std::atan2(AP.z(), u.dot(AP));
     leg.phi_rel_at_zero_rad = WrapPi(phi_at_zero - leg.theta_at_zero_rad);
-    leg.phi_rel_sign = (X_BA.linear() * leg.passive.axis_J).dot(n) > 0 ? -1.0 : 1.0;
+    leg.phi_rel_sign = axis_passive_B.dot(n) > 0 ? -1.0 : 1.0;
   }
   return robot;
 }
