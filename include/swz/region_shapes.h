@@ -20,7 +20,8 @@ struct CentredEllipse {
   double AreaRad2() const;
   /// The distance (rad) from the centre to the boundary in direction w (rad); 0 when b is 0.
   double RadiusAtRad(double w_rad) const;
-  /// The largest RadiusAtRad over the directions w0..w1 (w0 <= w1 <= w0 + pi).
+  /// The largest RadiusAtRad over the directions w0..w1 (w0 <= w1 <= w0 + pi), rounded up: an upper
+  /// bound of the exact ellipse's (what a proof that covers the ellipse must reach).
   double MaxRadiusRad(double w0_rad, double w1_rad) const;
   /// Whether (alpha, beta) lies in the closed ellipse.
   bool Contains(double alpha_rad, double beta_rad) const;
@@ -38,13 +39,21 @@ double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices);
 /// The radius (rad) of the largest centred disk inside the polygon: min_k of the distance from the
 /// centre to chord k (0 for fewer than 3 vertices).
 double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices);
-/// The polygon's radius (rad) in direction w (rad): on the chord of the sector that holds w.
+/// The polygon's radius (rad) in direction w (rad): on the chord of the sector that holds w, rounded up
+/// (ChordTiltUpRad, within 1e-12 above the exact polygon's: what a proof that covers the polygon must
+/// reach) for w in [0, 2 pi] and just past it; other turns are reduced by fmod first.
 double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w_rad);
 /// The largest radius of the polygon over the directions w0..w1 (w0 <= w1 <= w0 + pi, any turn): at the
-/// ends or at a vertex between them (along a chord the radius has no interior maximum).
+/// ends or at a vertex between them (along a chord the radius has no interior maximum); an upper bound
+/// as StarPolygonRadiusAtRad.
 double StarPolygonMaxRadiusRad(const std::vector<SliceRadius>& vertices, double w0_rad, double w1_rad);
-/// Whether (alpha, beta) lies in the polygon (closed; w measured from +alpha towards +beta).
+/// Whether (alpha, beta) lies in the polygon (closed; w measured from +alpha towards +beta), up to a
+/// rounding of 1e-12 of the polygon's size either way (for fitting shapes inside it).
 bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad);
+/// Whether (alpha, beta) surely lies in the exact polygon (vertex k at the double 2 kPi k / N): inside
+/// the chords of its sector and of both neighbours by more than the tests' rounding. False on the
+/// boundary and within a few DBL_EPSILON of the polygon's size inside it; for claims (ConvexSolid::Contains).
+bool SurelyInsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad);
 
 /// Whether the star polygon itself is convex (every turn from one edge to the next to the left, up to a
 /// rounding of 1e-12 of its size): then the region's polygon is itself a convex safe shape. A polygon

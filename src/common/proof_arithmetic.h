@@ -74,6 +74,48 @@ inline double DiskLeftRad(double radius_rad, double da, double db, double scale_
   return left > 0 ? left : 0.0;
 }
 
+/// 2 (pi - kPi): what 2 pi exceeds 2 kPi by (rad; kPi is the double just below pi), within DBL_EPSILON / 2
+/// of it, relative. A star polygon's last sector ends at vertex 0's direction, 2 pi, which no double is.
+inline constexpr double kTwoPiAboveTwoKPiRad = 2.4492935982947064e-16;
+
+/// An upper bound (rad) on the tilt at which the ray of direction w leaves the triangle (0, p0, p1), p0
+/// at tilt r0_rad on direction w0 and p1 at r1_rad on w1 (r0, r1 >= 0; w0 <= w <= w1, w1 - w0 <= 2 pi / 3:
+/// a star polygon's sector, at least three of them): `from0_rad` = w - w0 and `to1_rad` = w1 - w, each
+/// within DBL_EPSILON / 2 of its exact value, relative (a rounded difference of the exact angles, say).
+/// The ray meets the chord p0 p1 at the polar equation of its line,
+///   t = r0 r1 sin(a0 + a1) / (r0 sin a0 + r1 sin a1),  a0 = w - w0, a1 = w1 - w,
+/// and ends at p0 (a0 = 0: r0) or at p1 (a1 = 0: r1) on the sides; a zero vertex leaves only those. Every
+/// term is non-negative, so the computed t is a chain of nine correctly rounded operations and three sines
+/// (glibc: 1 ulp; sin x grows an argument's relative error by |x cot x| <= 1.21 for x <= 2 pi / 3): within
+/// 12 DBL_EPSILON of exact, relative, far inside the one allowance, by which it is raised; and never above
+/// max(r0, r1), exact (the tilt along a chord is convex, at most its larger end). The vector form
+/// p0 x (p1 - p0) / (u x (p1 - p0)), with its cancelling difference of rounded vectors, has no such bound.
+/// Radii within a factor 1e-100 of each other are normalised first (no product underflows); a smaller
+/// ratio gives max(r0, r1).
+inline double ChordTiltUpRad(double r0_rad, double r1_rad, double from0_rad, double to1_rad) {
+  if (from0_rad == 0) return r0_rad;
+  if (to1_rad == 0) return r1_rad;
+  if (r0_rad == 0 || r1_rad == 0) return 0.0;
+  const double top = std::max(r0_rad, r1_rad), q0 = r0_rad / top, q1 = r1_rad / top;
+  if (!(std::min(q0, q1) >= 1e-100)) return top;
+  const double t =
+      top * (q0 * q1 * std::sin(from0_rad + to1_rad)) / (q0 * std::sin(from0_rad) + q1 * std::sin(to1_rad));
+  return std::min(top, t * (1 + kProofAllowanceRel));
+}
+
+/// The ends (its units) of an interval that surely holds every value within `reach` of the exact value
+/// behind `value`: `value` computed to within kProofAllowanceRel * scale of it (the margins' contract
+/// above), `reach` >= 0 to within its own few roundings, |value| <= scale. The reach is raised by the
+/// allowance, the ends moved out by the allowance of the scale, which also covers their two roundings
+/// (each within DBL_EPSILON / 2 of |value| + reach). lo <= value - reach, hi >= value + reach.
+struct Within {
+  double lo, hi;
+};
+inline Within WithinReach(double value, double reach, double scale) {
+  const double out = reach * (1 + kProofAllowanceRel) + kProofAllowanceRel * scale;
+  return {value - out, value + out};
+}
+
 /// The room a heave half-extent gets (relative): so much over one subtraction's rounding that a range's
 /// halves, their rounded midpoints included, fit in it (CoversHeaveRange) down to ranges of a micrometre
 /// at heaves of a few metres; so the proofs over nested heave ranges reuse each other's disks.

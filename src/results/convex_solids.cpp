@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <numeric>
 #include <utility>
@@ -136,13 +137,25 @@ double ConvexSolid::MaxRadiusRad(double w0_rad, double w1_rad) const {
 bool ConvexSolid::Contains(const PlatformPose& pose) const {
   if (!(pose.z_m >= z_min_m && pose.z_m <= z_max_m)) return false;
   const Eigen::Vector2d p = Eigen::Vector2d(pose.alpha_rad, pose.beta_rad) - CentreAt(pose.z_m);
+  // Surely inside, the rounding on the outside's side (a path planner takes a straight edge between two
+  // poses a solid contains as proven): p's norm and the centre's interpolation are within a few
+  // DBL_EPSILON of the tilts' magnitudes; the ellipse's coordinates within a few of |p|, so of its axis
+  // ratio R once divided by an axis; the prism by SurelyInsideStarPolygon. Not InsideStarPolygon, which
+  // keeps a point up to 1e-12 of the polygon's size outside a chord (for fitting shapes, not for claims).
+  const double tilt = std::hypot(pose.alpha_rad, pose.beta_rad) + axis_lo_rad.norm() + axis_hi_rad.norm();
   switch (kind) {
     case SolidKind::kCentredCylinder:
-    case SolidKind::kTiltedCylinder: return p.norm() <= radius_rad;
-    case SolidKind::kEllipticCylinder: return ellipse.Contains(p.x(), p.y());
+    case SolidKind::kTiltedCylinder: return p.norm() + 8 * DBL_EPSILON * (tilt + radius_rad) <= radius_rad;
+    case SolidKind::kEllipticCylinder: {
+      if (!(ellipse.a_rad > 0) || !(ellipse.b_rad > 0)) return false;
+      const double ratio = std::max(ellipse.a_rad, ellipse.b_rad) / std::min(ellipse.a_rad, ellipse.b_rad);
+      const double c = std::cos(ellipse.angle_rad), s = std::sin(ellipse.angle_rad);
+      const double x = (c * p.x() + s * p.y()) / ellipse.a_rad, y = (-s * p.x() + c * p.y()) / ellipse.b_rad;
+      return x * x + y * y <= 1 - 16 * DBL_EPSILON * ratio;
+    }
     case SolidKind::kConvexPrism: break;
   }
-  return InsideStarPolygon(polygon, p.x(), p.y());
+  return SurelyInsideStarPolygon(polygon, p.x(), p.y());
 }
 
 ConvexSolid ConvexSolid::Scaled(double scale) const {

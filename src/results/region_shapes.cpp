@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <functional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "common/proof_arithmetic.h"
 #include "swz/angles.h"
 
 namespace swz {
@@ -147,6 +149,33 @@ bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_ra
   return Cross(b - a, p - a) >= -1e-12 * (b - a).norm() * std::max(a.norm(), b.norm());
 }
 
+bool SurelyInsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad) {
+  const int n = static_cast<int>(vertices.size());
+  if (n < 3) return false;
+  const Eigen::Vector2d p(alpha_rad, beta_rad);
+  if (p.squaredNorm() == 0) return true;
+  double w = std::atan2(beta_rad, alpha_rad);
+  if (w < 0) w += 2 * kPi;
+  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  // atan2 and the sector's index are within a few ulp of p's exact direction, far less than a sector:
+  // p's sector is k or a neighbour, and p inside all three triangles' chords (on the centre's side) is
+  // inside its own triangle. Each test Cross(e, f), e = b - a, f = p - a, on the rounded vertices a, b
+  // (each coordinate within 1.5 DBL_EPSILON of its vertex's radius: cos, sin within 1 ulp, one product)
+  // has e's coordinates within E = 1.5 eps (r_a + r_b) + 0.5 eps |e|, f's within F = 1.5 eps r_a +
+  // 0.5 eps |f| (sup norms), so it errs by at most E |f|_1 + F |e|_1 + 2 E F + eps |e|_1 |f|_1: below the
+  // margin asked, 4 DBL_EPSILON ((r_a + r_b + |e|_1) |f|_1 + (r_a + |f|_1) |e|_1) + DBL_MIN.
+  for (const int s : {k + n - 1, k, k + 1}) {
+    const int i = s % n, j = (s + 1) % n;
+    const double ri = std::abs(vertices[static_cast<size_t>(i)].radius_rad),
+                 rj = std::abs(vertices[static_cast<size_t>(j)].radius_rad);
+    const Eigen::Vector2d a = ri * Direction(i, n), b = rj * Direction(j, n), e = b - a, f = p - a;
+    const double e1 = e.lpNorm<1>(), f1 = f.lpNorm<1>();
+    const double margin = 4 * DBL_EPSILON * ((ri + rj + e1) * f1 + (ri + f1) * e1) + DBL_MIN;
+    if (!(Cross(e, f) >= margin)) return false;
+  }
+  return true;
+}
+
 double CentredEllipse::AreaRad2() const {
   return kPi * a_rad * b_rad;
 }
@@ -162,7 +191,18 @@ double CentredEllipse::MaxRadiusRad(double w0_rad, double w1_rad) const {
   // a when it holds an a axis, else the larger end.
   const double first_axis = angle_rad + kPi * std::ceil((w0_rad - angle_rad) / kPi);
   if (first_axis <= w1_rad) return a_rad;
-  return std::max(RadiusAtRad(w0_rad), RadiusAtRad(w1_rad));
+  // Rounded up (the heave proofs cover the ellipse up to this radius): RadiusAtRad is computed from
+  // w - angle (within DBL_EPSILON / 2 of |w| + |angle|), cos and sin (1 ulp) and five operations on
+  // non-negative terms; its relative error is at most (R / 4) DBL_EPSILON (|w| + |angle|) from the
+  // argument (d ln rho / d theta <= R / 2), 4 R^2 DBL_EPSILON from cos and sin and 3 DBL_EPSILON from
+  // the rest, R = max(a, b) / min(a, b). An axis a rounding outside [w0, w1] costs the ends only a
+  // relative (R theta_err)^2 of a, far inside the allowance.
+  const double ends = std::max(RadiusAtRad(w0_rad), RadiusAtRad(w1_rad));
+  if (!(ends > 0)) return 0;  // a degenerate ellipse (a segment along its a axis)
+  const double ratio = std::max(a_rad, b_rad) / std::min(a_rad, b_rad);
+  const double rel = 4 * ratio * ratio * DBL_EPSILON *
+                     (2 + std::abs(angle_rad) + std::max(std::abs(w0_rad), std::abs(w1_rad)));
+  return ends * (1 + kProofAllowanceRel + rel);
 }
 
 bool CentredEllipse::Contains(double alpha_rad, double beta_rad) const {
@@ -175,17 +215,33 @@ bool CentredEllipse::Contains(double alpha_rad, double beta_rad) const {
 double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w_rad) {
   const int n = static_cast<int>(vertices.size());
   if (n < 3) return 0;
-  double w = std::fmod(w_rad, 2 * kPi);
-  if (w < 0) w += 2 * kPi;
-  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
-  const Eigen::Vector2d a = vertices[k].radius_rad * Direction(k, n);
-  const Eigen::Vector2d ab = vertices[(k + 1) % n].radius_rad * Direction(k + 1, n) - a;
-  const Eigen::Vector2d u(std::cos(w), std::sin(w));
-  const double den = Cross(u, ab);
-  if (vertices[k].radius_rad == 0 || vertices[(k + 1) % n].radius_rad == 0 || den == 0) {
-    return std::min(vertices[k].radius_rad, vertices[(k + 1) % n].radius_rad);
+  // Vertex k at the double 2 kPi k / n (Direction), vertex n (vertex 0 again) at 2 pi, which no double
+  // is: 2 pi - w = (2 kPi - w) + kTwoPiAboveTwoKPiRad. The angles' differences below are exact
+  // (Sterbenz) or one rounding of exact ones, what ChordTiltUpRad asks.
+  const auto vertex_rad = [n](int k) { return 2 * kPi * k / n; };
+  const auto chord_up = [&](int k, double from_rad, double to_rad) {
+    return ChordTiltUpRad(vertices[static_cast<size_t>(k)].radius_rad,
+                          vertices[static_cast<size_t>((k + 1) % n)].radius_rad, from_rad, to_rad);
+  };
+  const double turn = 2 * kPi;
+  if (w_rad > turn && w_rad - turn <= vertex_rad(1)) {
+    // Just past a turn (the heave proofs' last sector ends at the double above 2 kPi): in sector 0, at
+    // (w - 2 kPi) - (2 pi - 2 kPi) from vertex 0, the first difference exact.
+    const double past = w_rad - turn;
+    return chord_up(0, past - kTwoPiAboveTwoKPiRad, (vertex_rad(1) - past) + kTwoPiAboveTwoKPiRad);
   }
-  return std::max(0.0, Cross(a, ab) / den);
+  double w = w_rad;
+  if (!(w >= 0 && w <= turn)) {
+    // Another turn: reduced by fmod, whose rounding (a multiple of 2.4e-16 rad per turn) is not bounded
+    // here; the certified shapes ask for directions in [0, 2 pi] only (heave_proofs.h).
+    w = std::fmod(w, turn);
+    if (w < 0) w += turn;
+  }
+  int k = std::min(n - 1, static_cast<int>(std::floor(w / (turn / n))));
+  while (k > 0 && w < vertex_rad(k)) --k;
+  while (k + 1 < n && w > vertex_rad(k + 1)) ++k;
+  return chord_up(k, w - vertex_rad(k),
+                  k + 1 < n ? vertex_rad(k + 1) - w : (turn - w) + kTwoPiAboveTwoKPiRad);
 }
 
 double StarPolygonMaxRadiusRad(const std::vector<SliceRadius>& vertices, double w0_rad, double w1_rad) {

@@ -76,9 +76,24 @@ class StarPolygon {
     return std::max(0.0, Cross(a, ab) / den);
   }
   /// The farthest tilt of the triangle over the cell's directions: at one of its sides (along a line,
-  /// the tilt 1 / cos of the angle to its foot is largest at an end of any interval of directions).
+  /// the tilt 1 / cos of the angle to its foot is largest at an end of any interval of directions),
+  /// rounded up. The cells prove the triangle up to Need and the polygon claims all of it, so a Need
+  /// below the exact chord (ChordAt's nearest rounding, from a difference of rounded vertices) would
+  /// leave a sliver of the claim unproven; one above only proves a little more. From the cell's angles,
+  /// the claim's own (the vectors are the angles' roundings: polar_cells.h), by ChordTiltUpRad.
   double Need(int k, const PolarCell& cell) const {
-    return std::max(ChordAt(k, cell.u0), ChordAt(k, cell.u1));
+    return std::max(ChordUpAt(k, cell.w0), ChordUpAt(k, cell.w1));
+  }
+  /// The chord's tilt at direction `w_rad` of sector k (SectorStartRad(k) <= w <= SectorStartRad(k + 1)),
+  /// rounded up (ChordTiltUpRad). The angles' differences are exact (Sterbenz: w within a factor 2 of
+  /// both ends, or an end at 0) but for the last sector's, which ends at 2 pi (vertex 0): 2 pi - w is
+  /// 2 kPi - w (exact) plus what 2 pi exceeds 2 kPi by, one rounding.
+  double ChordUpAt(int k, double w_rad) const {
+    const int n = size(), j = (k + 1) % n;
+    const double w_end = search::SectorStartRad(k + 1, n);
+    const double to_end =
+        w_rad == w_end ? 0.0 : (k + 1 < n ? w_end - w_rad : (2 * kPi - w_rad) + kTwoPiAboveTwoKPiRad);
+    return ChordTiltUpRad(goal_[k], goal_[j], w_rad - search::SectorStartRad(k, n), to_end);
   }
   /// Pulls sector k's chord to at most `target_rad` on direction `dir` (radii only fall, so a cell proven
   /// stays proven): by lowering one vertex, or both in proportion, whichever keeps the larger triangle.

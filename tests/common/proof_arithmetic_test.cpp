@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "search/polar_cells.h"
+#include "swz/motion_bounds.h"
+#include "test_robots.h"
 
 namespace swz {
 namespace {
@@ -133,6 +136,109 @@ TEST(ProofArithmetic, FirstSectorsShareEverySideAndCoverTheTurn) {
       }
     }
   }
+}
+
+/// The exact tilt (long double: the polar equation, no cancellation, within 1e-18 relative) at which the
+/// ray of direction w leaves the triangle (0, r0 e(w0), r1 e(w1)), w1 exact in long double.
+long double ExactChord(double r0, double r1, double w0, long double w1, double w) {
+  const long double a0 = static_cast<long double>(w) - w0, a1 = w1 - w;
+  if (a0 == 0) return r0;
+  if (a1 == 0) return r1;
+  // At most the larger vertex (exactly so: the tilt along a chord is convex), where long double's own
+  // rounding may put it a hair above.
+  return std::min<long double>(std::max(r0, r1), static_cast<long double>(r0) * r1 * std::sin(a0 + a1) /
+                                                     (static_cast<long double>(r0) * std::sin(a0) +
+                                                      static_cast<long double>(r1) * std::sin(a1)));
+}
+
+/// search_boundary.cpp's old StarPolygon::Need on one side: the vector form, rounded to nearest.
+double NearestChord(double r0, double r1, double w0, double w1, double w) {
+  const Eigen::Vector2d a = r0 * search::SideDirection(w0), b = r1 * search::SideDirection(w1), ab = b - a;
+  const Eigen::Vector2d u = search::SideDirection(w);
+  const double den = u.x() * ab.y() - u.y() * ab.x();
+  return (a.x() * ab.y() - a.y() * ab.x()) / den;
+}
+
+TEST(ProofArithmetic, ChordTiltUpIsAboveTheExactChordWhereNearestRoundingFallsBelow) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const long double two_pi = 2 * std::acos(-1.0L);
+  int nearest_below = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const int n = i % 4 == 0 ? 3 + static_cast<int>(unit(rng) * 60) : 1 + static_cast<int>(unit(rng) * 8192);
+    if (n < 3) continue;
+    const int k = static_cast<int>(unit(rng) * n) % n;
+    const double w0 = search::SectorStartRad(k, n), w1 = search::SectorStartRad(k + 1, n);
+    const long double end = k + 1 < n ? static_cast<long double>(w1) : two_pi;
+    const double r0 = 0.5 * unit(rng) + 1e-3,
+                 r1 = i % 3 == 0 ? r0 * (1 + 1e-3 * unit(rng)) : 0.5 * unit(rng) + 1e-3;
+    // A cell's side: anywhere in the sector, or a few ulps from either end.
+    double w = w0 + (w1 - w0) * unit(rng);
+    if (i % 5 == 1) w = std::nextafter(std::nextafter(w0, 7.0), 7.0);
+    if (i % 5 == 2) w = std::nextafter(std::nextafter(w1, 0.0), 0.0);
+    if (w > (k + 1 < n ? w1 : 2 * kPi)) continue;
+    const double to1 = k + 1 < n ? w1 - w : (2 * kPi - w) + kTwoPiAboveTwoKPiRad;
+    const double up = ChordTiltUpRad(r0, r1, w - w0, to1);
+    const long double exact = ExactChord(r0, r1, w0, end, w);
+    ASSERT_GE(up, exact) << "n " << n << " k " << k << " w " << w << " r " << r0 << " " << r1;
+    EXPECT_LE(up, exact * (1 + 2e-12L)) << i;  // it gives away the allowance, little more
+    if (NearestChord(r0, r1, w0, w1, w) < exact * (1 - 1e-17L)) ++nearest_below;
+  }
+  // The old rounding is on the wrong side of the claim for many of these cells.
+  EXPECT_GT(nearest_below, 1000);
+}
+
+TEST(ProofArithmetic, ChordTiltUpAtItsEnds) {
+  EXPECT_EQ(ChordTiltUpRad(0.3, 0.2, 0.0, 0.1), 0.3);  // on a side: the vertex, exactly
+  EXPECT_EQ(ChordTiltUpRad(0.3, 0.2, 0.1, 0.0), 0.2);
+  EXPECT_EQ(ChordTiltUpRad(0.0, 0.2, 0.05, 0.05), 0.0);  // a vertex at the centre: only the other side
+  // One ulp past a side: the exact chord is a hair below the vertex, the bound is not.
+  const double tiny = std::nextafter(0.0, 1.0);
+  EXPECT_EQ(ChordTiltUpRad(0.3, 0.2, tiny, 0.1), 0.3);  // raised, and held to the larger vertex
+  EXPECT_GE(ChordTiltUpRad(0.3, 0.2, 0.1, tiny), 0.2);
+  EXPECT_LT(ChordTiltUpRad(0.3, 0.2, 0.1, tiny), 0.2 * (1 + 2e-12));
+  // Radii 1e-120 apart: the larger one (no product underflows).
+  EXPECT_EQ(ChordTiltUpRad(0.3, 0.3e-120, 0.05, 0.05), 0.3);
+}
+
+/// The exact |sin| of the knee angle of the triangle (l, r, d) (long double, Heron's form).
+long double ExactKneeSine(double l, double r, long double d) {
+  const long double L = l, R = r;
+  const long double p = (L + R - d) * (d - std::abs(L - R)) * (d + std::abs(L - R)) * (L + R + d);
+  return p > 0 ? std::sqrt(p) / (2 * L * R) : 0.0L;
+}
+
+TEST(ProofArithmetic, KneeSineOverAReachIsALowerBoundWithTheEndsWithinReach) {
+  // pose_margins.cpp's S2 knee sine over a step: the smaller KneeSine at the ends of [d - reach, d +
+  // reach]. Next to a stretched or folded knee the sine is steepest: an end rounded inward gives a sine
+  // above the exact one there (the old d +- reach, rounded to nearest); the ends of WithinReach do not,
+  // even for a d computed an allowance off its exact value.
+  const RobotModel model = test::IzmirInCode();
+  const double l = model.active_length_m, r = model.passive_length_m, scale = l + r;
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int nearest_above = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const bool stretched = i % 2 == 0;
+    const double gap = std::ldexp(unit(rng), -30 - static_cast<int>(22 * unit(rng)));
+    const double reach = std::ldexp(unit(rng), -40 - static_cast<int>(14 * unit(rng)));
+    const double d = stretched ? (l + r) - gap - reach : std::abs(l - r) + gap + reach;
+    // The exact distance behind the computed d (within 1e-13 of the scale: the margins' contract) and
+    // the exact reach behind the rounded one.
+    const long double exact_d = d + (i % 4 < 2 ? 0.0L : (2 * unit(rng) - 1) * 1e-13L * scale);
+    const long double exact_reach = reach * (1 + (2 * unit(rng) - 1) * 2e-16L);
+    const long double exact_min =
+        std::min(ExactKneeSine(l, r, exact_d - exact_reach), ExactKneeSine(l, r, exact_d + exact_reach));
+    const Within ends = WithinReach(d, reach, scale);
+    EXPECT_LE(ends.lo, exact_d - exact_reach) << i;
+    EXPECT_GE(ends.hi, exact_d + exact_reach) << i;
+    ASSERT_LE(std::min(KneeSine(model, ends.lo), KneeSine(model, ends.hi)), exact_min) << i;
+    if (i % 4 < 2 &&
+        std::min(KneeSine(model, d - reach), KneeSine(model, d + reach)) > exact_min * (1 + 1e-17L)) {
+      ++nearest_above;
+    }
+  }
+  EXPECT_GT(nearest_above, 100);
 }
 
 }  // namespace

@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "../search/pointwise_oracle.h"
 #include "search/prover_searches.h"
@@ -58,6 +61,149 @@ bool SampledInside(const std::vector<SliceRadius>& v, const OffCentreDisk& d, do
     }
   }
   return true;
+}
+
+/// The exact polygon's radius (long double: each chord's polar equation, no cancellation) at the real
+/// direction w in [0, 2 pi): vertex k at the double 2 kPi k / N, vertex N at 2 pi.
+long double ExactRadiusAt(const std::vector<double>& radii, long double w) {
+  const int n = static_cast<int>(radii.size());
+  const long double two_pi = 2 * std::acos(-1.0L);
+  int s = std::min(n - 1, static_cast<int>(std::floor(w / (two_pi / n))));
+  while (s > 0 && w < static_cast<long double>(2 * kPi * s / n)) --s;
+  while (s + 1 < n && w > static_cast<long double>(2 * kPi * (s + 1) / n)) ++s;
+  const long double ws = 2 * kPi * s / n,
+                    we = s + 1 < n ? static_cast<long double>(2 * kPi * (s + 1) / n) : two_pi;
+  const long double a0 = w - ws, a1 = we - w, r0 = radii[static_cast<size_t>(s)],
+                    r1 = radii[static_cast<size_t>((s + 1) % n)];
+  if (a0 == 0) return r0;
+  if (a1 == 0) return r1;
+  return std::min(std::max(r0, r1), r0 * r1 * std::sin(a0 + a1) / (r0 * std::sin(a0) + r1 * std::sin(a1)));
+}
+
+/// The old StarPolygonRadiusAtRad, rounded to nearest: a x (b - a) / (u x (b - a)) of rounded vectors.
+double NearestRadiusAt(const std::vector<SliceRadius>& v, double w) {
+  const int n = static_cast<int>(v.size());
+  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const auto dir = [n](int j) {
+    const double a = 2 * kPi * j / n;
+    return Eigen::Vector2d(std::cos(a), std::sin(a));
+  };
+  const Eigen::Vector2d a = v[k].radius_rad * dir(k), ab = v[(k + 1) % n].radius_rad * dir(k + 1) - a;
+  const Eigen::Vector2d u(std::cos(w), std::sin(w));
+  return (a.x() * ab.y() - a.y() * ab.x()) / (u.x() * ab.y() - u.y() * ab.x());
+}
+
+TEST(RegionShapes, RadiusAtIsAnUpperBoundOfTheExactPolygonWhereNearestRoundingFallsBelow) {
+  // The certified convex prism is proven up to StarPolygonMaxRadiusRad (heave_proofs.cpp): an upper
+  // bound of the exact polygon (vertex k at the double 2 kPi k / N, vertex N at 2 pi), against long
+  // double's polar equation of each chord.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const long double two_pi = 2 * std::acos(-1.0L);
+  int nearest_below = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 3 + static_cast<int>(unit(rng) * (trial % 2 ? 60 : 4000));
+    std::vector<double> radii;
+    for (int k = 0; k < n; ++k) radii.push_back(0.05 + 0.3 * unit(rng));
+    const std::vector<SliceRadius> v = Polygon(radii);
+    for (int i = 0; i < 500; ++i) {
+      const int k = static_cast<int>(unit(rng) * n) % n;
+      const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
+      double w = w0 + (w1 - w0) * unit(rng);
+      if (i == 0) w = std::nextafter(2 * kPi, 7.0);  // the heave proofs' last side: just past 2 pi
+      const long double real_w = i == 0 ? static_cast<long double>(w) - two_pi : w;
+      const long double exact = ExactRadiusAt(radii, real_w);
+      const double up = StarPolygonRadiusAtRad(v, w);
+      ASSERT_GE(up, exact) << "n " << n << " w " << w;
+      EXPECT_LE(up, exact * (1 + 2e-12L)) << "n " << n << " w " << w;
+      if (i > 0 && NearestRadiusAt(v, w) < exact * (1 - 1e-17L)) ++nearest_below;
+    }
+  }
+  EXPECT_GT(nearest_below, 1000);
+}
+
+TEST(RegionShapes, SurelyInsideNeverHoldsAPointOutsideTheExactPolygon) {
+  // ConvexSolid::Contains decides what a path planner takes as proven: points next to the boundary,
+  // against the exact polygon (long double). InsideStarPolygon, which it used, keeps points up to 1e-12
+  // of the polygon's size outside a chord.
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int loose_outside = 0, surely_inside = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 3 + static_cast<int>(unit(rng) * (trial % 2 ? 40 : 2000));
+    std::vector<double> radii;
+    for (int k = 0; k < n; ++k) radii.push_back((trial % 3 ? 0.02 : 0.2) + 0.3 * unit(rng));
+    const std::vector<SliceRadius> v = Polygon(radii);
+    for (int i = 0; i < 500; ++i) {
+      const double w = 2 * kPi * unit(rng);
+      const long double exact = ExactRadiusAt(radii, w);
+      const double t = static_cast<double>(exact * (1 + (2 * unit(rng) - 1) * 1e-12L));
+      const double x = t * std::cos(w), y = t * std::sin(w);
+      long double real_w = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+      if (real_w < 0) real_w += 2 * std::acos(-1.0L);
+      const long double norm = std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
+      const bool outside = norm > ExactRadiusAt(radii, real_w);
+      if (SurelyInsideStarPolygon(v, x, y)) {
+        ++surely_inside;
+        ASSERT_FALSE(outside) << "n " << n << " w " << w << " t " << t;
+      }
+      if (outside && InsideStarPolygon(v, x, y)) ++loose_outside;
+    }
+  }
+  EXPECT_GT(surely_inside, 10000);  // it gives away only its rounding
+  EXPECT_GT(loose_outside, 1000);
+  // Spikes (a long vertex between two short ones): a few ulps from a spike's ray, just inside its tip,
+  // a point is outside the chord of its own sector but inside the other side's, and atan2 or the index
+  // may put it in either sector: the test asks both.
+  int next_to_spikes = 0;
+  for (const int n : {12, 20, 360, 1000, 4096}) {
+    std::vector<double> radii;
+    for (int k = 0; k < n; ++k) radii.push_back(k % 2 ? 0.3 : 0.3e-3 * (1 + 0.01 * k / n));
+    const std::vector<SliceRadius> v = Polygon(radii);
+    for (int j = 1; j < n; j += 2) {
+      const double wj = 2 * kPi * j / n;
+      for (int ulps = -4; ulps <= 4; ++ulps) {
+        double w = wj;
+        for (int u = 0; u < std::abs(ulps); ++u) w = std::nextafter(w, ulps > 0 ? 7.0 : 0.0);
+        for (const double shrink : {1e-15, 1e-14, 1e-13, 1e-12}) {
+          const double t = 0.3 * (1 - shrink), x = t * std::cos(w), y = t * std::sin(w);
+          long double real_w = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+          if (real_w < 0) real_w += 2 * std::acos(-1.0L);
+          const long double norm =
+              std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
+          const bool outside = norm > ExactRadiusAt(radii, real_w);
+          if (SurelyInsideStarPolygon(v, x, y)) {
+            ASSERT_FALSE(outside) << "n " << n << " vertex " << j << " ulps " << ulps << " shrink " << shrink;
+          }
+          next_to_spikes += outside && InsideStarPolygon(v, x, y);
+        }
+      }
+    }
+  }
+  EXPECT_GT(next_to_spikes, 0);
+}
+
+TEST(RegionShapes, EllipseMaxRadiusIsAnUpperBoundOfTheExactEllipse) {
+  // The certified elliptic cylinder is proven up to CentredEllipse::MaxRadiusRad (heave_proofs.cpp).
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int nearest_below = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double a = 0.05 + 0.3 * unit(rng), b = a * (i % 2 ? 0.02 + unit(rng) : 1e-3 + 0.05 * unit(rng));
+    const CentredEllipse e{a, b, kPi * unit(rng)};
+    const double w0 = 2 * kPi * unit(rng), w1 = w0 + 1e-3 * unit(rng);
+    const auto exact_at = [&](double w) {
+      const long double t = static_cast<long double>(w) - e.angle_rad, c = std::cos(t), s = std::sin(t);
+      return 1 /
+             std::sqrt(c * c / (static_cast<long double>(a) * a) + s * s / (static_cast<long double>(b) * b));
+    };
+    const long double exact = std::max(exact_at(w0), exact_at(w1));
+    const double up = e.MaxRadiusRad(w0, w1);
+    if (up == a) continue;  // an axis inside: a itself
+    ASSERT_GE(up, exact) << i;
+    if (std::max(e.RadiusAtRad(w0), e.RadiusAtRad(w1)) < exact * (1 - 1e-17L)) ++nearest_below;
+  }
+  EXPECT_GT(nearest_below, 1000);
 }
 
 TEST(RegionShapes, KnownAnswersOnASquareAndARhombus) {
