@@ -158,7 +158,8 @@ struct SingularityReference {
 SingularityReference SingularityMarginReference(const RobotModel& model, const WorkingMode& mode);
 
 /// The leg distances (m) whose knee sine is at least `min_knee_sine` (in [0, 1)): d^2 = l^2 + r^2 -+
-/// 2 l r sqrt(1 - X^2) (for X = 0, |l - r| and l + r). Plain double arithmetic: the callers allow for its
+/// 2 l r sqrt(1 - X^2) (for X = 0, |l - r| and l + r). Double arithmetic without cancellation (the lower
+/// end as (l - r)^2 + 2 l r X^2 / (1 + c)), within a few DBL_EPSILON of exact: the callers allow for its
 /// rounding (the proof's allowance at the legs' scale; the cells use interval arithmetic of their own).
 struct KneeSineRange {
   double lo_m = 0, hi_m = 0;

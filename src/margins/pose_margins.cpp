@@ -136,8 +136,13 @@ KneeSineRange KneeSineDistances(const RobotModel& model, double min_knee_sine) {
   const double l = model.active_length_m, r = model.passive_length_m;
   if (!(min_knee_sine > 0)) return {std::abs(l - r), l + r};
   const double c = std::sqrt((1 - min_knee_sine) * (1 + min_knee_sine));  // cos psi at the range's ends
-  const double base = l * l + r * r, cross = 2 * l * r * c;
-  return {std::sqrt(std::max(0.0, base - cross)), std::sqrt(base + cross)};
+  // d^2 = l^2 + r^2 -+ 2 l r c. The lower end without cancellation: (l - r)^2 + 2 l r (1 - c), with
+  // 1 - c = X^2 / (1 + c); l^2 + r^2 - 2 l r c rounded lost its digits next to l = r and a small X (off
+  // by 1e-9 of l + r at X = 1e-6, below the exact end, against the margins' allowance of 1e-12). Both
+  // ends are then chains on non-negative terms (l - r one rounding of exact lengths), within a few
+  // DBL_EPSILON of exact: inside the allowance the knee margin is given (SurelyPositive, SafeStepRad).
+  const double lo_sq = (l - r) * (l - r) + 2 * l * r * (min_knee_sine * min_knee_sine / (1 + c));
+  return {std::sqrt(lo_sq), std::sqrt(l * l + r * r + 2 * l * r * c)};
 }
 
 double JointMarginRate(JointKind kind, const MotionRates& rates) {
@@ -297,13 +302,17 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
 
   // Over the candidate step the leg distances stay within +-(V tau + h), so every knee sine is at least
   // the smaller of its values at the ends of that interval (it is concave in the knee angle, which grows
-  // with the distance).
+  // with the distance): rising, then falling, so the smaller end of any interval that holds the exact
+  // one is a lower bound too, whatever side of the peak the ends are on. So the ends are moved outward
+  // (WithinReach): d is a rounded sqrt of rounded terms (within the allowance of l + r, the margins'
+  // contract), V tau + h two roundings; an end rounded inward would, next to a folded or stretched knee
+  // where the sine is steepest, give a sine above the exact one.
   auto knee_sine_within = [&](double step_rad) {
     const double reach_m = ball_speed_m * step_rad + h;
     double knee_sine = HUGE_VAL;
     for (int i = 0; i < 3; ++i) {
-      const double d = scratch_.legs[i].distance_m;
-      knee_sine = std::min({knee_sine, KneeSine(model_, d - reach_m), KneeSine(model_, d + reach_m)});
+      const Within d = WithinReach(scratch_.legs[i].distance_m, reach_m, leg_scale_m);
+      knee_sine = std::min({knee_sine, KneeSine(model_, d.lo), KneeSine(model_, d.hi)});
     }
     return knee_sine;
   };

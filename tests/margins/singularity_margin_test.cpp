@@ -92,6 +92,27 @@ PlatformPose Bisect(PlatformPose inside, PlatformPose outside, const Holds& hold
 // (and is within sqrt(3) of it), the reported measure (double JacobiSVD) is the long double one to 1e-9
 // of sigma_ref, and the knee sine (law of cosines, Heron's form) is the knee angle's to 1e-9 and never
 // above it by more than rounding.
+TEST(SingularityMargin, KneeSineDistancesAreWithinTheAllowanceOfExactEvenForEqualLinks) {
+  // The S1 singularity margin's distance range against long double: next to l = r and a small X the
+  // plain l^2 + r^2 - 2 l r c cancelled (its lower end up to 1e-9 (l + r) below the exact end, where the
+  // margins allow 1e-12 (l + r)); without the cancellation every end is within 1e-15 of exact.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double l = 0.3 + 0.7 * u(rng), r = i % 2 ? l : l * (1 + 2e-6 * (u(rng) - 0.5));
+    const double x = std::pow(10.0, -7 + 6.9 * u(rng));
+    const RobotModel model = MakeSymmetricRobot({0.55, 0.55, l, r});
+    const KneeSineRange range = KneeSineDistances(model, x);
+    const long double L = l, R = r, X = x, c = std::sqrt((1 - X) * (1 + X));
+    // The lower end's square as (L - R)^2 + 2 L R (1 - c), 1 - c = X^2 / (1 + c): the same real number as
+    // L^2 + R^2 - 2 L R c, without the cancellation that long double would suffer too.
+    const long double lo = std::sqrt((L - R) * (L - R) + 2 * L * R * (X * X / (1 + c)));
+    const long double hi = std::sqrt(L * L + R * R + 2 * L * R * c);
+    ASSERT_LE(std::abs(range.lo_m - lo), 1e-15L * (L + R)) << "l " << l << " r " << r << " X " << x;
+    ASSERT_LE(std::abs(range.hi_m - hi), 1e-15L * (L + R)) << "l " << l << " r " << r << " X " << x;
+  }
+}
+
 TEST(SingularityMargin, MeasuresAgreeWithLongDoubleOracles) {
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   std::mt19937 rng(32);
