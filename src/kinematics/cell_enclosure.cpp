@@ -3,6 +3,7 @@
 #include "kinematics/cell_enclosure.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 #include "kinematics/cell_kinematics.h"
@@ -42,6 +43,9 @@ class Tightest {
 };
 
 }  // namespace
+
+/// What the ball test's stud constants (rounded products, CellProver's constructor) can move its margin by.
+constexpr double kStudRoundingErr = 24 * DBL_EPSILON;
 
 CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
                        double min_knee_sine)
@@ -155,7 +159,12 @@ CellProof CellProver::Prove(const PoseCell& cell, const CellProofRequest& reques
       const Vec3 stud{stud_r * u.x() + Affine(b.stud_n * n.x()), stud_r * u.y() + Affine(b.stud_n * n.y()),
                       stud_z};
       const Vec3 socket = legs.R_BP.Apply(b.socket_P);
-      const Affine m = Dot(stud, socket) - b.cos_max;
+      // The stud's constants are rounded products (two 3x3 rotations and a column, then a dot with u or
+      // n, and stud_n n): each coordinate within 12 DBL_EPSILON of the exact product, its norm 1; so the
+      // dot with the socket (a rotated unit vector, its form within rounding of norm 1) moves by at most
+      // 12 sqrt(3) DBL_EPSILON (1 + its rounding): kStudRoundingErr, in the form's error.
+      Affine m = Dot(stud, socket) - b.cos_max;
+      m.err = SumUp(m.err + kStudRoundingErr);
       proof.joint_margin[6 + i] = m.Range();
       joints = tightest.Positive(m) && joints;
     } else {
