@@ -40,8 +40,9 @@ double StarPolygonAreaRad2(const std::vector<SliceRadius>& vertices);
 /// centre to chord k (0 for fewer than 3 vertices).
 double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices);
 /// The polygon's radius (rad) in direction w (rad): on the chord of the sector that holds w, rounded up
-/// (ChordTiltUpRad, within 1e-12 above the exact polygon's: what a proof that covers the polygon must
-/// reach) for w in [0, 2 pi] and just past it; other turns are reduced by fmod first.
+/// for w in [0, 2 pi] and just past it (the chord's polar equation raised by the proof's allowance: never
+/// below the exact polygon's, within 2e-12 above it; what a proof that covers the polygon must reach).
+/// Other turns are reduced by fmod first.
 double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w_rad);
 /// The largest radius of the polygon over the directions w0..w1 (w0 <= w1 <= w0 + pi, any turn): at the
 /// ends or at a vertex between them (along a chord the radius has no interior maximum); an upper bound
