@@ -93,10 +93,6 @@ double Support(const SupportShape& shape, const Eigen::Vector3d& n_W) {
   return HUGE_VAL;
 }
 
-namespace {
-
-/// Closest points c1 on segment [p1, q1] and c2 on [p2, q2] (Ericson, Real-Time Collision Detection,
-/// 5.1.9), approximate near parallel segments: only the direction c2 - c1 is used.
 void ClosestSegmentPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
                           const Eigen::Vector3d& q2, Eigen::Vector3d* c1, Eigen::Vector3d* c2) {
   const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
@@ -113,7 +109,9 @@ void ClosestSegmentPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, 
       s = std::clamp(-c / a, 0.0, 1.0);
     } else {
       const double b = d1.dot(d2), denominator = a * e - b * b;
-      s = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+      // Near parallel (the denominator below 1e-12 of its scale, where it is rounding): s = 0, Ericson's
+      // choice for parallel segments; t follows from it.
+      s = denominator > 1e-12 * a * e ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
       t = (b * s + f) / e;
       if (t < 0) {
         t = 0;
@@ -127,6 +125,8 @@ void ClosestSegmentPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, 
   *c1 = p1 + s * d1;
   *c2 = p2 + t * d2;
 }
+
+namespace {
 
 /// Closest point of triangle (a, b, c) to p (Ericson 5.1.5, by Voronoi regions).
 Eigen::Vector3d ClosestTrianglePoint(const Eigen::Vector3d& p, const Triangle& tri) {

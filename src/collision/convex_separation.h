@@ -102,6 +102,13 @@ inline double SupportGap(const SupportShape& a, const SupportShape& b, const Eig
   return -Support(b, -n_W) - Support(a, n_W);
 }
 
+/// Closest points c1 on segment [p1, q1] and c2 on [p2, q2] (Ericson, Real-Time Collision Detection,
+/// 5.1.9), in doubles and approximate near parallel segments: callers use only the direction c2 - c1, and
+/// a support gap along any direction is a bound (see the top of this file). The one copy of the routine:
+/// the triangle sets' bound below and the capsules' gap (interference_checker.cpp) both call it.
+void ClosestSegmentPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1, const Eigen::Vector3d& p2,
+                          const Eigen::Vector3d& q2, Eigen::Vector3d* c1, Eigen::Vector3d* c2);
+
 /// A lower bound on the distance between two triangle sets in W (surfaces: every triangle is a closed
 /// convex set, the surface their union): min over pairs (s, t) of a bound on dist(s, t), the larger of
 /// the pair's bounding-sphere gap and gap(n) of the two triangles along the direction n of their closest

@@ -134,30 +134,13 @@ Capsule BoundingCapsule(const CollisionShape& s, const Eigen::Vector3d& centre_S
 }
 
 /// A lower bound on the distance between the segments p0 + s d0 and p1 + t d1, s, t in [-1, 1]: the gap
-/// between their endpoints along the direction of their closest points (clamped, Ericson's order), a
-/// bound for any direction (convex_separation.h); 0 when the closest points coincide.
+/// between their endpoints along the direction of their closest points (ClosestSegmentPoints,
+/// convex_separation.h), a bound for any direction; 0 when the closest points coincide.
 double SegmentGap(const Eigen::Vector3d& p0, const Eigen::Vector3d& d0, const Eigen::Vector3d& p1,
                   const Eigen::Vector3d& d1) {
-  const Eigen::Vector3d w = p0 - p1;
-  const double a = d0.squaredNorm(), b = d0.dot(d1), c = d1.squaredNorm(), d = d0.dot(w), e = d1.dot(w);
-  auto clamp = [](double x) { return std::clamp(x, -1.0, 1.0); };
-  double s = 0, t = 0;
-  const double denominator = a * c - b * b;
-  if (a <= 1e-300 && c <= 1e-300) {
-    // two points
-  } else if (a <= 1e-300) {
-    t = clamp(e / c);
-  } else if (c <= 1e-300) {
-    s = clamp(-d / a);
-  } else {
-    s = denominator > 1e-12 * a * c ? clamp((b * e - c * d) / denominator) : 0.0;
-    t = (b * s + e) / c;
-    if (t < -1 || t > 1) {
-      t = clamp(t);
-      s = clamp((b * t - d) / a);
-    }
-  }
-  const Eigen::Vector3d between = w + s * d0 - t * d1;  // from segment 1's point to segment 0's
+  Eigen::Vector3d c0, c1;
+  collision::ClosestSegmentPoints(p0 - d0, p0 + d0, p1 - d1, p1 + d1, &c0, &c1);
+  const Eigen::Vector3d between = c0 - c1;  // from segment 1's point to segment 0's
   const double length = between.norm();
   if (!(length > 0)) return 0;
   const Eigen::Vector3d n = between / length;  // from segment 1 towards segment 0

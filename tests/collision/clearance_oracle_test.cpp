@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -524,5 +525,83 @@ TEST(ClearanceOracle, SupportGapIsABoundForAnyDirection) {
   }
 }
 
+// The one segment-segment routine (both the triangle sets' bound and the capsules' gap take their
+// direction from it) against an independent closed form in long double: the distance of two segments is
+// the smallest of the four endpoint-to-segment distances and, when the lines' closest points lie inside
+// both segments, the distance between the lines. Random segments (at least 1e-3 rad from parallel),
+// exactly parallel and collinear ones, crossing ones and points. Only the direction c2 - c1 decides a
+// bound, but a wrong pair would leave the capsules' gap loose where the proofs need it tight.
+long double PointSegmentDistanceLd(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
+  const long double dx = b.x() - static_cast<long double>(a.x()),
+                    dy = b.y() - static_cast<long double>(a.y()),
+                    dz = b.z() - static_cast<long double>(a.z());
+  const long double px = p.x() - static_cast<long double>(a.x()),
+                    py = p.y() - static_cast<long double>(a.y()),
+                    pz = p.z() - static_cast<long double>(a.z());
+  const long double dd = dx * dx + dy * dy + dz * dz;
+  long double t = dd > 0 ? (px * dx + py * dy + pz * dz) / dd : 0;
+  t = std::clamp(t, 0.0L, 1.0L);
+  const long double ex = px - t * dx, ey = py - t * dy, ez = pz - t * dz;
+  return std::sqrt(ex * ex + ey * ey + ez * ez);
+}
+
+long double SegmentDistanceLd(const Vector3d& p1, const Vector3d& q1, const Vector3d& p2,
+                              const Vector3d& q2) {
+  long double best = std::min({PointSegmentDistanceLd(p1, p2, q2), PointSegmentDistanceLd(q1, p2, q2),
+                               PointSegmentDistanceLd(p2, p1, q1), PointSegmentDistanceLd(q2, p1, q1)});
+  using V = Eigen::Matrix<long double, 3, 1>;
+  const V d1 = (q1 - p1).cast<long double>(), d2 = (q2 - p2).cast<long double>(),
+          r = (p1 - p2).cast<long double>();
+  const long double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r);
+  const long double den = a * e - b * b;
+  if (den > 1e-6L * a * e) {
+    const long double s = (b * f - c * e) / den, t = (a * f - b * c) / den;
+    if (s >= 0 && s <= 1 && t >= 0 && t <= 1) best = std::min(best, (r + s * d1 - t * d2).norm());
+  }
+  return best;
+}
+
+TEST(ClearanceOracle, ClosestSegmentPointsAreTheClosest) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto random_point = [&] { return Vector3d(u(rng), u(rng), u(rng)); };
+  std::vector<std::array<Vector3d, 4>> cases;
+  for (int i = 0; i < 2000; ++i) {
+    const std::array<Vector3d, 4> c{random_point(), random_point(), random_point(), random_point()};
+    const Vector3d d1 = c[1] - c[0], d2 = c[3] - c[2];
+    if (d1.cross(d2).norm() > 1e-3 * d1.norm() * d2.norm()) cases.push_back(c);
+  }
+  for (int i = 0; i < 300; ++i) {  // exactly parallel (the same direction, scaled by a power of two)
+    const Vector3d p1 = random_point(), d = random_point(), p2 = random_point();
+    const double scale = std::ldexp(1.0, static_cast<int>(rng() % 5) - 2) * (rng() % 2 ? 1 : -1);
+    cases.push_back({p1, p1 + d, p2, p2 + scale * d});
+  }
+  for (int i = 0; i < 200; ++i) {  // collinear: both on one line
+    const Vector3d p = random_point(), d = random_point();
+    cases.push_back({p, p + d, p + 0.5 * u(rng) * d, p + (1 + u(rng)) * d});
+  }
+  for (int i = 0; i < 200; ++i) {  // crossing: the segments share a point
+    const Vector3d x = random_point(), d1 = random_point(), d2 = random_point();
+    const double s = 0.5 + 0.4 * u(rng), t = 0.5 + 0.4 * u(rng);
+    cases.push_back({x - s * d1, x + (1 - s) * d1, x - t * d2, x + (1 - t) * d2});
+  }
+  for (int i = 0; i < 100; ++i) {  // a point and a segment, two points
+    const Vector3d p = random_point(), q = random_point(), r = random_point();
+    cases.push_back({p, p, q, r});
+    cases.push_back({q, r, p, p});
+    cases.push_back({p, p, q, q});
+  }
+  int checked = 0;
+  for (const auto& c : cases) {
+    Vector3d c1, c2;
+    collision::ClosestSegmentPoints(c[0], c[1], c[2], c[3], &c1, &c2);
+    const long double exact = SegmentDistanceLd(c[0], c[1], c[2], c[3]);
+    ASSERT_NEAR(static_cast<double>((c2 - c1).norm()), static_cast<double>(exact), 1e-12)
+        << "segments (" << c[0].transpose() << ") - (" << c[1].transpose() << ") and (" << c[2].transpose()
+        << ") - (" << c[3].transpose() << ")";
+    ++checked;
+  }
+  EXPECT_GE(checked, 2900);  // all but a few of the random pairs are far enough from parallel
+}
 }  // namespace
 }  // namespace swz
