@@ -142,7 +142,11 @@ add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision
                margins/margin_oracle_test.cpp margins/singularity_margin_test.cpp)
 target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
-target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# CGAL_QP_NO_ASSERTIONS: CGAL's QP solver (the oracle's Polytope_distance_d) does not re-check its basis
+# inverse (B times B^-1 = I in Gmpzf, after every pivot) in a build without NDEBUG: in the Debug checked
+# build that self-check of CGAL's was over 99 % of these tests' time (perf, 2026-12-24), not a check of
+# swz's. CGAL's other assertions, assert, Eigen's asserts and SWZ_ASSERT stay on (docs/reliability.md).
+target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGAL_QP_NO_ASSERTIONS)
 target_compile_options(swz_clearance_tests PRIVATE ${SWZ_WARNINGS})
 # GCC 12 warns inside CGAL's QP solver (Polytope_distance_d, Access_coordinates_begin_3) that a default
 # iterator is used uninitialized when the sanitizers change the inlining: CGAL's code, not ours.
@@ -277,6 +281,17 @@ set_tests_properties(mesh_cli golden_tables sweep resume PROPERTIES LABELS relea
 add_test(NAME soak COMMAND ${SWZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cli/soak_test.py $<TARGET_FILE:swz_cli>
                            --designs 500)
 set_tests_properties(soak PROPERTIES TIMEOUT 900 LABELS release_suite_only)
+# The longest tests first (ctest -j2 runs in descending COST while a build has no CTestCostData.txt yet, as
+# on CI's fresh clone): started late, python_package (about 190 s: it builds the module again), soak and
+# the sweep/resume/progress runs would leave one core idle at the suite's end. Seconds of the Release suite.
+foreach(long_test python_package:190 soak:95 sweep:40 resume:40 progress:35 run_folder:25)
+  string(REPLACE ":" ";" long_test "${long_test}")
+  list(GET long_test 0 long_name)
+  list(GET long_test 1 long_cost)
+  if(TEST ${long_name})
+    set_tests_properties(${long_name} PROPERTIES COST ${long_cost})
+  endif()
+endforeach()
 
 # The figures README.md and docs/*.md quote (<!-- fig:NAME --> markers), computed again by the code
 # (tools/doc_figures.py; the paper's run three times and a few small ones, about half a minute). The

@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "checked_build.h"
 #include "collision/exact_distance_oracle.h"
 #include "kinematics/pose_cells.h"
 #include "swz/interference.h"
@@ -186,7 +187,11 @@ TEST(CellSupportGap, MeshRobotPairsOverCellsNeverExceedTheExactDistance) {
       const double bound = collision::CellSupportGap(*poses.Body(p.body_a), a, *poses.Body(p.body_b), b, n_B);
       if (bound <= 0) continue;
       ++proven;
-      for (size_t s = 0; s < samples.size(); s += 4) {
+      // Every 4th of the cell's 30 poses (8: corners, edge midpoints, interior), every 12th (3: two
+      // corners and an interior pose) in the checked build (checked_build.h; CGAL's exact distance of
+      // two mesh hulls per pose).
+      const size_t stride = static_cast<size_t>(test::SampleSize(4, 12));
+      for (size_t s = 0; s < samples.size(); s += stride) {
         const auto X = BodyPoses(model, SolvePose(model, samples[s], mode));
         const test::ExactDistance exact(Placed(X[p.body_a], a), Placed(X[p.body_b], b));
         ASSERT_TRUE(exact.BoundHolds(bound))

@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "checked_build.h"
 #include "collision/exact_distance_oracle.h"
 #include "search/prover_searches.h"
 #include "swz/angles.h"
@@ -126,7 +127,8 @@ TEST(MarginOracle, ClearanceHoldsInsideTheProvenRadiusByTheExactDistance) {
     ASSERT_TRUE(with.centre_reachable);
     EXPECT_LT(with.s3.radius_rad, bare.s3.upper_rad) << z_m;
     EXPECT_LT(with.s3.radius_rad, bare.s3.radius_rad) << "the margin binds here, z " << z_m;
-    for (const PlatformPose& x : PosesInside(with.s3.radius_rad, z_m, rng, 150)) {
+    // 150 poses a slice, 50 in the checked build (checked_build.h; CGAL's exact distance per pose).
+    for (const PlatformPose& x : PosesInside(with.s3.radius_rad, z_m, rng, test::SampleSize(150, 50))) {
       const PoseSolution s = SolvePose(model, x, kOut);
       ASSERT_TRUE(s.reachable);
       const double d = SmallestExactDistance(model, s);
@@ -208,7 +210,8 @@ TEST(MarginOracle, TheVerdictsSafeDiskKeepsBothMargins) {
     for (const double z_m : {0.25, 0.5, 0.8, 1.2}) {
       evaluator.SetSlice(z_m);
       evaluator.SetRadiusBound(DegToRad(30));
-      for (int k = 0; k < 60; ++k) {
+      // 60 random poses a slice, 20 in the checked build (checked_build.h): 8 exact distances each.
+      for (int k = 0; k < test::SampleSize(60, 20); ++k) {
         const double t = DegToRad(30) * std::sqrt(u(rng)), w = 2 * kPi * u(rng);
         const PoseVerdict v = evaluator.Evaluate(t * std::cos(w), t * std::sin(w), ConstraintLevel::kS3);
         if (!v.ok || !(v.safe_radius_rad > 0)) continue;
@@ -228,7 +231,7 @@ TEST(MarginOracle, TheVerdictsSafeDiskKeepsBothMargins) {
     }
   }
   std::printf("%d safe poses, %d poses on their safe disks' rims keep both margins\n", safe, rims);
-  EXPECT_GT(safe, 50);
+  EXPECT_GT(safe, test::SampleSize(50, 15));  // of 480 (160): 233 (74) on 2026-12-24
 }
 
 // A margin never enlarges the zone: at slices of three working modes, with random
