@@ -231,7 +231,7 @@ TEST(MarginOracle, TheVerdictsSafeDiskKeepsBothMargins) {
     }
   }
   std::printf("%d safe poses, %d poses on their safe disks' rims keep both margins\n", safe, rims);
-  EXPECT_GT(safe, test::SampleSize(50, 15));  // of 480 (160): 233 (74) on 2026-12-24
+  EXPECT_GT(safe, test::SampleSize(50, 15));  // of 480 (160): 233 (79) on 2026-12-24
 }
 
 // A margin never enlarges the zone: at slices of three working modes, with random
