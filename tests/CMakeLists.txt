@@ -143,9 +143,10 @@ add_executable(swz_clearance_tests collision/clearance_oracle_test.cpp collision
 target_include_directories(swz_clearance_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_clearance_tests PRIVATE swz CGAL::CGAL GTest::gtest GTest::gtest_main)
 # CGAL_QP_NO_ASSERTIONS: CGAL's QP solver (the oracle's Polytope_distance_d) does not re-check its basis
-# inverse (B times B^-1 = I in Gmpzf, after every pivot) in a build without NDEBUG: in the Debug checked
-# build that self-check of CGAL's was over 99 % of these tests' time (perf, 2026-12-24), not a check of
-# swz's. CGAL's other assertions, assert, Eigen's asserts and SWZ_ASSERT stay on (docs/reliability.md).
+# inverse (B times B^-1 = I in Gmpzf, after every pivot) in a build without NDEBUG. In the Debug checked
+# build swz's own code was 0.3 % of these tests' samples (perf, 2026-12-24), the QP solver's Gmpzf under
+# ASan's allocator the rest; without that self-check the Debug tests take the user CPU of RelWithDebInfo.
+# CGAL's other assertions, assert, Eigen's asserts and SWZ_ASSERT stay on (docs/reliability.md).
 target_compile_definitions(swz_clearance_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGAL_QP_NO_ASSERTIONS)
 target_compile_options(swz_clearance_tests PRIVATE ${SWZ_WARNINGS})
 # GCC 12 warns inside CGAL's QP solver (Polytope_distance_d, Access_coordinates_begin_3) that a default
