@@ -1173,8 +1173,7 @@ PYBIND11_MODULE(swz, m) {
         "the robot's), its curves (z_m, r_s1_rad, r_s2_rad, r_s3_rad, s3_limit) up to "
         "z_max_m (None: the reach l + r), SWZ volume and cylinders, at the sweep's design-study defaults "
         "(tolerance_rad 0.1 deg, max_radius_rad 60 deg, block_heave_m 0.04; r_s1 and r_s2 searched only as "
-        "far as "
-        "r_s3 needs). An invalid design gives "
+        "far as r_s3 needs; 8 first cover sectors). An invalid design gives "
         "valid=False and the reason.");
   m.def(
       "largest_volume_cylinder",

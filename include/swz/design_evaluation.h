@@ -28,6 +28,10 @@ namespace swz {
 inline constexpr double kDesignToleranceRad = DegToRad(0.1);
 inline constexpr double kDesignMaxRadiusRad = DegToRad(60.0);
 inline constexpr double kDesignBlockHeaveM = 0.04;
+/// The cover's first sectors in design studies (SliceSearchOptions::cover_sectors; swz run: 32): on
+/// sweep_lhs200's designs and a CMA-ES study's late ones, 8 cost 11 % and 6 % less CPU than 32
+/// (docs/benchmarks.md).
+inline constexpr int kDesignCoverSectors = 8;
 
 /// RunOptions with the design studies' defaults above (one thread; the rest swz run's defaults).
 RunOptions DesignStudyRunOptions();

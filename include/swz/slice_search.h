@@ -57,6 +57,10 @@ inline constexpr double kGoalToleranceFraction = 0.95;
 /// tolerance, 4.9e-13 rad here, about 1100 ulps of pi; a tenth of it, the margins near the boundary are
 /// at rounding (1e-9 m is contact, docs/collision.md) and one slice takes 100 times longer.
 inline constexpr double kMinToleranceRad = 1e-9;
+/// SliceSearchOptions::cover_sectors: swz run's default and the range accepted.
+inline constexpr int kDefaultCoverSectors = 32;
+inline constexpr int kMinCoverSectors = 4;
+inline constexpr int kMaxCoverSectors = 256;
 
 struct SliceSearchOptions {
   SearchMethod method = SearchMethod::kCover;
@@ -83,6 +87,10 @@ struct SliceSearchOptions {
   /// reaches it is reported at it, limit search_cap (a proven lower bound, as at max_radius_rad); r_S3 is
   /// searched and proven as without it.
   bool s1_s2_to_s3 = false;
+  /// kCover: the sectors of the disk's first cells (each refined from there); in [kMinCoverSectors,
+  /// kMaxCoverSectors]. Fewer sectors start coarser: at the design studies' coarse bracket (0.1 deg) the
+  /// cells the search ends with are larger, so fewer first proofs pay (DesignStudyRunOptions: 8).
+  int cover_sectors = kDefaultCoverSectors;
 };
 
 /// Rays of the S3 reach (SliceSearchOptions::s1_s2_to_s3): evenly spaced from direction 0 (0 and 180 deg;

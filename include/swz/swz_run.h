@@ -77,6 +77,7 @@ inline constexpr const char* kQuantityClearanceMargin = "clearance margin";
 inline constexpr const char* kQuantityJointMargin = "joint margin";
 inline constexpr const char* kQuantitySingularityMargin = "singularity margin";
 inline constexpr const char* kQuantityBlockHeave = "block heave";
+inline constexpr const char* kQuantityCoverSectors = "first cover sectors";
 /// The most slices a run may have.
 inline constexpr double kMaxSlices = 1e7;
 

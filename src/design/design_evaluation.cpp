@@ -15,6 +15,7 @@ RunOptions DesignStudyRunOptions() {
   run.slice.tolerance_rad = kDesignToleranceRad;
   run.slice.max_radius_rad = kDesignMaxRadiusRad;
   run.slice.s1_s2_to_s3 = true;
+  run.slice.cover_sectors = kDesignCoverSectors;
   return run;
 }
 

@@ -87,6 +87,12 @@ void ValidateSliceOptions(const SliceSearchOptions& options) {
                            "must be at least 1e-9 rad (5.7e-8 deg): finer brackets are "
                            "below what the margins resolve");
   }
+  if (!(options.cover_sectors >= kMinCoverSectors && options.cover_sectors <= kMaxCoverSectors)) {
+    throw OptionValueError(kQuantityCoverSectors, "must be a whole number in [" +
+                                                      std::to_string(kMinCoverSectors) + ", " +
+                                                      std::to_string(kMaxCoverSectors) + "], got " +
+                                                      std::to_string(options.cover_sectors));
+  }
   ValidateMargins(options.clearance_margin_m, options.joint_margin_rad);
   ValidateSingularityMargin(options.singularity_margin);
   if (options.joint_margin_rad > 0 && !options.joint_limits) {

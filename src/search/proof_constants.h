@@ -22,8 +22,7 @@ inline constexpr double kWitnessRayFraction = 32;
 /// A cell whose sides are below tolerance / kFloorFraction stays unproven and bounds the radius from
 /// above (the slice disk, the boundary's sectors).
 inline constexpr double kFloorFraction = 2048;
-/// Sectors of the slice cover's first cells (search_cover.cpp).
-inline constexpr int kCoverSectors = 32;
+/// Sectors of the slice cover's first cells: SliceSearchOptions::cover_sectors (search_cover.cpp).
 /// Sectors of the first cells of a proof over heave (heave_proofs.cpp).
 inline constexpr int kHeaveSectors = 64;
 /// The boundary: a cell whose centre holds with a safe radius of 0 is left unproven once its sides are

@@ -411,7 +411,8 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
     }
   }
   CoverCells cells(marcher, evaluator, level, tolerance_rad, z_m, &slices);
-  for (const PolarCell& c : FirstSectors(kCoverSectors, cells.first_reach())) cells.PushBack({c, 0, n - 1});
+  for (const PolarCell& c : FirstSectors(marcher.options().cover_sectors, cells.first_reach()))
+    cells.PushBack({c, 0, n - 1});
   RefineCells(cells);
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {

@@ -98,9 +98,17 @@ read -r best_id zmax < <(python3 -c "
 import json, sys; b = json.load(open(sys.argv[1]))['best_design']
 print(b['evaluation_id'], repr(b['parameters']['l_m'] + b['parameters']['r_m']))" "$tmp/s2/summary.json")
 # At the design studies' defaults the spec's parser gives every study (docs/sweeps.md: a 0.1 deg bracket, a
-# 60 deg search cap, 40 mm blocks).
-"$swz" run "$tmp/best/design_$best_id.urdf" --z-min 0.2 --z-max "$zmax" --z-step 0.1 --angle-step 4 \
-  --tolerance 0.1deg --max-radius 60deg --block-heave 40mm --s1-s2-to-s3 --out "$tmp/best_run" > /dev/null 2>&1
+# 60 deg search cap, 40 mm blocks, 8 first cover sectors), stated in summary.json as the sweep's are, with
+# the swz run flags that reproduce a design.
+python3 - "$tmp/s2/summary.json" <<'PY' && pass || fail "summary.json's resolution: $(grep -A14 '"resolution"' "$tmp/s2/summary.json")"
+import json, sys
+r = json.load(open(sys.argv[1]))["resolution"]
+assert abs(r["tolerance_deg"] - 0.1) < 1e-12 and abs(r["max_radius_deg"] - 60) < 1e-12 and r["block_heave_m"] == 0.04, r
+assert r["s1_s2_to_s3"] is True and r["cover_sectors"] == 8, r
+assert r["swz_run_flags"] == "--z-min 0.2m --z-step 0.1m --angle-step 4deg --tolerance 0.1deg --max-radius 60deg --block-heave 0.04m --s1-s2-to-s3 --cover-sectors 8", r
+PY
+read -r -a run_flags < <(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['resolution']['swz_run_flags'])" "$tmp/s2/summary.json")
+"$swz" run "$tmp/best/design_$best_id.urdf" "${run_flags[@]}" --z-max "$zmax" --out "$tmp/best_run" > /dev/null 2>&1
 check "swz run on the best design's URDF" '[ $? -eq 0 ]'
 python3 - "$tmp/s2/evaluations.csv" "$best_id" "$tmp/best_run/summary.json" <<'PY' && pass || fail "swz run's cylinder differs from the recorded one"
 import csv, json, sys

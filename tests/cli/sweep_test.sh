@@ -39,8 +39,8 @@ python3 - "$tmp/ref/summary.json" "$tmp/ref.txt" <<'PY' && pass || fail "summary
 import json, sys
 r = json.load(open(sys.argv[1]))["resolution"]
 assert abs(r["tolerance_deg"] - 0.1) < 1e-12 and abs(r["max_radius_deg"] - 60) < 1e-12 and r["block_heave_m"] == 0.1, r
-assert r["swz_run_flags"] == "--z-min 0.2m --z-step 0.05m --angle-step 2deg --tolerance 0.1deg --max-radius 60deg --block-heave 0.1m --s1-s2-to-s3", r
-assert r["s1_s2_to_s3"] is True, r
+assert r["swz_run_flags"] == "--z-min 0.2m --z-step 0.05m --angle-step 2deg --tolerance 0.1deg --max-radius 60deg --block-heave 0.1m --s1-s2-to-s3 --cover-sectors 8", r
+assert r["s1_s2_to_s3"] is True and r["cover_sectors"] == 8, r
 assert "bracket (tolerance) 0.1 deg, search cap 60 deg, blocks of 0.1 m" in open(sys.argv[2]).read()
 assert "r_s1 and r_s2 searched as far as r_s3 needs" in open(sys.argv[2]).read()
 PY

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "swz/angles.h"
+#include "swz/error.h"
 #include "swz/robot_loader.h"
 #include "swz/srdf_loader.h"
 #include "test_robots.h"
@@ -59,6 +62,7 @@ TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProve
   EXPECT_EQ(study.run.slice.max_radius_rad, kDesignMaxRadiusRad);
   EXPECT_EQ(study.run.block_heave_m, kDesignBlockHeaveM);
   EXPECT_TRUE(study.run.slice.s1_s2_to_s3);
+  EXPECT_EQ(study.run.slice.cover_sectors, kDesignCoverSectors);
   study.run.z_min_m = 0.5;
   study.run.z_max_m = 1.1;
   study.run.z_step_m = 0.02;  // blocks of 2 slices at 40 mm
@@ -83,6 +87,7 @@ TEST(DesignEvaluation, TheDesignStudyDefaultsAreTheRunAtThoseOptionsAndStayProve
     reference.slice.tolerance_rad = kDefaultToleranceRad;
     reference.slice.max_radius_rad = kPi;
     reference.slice.s1_s2_to_s3 = false;
+    reference.slice.cover_sectors = kDefaultCoverSectors;
     const RunResult fine = RunSafeWorkingZone(*varied.model, reference);
     ASSERT_EQ(e.curve.size(), run.slices.size());
     ASSERT_EQ(fine.slices.size(), run.slices.size());
@@ -173,6 +178,50 @@ TEST(DesignEvaluation, SearchingS1AndS2AsFarAsS3NeedsKeepsR_S3AndEveryRadiusProv
     }
   }
   EXPECT_GT(cut, 0);  // the option is in effect
+}
+
+// SliceSearchOptions::cover_sectors (8 in design studies, 32 in swz run): the cover starts from that many
+// sectors and is refined from there. Another count is another search (other cells, other evaluations), and
+// every radius stays proven: on each slice and level both brackets hold the true radius, each within the
+// tolerance unless capped. Counts outside [4, 256] are refused, naming the option.
+TEST(DesignEvaluation, TheCoverSectorsAreAnotherSearchAndEveryRadiusStaysProven) {
+  const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
+  RunOptions eight = DesignStudyRunOptions();
+  eight.z_min_m = 0.6;
+  eight.z_max_m = 0.9;
+  eight.z_step_m = 0.02;
+  eight.slice.angle_step_rad = DegToRad(2);
+  ASSERT_EQ(eight.slice.cover_sectors, 8);
+  RunOptions standard = eight;
+  standard.slice.cover_sectors = kDefaultCoverSectors;
+  const RunResult a = RunSafeWorkingZone(model, eight), b = RunSafeWorkingZone(model, standard);
+  EXPECT_NE(a.pose_evaluations, b.pose_evaluations);  // the option reaches the cover
+  ASSERT_EQ(a.slices.size(), b.slices.size());
+  for (size_t k = 0; k < a.slices.size(); ++k) {
+    const SliceRadius* x[] = {&a.slices[k].s1, &a.slices[k].s2, &a.slices[k].s3};
+    const SliceRadius* y[] = {&b.slices[k].s1, &b.slices[k].s2, &b.slices[k].s3};
+    for (int level = 0; level < 3; ++level) {
+      for (const auto& [c, f] : {std::pair{x[level], y[level]}, std::pair{y[level], x[level]}}) {
+        EXPECT_LE(c->radius_rad, c->upper_rad) << k << " level " << level;
+        if (!IsCappedLimit(c->limit)) {
+          EXPECT_LE(c->upper_rad - c->radius_rad, kDesignToleranceRad) << k << " level " << level;
+        }
+        if (f->limit != LimitKind::kNone) {
+          EXPECT_LE(c->radius_rad, f->upper_rad) << k << " level " << level;
+        }
+      }
+    }
+  }
+  for (int sectors : {3, 257}) {
+    SliceSearchOptions bad = eight.slice;
+    bad.cover_sectors = sectors;
+    try {
+      ValidateSliceOptions(bad);
+      ADD_FAILURE() << sectors << " sectors accepted";
+    } catch (const OptionValueError& e) {
+      EXPECT_EQ(e.quantity(), kQuantityCoverSectors) << e.what();
+    }
+  }
 }
 
 TEST(DesignEvaluation, ZMaxFollowsEachDesignsReach) {

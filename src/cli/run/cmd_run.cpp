@@ -296,6 +296,7 @@ nlohmann::json SummaryJson(const RobotModel& model, const RunOptions& options, c
         {"tolerance_deg", RadToDeg(options.slice.tolerance_rad)},
         {"block_heave_m", options.block_heave_m},
         {"s1_s2_to_s3", options.slice.s1_s2_to_s3},
+        {"cover_sectors", options.slice.cover_sectors},
         {"bisection_tolerance_deg", RadToDeg(options.slice.bisection_tolerance_rad)}}},
       {"method", SearchMethodName(options.slice.method)},
       {"certified", options.slice.method == SearchMethod::kCover},
@@ -666,6 +667,10 @@ std::function<int()> AddRunCommand(CLI::App& app) {
                 "failure found on 2 rays (0 and 180 deg) of each slice plus the tolerance; a larger one is "
                 "reported at that tilt, "
                 "limit search_cap (a proven lower bound). r_s3 is searched as without it");
+  cmd->add_option("--cover-sectors", args->cover_sectors,
+                  "Sectors of the cover's first cells, each refined from there (4 to 256; swz sweep's "
+                  "and swz optimize's designs: 8, which costs less at their 0.1 deg bracket)")
+      ->capture_default_str();
   AddMarginOptions(cmd, &args->clearance, &args->joint_margin);
   AddPoseMarginOption(cmd, &args->pose_margin);
   AddSingularityMarginOption(cmd, &args->singularity_margin);

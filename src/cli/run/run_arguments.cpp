@@ -48,7 +48,8 @@ void WithRunFlags(const std::function<void()>& check) {
       {kQuantityClearanceMargin, "--clearance"},
       {kQuantityJointMargin, "--joint-margin"},
       {kQuantitySingularityMargin, "--singularity-margin"},
-      {kQuantityBlockHeave, "--block-heave"}};
+      {kQuantityBlockHeave, "--block-heave"},
+      {kQuantityCoverSectors, "--cover-sectors"}};
   try {
     check();
   } catch (const OptionValueError& e) {
@@ -67,6 +68,7 @@ RunPlan PlanRun(const RunArguments& args, const RobotModel& model) {
   options.slice.include_s3 = !args.skip_s3;
   options.slice.joint_limits = !args.ignore_joint_limits;
   options.slice.s1_s2_to_s3 = args.s1_s2_to_s3;
+  options.slice.cover_sectors = args.cover_sectors;
   options.slice.collision = ParseCollisionBackend(args.collision, "--collision");
   options.slice.method = ParseSearchMethod(args.method, "--method");
   // The collision geometry is refused here (an open mesh, ...), before anything is written.
@@ -121,6 +123,7 @@ nlohmann::json RunArgumentsJson(const RunArguments& args) {
   j["skip_s3"] = args.skip_s3;
   j["ignore_joint_limits"] = args.ignore_joint_limits;
   j["s1_s2_to_s3"] = args.s1_s2_to_s3;
+  j["cover_sectors"] = args.cover_sectors;
   j["no_srdf"] = args.no_srdf;
   j["clearance"] = args.clearance;
   j["joint_margin"] = args.joint_margin;
@@ -154,6 +157,14 @@ RunArguments RunArgumentsFromJson(const nlohmann::json& j, const RunArguments& b
     args.s1_s2_to_s3 = flag->get<bool>();
   } else {
     args.s1_s2_to_s3 = false;
+  }
+  // Absent from runs started before --cover-sectors existed: the cover then started from 32 sectors.
+  if (const auto sectors = j.find("cover_sectors"); sectors != j.end()) {
+    if (!sectors->is_number_integer())
+      throw InputError(source + ": arguments.cover_sectors not a whole number");
+    args.cover_sectors = sectors->get<int>();
+  } else {
+    args.cover_sectors = kDefaultCoverSectors;
   }
   // Absent from runs started before --no-srdf existed (an SRDF was then optional; a run without one has
   // an empty srdf_file, which CheckSameRobot compares).

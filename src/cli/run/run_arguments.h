@@ -36,11 +36,12 @@ struct RunArguments {
   std::string collision = "fcl";
   std::string method = "cover";
   bool skip_s3 = false;
-  bool ignore_joint_limits = false;  // r_s3 from interference alone
-  bool s1_s2_to_s3 = false;          // --s1-s2-to-s3: r_s1, r_s2 searched only as far as r_s3 needs
-  std::string clearance = "0";       // --clearance: every pair's clearance lower bound above it (length)
-  std::string joint_margin = "0";    // --joint-margin: every joint this far inside its range (angle)
-  std::string pose_margin = "0";     // --pose-margin ANGLE,LENGTH: the tracking error (pose_margin_zone.h)
+  bool ignore_joint_limits = false;          // r_s3 from interference alone
+  bool s1_s2_to_s3 = false;                  // --s1-s2-to-s3: r_s1, r_s2 searched only as far as r_s3 needs
+  int cover_sectors = kDefaultCoverSectors;  // --cover-sectors: the cover's first sectors
+  std::string clearance = "0";     // --clearance: every pair's clearance lower bound above it (length)
+  std::string joint_margin = "0";  // --joint-margin: every joint this far inside its range (angle)
+  std::string pose_margin = "0";   // --pose-margin ANGLE,LENGTH: the tracking error (pose_margin_zone.h)
   std::string singularity_margin = "0";  // --singularity-margin: knee sines and sigma_min / sigma_ref >= X
   std::string cylinder_height;           // empty: not asked
   std::string cylinder_radius;

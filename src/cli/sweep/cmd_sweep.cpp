@@ -129,19 +129,9 @@ std::string ResolutionLine(const RunOptions& run) {
                 RadToDeg(run.slice.tolerance_rad), RadToDeg(run.slice.max_radius_rad), run.block_heave_m,
                 run.z_step_m, RadToDeg(run.slice.angle_step_rad),
                 run.slice.s1_s2_to_s3 ? ", r_s1 and r_s2 searched as far as r_s3 needs" : "");
-  return text;
-}
-
-/// The swz run flags that give a design's rows exactly, with its URDF (the resolution but z_max, which is
-/// each design's l + r or the spec's z_max_m).
-std::string SwzRunFlags(const RunOptions& run) {
-  char text[320];
-  std::snprintf(
-      text, sizeof text,
-      "--z-min %.15gm --z-step %.15gm --angle-step %.15gdeg --tolerance %.15gdeg --max-radius %.15gdeg "
-      "--block-heave %.15gm%s",
-      run.z_min_m, run.z_step_m, RadToDeg(run.slice.angle_step_rad), RadToDeg(run.slice.tolerance_rad),
-      RadToDeg(run.slice.max_radius_rad), run.block_heave_m, run.slice.s1_s2_to_s3 ? " --s1-s2-to-s3" : "");
+  if (run.slice.cover_sectors != kDefaultCoverSectors) {
+    return std::string(text) + ", " + std::to_string(run.slice.cover_sectors) + " first cover sectors";
+  }
   return text;
 }
 
@@ -206,6 +196,7 @@ nlohmann::json SummaryJson(const SweepSetup& s, const std::vector<DesignRecord>&
         {"max_radius_deg", RadToDeg(run.slice.max_radius_rad)},
         {"block_heave_m", run.block_heave_m},
         {"s1_s2_to_s3", run.slice.s1_s2_to_s3},
+        {"cover_sectors", run.slice.cover_sectors},
         {"swz_run_flags", SwzRunFlags(run)}}},
       {"cylinder_height_m", s.spec.design.cylinder_height_m ? nlohmann::json(*s.spec.design.cylinder_height_m)
                                                             : nlohmann::json(nullptr)},

@@ -261,7 +261,7 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
 
   const Reader resolution(path, top.Get("resolution"), "resolution");
   resolution.OnlyKeys({"z_min_m", "z_max_m", "z_step_m", "angle_step_deg", "max_radius_deg", "tolerance_deg",
-                       "block_heave_m", "s1_s2_to_s3"});
+                       "block_heave_m", "s1_s2_to_s3", "cover_sectors"});
   RunOptions& run = spec.design.run;
   run = DesignStudyRunOptions();  // the design studies' tolerance, search cap and blocks unless asked
   run.z_min_m = resolution.Has("z_min_m") ? resolution.Number("z_min_m") : 0.0;
@@ -278,6 +278,15 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
     run.slice.tolerance_rad = DegToRad(resolution.Positive("tolerance_deg"));
   if (resolution.Has("block_heave_m")) run.block_heave_m = resolution.Number("block_heave_m");
   if (resolution.Has("s1_s2_to_s3")) run.slice.s1_s2_to_s3 = resolution.Bool("s1_s2_to_s3");
+  if (resolution.Has("cover_sectors")) {
+    const double sectors = resolution.Number("cover_sectors");
+    if (!(sectors == std::floor(sectors) && sectors >= kMinCoverSectors && sectors <= kMaxCoverSectors)) {
+      resolution.Fail("resolution.cover_sectors", "must be a whole number in [" +
+                                                      std::to_string(kMinCoverSectors) + ", " +
+                                                      std::to_string(kMaxCoverSectors) + "]");
+    }
+    run.slice.cover_sectors = static_cast<int>(sectors);
+  }
   // The library's own checks of the resolution, its errors naming the spec's keys.
   try {
     ValidateSliceOptions(run.slice);
@@ -291,7 +300,8 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
         {kQuantityAngleStep, "resolution.angle_step_deg"},
         {kQuantityMaxRadius, "resolution.max_radius_deg"},
         {kQuantityTolerance, "resolution.tolerance_deg"},
-        {kQuantityBlockHeave, "resolution.block_heave_m"}};
+        {kQuantityBlockHeave, "resolution.block_heave_m"},
+        {kQuantityCoverSectors, "resolution.cover_sectors"}};
     for (const auto& [quantity, key] : keys) {
       if (e.quantity() == quantity) resolution.Fail(key, e.problem());
     }
@@ -324,6 +334,9 @@ SweepSpec SweepSpecFromJson(const std::string& path, const json& root,
     used.precision(17);
     used << " tolerance_rad " << run.slice.tolerance_rad << " max_radius_rad " << run.slice.max_radius_rad
          << " block_heave_m " << run.block_heave_m << " s1_s2_to_s3 " << run.slice.s1_s2_to_s3;
+    // Absent from fingerprints before cover_sectors existed (32 then): a journal of the same settings
+    // keeps its fingerprint.
+    if (run.slice.cover_sectors != kDefaultCoverSectors) used << " cover_sectors " << run.slice.cover_sectors;
     h = Fnv1a(used.str(), h);
   }
   std::error_code ec;
@@ -407,6 +420,20 @@ DesignParameters ToDesignParameters(const SweepSpec& spec, const SweepDesign& de
       p.passive_upper_rad = DegToRad(v);
   }
   return p;
+}
+
+/// The swz run flags that give a design's rows exactly, with its URDF (the resolution but z_max, which is
+/// each design's l + r or the spec's z_max_m).
+std::string SwzRunFlags(const RunOptions& run) {
+  char text[320];
+  std::snprintf(
+      text, sizeof text,
+      "--z-min %.15gm --z-step %.15gm --angle-step %.15gdeg --tolerance %.15gdeg --max-radius %.15gdeg "
+      "--block-heave %.15gm%s --cover-sectors %d",
+      run.z_min_m, run.z_step_m, RadToDeg(run.slice.angle_step_rad), RadToDeg(run.slice.tolerance_rad),
+      RadToDeg(run.slice.max_radius_rad), run.block_heave_m, run.slice.s1_s2_to_s3 ? " --s1-s2-to-s3" : "",
+      run.slice.cover_sectors);
+  return text;
 }
 
 }  // namespace swz::cli

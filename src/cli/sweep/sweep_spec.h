@@ -64,6 +64,11 @@ struct SweepDesign {
 /// seeded with `seed`; the same on every platform).
 std::vector<SweepDesign> SweepDesigns(const SweepSpec& spec);
 
+/// The swz run flags that give a design's rows exactly, with its URDF (the resolution but z_max, which is
+/// each design's l + r or the spec's z_max_m): summary.json's resolution.swz_run_flags of swz sweep and
+/// swz optimize.
+std::string SwzRunFlags(const RunOptions& run);
+
 /// The design's parameters for VaryDesign (SI units).
 DesignParameters ToDesignParameters(const SweepSpec& spec, const SweepDesign& design);
 
