@@ -405,7 +405,8 @@ std::vector<int> SearchRadiiByCover(RayMarcher& marcher, PoseEvaluator& evaluato
   }
   CoverCells cells(marcher, evaluator, level, tolerance_rad, z_m, &slices);
   std::vector<BlockCell> first;
-  for (const PolarCell& c : FirstSectors(kCoverSectors, cells.first_reach())) first.push_back({c, 0, n - 1});
+  for (const PolarCell& c : FirstSectors(marcher.options().cover_sectors, cells.first_reach()))
+    first.push_back({c, 0, n - 1});
   RefineCells(cells, first);
   std::vector<int> rays(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
