@@ -54,15 +54,28 @@ constexpr double kPrintedRel = 1e-12;
 /// slices.csv's radii have 6 decimals (deg): a row's radius is at least the printed one less this.
 constexpr double kTableRadiusDeg = 1e-6;
 
-/// Whether (x, y) at heave z lies in the closed cross-section of `s` there (the heave range not checked).
+/// The largest spread each test below is trusted over: it rounds to nearest, and its error is a few
+/// DBL_EPSILON of the spread (relative), against the read-back's shrink of kPrintedRel. So it decides
+/// only where the spread is at most kTrustedSpread (1e3 * 1e-16 is a tenth of 1e-12); beyond it the
+/// answer is "not contained" (a cylinder's radius under 1e-3 of the tilts it is tested at) or the test of
+/// a shape inside (an ellipse's inscribed disk, a prism's inscribed disk).
+constexpr double kTrustedSpread = 1e3;
+
+/// Whether (x, y) at heave z lies in the closed cross-section of `s` there (the heave range not checked),
+/// surely: a pose on the outside of the boundary by rounding is never in.
 bool InsideAt(const SolidQuery& s, const SafeZone::Index& ix, double x, double y, double z) {
   switch (s.kind) {
     case SolidQuery::kCylinder: {
-      const double dx = x - (s.cx + s.sx * (z - s.z_lo)), dy = y - (s.cy + s.sy * (z - s.z_lo));
+      const double cx = s.cx + s.sx * (z - s.z_lo), cy = s.cy + s.sy * (z - s.z_lo);
+      // dx cancels: its error is eps (|x| + |cx|), trusted only within kTrustedSpread of the radius.
+      if (!(std::abs(x) + std::abs(y) + std::abs(cx) + std::abs(cy) <= kTrustedSpread * s.r)) return false;
+      const double dx = x - cx, dy = y - cy;
       return dx * dx + dy * dy <= s.r2;
     }
     case SolidQuery::kEllipse: {
       if (!(s.a > 0) || !(s.b > 0)) return false;
+      const double lo = std::min(s.a, s.b);
+      if (!(std::max(s.a, s.b) <= kTrustedSpread * lo)) return x * x + y * y <= lo * lo * (1 - kPrintedRel);
       const double u = s.ca * x + s.sa * y, v = -s.sa * x + s.ca * y;
       return (u / s.a) * (u / s.a) + (v / s.b) * (v / s.b) <= 1;
     }
@@ -71,6 +84,8 @@ bool InsideAt(const SolidQuery& s, const SafeZone::Index& ix, double x, double y
   const double p2 = x * x + y * y;
   if (p2 <= s.rin2) return true;
   if (p2 > s.rout2) return false;
+  // The edge test errs by eps |n| r_out against a shrink of 1e-12 |n| r_in: trusted within the spread.
+  if (!(s.rout2 <= kTrustedSpread * kTrustedSpread * s.rin2)) return false;
   // The sector that holds (x, y): inside iff on the inner side of its edge (the triangle (0, v_k,
   // v_k+1); a point on a sector's ray may fall in either, both edges hold it).
   double w = std::atan2(y, x);

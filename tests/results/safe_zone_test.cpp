@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -256,6 +257,52 @@ std::string EditedCopy(const std::string& name, const std::string& file,
     std::ofstream(dir / file) << j.dump(2) << "\n";
   }
   return dir.string();
+}
+
+/// Where a containment test's rounding could exceed the read-back's shrink (a thin cylinder far from
+/// the origin: the centre's offset cancels in x - c; a very flat ellipse; a prism with r_out far above
+/// r_in), SafeZone claims only what it can tell surely: nothing of the thin cylinder, the ellipse's and
+/// the prism's inscribed disks. Solids edited into the fixture's boundary summary (the loader does not
+/// prove solids again: it trusts the files' proofs), the same solid a little less degenerate as control.
+TEST(SafeZone, ClaimsNothingWhereItsOwnRoundingCouldDecide) {
+  auto zone_with = [](const std::string& name, int index, const std::function<void(nlohmann::json*)>& edit) {
+    return SafeZone::Load(EditedCopy(name, "boundary_summary.json", [&](nlohmann::json* j) {
+      edit(&(*j)["solids"][static_cast<size_t>(index)]);
+    }));
+  };
+  // Poses beyond every solid of the fixture (its largest reach is the prism's 25.8 deg) and between its
+  // slices, so only the edited solid can hold them.
+  const double z = 0.825;
+  auto thin_cylinder = [](double radius_deg) {
+    return [radius_deg](nlohmann::json* t) {
+      (*t)["axis_at_z_min_deg"] = {30.0, 0.0};
+      (*t)["axis_at_z_max_deg"] = {30.0, 0.0};
+      (*t)["radius_deg"] = radius_deg;
+    };
+  };
+  // On the axis 30 deg off the origin: radius 0.1 deg is a spread of 600, trusted; 0.01 deg: 6000, not.
+  EXPECT_TRUE(zone_with("thin_ok", 1, thin_cylinder(0.1)).Contains({DegToRad(30), 0, z}));
+  EXPECT_FALSE(zone_with("thin", 1, thin_cylinder(0.01)).Contains({DegToRad(30), 0, z}));
+  auto flat_ellipse = [](double b_deg) {
+    return [b_deg](nlohmann::json* e) {
+      (*e)["a_deg"] = 30.0;
+      (*e)["b_deg"] = b_deg;
+    };
+  };
+  // On the long axis at 28 deg: inside the ellipse, far outside its inscribed disk.
+  EXPECT_TRUE(zone_with("flat_ok", 2, flat_ellipse(0.1)).Contains({DegToRad(28), 0, z}));  // spread 300
+  EXPECT_FALSE(zone_with("flat", 2, flat_ellipse(0.01)).Contains({DegToRad(28), 0, z}));   // 3000
+  auto spiky_prism = [](double others_deg) {
+    return [others_deg](nlohmann::json* p) {
+      std::vector<double> r(32, others_deg);
+      r[0] = 40;
+      (*p)["vertex_radius_deg"] = r;
+    };
+  };
+  // Towards the 40-deg spike at 28 deg: inside the prism. Other vertices at 1 deg: r_in about 0.2 deg
+  // (the spike's edges), a spread of 200; at 0.01 deg: r_in about 0.002 deg, 20000.
+  EXPECT_TRUE(zone_with("spike_ok", 3, spiky_prism(1)).Contains({DegToRad(28), 0, z}));
+  EXPECT_FALSE(zone_with("spike", 3, spiky_prism(0.01)).Contains({DegToRad(28), 0, z}));
 }
 
 TEST(SafeZone, BadFoldersGiveOneLineErrorsNamingTheFile) {
