@@ -133,15 +133,23 @@ double StarPolygonInradiusRad(const std::vector<SliceRadius>& vertices) {
   return inradius;
 }
 
+namespace {
+/// The sector k of n (directions 2 pi k / n to 2 pi (k + 1) / n) that holds the direction of p != 0, by
+/// atan2 (within a few ulp of p's exact direction).
+int SectorOf(const Eigen::Vector2d& p, int n) {
+  double w = std::atan2(p.y(), p.x());
+  if (w < 0) w += 2 * kPi;
+  return std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+}
+}  // namespace
+
 bool InsideStarPolygon(const std::vector<SliceRadius>& vertices, double alpha_rad, double beta_rad) {
   const int n = static_cast<int>(vertices.size());
   if (n < 3) return false;
   const Eigen::Vector2d p(alpha_rad, beta_rad);
   if (p.squaredNorm() == 0) return true;
-  double w = std::atan2(beta_rad, alpha_rad);
-  if (w < 0) w += 2 * kPi;
   // Only the sector that holds p (no Polygon: this is called in the shapes' searches' inner loops).
-  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const int k = SectorOf(p, n);
   const Eigen::Vector2d a = vertices[k].radius_rad * Direction(k, n);
   const Eigen::Vector2d b = vertices[(k + 1) % n].radius_rad * Direction(k + 1, n);
   // Inside the triangle (0, a, b): on the centre's side of the chord, up to rounding (a point on a side
@@ -154,9 +162,7 @@ bool SurelyInsideStarPolygon(const std::vector<SliceRadius>& vertices, double al
   if (n < 3) return false;
   const Eigen::Vector2d p(alpha_rad, beta_rad);
   if (p.squaredNorm() == 0) return true;
-  double w = std::atan2(beta_rad, alpha_rad);
-  if (w < 0) w += 2 * kPi;
-  const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+  const int k = SectorOf(p, n);
   // atan2 and the sector's index are within a few ulp of p's exact direction, far less than a sector:
   // p's sector is k or a neighbour, and p inside all three triangles' chords (on the centre's side) is
   // inside its own triangle. Each test Cross(e, f), e = b - a, f = p - a, on the rounded vertices a, b

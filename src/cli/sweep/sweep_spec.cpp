@@ -424,6 +424,19 @@ DesignParameters ToDesignParameters(const SweepSpec& spec, const SweepDesign& de
 
 /// The swz run flags that give a design's rows exactly, with its URDF (the resolution but z_max, which is
 /// each design's l + r or the spec's z_max_m).
+nlohmann::json StudyResolutionJson(const RunOptions& run, bool z_max_is_reach) {
+  return {{"z_min_m", run.z_min_m},
+          {"z_max_m", z_max_is_reach ? nlohmann::json("l + r of each design") : nlohmann::json(run.z_max_m)},
+          {"z_step_m", run.z_step_m},
+          {"angle_step_deg", RadToDeg(run.slice.angle_step_rad)},
+          {"tolerance_deg", RadToDeg(run.slice.tolerance_rad)},
+          {"max_radius_deg", RadToDeg(run.slice.max_radius_rad)},
+          {"block_heave_m", run.block_heave_m},
+          {"s1_s2_to_s3", run.slice.s1_s2_to_s3},
+          {"cover_sectors", run.slice.cover_sectors},
+          {"swz_run_flags", SwzRunFlags(run)}};
+}
+
 std::string SwzRunFlags(const RunOptions& run) {
   char text[320];
   std::snprintf(

@@ -68,6 +68,10 @@ std::vector<SweepDesign> SweepDesigns(const SweepSpec& spec);
 /// each design's l + r or the spec's z_max_m): summary.json's resolution.swz_run_flags of swz sweep and
 /// swz optimize.
 std::string SwzRunFlags(const RunOptions& run);
+/// A design study's summary.json "resolution" (swz sweep and swz optimize write the same object): the
+/// heave range (z_max "l + r of each design" when `z_max_is_reach`), steps, bracket, cap, blocks, the
+/// design studies' switches and SwzRunFlags.
+nlohmann::json StudyResolutionJson(const RunOptions& run, bool z_max_is_reach);
 
 /// The design's parameters for VaryDesign (SI units).
 DesignParameters ToDesignParameters(const SweepSpec& spec, const SweepDesign& design);
