@@ -3,7 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/swz/version.h 
 
 # The library, one folder per stage of the pipeline (docs/architecture.md; tools/check_stages.py):
 # common -> geometry -> model -> io -> kinematics -> collision -> margins (the pose verdict) -> search ->
-# results -> design.
+# results -> design -> study (swz_study, below) -> plan (swz_plan).
 if(SWZ_SHARED)
   set(SWZ_LIBRARY_TYPE SHARED)
 else()
@@ -122,25 +122,52 @@ endif()
 target_compile_options(swz_plan PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz_plan PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
 
+# The design studies (swz sweep, swz optimize, the Python module's optimize and sweep): a stage after
+# design (src/study), in a library of its own so that pagmo2 (optional: SWZ_WITH_PAGMO) reaches only it,
+# never swz's package: the specs, the checksummed journal, the runner over threads (the CLI's MPI session
+# plugs in as a RemoteWorkers), the tables, the output folder's files and lock, and the whole study
+# (optimize_study.h, sweep_study.h).
+add_library(swz_study STATIC
+  study/checksum.cpp
+  study/csv_fields.cpp
+  study/shell_words.cpp
+  study/output_target.cpp
+  study/output_files.cpp
+  study/output_lock.cpp
+  study/folder_results.cpp
+  study/margin_options.cpp
+  study/sweep_spec.cpp
+  study/sweep_records.cpp
+  study/study_journal.cpp
+  study/sweep_journal.cpp
+  study/sweep_runner.cpp
+  study/optimize_spec.cpp
+  study/optimize_tables.cpp
+)
+target_include_directories(swz_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swz_study PUBLIC swz nlohmann_json::nlohmann_json)
+# pagmo2 only in the optimiser, only in one file: study/optimizer.cpp (optimizer_none.cpp without it).
+if(SWZ_WITH_PAGMO)
+  target_sources(swz_study PRIVATE study/optimizer.cpp)
+  target_link_libraries(swz_study PRIVATE Pagmo::pagmo)
+else()
+  target_sources(swz_study PRIVATE study/optimizer_none.cpp)
+endif()
+target_compile_options(swz_study PRIVATE ${SWZ_WARNINGS})
+set_target_properties(swz_study PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
+
 # The command line's file readers and pose report, in a library of their own so that the fuzzers
 # (tests/fuzz/) and the tests link them.
 add_library(swz_cli_io STATIC
-  cli/io/checksum.cpp
   cli/io/data_folders.cpp
-  cli/io/folder_results.cpp
-  cli/io/csv_fields.cpp
   cli/io/csv_readers.cpp
-  cli/io/output_target.cpp
   cli/io/run_folder.cpp
   cli/io/progress.cpp
-  cli/io/shell_words.cpp
   cli/io/solids_json.cpp
-  cli/io/margin_options.cpp
   cli/run/run_state.cpp
-  cli/sweep/sweep_spec.cpp
 )
 target_include_directories(swz_cli_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli_io PUBLIC swz nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+target_link_libraries(swz_cli_io PUBLIC swz swz_study nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
 target_compile_options(swz_cli_io PRIVATE ${SWZ_WARNINGS})
 set_target_properties(swz_cli_io PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the Python module
 # The last data folder searched for the default robot: this source tree (cli/io/data_folders.h).
@@ -149,10 +176,9 @@ set_source_files_properties(cli/io/data_folders.cpp PROPERTIES COMPILE_DEFINITIO
 add_executable(swz_cli
   cli/main.cpp
   cli/io/command_line.cpp
+  cli/io/margin_flags.cpp
   cli/verbosity_flags.cpp
-  cli/io/output_files.cpp
   cli/io/robot_input.cpp
-  cli/io/output_lock.cpp
   cli/io/stop_signals.cpp
   cli/run/cmd_boundary.cpp
   cli/run/cmd_run.cpp
@@ -163,11 +189,7 @@ add_executable(swz_cli
   cli/run/run_outputs.cpp
   cli/run/run_resume.cpp
   cli/sweep/cmd_sweep.cpp
-  cli/sweep/sweep_records.cpp
-  cli/sweep/study_journal.cpp
   cli/sweep/study_options.cpp
-  cli/sweep/sweep_journal.cpp
-  cli/sweep/sweep_runner.cpp
   cli/inspect/cmd_pose.cpp
   cli/inspect/cmd_path.cpp
   cli/inspect/cmd_compare.cpp
@@ -176,16 +198,7 @@ add_executable(swz_cli
   cli/inspect/cmd_design.cpp
   cli/inspect/cmd_plan.cpp
   cli/optimize/cmd_optimize.cpp
-  cli/optimize/optimize_spec.cpp
-  cli/optimize/optimize_tables.cpp
 )
-# pagmo2 only in swz optimize, only in one file: optimize/optimizer.cpp (optimizer_none.cpp without it).
-if(SWZ_WITH_PAGMO)
-  target_sources(swz_cli PRIVATE cli/optimize/optimizer.cpp)
-  target_link_libraries(swz_cli PRIVATE Pagmo::pagmo)
-else()
-  target_sources(swz_cli PRIVATE cli/optimize/optimizer_none.cpp)
-endif()
 # MPI only in the command line, only in sweep/sweep_mpi.cpp (sweep_mpi_none.cpp without MPI): the session of
 # swz sweep and swz optimize.
 if(SWZ_WITH_MPI)
@@ -203,7 +216,7 @@ add_custom_target(swz_git_revision
   COMMENT "swz: git revision")
 add_dependencies(swz_cli swz_git_revision)
 target_include_directories(swz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swz_cli PRIVATE swz swz_plan swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swz_cli PRIVATE swz swz_plan swz_study swz_cli_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(swz_cli PRIVATE ${SWZ_WARNINGS})
 
 install(TARGETS swz EXPORT swzTargets

@@ -8,7 +8,7 @@ import pathlib
 import re
 import sys
 
-ORDER = ["common", "geometry", "model", "io", "kinematics", "collision", "margins", "search", "results", "design", "plan", "cli",
+ORDER = ["common", "geometry", "model", "io", "kinematics", "collision", "margins", "search", "results", "design", "study", "plan", "cli",
          "python"]
 RANK = {s: i for i, s in enumerate(ORDER)}
 RANK["python"] = RANK["cli"]  # the Python module and the CLI are siblings: both use the library, not each other

@@ -3,7 +3,7 @@
 write there (docs/summary_json.md, "One run per folder"): a folder holds one run, whose summary.json
 lists its files ("files") and the fingerprint of its table ("table_fnv1a64"); swz boundary's
 boundary_summary.json does the same for its tables ("tables_fnv1a64"). Fingerprints are 64-bit FNV-1a of
-the file's bytes as 16 hex digits, as swz computes them (src/cli/io/checksum.h).
+the file's bytes as 16 hex digits, as swz computes them (src/study/checksum.h).
 """
 import contextlib
 import fcntl
@@ -110,7 +110,7 @@ def check_robot_unchanged(folder, summary):
 
 @contextlib.contextmanager
 def folder_lock(folder):
-    """The lock swz run and swz boundary hold on FOLDER while they write (src/cli/io/output_lock.h: flock
+    """The lock swz run and swz boundary hold on FOLDER while they write (src/study/output_lock.h: flock
     on the folder itself), taken without waiting."""
     fd = os.open(folder, os.O_RDONLY)
     try:

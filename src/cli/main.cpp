@@ -7,9 +7,9 @@
 
 #include "cli/commands.h"
 #include "cli/io/command_line.h"
-#include "cli/io/output_files.h"
 #include "cli/io/terminal_text.h"
 #include "io/utf8_text.h"
+#include "study/output_files.h"
 #include "swz/error.h"
 #include "swz/version.h"
 
@@ -76,7 +76,7 @@ int Main(int argc, char** argv) {
   try {
     const int code = command();
     // What a command printed may still sit in the buffer: a full disk or a closed file is an error too.
-    swz::cli::CheckStandardOutput();
+    swz::study::CheckStandardOutput();
     return code;
   } catch (const swz::InputError& e) {
     std::cerr << "swz: error: " << swz::cli::TerminalText(e.what()) << "\n";

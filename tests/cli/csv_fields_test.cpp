@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// CSV fields (src/cli/io/csv_fields.h) and the readers built on them (csv_readers.h): a name with a
+// CSV fields (src/study/csv_fields.h) and the readers built on them (csv_readers.h): a name with a
 // comma, a quote, CR or LF is written as one RFC 4180 field and read back as it was, so that a table
 // swz wrote with such a name is read back by swz path (issue 37, item 9).
-#include "cli/io/csv_fields.h"
+#include "study/csv_fields.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +14,8 @@
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;
 namespace {
 
 TEST(CsvFields, PlainTextStaysAsItIs) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// JsonText (src/cli/io/json_text.h) and the signed lines (src/cli/io/checksum.h): what JsonText writes
+// JsonText (src/cli/io/json_text.h) and the signed lines (src/study/checksum.h): what JsonText writes
 // parses back to the same values bit for bit, doubles as doubles (-0.0 and the subnormals included);
 // strings that need escaping are escaped; and a signed line is verified by the text it carries, however
 // its numbers are written, while an edit to that text is refused.
@@ -16,9 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/io/checksum.h"
+#include "study/checksum.h"
 
 namespace swz::cli {
+
+using namespace swz::study;
 namespace {
 
 using nlohmann::json;

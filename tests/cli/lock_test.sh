@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# One run per output folder (src/cli/io/output_lock.h): while a run holds DIR, a second swz run or swz
+# One run per output folder (src/study/output_lock.h): while a run holds DIR, a second swz run or swz
 # sweep into DIR is refused in one line naming the holder, and leaves DIR as it was; once the holder is
 # killed (kill -9: its lock file stays), the next run takes the stale lock over, says so in one line, and
 # finishes; a finished run leaves no lock file.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Output targets (src/cli/io/output_target.h): a folder is refused, a device or FIFO is written into, a
+// Output targets (src/study/output_target.h): a folder is refused, a device or FIFO is written into, a
 // link is followed, and a path that names an input is refused however it is spelled (issue 37).
-#include "cli/io/output_target.h"
+#include "study/output_target.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,10 +12,12 @@
 #include <fstream>
 #include <string>
 
-#include "cli/io/shell_words.h"
+#include "study/shell_words.h"
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;
 namespace {
 
 namespace fs = std::filesystem;

@@ -16,6 +16,8 @@
 #include "swz/swz_run.h"
 
 namespace swz::cli {
+
+using namespace swz::study;
 namespace {
 
 const std::vector<double> kGrid = HeaveGrid(0.3, 1.2, 0.002);

@@ -34,7 +34,7 @@ std::string Resigned(const std::string& text) {
   std::string out, line;
   while (std::getline(in, line)) {
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_object()) line = swz::cli::SignedJsonLine(j, kFuzzRunId);
+    if (j.is_object()) line = swz::study::SignedJsonLine(j, kFuzzRunId);
     out += line;
     if (!in.eof()) out += '\n';
   }

@@ -16,8 +16,8 @@
 #include <fstream>
 #include <string>
 
-#include "cli/sweep/sweep_spec.h"
 #include "fuzz_checks.h"
+#include "study/sweep_spec.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
 #include "swz/robot_loader.h"
@@ -63,19 +63,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!out) std::abort();
   }
   try {
-    const swz::cli::SweepSpec spec = swz::cli::LoadSweepSpec(path);
+    const swz::study::SweepSpec spec = swz::study::LoadSweepSpec(path);
     Require(!spec.fingerprint.empty(), "spec without a fingerprint");
-    const std::vector<swz::cli::SweepDesign> designs = swz::cli::SweepDesigns(spec);
+    const std::vector<swz::study::SweepDesign> designs = swz::study::SweepDesigns(spec);
     Require(!designs.empty(), "a spec without designs was accepted");
     for (size_t k = 0; k < designs.size() && k < 3; ++k) {
-      const swz::cli::SweepDesign& d = designs[k];
+      const swz::study::SweepDesign& d = designs[k];
       Require(d.values.size() == spec.parameters.size(), "design with the wrong number of values");
       for (size_t j = 0; j < d.values.size(); ++j) {
-        const swz::cli::SweepParameter& p = spec.parameters[j];
+        const swz::study::SweepParameter& p = spec.parameters[j];
         Require(d.values[j] >= p.min && d.values[j] <= p.max, "design value outside its range");
       }
       const swz::VariedDesign varied =
-          swz::VaryDesign(scratch.base, swz::cli::ToDesignParameters(spec, d), spec.design.run.slice.mode);
+          swz::VaryDesign(scratch.base, swz::study::ToDesignParameters(spec, d), spec.design.run.slice.mode);
       if (varied.model) swz::fuzz::CheckModel(*varied.model);
     }
   } catch (const swz::InputError&) {

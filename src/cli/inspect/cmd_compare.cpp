@@ -9,9 +9,9 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
+#include "study/output_files.h"
+#include "study/output_target.h"
 #include "swz/angles.h"
 #include "swz/collision_pairs.h"
 #include "swz/error.h"
@@ -23,6 +23,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct CompareArguments {

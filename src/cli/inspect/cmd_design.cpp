@@ -13,9 +13,9 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
-#include "cli/sweep/sweep_spec.h"
+#include "study/output_target.h"
+#include "study/sweep_spec.h"
 #include "swz/angles.h"
 #include "swz/design_evaluation.h"
 #include "swz/design_variation.h"
@@ -25,6 +25,8 @@
 #include "swz/urdf_writer.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct DesignArguments {

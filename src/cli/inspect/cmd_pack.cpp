@@ -11,14 +11,16 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_target.h"
+#include "study/output_files.h"
+#include "study/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/packing.h"
 #include "swz/urdf_loader.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct PackArguments {

@@ -15,11 +15,12 @@
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
+#include "cli/io/margin_flags.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/run_folder.h"
 #include "cli/io/solids_json.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
 #include "swz/angles.h"
 #include "swz/convex_solids.h"
 #include "swz/error.h"
@@ -31,6 +32,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct PathArguments {

@@ -17,11 +17,12 @@
 #include "cli/commands.h"
 #include "cli/io/csv_readers.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_target.h"
+#include "cli/io/margin_flags.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/solids_json.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
+#include "study/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/joint_trajectory.h"
@@ -29,6 +30,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct PlanArguments {

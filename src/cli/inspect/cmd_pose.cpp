@@ -10,11 +10,12 @@
 
 #include "cli/commands.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_target.h"
+#include "cli/io/margin_flags.h"
 #include "cli/io/robot_input.h"
 #include "results/pose_report.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
+#include "study/output_target.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/motion_bounds.h"
@@ -27,6 +28,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct PoseArguments {

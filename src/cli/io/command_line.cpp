@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "cli/io/command_line.h"
 
-#include "cli/io/shell_words.h"
+#include "study/shell_words.h"
 #include "swz/git_revision.h"
 #include "swz/version.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 std::string& Stored() {

@@ -6,12 +6,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/io/csv_fields.h"
+#include "study/csv_fields.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 
 PlatformPose ParsePose(const std::string& text, const std::string& where) {
   const auto parts = SplitCsvRecord(text);

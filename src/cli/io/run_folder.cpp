@@ -11,12 +11,14 @@
 #include <optional>
 #include <sstream>
 
-#include "cli/io/checksum.h"
 #include "io/input_limits.h"
 #include "results/results_folder.h"
+#include "study/checksum.h"
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 namespace fs = std::filesystem;

@@ -4,12 +4,14 @@
 #include <cmath>
 #include <fstream>
 
-#include "cli/io/checksum.h"
 #include "results/results_folder.h"
+#include "study/checksum.h"
 #include "swz/angles.h"
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 nlohmann::json Vector2Deg(const Eigen::Vector2d& v_rad) {

@@ -19,21 +19,21 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/io/checksum.h"
-#include "cli/io/folder_results.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
-#include "cli/io/shell_words.h"
-#include "cli/optimize/optimize_spec.h"
-#include "cli/optimize/optimize_tables.h"
-#include "cli/optimize/optimizer.h"
-#include "cli/sweep/study_journal.h"
 #include "cli/sweep/study_options.h"
-#include "cli/sweep/sweep_records.h"
-#include "cli/sweep/sweep_runner.h"
+#include "cli/sweep/sweep_mpi.h"
 #include "io/input_limits.h"
+#include "study/checksum.h"
+#include "study/folder_results.h"
+#include "study/optimize_spec.h"
+#include "study/optimize_tables.h"
+#include "study/optimizer.h"
+#include "study/output_files.h"
+#include "study/output_lock.h"
+#include "study/shell_words.h"
+#include "study/study_journal.h"
+#include "study/sweep_records.h"
 #include "swz/angles.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
@@ -44,6 +44,8 @@
 #include "swz/version.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 namespace fs = std::filesystem;

@@ -27,13 +27,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/io/checksum.h"
 #include "cli/io/command_line.h"
-#include "cli/io/csv_fields.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_lock.h"
+#include "cli/io/margin_flags.h"
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/run_folder.h"
@@ -41,6 +37,11 @@
 #include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
+#include "study/checksum.h"
+#include "study/csv_fields.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
+#include "study/output_lock.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/convex_solids.h"
@@ -58,6 +59,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 struct BoundaryArguments {

@@ -23,11 +23,11 @@
 #include "cli/commands.h"
 #include "cli/io/command_line.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_target.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/run_folder.h"
 #include "cli/run/run_arguments.h"
+#include "study/output_files.h"
+#include "study/output_target.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/cylinders.h"
@@ -39,6 +39,8 @@
 #include "swz/version.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 /// What one row of the price-of-safety table sets: the search's margins and the pose margin.

@@ -17,17 +17,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/io/checksum.h"
 #include "cli/io/command_line.h"
 #include "cli/io/data_folders.h"
-#include "cli/io/folder_results.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_lock.h"
+#include "cli/io/margin_flags.h"
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
 #include "cli/io/run_folder.h"
-#include "cli/io/shell_words.h"
 #include "cli/io/stop_signals.h"
 #include "cli/run/long_run_guard.h"
 #include "cli/run/run_arguments.h"
@@ -35,6 +30,12 @@
 #include "cli/run/run_outputs.h"
 #include "cli/run/run_resume.h"
 #include "cli/run/run_state.h"
+#include "study/checksum.h"
+#include "study/folder_results.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
+#include "study/output_lock.h"
+#include "study/shell_words.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/collision_pairs.h"
@@ -52,6 +53,8 @@
 #include "swz/version.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 /// The cylinders of a run, under r_s3 (r_s2 with --skip-s3). With the cover method each is proven for

@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "cli/io/margin_options.h"
 #include "io/utf8_text.h"
+#include "study/margin_options.h"
 #include "swz/error.h"
 #include "swz/interference.h"
 #include "swz/slice_search.h"
@@ -14,6 +14,8 @@
 #include "swz/units.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 /// The stored text options: JSON key and member.

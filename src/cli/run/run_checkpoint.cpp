@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <sstream>
 
-#include "cli/io/output_files.h"
 #include "cli/run/run_state.h"
 #include "io/input_limits.h"
+#include "study/output_files.h"
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 namespace fs = std::filesystem;

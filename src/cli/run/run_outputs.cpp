@@ -8,6 +8,8 @@
 
 namespace swz::cli {
 
+using namespace swz::study;  // the library stage of the design studies
+
 std::vector<NamedFile> RunFolderFiles(const std::string& out_dir) {
   namespace fs = std::filesystem;
   const fs::path out(out_dir);

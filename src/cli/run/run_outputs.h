@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "cli/io/output_target.h"
 #include "cli/run/run_arguments.h"
+#include "study/output_target.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 
 /// Every file a run writes in `out_dir` besides its table, finished or partial.
 std::vector<NamedFile> RunFolderFiles(const std::string& out_dir);

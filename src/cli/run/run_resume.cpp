@@ -4,12 +4,14 @@
 #include <filesystem>
 
 #include "cli/io/command_line.h"
-#include "cli/io/shell_words.h"
 #include "cli/run/run_checkpoint.h"
 #include "cli/run/run_state.h"
+#include "study/shell_words.h"
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 /// A stored path as it was given, resolved against the folder the interrupted run was started from.

@@ -10,6 +10,8 @@
 #include "swz/error.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 using nlohmann::json;

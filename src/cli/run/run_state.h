@@ -14,10 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/io/checksum.h"
+#include "study/checksum.h"
 #include "swz/slice_search.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 
 inline constexpr const char* kPartialStateFile = "slices.partial.jsonl";
 inline constexpr const char* kPartialTableFile = "slices.partial.csv";

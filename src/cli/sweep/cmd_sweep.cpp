@@ -19,18 +19,18 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/io/checksum.h"
-#include "cli/io/folder_results.h"
-#include "cli/io/margin_options.h"
-#include "cli/io/output_files.h"
-#include "cli/io/output_lock.h"
 #include "cli/io/progress.h"
 #include "cli/io/robot_input.h"
-#include "cli/io/shell_words.h"
 #include "cli/sweep/study_options.h"
-#include "cli/sweep/sweep_journal.h"
-#include "cli/sweep/sweep_records.h"
-#include "cli/sweep/sweep_runner.h"
+#include "cli/sweep/sweep_mpi.h"
+#include "study/checksum.h"
+#include "study/folder_results.h"
+#include "study/margin_options.h"
+#include "study/output_files.h"
+#include "study/output_lock.h"
+#include "study/shell_words.h"
+#include "study/sweep_journal.h"
+#include "study/sweep_records.h"
 #include "swz/angles.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
@@ -42,6 +42,8 @@
 #include "swz/version.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 /// `swz sweep`'s words for the options it shares with `swz optimize`.

@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/sweep/sweep_runner.h"
+#include "cli/sweep/sweep_mpi.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 namespace {
 
 enum Tag : int { kRequest = 1, kResult = 2, kDesign = 3, kStop = 4 };

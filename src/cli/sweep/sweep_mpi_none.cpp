@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The MPI session of `swz sweep` and `swz optimize` in a build without MPI: always a single rank.
-#include "cli/sweep/sweep_runner.h"
+#include "cli/sweep/sweep_mpi.h"
 
 namespace swz::cli {
+
+using namespace swz::study;  // the library stage of the design studies
 
 struct MpiSession::Remote {};
 
