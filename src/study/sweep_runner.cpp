@@ -31,7 +31,7 @@ void DesignDispenser::Stop() {
 }
 
 void RunDesigns(DesignDispenser& dispenser, const EvaluateFn& evaluate, const RecordFn& record, int threads,
-                RemoteWorkers* remote) {
+                RemoteWorkers* remote, const std::function<void()>& poll) {
   std::mutex mutex;
   std::condition_variable arrived;
   std::deque<std::pair<int, std::string>> results;
@@ -73,6 +73,14 @@ void RunDesigns(DesignDispenser& dispenser, const EvaluateFn& evaluate, const Re
       local_done = running == 0;
     }
     for (const auto& [id, line] : ready) guarded(id, line);
+    if (poll && !failure) {
+      try {
+        poll();
+      } catch (...) {
+        failure = std::current_exception();
+        dispenser.Stop();
+      }
+    }
     if (remote) {
       while (remote->Poll(dispenser, guarded)) {
       }

@@ -53,8 +53,10 @@ class RemoteWorkers {
 /// Runs the dispenser's designs on `threads` local threads (and on `remote`, when given), calling
 /// `record` on this thread for each result. Returns when every handed-out design is recorded. When
 /// `record` throws, nothing more is handed out and the exception is rethrown once the workers are done.
+/// `poll`, when given, is called on this thread every 200 ms at most (a host's Ctrl-C check); when it
+/// throws, the same.
 void RunDesigns(DesignDispenser& dispenser, const EvaluateFn& evaluate, const RecordFn& record, int threads,
-                RemoteWorkers* remote);
+                RemoteWorkers* remote, const std::function<void()>& poll = {});
 
 /// The text of design `id` that rank 0 sends a worker rank (swz optimize: its parameters' exact bits).
 using PayloadFn = std::function<std::string(int id)>;
