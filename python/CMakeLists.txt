@@ -3,7 +3,7 @@
 pybind11_add_module(swz_python MODULE swz_python.cpp)
 set_target_properties(swz_python PROPERTIES OUTPUT_NAME swz)
 target_include_directories(swz_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swz_python PRIVATE swz swz_plan nlohmann_json::nlohmann_json)  # the library, not the CLI's code
+target_link_libraries(swz_python PRIVATE swz swz_plan swz_study nlohmann_json::nlohmann_json)  # the library, not the CLI's code
 target_compile_options(swz_python PRIVATE ${SWZ_WARNINGS})
 # Where the module installs, under the prefix (-DSWZ_PYTHON_INSTALL_DIR=... sets it). Derived from the
 # interpreter's sysconfig: Debian's python3 (its "deb_system" scheme) reads modules from

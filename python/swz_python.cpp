@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -19,6 +20,8 @@
 #include <vector>
 
 #include "results/pose_report.h"
+#include "study/optimize_study.h"
+#include "study/optimizer.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/cylinders.h"
@@ -40,6 +43,7 @@
 #include "swz/slice_boundary.h"
 #include "swz/slice_search.h"
 #include "swz/swz_run.h"
+#include "swz/thread_limits.h"
 #include "swz/version.h"
 
 namespace py = pybind11;
@@ -906,35 +910,65 @@ py::dict PlanDict(const RobotModel& model, const py::array_t<double>& stops, con
   return d;
 }
 
+/// swz.optimize's study, in this process: the library's RunOptimizeStudy (study/optimize_study.h), as
+/// `swz optimize SPEC --out OUT --quiet [--threads N] [--fresh]` runs it, its robot read as
+/// swz.load_robot reads one (meshes in this process). The GIL is released while it runs; every 200 ms
+/// the study's thread takes it to check for Ctrl-C (PyErr_CheckSignals), which stops the study after
+/// the designs in flight (resumable) and raises KeyboardInterrupt. Returns nothing: the caller reads the
+/// tables. @throws InputError (the CLI's one-line message), RuntimeError when stopped.
+void OptimizeStudy(const py::object& spec_path, const py::object& out, int threads, bool fresh) {
+  const std::string spec_text = py::str(spec_path).cast<std::string>();
+  const std::string out_dir = py::str(out).cast<std::string>();
+  study::OptimizeSpec spec = study::LoadOptimizeSpec(spec_text);
+  if (!study::OptimizerBuilt()) study::RunOptimizer({}, {}, {});  // says how to get pagmo2
+  RobotLoadOptions load;
+  load.no_srdf = spec.sweep.no_srdf;
+  const RobotModel base = LoadRobot(spec.sweep.robot_path, spec.sweep.srdf_path, load);
+  study::PrepareOptimizeStudy(&spec, base);
+  if (out_dir.empty()) throw InputError("--out: folder name is empty");
+  CheckThreadCount(threads, "--threads");
+  std::atomic<bool> stop{false};
+  study::StudyRunOptions options;
+  options.out_dir = out_dir;
+  options.spec_argument = spec_text;
+  options.threads = ResolveThreadCount(threads);
+  options.mode = fresh ? study::JournalMode::kFresh : study::JournalMode::kAuto;
+  options.stop = &stop;
+  options.poll = [&stop]() {
+    if (stop) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) stop = true;  // the error (KeyboardInterrupt) stays set until returned
+  };
+  study::OptimizeOutcome outcome;
+  {
+    py::gil_scoped_release release;
+    outcome = study::RunOptimizeStudy(spec, base, options);
+  }
+  if (PyErr_Occurred()) throw py::error_already_set();
+  if (outcome.stopped) {
+    throw std::runtime_error("swz optimize: stopped after " + std::to_string(outcome.computed) +
+                             " new designs (" +
+                             std::to_string(outcome.designs_before + static_cast<size_t>(outcome.computed)) +
+                             " in " + outcome.journal_path + "); run the same call again to resume");
+  }
+}
+
 }  // namespace
-/// swz.optimize, in Python: the study runs in the command line's `swz optimize` (pagmo2, the journal, the
-/// threads and ranks live there, and the module stays a sibling of the CLI, not a user of its code); its
-/// tables come back as NumPy arrays.
+/// swz.optimize, in Python: the study runs in this process, through the library (OptimizeStudy above:
+/// pagmo2, the journal and the threads live in the study stage, src/study); its tables come back as NumPy
+/// arrays, read from the files it wrote.
 constexpr const char* kOptimizePython = R"PY(
-def optimize(spec, out, threads=0, fresh=False, executable=None):
-    """Runs `swz optimize SPEC --out OUT` (docs/optimize.md) and returns its tables: a dict with
-    "evaluations", "pareto" and "convergence" (each a dict of columns, as in the CSV files: NumPy float
-    arrays, NaN for an empty cell; text columns as NumPy arrays of str) and "summary" (summary.json as a
-    dict). A study already in OUT resumes from its journal (fresh=True: starts over). The swz executable:
-    `executable`, else $SWZ_CLI, else the build tree's beside this module (../src/swz), else swz on PATH.
-    A bad spec raises ValueError (InputError) with swz's one-line message; a stopped study RuntimeError."""
-    import csv, json, os, shutil, subprocess
+def optimize(spec, out, threads=0, fresh=False):
+    """Runs the optimisation study of SPEC (docs/optimize.md) into the folder OUT, in this process, as
+    `swz optimize SPEC --out OUT --threads THREADS` does (the same files), and returns its tables: a dict
+    with "evaluations", "pareto" and "convergence" (each a dict of columns, as in the CSV files: NumPy
+    float arrays, NaN for an empty cell; text columns as NumPy arrays of str) and "summary" (summary.json
+    as a dict). threads=0: all cores. A study already in OUT resumes from its journal (fresh=True: starts
+    over). The GIL is released while it runs; Ctrl-C stops it after the designs in flight (resumable) and
+    raises KeyboardInterrupt. A bad spec raises ValueError (InputError) with swz's one-line message."""
+    import csv, json, os
     import numpy as np
-    exe = executable or os.environ.get("SWZ_CLI")
-    if not exe:
-        beside = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "src", "swz")
-        exe = beside if os.path.isfile(beside) else shutil.which("swz")
-    if not exe:
-        raise RuntimeError("swz.optimize: no swz executable found (pass executable=, or set SWZ_CLI)")
-    argv = [str(exe), "optimize", os.fspath(spec), "--out", os.fspath(out), "--quiet", "--threads", str(int(threads))]
-    if fresh:
-        argv.append("--fresh")
-    done = subprocess.run(argv, capture_output=True, text=True)
-    if done.returncode == 2:
-        message = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else "swz optimize: exit 2"
-        raise InputError(message.replace("swz: error: ", "", 1))
-    if done.returncode != 0:
-        raise RuntimeError("swz optimize: exit %d: %s" % (done.returncode, done.stderr.strip() or done.stdout.strip()))
+    _optimize_study(os.fspath(spec), os.fspath(out), int(threads), bool(fresh))
     def table(name):
         with open(os.path.join(os.fspath(out), name), newline="") as f:
             reader = csv.DictReader(f)
@@ -1183,6 +1217,8 @@ PYBIND11_MODULE(swz, m) {
       },
       py::arg("z_m"), py::arg("radius_rad"),
       "The cylinder of largest volume under a radius curve (Fig. 5's), or None.");
+  m.def("_optimize_study", &OptimizeStudy, py::arg("spec"), py::arg("out"), py::arg("threads") = 0,
+        py::arg("fresh") = false, "swz.optimize's study, without its tables (use swz.optimize).");
   // swz.optimize (kOptimizePython): defined in the module's own namespace, InputError in reach.
   py::dict scope = m.attr("__dict__");
   py::exec(kOptimizePython, scope);

@@ -585,20 +585,26 @@ def test_plan_errors_name_the_stop_or_the_budget(robot):
         raise
 
 
-def test_optimize_returns_the_study_tables(tmp_path):
-    """swz.optimize runs swz optimize and gives its tables as NumPy arrays, the same as the CSV files."""
-    if subprocess.run([CLI, "optimize", "--help"], capture_output=True).returncode != 0:
-        pytest.skip("swz optimize not in this swz")
+def tiny_optimize_spec(tmp_path, population=8, generations=1):
+    """robots/optimize_example.json at 10 cm, 4 deg, with a budget of `generations` after the first."""
     spec = json.load(open(os.path.join(ROOT, "robots", "optimize_example.json")))
     for key in ("robot", "srdf"):
         spec[key] = os.path.join(ROOT, "robots", spec[key])
-    spec.update({"resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4.0}, "population": 8,
-                 "generations": 1})
+    spec.update({"resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4.0}, "population": population,
+                 "generations": generations})
+    spec.pop("evaluations", None)
     path = tmp_path / "spec.json"
     path.write_text(json.dumps(spec))
+    return spec, path
+
+
+def test_optimize_returns_the_study_tables(tmp_path):
+    """swz.optimize runs the study in this process and gives its tables as NumPy arrays, the same as the
+    CSV files."""
+    spec, path = tiny_optimize_spec(tmp_path)
     out = tmp_path / "study"
     try:
-        study = swz.optimize(path, out, threads=2, executable=CLI)
+        study = swz.optimize(path, out, threads=2)
     except ValueError as e:
         if "built without pagmo2" in str(e):
             pytest.skip("swz built without pagmo2")
@@ -614,13 +620,71 @@ def test_optimize_returns_the_study_tables(tmp_path):
     assert front["evaluation_id"][0] == best["evaluation_id"]
     assert list(conv["generation"]) == [0.0, 1.0] and conv["best_cylinder_volume_deg2_m"][-1] == vol.max()
     # Again: resumed from the journal, nothing computed, the same tables.
-    again = swz.optimize(path, out, executable=CLI)
+    again = swz.optimize(path, out)
     assert again["summary"]["timings"]["this_run_evaluations"] == 0
     assert np.array_equal(again["evaluations"]["objective_cylinder_volume_deg2_m"], vol)
     spec["objectives"] = [{"name": "beauty", "goal": "maximize"}]
     path.write_text(json.dumps(spec))
     with pytest.raises(ValueError, match="objectives\\[0\\].name"):
-        swz.optimize(path, tmp_path / "bad", executable=CLI)
+        swz.optimize(path, tmp_path / "bad")
+    # The CLI's one-line message, word for word (swz: error: MESSAGE).
+    done = subprocess.run([CLI, "optimize", str(path), "--out", str(tmp_path / "bad_cli")], capture_output=True,
+                          text=True)
+    with pytest.raises(swz.InputError) as raised:
+        swz.optimize(path, tmp_path / "bad")
+    assert done.returncode == 2 and done.stderr.strip() == "swz: error: " + str(raised.value)
+
+
+def study_files(folder):
+    """A study folder's files, timings left out: the tables byte for byte, summary.json without
+    "timings", the journal's records (written in the order designs finish) as a set without their
+    wall_time_s and check."""
+    def strip(j):
+        if isinstance(j, dict):
+            return {k: strip(v) for k, v in j.items() if k not in ("check", "wall_time_s")}
+        return [strip(v) for v in j] if isinstance(j, list) else j
+    files = {}
+    for name in sorted(os.listdir(folder)):
+        data = open(os.path.join(folder, name), "rb").read()
+        if name == "summary.json":
+            summary = json.loads(data)
+            summary.pop("timings")
+            data = summary
+        elif name == "journal.jsonl":
+            lines = data.decode().splitlines()
+            data = (lines[0], sorted(json.dumps(strip(json.loads(l)), sort_keys=True) for l in lines[1:]))
+        files[name] = data
+    return files
+
+
+def test_optimize_runs_in_process_with_the_files_of_swz_optimize(tmp_path):
+    """swz.optimize needs no swz executable (issue 31: Python calls the library, not the CLI): the module,
+    copied alone into a folder, with PATH empty and SWZ_CLI unset, writes the files `swz optimize` writes
+    for the same spec and threads (byte for byte but for the timings)."""
+    import shutil
+    _, path = tiny_optimize_spec(tmp_path, population=6, generations=1)
+    cli_out, py_out = tmp_path / "cli", tmp_path / "python"
+    done = subprocess.run([CLI, "optimize", str(path), "--out", str(cli_out), "--threads", "2", "--quiet"],
+                          capture_output=True, text=True)
+    if done.returncode == 2 and "built without pagmo2" in done.stderr:
+        pytest.skip("swz built without pagmo2")
+    assert done.returncode == 0, done.stderr
+    alone = tmp_path / "module"
+    alone.mkdir()
+    shutil.copy(swz.__file__, alone)
+    env = {k: v for k, v in os.environ.items() if k not in ("SWZ_CLI", "PYTHONPATH")}
+    env.update({"PATH": "", "PYTHONPATH": str(alone)})
+    script = ("import sys, swz; s = swz.optimize(sys.argv[1], sys.argv[2], threads=2); "
+              "print(len(s['evaluations']['evaluation_id']), swz.__file__)")
+    ran = subprocess.run([sys.executable, "-c", script, str(path), str(py_out)], env=env, capture_output=True,
+                         text=True, cwd=tmp_path)
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stdout.split() == ["12", str(alone / os.path.basename(swz.__file__))]
+    cli_files, py_files = study_files(cli_out), study_files(py_out)
+    assert sorted(cli_files) == sorted(py_files) == ["convergence.csv", "design_commands.sh", "evaluations.csv",
+                                                     "journal.jsonl", "pareto.csv", "summary.json"]
+    for name in cli_files:
+        assert cli_files[name] == py_files[name], name
 
 
 def test_load_robot_reads_meshes_in_process(monkeypatch):
