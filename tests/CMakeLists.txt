@@ -75,9 +75,10 @@ add_executable(swz_tests
   cli/csv_fields_test.cpp
   cli/progress_line_test.cpp
   cli/output_target_test.cpp
+  study/optimize_study_test.cpp
 )
 target_include_directories(swz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(swz_tests PRIVATE swz swz_plan swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
+target_link_libraries(swz_tests PRIVATE swz swz_plan swz_study swz_cli_io assimp::assimp urdfdom::urdfdom_model GTest::gtest GTest::gmock
                       GTest::gtest_main)
 target_compile_definitions(swz_tests PRIVATE SWZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(swz_tests PRIVATE ${SWZ_WARNINGS})

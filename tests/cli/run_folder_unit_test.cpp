@@ -16,8 +16,6 @@
 #include <nlohmann/json.hpp>
 
 namespace swz::cli {
-
-using namespace swz::study;
 namespace {
 
 /// The significant digits of a number as JSON text: its mantissa's, less leading and trailing zeros.
