@@ -22,6 +22,7 @@
 #include "results/pose_report.h"
 #include "study/optimize_study.h"
 #include "study/optimizer.h"
+#include "study/sweep_study.h"
 #include "swz/angles.h"
 #include "swz/certified_shapes.h"
 #include "swz/cylinders.h"
@@ -916,29 +917,47 @@ py::dict PlanDict(const RobotModel& model, const py::array_t<double>& stops, con
 /// the study's thread takes it to check for Ctrl-C (PyErr_CheckSignals), which stops the study after
 /// the designs in flight (resumable) and raises KeyboardInterrupt. Returns nothing: the caller reads the
 /// tables. @throws InputError (the CLI's one-line message), RuntimeError when stopped.
-void OptimizeStudy(const py::object& spec_path, const py::object& out, int threads, bool fresh) {
-  const std::string spec_text = py::str(spec_path).cast<std::string>();
-  const std::string out_dir = py::str(out).cast<std::string>();
-  study::OptimizeSpec spec = study::LoadOptimizeSpec(spec_text);
-  if (!study::OptimizerBuilt()) study::RunOptimizer({}, {}, {});  // says how to get pagmo2
-  RobotLoadOptions load;
-  load.no_srdf = spec.sweep.no_srdf;
-  const RobotModel base = LoadRobot(spec.sweep.robot_path, spec.sweep.srdf_path, load);
-  study::PrepareOptimizeStudy(&spec, base);
+/// The run options of a study from Python: `threads` (0: all cores) and `fresh` checked as the CLI checks
+/// --threads; Ctrl-C (PyErr_CheckSignals, the GIL taken every 200 ms at most) sets `stop`.
+study::StudyRunOptions PythonStudyOptions(const std::string& out_dir, const std::string& spec_text,
+                                          int threads, bool fresh, std::atomic<bool>* stop) {
   if (out_dir.empty()) throw InputError("--out: folder name is empty");
   CheckThreadCount(threads, "--threads");
-  std::atomic<bool> stop{false};
   study::StudyRunOptions options;
   options.out_dir = out_dir;
   options.spec_argument = spec_text;
   options.threads = ResolveThreadCount(threads);
   options.mode = fresh ? study::JournalMode::kFresh : study::JournalMode::kAuto;
-  options.stop = &stop;
-  options.poll = [&stop]() {
-    if (stop) return;
+  options.stop = stop;
+  options.poll = [stop]() {
+    if (*stop) return;
     py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) stop = true;  // the error (KeyboardInterrupt) stays set until returned
+    if (PyErr_CheckSignals() != 0) *stop = true;  // the error (KeyboardInterrupt) stays set until returned
   };
+  return options;
+}
+
+/// The spec's robot, read as swz.load_robot reads one (meshes in this process).
+RobotModel StudyRobot(const study::SweepSpec& spec) {
+  RobotLoadOptions load;
+  load.no_srdf = spec.no_srdf;
+  return LoadRobot(spec.robot_path, spec.srdf_path, load);
+}
+
+/// swz.optimize's study, in this process: the library's RunOptimizeStudy (study/optimize_study.h), as
+/// `swz optimize SPEC --out OUT --quiet [--threads N] [--fresh]` runs it. The GIL is released while it
+/// runs; Ctrl-C stops it after the designs in flight (resumable) and raises KeyboardInterrupt. Returns
+/// nothing: the caller reads the tables. @throws InputError (the CLI's one-line message), RuntimeError
+/// when stopped.
+void OptimizeStudy(const py::object& spec_path, const py::object& out, int threads, bool fresh) {
+  const std::string spec_text = py::str(spec_path).cast<std::string>();
+  study::OptimizeSpec spec = study::LoadOptimizeSpec(spec_text);
+  if (!study::OptimizerBuilt()) study::RunOptimizer({}, {}, {});  // says how to get pagmo2
+  const RobotModel base = StudyRobot(spec.sweep);
+  study::PrepareOptimizeStudy(&spec, base);
+  std::atomic<bool> stop{false};
+  const study::StudyRunOptions options =
+      PythonStudyOptions(py::str(out).cast<std::string>(), spec_text, threads, fresh, &stop);
   study::OptimizeOutcome outcome;
   {
     py::gil_scoped_release release;
@@ -950,6 +969,31 @@ void OptimizeStudy(const py::object& spec_path, const py::object& out, int threa
                              " new designs (" +
                              std::to_string(outcome.designs_before + static_cast<size_t>(outcome.computed)) +
                              " in " + outcome.journal_path + "); run the same call again to resume");
+  }
+}
+
+/// swz.sweep's study, in this process: the library's RunSweepStudy (study/sweep_study.h), as `swz sweep
+/// SPEC --out OUT --quiet [--threads N] [--fresh]` runs it; as OptimizeStudy otherwise.
+void SweepStudy(const py::object& spec_path, const py::object& out, int threads, bool fresh) {
+  const std::string spec_text = py::str(spec_path).cast<std::string>();
+  study::SweepSpec spec = study::LoadSweepSpec(spec_text);
+  RobotModel base = StudyRobot(spec);
+  const study::SweepSetup setup = study::PrepareSweepStudy(std::move(spec), std::move(base));
+  std::atomic<bool> stop{false};
+  study::StudyRunOptions options =
+      PythonStudyOptions(py::str(out).cast<std::string>(), spec_text, threads, fresh, &stop);
+  options.command = "swz sweep";
+  study::SweepOutcome outcome;
+  {
+    py::gil_scoped_release release;
+    outcome = study::RunSweepStudy(setup, options);
+  }
+  if (PyErr_Occurred()) throw py::error_already_set();
+  if (outcome.stopped) {
+    throw std::runtime_error("swz sweep: stopped after " + std::to_string(outcome.computed) +
+                             " new designs (" + std::to_string(outcome.finished) + " of " +
+                             std::to_string(setup.designs.size()) + " in " + outcome.journal_path +
+                             "); run the same call again to resume");
   }
 }
 
@@ -985,6 +1029,32 @@ def optimize(spec, out, threads=0, fresh=False):
         summary = json.load(f)
     return {"evaluations": table("evaluations.csv"), "pareto": table("pareto.csv"),
             "convergence": table("convergence.csv"), "summary": summary}
+
+
+def sweep(spec, out, threads=0, fresh=False):
+    """Runs the sweep of SPEC (docs/sweeps.md) into the folder OUT, in this process, as `swz sweep SPEC
+    --out OUT --threads THREADS` does (the same files), and returns its tables: a dict with "designs" and
+    "curves" (dicts of columns, as swz.optimize's) and "summary" (summary.json as a dict). threads=0: all
+    cores; a sweep already in OUT resumes from its journal (fresh=True: starts over); the GIL is released,
+    Ctrl-C raises KeyboardInterrupt (resumable); a bad spec raises ValueError (InputError)."""
+    import csv, json, os
+    import numpy as np
+    _sweep_study(os.fspath(spec), os.fspath(out), int(threads), bool(fresh))
+    def table(name):
+        with open(os.path.join(os.fspath(out), name), newline="") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            columns = {}
+            for c in reader.fieldnames or []:
+                cells = [r[c] for r in rows]
+                try:
+                    columns[c] = np.array([float(v) if v != "" else np.nan for v in cells], dtype=float)
+                except ValueError:
+                    columns[c] = np.array(cells, dtype=str)
+            return columns
+    with open(os.path.join(os.fspath(out), "summary.json")) as f:
+        summary = json.load(f)
+    return {"designs": table("designs.csv"), "curves": table("curves.csv"), "summary": summary}
 )PY";
 
 }  // namespace swz
@@ -1219,7 +1289,10 @@ PYBIND11_MODULE(swz, m) {
       "The cylinder of largest volume under a radius curve (Fig. 5's), or None.");
   m.def("_optimize_study", &OptimizeStudy, py::arg("spec"), py::arg("out"), py::arg("threads") = 0,
         py::arg("fresh") = false, "swz.optimize's study, without its tables (use swz.optimize).");
-  // swz.optimize (kOptimizePython): defined in the module's own namespace, InputError in reach.
+  m.def("_sweep_study", &SweepStudy, py::arg("spec"), py::arg("out"), py::arg("threads") = 0,
+        py::arg("fresh") = false, "swz.sweep's study, without its tables (use swz.sweep).");
+  // swz.optimize and swz.sweep (kOptimizePython): defined in the module's own namespace, InputError in
+  // reach.
   py::dict scope = m.attr("__dict__");
   py::exec(kOptimizePython, scope);
 }

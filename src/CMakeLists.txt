@@ -144,6 +144,7 @@ add_library(swz_study STATIC
   study/optimize_spec.cpp
   study/optimize_tables.cpp
   study/optimize_study.cpp
+  study/sweep_study.cpp
 )
 target_include_directories(swz_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swz_study PUBLIC swz nlohmann_json::nlohmann_json)

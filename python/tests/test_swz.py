@@ -645,6 +645,8 @@ def study_files(folder):
         return [strip(v) for v in j] if isinstance(j, list) else j
     files = {}
     for name in sorted(os.listdir(folder)):
+        if os.path.isdir(os.path.join(folder, name)):
+            continue
         data = open(os.path.join(folder, name), "rb").read()
         if name == "summary.json":
             summary = json.loads(data)
@@ -685,6 +687,47 @@ def test_optimize_runs_in_process_with_the_files_of_swz_optimize(tmp_path):
                                                      "journal.jsonl", "pareto.csv", "summary.json"]
     for name in cli_files:
         assert cli_files[name] == py_files[name], name
+
+
+def test_sweep_runs_in_process_with_the_files_of_swz_sweep(tmp_path):
+    """swz.sweep, like swz.optimize, needs no swz executable: the module alone, PATH empty, SWZ_CLI unset,
+    writes the files `swz sweep` writes (the tables and the best design's URDF + SRDF byte for byte, the
+    summary and journal but for the timings), and returns the tables."""
+    import shutil
+    spec = {"robot": ROBOT, "samples": 4, "seed": 7,
+            "parameters": {"a_m": {"range": [0.45, 0.65]}, "r_m": {"range": [0.65, 0.85]}},
+            "resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4, "block_heave_m": 0.1},
+            "cylinder_height_m": 0.2}
+    path = tmp_path / "sweep.json"
+    path.write_text(json.dumps(spec))
+    cli_out, py_out = tmp_path / "cli", tmp_path / "python"
+    done = subprocess.run([CLI, "sweep", str(path), "--out", str(cli_out), "--threads", "2", "--quiet"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    alone = tmp_path / "module"
+    alone.mkdir()
+    shutil.copy(swz.__file__, alone)
+    env = {k: v for k, v in os.environ.items() if k not in ("SWZ_CLI", "PYTHONPATH")}
+    env.update({"PATH": "", "PYTHONPATH": str(alone)})
+    script = ("import sys, swz; s = swz.sweep(sys.argv[1], sys.argv[2], threads=2); "
+              "print(list(s['designs']['design_id']), s['summary']['designs'])")
+    ran = subprocess.run([sys.executable, "-c", script, str(path), str(py_out)], env=env, capture_output=True,
+                         text=True, cwd=tmp_path)
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stdout.strip() == "[0.0, 1.0, 2.0, 3.0] 4"
+    cli_files, py_files = study_files(cli_out), study_files(py_out)
+    assert sorted(cli_files) == sorted(py_files) and {"designs.csv", "curves.csv"} <= set(cli_files)
+    for name in cli_files:
+        assert cli_files[name] == py_files[name], name
+    for name in os.listdir(cli_out / "best_design"):
+        assert (cli_out / "best_design" / name).read_bytes() == (py_out / "best_design" / name).read_bytes(), name
+    spec["samples"] = 0
+    path.write_text(json.dumps(spec))
+    done = subprocess.run([CLI, "sweep", str(path), "--out", str(tmp_path / "bad_cli")], capture_output=True,
+                          text=True)
+    with pytest.raises(swz.InputError) as raised:
+        swz.sweep(path, tmp_path / "bad")
+    assert done.returncode == 2 and done.stderr.strip() == "swz: error: " + str(raised.value)
 
 
 def test_load_robot_reads_meshes_in_process(monkeypatch):

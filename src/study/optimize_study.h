@@ -16,6 +16,7 @@
 #include "study/optimize_spec.h"
 #include "study/optimize_tables.h"
 #include "study/study_journal.h"
+#include "study/sweep_records.h"
 #include "study/sweep_runner.h"
 #include "swz/robot_model.h"
 
@@ -51,6 +52,8 @@ struct StudyRunOptions {
   /// Called once the journal is open, before any design is computed: the designs already in it.
   std::function<void(size_t designs_in_journal, const std::string& journal_path)> started;
   StudyProgress* progress = nullptr;
+  /// A sweep's: called on the study's thread with each design recorded (swz sweep --verbose's line).
+  std::function<void(const DesignRecord& record)> recorded;
   std::ostream* notes = nullptr;  ///< The folder lock's one-line notes (a stale lock taken over).
   /// The other ranks (the CLI's MpiSession::remote), given the payload of a design; nullptr: none.
   std::function<RemoteWorkers*(const PayloadFn* payload)> remote;
