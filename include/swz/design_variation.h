@@ -76,7 +76,8 @@ struct VariedDesign {
 
 /// Builds the varied model. Never throws for a bad design (non-positive or non-finite values, a shape
 /// stretched to a non-positive size, a mesh that cannot be stretched, lower limit above upper, a design
-/// that cannot be assembled at alpha = beta = 0 at any height when re-aiming): those give a reason.
+/// that cannot be assembled at alpha = beta = 0 at any height when re-aiming, dimensions above
+/// kMaxDimensionRatio, robot_model.h): those give a reason.
 /// `mode`: the working mode whose home pose re-aims the cones. Precondition: `base` is a valid model
 /// (as the loader returns).
 VariedDesign VaryDesign(const RobotModel& base, const DesignParameters& params,

@@ -170,9 +170,36 @@ inline constexpr double kLegGeometryTolRel = 1e-12;
 /// dozen operations a leg): the provers check it when a model enters them (DemandOneLegGeometry).
 std::string LegGeometryMismatch(const RobotModel& model);
 
-/// Throws LogicError naming the mismatch when LegGeometryMismatch is not empty: a model built or edited
-/// in code whose stored a, b, l, r, heights and per-leg transforms describe different robots, which the
-/// point checks and the cell enclosures would bound differently. `who` names the caller in the message.
+/// The largest dimension ratio (a + b + |base_joint_height_m| + |platform_ball_height_m|) / (l + r) of a
+/// robot swz accepts (issue 31). SolvePose's leg distance d = |p_i - b_i| is computed from terms of the
+/// size of a, b, the heights and the heave, so its rounding grows with them while the margins judge it
+/// at the scale l + r: to first order (glibc's sin, cos within 1 ulp, tilts within +-90 deg)
+///   |d - d_exact| <= eps (c_a (a + |h_p|) + c_b b + c_z (|z| + |h_b|) + c_d d),  eps = DBL_EPSILON,
+/// c_a from the rotated socket offset (the rotation's and the parasitic translation's roundings), c_b
+/// and c_z from u . p_i - b and p_i.z - h_b, c_d from the sqrt. The worst alignment of every rounding
+/// gives c_a ~ 200, c_b, c_z, c_d ~ 2; 1.2 million random leg distances against long double (20 robots
+/// x 20,000 poses, each term in turn up to 100 (l + r)) show at most c_a = 4.4, c_b = 1, c_z = 0.4. A pose
+/// the margins judge has d <= l + r (+ rounding), so |z| <= |h_b| + |h_p| + a + (l + r); at a ratio Q the
+/// error is then below eps (42 Q + 4) (l + r) with c_a = 40 (the measured 4.4 with a ninefold margin), c_b =
+/// c_z = c_d = 2: below 1e-13 (l + r) at Q = 10 (random poses, numerics_test.cpp: below 1e-14 (l + r) there,
+/// 9e-13 at Q = 1000): the rounding each number of a proof is granted (proof_arithmetic.h: kProofAllowanceRel
+/// = 1e-12 is tenfold over it), and even the worst alignment (c_a = 200: 4.5e-13 (l + r)) stays inside what
+/// the margins give away. Beyond 10 the loader (InputError), the provers (DemandOneLegGeometry) and design
+/// studies refuse the robot.
+inline constexpr double kMaxDimensionRatio = 10;
+
+/// (a + b + |base_joint_height_m| + |platform_ball_height_m|) / (l + r) of the stored dimensions; NaN or
+/// infinite when l + r is not positive or a dimension is not finite.
+double DimensionRatio(const RobotModel& model);
+
+/// Empty when DimensionRatio(model) <= kMaxDimensionRatio; else a sentence (without the file) saying so,
+/// naming a, b, the heights and l + r.
+std::string DimensionRatioExcess(const RobotModel& model);
+
+/// Throws LogicError naming the mismatch when LegGeometryMismatch or DimensionRatioExcess is not empty:
+/// a model built or edited in code whose stored a, b, l, r, heights and per-leg transforms describe
+/// different robots, which the point checks and the cell enclosures would bound differently, or whose
+/// dimensions SolvePose cannot round within the proof's allowance. `who` names the caller.
 void DemandOneLegGeometry(const RobotModel& model, const char* who);
 
 }  // namespace swz

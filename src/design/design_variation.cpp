@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "swz/angles.h"
@@ -349,6 +351,12 @@ VariedDesign VaryDesign(const RobotModel& base, const DesignParameters& p, const
   }
   m.active_length_m = l;
   m.passive_length_m = r;
+  // A design SolvePose cannot round within the proof's allowance is refused, as the loader refuses such
+  // a URDF (robot_model.h: kMaxDimensionRatio): a row with its reason, like every impossible design.
+  if (std::string excess = DimensionRatioExcess(m); !excess.empty()) {
+    error.reason = std::move(excess);
+    return out;
+  }
 
   if (kinematics_changed && p.cone_axis == ConeAxis::kReaimAtHome) {
     const auto base_interval = AssemblyInterval(base);

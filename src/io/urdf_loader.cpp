@@ -729,6 +729,15 @@ RobotModel Loader::Load() {
   }
   robot.platform_radius_m = check_equal(a, "platform radii", "a");
   robot.platform_ball_height_m = check_equal(ball_height, "socket heights", "z");
+  // Dimensions SolvePose rounds within the proof's allowance (robot_model.h: kMaxDimensionRatio); the
+  // element named is leg 1's of the larger term: its socket (a, h_p) or its active joint (b, h_b).
+  if (const std::string excess = DimensionRatioExcess(robot); !excess.empty()) {
+    const double socket = std::abs(robot.platform_radius_m) + std::abs(robot.platform_ball_height_m);
+    const double active = std::abs(robot.base_radius_m) + std::abs(robot.base_joint_height_m);
+    Fail((socket >= active ? "link " + Q(robot.legs[0].socket_link)
+                           : "joint " + Q(robot.legs[0].active.name)) +
+         ": " + excess);
+  }
 
   // One robot (issue 31): the point kinematics and the cell enclosures use the averages above with each
   // leg's azimuth, normal and socket; the joint chain (link poses, ball cones, joint values) each leg's

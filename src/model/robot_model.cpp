@@ -43,6 +43,14 @@ std::string Num(double x) {
   return out.str();
 }
 
+/// Six significant digits, for messages about a user's dimensions.
+std::string Short(double x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << x;
+  return out.str();
+}
+
 }  // namespace
 
 void CanonicaliseLegs(RobotModel* model, double keep_within) {
@@ -145,7 +153,30 @@ std::string LegGeometryMismatch(const RobotModel& model) {
   return {};
 }
 
+double DimensionRatio(const RobotModel& model) {
+  const double size = std::abs(model.platform_radius_m) + std::abs(model.base_radius_m) +
+                      std::abs(model.base_joint_height_m) + std::abs(model.platform_ball_height_m);
+  const double reach = model.active_length_m + model.passive_length_m;
+  if (!(reach > 0) || !std::isfinite(reach) || !std::isfinite(size)) return std::nan("");
+  return size / reach;
+}
+
+std::string DimensionRatioExcess(const RobotModel& model) {
+  const double ratio = DimensionRatio(model);
+  if (ratio <= kMaxDimensionRatio) return {};
+  return "impossible dimensions: a + b + |heights| = " +
+         Short(std::abs(model.platform_radius_m) + std::abs(model.base_radius_m) +
+               std::abs(model.base_joint_height_m) + std::abs(model.platform_ball_height_m)) +
+         " m (a = " + Short(model.platform_radius_m) + ", b = " + Short(model.base_radius_m) + ", heights " +
+         Short(model.base_joint_height_m) + ", " + Short(model.platform_ball_height_m) + ") is " +
+         Short(ratio) + " times l + r = " + Short(model.active_length_m + model.passive_length_m) +
+         " m, above " + Short(kMaxDimensionRatio) +
+         ": the leg distances would round beyond the proof's allowance (robot_model.h: kMaxDimensionRatio)";
+}
+
 void DemandOneLegGeometry(const RobotModel& model, const char* who) {
+  const std::string excess = DimensionRatioExcess(model);
+  if (!excess.empty()) throw LogicError(std::string(who) + ": robot '" + model.name + "': " + excess);
   const std::string mismatch = LegGeometryMismatch(model);
   if (mismatch.empty()) return;
   throw LogicError(

@@ -47,6 +47,12 @@ w("limits_swapped.urdf", rep(u, 'lower="-1.2865662245537044" upper="1.3314276534
                              'lower="1.3314276534377898" upper="-1.2865662245537044"'))
 w("unequal_legs.urdf", rep(u, '<origin xyz="0.7 0 0" rpy="0 -1.8324109305406746 0"/>',
                            '<origin xyz="0.8 0 0" rpy="0 -1.8324109305406746 0"/>'))
+w("huge_sockets.urdf", rep(rep(rep(u, '<origin xyz="0.55 0 0" rpy="0 -0.8500491275017508 0"/>',
+                                     '<origin xyz="0.55 0 20" rpy="0 -0.8500491275017508 0"/>'),
+                                 '<origin xyz="-0.275 0.476313972081441 0" rpy="0 -0.8500491275017508 2.0943951023931953"/>',
+                                 '<origin xyz="-0.275 0.476313972081441 20" rpy="0 -0.8500491275017508 2.0943951023931953"/>'),
+                             '<origin xyz="-0.275 -0.476313972081441 0" rpy="0 -0.8500491275017508 4.1887902047863905"/>',
+                             '<origin xyz="-0.275 -0.476313972081441 20" rpy="0 -0.8500491275017508 4.1887902047863905"/>'))
 w("missing_mesh.urdf", u.replace('<geometry><box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
                                  '<geometry><mesh filename="no_such_mesh.stl"/></geometry>\n    </collision>', 1))
 w("zero_box.urdf", u.replace('<box size="0.82 0.08 0.08"/></geometry>\n    </collision>',
@@ -283,6 +289,7 @@ bad URDF "NaN in a joint origin" run in/nan_origin.urdf
 bad URDF "joint limits lower > upper" run in/limits_swapped.urdf
 bad URDF "one leg longer than the others" run in/unequal_legs.urdf
 bad URDF "zero-size collision box" run in/zero_box.urdf
+bad URDF "sockets 20 m above the platform: (a + b + heights) / (l + r) = 14.3, above 10" run in/huge_sockets.urdf
 bad URDF "nested 50,000 deep (crashed TinyXML)" run in/deep.urdf
 bad URDF "an element nested 65 deep in a link" run in/deep65.urdf
 bad URDF "a million and one elements" run in/wide.urdf

@@ -394,6 +394,15 @@ TEST(DesignVariation, InvalidDesignsGiveAReason) {
   p = {};
   p.link_section_scale = 0;
   EXPECT_NE(reason(p).find("link_section_scale"), std::string::npos);
+  // Issue 31: legs so short that (a + b + |heights|) / (l + r) exceeds kMaxDimensionRatio (the URDF
+  // loader refuses such a robot; SolvePose would round its leg distances beyond the allowance).
+  const double size = base.platform_radius_m + base.base_radius_m + std::abs(base.base_joint_height_m) +
+                      std::abs(base.platform_ball_height_m);
+  p = {};
+  p.active_length_m = p.passive_length_m = 0.5 * size / kMaxDimensionRatio * (1 + 1e-6);
+  EXPECT_TRUE(VaryDesign(base, p).model) << VaryDesign(base, p).error.reason;
+  p.active_length_m = p.passive_length_m = 0.5 * size / kMaxDimensionRatio * (1 - 1e-6);
+  EXPECT_NE(reason(p).find("impossible dimensions"), std::string::npos) << reason(p);
   p = {};
   p.ball_max_tilt_rad = DegToRad(200);
   EXPECT_NE(reason(p).find("ball_max_tilt_deg"), std::string::npos);

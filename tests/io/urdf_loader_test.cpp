@@ -704,6 +704,29 @@ TEST(UrdfLoaderErrors, NonPositiveDimensions) {
   EXPECT_TRUE(ThrowsInputError(Loading(r), "link 'leg1_ball': ball centre coincides with the knee"));
 }
 
+TEST(UrdfLoaderErrors, DimensionsAboveTheRatioSolvePoseRoundsWithinItsAllowanceAreImpossible) {
+  // (a + b + |heights|) / (l + r) <= kMaxDimensionRatio (robot_model.h), here l + r = 1.475 m.
+  const double reach = 0.7 + 0.775, allowed = kMaxDimensionRatio * reach;
+  TestRobot high;  // the legs' base joints high above the base: a + b = 1.1 m
+  high.base_z = {1, 1, 1};
+  for (double& z : high.base_z) z = allowed - 1.1 - 1e-9;
+  EXPECT_NO_THROW(Load(high));
+  for (double& z : high.base_z) z = allowed - 1.1 + 1e-9;
+  EXPECT_TRUE(ThrowsInputError(Loading(high),
+                               "^inline\\.urdf: joint 'leg1_active_joint': impossible dimensions: "
+                               "a \\+ b \\+ \\|heights\\| = 14\\.75 m .* above 10"));
+  TestRobot wide;  // a platform and a base far wider than the legs reach
+  wide.a = wide.b = {8, 8, 8};
+  EXPECT_TRUE(
+      ThrowsInputError(Loading(wide), "^inline\\.urdf: link 'platform_socket1': impossible dimensions"));
+  TestRobot short_legs;  // l + r = 0.1 m, a = b = 0.55 m (equal terms: the socket is named)
+  short_legs.l = short_legs.r = {0.05, 0.05, 0.05};
+  EXPECT_TRUE(
+      ThrowsInputError(Loading(short_legs),
+                       "^inline\\.urdf: link 'platform_socket1': impossible dimensions: .* is 11 times "
+                       "l \\+ r = 0\\.1 m"));
+}
+
 TEST(UrdfLoaderErrors, InvertedLimits) {
   TestRobot t;
   t.limit = R"(<limit lower="1" upper="-1" effort="1" velocity="1"/>)";

@@ -4,8 +4,11 @@
 // reach boundaries, at the branch cut of the parasitic yaw, and non-finite inputs. Nothing may be NaN.
 #include <gtest/gtest.h>
 
+#include <cfloat>
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -14,6 +17,7 @@
 #include "swz/link_poses.h"
 #include "swz/motion_bounds.h"
 #include "swz/robot_builder.h"
+#include "swz/robot_model.h"
 #include "swz/slice_search.h"
 #include "swz/swz_run.h"
 #include "test_robots.h"
@@ -207,6 +211,161 @@ TEST(Numerics, BallTiltIsDefinedForParallelAndOppositeAxes) {
   Eigen::Isometry3d opposite = aligned;
   opposite.linear() = aligned.linear() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   EXPECT_NEAR(BallTilt(model, 0, X_B_Passive, opposite), kPi, 1e-15);
+}
+
+// ---- SolvePose's rounding against the robot's dimensions (robot_model.h: kMaxDimensionRatio) -----------
+
+/// A symmetric robot with heights: its stored a, b, l, r, heights and its legs' transforms one robot.
+RobotModel RobotWithHeights(double a, double b, double l, double r, double h_b, double h_p, double psi_0) {
+  RobotModel m = MakeSymmetricRobot({a, b, l, r, psi_0});
+  m.base_joint_height_m = h_b;
+  m.platform_ball_height_m = h_p;
+  for (LegModel& leg : m.legs) {
+    leg.p_BoBi_B.z() = h_b;
+    leg.active.X_ParentJoint.translation().z() = h_b;
+    leg.X_PlatformSocket.translation().z() = h_p;
+  }
+  return m;
+}
+
+/// Robots whose (a + b + |h_b| + |h_p|) / (l + r) is `ratio`, the size put into each term in turn.
+std::vector<RobotModel> RobotsAtRatio(double ratio) {
+  std::vector<RobotModel> robots;
+  const double legs[][2] = {{0.6, 0.4}, {0.1, 0.9}, {0.45, 0.5}};
+  // Shares of the size: a, b, |h_b|, |h_p| (signs of the heights separately).
+  const double shares[][4] = {{0.998, 0.001, 0, 0.001},  {0.001, 0.999, 0, 0}, {0.5, 0.5, 0, 0},
+                              {0.3, 0.3, 0.2, 0.2},      {0.05, 0.05, 0.9, 0}, {0.05, 0.05, 0, 0.9},
+                              {0.25, 0.25, 0.25, -0.25}, {0.4, 0.1, -0.2, 0.3}};
+  int k = 0;
+  for (const auto& lr : legs) {
+    const double size = ratio * (lr[0] + lr[1]);
+    for (const auto& w : shares) {
+      robots.push_back(RobotWithHeights(w[0] * size, w[1] * size, lr[0], lr[1], w[2] * size, w[3] * size,
+                                        0.7 * k++ - 2.0));
+    }
+  }
+  return robots;
+}
+
+using LD = long double;
+
+/// SolvePose's leg distance d_i, every operation in long double (cosl, sinl of the same angles; the
+/// model's doubles taken as exact): within ~1e-19 of |p_i - b_i| relative to the robot's size.
+LD LongDoubleDistance(const RobotModel& m, const PlatformPose& pose, int i) {
+  const LD ca = std::cos(static_cast<LD>(pose.alpha_rad)), sa = std::sin(static_cast<LD>(pose.alpha_rad));
+  const LD cb = std::cos(static_cast<LD>(pose.beta_rad)), sb = std::sin(static_cast<LD>(pose.beta_rad));
+  const LD t = -sa * sb / (ca + cb);
+  const LD cg = 1 / std::sqrt(1 + t * t), sg = t * cg;
+  Eigen::Matrix<LD, 3, 3> M, Rz;
+  M << ca, 0, sa, sb * sa, cb, -sb * ca, -cb * sa, sb, cb * ca;
+  Rz << cg, -sg, 0, sg, cg, 0, 0, 0, 1;
+  const Eigen::Matrix<LD, 3, 3> R = Rz * M;
+  Eigen::Matrix<LD, 3, 1> p(0, 0, pose.z_m);
+  std::array<Eigen::Matrix<LD, 3, 1>, 3> s;
+  for (int k = 0; k < 3; ++k) {
+    s[k] = R * m.legs[k].X_PlatformSocket.translation().cast<LD>();
+    const LD psi = m.legs[k].azimuth_rad();
+    const Eigen::Matrix<LD, 3, 1> n(-std::sin(psi), std::cos(psi), 0);
+    p -= (LD(2) / 3) * n * n.dot(s[k]);
+  }
+  p.z() = pose.z_m;
+  const LD psi = m.legs[i].azimuth_rad();
+  const Eigen::Matrix<LD, 3, 1> u(std::cos(psi), std::sin(psi), 0);
+  const Eigen::Matrix<LD, 3, 1> p_i = p + s[i];
+  const LD dr = u.dot(p_i) - static_cast<LD>(m.base_radius_m);
+  const LD dz = p_i.z() - static_cast<LD>(m.base_joint_height_m);
+  return std::sqrt(dr * dr + dz * dz);
+}
+
+/// The leg distances' rounding allowance robot_model.h grants (kMaxDimensionRatio): 1e-13 (l + r).
+constexpr double kDistanceAllowanceRel = 1e-13;
+
+TEST(Numerics, RobotsAboveTheDimensionRatioAreRefused) {
+  for (const double ratio : {kMaxDimensionRatio * (1 - 1e-9), kMaxDimensionRatio * (1 + 1e-9)}) {
+    for (const RobotModel& m : RobotsAtRatio(ratio)) {
+      EXPECT_EQ(LegGeometryMismatch(m), "");
+      EXPECT_NEAR(DimensionRatio(m), ratio, 1e-12 * ratio);
+      const bool accepted = ratio <= kMaxDimensionRatio;
+      EXPECT_EQ(DimensionRatioExcess(m).empty(), accepted) << ratio;
+      if (accepted) {
+        EXPECT_NO_THROW(DemandOneLegGeometry(m, "test"));
+        continue;
+      }
+      try {
+        DemandOneLegGeometry(m, "test");
+        ADD_FAILURE() << "accepted at ratio " << ratio;
+      } catch (const LogicError& e) {
+        EXPECT_NE(std::string(e.what()).find("impossible dimensions"), std::string::npos) << e.what();
+      }
+    }
+  }
+  RobotModel no_legs = Izmir();
+  no_legs.active_length_m = no_legs.passive_length_m = 0;  // l + r = 0: no ratio
+  EXPECT_NE(DimensionRatioExcess(no_legs), "");
+  EXPECT_LT(DimensionRatio(Izmir()), 1);  // the paper's robot: (0.55 + 0.55) / 1.475
+}
+
+TEST(Numerics, LegDistancesAreWithinTheirAllowanceAtTheLargestAcceptedRatio) {
+  // Random poses (tilts within +-86 deg, heaves over and beyond the reach) of robots at the largest
+  // ratio accepted: every d within 1e-13 (l + r) of the long-double d. And no verdict flips: a leg whose
+  // exact d exceeds l + r by more than the allowance is never kOk. (With kMaxDimensionRatio raised x100
+  // the first fails: the a-heavy robots round d to ~1e-12 (l + r).)
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int checked = 0;
+  for (const RobotModel& m : RobotsAtRatio(kMaxDimensionRatio)) {
+    const double reach = m.active_length_m + m.passive_length_m;
+    const double q = m.legs[0].X_PlatformSocket.translation().norm();
+    const double z_mid = m.base_joint_height_m - m.platform_ball_height_m;
+    double worst = 0;
+    for (int k = 0; k < 3000; ++k) {
+      // Half the heaves about where the legs reach, half anywhere a socket could be within l + r.
+      const double z = k % 2 == 0 ? z_mid + 1.2 * reach * unit(rng)
+                                  : m.base_joint_height_m + (q + 1.2 * reach) * unit(rng);
+      const PlatformPose pose{1.5 * unit(rng), 1.5 * unit(rng), z};
+      const PoseSolution s = SolvePose(m, pose, kOut);
+      if (!s.parasitic_ok) continue;
+      for (int i = 0; i < 3; ++i) {
+        const LD exact = LongDoubleDistance(m, pose, i);
+        worst = std::max(worst, static_cast<double>(std::abs(s.legs[i].distance_m - exact)) / reach);
+        if (exact > reach * (1 + kDistanceAllowanceRel)) {
+          EXPECT_NE(s.legs[i].reach, LegReach::kOk) << m.platform_radius_m << " " << z;
+        }
+        ++checked;
+      }
+    }
+    EXPECT_LE(worst, kDistanceAllowanceRel)
+        << "a = " << m.platform_radius_m << ", b = " << m.base_radius_m << ", h_b = " << m.base_joint_height_m
+        << ", h_p = " << m.platform_ball_height_m << ", l + r = " << reach;
+  }
+  EXPECT_GT(checked, 100000);
+}
+
+TEST(Numerics, HeavesFarOutsideTheReachStayUnreachable) {
+  // z >> l + r: d rounds to a number above l + r (or to infinity when d^2 overflows), never below.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const double big = std::numeric_limits<double>::max();
+  for (const RobotModel& m : RobotsAtRatio(kMaxDimensionRatio)) {
+    const double reach = m.active_length_m + m.passive_length_m;
+    const double q = m.legs[0].X_PlatformSocket.translation().norm();
+    for (const double f : {1.01, 2.0, 1e3, 1e8, 1e16, 1e100, 1e300}) {
+      for (const double sign : {-1.0, 1.0}) {
+        const double z = m.base_joint_height_m + sign * f * (q + reach);  // |dz| >= f (q + l + r) - q
+        for (int k = 0; k < 20; ++k) {
+          const PoseSolution s = SolvePose(m, {1.5 * unit(rng), 1.5 * unit(rng), z}, kOut);
+          if (!s.parasitic_ok) continue;
+          EXPECT_FALSE(s.reachable) << z;
+          for (const LegSolution& leg : s.legs) EXPECT_EQ(leg.reach, LegReach::kTooFar) << z;
+        }
+      }
+    }
+    for (const double z : {big, -big}) {
+      const PoseSolution s = SolvePose(m, {0.1, -0.2, z}, kOut);
+      ASSERT_TRUE(s.parasitic_ok);
+      for (const LegSolution& leg : s.legs) EXPECT_EQ(leg.reach, LegReach::kTooFar) << z;
+    }
+  }
 }
 
 TEST(Numerics, SlicesAtTheReachBoundariesGiveFiniteRadii) {
