@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "polar_sectors.h"
 #include "search/polar_cells.h"
 #include "swz/motion_bounds.h"
 #include "test_robots.h"
@@ -138,19 +139,6 @@ TEST(ProofArithmetic, FirstSectorsShareEverySideAndCoverTheTurn) {
   }
 }
 
-/// The exact tilt (long double: the polar equation, no cancellation, within 1e-18 relative) at which the
-/// ray of direction w leaves the triangle (0, r0 e(w0), r1 e(w1)), w1 exact in long double.
-long double ExactChord(double r0, double r1, double w0, long double w1, double w) {
-  const long double a0 = static_cast<long double>(w) - w0, a1 = w1 - w;
-  if (a0 == 0) return r0;
-  if (a1 == 0) return r1;
-  // At most the larger vertex (exactly so: the tilt along a chord is convex), where long double's own
-  // rounding may put it a hair above.
-  return std::min<long double>(std::max(r0, r1), static_cast<long double>(r0) * r1 * std::sin(a0 + a1) /
-                                                     (static_cast<long double>(r0) * std::sin(a0) +
-                                                      static_cast<long double>(r1) * std::sin(a1)));
-}
-
 /// search_boundary.cpp's old StarPolygon::Need on one side: the vector form, rounded to nearest.
 double NearestChord(double r0, double r1, double w0, double w1, double w) {
   const Eigen::Vector2d a = r0 * search::SideDirection(w0), b = r1 * search::SideDirection(w1), ab = b - a;
@@ -162,24 +150,26 @@ double NearestChord(double r0, double r1, double w0, double w1, double w) {
 TEST(ProofArithmetic, ChordTiltUpIsAboveTheExactChordWhereNearestRoundingFallsBelow) {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const long double two_pi = 2 * std::acos(-1.0L);
+  const auto unit01 = [&] { return unit(rng); };
   int nearest_below = 0;
   for (int i = 0; i < 200000; ++i) {
     const int n = i % 4 == 0 ? 3 + static_cast<int>(unit(rng) * 60) : 1 + static_cast<int>(unit(rng) * 8192);
     if (n < 3) continue;
-    const int k = static_cast<int>(unit(rng) * n) % n;
-    const double w0 = search::SectorStartRad(k, n), w1 = search::SectorStartRad(k + 1, n);
-    const long double end = k + 1 < n ? static_cast<long double>(w1) : two_pi;
+    const test::PolarSector sector = test::RandomSector(n, unit01);
+    const int k = sector.k;
+    const double w0 = sector.w0, w1 = sector.w1;
+    ASSERT_EQ(w0, search::SectorStartRad(k, n));  // the cells' sectors are the helper's
+    ASSERT_EQ(w1, search::SectorStartRad(k + 1, n));
     const double r0 = 0.5 * unit(rng) + 1e-3,
                  r1 = i % 3 == 0 ? r0 * (1 + 1e-3 * unit(rng)) : 0.5 * unit(rng) + 1e-3;
     // A cell's side: anywhere in the sector, or a few ulps from either end.
-    double w = w0 + (w1 - w0) * unit(rng);
+    double w = test::RandomDirectionIn(sector, unit01);
     if (i % 5 == 1) w = std::nextafter(std::nextafter(w0, 7.0), 7.0);
     if (i % 5 == 2) w = std::nextafter(std::nextafter(w1, 0.0), 0.0);
     if (w > (k + 1 < n ? w1 : 2 * kPi)) continue;
     const double to1 = k + 1 < n ? w1 - w : (2 * kPi - w) + kTwoPiAboveTwoKPiRad;
     const double up = ChordTiltUpRad(r0, r1, w - w0, to1);
-    const long double exact = ExactChord(r0, r1, w0, end, w);
+    const long double exact = test::ExactChordAt(r0, r1, sector, w);
     ASSERT_GE(up, exact) << "n " << n << " k " << k << " w " << w << " r " << r0 << " " << r1;
     EXPECT_LE(up, exact * (1 + 2e-12L)) << i;  // it gives away the allowance, little more
     if (NearestChord(r0, r1, w0, w1, w) < exact * (1 - 1e-17L)) ++nearest_below;

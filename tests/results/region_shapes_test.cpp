@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "../search/pointwise_oracle.h"
+#include "polar_sectors.h"
 #include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/robot_loader.h"
@@ -64,20 +65,11 @@ bool SampledInside(const std::vector<SliceRadius>& v, const OffCentreDisk& d, do
 }
 
 /// The exact polygon's radius (long double: each chord's polar equation, no cancellation) at the real
-/// direction w in [0, 2 pi): vertex k at the double 2 kPi k / N, vertex N at 2 pi.
+/// direction w in [0, 2 pi): vertex k at the double 2 kPi k / N, vertex N at 2 pi (polar_sectors.h).
 long double ExactRadiusAt(const std::vector<double>& radii, long double w) {
   const int n = static_cast<int>(radii.size());
-  const long double two_pi = 2 * std::acos(-1.0L);
-  int s = std::min(n - 1, static_cast<int>(std::floor(w / (two_pi / n))));
-  while (s > 0 && w < static_cast<long double>(2 * kPi * s / n)) --s;
-  while (s + 1 < n && w > static_cast<long double>(2 * kPi * (s + 1) / n)) ++s;
-  const long double ws = 2 * kPi * s / n,
-                    we = s + 1 < n ? static_cast<long double>(2 * kPi * (s + 1) / n) : two_pi;
-  const long double a0 = w - ws, a1 = we - w, r0 = radii[static_cast<size_t>(s)],
-                    r1 = radii[static_cast<size_t>((s + 1) % n)];
-  if (a0 == 0) return r0;
-  if (a1 == 0) return r1;
-  return std::min(std::max(r0, r1), r0 * r1 * std::sin(a0 + a1) / (r0 * std::sin(a0) + r1 * std::sin(a1)));
+  const test::PolarSector s = test::SectorOfDirection(w, n);
+  return test::ExactChordAt(radii[static_cast<size_t>(s.k)], radii[static_cast<size_t>((s.k + 1) % n)], s, w);
 }
 
 /// The old StarPolygonRadiusAtRad, rounded to nearest: a x (b - a) / (u x (b - a)) of rounded vectors.
@@ -99,7 +91,8 @@ TEST(RegionShapes, RadiusAtIsAnUpperBoundOfTheExactPolygonWhereNearestRoundingFa
   // double's polar equation of each chord.
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const long double two_pi = 2 * std::acos(-1.0L);
+  const auto unit01 = [&] { return unit(rng); };
+  const long double two_pi = test::TwoPiL();
   int nearest_below = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int n = 3 + static_cast<int>(unit(rng) * (trial % 2 ? 60 : 4000));
@@ -107,9 +100,7 @@ TEST(RegionShapes, RadiusAtIsAnUpperBoundOfTheExactPolygonWhereNearestRoundingFa
     for (int k = 0; k < n; ++k) radii.push_back(0.05 + 0.3 * unit(rng));
     const std::vector<SliceRadius> v = Polygon(radii);
     for (int i = 0; i < 500; ++i) {
-      const int k = static_cast<int>(unit(rng) * n) % n;
-      const double w0 = 2 * kPi * k / n, w1 = 2 * kPi * (k + 1) / n;
-      double w = w0 + (w1 - w0) * unit(rng);
+      double w = test::RandomDirectionIn(test::RandomSector(n, unit01), unit01);
       if (i == 0) w = std::nextafter(2 * kPi, 7.0);  // the heave proofs' last side: just past 2 pi
       const long double real_w = i == 0 ? static_cast<long double>(w) - two_pi : w;
       const long double exact = ExactRadiusAt(radii, real_w);
@@ -140,7 +131,7 @@ TEST(RegionShapes, SurelyInsideNeverHoldsAPointOutsideTheExactPolygon) {
       const double t = static_cast<double>(exact * (1 + (2 * unit(rng) - 1) * 1e-12L));
       const double x = t * std::cos(w), y = t * std::sin(w);
       long double real_w = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
-      if (real_w < 0) real_w += 2 * std::acos(-1.0L);
+      if (real_w < 0) real_w += test::TwoPiL();
       const long double norm = std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
       const bool outside = norm > ExactRadiusAt(radii, real_w);
       if (SurelyInsideStarPolygon(v, x, y)) {
@@ -168,7 +159,7 @@ TEST(RegionShapes, SurelyInsideNeverHoldsAPointOutsideTheExactPolygon) {
         for (const double shrink : {1e-15, 1e-14, 1e-13, 1e-12}) {
           const double t = 0.3 * (1 - shrink), x = t * std::cos(w), y = t * std::sin(w);
           long double real_w = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
-          if (real_w < 0) real_w += 2 * std::acos(-1.0L);
+          if (real_w < 0) real_w += test::TwoPiL();
           const long double norm =
               std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
           const bool outside = norm > ExactRadiusAt(radii, real_w);
@@ -181,6 +172,54 @@ TEST(RegionShapes, SurelyInsideNeverHoldsAPointOutsideTheExactPolygon) {
     }
   }
   EXPECT_GT(next_to_spikes, 0);
+}
+
+TEST(RegionShapes, SurelyInsideAsksTheNeighbourSectorsWhereTheIndexMisplacesAPoint) {
+  // SurelyInsideStarPolygon's neighbour sectors. Vertex j long (0.3), one neighbour 1e-15 of it, the
+  // other as long: the chord to the short neighbour leaves the tip almost along j's ray, the chord to the
+  // long one at a sector's angle to it. A point a few ulps from the ray, 0.5 .. 0.99 of the tip out, on
+  // the short neighbour's side is far outside the exact polygon; atan2 and the index may place it in the
+  // sector on the other side of the ray, whose chord's line has it well on the centre's side. Only the
+  // neighbours' chords refuse it (the test fails with the loop over {k + n - 1, k, k + 1} cut to k).
+  int misplaced = 0, tested = 0;
+  for (const int n : {12, 21, 360, 999, 4095}) {
+    std::vector<double> radii;
+    for (int k = 0; k < n; ++k) radii.push_back(k % 3 ? 0.3 : 0.3e-15 * (1 + 0.01 * k / n));
+    const std::vector<SliceRadius> v = Polygon(radii);
+    for (int j = 1; j < n; ++j) {
+      if (j % 3 == 0) continue;
+      const double wj = 2 * kPi * j / n;
+      for (const double f : {0.5, 0.9, 0.99}) {
+        const double x0 = f * 0.3 * std::cos(wj), y0 = f * 0.3 * std::sin(wj);
+        for (int dx = -6; dx <= 6; ++dx) {
+          for (int dy = -6; dy <= 6; ++dy) {
+            double x = x0, y = y0;
+            for (int u = 0; u < std::abs(dx); ++u) x = std::nextafter(x, dx > 0 ? 1.0 : -1.0);
+            for (int u = 0; u < std::abs(dy); ++u) y = std::nextafter(y, dy > 0 ? 1.0 : -1.0);
+            long double real_w = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+            if (real_w < 0) real_w += test::TwoPiL();
+            if (real_w == static_cast<long double>(wj)) continue;  // on the ray: inside
+            const long double norm =
+                std::sqrt(static_cast<long double>(x) * x + static_cast<long double>(y) * y);
+            const bool outside = norm > ExactRadiusAt(radii, real_w);
+            ++tested;
+            // The sector the code's own index gives (as SectorOf in region_shapes.cpp).
+            double w = std::atan2(y, x);
+            if (w < 0) w += 2 * kPi;
+            const int k = std::min(n - 1, static_cast<int>(std::floor(w / (2 * kPi / n))));
+            const int true_k = test::SectorOfDirection(real_w, n).k;
+            misplaced += outside && k != true_k;
+            if (SurelyInsideStarPolygon(v, x, y)) {
+              ASSERT_FALSE(outside) << "n " << n << " vertex " << j << " f " << f << " ulps " << dx << " "
+                                    << dy << " sector " << k << " exact sector " << true_k;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(tested, 100000);
+  EXPECT_GT(misplaced, 100);  // the case the neighbours are asked for does occur
 }
 
 TEST(RegionShapes, EllipseMaxRadiusIsAnUpperBoundOfTheExactEllipse) {
