@@ -44,9 +44,6 @@ class Tightest {
 
 }  // namespace
 
-/// What the ball test's stud constants (rounded products, CellProver's constructor) can move its margin by.
-constexpr double kStudRoundingErr = 24 * DBL_EPSILON;
-
 CellProver::CellProver(const RobotModel& model, const WorkingMode& mode, double joint_margin_rad,
                        double min_knee_sine)
     : model_(model), mode_(mode) {

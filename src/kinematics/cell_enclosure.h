@@ -26,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <cfloat>
 
 #include "kinematics/interval.h"
 #include "swz/kinematics.h"
@@ -96,6 +97,13 @@ struct CellProofRequest {
   /// det^2 - c^2 |adj J|_F^2 > 0 (sigma_min >= |det J| / |adj J|_F: sigma_min_bound.h).
   double sigma_threshold_m2 = 0;
 };
+
+/// What the ball test's stud constants (rounded products, CellProver's constructor) can move its margin
+/// by: each of stud_r, stud_z, stud_n is a product of two 3x3 rotations and a column, then a dot with u
+/// or n (or stud . n times n), within 12 DBL_EPSILON of the exact product; the stud has norm 1, so its
+/// dot with the socket (a rotated unit vector) moves by at most 12 sqrt(3) DBL_EPSILON (1 + rounding).
+/// Entered in the ball margin's form's error (CellProver::Prove).
+inline constexpr double kStudRoundingErr = 24 * DBL_EPSILON;
 
 /// Proves cells for one robot and working mode; holds what the joints' tests need (built once).
 class CellProver {

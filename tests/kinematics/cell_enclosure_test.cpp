@@ -314,6 +314,170 @@ TEST(CellEnclosure, AModelWhoseAveragesAndLegsDifferIsRefused) {
   EXPECT_NO_THROW({ const CellProver prover(rounded, out, 0); });
 }
 
+// ---- The ball test's stud constants and their rounding (kStudRoundingErr) ------------------------------
+
+using LD = long double;
+using Vec3L = Eigen::Matrix<LD, 3, 1>;
+using Mat3L = Eigen::Matrix<LD, 3, 3>;
+
+/// A rotation far from the axes: every entry a rounded irrational.
+Eigen::Matrix3d AwkwardRotation(std::mt19937_64* rng) {
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Eigen::Vector3d axis = Eigen::Vector3d(unit(*rng), unit(*rng), unit(*rng)).normalized();
+  return Eigen::AngleAxisd(3 * unit(*rng), axis).toRotationMatrix();
+}
+
+/// The shipped robot with its ball and socket frames turned awkwardly (their +Z axes: the stud and the
+/// socket directions; their origins, what LegGeometryMismatch checks, unchanged).
+RobotModel AwkwardBalls(std::mt19937_64* rng) {
+  static const RobotModel shipped = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
+  RobotModel m = shipped;
+  for (LegModel& leg : m.legs) {
+    leg.X_PassiveBall.linear() = AwkwardRotation(rng);
+    leg.X_PlatformSocket.linear() = AwkwardRotation(rng);
+  }
+  return m;
+}
+
+/// The stud at q = 0 in leg-plane coordinates (radial, z, normal), in long double from the model's doubles.
+Vec3L StudAtZero(const LegModel& leg) {
+  const Mat3L R =
+      leg.active.X_ParentJoint.linear().cast<LD>() * leg.passive.X_ParentJoint.linear().cast<LD>();
+  const Vec3L stud = R * leg.X_PassiveBall.linear().col(2).cast<LD>();
+  const LD psi = leg.azimuth_rad();
+  const Vec3L u(std::cos(psi), std::sin(psi), 0), n(-std::sin(psi), std::cos(psi), 0);
+  return Vec3L(u.dot(stud), stud.z(), n.dot(stud));
+}
+
+/// The same as CellProver's constructor computes it, in double.
+Eigen::Vector3d RoundedStudAtZero(const LegModel& leg) {
+  const Eigen::Vector3d stud = leg.active.X_ParentJoint.linear() * leg.passive.X_ParentJoint.linear() *
+                               leg.X_PassiveBall.linear().col(2);
+  return {leg.radial_B().dot(stud), stud.z(), leg.normal_B().dot(stud)};
+}
+
+/// cos(tilt) of leg i's ball at the pose, every operation in long double: the stud turned with the
+/// passive link in its leg plane (the loader's axes are +-n) against the socket turned with the platform.
+/// With `rounded_stud`, from the stud constants the prover holds (RoundedStudAtZero) instead of exact ones.
+LD ExactBallCosine(const RobotModel& m, const PlatformPose& pose, const WorkingMode& mode, int i,
+                   bool rounded_stud = false) {
+  const LD ca = std::cos(static_cast<LD>(pose.alpha_rad)), sa = std::sin(static_cast<LD>(pose.alpha_rad));
+  const LD cb = std::cos(static_cast<LD>(pose.beta_rad)), sb = std::sin(static_cast<LD>(pose.beta_rad));
+  const LD t = -sa * sb / (ca + cb), cg = 1 / std::sqrt(1 + t * t), sg = t * cg;
+  Mat3L M, Rz;
+  M << ca, 0, sa, sb * sa, cb, -sb * ca, -cb * sa, sb, cb * ca;
+  Rz << cg, -sg, 0, sg, cg, 0, 0, 0, 1;
+  const Mat3L R = Rz * M;
+  Vec3L p(0, 0, pose.z_m);
+  std::array<Vec3L, 3> s;
+  for (int k = 0; k < 3; ++k) {
+    s[k] = R * m.legs[k].X_PlatformSocket.translation().cast<LD>();
+    const LD psi = m.legs[k].azimuth_rad();
+    const Vec3L n(-std::sin(psi), std::cos(psi), 0);
+    p -= (LD(2) / 3) * n * n.dot(s[k]);
+  }
+  p.z() = pose.z_m;
+  const LegModel& leg = m.legs[i];
+  const LD psi = leg.azimuth_rad();
+  const Vec3L u(std::cos(psi), std::sin(psi), 0), n(-std::sin(psi), std::cos(psi), 0);
+  const Vec3L p_i = p + s[i];
+  const LD dr = u.dot(p_i) - static_cast<LD>(m.base_radius_m);
+  const LD dz = p_i.z() - static_cast<LD>(m.base_joint_height_m);
+  const LD d = std::sqrt(dr * dr + dz * dz);
+  const LD l = m.active_length_m, r = m.passive_length_m;
+  const LD cos_delta = (l * l + d * d - r * r) / (2 * l * d);
+  const LD sin_delta = std::sqrt(1 - cos_delta * cos_delta) * (mode[i] == Branch::kOut ? -1 : 1);
+  const LD knee_r = l * (cos_delta * dr / d - sin_delta * dz / d),
+           knee_z = l * (sin_delta * dr / d + cos_delta * dz / d);
+  const LD phi = std::atan2(dz - knee_z, dr - knee_r);
+  const LD turn = phi - (static_cast<LD>(leg.theta_at_zero_rad) + leg.phi_rel_at_zero_rad);
+  const Vec3L stud0 = rounded_stud ? Vec3L(RoundedStudAtZero(leg).cast<LD>()) : StudAtZero(leg);
+  const LD stud_r = std::cos(turn) * stud0[0] - std::sin(turn) * stud0[1];
+  const LD stud_z = std::sin(turn) * stud0[0] + std::cos(turn) * stud0[1];
+  const Vec3L stud = stud_r * u + stud0[2] * n + stud_z * Vec3L::UnitZ();
+  const Vec3L socket = R * leg.X_PlatformSocket.linear().col(2).cast<LD>();
+  return stud.dot(socket);
+}
+
+TEST(CellEnclosure, TheStudConstantsRoundWithinTheirAllowance) {
+  // CellProver's stud constants are rounded products (cell_enclosure.cpp): against long double, for
+  // robots whose ball frames are turned awkwardly, each within 12 DBL_EPSILON and their dot with any unit
+  // vector within kStudRoundingErr; and not exact (the allowance is needed).
+  std::mt19937_64 rng(5);
+  double worst = 0, worst_dot = 0;
+  for (int k = 0; k < 300; ++k) {
+    const RobotModel m = AwkwardBalls(&rng);
+    for (const LegModel& leg : m.legs) {
+      const Eigen::Vector3d rounded = RoundedStudAtZero(leg);
+      const Vec3L exact = StudAtZero(leg);
+      for (int j = 0; j < 3; ++j) {
+        worst = std::max(worst, static_cast<double>(std::abs(rounded[j] - exact[j])) / DBL_EPSILON);
+      }
+      const Vec3L socket = AwkwardRotation(&rng).col(0).cast<LD>();
+      worst_dot =
+          std::max(worst_dot, static_cast<double>(std::abs((rounded.cast<LD>() - exact).dot(socket))));
+    }
+  }
+  EXPECT_GT(worst, 0.25);  // some coordinate is rounded by a quarter of an ulp of 1 or more
+  EXPECT_LE(worst, 12);
+  EXPECT_LE(worst_dot, kStudRoundingErr);
+  EXPECT_GT(worst_dot, 0);
+}
+
+TEST(CellEnclosure, ABallMarginAtZeroIsEnclosedWithTheStudsRounding) {
+  // Point cells (zero width) of robots with awkward ball frames, each ball's cone set to its exact tilt
+  // at the pose, so that the exact margin stud . socket - cos(max tilt) is within an ulp of 0. Its
+  // enclosure must hold the long-double value (no slack), and the value for every stud within
+  // kStudRoundingErr of the constants the prover holds: the exact stud is known to it only so far. The
+  // form's other error terms (rigorous bounds on its own roundings, 16 to 235 DBL_EPSILON here) are 6 to
+  // 90 times the margin's actual rounding (at most 2.5 DBL_EPSILON), so the first check passes even without
+  // the stud's term; the second fails without it (cell_enclosure.cpp, m.err += kStudRoundingErr dropped).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const WorkingMode out{Branch::kOut, Branch::kOut, Branch::kOut};
+  int cells = 0;
+  for (int k = 0; k < 400; ++k) {
+    RobotModel m = AwkwardBalls(&rng);
+    const double t = DegToRad(15) * (1 + unit(rng)), w = kPi * unit(rng), z = 0.9 + 0.1 * unit(rng);
+    const PlatformPose pose{t * std::cos(w), t * std::sin(w), z};
+    std::array<LD, 3> cosine{};
+    for (int i = 0; i < 3; ++i) {
+      cosine[i] = ExactBallCosine(m, pose, out, i);
+      m.legs[i].ball_max_tilt_rad = static_cast<double>(std::acos(cosine[i]));
+    }
+    if (k == 0) {  // the long-double function is the point code's (JointLimitStates)
+      const PoseSolution s = SolvePose(m, pose, out);
+      ASSERT_TRUE(s.reachable);
+      const auto joints = JointLimitStates(m, s, BodyPoses(m, s));
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(std::cos(joints[6 + i].value_rad), static_cast<double>(cosine[i]), 1e-12);
+      }
+    }
+    const CellProver prover(m, out, 0);
+    PoseCell cell;
+    cell.t = Interval(t);
+    cell.w = Interval(w);
+    cell.z = Interval(z);
+    CellProofRequest request;
+    request.joints = true;
+    const CellProof proof = prover.Prove(cell, request);
+    if (!proof.s1) continue;
+    for (int i = 0; i < 3; ++i) {
+      const LD cos_max = std::cos(static_cast<LD>(m.legs[i].ball_max_tilt_rad));
+      const LD exact = cosine[i] - cos_max;
+      const LD held = ExactBallCosine(m, pose, out, i, true) - cos_max;  // the prover's stud, exactly turned
+      const Interval& e = proof.joint_margin[6 + i];
+      ++cells;
+      ASSERT_TRUE(e.lo <= exact && exact <= e.hi)
+          << "exact " << static_cast<double>(exact) << " outside [" << e.lo << ", " << e.hi << "]";
+      ASSERT_TRUE(e.lo <= held - kStudRoundingErr && held + kStudRoundingErr <= e.hi)
+          << "the margin " << static_cast<double>(held) << " +- kStudRoundingErr is not inside [" << e.lo
+          << ", " << e.hi << "]";
+    }
+  }
+  EXPECT_GT(cells, 900);
+}
+
 TEST(CellEnclosure, SmallCellsHaveSmallEnclosures) {
   const RobotModel model = LoadRobot(SourcePath("robots/3rrs_iztech.urdf"));
   const CellProver prover(model, {Branch::kOut, Branch::kOut, Branch::kOut}, 0);
