@@ -7,7 +7,9 @@
 // is a chain of at most a few hundred correctly rounded operations (each within DBL_EPSILON / 2 of its
 // exact result) on non-negative terms, or a difference formulated without cancellation (KneeSine), with
 // glibc's sin, cos, atan2 within 1 ulp and sqrt correctly rounded; so it lies within 1e-13 of its exact
-// value relative to its scale (the largest magnitude in its chain). A proof gives that away once, through
+// value relative to its scale (the largest magnitude in its chain; a leg distance d, whose chain holds a,
+// b, the heights and the heave, is judged at l + r, which robot_model.h's kMaxDimensionRatio keeps within
+// a factor that holds d to 1e-13 (l + r)). A proof gives that away once, through
 // the functions below, with one stated allowance kProofAllowanceRel = 1e-12 (tenfold over it):
 //   - a safe step is (m - 1e-12 m_scale - w h (1 + 1e-12)) / v, times (1 - 1e-12): margins are lowered
 //     by the allowance of their scale, rates and heave travel raised (SafeStepRad);

@@ -306,8 +306,8 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   // with the distance): rising, then falling, so the smaller end of any interval that holds the exact
   // one is a lower bound too, whatever side of the peak the ends are on. So the ends are moved outward
   // (WithinReach): d is a rounded sqrt of rounded terms (within the allowance of l + r, the margins'
-  // contract), V tau + h two roundings; an end rounded inward would, next to a folded or stretched knee
-  // where the sine is steepest, give a sine above the exact one.
+  // contract, for the robots kMaxDimensionRatio admits), V tau + h two roundings; an end rounded inward
+  // would, next to a folded or stretched knee where the sine is steepest, give a sine above the exact one.
   auto knee_sine_within = [&](double step_rad) {
     const double reach_m = ball_speed_m * step_rad + h;
     double knee_sine = HUGE_VAL;
