@@ -273,6 +273,12 @@ set_tests_properties(plan PROPERTIES SKIP_RETURN_CODE 77)
 # refactor must leave them byte-identical (tests/cli/golden_tables_test.sh --update after an intended change).
 swz_cli_test(golden_tables cli/golden_tables_test.sh 300)
 
+# The checked build (tests/checked_build.h: SWZ_SANITIZE or Debug): these scripts take a coarser grid there
+# (SWZ_CHECKED_BUILD=1, tests/cli/cli_common.sh; docs/reliability.md, "The checked build's samples").
+if(SWZ_SANITIZE OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_tests_properties(progress margins PROPERTIES ENVIRONMENT "SWZ_CHECKED_BUILD=1")
+endif()
+
 # The sanitizer suite (README "Checked builds", .ci/run) leaves these out with -LE release_suite_only:
 # long end-to-end runs of code that cli, bad_input and the fuzzers' seed corpora run under the sanitizers
 # too; there about 10x slower (mesh_cli 440 s, resume 220 s, sweep 215 s, golden_tables 90 s), past the

@@ -5,7 +5,8 @@
 # tools/plot_margins.py draws the table.
 source "$(dirname "$0")/cli_common.sh"
 
-coarse=(--z-min 0.4 --z-max 1.3 --z-step 20mm --angle-step 0.5 --cylinder-height 0.4m)
+coarse=(--z-min 0.4 --z-max 1.3 --z-step 20mm --angle-step 0.5 --cylinder-height 0.4m)   # 46 slices
+[ "$checked_build" = 1 ] && coarse=(--z-min 0.4 --z-max 1.3 --z-step 50mm --angle-step 0.5 --cylinder-height 0.4m)   # 19
 out="$tmp/margins"
 "$swz" margins "${coarse[@]}" --clearance 0:20mm:3 --joint-margin 0:4deg:3 --pose-margin-angle 0:2deg:3 \
   --singularity-margin 0:0.2:3 --pose-margin-length 10mm --out "$out" --quiet && [ -f "$out/margins.csv" ] && [ -f "$out/margins_summary.json" ] \

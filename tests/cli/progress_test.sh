@@ -10,6 +10,7 @@ source "$(dirname "$0")/cli_common.sh"
 with_mpi="${2:-0}"
 robot=robots/3rrs_iztech.urdf   # with its SRDF beside it
 grid=(--z-min 0.3 --z-max 1.2 --z-step 3mm --angle-step 0.5)   # 301 slices, about a second
+[ "$checked_build" = 1 ] && grid=(--z-min 0.3 --z-max 1.2 --z-step 30mm --angle-step 0.5)   # 31 slices
 
 # The progress lines of file $1 (stderr of a command run with --progress): every line that starts with
 # "swz COMMAND: " and holds a "%" parses; for each stage named in $3.. its last line says 100.0 %, N/N.

@@ -249,9 +249,14 @@ TEST(MarginOracle, MarginsNeverEnlargeTheZone) {
     bool joint_limits;
     std::vector<double> z_m;
   };
-  const std::vector<Case> cases = {{kOut, true, {0.45, 0.55, 0.8, 1.1}},
-                                   {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.3, 0.4}},
-                                   {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}};
+  // The checked build (checked_build.h) takes one slice of each case, 3 of the 7 (5 searches a slice).
+  const std::vector<Case> cases =
+      test::kCheckedBuild ? std::vector<Case>{{kOut, true, {0.45}},
+                                              {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.3}},
+                                              {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}}
+                          : std::vector<Case>{{kOut, true, {0.45, 0.55, 0.8, 1.1}},
+                                              {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.3, 0.4}},
+                                              {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}};
   for (const Case& c : cases) {
     for (const double z_m : c.z_m) {
       SliceSearchOptions none = Options(0, 0, c.joint_limits);
@@ -306,16 +311,21 @@ TEST(MarginOracle, AMarginsRadiusIsBelowTheWitnessWithoutItAndWithinTheTolerance
     bool joint_limits;
     std::vector<double> z_m;
   };
-  const std::vector<Case> cases = {{kOut, true, {0.45, 0.7, 1.1}},
-                                   {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.35}},
-                                   {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}};
+  // The checked build (checked_build.h) leaves out the out mode's middle slice and takes 2 draws, not 3.
+  const std::vector<Case> cases =
+      test::kCheckedBuild ? std::vector<Case>{{kOut, true, {0.45, 1.1}},
+                                              {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.35}},
+                                              {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}}
+                          : std::vector<Case>{{kOut, true, {0.45, 0.7, 1.1}},
+                                              {{Branch::kOut, Branch::kIn, Branch::kOut}, false, {0.35}},
+                                              {{Branch::kIn, Branch::kIn, Branch::kIn}, false, {1.2}}};
   int compared = 0, nonzero = 0;
   for (const Case& c : cases) {
     for (const double z_m : c.z_m) {
       SliceSearchOptions none = Options(0, 0, c.joint_limits);
       none.mode = c.mode;
       const SliceResult base = SearchSlice(model, z_m, none);
-      for (int draw = 0; draw < 3; ++draw) {
+      for (int draw = 0; draw < test::SampleSize(3, 2); ++draw) {
         SliceSearchOptions o = none;
         o.clearance_margin_m = 0.005 * u(rng);
         o.joint_margin_rad = c.joint_limits ? DegToRad(2.0) * u(rng) : 0.0;

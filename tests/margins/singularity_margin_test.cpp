@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "checked_build.h"
 #include "kinematics/cell_enclosure.h"
 #include "search/prover_searches.h"
 #include "swz/angles.h"
@@ -408,8 +409,11 @@ TEST(SingularityMargin, NeverEnlargesTheZone) {
   const std::vector<WorkingMode> modes = {
       kOut, {Branch::kOut, Branch::kIn, Branch::kOut}, {Branch::kIn, Branch::kIn, Branch::kIn}};
   int compared = 0, smaller = 0;
+  // The checked build (checked_build.h) takes 2 of the 4 slices in each mode.
+  const std::vector<double> slices =
+      test::kCheckedBuild ? std::vector<double>{0.3, 0.95} : std::vector<double>{0.3, 0.6, 0.95, 1.25};
   for (const WorkingMode& mode : modes) {
-    for (const double z_m : {0.3, 0.6, 0.95, 1.25}) {
+    for (const double z_m : slices) {
       SliceSearchOptions none = Options(0, mode);
       none.joint_limits = mode == kOut;  // the other modes have no S3 zone with their joint limits
       const SliceResult base = SearchSlice(model, z_m, none);

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "checked_build.h"
 #include "search/prover_searches.h"
 #include "swz/angles.h"
 #include "swz/error.h"
@@ -126,8 +127,13 @@ TEST(PoseMarginZone, AMarginNeverEnlargesTheZone) {
   const RobotModel model = LoadRobot(test::SourcePath("robots/3rrs_iztech.urdf"));
   const Zone& zone = CoarseZone();
   std::vector<std::vector<double>> previous;
-  for (const PoseMargin& margin : {PoseMargin{0, 0}, PoseMargin{DegToRad(0.25), 0.004},
-                                   PoseMargin{DegToRad(0.5), 0.004}, PoseMargin{DegToRad(0.5), 0.02}}) {
+  // The checked build (checked_build.h) leaves out the two middle margins: 0, then 0.5 deg with 20 mm.
+  const std::vector<PoseMargin> margins =
+      test::kCheckedBuild
+          ? std::vector<PoseMargin>{PoseMargin{0, 0}, PoseMargin{DegToRad(0.5), 0.02}}
+          : std::vector<PoseMargin>{PoseMargin{0, 0}, PoseMargin{DegToRad(0.25), 0.004},
+                                    PoseMargin{DegToRad(0.5), 0.004}, PoseMargin{DegToRad(0.5), 0.02}};
+  for (const PoseMargin& margin : margins) {
     const std::vector<std::vector<double>> table =
         PoseMarginTable(model, zone.options.slice, nullptr, zone.run.slices, margin, 2);
     ASSERT_EQ(table.size(), 3u);
