@@ -68,6 +68,10 @@ double ParasiticYawRateBound(double radius_rad);
 /// stretched knee), every operation rounded down (within 2e-14 of the exact value, relative).
 double KneeSine(const RobotModel& model, double d_m);
 
+/// min_i KneeSine(model, d_m[i]) over `count` distances (m), bit for bit, at one square root and one
+/// division (the sine is a non-decreasing function of Heron's product rounded down); +inf for count 0.
+double MinKneeSine(const RobotModel& model, const double* d_m, int count);
+
 /// Per-robot upper bounds on the speeds of the platform, per degree of disk radius: the largest speed of
 /// a ball centre and of the platform origin for unit-speed motion in (alpha, beta) (m/rad) over the disk,
 /// at any heave (the positions' alpha, beta dependence does not involve z) and in any working mode.

@@ -225,10 +225,50 @@ double ParasiticYawRateBound(double radius_rad) {
   return table[static_cast<size_t>(k)];
 }
 
+namespace {
+
+/// KneeSine's factors: l + r and l - r, each a rounded value and its exact error (Knuth's TwoSum), and
+/// the divisor 2 l r rounded up.
+struct KneeSineConstants {
+  double sum = 0, sum_err = 0, diff = 0, diff_err = 0, divisor = 0;
+  explicit KneeSineConstants(const RobotModel& model) {
+    const double l = model.active_length_m, r = model.passive_length_m;
+    auto two_sum = [](double a, double b, double* err) {
+      const double s = a + b, bb = s - a;
+      *err = (a - (s - bb)) + (b - bb);
+      return s;
+    };
+    sum = two_sum(l, r, &sum_err);
+    diff = two_sum(l, -r, &diff_err);
+    divisor = kinematics::Up(2 * l * r);
+  }
+  /// (2 l r sin)^2 at d, rounded down: Heron's product of four factors, each a lower bound of its exact
+  /// value; 0 where the knee is folded or stretched or d is NaN.
+  double SquaredDown(double d_m) const {
+    using kinematics::Down;
+    // The four factors: l + r - d, d - |l - r|, d + |l - r|, l + r + d (|l - r| = diff + diff_err when
+    // diff >= 0, -(diff + diff_err) otherwise).
+    const double stretched = Down(Down(sum - d_m) + sum_err);
+    const double folded = diff >= 0 ? Down(Down(d_m - diff) - diff_err) : Down(Down(d_m + diff) + diff_err);
+    if (!(folded > 0 && stretched > 0)) return 0.0;
+    const double abs_diff_err = diff >= 0 ? diff_err : -diff_err;
+    const double opened = Down(Down(d_m + std::abs(diff)) + abs_diff_err);
+    const double spread = Down(Down(sum + d_m) + sum_err);
+    const double product = Down(Down(Down(folded * opened) * stretched) * spread);
+    return product > 0 ? product : 0.0;
+  }
+  /// The sine from SquaredDown's product, rounded down. Non-decreasing in the product (sqrt, the division
+  /// by a constant and Down each round a non-decreasing operation), so the sine of the smallest product is
+  /// the smallest sine, bit for bit (MinKneeSine).
+  double SineDown(double product) const {
+    using kinematics::Down;
+    return std::max(0.0, Down(Down(std::sqrt(product)) / divisor));
+  }
+};
+
+}  // namespace
+
 double KneeSine(const RobotModel& model, double d_m) {
-  using kinematics::Down;
-  using kinematics::Up;
-  const double l = model.active_length_m, r = model.passive_length_m;
   // sin of the knee angle of the triangle (l, r, d): 1 - cos^2 = (1 - c)(1 + c), each factor a product of
   // differences of the sides (Heron's form), so no cancellation near a stretched or folded knee where
   // sqrt(1 - c^2) loses every digit. Outward-rounded: every operation after the exact ones is moved down
@@ -239,24 +279,17 @@ double KneeSine(const RobotModel& model, double d_m) {
   // l + r and l - r rounded lose the digits that d's distance to them keeps: each is carried as a rounded
   // value plus its exact error (Knuth's TwoSum), and d minus the rounded value is exact (Sterbenz) where
   // it matters, next to it; there Down costs 4 ulp of a small difference, not of l + r.
-  auto two_sum = [](double a, double b, double* err) {
-    const double s = a + b, bb = s - a;
-    *err = (a - (s - bb)) + (b - bb);
-    return s;
-  };
-  double sum_err = 0, diff_err = 0;
-  const double sum = two_sum(l, r, &sum_err), diff = two_sum(l, -r, &diff_err);
-  // The four factors, each a lower bound of its exact value: l + r - d, d - |l - r|, d + |l - r|, l + r + d
-  // (|l - r| = diff + diff_err when diff >= 0, -(diff + diff_err) otherwise).
-  const double stretched = Down(Down(sum - d_m) + sum_err);
-  const double folded = diff >= 0 ? Down(Down(d_m - diff) - diff_err) : Down(Down(d_m + diff) + diff_err);
-  if (!(folded > 0 && stretched > 0)) return 0.0;
-  const double abs_diff_err = diff >= 0 ? diff_err : -diff_err;
-  const double opened = Down(Down(d_m + std::abs(diff)) + abs_diff_err);
-  const double spread = Down(Down(sum + d_m) + sum_err);
-  const double product = Down(Down(Down(folded * opened) * stretched) * spread);
-  if (!(product > 0)) return 0.0;
-  return std::max(0.0, Down(Down(std::sqrt(product)) / Up(2 * l * r)));
+  const KneeSineConstants k(model);
+  return k.SineDown(k.SquaredDown(d_m));
+}
+
+double MinKneeSine(const RobotModel& model, const double* d_m, int count) {
+  // One square root and one division for all: the sine is non-decreasing in Heron's product
+  // (KneeSineConstants::SineDown), so this is min_i KneeSine(model, d_m[i]) exactly.
+  const KneeSineConstants k(model);
+  double product = HUGE_VAL;
+  for (int i = 0; i < count; ++i) product = std::min(product, k.SquaredDown(d_m[i]));
+  return count > 0 ? k.SineDown(product) : HUGE_VAL;
 }
 
 namespace {

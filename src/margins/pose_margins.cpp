@@ -310,12 +310,13 @@ PoseVerdict PoseEvaluator::Evaluate(double alpha_rad, double beta_rad, Constrain
   // would, next to a folded or stretched knee where the sine is steepest, give a sine above the exact one.
   auto knee_sine_within = [&](double step_rad) {
     const double reach_m = ball_speed_m * step_rad + h;
-    double knee_sine = HUGE_VAL;
+    double ends_m[6];
     for (int i = 0; i < 3; ++i) {
       const Within d = WithinReach(scratch_.legs[i].distance_m, reach_m, leg_scale_m);
-      knee_sine = std::min({knee_sine, KneeSine(model_, d.lo), KneeSine(model_, d.hi)});
+      ends_m[2 * i] = d.lo;
+      ends_m[2 * i + 1] = d.hi;
     }
-    return knee_sine;
+    return MinKneeSine(model_, ends_m, 6);
   };
   const double tau = std::min(step_cap, 0.5 * s1_step);
   const double knee_sine = knee_sine_within(tau);

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -162,6 +163,43 @@ TEST(RateRounding, KneeSineIsRoundedDownEverywhere) {
     }
   }
   EXPECT_GT(nearest_high, compared / 5) << compared;
+}
+
+TEST(RateRounding, MinKneeSineIsTheSmallestKneeSineBitForBit) {
+  // S2's knee sine over a step (pose_margins.cpp) takes one square root for six distances: the result
+  // must be min_i KneeSine(d_i) exactly, for sets mixing interior distances, ends a few ulps inside or
+  // outside the reach, NaN and infinities, and the largest sine not first or last.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int differing_sines = 0;
+  for (const RobotModel& model : {test::IzmirInCode(), MakeSymmetricRobot({0.5, 0.5, 0.7, 0.3}),
+                                  MakeSymmetricRobot({0.5, 0.5, 0.4, 0.4})}) {
+    const double l = model.active_length_m, r = model.passive_length_m;
+    const double lo = std::abs(l - r), hi = l + r;
+    auto draw = [&]() {
+      switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
+        case 0: return hi - 1e-15 * unit(rng);
+        case 1: return lo + 1e-15 * unit(rng);
+        case 2: return std::nextafter(hi, 3.0);
+        case 3: return std::numeric_limits<double>::quiet_NaN();
+        case 4: return HUGE_VAL;
+        default: return lo + (hi - lo) * unit(rng);
+      }
+    };
+    for (int n = 0; n < 20000; ++n) {
+      const int count = std::uniform_int_distribution<int>(1, 6)(rng);
+      double d[6];
+      double expected = HUGE_VAL;
+      for (int i = 0; i < count; ++i) {
+        d[i] = draw();
+        expected = std::min(expected, KneeSine(model, d[i]));
+      }
+      if (count > 1 && KneeSine(model, d[0]) != KneeSine(model, d[count - 1])) ++differing_sines;
+      ASSERT_EQ(MinKneeSine(model, d, count), expected) << "l = " << l << ", r = " << r << ", n = " << n;
+    }
+  }
+  EXPECT_GT(differing_sines, 10000);
+  EXPECT_EQ(MinKneeSine(test::IzmirInCode(), nullptr, 0), HUGE_VAL);
 }
 
 /// A pose whose leg 0 is at distance `d_target` from its active joint: z by bisection at the tilt
