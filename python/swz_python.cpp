@@ -1002,6 +1002,24 @@ void SweepStudy(const py::object& spec_path, const py::object& out, int threads,
 /// pagmo2, the journal and the threads live in the study stage, src/study); its tables come back as NumPy
 /// arrays, read from the files it wrote.
 constexpr const char* kOptimizePython = R"PY(
+def _study_table(path):
+    """A study's CSV table as a dict of columns: NumPy float arrays (NaN for an empty cell), or arrays of
+    str for a column that is not all numbers."""
+    import csv
+    import numpy as np
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        columns = {}
+        for c in reader.fieldnames or []:
+            cells = [r[c] for r in rows]
+            try:
+                columns[c] = np.array([float(v) if v != "" else np.nan for v in cells], dtype=float)
+            except ValueError:
+                columns[c] = np.array(cells, dtype=str)
+        return columns
+
+
 def optimize(spec, out, threads=0, fresh=False):
     """Runs the optimisation study of SPEC (docs/optimize.md) into the folder OUT, in this process, as
     `swz optimize SPEC --out OUT --threads THREADS` does (the same files), and returns its tables: a dict
@@ -1010,21 +1028,10 @@ def optimize(spec, out, threads=0, fresh=False):
     as a dict). threads=0: all cores. A study already in OUT resumes from its journal (fresh=True: starts
     over). The GIL is released while it runs; Ctrl-C stops it after the designs in flight (resumable) and
     raises KeyboardInterrupt. A bad spec raises ValueError (InputError) with swz's one-line message."""
-    import csv, json, os
-    import numpy as np
+    import json, os
     _optimize_study(os.fspath(spec), os.fspath(out), int(threads), bool(fresh))
     def table(name):
-        with open(os.path.join(os.fspath(out), name), newline="") as f:
-            reader = csv.DictReader(f)
-            rows = list(reader)
-            columns = {}
-            for c in reader.fieldnames or []:
-                cells = [r[c] for r in rows]
-                try:
-                    columns[c] = np.array([float(v) if v != "" else np.nan for v in cells], dtype=float)
-                except ValueError:
-                    columns[c] = np.array(cells, dtype=str)
-            return columns
+        return _study_table(os.path.join(os.fspath(out), name))
     with open(os.path.join(os.fspath(out), "summary.json")) as f:
         summary = json.load(f)
     return {"evaluations": table("evaluations.csv"), "pareto": table("pareto.csv"),
@@ -1037,21 +1044,10 @@ def sweep(spec, out, threads=0, fresh=False):
     "curves" (dicts of columns, as swz.optimize's) and "summary" (summary.json as a dict). threads=0: all
     cores; a sweep already in OUT resumes from its journal (fresh=True: starts over); the GIL is released,
     Ctrl-C raises KeyboardInterrupt (resumable); a bad spec raises ValueError (InputError)."""
-    import csv, json, os
-    import numpy as np
+    import json, os
     _sweep_study(os.fspath(spec), os.fspath(out), int(threads), bool(fresh))
     def table(name):
-        with open(os.path.join(os.fspath(out), name), newline="") as f:
-            reader = csv.DictReader(f)
-            rows = list(reader)
-            columns = {}
-            for c in reader.fieldnames or []:
-                cells = [r[c] for r in rows]
-                try:
-                    columns[c] = np.array([float(v) if v != "" else np.nan for v in cells], dtype=float)
-                except ValueError:
-                    columns[c] = np.array(cells, dtype=str)
-            return columns
+        return _study_table(os.path.join(os.fspath(out), name))
     with open(os.path.join(os.fspath(out), "summary.json")) as f:
         summary = json.load(f)
     return {"designs": table("designs.csv"), "curves": table("curves.csv"), "summary": summary}

@@ -659,11 +659,24 @@ def study_files(folder):
     return files
 
 
+def run_module_alone(tmp_path, code, *args):
+    """Runs `import sys, swz; CODE` with the module copied alone into a folder, PATH empty and SWZ_CLI
+    unset (no swz executable reachable), args as sys.argv[1:]: (the folder, the finished process)."""
+    import shutil
+    alone = tmp_path / "module"
+    alone.mkdir()
+    shutil.copy(swz.__file__, alone)
+    env = {k: v for k, v in os.environ.items() if k not in ("SWZ_CLI", "PYTHONPATH")}
+    env.update({"PATH": "", "PYTHONPATH": str(alone)})
+    ran = subprocess.run([sys.executable, "-c", "import sys, swz; " + code] + [str(a) for a in args], env=env,
+                         capture_output=True, text=True, cwd=tmp_path)
+    return alone, ran
+
+
 def test_optimize_runs_in_process_with_the_files_of_swz_optimize(tmp_path):
     """swz.optimize needs no swz executable (issue 31: Python calls the library, not the CLI): the module,
     copied alone into a folder, with PATH empty and SWZ_CLI unset, writes the files `swz optimize` writes
     for the same spec and threads (byte for byte but for the timings)."""
-    import shutil
     _, path = tiny_optimize_spec(tmp_path, population=6, generations=1)
     cli_out, py_out = tmp_path / "cli", tmp_path / "python"
     done = subprocess.run([CLI, "optimize", str(path), "--out", str(cli_out), "--threads", "2", "--quiet"],
@@ -671,15 +684,8 @@ def test_optimize_runs_in_process_with_the_files_of_swz_optimize(tmp_path):
     if done.returncode == 2 and "built without pagmo2" in done.stderr:
         pytest.skip("swz built without pagmo2")
     assert done.returncode == 0, done.stderr
-    alone = tmp_path / "module"
-    alone.mkdir()
-    shutil.copy(swz.__file__, alone)
-    env = {k: v for k, v in os.environ.items() if k not in ("SWZ_CLI", "PYTHONPATH")}
-    env.update({"PATH": "", "PYTHONPATH": str(alone)})
-    script = ("import sys, swz; s = swz.optimize(sys.argv[1], sys.argv[2], threads=2); "
-              "print(len(s['evaluations']['evaluation_id']), swz.__file__)")
-    ran = subprocess.run([sys.executable, "-c", script, str(path), str(py_out)], env=env, capture_output=True,
-                         text=True, cwd=tmp_path)
+    alone, ran = run_module_alone(tmp_path, "s = swz.optimize(sys.argv[1], sys.argv[2], threads=2); "
+                                  "print(len(s['evaluations']['evaluation_id']), swz.__file__)", path, py_out)
     assert ran.returncode == 0, ran.stderr
     assert ran.stdout.split() == ["12", str(alone / os.path.basename(swz.__file__))]
     cli_files, py_files = study_files(cli_out), study_files(py_out)
@@ -693,7 +699,6 @@ def test_sweep_runs_in_process_with_the_files_of_swz_sweep(tmp_path):
     """swz.sweep, like swz.optimize, needs no swz executable: the module alone, PATH empty, SWZ_CLI unset,
     writes the files `swz sweep` writes (the tables and the best design's URDF + SRDF byte for byte, the
     summary and journal but for the timings), and returns the tables."""
-    import shutil
     spec = {"robot": ROBOT, "samples": 4, "seed": 7,
             "parameters": {"a_m": {"range": [0.45, 0.65]}, "r_m": {"range": [0.65, 0.85]}},
             "resolution": {"z_min_m": 0.2, "z_step_m": 0.1, "angle_step_deg": 4, "block_heave_m": 0.1},
@@ -704,15 +709,8 @@ def test_sweep_runs_in_process_with_the_files_of_swz_sweep(tmp_path):
     done = subprocess.run([CLI, "sweep", str(path), "--out", str(cli_out), "--threads", "2", "--quiet"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    alone = tmp_path / "module"
-    alone.mkdir()
-    shutil.copy(swz.__file__, alone)
-    env = {k: v for k, v in os.environ.items() if k not in ("SWZ_CLI", "PYTHONPATH")}
-    env.update({"PATH": "", "PYTHONPATH": str(alone)})
-    script = ("import sys, swz; s = swz.sweep(sys.argv[1], sys.argv[2], threads=2); "
-              "print(list(s['designs']['design_id']), s['summary']['designs'])")
-    ran = subprocess.run([sys.executable, "-c", script, str(path), str(py_out)], env=env, capture_output=True,
-                         text=True, cwd=tmp_path)
+    _, ran = run_module_alone(tmp_path, "s = swz.sweep(sys.argv[1], sys.argv[2], threads=2); "
+                              "print(list(s['designs']['design_id']), s['summary']['designs'])", path, py_out)
     assert ran.returncode == 0, ran.stderr
     assert ran.stdout.strip() == "[0.0, 1.0, 2.0, 3.0] 4"
     cli_files, py_files = study_files(cli_out), study_files(py_out)

@@ -39,30 +39,6 @@ constexpr StudyOptionWords kOptimizeWords{
     "journal.jsonl, evaluations.csv, pareto.csv, convergence.csv, summary.json", "study",
     "--max-evaluations"};
 
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-
-extern "C" void OnOptimizeInterrupt(int signal_number) {
-  g_signal = signal_number;
-  g_interrupted = true;
-  std::signal(signal_number, SIG_DFL);
-}
-
-/// The progress line (cli/io/progress.h) as the study reports it.
-class ProgressReport : public StudyProgress {
- public:
-  explicit ProgressReport(Progress* progress) : progress_(progress) {}
-  void Start(const std::string& stage, long total, const std::string& unit, long done_before) override {
-    progress_->Start(stage, total, unit, done_before);
-  }
-  void Add() override { progress_->Add(); }
-  void Set(long done) override { progress_->Set(done); }
-  void Finish() override { progress_->Finish(); }
-
- private:
-  Progress* progress_;
-};
-
 int Optimize(const StudyArguments& args) {
   MpiSession mpi;
   OptimizeSpec spec;
@@ -79,9 +55,9 @@ int Optimize(const StudyArguments& args) {
   }
   if (mpi.rank() != 0) {
     // A design travels as text: its values' exact bits.
-    spec.sweep.design.run.stop = &g_interrupted;
-    std::signal(SIGINT, OnOptimizeInterrupt);
-    std::signal(SIGTERM, OnOptimizeInterrupt);
+    spec.sweep.design.run.stop = StudyStopSignals::Flag();
+    StudyStopSignals signals;
+    signals.Install();
     mpi.Work(
         [&](const std::string& payload) { return EvaluateOptimizePayload(spec, base, payload, mpi.rank()); });
     return 0;
@@ -92,19 +68,9 @@ int Optimize(const StudyArguments& args) {
       (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   const bool quiet = args.verbosity.quiet;
   Progress progress(ChooseProgressMode(args.verbosity), "swz optimize");
-  ProgressReport report(&progress);
-  bool sigint_ignored = false, sigterm_ignored = false;
-  StudyRunOptions options;
-  options.out_dir = args.out_dir;
-  options.spec_argument = args.spec;
-  options.threads = threads;
-  options.mode = args.fresh ? JournalMode::kFresh : (args.resume ? JournalMode::kResume : JournalMode::kAuto);
-  options.max_new = args.max_new;
-  options.stop = &g_interrupted;
-  options.progress = &report;
-  options.notes = &std::cerr;
-  options.remote = [&](const PayloadFn* payload) { return mpi.remote(payload); };
-  options.ranks = mpi.size();
+  StudyProgressLine report(&progress);
+  StudyStopSignals signals;
+  StudyRunOptions options = StudyRunOptionsOf(args, "swz optimize", threads, &report, &mpi);
   options.started = [&](size_t designs_in_journal, const std::string& journal_path) {
     if (!quiet) {
       std::cout << "swz optimize: " << spec.algorithm << ", population " << spec.population << ", "
@@ -114,19 +80,15 @@ int Optimize(const StudyArguments& args) {
                 << journal_path << "), " << threads << " design thread" << (threads == 1 ? "" : "s") << "\n  "
                 << SrdfUsed(base) << std::endl;
     }
-    sigint_ignored = std::signal(SIGINT, OnOptimizeInterrupt) == SIG_IGN;
-    if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
-    sigterm_ignored = std::signal(SIGTERM, OnOptimizeInterrupt) == SIG_IGN;
-    if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
+    signals.Install();
   };
   const OptimizeOutcome outcome = RunOptimizeStudy(spec, base, options);
-  std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
-  std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
+  signals.Restore();
   if (outcome.stopped) {
     std::cout << "swz optimize: stopped after " << outcome.computed << " new designs ("
               << (outcome.designs_before + static_cast<size_t>(outcome.computed)) << " in "
               << outcome.journal_path << "); run the same command again to resume\n";
-    return g_interrupted ? 128 + g_signal : 3;
+    return StudyStopSignals::StoppedExitCode();
   }
   const std::vector<Evaluation>& evaluations = outcome.evaluations;
   const int best = outcome.best;

@@ -54,15 +54,6 @@ constexpr StudyOptionWords kSweepWords{"Sweep specification (JSON)",
                                        "journal.jsonl, designs.csv, curves.csv, summary.json", "sweep",
                                        "--max-designs"};
 
-std::atomic<bool> g_interrupted{false};
-std::atomic<int> g_signal{0};
-
-extern "C" void OnInterrupt(int signal_number) {
-  g_signal = signal_number;
-  g_interrupted = true;
-  std::signal(signal_number, SIG_DFL);  // a second Ctrl-C (or SIGTERM) stops at once
-}
-
 SweepSetup Prepare(const StudyArguments& args) {
   SweepSpec spec = LoadSweepSpec(args.spec);
   RobotModel base = LoadCommandRobot(spec.robot_path, spec.srdf_path, spec.no_srdf, args.yes);
@@ -70,21 +61,6 @@ SweepSetup Prepare(const StudyArguments& args) {
   CheckStudyArguments(args, kSweepWords);
   return s;
 }
-
-/// The progress line (cli/io/progress.h) as the study reports it.
-class ProgressReport : public StudyProgress {
- public:
-  explicit ProgressReport(Progress* progress) : progress_(progress) {}
-  void Start(const std::string& stage, long total, const std::string& unit, long done_before) override {
-    progress_->Start(stage, total, unit, done_before);
-  }
-  void Add() override { progress_->Add(); }
-  void Set(long done) override { progress_->Set(done); }
-  void Finish() override { progress_->Finish(); }
-
- private:
-  Progress* progress_;
-};
 
 std::string DesignLabel(const SweepSpec& spec, const SweepDesign& d) {
   std::string label;
@@ -123,7 +99,7 @@ int Sweep(const StudyArguments& args) {
   }
   if (mpi.rank() != 0) {
     // A stop ends the designs in flight at their next pose (RunOptions::stop).
-    setup.spec.design.run.stop = &g_interrupted;
+    setup.spec.design.run.stop = StudyStopSignals::Flag();
     mpi.Work([&](const std::string& id) { return EvaluateSweepPayload(setup, id, mpi.rank()); });
     return 0;
   }
@@ -136,20 +112,9 @@ int Sweep(const StudyArguments& args) {
       (args.threads == -1 && mpi.size() > 1) ? 1 : ResolveThreadCount(std::max(0, args.threads));
   const bool quiet = args.verbosity.quiet;
   Progress progress(ChooseProgressMode(args.verbosity), "swz sweep");
-  ProgressReport report(&progress);
-  bool sigint_ignored = false, sigterm_ignored = false;
-  StudyRunOptions options;
-  options.out_dir = args.out_dir;
-  options.command = "swz sweep";
-  options.spec_argument = args.spec;
-  options.threads = threads;
-  options.mode = args.fresh ? JournalMode::kFresh : (args.resume ? JournalMode::kResume : JournalMode::kAuto);
-  options.max_new = args.max_new;
-  options.stop = &g_interrupted;
-  options.progress = &report;
-  options.notes = &std::cerr;
-  options.remote = [&](const PayloadFn* payload) { return mpi.remote(payload); };
-  options.ranks = mpi.size();
+  StudyProgressLine report(&progress);
+  StudyStopSignals signals;
+  StudyRunOptions options = StudyRunOptionsOf(args, "swz sweep", threads, &report, &mpi);
   options.started = [&](size_t designs_in_journal, const std::string& journal_path) {
     if (!quiet) {
       std::cout << "swz sweep: " << n << " designs (" << designs_in_journal << " already in " << journal_path
@@ -160,10 +125,7 @@ int Sweep(const StudyArguments& args) {
     // Ctrl-C or SIGTERM: the designs in flight stop at their next pose and are not journaled,
     // no design is started, and the sweep stops (a signal ignored by the caller, as nohup ignores SIGINT,
     // stays so).
-    sigint_ignored = std::signal(SIGINT, OnInterrupt) == SIG_IGN;
-    if (sigint_ignored) std::signal(SIGINT, SIG_IGN);
-    sigterm_ignored = std::signal(SIGTERM, OnInterrupt) == SIG_IGN;
-    if (sigterm_ignored) std::signal(SIGTERM, SIG_IGN);
+    signals.Install();
   };
   if (args.verbosity.verbose) {
     options.recorded = [&](const DesignRecord& done) {
@@ -174,12 +136,11 @@ int Sweep(const StudyArguments& args) {
     };
   }
   const SweepOutcome outcome = RunSweepStudy(setup, options);
-  std::signal(SIGINT, sigint_ignored ? SIG_IGN : SIG_DFL);
-  std::signal(SIGTERM, sigterm_ignored ? SIG_IGN : SIG_DFL);
+  signals.Restore();
   if (outcome.stopped) {
     std::cout << "swz sweep: stopped after " << outcome.computed << " new designs (" << outcome.finished
               << " of " << n << " in " << outcome.journal_path << "); run the same command again to resume\n";
-    return g_interrupted ? 128 + g_signal : 3;
+    return StudyStopSignals::StoppedExitCode();
   }
   const std::vector<DesignRecord>& sorted = outcome.records;
   // With --quiet the files are written as ever, and nothing said of them.
