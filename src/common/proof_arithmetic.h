@@ -33,6 +33,8 @@
 #include <cfloat>
 #include <cmath>
 
+#include "swz/angles.h"
+
 namespace swz {
 
 /// The one relative allowance of a proof's arithmetic outside the interval forms (see above).
@@ -79,6 +81,12 @@ inline double DiskLeftRad(double radius_rad, double da, double db, double scale_
 /// 2 (pi - kPi): what 2 pi exceeds 2 kPi by (rad; kPi is the double just below pi), within DBL_EPSILON / 2
 /// of it, relative. A star polygon's last sector ends at vertex 0's direction, 2 pi, which no double is.
 inline constexpr double kTwoPiAboveTwoKPiRad = 2.4492935982947064e-16;
+
+/// 2 pi - w (rad) for 0 <= w <= 2 kPi: (2 kPi - w), exact by Sterbenz for w >= kPi, plus what 2 pi
+/// exceeds 2 kPi by, one rounding in all. The angle from w to a star polygon's vertex 0 seen as its last.
+inline double AngleToTwoPiRad(double w_rad) {
+  return (2 * kPi - w_rad) + kTwoPiAboveTwoKPiRad;
+}
 
 /// An upper bound (rad) on the tilt at which the ray of direction w leaves the triangle (0, p0, p1), p0
 /// at tilt r0_rad on direction w0 and p1 at r1_rad on w1 (r0, r1 >= 0; w0 <= w <= w1, w1 - w0 <= 2 pi / 3:

@@ -246,8 +246,7 @@ double StarPolygonRadiusAtRad(const std::vector<SliceRadius>& vertices, double w
   int k = std::min(n - 1, static_cast<int>(std::floor(w / (turn / n))));
   while (k > 0 && w < vertex_rad(k)) --k;
   while (k + 1 < n && w > vertex_rad(k + 1)) ++k;
-  return chord_up(k, w - vertex_rad(k),
-                  k + 1 < n ? vertex_rad(k + 1) - w : (turn - w) + kTwoPiAboveTwoKPiRad);
+  return chord_up(k, w - vertex_rad(k), k + 1 < n ? vertex_rad(k + 1) - w : AngleToTwoPiRad(w));
 }
 
 double StarPolygonMaxRadiusRad(const std::vector<SliceRadius>& vertices, double w0_rad, double w1_rad) {

@@ -92,8 +92,7 @@ class StarPolygon {
   double ChordUpAt(int k, double w_rad) const {
     const int n = size(), j = (k + 1) % n;
     const double w_end = search::SectorStartRad(k + 1, n);
-    const double to_end =
-        w_rad == w_end ? 0.0 : (k + 1 < n ? w_end - w_rad : (2 * kPi - w_rad) + kTwoPiAboveTwoKPiRad);
+    const double to_end = w_rad == w_end ? 0.0 : (k + 1 < n ? w_end - w_rad : AngleToTwoPiRad(w_rad));
     return ChordTiltUpRad(goal_[k], goal_[j], w_rad - search::SectorStartRad(k, n), to_end);
   }
   /// Pulls sector k's chord to at most `target_rad` on direction `dir` (radii only fall, so a cell proven
