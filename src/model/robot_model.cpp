@@ -109,53 +109,60 @@ std::string LegGeometryMismatch(const RobotModel& model) {
   bool slot_taken[3] = {false, false, false};  // k of psi_0 + k 120 deg
   for (int i = 0; i < 3; ++i) {
     const LegModel& leg = model.legs[i];
-    const std::string who = "leg " + std::to_string(i + 1) + " ('" + leg.active.name + "'): ";
+    const auto who = [&]() { return "leg " + std::to_string(i + 1) + " ('" + leg.active.name + "'): "; };
     const Eigen::Vector3d &u = leg.radial_B(), &n = leg.normal_B();
     const double off_pattern = OffPattern(psi_0, leg.azimuth_rad());
     if (!(std::abs(off_pattern) <= tol_rad)) {
-      return who + "azimuth " + Num(leg.azimuth_rad()) + " rad is " + Num(off_pattern) +
+      return who() + "azimuth " + Num(leg.azimuth_rad()) + " rad is " + Num(off_pattern) +
              " rad off leg 1's + k 120 deg";
     }
     const int slot = (static_cast<int>(std::lround(WrapPi(leg.azimuth_rad() - psi_0) / kThirdTurn)) + 3) % 3;
-    if (slot_taken[slot]) return who + "azimuth " + Num(leg.azimuth_rad()) + " rad is another leg's";
+    if (slot_taken[slot]) return who() + "azimuth " + Num(leg.azimuth_rad()) + " rad is another leg's";
     slot_taken[slot] = true;
     const Eigen::Isometry3d& X_B_Active = leg.active.X_ParentJoint;
     if (!((leg.p_BoBi_B - X_B_Active.translation()).norm() <= tol_m)) {
-      return who + "p_BoBi_B is not the active joint's origin";
+      return who() + "p_BoBi_B is not the active joint's origin";
     }
     const Eigen::Vector3d centre = b * u + model.base_joint_height_m * e_z;
     if (!((X_B_Active.translation() - centre).norm() <= tol_m)) {
-      return who + "the active joint is " + Num((X_B_Active.translation() - centre).norm()) +
+      return who() + "the active joint is " + Num((X_B_Active.translation() - centre).norm()) +
              " m from b u_i + base_joint_height_m e_z (b = " + Num(b) + " m)";
     }
     const Eigen::Vector3d knee = leg.passive.X_ParentJoint.translation();
     const Eigen::Vector3d knee_B = X_B_Active.linear() * knee;
     if (!(std::abs(knee.norm() - l) <= tol_m)) {
-      return who + "the knee is " + Num(knee.norm()) + " m from the active joint, l = " + Num(l) + " m";
+      return who() + "the knee is " + Num(knee.norm()) + " m from the active joint, l = " + Num(l) + " m";
     }
     if (!(std::abs(n.dot(knee_B)) <= tol_m)) {
-      return who + "the knee is " + Num(n.dot(knee_B)) + " m off the leg plane";
+      return who() + "the knee is " + Num(n.dot(knee_B)) + " m off the leg plane";
     }
     const Eigen::Matrix3d R_B_Passive = X_B_Active.linear() * leg.passive.X_ParentJoint.linear();
     const Eigen::Vector3d ball = leg.X_PassiveBall.translation();
     if (!(std::abs(ball.norm() - r) <= tol_m)) {
-      return who + "the ball is " + Num(ball.norm()) + " m from the knee, r = " + Num(r) + " m";
+      return who() + "the ball is " + Num(ball.norm()) + " m from the knee, r = " + Num(r) + " m";
     }
     if (!(std::abs(n.dot(R_B_Passive * ball)) <= tol_m)) {
-      return who + "the ball is " + Num(n.dot(R_B_Passive * ball)) + " m off the leg plane";
+      return who() + "the ball is " + Num(n.dot(R_B_Passive * ball)) + " m off the leg plane";
     }
     const Eigen::Vector3d socket = a * u + model.platform_ball_height_m * e_z;
     if (!((leg.X_PlatformSocket.translation() - socket).norm() <= tol_m)) {
-      return who + "the socket is " + Num((leg.X_PlatformSocket.translation() - socket).norm()) +
+      return who() + "the socket is " + Num((leg.X_PlatformSocket.translation() - socket).norm()) +
              " m from a u_i + platform_ball_height_m e_z (a = " + Num(a) + " m)";
     }
   }
   return {};
 }
 
+namespace {
+/// a + b + |base_joint_height_m| + |platform_ball_height_m| (m): DimensionRatio's numerator.
+double DimensionSizeM(const RobotModel& model) {
+  return std::abs(model.platform_radius_m) + std::abs(model.base_radius_m) +
+         std::abs(model.base_joint_height_m) + std::abs(model.platform_ball_height_m);
+}
+}  // namespace
+
 double DimensionRatio(const RobotModel& model) {
-  const double size = std::abs(model.platform_radius_m) + std::abs(model.base_radius_m) +
-                      std::abs(model.base_joint_height_m) + std::abs(model.platform_ball_height_m);
+  const double size = DimensionSizeM(model);
   const double reach = model.active_length_m + model.passive_length_m;
   if (!(reach > 0) || !std::isfinite(reach) || !std::isfinite(size)) return std::nan("");
   return size / reach;
@@ -164,9 +171,7 @@ double DimensionRatio(const RobotModel& model) {
 std::string DimensionRatioExcess(const RobotModel& model) {
   const double ratio = DimensionRatio(model);
   if (ratio <= kMaxDimensionRatio) return {};
-  return "impossible dimensions: a + b + |heights| = " +
-         Short(std::abs(model.platform_radius_m) + std::abs(model.base_radius_m) +
-               std::abs(model.base_joint_height_m) + std::abs(model.platform_ball_height_m)) +
+  return "impossible dimensions: a + b + |heights| = " + Short(DimensionSizeM(model)) +
          " m (a = " + Short(model.platform_radius_m) + ", b = " + Short(model.base_radius_m) + ", heights " +
          Short(model.base_joint_height_m) + ", " + Short(model.platform_ball_height_m) + ") is " +
          Short(ratio) + " times l + r = " + Short(model.active_length_m + model.passive_length_m) +
