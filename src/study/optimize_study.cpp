@@ -105,10 +105,22 @@ std::string EvaluateValues(const OptimizeSpec& spec, const RobotModel& base, int
 
 }  // namespace
 
-void PrepareOptimizeStudy(OptimizeSpec* spec, const RobotModel& base) {
+void BindStudyToRobot(std::string* fingerprint, const RobotModel& base, bool include_s3) {
   if (const std::string meshes = MeshesFingerprint(base); !meshes.empty())
-    spec->fingerprint = Fnv1a64Hex(spec->fingerprint + " meshes " + meshes);
-  if (spec->sweep.design.run.slice.include_s3) CheckCollisionGeometry(base);
+    *fingerprint = Fnv1a64Hex(*fingerprint + " meshes " + meshes);
+  if (include_s3) CheckCollisionGeometry(base);
+}
+
+void ClaimStudyFolder(OutputFolderLock* lock, const std::string& dir, const char* study) {
+  if (const std::string held = RunResultsIn(dir); !held.empty()) {
+    throw InputError("--out: " + dir + " holds " + held + ", whose summary.json " + study +
+                     " would replace; choose another folder");
+  }
+  lock->WriteHolder();
+}
+
+void PrepareOptimizeStudy(OptimizeSpec* spec, const RobotModel& base) {
+  BindStudyToRobot(&spec->fingerprint, base, spec->sweep.design.run.slice.include_s3);
 }
 
 std::string EvaluateOptimizePayload(const OptimizeSpec& spec, const RobotModel& base,
@@ -123,11 +135,7 @@ OptimizeOutcome RunOptimizeStudy(OptimizeSpec spec, const RobotModel& base, cons
   spec.sweep.design.run.stop = options.stop;
   const fs::path out(options.out_dir);
   OutputFolderLock lock(options.out_dir, options.command, options.notes);
-  if (const std::string held = RunResultsIn(options.out_dir); !held.empty()) {
-    throw InputError("--out: " + options.out_dir + " holds " + held +
-                     ", whose summary.json a study would replace; choose another folder");
-  }
-  lock.WriteHolder();
+  ClaimStudyFolder(&lock, options.out_dir, "a study");
   OptimizeJournal journal((out / "journal.jsonl").string(), spec.fingerprint, options.mode);
   std::error_code ec;
   for (const char* stale :

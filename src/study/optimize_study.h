@@ -15,6 +15,7 @@
 
 #include "study/optimize_spec.h"
 #include "study/optimize_tables.h"
+#include "study/output_lock.h"
 #include "study/study_journal.h"
 #include "study/sweep_records.h"
 #include "study/sweep_runner.h"
@@ -72,6 +73,16 @@ struct OptimizeOutcome {
   int best = -1;                        ///< BestOf; -1: no feasible design.
   std::vector<int> designs;  ///< design_commands.sh's designs: the best, then the rest of the front.
 };
+
+/// Both studies' (optimisation and sweep): `fingerprint` (a spec's: its URDF and SRDF) joined by the
+/// robot's collision meshes', so that an edited mesh makes a journal of another study; with S3
+/// (`include_s3`) the collision geometry checked. @throws InputError.
+void BindStudyToRobot(std::string* fingerprint, const RobotModel& base, bool include_s3);
+
+/// Both studies': the folder `lock` holds is the study's to write once it holds no run's results (a run
+/// writes summary.json too), then the lock names this process. `study` ("a study", "a sweep") for the
+/// message. @throws InputError.
+void ClaimStudyFolder(OutputFolderLock* lock, const std::string& dir, const char* study);
 
 /// Completes a spec loaded with LoadOptimizeSpec for its robot `base`: the meshes' fingerprint joins the
 /// spec's, and with S3 the collision geometry is checked. @throws InputError.

@@ -11,8 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/checksum.h"
-#include "study/folder_results.h"
 #include "study/margin_options.h"
 #include "study/output_files.h"
 #include "study/output_lock.h"
@@ -20,7 +18,6 @@
 #include "swz/angles.h"
 #include "swz/design_variation.h"
 #include "swz/error.h"
-#include "swz/interference.h"
 #include "swz/urdf_writer.h"
 #include "swz/version.h"
 
@@ -140,12 +137,7 @@ SweepSetup PrepareSweepStudy(SweepSpec spec, RobotModel base) {
   SweepSetup s;
   s.spec = std::move(spec);
   s.base = std::move(base);
-  // The journal's designs depend on the robot's collision meshes too (the spec's fingerprint has the
-  // URDF and SRDF): an edited mesh makes a journal of another sweep.
-  if (const std::string meshes = MeshesFingerprint(s.base); !meshes.empty()) {
-    s.spec.fingerprint = Fnv1a64Hex(s.spec.fingerprint + " meshes " + meshes);
-  }
-  if (s.spec.design.run.slice.include_s3) CheckCollisionGeometry(s.base);
+  BindStudyToRobot(&s.spec.fingerprint, s.base, s.spec.design.run.slice.include_s3);
   s.designs = SweepDesigns(s.spec);
   CheckSweepHeaves(s);
   return s;
@@ -164,12 +156,7 @@ SweepOutcome RunSweepStudy(SweepSetup setup, const StudyRunOptions& options) {
   const fs::path out(options.out_dir);
   const int n = static_cast<int>(setup.designs.size());
   OutputFolderLock lock(options.out_dir, options.command, options.notes);
-  // A run's folder is not a sweep's: both write summary.json (asked once the folder is ours).
-  if (const std::string held = RunResultsIn(options.out_dir); !held.empty()) {
-    throw InputError("--out: " + options.out_dir + " holds " + held +
-                     ", whose summary.json a sweep would replace; choose another folder");
-  }
-  lock.WriteHolder();
+  ClaimStudyFolder(&lock, options.out_dir, "a sweep");  // asked once the folder is ours
   SweepJournal journal((out / "journal.jsonl").string(), spec.fingerprint, n, options.mode);
   std::map<int, DesignRecord> records = journal.finished();
   std::vector<int> pending;
