@@ -306,13 +306,14 @@ TEST(Numerics, RobotsAboveTheDimensionRatioAreRefused) {
 }
 
 TEST(Numerics, LegDistancesAreWithinTheirAllowanceAtTheLargestAcceptedRatio) {
-  // Random poses (tilts within +-86 deg, heaves over and beyond the reach) of robots at the largest
+  // Random poses (tilts within +-86 deg, heaves over and beyond the reach; a tenth level, a fifth with one
+  // tilt zero, a tenth level with the legs stretched to the reach) of robots at the largest
   // ratio accepted: every d within 1e-13 (l + r) of the long-double d. And no verdict flips: a leg whose
   // exact d exceeds l + r by more than the allowance is never kOk. (With kMaxDimensionRatio raised x100
   // the first fails: the a-heavy robots round d to ~1e-12 (l + r).)
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> unit(-1, 1);
-  int checked = 0;
+  int checked = 0, stretched = 0;
   for (const RobotModel& m : RobotsAtRatio(kMaxDimensionRatio)) {
     const double reach = m.active_length_m + m.passive_length_m;
     const double q = m.legs[0].X_PlatformSocket.translation().norm();
@@ -322,7 +323,24 @@ TEST(Numerics, LegDistancesAreWithinTheirAllowanceAtTheLargestAcceptedRatio) {
       // Half the heaves about where the legs reach, half anywhere a socket could be within l + r.
       const double z = k % 2 == 0 ? z_mid + 1.2 * reach * unit(rng)
                                   : m.base_joint_height_m + (q + 1.2 * reach) * unit(rng);
-      const PlatformPose pose{1.5 * unit(rng), 1.5 * unit(rng), z};
+      PlatformPose pose{1.5 * unit(rng), 1.5 * unit(rng), z};
+      // Degenerate poses among them: the level platform, one tilt zero, and level poses whose legs are
+      // stretched to the reach (d = l + r, where the verdict's reach test decides) and a few ulps either
+      // side of it.
+      switch (k % 10) {
+        case 1: pose.alpha_rad = pose.beta_rad = 0; break;
+        case 3: pose.alpha_rad = 0; break;
+        case 5: pose.beta_rad = 0; break;
+        case 7: {
+          const double dr = std::abs(m.platform_radius_m - m.base_radius_m);
+          pose = {0, 0,
+                  m.base_joint_height_m - m.platform_ball_height_m + std::sqrt(reach * reach - dr * dr) +
+                      reach * 1e-15 * std::round(8 * unit(rng))};
+          ++stretched;
+          break;
+        }
+        default: break;
+      }
       const PoseSolution s = SolvePose(m, pose, kOut);
       if (!s.parasitic_ok) continue;
       for (int i = 0; i < 3; ++i) {
@@ -339,6 +357,7 @@ TEST(Numerics, LegDistancesAreWithinTheirAllowanceAtTheLargestAcceptedRatio) {
         << ", h_p = " << m.platform_ball_height_m << ", l + r = " << reach;
   }
   EXPECT_GT(checked, 100000);
+  EXPECT_GT(stretched, 5000);
 }
 
 TEST(Numerics, HeavesFarOutsideTheReachStayUnreachable) {
